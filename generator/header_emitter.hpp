@@ -1,0 +1,17 @@
+// @file header_emitter.hpp: the C++ printer. Model IR + symbolic formulas -> one C++17 header.
+#pragma once
+
+#include <string>
+
+#include "model_ir.hpp"
+#include "symbolic_impact.hpp"
+
+namespace impactgen {
+
+// Writes the whole header text; deterministic bytes for the same model file and generator.
+std::string emit_header(const Model& model, const SymbolicModel& symbolic);
+
+// FNV-1a 64-bit hash of bytes, printed in the banner to tie a header to its model file
+std::uint64_t fnv1a64(const std::string& bytes);
+
+}  // namespace impactgen

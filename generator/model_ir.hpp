@@ -1,0 +1,64 @@
+// @file model_ir.hpp: the checked, immutable model every later stage reads (the "descriptor").
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "diagnostics.hpp"
+
+namespace impactgen {
+
+// A named model parameter with its exact default value.
+struct Parameter {
+  std::string name;
+  GiNaC::realsymbol symbol;
+  GiNaC::numeric default_value;
+  SourcePos pos;
+};
+
+// One Cartesian coordinate of a material point; carries the point's mass.
+struct Coordinate {
+  std::string name;
+  GiNaC::realsymbol position;  // x_i
+  GiNaC::realsymbol velocity;  // v_i (symbol used by the symbolic stage)
+  std::size_t point = 0;       // index into Model::points
+  SourcePos pos;
+};
+
+// A material point: each of its coordinates has mass `mass` (an expression in parameters).
+struct Point {
+  std::string name;
+  GiNaC::ex mass;
+  std::vector<std::size_t> coordinates;  // indices into Model::coordinates
+  SourcePos pos;
+};
+
+// A bilateral constraint f(x) = 0 or a contact phi(x) >= 0.
+struct ConstraintExpr {
+  std::string name;
+  std::string text;  // as written in the model file
+  GiNaC::ex expr;
+  SourcePos pos;
+};
+
+struct Model {
+  std::string name;         // C++ identifier: namespace of the generated code
+  std::string description;
+  std::string source_name;  // file name of the model (no directory: keeps output machine-independent)
+  std::string source_text;  // raw bytes of the model file, for the banner hash
+  std::vector<Parameter> parameters;
+  std::vector<Point> points;
+  std::vector<Coordinate> coordinates;
+  std::vector<ConstraintExpr> constraints;  // bilateral
+  std::vector<ConstraintExpr> contacts;     // unilateral
+
+  // mass of coordinate i as an expression in the parameters
+  const GiNaC::ex& mass_of(std::size_t coordinate) const {
+    return points[coordinates[coordinate].point].mass;
+  }
+};
+
+}  // namespace impactgen

@@ -1,0 +1,36 @@
+// @file reference_impact.hpp: the high-precision reference. Evaluates the model's gradients at an
+// exact rational state and solves the impact's KKT system in exact rational arithmetic (or CLN
+// floats at `digits` digits when the model has transcendental terms). Independent of the
+// cofactor formulas the generator emits.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "impactgen/impact_types.hpp"
+#include "model_ir.hpp"
+#include "state_file.hpp"
+
+namespace impactgen {
+
+struct ReferenceImpact {
+  ImpactStatus status = ImpactStatus::ok;
+  bool exact = true;                             // every number exact (no rounding at all)
+  std::vector<GiNaC::numeric> velocities_after;  // per coordinate
+  std::vector<GiNaC::numeric> multipliers;       // lambda_a, paper's sign
+  GiNaC::numeric mu, normal_velocity_before, normal_velocity_after;
+  GiNaC::numeric kinetic_energy_before, kinetic_energy_after;
+  std::vector<GiNaC::numeric> masses;                           // at the state's parameters
+  std::vector<std::vector<GiNaC::numeric>> constraint_jacobian;  // G (k x n)
+  std::vector<GiNaC::numeric> contact_gradient;                 // b (n)
+};
+
+// the impact on contact `contact` at `state`, with `digits` significant digits where inexact
+ReferenceImpact reference_impact(const Model& model, std::size_t contact, const ExactState& state,
+                                 int digits = 50);
+
+// decimal text of a value with `digits` significant digits ("-0.9726027397260273972602...")
+std::string decimal_string(const GiNaC::numeric& value, int digits);
+
+}  // namespace impactgen

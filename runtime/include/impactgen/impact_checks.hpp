@@ -1,0 +1,68 @@
+// @file impact_checks.hpp: the checks users need to trust an impact result.
+//
+// Each check returns a dimensionless relative residual, scaled by the sizes of the terms it
+// combines, so that a correct result computed in precision eps gives about cond * eps (cond: the
+// conditioning of the impact, e.g. GenericImpact::cond_j). The functions are templates on the
+// scalar (float, double, long double are instantiated in impact_checks.cpp) over Eigen dynamic
+// vectors and matrices; convert fixed-size results with Eigen::VectorX<Scalar>(v). Mismatched
+// sizes throw std::invalid_argument. A zero scale with a zero numerator gives 0.
+//
+// Notation: G (k x n) bilateral Jacobian, b contact gradient, masses m, v0 before, v after,
+// off = dphi/dt (moving contact), |.| Euclidean norms, |w|_M = sqrt(w^T M w),
+// |p|_{M^-1} = sqrt(p^T M^-1 p) (the kinetic metric for velocities and impulses).
+#pragma once
+
+#include <Eigen/Core>
+#include <type_traits>
+
+namespace impactgen {
+
+// returns T = 1/2 sum_i m_i v_i^2
+template <typename Scalar>
+Scalar kinetic_energy(const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v);
+
+// returns |(b.v + off) + (b.v0 + off)| / (|b| (|v0| + |v|) + 2 |off|): the normal velocity is
+// reversed (paper (1.8)). Rounding alone in b.v is bounded by n eps |b| |v|.
+template <typename Scalar>
+Scalar normal_reversal_residual(const Eigen::VectorX<Scalar>& b, const Eigen::VectorX<Scalar>& v0,
+                                const Eigen::VectorX<Scalar>& v,
+                                std::type_identity_t<Scalar> gamma_offset = Scalar(0));
+
+// returns max_a |G_a (v - v0)| / (|G_a| max(|v0|, |v|)): the bilateral constraints are held
+// through the impact, G v = G v0 (0 when k = 0).
+template <typename Scalar>
+Scalar bilateral_velocity_residual(const Eigen::MatrixX<Scalar>& G,
+                                   const Eigen::VectorX<Scalar>& v0,
+                                   const Eigen::VectorX<Scalar>& v);
+
+// returns |T - T0| / T0 with T = kinetic_energy(masses, v), T0 = kinetic_energy(masses, v0)
+// (+inf if T0 = 0 < T).
+template <typename Scalar>
+Scalar energy_residual(const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v0,
+                       const Eigen::VectorX<Scalar>& v);
+
+// returns |M (v - v0) + G^T lambda + mu b|_{M^-1} /
+//         (|v0|_M + |v|_M + sum_a |lambda_a| |G_a|_{M^-1} + |mu| |b|_{M^-1}):
+// the first-order (Lagrange) condition of the minimum property, paper's signs. The kinetic
+// metric makes it invariant to the units of each coordinate and of the masses.
+template <typename Scalar>
+Scalar kkt_residual(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar>& b,
+                    const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v0,
+                    const Eigen::VectorX<Scalar>& v, const Eigen::VectorX<Scalar>& lambda,
+                    std::type_identity_t<Scalar> mu);
+
+// returns (D(v*) - D(v)) / D(v), D(w) = sum_i m_i/2 (w_i - v0_i)^2, evaluated without
+// cancellation as (1/2 |v* - v|_M^2 + (v* - v)^T M (v - v0)) / D(v) (+-inf or 0 if D(v) = 0).
+// Non-negative (up to rounding) for every admissible competitor v* (G v* = G v0 and
+// b.v* + off = -(b.v0 + off)) if v is the real impact (paper (1.8)). If competitor_violation is
+// given it receives max(bilateral_velocity_residual(G, v0, v*),
+// normal_reversal_residual(b, v0, v*, off)): how far v* is from admissible.
+template <typename Scalar>
+Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar>& b,
+                            const Eigen::VectorX<Scalar>& masses,
+                            const Eigen::VectorX<Scalar>& v0, const Eigen::VectorX<Scalar>& v,
+                            const Eigen::VectorX<Scalar>& v_star,
+                            std::type_identity_t<Scalar> gamma_offset = Scalar(0),
+                            std::type_identity_t<Scalar>* competitor_violation = nullptr);
+
+}  // namespace impactgen

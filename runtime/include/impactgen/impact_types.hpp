@@ -1,0 +1,43 @@
+// @file impact_types.hpp: types shared by generated impact headers and the generic runtime path.
+// C++17, no Eigen, no heap: generated headers include only this file.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+// The generator stamps this number into every header it writes; a mismatch fails the build.
+#define IMPACTGEN_RUNTIME_VERSION 100  // 0.1.0 -> 100
+
+namespace impactgen {
+
+// Outcome of an impact routine.
+enum class ImpactStatus : int {
+  ok = 0,                // impact computed
+  not_approaching = 1,   // normal velocity >= 0: no impact, velocities unchanged
+  degenerate = 2,        // redundant constraints or unstrikeable contact: outputs untouched
+  non_finite_input = 3,  // NaN or Inf among the inputs: outputs untouched
+};
+
+// returns a short lowercase name of the status ("ok", "not_approaching", ...)
+constexpr const char* to_string(ImpactStatus status) noexcept {
+  switch (status) {
+    case ImpactStatus::ok: return "ok";
+    case ImpactStatus::not_approaching: return "not_approaching";
+    case ImpactStatus::degenerate: return "degenerate";
+    case ImpactStatus::non_finite_input: return "non_finite_input";
+  }
+  return "unknown";
+}
+
+// Result of a one-contact impact on a model with N coordinates and K bilateral constraints.
+template <typename Scalar, std::size_t N, std::size_t K>
+struct ImpactResult {
+  std::array<Scalar, N> velocities_after{};  // v = v0 + mu R (paper (1.3))
+  std::array<Scalar, K> multipliers{};       // bilateral multipliers lambda_a (paper (1.12))
+  Scalar mu{};                               // impulse multiplier (paper (1.4))
+  Scalar normal_velocity_before{};           // gamma0 = b . v0
+  Scalar normal_velocity_after{};            // gamma = b . v (= -gamma0 by (1.8))
+  Scalar conditioning{};                     // cheap estimate of cond(a); 1 when K = 0
+};
+
+}  // namespace impactgen

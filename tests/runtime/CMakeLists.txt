@@ -1,0 +1,9 @@
+# Tests of the generic numeric runtime path (impactgen::runtime).
+include(GoogleTest)
+
+add_executable(test_runtime
+  test_generic_impact.cpp
+  test_impact_checks.cpp
+)
+target_link_libraries(test_runtime PRIVATE impactgen::runtime GTest::gtest_main)
+gtest_discover_tests(test_runtime)
