@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -100,8 +101,7 @@ class DagBuilder {
       const NodeId base = convert(e.op(0));
       const ex exponent = e.op(1);
       if (GiNaC::is_a<numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_rational())
-        return make(NodeKind::power, rational_text(GiNaC::ex_to<numeric>(exponent)),
-                    GiNaC::ex_to<numeric>(exponent), {base});
+        return make_power(base, GiNaC::ex_to<numeric>(exponent));
       return make(NodeKind::function, "pow", 0, {base, convert(exponent)});
     }
     if (GiNaC::is_a<GiNaC::function>(e)) {
@@ -110,20 +110,79 @@ class DagBuilder {
         throw std::runtime_error("cannot generate code for the function '" + name + "'");
       std::vector<NodeId> args;
       for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(convert(e.op(i)));
-      return make(NodeKind::function, name, 0, std::move(args));
+      return make_function(name, std::move(args));
     }
     std::ostringstream s;
     s << e;
     throw std::runtime_error("cannot generate code for '" + s.str() + "'");
   }
 
-  // flattens nested sums/products of the same kind (after inlined definitions) and sorts
+  // true for a rational number node (not pi)
+  bool is_rational_number(NodeId id) const {
+    return nodes[id].kind == NodeKind::number && nodes[id].text != "pi";
+  }
+
+  // a sign wrapper is the product -1 * X that make_sum uses for a negated canonical sum
+  std::optional<NodeId> sign_wrapped(NodeId id) const {
+    const Node& n = nodes[id];
+    if (n.kind != NodeKind::mul || n.children.size() != 2) return std::nullopt;
+    for (std::size_t i = 0; i < 2; ++i)
+      if (is_rational_number(n.children[i]) && nodes[n.children[i]].value == -1)
+        return n.children[1 - i];
+    return std::nullopt;
+  }
+
+  // x^p; (-X)^n for integer n is rewritten to X^n or -(X^n) so the sign of a sum under an even
+  // power (GiNaC picks (x-y)^2 or (y-x)^2 by hash order) cannot change the output
+  NodeId make_power(NodeId base, const numeric& exponent) {
+    if (auto inner = sign_wrapped(base); inner && exponent.is_integer()) {
+      const NodeId p = make_power(*inner, exponent);
+      return exponent.is_even() ? p : make_commutative(NodeKind::mul, {make_number(-1), p});
+    }
+    if (exponent == 1) return base;
+    return make(NodeKind::power, rational_text(exponent), exponent, {base});
+  }
+
+  // f(args); the parity of odd and even functions removes a leading minus sign of the argument
+  // (GiNaC extracts it or not depending on term order)
+  NodeId make_function(const std::string& name, std::vector<NodeId> args) {
+    static const std::set<std::string> even = {"cos", "cosh", "abs"};
+    static const std::set<std::string> odd = {"sin", "tan", "sinh", "tanh", "asin", "atan"};
+    if (args.size() == 1 && (even.count(name) || odd.count(name))) {
+      if (auto inner = sign_wrapped(args[0])) {
+        const NodeId f = make_function(name, {*inner});
+        return even.count(name) ? f : make_commutative(NodeKind::mul, {make_number(-1), f});
+      }
+    }
+    return make(NodeKind::function, name, 0, std::move(args));
+  }
+
+  // -t for a term of a sum
+  NodeId negate(NodeId id) {
+    if (is_rational_number(id)) return make_number(-nodes[id].value);
+    return make_commutative(NodeKind::mul, {make_number(-1), id});
+  }
+
+  // sums and products: constants folded, sign wrappers lifted into the product's coefficient,
+  // children sorted; a sum is stored as the canonical one of S and -S (see make_power)
   NodeId make_commutative(NodeKind kind, std::vector<NodeId> children) {
     std::vector<NodeId> flat;
     numeric constant = kind == NodeKind::add ? 0 : 1;
     for (NodeId c : children) {
-      if (nodes[c].kind == NodeKind::number && nodes[c].text != "pi") {
+      if (is_rational_number(c)) {
         constant = kind == NodeKind::add ? constant + nodes[c].value : constant * nodes[c].value;
+      } else if (auto inner = kind == NodeKind::mul ? sign_wrapped(c) : std::nullopt) {
+        constant = -constant;
+        flat.push_back(*inner);
+      } else if (kind == NodeKind::mul && nodes[c].kind == NodeKind::mul &&
+                 std::any_of(nodes[c].children.begin(), nodes[c].children.end(),
+                             [&](NodeId g) { return is_rational_number(g); })) {
+        // a product with a coefficient inside a product: merge (no sharing is lost, GiNaC
+        // would have merged them too had they not been separated by a definition)
+        for (NodeId g : nodes[c].children) {
+          if (is_rational_number(g)) constant *= nodes[g].value;
+          else flat.push_back(g);
+        }
       } else {
         flat.push_back(c);
       }
@@ -134,7 +193,38 @@ class DagBuilder {
       flat.push_back(make_number(constant));
     if (flat.size() == 1) return flat[0];
     std::sort(flat.begin(), flat.end(), [this](NodeId a, NodeId b) { return less(a, b); });
-    return make(kind, "", 0, std::move(flat));
+    if (kind == NodeKind::mul) return make(kind, "", 0, std::move(flat));
+    // the sum and its negation: keep the smaller in the structural order
+    const NodeId sum = make(kind, "", 0, flat);
+    std::vector<NodeId> negated;
+    for (NodeId c : flat) negated.push_back(negate(c));
+    std::sort(negated.begin(), negated.end(), [this](NodeId a, NodeId b) { return less(a, b); });
+    const NodeId negated_sum = make(kind, "", 0, std::move(negated));
+    // prefer fewer negative terms (reads naturally), then the structural order
+    const std::size_t minus_sum = negative_terms(sum), minus_negated = negative_terms(negated_sum);
+    if (minus_sum < minus_negated || (minus_sum == minus_negated && !less(negated_sum, sum)))
+      return sum;
+    return make(NodeKind::mul, "", 0, sorted({make_number(-1), negated_sum}));
+  }
+
+  // number of terms of a sum with a negative coefficient
+  std::size_t negative_terms(NodeId sum) const {
+    std::size_t count = 0;
+    for (NodeId t : nodes[sum].children) {
+      if (is_rational_number(t)) {
+        count += nodes[t].value.is_negative();
+      } else if (nodes[t].kind == NodeKind::mul) {
+        for (NodeId g : nodes[t].children)
+          if (is_rational_number(g)) count += nodes[g].value.is_negative();
+      }
+    }
+    return count;
+  }
+
+  // children in canonical order
+  std::vector<NodeId> sorted(std::vector<NodeId> ids) const {
+    std::sort(ids.begin(), ids.end(), [this](NodeId a, NodeId b) { return less(a, b); });
+    return ids;
   }
 
   NodeId make_number(const numeric& value) {
@@ -354,6 +444,29 @@ class Printer {
 
 }  // namespace
 
+// correctly rounded decimal scientific text of a rational with `digits` significant digits
+std::string decimal_literal(const numeric& value, int digits) {
+  if (value.is_zero()) return "0.0";
+  const numeric magnitude = GiNaC::abs(value);
+  // decimal exponent e with 10^e <= |value| < 10^(e+1), by exact comparisons
+  long e = 0;
+  auto ten_to = [](long k) {
+    return GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), numeric(k)));
+  };
+  while (magnitude >= ten_to(e + 1)) ++e;
+  while (magnitude < ten_to(e)) --e;
+  // mantissa as an integer of `digits` digits, rounded half up (exact rational arithmetic)
+  const numeric scaled = magnitude * ten_to(digits - 1 - e);
+  numeric mantissa = GiNaC::iquo(scaled.numer() * 2 + scaled.denom(), scaled.denom() * 2);
+  if (mantissa >= ten_to(digits)) {  // rounding carried into a new digit
+    mantissa = GiNaC::iquo(mantissa, numeric(10));
+    ++e;
+  }
+  std::string text = rational_text(mantissa);
+  text = text.substr(0, 1) + "." + text.substr(1) + "e" + std::to_string(e);
+  return value.is_negative() ? "-" + text : text;
+}
+
 std::string scalar_literal(const numeric& value) {
   constexpr long kExact = 1L << 24;  // integers below 2^24 are exact in float, double, long double
   const numeric num = value.numer(), den = value.denom();
@@ -362,17 +475,7 @@ std::string scalar_literal(const numeric& value) {
     return "(Scalar(" + rational_text(num) + ") / Scalar(" + rational_text(den) + "))";
   }
   // rounded once to 36 significant digits (enough for binary128), then by the compiler
-  const long saved = GiNaC::Digits;
-  GiNaC::Digits = 40;
-  std::ostringstream s;
-  s.precision(36);
-  s << GiNaC::ex(value).evalf();
-  GiNaC::Digits = saved;
-  std::string text = s.str();
-  for (char& c : text)
-    if (c == 'E') c = 'e';
-  if (text.find('.') == std::string::npos && text.find('e') == std::string::npos) text += ".0";
-  return "Scalar(" + text + "L)";
+  return "Scalar(" + decimal_literal(value, 36) + "L)";
 }
 
 CompiledRoutine compile_routine(const std::vector<std::vector<NamedOutput>>& phases,

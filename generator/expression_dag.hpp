@@ -52,6 +52,9 @@ struct NamedOutput {
 CompiledRoutine compile_routine(const std::vector<std::vector<NamedOutput>>& phases,
                                 const InputNames& inputs, const GiNaC::exmap& definitions);
 
+// correctly rounded decimal scientific text ("3.33e-1") of a rational, `digits` digits
+std::string decimal_literal(const GiNaC::numeric& value, int digits);
+
 // prints a rational constant as a correctly rounded Scalar literal
 std::string scalar_literal(const GiNaC::numeric& value);
 

@@ -1,7 +1,12 @@
 // @file reference_impact.cpp: exact / CLN high-precision reference impact via the KKT system.
 #include "reference_impact.hpp"
 
+#include <cln/rational.h>
+#include <cln/real.h>
+
 #include <sstream>
+
+#include "expression_dag.hpp"
 
 namespace impactgen {
 namespace {
@@ -129,16 +134,10 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
 }
 
 std::string decimal_string(const numeric& value, int digits) {
-  const long saved = GiNaC::Digits;
-  GiNaC::Digits = digits;
-  std::ostringstream s;
-  if (value.is_zero()) {
-    s << "0";
-  } else {
-    s << ex(value).evalf();
-  }
-  GiNaC::Digits = saved;
-  return s.str();
+  if (value.is_rational()) return decimal_literal(value, digits);
+  // a CLN float: its exact binary value, then correctly rounded to decimal
+  const cln::cl_R real = cln::the<cln::cl_R>(value.to_cl_N());
+  return decimal_literal(numeric(cln::cl_N(cln::rational(real))), digits);
 }
 
 }  // namespace impactgen

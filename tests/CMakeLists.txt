@@ -1,1 +1,57 @@
+# The test suite: per-stage generator tests, runtime tests, per-model property and exact tests,
+# and the command-line checks (determinism, stale generated/, atomic failure).
+include(GoogleTest)
 
+file(GLOB example_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml")
+impactgen_generate(impactgen_example_headers MODELS ${example_models}
+                   OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_models")
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/test_generic_impact.cpp")  # TEMP while in progress
+  add_subdirectory(runtime)
+endif()
+
+# Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
+file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
+add_executable(test_generator ${generator_tests})
+target_link_libraries(test_generator PRIVATE impactgen_core GTest::gtest_main)
+target_compile_definitions(test_generator PRIVATE
+  IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
+add_dependencies(test_generator impactgen)
+gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
+
+# Generated code against the generic path, the reference and exact answers.
+file(GLOB model_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp")
+add_executable(test_models ${model_tests})
+target_include_directories(test_models PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_link_libraries(test_models PRIVATE impactgen_example_headers impactgen::runtime
+                                          impactgen_core GTest::gtest_main)
+target_compile_definitions(test_models PRIVATE
+  IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
+add_dependencies(test_models impactgen)
+gtest_discover_tests(test_models DISCOVERY_TIMEOUT 60)
+
+# Every generated header compiles as strict C++17 without exceptions or RTTI.
+set(cxx17_source "${CMAKE_CURRENT_BINARY_DIR}/all_generated_headers.cpp")
+set(cxx17_text "// Includes every generated example header (C++17, -fno-exceptions, -fno-rtti).\n")
+foreach(model IN LISTS example_models)
+  get_filename_component(stem "${model}" NAME_WE)
+  string(APPEND cxx17_text "#include \"${stem}.hpp\"\n")
+endforeach()
+string(APPEND cxx17_text "int main() { return 0; }\n")
+file(CONFIGURE OUTPUT "${cxx17_source}" CONTENT "${cxx17_text}")
+add_executable(generated_headers_cxx17 "${cxx17_source}")
+target_link_libraries(generated_headers_cxx17 PRIVATE impactgen_example_headers)
+set_target_properties(generated_headers_cxx17 PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+target_compile_options(generated_headers_cxx17 PRIVATE -Wpedantic -Wshadow -Wconversion
+                                                       -Werror -fno-exceptions -fno-rtti)
+
+# generated/ must match what the current generator writes for models/.
+add_test(NAME generated_headers_up_to_date
+         COMMAND "${CMAKE_COMMAND}"
+                 -DIMPACTGEN=$<TARGET_FILE:impactgen>
+                 -DMODELS_DIR=${PROJECT_SOURCE_DIR}/models
+                 -DGENERATED_DIR=${PROJECT_SOURCE_DIR}/generated
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stale_check
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_generated_up_to_date.cmake")

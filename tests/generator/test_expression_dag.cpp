@@ -1,0 +1,105 @@
+// @file test_expression_dag.cpp: DAG + CSE + printer: literals, powers, sharing, determinism.
+#include <gtest/gtest.h>
+
+#include "expression_dag.hpp"
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+using GiNaC::realsymbol;
+
+// compiles one output named "r" over inputs x -> q[0], y -> q[1], z -> q[2]
+struct Fixture {
+  realsymbol x{"x"}, y{"y"}, z{"z"};
+  impactgen::InputNames names() const {
+    return {{x, "q[0]"}, {y, "q[1]"}, {z, "q[2]"}};
+  }
+  impactgen::CompiledRoutine compile(const ex& e, const GiNaC::exmap& defs = {}) const {
+    return impactgen::compile_routine({{{"r", e}}}, names(), defs);
+  }
+  std::string text(const ex& e) const {
+    std::string out;
+    const impactgen::CompiledRoutine routine = compile(e);
+    for (const auto& s : routine.phases[0]) out += s.lhs + " = " + s.rhs + ";\n";
+    return out;
+  }
+};
+
+TEST(ExpressionDag, LiteralsAreExactAndWrapped) {
+  EXPECT_EQ(impactgen::scalar_literal(numeric(3)), "Scalar(3)");
+  EXPECT_EQ(impactgen::scalar_literal(numeric(-3, 5)), "(Scalar(-3) / Scalar(5))");
+  // too large to be exact in float: printed once, to 36 digits, as a long double literal
+  const std::string big = impactgen::scalar_literal(numeric(1, 3) + numeric(1 << 30));
+  EXPECT_EQ(big.rfind("Scalar(1.07374182433333333333333333333333333e9L)", 0), 0u) << big;
+  EXPECT_EQ(big.substr(big.size() - 2), "L)");
+}
+
+TEST(ExpressionDag, SquaresAreMultiplicationsNotPow) {
+  Fixture f;
+  const std::string code = f.text(GiNaC::pow(f.x, 2) + GiNaC::pow(f.y, 3));
+  EXPECT_EQ(code.find("pow("), std::string::npos) << code;
+  EXPECT_NE(code.find("q[0] * q[0]"), std::string::npos) << code;
+  EXPECT_NE(code.find("q[1] * q[1] * q[1]"), std::string::npos) << code;
+}
+
+TEST(ExpressionDag, HalfPowersAreSqrtAndNegativePowersDivide) {
+  Fixture f;
+  const std::string code = f.text(GiNaC::sqrt(f.x) + 1 / f.y + GiNaC::pow(f.z, -2));
+  EXPECT_NE(code.find("sqrt(q[0])"), std::string::npos) << code;
+  EXPECT_NE(code.find("Scalar(1) / q[1]"), std::string::npos) << code;
+  EXPECT_NE(code.find("Scalar(1) / (q[2] * q[2])"), std::string::npos) << code;
+  EXPECT_EQ(code.find("pow("), std::string::npos) << code;
+}
+
+TEST(ExpressionDag, RationalCoefficientsDivideOnce) {
+  Fixture f;
+  // x/10 must be one correctly rounded division, not a multiplication by a rounded 0.1
+  EXPECT_EQ(f.text(f.x / 10), "r = q[0] / Scalar(10);\n");
+  EXPECT_EQ(f.text(-f.x), "r = -q[0];\n");
+}
+
+TEST(ExpressionDag, CommonSubexpressionsGetOneTemporary) {
+  Fixture f;
+  realsymbol s("s");  // an intermediate standing for sin(x + y)
+  GiNaC::exmap defs{{s, GiNaC::sin(f.x + f.y)}};
+  const auto routine =
+      impactgen::compile_routine({{{"r1", s * f.z}, {"r2", s + f.z}}}, f.names(), defs);
+  ASSERT_EQ(routine.temp_count, 1u);
+  EXPECT_EQ(routine.phases[0][0].rhs, "sin(q[0] + q[1])");
+  EXPECT_EQ(routine.phases[0][1].rhs, "_tmp0 * q[2]");
+  EXPECT_EQ(routine.phases[0][2].rhs, "_tmp0 + q[2]");
+  EXPECT_EQ(routine.op_count, 4u);  // +, sin, *, +
+}
+
+TEST(ExpressionDag, LaterPhasesReuseEarlierTemporaries) {
+  Fixture f;
+  realsymbol s("s");
+  GiNaC::exmap defs{{s, f.x * f.y + f.z}};
+  const auto routine =
+      impactgen::compile_routine({{{"a", s}}, {{"b", s * s + 1}}}, f.names(), defs);
+  ASSERT_EQ(routine.phases.size(), 2u);
+  // s is needed by both phases: defined in the first, only referenced in the second
+  EXPECT_EQ(routine.phases[0].size(), 2u);
+  EXPECT_EQ(routine.phases[1].size(), 1u);
+  EXPECT_EQ(routine.phases[1][0].rhs, "_tmp0 * _tmp0 + Scalar(1)");
+}
+
+TEST(ExpressionDag, OrderDoesNotDependOnGinacHashes) {
+  // fresh symbols get new serials (new GiNaC hashes, new internal order); the text must not move
+  std::string first;
+  for (int run = 0; run < 5; ++run) {
+    Fixture f;
+    const ex e = GiNaC::pow(f.x - f.y, 2) * f.z + GiNaC::cos(f.y) * f.x - 3 * f.z / 7;
+    const std::string code = f.text(e);
+    if (run == 0) first = code;
+    EXPECT_EQ(code, first);
+  }
+}
+
+TEST(ExpressionDag, RefusesFunctionsItCannotPrint) {
+  Fixture f;
+  EXPECT_THROW(f.compile(GiNaC::step(f.x)), std::runtime_error);
+}
+
+}  // namespace

@@ -1,0 +1,144 @@
+// @file test_symbolic.cpp: the symbolic stage. Identities (1.7) hold exactly, the formulas
+// equal the KKT solution exactly, and generation is deterministic within one process.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "header_emitter.hpp"
+#include "model_checker.hpp"
+#include "reference_impact.hpp"
+#include "symbolic_impact.hpp"
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+const char* const kModels[] = {"ball_floor",         "pendulum_slanted_wall",
+                               "double_pendulum_wall", "dumbbell_floor",
+                               "sphere_point_plane", "circle_point_plane",
+                               "triple_pendulum_wall"};
+
+// loads models/<name>.toml or fails the test
+impactgen::Model load(const std::string& name) {
+  impactgen::Diagnostics diags(name);
+  auto model = impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name +
+                                         ".toml",
+                                     diags);
+  if (!model) throw std::runtime_error(diags.to_string());
+  return *model;
+}
+
+// exact values of every input and every intermediate symbol at a random rational point
+GiNaC::exmap random_exact_point(const impactgen::Model& model,
+                                const impactgen::SymbolicModel& sym, std::mt19937& rng) {
+  std::uniform_int_distribution<int> numerator(-97, 97);
+  GiNaC::exmap at;
+  for (const auto& c : model.coordinates) {
+    at[c.position] = numeric(numerator(rng), 31);
+    at[c.velocity] = numeric(numerator(rng), 17);
+  }
+  for (const auto& p : model.parameters) at[p.symbol] = p.default_value;
+  for (const auto& [symbol, definition] : sym.definitions.items)
+    at[symbol] = definition.subs(at);  // definitions come in dependency order
+  return at;
+}
+
+class SymbolicIdentities : public testing::TestWithParam<const char*> {};
+
+// (1.7): sum_i G_ai R_i = 0 and b.R = -sum m_i R_i^2, exactly, at random rational points
+TEST_P(SymbolicIdentities, HoldExactlyAtRandomRationalPoints) {
+  const impactgen::Model model = load(GetParam());
+  const impactgen::SymbolicModel sym = impactgen::build_symbolic_model(model);
+  std::mt19937 rng(7);
+  int checked = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    GiNaC::exmap at;
+    try {
+      at = random_exact_point(model, sym, rng);
+    } catch (const GiNaC::pole_error&) {
+      continue;  // a singular configuration (A = 0) drawn by chance
+    }
+    for (const auto& contact : sym.contacts) {
+      const auto& R = contact.impact.R;
+      for (const auto& row : sym.constraint_jacobian) {
+        ex GR = 0;
+        for (std::size_t i = 0; i < R.size(); ++i) GR += row[i].subs(at) * R[i].subs(at);
+        EXPECT_TRUE(GR.is_zero()) << contact.name << ": G R = " << GR;
+      }
+      ex bR = 0, mR2 = 0;
+      for (std::size_t i = 0; i < R.size(); ++i) {
+        bR += contact.gradient[i].subs(at) * R[i].subs(at);
+        mR2 += sym.masses[i].subs(at) * GiNaC::pow(R[i].subs(at), 2);
+      }
+      EXPECT_TRUE((bR + mR2).is_zero()) << contact.name << ": b.R + sum m R^2 = " << bR + mR2;
+      // (1.8): b.v = -b.v0 exactly
+      const ex gamma_sum = (contact.impact.normal_velocity_after +
+                            contact.impact.normal_velocity_before)
+                               .subs(at);
+      EXPECT_TRUE(gamma_sum.is_zero()) << contact.name;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+// the cofactor formulas equal the independent KKT solution of the reference, exactly
+TEST_P(SymbolicIdentities, CofactorFormulaEqualsExactKktSolution) {
+  const impactgen::Model model = load(GetParam());
+  const impactgen::SymbolicModel sym = impactgen::build_symbolic_model(model);
+  std::mt19937 rng(11);
+  int compared = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    GiNaC::exmap at;
+    try {
+      at = random_exact_point(model, sym, rng);
+    } catch (const GiNaC::pole_error&) {
+      continue;
+    }
+    impactgen::ExactState state;
+    for (const auto& c : model.coordinates) {
+      state.positions.push_back(GiNaC::ex_to<numeric>(at[c.position]));
+      state.velocities.push_back(GiNaC::ex_to<numeric>(at[c.velocity]));
+    }
+    for (const auto& p : model.parameters) state.parameters.push_back(p.default_value);
+    for (std::size_t c = 0; c < sym.contacts.size(); ++c) {
+      const auto ref = impactgen::reference_impact(model, c, state);
+      if (ref.status != impactgen::ImpactStatus::ok) continue;
+      ASSERT_TRUE(ref.exact);
+      const auto& imp = sym.contacts[c].impact;
+      for (std::size_t i = 0; i < model.coordinates.size(); ++i)
+        EXPECT_TRUE((imp.velocities_after[i].subs(at) - ref.velocities_after[i]).is_zero());
+      for (std::size_t a = 0; a < model.constraints.size(); ++a)
+        EXPECT_TRUE((imp.multipliers[a].subs(at) - ref.multipliers[a]).is_zero());
+      EXPECT_TRUE((imp.mu.subs(at) - ref.mu).is_zero());
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 0);
+}
+
+// building the same model twice in one process (new symbols, new GiNaC hashes) prints the same
+TEST_P(SymbolicIdentities, HeaderIsDeterministicWithinAProcess) {
+  const impactgen::Model first = load(GetParam());
+  const std::string a = impactgen::emit_header(first, impactgen::build_symbolic_model(first));
+  const impactgen::Model second = load(GetParam());
+  const std::string b = impactgen::emit_header(second, impactgen::build_symbolic_model(second));
+  EXPECT_EQ(a, b);
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleModels, SymbolicIdentities, testing::ValuesIn(kModels));
+
+// the fully expanded identity G R = 0 holds as a rational function (small models)
+TEST(SymbolicIdentities, GRVanishesSymbolicallyForPendulum) {
+  const impactgen::Model model = load("pendulum_slanted_wall");
+  const impactgen::SymbolicModel sym = impactgen::build_symbolic_model(model);
+  const auto& R = sym.contacts[0].impact.R;
+  ex GR = 0;
+  for (std::size_t i = 0; i < R.size(); ++i)
+    GR += sym.definitions.expand_definitions(sym.constraint_jacobian[0][i]) *
+          sym.definitions.expand_definitions(R[i]);
+  EXPECT_TRUE(GR.normal().is_zero());
+}
+
+}  // namespace
