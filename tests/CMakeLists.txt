@@ -3,8 +3,6 @@
 include(GoogleTest)
 
 file(GLOB example_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml")
-impactgen_generate(impactgen_example_headers MODELS ${example_models}
-                   OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_models")
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/test_generic_impact.cpp")  # TEMP while in progress
   add_subdirectory(runtime)
@@ -55,3 +53,10 @@ add_test(NAME generated_headers_up_to_date
                  -DGENERATED_DIR=${PROJECT_SOURCE_DIR}/generated
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/stale_check
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/check_generated_up_to_date.cmake")
+
+# The README's usage example and the demo run as tests.
+add_test(NAME quickstart_example COMMAND quickstart)
+set_tests_properties(quickstart_example PROPERTIES PASS_REGULAR_EXPRESSION "status ok")
+add_test(NAME quickstart_example_checked_in COMMAND quickstart_checked_in)
+set_tests_properties(quickstart_example_checked_in PROPERTIES PASS_REGULAR_EXPRESSION "status ok")
+add_test(NAME demo COMMAND demo)

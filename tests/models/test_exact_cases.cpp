@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "ball_floor.hpp"
 #include "dumbbell_floor.hpp"
 #include "impactgen/generic_impact.hpp"
+#include "model_checker.hpp"
 #include "pendulum_slanted_wall.hpp"
 #include "sphere_point_plane.hpp"
 #include "state_file.hpp"
@@ -117,9 +119,10 @@ void check_generated(const json& c, ImpactFn impact, JacobianFn jacobian, MassFn
   Eigen::MatrixXd Gm(K, N);
   for (std::size_t a = 0; a < K; ++a)
     for (std::size_t i = 0; i < N; ++i) Gm(a, i) = G[a * N + i];
-  const auto generic = impactgen::generic_impact<double>(
-      Gm, Eigen::Map<Eigen::VectorXd>(b, N), Eigen::Map<Eigen::VectorXd>(m, N),
-      Eigen::Map<Eigen::VectorXd>(v0, N));
+  const Eigen::VectorXd bv = Eigen::Map<Eigen::VectorXd>(b, N);
+  const Eigen::VectorXd mv = Eigen::Map<Eigen::VectorXd>(m, N);
+  const Eigen::VectorXd v0v = Eigen::Map<Eigen::VectorXd>(v0, N);
+  const auto generic = impactgen::generic_impact<double>(Gm, bv, mv, v0v);
   ASSERT_EQ(generic.status, impactgen::ImpactStatus::ok);
   for (std::size_t i = 0; i < N; ++i)
     EXPECT_NEAR(generic.velocities_after(i), v_exact[i].to_double(), 1e-14 * scale);
@@ -155,7 +158,7 @@ TEST(ExactCases, EveryStaticOneContactCaseIsChecked) {
   for (const json& c : cases()["cases"]) {
     if (c["unilateral"].size() != 1) continue;
     const std::string phi = c["unilateral"][0];
-    if (phi.find('t') != std::string::npos) continue;
+    if (std::regex_search(phi, std::regex(R"(\bt\b)"))) continue;
     EXPECT_TRUE(case_models().count(c["name"])) << c["name"] << " has no model";
   }
 }
