@@ -27,6 +27,8 @@ namespace ball_floor {
 
 constexpr std::size_t kNumCoordinates = 2;
 constexpr std::size_t kNumConstraints = 0;
+constexpr std::size_t kNumVelocityConstraints = 0;
+constexpr std::size_t kNumBilateralRows = 0;  // constraints, then velocity constraints
 constexpr std::size_t kNumContacts = 1;
 constexpr std::size_t kNumParameters = 1;
 constexpr const char* kCoordinateNames[kNumCoordinates] = {"x", "y"};
@@ -42,7 +44,7 @@ struct Parameters {
 };
 
 template <typename Scalar>
-using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumConstraints>;
+using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBilateralRows>;
 
 // true when every parameter is finite
 template <typename Scalar>
@@ -100,6 +102,29 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
   (void)G;
 }
 
+// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
+// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
+// Total ops: 0
+template <typename Scalar>
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  (void)C;
+}
+
+// velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
+// Total ops: 0
+template <typename Scalar>
+inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  (void)c;
+}
+
 // ---- contact 'floor': phi = y >= 0 ----
 
 // phi of contact 'floor' (>= 0 when not penetrating)
@@ -128,7 +153,31 @@ inline void contact_jacobian_floor(const Scalar q[kNumCoordinates], const Parame
   b[1] = _out1;
 }
 
-// normal velocity gamma = b . v of contact 'floor' (< 0 when approaching)
+// dphi/dt of contact 'floor' (0 unless it moves)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar contact_offset_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _value = Scalar(0);
+  return _value;
+}
+
+// restitution e of contact 'floor' (1: absolutely elastic)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar restitution_floor(const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)params; 
+  const Scalar _value = Scalar(1);
+  return _value;
+}
+
+// normal velocity gamma = b . v + dphi/dt of contact 'floor' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
 inline Scalar normal_velocity_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {

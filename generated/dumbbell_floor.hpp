@@ -30,6 +30,8 @@ namespace dumbbell_floor {
 
 constexpr std::size_t kNumCoordinates = 4;
 constexpr std::size_t kNumConstraints = 1;
+constexpr std::size_t kNumVelocityConstraints = 0;
+constexpr std::size_t kNumBilateralRows = 1;  // constraints, then velocity constraints
 constexpr std::size_t kNumContacts = 2;
 constexpr std::size_t kNumParameters = 3;
 constexpr const char* kCoordinateNames[kNumCoordinates] = {"x1", "y1", "x2", "y2"};
@@ -47,7 +49,7 @@ struct Parameters {
 };
 
 template <typename Scalar>
-using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumConstraints>;
+using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBilateralRows>;
 
 // true when every parameter is finite
 template <typename Scalar>
@@ -121,6 +123,39 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
   G[3] = _out3;
 }
 
+// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
+// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
+// Total ops: 9
+template <typename Scalar>
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _tmp0 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _out0 = -_tmp0;
+  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _out1 = _tmp1;
+  const Scalar _out2 = _tmp0;
+  const Scalar _out3 = -_tmp1;
+  C[0] = _out0;
+  C[1] = _out1;
+  C[2] = _out2;
+  C[3] = _out3;
+}
+
+// velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
+// Total ops: 0
+template <typename Scalar>
+inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _out0 = Scalar(0);
+  c[0] = _out0;
+}
+
 // ---- contact 'floor1': phi = y1 >= 0 ----
 
 // phi of contact 'floor1' (>= 0 when not penetrating)
@@ -153,7 +188,31 @@ inline void contact_jacobian_floor1(const Scalar q[kNumCoordinates], const Param
   b[3] = _out3;
 }
 
-// normal velocity gamma = b . v of contact 'floor1' (< 0 when approaching)
+// dphi/dt of contact 'floor1' (0 unless it moves)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar contact_offset_floor1(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _value = Scalar(0);
+  return _value;
+}
+
+// restitution e of contact 'floor1' (1: absolutely elastic)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar restitution_floor1(const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)params; 
+  const Scalar _value = Scalar(1);
+  return _value;
+}
+
+// normal velocity gamma = b . v + dphi/dt of contact 'floor1' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
 inline Scalar normal_velocity_floor1(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
@@ -272,7 +331,31 @@ inline void contact_jacobian_floor2(const Scalar q[kNumCoordinates], const Param
   b[3] = _out3;
 }
 
-// normal velocity gamma = b . v of contact 'floor2' (< 0 when approaching)
+// dphi/dt of contact 'floor2' (0 unless it moves)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar contact_offset_floor2(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _value = Scalar(0);
+  return _value;
+}
+
+// restitution e of contact 'floor2' (1: absolutely elastic)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar restitution_floor2(const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)params; 
+  const Scalar _value = Scalar(1);
+  return _value;
+}
+
+// normal velocity gamma = b . v + dphi/dt of contact 'floor2' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
 inline Scalar normal_velocity_floor2(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {

@@ -28,6 +28,8 @@ namespace sphere_point_plane {
 
 constexpr std::size_t kNumCoordinates = 3;
 constexpr std::size_t kNumConstraints = 1;
+constexpr std::size_t kNumVelocityConstraints = 0;
+constexpr std::size_t kNumBilateralRows = 1;  // constraints, then velocity constraints
 constexpr std::size_t kNumContacts = 1;
 constexpr std::size_t kNumParameters = 6;
 constexpr const char* kCoordinateNames[kNumCoordinates] = {"x", "y", "z"};
@@ -48,7 +50,7 @@ struct Parameters {
 };
 
 template <typename Scalar>
-using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumConstraints>;
+using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBilateralRows>;
 
 // true when every parameter is finite
 template <typename Scalar>
@@ -114,6 +116,35 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
   G[2] = _out2;
 }
 
+// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
+// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
+// Total ops: 3
+template <typename Scalar>
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _out0 = Scalar(2) * q[0];
+  const Scalar _out1 = Scalar(2) * q[1];
+  const Scalar _out2 = Scalar(2) * q[2];
+  C[0] = _out0;
+  C[1] = _out1;
+  C[2] = _out2;
+}
+
+// velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
+// Total ops: 0
+template <typename Scalar>
+inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _out0 = Scalar(0);
+  c[0] = _out0;
+}
+
 // ---- contact 'plane': phi = nx*x + ny*y + nz*z - h >= 0 ----
 
 // phi of contact 'plane' (>= 0 when not penetrating)
@@ -144,7 +175,31 @@ inline void contact_jacobian_plane(const Scalar q[kNumCoordinates], const Parame
   b[2] = _out2;
 }
 
-// normal velocity gamma = b . v of contact 'plane' (< 0 when approaching)
+// dphi/dt of contact 'plane' (0 unless it moves)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar contact_offset_plane(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _value = Scalar(0);
+  return _value;
+}
+
+// restitution e of contact 'plane' (1: absolutely elastic)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar restitution_plane(const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)params; 
+  const Scalar _value = Scalar(1);
+  return _value;
+}
+
+// normal velocity gamma = b . v + dphi/dt of contact 'plane' (< 0 when approaching)
 // Total ops: 5
 template <typename Scalar>
 inline Scalar normal_velocity_plane(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {

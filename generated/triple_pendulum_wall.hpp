@@ -33,6 +33,8 @@ namespace triple_pendulum_wall {
 
 constexpr std::size_t kNumCoordinates = 6;
 constexpr std::size_t kNumConstraints = 3;
+constexpr std::size_t kNumVelocityConstraints = 0;
+constexpr std::size_t kNumBilateralRows = 3;  // constraints, then velocity constraints
 constexpr std::size_t kNumContacts = 1;
 constexpr std::size_t kNumParameters = 7;
 constexpr const char* kCoordinateNames[kNumCoordinates] = {"x1", "y1", "x2", "y2", "x3", "y3"};
@@ -54,7 +56,7 @@ struct Parameters {
 };
 
 template <typename Scalar>
-using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumConstraints>;
+using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBilateralRows>;
 
 // true when every parameter is finite
 template <typename Scalar>
@@ -170,6 +172,75 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
   G[17] = _out17;
 }
 
+// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
+// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
+// Total ops: 19
+template <typename Scalar>
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _out0 = Scalar(2) * q[0];
+  const Scalar _tmp0 = Scalar(2) * q[1];
+  const Scalar _out1 = _tmp0;
+  const Scalar _out2 = Scalar(0);
+  const Scalar _out3 = Scalar(0);
+  const Scalar _out4 = Scalar(0);
+  const Scalar _out5 = Scalar(0);
+  const Scalar _tmp1 = Scalar(2) * q[2];
+  const Scalar _tmp2 = _tmp1 - Scalar(2) * q[0];
+  const Scalar _out6 = -_tmp2;
+  const Scalar _tmp3 = -Scalar(2) * q[3] + _tmp0;
+  const Scalar _out7 = _tmp3;
+  const Scalar _out8 = _tmp2;
+  const Scalar _out9 = -_tmp3;
+  const Scalar _out10 = Scalar(0);
+  const Scalar _out11 = Scalar(0);
+  const Scalar _out12 = Scalar(0);
+  const Scalar _out13 = Scalar(0);
+  const Scalar _tmp4 = -Scalar(2) * q[4] + _tmp1;
+  const Scalar _out14 = _tmp4;
+  const Scalar _tmp5 = -Scalar(2) * q[5] + Scalar(2) * q[3];
+  const Scalar _out15 = _tmp5;
+  const Scalar _out16 = -_tmp4;
+  const Scalar _out17 = -_tmp5;
+  C[0] = _out0;
+  C[1] = _out1;
+  C[2] = _out2;
+  C[3] = _out3;
+  C[4] = _out4;
+  C[5] = _out5;
+  C[6] = _out6;
+  C[7] = _out7;
+  C[8] = _out8;
+  C[9] = _out9;
+  C[10] = _out10;
+  C[11] = _out11;
+  C[12] = _out12;
+  C[13] = _out13;
+  C[14] = _out14;
+  C[15] = _out15;
+  C[16] = _out16;
+  C[17] = _out17;
+}
+
+// velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
+// Total ops: 0
+template <typename Scalar>
+inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _out0 = Scalar(0);
+  const Scalar _out1 = Scalar(0);
+  const Scalar _out2 = Scalar(0);
+  c[0] = _out0;
+  c[1] = _out1;
+  c[2] = _out2;
+}
+
 // ---- contact 'wall': phi = d - x3 >= 0 ----
 
 // phi of contact 'wall' (>= 0 when not penetrating)
@@ -206,7 +277,31 @@ inline void contact_jacobian_wall(const Scalar q[kNumCoordinates], const Paramet
   b[5] = _out5;
 }
 
-// normal velocity gamma = b . v of contact 'wall' (< 0 when approaching)
+// dphi/dt of contact 'wall' (0 unless it moves)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar contact_offset_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)q; (void)params; 
+  const Scalar _value = Scalar(0);
+  return _value;
+}
+
+// restitution e of contact 'wall' (1: absolutely elastic)
+// Total ops: 0
+template <typename Scalar>
+inline Scalar restitution_wall(const Parameters<Scalar>& params) noexcept {
+  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
+  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
+  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
+  (void)params; 
+  const Scalar _value = Scalar(1);
+  return _value;
+}
+
+// normal velocity gamma = b . v + dphi/dt of contact 'wall' (< 0 when approaching)
 // Total ops: 1
 template <typename Scalar>
 inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {

@@ -20,6 +20,7 @@ InputNames input_names(const Model& model, const std::string& velocity_array) {
     names[model.coordinates[i].velocity] = velocity_array + "[" + std::to_string(i) + "]";
   }
   for (const Parameter& p : model.parameters) names[p.symbol] = "params." + p.name;
+  names[model.time] = "t";
   return names;
 }
 
@@ -34,7 +35,10 @@ class HeaderWriter {
  public:
   HeaderWriter(const Model& model, const SymbolicModel& symbolic)
       : model_(model), sym_(symbolic), n_(model.coordinates.size()),
-        k_(model.constraints.size()) {}
+        k_(symbolic.bilateral_rows.size()),
+        q_in("const Scalar q[kNumCoordinates]" +
+             std::string(model.uses_time ? ", const Scalar t" : "")),
+        q_args(model.uses_time ? "q, t" : "q") {}
 
   std::string write() {
     banner();
@@ -42,6 +46,7 @@ class HeaderWriter {
     basic_routines();
     for (std::size_t c = 0; c < sym_.contacts.size(); ++c) contact_routines(c);
     dispatch_routines();
+    for (const SymbolicImpactSet& set : sym_.impact_sets) impact_set_routine(set);
     out_ << "}  // namespace " << model_.name << "\n";
     return out_.str();
   }
@@ -62,16 +67,33 @@ class HeaderWriter {
       out_ << "//   " << i << ": " << model_.coordinates[i].name << " ("
            << model_.points[model_.coordinates[i].point].name << ")\n";
     out_ << "// Bilateral constraints f_a(q) = 0:\n";
-    if (k_ == 0) out_ << "//   (none)\n";
-    for (std::size_t a = 0; a < k_; ++a)
+    if (model_.constraints.empty()) out_ << "//   (none)\n";
+    for (std::size_t a = 0; a < model_.constraints.size(); ++a)
       out_ << "//   " << a << ": " << model_.constraints[a].name << " = "
            << comment_text(model_.constraints[a].text) << "\n";
+    if (!model_.velocity_constraints.empty()) {
+      out_ << "// Velocity (nonholonomic) constraints, linear in dot(q) = v, = 0:\n";
+      for (std::size_t a = 0; a < model_.velocity_constraints.size(); ++a)
+        out_ << "//   " << model_.constraints.size() + a << ": "
+             << model_.velocity_constraints[a].name << " = "
+             << comment_text(model_.velocity_constraints[a].text) << "\n";
+    }
     out_ << "// Contacts phi(q) >= 0:\n";
     for (std::size_t c = 0; c < model_.contacts.size(); ++c)
       out_ << "//   " << c << ": " << model_.contacts[c].name << " = "
            << comment_text(model_.contacts[c].text) << "\n";
+    if (!model_.impacts.empty()) {
+      out_ << "// Simultaneous impacts (two-phase law):\n";
+      for (const ImpactSet& set : model_.impacts) {
+        out_ << "//   " << set.name << ":";
+        for (std::size_t c : set.contacts) out_ << " " << model_.contacts[c].name;
+        out_ << "\n";
+      }
+    }
+    if (model_.uses_time) out_ << "// Moving constraints: routines take the impact instant t.\n";
     out_ << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n#include <limits>\n\n"
-         << "#include \"impactgen/impact_types.hpp\"\n\n"
+         << "#include \"impactgen/impact_types.hpp\"\n"
+         << (model_.impacts.empty() ? "" : "#include \"impactgen/small_lcp.hpp\"\n") << "\n"
          << "#if !defined(IMPACTGEN_RUNTIME_VERSION) || IMPACTGEN_RUNTIME_VERSION != "
          << IMPACTGEN_GENERATOR_RUNTIME_VERSION << "\n"
          << "#error \"" << model_.source_name
@@ -83,7 +105,11 @@ class HeaderWriter {
   void sizes_and_parameters() {
     out_ << "namespace " << model_.name << " {\n\n"
          << "constexpr std::size_t kNumCoordinates = " << n_ << ";\n"
-         << "constexpr std::size_t kNumConstraints = " << k_ << ";\n"
+         << "constexpr std::size_t kNumConstraints = " << model_.constraints.size() << ";\n"
+         << "constexpr std::size_t kNumVelocityConstraints = "
+         << model_.velocity_constraints.size() << ";\n"
+         << "constexpr std::size_t kNumBilateralRows = " << k_
+         << ";  // constraints, then velocity constraints\n"
          << "constexpr std::size_t kNumContacts = " << model_.contacts.size() << ";\n"
          << "constexpr std::size_t kNumParameters = " << model_.parameters.size() << ";\n";
     out_ << "constexpr const char* kCoordinateNames[kNumCoordinates] = {";
@@ -103,7 +129,7 @@ class HeaderWriter {
     out_ << "};\n\n"
          << "template <typename Scalar>\n"
          << "using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, "
-            "kNumConstraints>;\n\n"
+            "kNumBilateralRows>;\n\n"
          << "// true when every parameter is finite\n"
          << "template <typename Scalar>\n"
          << "inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {\n"
@@ -161,7 +187,7 @@ class HeaderWriter {
   // (void) casts for every named input so unused ones do not warn
   static std::string unused_guard(const std::string& inputs) {
     std::string guard = "  ";
-    for (const char* name : {"q", "v0", "v", "params"}) {
+    for (const char* name : {"q", "t", "v0", "v", "params"}) {
       const std::string needle = std::string(" ") + name;
       for (std::size_t at = inputs.find(needle); at != std::string::npos;
            at = inputs.find(needle, at + 1)) {
@@ -175,7 +201,6 @@ class HeaderWriter {
     return guard + "\n";
   }
 
-  const std::string q_in = "const Scalar q[kNumCoordinates]";
   const std::string v_in = "const Scalar v[kNumCoordinates]";
   const std::string v0_in = "const Scalar v0[kNumCoordinates]";
   const std::string p_in = "const Parameters<Scalar>& params";
@@ -192,6 +217,15 @@ class HeaderWriter {
     array_routine("constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * "
                   "kNumCoordinates])",
                   "constraint_jacobian", q_in + ", " + p_in, "G", jacobian);
+    std::vector<ex> rows;
+    for (const auto& row : sym_.bilateral_rows) rows.insert(rows.end(), row.begin(), row.end());
+    array_routine("velocity-level bilateral rows C (admissible: C v + c = 0): the constraint "
+                  "Jacobian, then the\n// velocity constraints' coefficients, row-major "
+                  "(C[kNumBilateralRows * kNumCoordinates])",
+                  "bilateral_rows", q_in + ", " + p_in, "C", rows);
+    array_routine("velocity-level bilateral offsets c: df/dt, then the velocity-free parts "
+                  "(c[kNumBilateralRows])",
+                  "bilateral_offsets", q_in + ", " + p_in, "c", sym_.bilateral_offsets);
   }
 
   void contact_routines(std::size_t c) {
@@ -203,7 +237,11 @@ class HeaderWriter {
                    "phi_" + contact.name, q_in + ", " + p_in, contact.phi);
     array_routine("gradient b_i = dphi/dq_i of contact '" + contact.name + "' (b[kNumCoordinates])",
                   "contact_jacobian_" + contact.name, q_in + ", " + p_in, "b", contact.gradient);
-    scalar_routine("normal velocity gamma = b . v of contact '" + contact.name +
+    scalar_routine("dphi/dt of contact '" + contact.name + "' (0 unless it moves)",
+                   "contact_offset_" + contact.name, q_in + ", " + p_in, contact.time_derivative);
+    scalar_routine("restitution e of contact '" + contact.name + "' (1: absolutely elastic)",
+                   "restitution_" + contact.name, p_in, contact.restitution);
+    scalar_routine("normal velocity gamma = b . v + dphi/dt of contact '" + contact.name +
                        "' (< 0 when approaching)",
                    "normal_velocity_" + contact.name, q_in + ", " + v0_in + ", " + p_in,
                    imp.normal_velocity_before, "v0");
@@ -240,7 +278,8 @@ class HeaderWriter {
          << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
             "impactgen::ImpactStatus::non_finite_input;\n  }\n"
          << "  if (!parameters_are_finite(params)) return "
-            "impactgen::ImpactStatus::non_finite_input;\n";
+            "impactgen::ImpactStatus::non_finite_input;\n"
+         << (model_.uses_time ? "  if (!isfinite(t)) return impactgen::ImpactStatus::non_finite_input;\n" : "");
     body(r, 0);
     out_ << "  if (!(gamma0 < Scalar(0))) {\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = "
@@ -268,6 +307,97 @@ class HeaderWriter {
          << "  return impactgen::ImpactStatus::ok;\n}\n\n";
   }
 
+  // the two-phase law on a declared set of contacts
+  void impact_set_routine(const SymbolicImpactSet& set) {
+    const std::size_t p = set.contacts.size();
+    std::vector<NamedOutput> before, after;
+    for (std::size_t j = 0; j < p; ++j)
+      before.push_back({"gamma0_" + std::to_string(j), set.normal_velocities_before[j]});
+    for (std::size_t i = 0; i < n_; ++i)
+      after.push_back({"u_free_" + std::to_string(i), set.u_free[i]});
+    for (std::size_t j = 0; j < p; ++j)
+      for (std::size_t i = 0; i < n_; ++i)
+        after.push_back({"R_" + std::to_string(j) + "_" + std::to_string(i), set.R[j][i]});
+    for (std::size_t j = 0; j < p; ++j)
+      for (std::size_t l = j; l < p; ++l)
+        after.push_back(
+            {"D_" + std::to_string(j) + "_" + std::to_string(l), set.delassus[j][l]});
+    for (std::size_t j = 0; j < p; ++j) {
+      after.push_back({"q1_" + std::to_string(j), set.q1[j]});
+      after.push_back({"e_" + std::to_string(j), set.restitution[j]});
+    }
+    for (std::size_t i = 0; i < n_; ++i) after.push_back({"m_" + std::to_string(i), sym_.masses[i]});
+    after.push_back({"det_ratio", set.det_ratio});
+    const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
+                                              sym_.definitions.by_symbol);
+    const std::string P = std::to_string(p);
+    out_ << "// ---- impact set '" << set.name << "':";
+    for (std::size_t c : set.contacts) out_ << " " << model_.contacts[c].name;
+    out_ << " ----\n\n"
+         << "constexpr std::size_t kImpactSet_" << set.name << "[" << p << "] = {";
+    for (std::size_t j = 0; j < p; ++j) out_ << (j ? ", " : "") << set.contacts[j];
+    out_ << "};  // contact indices\n\n"
+         << "template <typename Scalar>\nusing MultiImpactResult_" << set.name
+         << " = impactgen::MultiImpactResult<Scalar, kNumCoordinates, " << p << ">;\n\n"
+         << "// Two-phase impact law on the contacts of '" << set.name
+         << "' closed at once (theory.md section 3):\n"
+         << "// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer "
+            "LCP, by active-set\n"
+         << "// enumeration (2^" << p << " sets, bounded time). Status: ok; not_approaching "
+            "(no contact approaches:\n"
+         << "// velocities unchanged); degenerate (redundant constraints, or no active set "
+            "solves the LCP) and\n"
+         << "// non_finite_input leave *out untouched.\n"
+         << "// Total ops (before the LCP): " << r.op_count << "\n"
+         << "template <typename Scalar>\n"
+         << "inline impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
+         << ", " << p_in << ", MultiImpactResult_" << set.name << "<Scalar>* out) noexcept {\n"
+         << kUsings << "  using std::isfinite;\n"
+         << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
+         << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
+            "impactgen::ImpactStatus::non_finite_input;\n  }\n"
+         << "  if (!parameters_are_finite(params)) return "
+            "impactgen::ImpactStatus::non_finite_input;\n"
+         << (model_.uses_time ? "  if (!isfinite(t)) return impactgen::ImpactStatus::non_finite_input;\n" : "");
+    body(r, 0);
+    out_ << "  if (true";
+    for (std::size_t j = 0; j < p; ++j) out_ << " && !(gamma0_" << j << " < Scalar(0))";
+    out_ << ") {\n    *out = MultiImpactResult_" << set.name << "<Scalar>{};\n"
+         << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
+         << "      out->velocities_after[i] = v0[i];\n      out->velocities_inelastic[i] = v0[i];\n"
+         << "    }\n";
+    for (std::size_t j = 0; j < p; ++j)
+      out_ << "    out->normal_velocity_before[" << j << "] = out->normal_velocity_after[" << j
+           << "] = gamma0_" << j << ";\n";
+    out_ << "    out->kinetic_energy_before = out->kinetic_energy_after = kinetic_energy(v0, "
+            "params);\n"
+         << "    return impactgen::ImpactStatus::not_approaching;\n  }\n";
+    body(r, 1);
+    out_ << "  if (!(det_ratio > Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon())) "
+            "{\n    return impactgen::ImpactStatus::degenerate;\n  }\n";
+    auto list = [&](const std::string& prefix, std::size_t count) {
+      std::string s;
+      for (std::size_t i = 0; i < count; ++i) s += (i ? ", " : "") + prefix + std::to_string(i);
+      return s;
+    };
+    out_ << "  const Scalar u_free[kNumCoordinates] = {" << list("u_free_", n_) << "};\n"
+         << "  const Scalar m[kNumCoordinates] = {" << list("m_", n_) << "};\n"
+         << "  const Scalar gamma0[" << P << "] = {" << list("gamma0_", p) << "};\n"
+         << "  const Scalar q1[" << P << "] = {" << list("q1_", p) << "};\n"
+         << "  const Scalar e[" << P << "] = {" << list("e_", p) << "};\n"
+         << "  const Scalar R[" << P << "][kNumCoordinates] = {";
+    for (std::size_t j = 0; j < p; ++j) out_ << (j ? ", " : "") << "{" << list("R_" + std::to_string(j) + "_", n_) << "}";
+    out_ << "};\n  const Scalar D[" << P << "][" << P << "] = {";
+    for (std::size_t j = 0; j < p; ++j) {
+      out_ << (j ? ", " : "") << "{";
+      for (std::size_t l = 0; l < p; ++l)
+        out_ << (l ? ", " : "") << "D_" << std::min(j, l) << "_" << std::max(j, l);
+      out_ << "}";
+    }
+    out_ << "};\n"
+         << "  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);\n}\n\n";
+  }
+
   void dispatch_routines() {
     out_ << "// ---- dispatch by contact index ----\n\n";
     auto cases = [&](const std::string& call) {
@@ -279,25 +409,27 @@ class HeaderWriter {
     };
     out_ << "// phi of the given contact\ntemplate <typename Scalar>\n"
          << "inline Scalar phi(Contact contact, " << q_in << ", " << p_in << ") noexcept {\n"
-         << "  switch (contact) {\n" << cases("phi(q, params)") << "  }\n  return Scalar(0);\n}\n\n";
+         << "  switch (contact) {\n" << cases("phi(" + q_args + ", params)") << "  }\n  return Scalar(0);\n}\n\n";
     out_ << "// gradient of the given contact's phi (b[kNumCoordinates])\n"
          << "template <typename Scalar>\ninline void contact_jacobian(Contact contact, " << q_in
          << ", " << p_in << ", Scalar* b) noexcept {\n  switch (contact) {\n"
-         << cases("contact_jacobian(q, params, b)") << "  }\n}\n\n";
+         << cases("contact_jacobian(" + q_args + ", params, b)") << "  }\n}\n\n";
     out_ << "// normal velocity of the given contact\ntemplate <typename Scalar>\n"
          << "inline Scalar normal_velocity(Contact contact, " << q_in << ", " << v0_in << ", "
          << p_in << ") noexcept {\n  switch (contact) {\n"
-         << cases("normal_velocity(q, v0, params)") << "  }\n  return Scalar(0);\n}\n\n";
+         << cases("normal_velocity(" + q_args + ", v0, params)") << "  }\n  return Scalar(0);\n}\n\n";
     out_ << "// impact on the given contact (see impact_<contact>)\ntemplate <typename Scalar>\n"
          << "inline impactgen::ImpactStatus impact(Contact contact, " << q_in << ", " << v0_in
          << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n  switch (contact) {\n"
-         << cases("impact(q, v0, params, out)") << "  }\n"
+         << cases("impact(" + q_args + ", v0, params, out)") << "  }\n"
          << "  return impactgen::ImpactStatus::degenerate;\n}\n\n";
   }
 
   const Model& model_;
   const SymbolicModel& sym_;
-  const std::size_t n_, k_;
+  const std::size_t n_, k_;  // coordinates, bilateral rows (holonomic + nonholonomic)
+  const std::string q_in;    // the configuration inputs: q, and t for moving constraints
+  const std::string q_args;  // the same as call arguments
   std::ostringstream out_;
 };
 

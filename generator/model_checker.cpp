@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <map>
-#include <random>
 #include <set>
 #include <sstream>
 
@@ -14,6 +14,7 @@
 namespace impactgen {
 namespace {
 
+// clang-format off
 const std::set<std::string>& cxx_keywords() {
   static const std::set<std::string> words = {
       "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
@@ -30,8 +31,10 @@ const std::set<std::string>& cxx_keywords() {
       "import", "module"};
   return words;
 }
+// clang-format on
 
 // names the generated code or the expression language uses itself
+// clang-format off
 const std::set<std::string>& reserved_words() {
   static const std::set<std::string> words = {
       "t",       "dot",   "I",      "Pi",     "Euler",   "Catalan", "std",  "impactgen",
@@ -39,6 +42,7 @@ const std::set<std::string>& reserved_words() {
       "errno",   "main",  "inf",    "nan",    "INFINITY", "NAN"};
   return words;
 }
+// clang-format on
 
 // checks a C++ identifier made of [A-Za-z_][A-Za-z0-9_]*
 bool is_identifier(const std::string& name) {
@@ -47,6 +51,45 @@ bool is_identifier(const std::string& name) {
   return std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
+}
+
+// byte offset in `text` of a 1-based line/column counted from the start of `text`
+std::size_t offset_in_text(const std::string& text, SourcePos pos) {
+  std::size_t offset = 0;
+  for (std::uint32_t line = 1; line < pos.line && offset < text.size(); ++offset)
+    if (text[offset] == '\n') ++line;
+  return std::min(text.size(), offset + (pos.column == 0 ? 0 : pos.column - 1));
+}
+
+// byte offset of the first occurrence of identifier `name` as a whole token in an expression
+// text (number literals such as 1e5 are skipped), or npos
+std::size_t find_identifier(const std::string& text, const std::string& name) {
+  auto ident_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      while (i < text.size() && (ident_char(text[i]) || text[i] == '.')) {
+        const bool exponent = text[i] == 'e' || text[i] == 'E';
+        ++i;
+        if (exponent && i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+      }
+    } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      const std::size_t start = i;
+      while (i < text.size() && ident_char(text[i])) ++i;
+      if (text.compare(start, i - start, name) == 0 && i - start == name.size()) return start;
+    } else {
+      ++i;
+    }
+  }
+  return std::string::npos;
+}
+
+// prints an expression or number for a message
+std::string shown(const GiNaC::ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
 }
 
 class Checker {
@@ -64,8 +107,16 @@ class Checker {
     read_points(model);
     read_constraint_table(parsed_.constraints, "constraint", model, model.constraints);
     read_constraint_table(parsed_.contacts, "contact", model, model.contacts);
-    if (parsed_.contacts.empty())
-      diags_.error({1, 1}, "the model has no [contacts]: at least one contact phi >= 0 is needed");
+    if (parsed_.contacts.empty()) {
+      if (parsed_.contacts_pos.line != 0)
+        diags_.error(parsed_.contacts_pos,
+                     "[contacts] is empty: at least one contact name = \"phi\" (meaning phi >= "
+                     "0) is needed");
+      else
+        diags_.error({1, 1},
+                     "the model has no [contacts]: at least one contact name = \"phi\" (meaning "
+                     "phi >= 0) is needed");
+    }
     if (diags_.has_errors()) return std::nullopt;
     check_rank(model);
     if (diags_.has_errors()) return std::nullopt;
@@ -73,7 +124,7 @@ class Checker {
   }
 
  private:
-  // reports invalid, reserved or duplicate names; returns true when the name is usable
+  // reports invalid or reserved names; returns true when the name is usable
   bool check_name(const LocatedText& name, const std::string& what) {
     if (!is_identifier(name.text)) {
       diags_.error(name.pos, what + " '" + name.text +
@@ -89,59 +140,115 @@ class Checker {
     return true;
   }
 
-  // names shared by one C++ scope must be unique: `scope` groups them
-  bool claim(const LocatedText& name, const std::string& what, const std::string& scope) {
+  // names shared by one C++ scope must be unique: `scope` groups them, `scope_rule` says so in
+  // the message. Returns false (after reporting) when the name is already taken.
+  bool claim(const LocatedText& name, const std::string& what, const std::string& scope,
+             const std::string& scope_rule) {
     auto& seen = claimed_[scope];
     auto it = seen.find(name.text);
     if (it != seen.end()) {
+      const SourcePos at = it->second.second;
       diags_.error(name.pos, "duplicate name '" + name.text + "': already used by " +
-                                 it->second.first + " at line " +
-                                 std::to_string(it->second.second.line));
+                                 it->second.first + " '" + name.text + "' at line " +
+                                 std::to_string(at.line) + ", column " + std::to_string(at.column) +
+                                 " (" + scope_rule + ")");
       return false;
     }
     seen.emplace(name.text, std::make_pair(what, name.pos));
     return true;
   }
 
+  // A symbol whose definition is in error: expressions using it are not checked further, so one
+  // mistake does not cascade into spurious "unknown symbol" or "depends on no coordinate" errors.
+  void poison(const std::string& name) {
+    auto it = symbols_.find(name);
+    if (it == symbols_.end()) it = symbols_.emplace(name, GiNaC::realsymbol(name)).first;
+    poisoned_.push_back(it->second);
+  }
+  bool is_poisoned(const GiNaC::ex& e) const {
+    return std::any_of(poisoned_.begin(), poisoned_.end(),
+                       [&](const GiNaC::ex& s) { return e.has(s); });
+  }
+
+  // Parses an expression located in the model file; every error is placed at its exact position
+  // in the file (escapes and multi-line strings included). `rewrite` may reword the messages.
+  std::optional<GiNaC::ex> parse(
+      const LocatedText& text, const SymbolMap& symbols,
+      const std::function<std::string(const std::string&)>& rewrite = {}) {
+    Diagnostics local(diags_.file());
+    auto result = parse_expression(text.text, {1, 1}, {&symbols, {}}, local);
+    for (const Diagnostic& d : local.items()) {
+      const SourcePos pos = position_in(text, offset_in_text(text.text, d.pos));
+      diags_.error(pos, rewrite ? rewrite(d.message) : d.message);
+    }
+    return result;
+  }
+
+  static constexpr const char* kSymbolRule = "parameters and coordinates need distinct names";
+
   void read_parameters(Model& model) {
     const SymbolMap no_symbols;
     for (const ParsedEntry& entry : parsed_.parameters) {
-      const bool name_ok = check_name(entry.key, "parameter") &&
-                           claim(entry.key, "parameter '" + entry.key.text + "'", "symbol");
-      auto value = parse_expression(entry.value.text, entry.value.pos, {&no_symbols, {}}, diags_);
-      if (!value) continue;
-      if (!GiNaC::is_a<GiNaC::numeric>(*value) ||
-          !GiNaC::ex_to<GiNaC::numeric>(*value).is_rational()) {
-        diags_.error(entry.value.pos, "default of parameter '" + entry.key.text +
-                                          "' must be a rational number (e.g. 2, 0.1, \"3/5\")");
+      bool name_ok = check_name(entry.key, "parameter");
+      if (name_ok && !claim(entry.key, "parameter", "symbol", kSymbolRule)) {
+        poison(entry.key.text);  // which of the two the expressions mean is unknown
+        name_ok = false;
+      } else if (!name_ok && is_identifier(entry.key.text)) {
+        poison(entry.key.text);
+      }
+      const std::string what = "default of parameter '" + entry.key.text + "'";
+      auto value = parse(entry.value, no_symbols, [&](const std::string& message) {
+        // "unknown symbol 'b'" or "'sin' is a function; ...": a default cannot use names
+        const std::size_t open = message.find('\'');
+        const std::size_t close = open == std::string::npos ? open : message.find('\'', open + 1);
+        if (close == std::string::npos || (message.rfind("unknown symbol ", 0) != 0 &&
+                                           message.find("is a function") == std::string::npos))
+          return message;
+        return what + " must be a number (e.g. 2, 0.1, \"3/5\"), not an expression in " +
+               message.substr(open, close - open + 1);
+      });
+      const bool value_ok = value && GiNaC::is_a<GiNaC::numeric>(*value) &&
+                            GiNaC::ex_to<GiNaC::numeric>(*value).is_rational();
+      if (value && !value_ok)
+        diags_.error(
+            entry.value.pos,
+            what + " must be a rational number (e.g. 2, 0.1, \"3/5\"), got " + shown(*value));
+      if (!name_ok) continue;
+      if (!value_ok) {
+        poison(entry.key.text);
         continue;
       }
-      if (!name_ok) continue;
       Parameter p{entry.key.text, GiNaC::realsymbol(entry.key.text),
                   GiNaC::ex_to<GiNaC::numeric>(*value), entry.key.pos};
       symbols_[p.name] = p.symbol;
-      parameter_symbols_[p.name] = p.symbol;
       model.parameters.push_back(p);
     }
   }
 
   void read_points(Model& model) {
+    // names and coordinates of every point first, so a mass may be checked against all of them
     for (const ParsedPoint& point : parsed_.points) {
       Point out;
       out.pos = point.pos;
       if (point.name) {
-        if (check_name(*point.name, "point name")) claim(*point.name, "point", "point");
+        if (check_name(*point.name, "point name"))
+          claim(*point.name, "point", "point", "points need distinct names");
         out.name = point.name->text;
       }
       if (point.coordinates.empty() || point.coordinates.size() > 3) {
         diags_.error(point.coordinates_pos.line ? point.coordinates_pos : point.pos,
-                     "a point has 1 to 3 coordinates, got " +
+                     "point '" + out.name + "' must have 1 to 3 coordinates, got " +
                          std::to_string(point.coordinates.size()));
       }
       for (const LocatedText& coordinate : point.coordinates) {
-        if (!check_name(coordinate, "coordinate") ||
-            !claim(coordinate, "coordinate '" + coordinate.text + "'", "symbol"))
+        if (!check_name(coordinate, "coordinate")) {
+          if (is_identifier(coordinate.text)) poison(coordinate.text);
           continue;
+        }
+        if (!claim(coordinate, "coordinate", "symbol", kSymbolRule)) {
+          poison(coordinate.text);
+          continue;
+        }
         Coordinate c{coordinate.text, GiNaC::realsymbol(coordinate.text),
                      GiNaC::realsymbol("v_" + coordinate.text), model.points.size(),
                      coordinate.pos};
@@ -149,38 +256,53 @@ class Checker {
         out.coordinates.push_back(model.coordinates.size());
         model.coordinates.push_back(c);
       }
-      if (point.mass) out.mass = check_mass(*point.mass, out.name, model);
       model.points.push_back(std::move(out));
+    }
+    for (std::size_t i = 0; i < parsed_.points.size(); ++i) {
+      const ParsedPoint& point = parsed_.points[i];
+      if (point.mass) model.points[i].mass = check_mass(*point.mass, model.points[i].name, model);
     }
   }
 
   // a mass expression in parameters, positive at the default parameter values
   GiNaC::ex check_mass(const LocatedText& text, const std::string& point, const Model& model) {
-    auto mass = parse_expression(text.text, text.pos, {&symbols_, {}}, diags_);
+    auto mass = parse(text, symbols_);
     if (!mass) return 1;
+    // the coordinate written first in the text
+    const Coordinate* first = nullptr;
+    std::size_t first_at = std::string::npos;
     for (const Coordinate& c : model.coordinates) {
-      if (mass->has(c.position)) {
-        diags_.error(text.pos, "mass of point '" + point + "' depends on coordinate '" + c.name +
-                                   "'; a mass may depend only on parameters");
-        return 1;
-      }
+      if (!mass->has(c.position)) continue;
+      const std::size_t at = find_identifier(text.text, c.name);
+      if (first == nullptr || at < first_at) first = &c, first_at = at;
     }
+    if (first != nullptr) {
+      diags_.error(first_at == std::string::npos ? text.pos : position_in(text, first_at),
+                   "mass of point '" + point + "' depends on coordinate '" + first->name +
+                       "'; a mass may depend only on parameters");
+      return 1;
+    }
+    if (is_poisoned(*mass)) return *mass;
     GiNaC::exmap defaults;
     for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
     GiNaC::ex value;
     try {
-      value = mass->subs(defaults).evalf();
+      value = mass->subs(defaults);
+      if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_rational())
+        value = value.evalf();
     } catch (const std::exception& e) {
       diags_.error(text.pos, "mass of point '" + point + "' cannot be evaluated: " + e.what());
       return 1;
     }
-    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real() ||
-        !GiNaC::ex_to<GiNaC::numeric>(value).is_positive()) {
-      std::ostringstream shown;
-      shown << value;
-      diags_.error(text.pos, "mass of point '" + point +
-                                 "' must be positive; with the default parameters it is " +
-                                 shown.str());
+    const bool is_number = GiNaC::is_a<GiNaC::numeric>(*mass);
+    const std::string got =
+        is_number ? "got " + text.text : "with the default parameters it is " + shown(value);
+    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real()) {
+      diags_.error(text.pos,
+                   "mass of point '" + point + "' must be a positive real number; " + got);
+    } else if (!GiNaC::ex_to<GiNaC::numeric>(value).is_positive()) {
+      diags_.error(text.pos, "mass of point '" + point + "' must be positive" +
+                                 (is_number ? ", " : "; ") + got);
     }
     return *mass;
   }
@@ -188,16 +310,19 @@ class Checker {
   void read_constraint_table(const std::vector<ParsedEntry>& entries, const std::string& what,
                              const Model& model, std::vector<ConstraintExpr>& out) {
     for (const ParsedEntry& entry : entries) {
-      const bool name_ok = check_name(entry.key, what) &&
-                           claim(entry.key, what + " '" + entry.key.text + "'", "routine");
-      auto expr = parse_expression(entry.value.text, entry.value.pos, {&symbols_, {}}, diags_);
-      if (!expr || !name_ok) continue;
+      const bool name_ok =
+          check_name(entry.key, what) &&
+          claim(entry.key, what, "routine", "constraints and contacts need distinct names");
+      auto expr = parse(entry.value, symbols_);
+      if (!expr || !name_ok || is_poisoned(*expr)) continue;
       const bool uses_coordinate =
           std::any_of(model.coordinates.begin(), model.coordinates.end(),
                       [&](const Coordinate& c) { return expr->has(c.position); });
       if (!uses_coordinate) {
-        diags_.error(entry.value.pos, what + " '" + entry.key.text +
-                                          "' depends on no coordinate: it constrains nothing");
+        diags_.error(entry.value.pos,
+                     what + " '" + entry.key.text + "' depends on no coordinate: " +
+                         (what == "contact" ? "it can never be struck" : "it constrains nothing") +
+                         " (expected an expression in the coordinates)");
         continue;
       }
       out.push_back({entry.key.text, entry.value.text, *expr, entry.key.pos});
@@ -208,24 +333,36 @@ class Checker {
   void check_rank(const Model& model) {
     const RankReport report = generic_rank(model);
     if (report.first_dependent_constraint) {
-      const ConstraintExpr& c = model.constraints[*report.first_dependent_constraint];
-      diags_.error(c.pos, "constraint '" + c.name +
-                              "' is redundant: its gradient is a combination of the gradients of "
-                              "the constraints before it at every configuration (the Gram matrix "
-                              "a is identically singular)");
+      const std::size_t a = *report.first_dependent_constraint;
+      const ConstraintExpr& c = model.constraints[a];
+      if (a == 0 || report.vanishing_gradient) {
+        diags_.error(c.pos, "constraint '" + c.name +
+                                "' is degenerate: its gradient vanishes wherever the constraints "
+                                "hold (the Gram matrix a is identically singular)");
+      } else {
+        std::string before;
+        for (std::size_t b = 0; b < a; ++b)
+          before += (b == 0 ? "'" : b + 1 == a ? "' and '" : "', '") + model.constraints[b].name;
+        diags_.error(c.pos, "constraint '" + c.name +
+                                "' is redundant: its gradient is a combination of the gradients "
+                                "of " +
+                                before +
+                                "' wherever the constraints hold (the Gram matrix a is "
+                                "identically singular)");
+      }
     }
     for (std::size_t contact : report.unstrikeable_contacts) {
       const ConstraintExpr& c = model.contacts[contact];
       diags_.error(c.pos, "contact '" + c.name +
                               "' can never be struck: its gradient lies in the span of the "
-                              "constraint gradients at every configuration");
+                              "constraint gradients wherever the constraints hold");
     }
   }
 
   const ParsedModel& parsed_;
   Diagnostics& diags_;
   SymbolMap symbols_;
-  SymbolMap parameter_symbols_;
+  std::vector<GiNaC::ex> poisoned_;
   std::map<std::string, std::map<std::string, std::pair<std::string, SourcePos>>> claimed_;
 };
 
@@ -244,7 +381,7 @@ bool is_reserved_name(const std::string& name, std::string* why) {
   if (std::find(constants.begin(), constants.end(), name) != constants.end())
     return say("is the name of a built-in constant");
   if (reserved_words().count(name)) return say("is reserved by impactgen");
-  if (name[0] == '_' || name.find("__") != std::string::npos)
+  if (name.empty() || name[0] == '_' || name.find("__") != std::string::npos)
     return say("is reserved (names starting with '_' or containing '__' belong to C++)");
   return false;
 }
@@ -257,7 +394,7 @@ std::optional<Model> check_model(const ParsedModel& parsed, const std::string& s
 std::optional<Model> load_model(const std::string& path, Diagnostics& diags) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diags.error({}, "cannot open model file");
+    diags.error({}, "cannot open the model file");
     return std::nullopt;
   }
   std::ostringstream text;

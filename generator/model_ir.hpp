@@ -36,11 +36,27 @@ struct Point {
   SourcePos pos;
 };
 
-// A bilateral constraint f(x) = 0 or a contact phi(x) >= 0.
+// A bilateral constraint f(x, t) = 0 or a contact phi(x, t) >= 0.
 struct ConstraintExpr {
   std::string name;
   std::string text;  // as written in the model file
   GiNaC::ex expr;
+  SourcePos pos;
+  GiNaC::ex restitution = 1;  // contacts only: e in [0, 1], an expression in parameters
+};
+
+// A nonholonomic constraint: an expression linear in the velocities (dot(x)) equal to zero.
+struct VelocityConstraint {
+  std::string name;
+  std::string text;
+  GiNaC::ex expr;  // in positions, velocity symbols, parameters and t
+  SourcePos pos;
+};
+
+// A set of contacts closed at the same instant, declared in [impacts].
+struct ImpactSet {
+  std::string name;
+  std::vector<std::size_t> contacts;  // indices into Model::contacts
   SourcePos pos;
 };
 
@@ -54,6 +70,10 @@ struct Model {
   std::vector<Coordinate> coordinates;
   std::vector<ConstraintExpr> constraints;  // bilateral
   std::vector<ConstraintExpr> contacts;     // unilateral
+  std::vector<VelocityConstraint> velocity_constraints;  // nonholonomic (bilateral)
+  std::vector<ImpactSet> impacts;                        // simultaneous contact sets
+  GiNaC::realsymbol time{"t"};                           // the impact instant, `t` in expressions
+  bool uses_time = false;                                // some constraint or contact moves
 
   // mass of coordinate i as an expression in the parameters
   const GiNaC::ex& mass_of(std::size_t coordinate) const {

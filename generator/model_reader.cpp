@@ -2,6 +2,7 @@
 #include "model_reader.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <sstream>
 #include <toml.hpp>
 
@@ -16,38 +17,45 @@ SourcePos position_of(const TomlValue& value) {
   return {static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(loc.column())};
 }
 
-// position of the first character inside a string literal (after the opening quotes)
-SourcePos content_position_of(const TomlValue& value) {
-  SourcePos pos = position_of(value);
-  const auto loc = value.location();
-  const std::string& line = loc.line_str();
-  const std::size_t at = pos.column == 0 ? 0 : pos.column - 1;
-  if (line.compare(at, 3, "\"\"\"") == 0 || line.compare(at, 3, "'''") == 0) {
-    if (at + 3 >= line.size()) return {pos.line + 1, 1};  // the newline after """ is trimmed
-    pos.column += 3;
-  } else {
-    pos.column += 1;
+// true for the characters of a TOML bare key
+bool is_bare_key_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+}
+
+// the 1-based column of `key` in `line` (bare, "quoted" or 'quoted', followed by '=', '.' or
+// ']') nearest before byte `limit`, or 0 when it is not found there
+std::uint32_t key_column_in(const std::string& line, const std::string& key, std::size_t limit) {
+  const std::string forms[] = {key, "\"" + key + "\"", "'" + key + "'"};
+  std::size_t best = std::string::npos;  // the last match: the key just before its value
+  for (const std::string& form : forms) {
+    if (form.empty()) continue;
+    for (std::size_t at = line.find(form); at != std::string::npos && at < limit;
+         at = line.find(form, at + 1)) {
+      if (at > 0 && std::string(" \t[.{,").find(line[at - 1]) == std::string::npos) continue;
+      std::size_t after = at + form.size();
+      if (form == key && after < line.size() && is_bare_key_char(line[after])) continue;
+      while (after < line.size() && (line[after] == ' ' || line[after] == '\t')) ++after;
+      if (after < line.size() && (line[after] == '=' || line[after] == '.' || line[after] == ']')) {
+        best = best == std::string::npos ? at : std::max(best, at);
+      }
+    }
   }
-  return pos;
+  return best == std::string::npos ? 0 : static_cast<std::uint32_t>(best + 1);
+}
+
+// the 1-based column of `key` on the line of `value`, or 0 when it is not found there
+std::uint32_t key_column_on_line(const std::string& key, const TomlValue& value) {
+  const auto loc = value.location();
+  // a key comes before its value, except for tables, whose location is their [header]
+  return key_column_in(loc.line_str(), key,
+                       value.is_table() ? loc.line_str().size() : loc.column() - 1);
 }
 
 // position of `key` on the line of its value, or the value's position when not found
 SourcePos key_position_of(const std::string& key, const TomlValue& value) {
-  const auto loc = value.location();
-  const std::string& line = loc.line_str();
-  std::size_t from = 0;
-  while (true) {
-    const std::size_t at = line.find(key, from);
-    if (at == std::string::npos || at + 1 > loc.column()) break;
-    std::size_t after = at + key.size();
-    while (after < line.size() && (line[after] == ' ' || line[after] == '\t')) ++after;
-    const bool starts_token = at == 0 || !(std::isalnum(static_cast<unsigned char>(line[at - 1])) ||
-                                           line[at - 1] == '_');
-    if (starts_token && after < line.size() && line[after] == '=')
-      return {static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(at + 1)};
-    from = at + 1;
-  }
-  return position_of(value);
+  const std::uint32_t column = key_column_on_line(key, value);
+  if (column == 0) return position_of(value);
+  return {static_cast<std::uint32_t>(value.location().line()), column};
 }
 
 // table entries sorted by source position (toml11 tables are unordered)
@@ -64,127 +72,441 @@ std::vector<std::pair<std::string, const TomlValue*>> entries_in_file_order(
   return entries;
 }
 
-// the literal text of a number value exactly as written (so 0.1 stays the decimal 0.1)
-std::string number_literal_of(const TomlValue& value) {
-  const auto loc = value.location();
-  const std::size_t at = loc.column() - 1;
-  std::string literal = loc.line_str().substr(at, loc.region());
-  literal.erase(std::remove(literal.begin(), literal.end(), '_'), literal.end());
-  return literal;
-}
-
 // a human name of the TOML type of value
 const char* type_name(const TomlValue& value) {
   switch (value.type()) {
-    case toml::value_t::boolean: return "a boolean";
-    case toml::value_t::integer: return "an integer";
-    case toml::value_t::floating: return "a number";
-    case toml::value_t::string: return "a string";
-    case toml::value_t::array: return "an array";
-    case toml::value_t::table: return "a table";
-    default: return "a date or time";
+    case toml::value_t::boolean:
+      return "a boolean";
+    case toml::value_t::integer:
+      return "an integer";
+    case toml::value_t::floating:
+      return "a floating-point number";
+    case toml::value_t::string:
+      return "a string";
+    case toml::value_t::array:
+      return "an array";
+    case toml::value_t::table:
+      return "a table";
+    default:
+      return "a date or time";
   }
+}
+
+// Levenshtein distance, for "did you mean" hints on unknown keys
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest expected key within two edits, or ""
+std::string suggestion(const std::string& key, const std::vector<std::string>& expected) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const std::string& candidate : expected) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance) best_distance = d, best = candidate;
+  }
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
+// encodes a code point as UTF-8
+std::string utf8(std::uint32_t cp) {
+  std::string out;
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+  return out;
+}
+
+// The model file's text with 1-based line/column addressing.
+class SourceText {
+ public:
+  explicit SourceText(const std::string& text) : text_(text) {
+    line_start_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_start_.push_back(i + 1);
+  }
+
+  // the text of a 1-based line, without its newline (empty when out of range)
+  std::string line(std::uint32_t number) const {
+    if (number == 0 || number > line_start_.size()) return {};
+    const std::size_t start = line_start_[number - 1];
+    const std::size_t end = text_.find('\n', start);
+    std::string out = text_.substr(start, end == std::string::npos ? end : end - start);
+    if (!out.empty() && out.back() == '\r') out.pop_back();
+    return out;
+  }
+
+  // byte offset of a position, or npos when it lies outside the text
+  std::size_t offset_of(SourcePos pos) const {
+    if (pos.line == 0 || pos.line > line_start_.size() || pos.column == 0) return std::string::npos;
+    const std::size_t at = line_start_[pos.line - 1] + pos.column - 1;
+    return at < text_.size() ? at : std::string::npos;
+  }
+
+  // Decodes the TOML string literal that starts at `pos` (its opening quote) and records the
+  // position of every decoded byte. Returns false when the literal is not recognised.
+  bool decode_string(SourcePos pos, std::string& decoded, std::vector<SourcePos>& where) const {
+    std::size_t i = offset_of(pos);
+    if (i == std::string::npos) return false;
+    const char quote = text_[i];
+    if (quote != '"' && quote != '\'') return false;
+    const bool multiline = text_.compare(i, 3, std::string(3, quote)) == 0;
+    SourcePos at = pos;
+    auto advance = [&](std::size_t count) {
+      for (std::size_t k = 0; k < count && i < text_.size(); ++k, ++i) {
+        if (text_[i] == '\n') {
+          ++at.line;
+          at.column = 1;
+        } else {
+          ++at.column;
+        }
+      }
+    };
+    advance(multiline ? 3 : 1);
+    if (multiline) {  // a newline right after the opening quotes is trimmed
+      if (text_.compare(i, 2, "\r\n") == 0)
+        advance(2);
+      else if (i < text_.size() && text_[i] == '\n')
+        advance(1);
+    }
+    const std::string closing(multiline ? 3 : 1, quote);
+    while (i < text_.size()) {
+      if (text_.compare(i, closing.size(), closing) == 0) {
+        // up to two quotes just before the closing ones belong to the content
+        std::size_t extra = 0;
+        while (multiline && extra < 2 && i + 3 + extra < text_.size() &&
+               text_[i + 3 + extra] == quote)
+          ++extra;
+        for (std::size_t k = 0; k < extra; ++k) {
+          decoded += quote;
+          where.push_back(at);
+          advance(1);
+        }
+        where.push_back(at);  // the end of the text: the closing quote
+        return true;
+      }
+      const char c = text_[i];
+      if (!multiline && (c == '\n' || c == '\r')) return false;
+      if (c != '\\' || quote == '\'') {
+        if (multiline && c == '\r' && i + 1 < text_.size() && text_[i + 1] == '\n') {
+          advance(1);  // toml11 keeps "\n" of a CRLF line ending
+          continue;
+        }
+        decoded += c;
+        where.push_back(at);
+        advance(1);
+        continue;
+      }
+      // an escape sequence: every decoded byte is attributed to its backslash
+      const SourcePos backslash = at;
+      if (i + 1 >= text_.size()) return false;
+      const char e = text_[i + 1];
+      std::string bytes;
+      std::size_t length = 2;
+      switch (e) {
+        case 'b':
+          bytes = "\b";
+          break;
+        case 't':
+          bytes = "\t";
+          break;
+        case 'n':
+          bytes = "\n";
+          break;
+        case 'f':
+          bytes = "\f";
+          break;
+        case 'r':
+          bytes = "\r";
+          break;
+        case '"':
+          bytes = "\"";
+          break;
+        case '\\':
+          bytes = "\\";
+          break;
+        case 'u':
+        case 'U': {
+          const std::size_t digits = e == 'u' ? 4 : 8;
+          if (i + 2 + digits > text_.size()) return false;
+          std::uint32_t cp = 0;
+          for (std::size_t k = 0; k < digits; ++k) {
+            const char h = text_[i + 2 + k];
+            if (!std::isxdigit(static_cast<unsigned char>(h))) return false;
+            cp = cp * 16 + static_cast<std::uint32_t>(
+                               std::isdigit(static_cast<unsigned char>(h))
+                                   ? h - '0'
+                                   : std::tolower(static_cast<unsigned char>(h)) - 'a' + 10);
+          }
+          bytes = utf8(cp);
+          length = 2 + digits;
+          break;
+        }
+        default: {
+          // a line-ending backslash (multi-line only) trims all whitespace up to the next text
+          std::size_t j = i + 1;
+          while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t')) ++j;
+          if (!multiline || j >= text_.size() || (text_[j] != '\n' && text_[j] != '\r'))
+            return false;
+          advance(j - i);
+          while (i < text_.size() && std::string(" \t\r\n").find(text_[i]) != std::string::npos)
+            advance(1);
+          continue;
+        }
+      }
+      for (std::size_t k = 0; k < bytes.size(); ++k) {
+        decoded += bytes[k];
+        where.push_back(backslash);
+      }
+      advance(length);
+    }
+    return false;
+  }
+
+ private:
+  const std::string& text_;
+  std::vector<std::size_t> line_start_;
+};
+
+// One "^--- hint" annotation of a toml11 error message: the position it points at and its text.
+struct TomlMarker {
+  SourcePos pos;
+  std::string hint;
+};
+
+// the annotations of a toml11 error message, in order
+std::vector<TomlMarker> toml_markers(const std::string& what) {
+  std::vector<TomlMarker> markers;
+  std::uint32_t source_line = 0;
+  std::istringstream lines(what);
+  std::string l;
+  while (std::getline(lines, l)) {
+    const std::size_t first = l.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    if (std::isdigit(static_cast<unsigned char>(l[first]))) {  // " 12 | source text"
+      std::size_t end = first;
+      while (end < l.size() && std::isdigit(static_cast<unsigned char>(l[end]))) ++end;
+      if (l.compare(end, 2, " |") == 0)
+        source_line = static_cast<std::uint32_t>(std::stoul(l.substr(first, end - first)));
+      continue;
+    }
+    if (l[first] != '|' || source_line == 0) continue;  // "    |      ^--- hint"
+    const std::size_t mark = l.find_first_not_of(' ', first + 1);
+    if (mark == std::string::npos || (l[mark] != '^' && l[mark] != '~') || mark < first + 2)
+      continue;
+    std::size_t text = mark;
+    while (text < l.size() && (l[text] == '^' || l[text] == '~' || l[text] == '-')) ++text;
+    std::string hint = l.substr(std::min(text, l.size()));
+    hint.erase(0, hint.find_first_not_of(' '));
+    while (!hint.empty() && (hint.back() == ' ' || hint.back() == '.')) hint.pop_back();
+    markers.push_back({{source_line, static_cast<std::uint32_t>(mark - first - 1)}, hint});
+  }
+  return markers;
 }
 
 class Reader {
  public:
-  explicit Reader(Diagnostics& diags) : diags_(diags) {}
+  Reader(const std::string& text, Diagnostics& diags) : text_(text), source_(text), diags_(diags) {}
 
   // reads the whole document
-  std::optional<ParsedModel> read(const std::string& text) {
+  std::optional<ParsedModel> read() {
     TomlValue root;
     try {
-      std::istringstream stream(text);
+      std::istringstream stream(text_);
       root = toml::parse(stream, diags_.file());
     } catch (const toml::exception& e) {
       report_syntax_error(e);
       return std::nullopt;
     } catch (const std::exception& e) {
-      diags_.error({1, 1}, std::string("cannot read TOML: ") + e.what());
+      diags_.error({1, 1}, std::string("TOML syntax: ") + e.what());
       return std::nullopt;
     }
     ParsedModel model;
+    bool has_points = false;
     for (const auto& [key, value] : entries_in_file_order(root)) {
       if (key == "name") {
         model.name = string_value(key, *value);
       } else if (key == "description") {
         model.description = string_value(key, *value);
       } else if (key == "parameters") {
-        model.parameters = entry_table(key, *value, /*numbers_allowed=*/true);
+        model.parameters = entry_table("parameter", key, *value, /*numbers_allowed=*/true);
       } else if (key == "constraints") {
-        model.constraints = entry_table(key, *value, /*numbers_allowed=*/false);
+        model.constraints = entry_table("constraint", key, *value, /*numbers_allowed=*/false);
       } else if (key == "contacts") {
-        model.contacts = entry_table(key, *value, /*numbers_allowed=*/false);
+        model.contacts = entry_table("contact", key, *value, /*numbers_allowed=*/false);
+        model.contacts_pos = position_of(*value);
       } else if (key == "point") {
+        has_points = true;
         read_points(*value, model);
       } else {
+        static const std::vector<std::string> expected = {"name",  "description", "parameters",
+                                                          "point", "constraints", "contacts"};
         diags_.error(key_position_of(key, *value),
                      "unknown key '" + key +
                          "' (expected name, description, parameters, point, constraints, "
-                         "contacts)");
+                         "contacts)" +
+                         suggestion(key, expected));
       }
     }
-    if (!model.name) diags_.error({1, 1}, "missing key 'name' (the model's C++ identifier)");
-    if (model.points.empty() && !diags_.has_errors())
+    if (!root.as_table().count("name"))
+      diags_.error({1, 1}, "missing key 'name' (the model's C++ identifier, e.g. name = \"ball\")");
+    if (!has_points)
       diags_.error({1, 1}, "the model has no [[point]]: at least one material point is needed");
     if (diags_.has_errors()) return std::nullopt;
     return model;
   }
 
  private:
-  // turns toml11's multi-line message into one diagnostic line
+  // turns toml11's multi-line message into one diagnostic at the spot it points at
   void report_syntax_error(const toml::exception& e) {
-    std::string what = e.what();
-    std::string first = what.substr(0, what.find('\n'));
-    if (first.rfind("[error] ", 0) == 0) first = first.substr(8);
-    if (first.rfind("toml::", 0) == 0) {
-      const std::size_t colon = first.find(": ");
-      if (colon != std::string::npos) first = first.substr(colon + 2);
+    const std::string what = e.what();
+    std::string head = what.substr(0, what.find('\n'));
+    if (head.rfind("[error] ", 0) == 0) head = head.substr(8);
+    if (head.rfind("toml::", 0) == 0 || head.rfind("parse_", 0) == 0) {
+      const std::size_t colon = head.find(": ");
+      if (colon != std::string::npos) head = head.substr(colon + 2);
     }
-    const std::size_t hint = what.find("^--- ");
-    if (hint != std::string::npos) {
-      first += ": " + what.substr(hint + 5, what.find('\n', hint) - hint - 5);
-    }
+    if (head.rfind("bad format: ", 0) == 0) head = head.substr(12);
+    while (!head.empty() && (head.back() == '.' || head.back() == ' ')) head.pop_back();
+
+    const std::vector<TomlMarker> markers = toml_markers(what);
     const auto& loc = e.location();
-    diags_.error({static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(loc.column())},
-                 "TOML syntax: " + first);
+    SourcePos pos{static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(loc.column())};
+    std::string hint;
+    if (!markers.empty()) {
+      pos = markers.back().pos;
+      hint = markers.back().hint;
+    }
+
+    std::string message;
+    const std::size_t exists = head.find(") already exists");
+    const std::size_t open = head.find("(\"");
+    if (exists != std::string::npos && open != std::string::npos && open < exists) {
+      // value ("name") already exists / table ("contacts") already exists
+      const std::string name = head.substr(open + 2, exists - open - 3);
+      const bool table = head.rfind("table", 0) == 0;
+      message = (table ? "table [" + name + "]" : "key '" + name + "'") + " is defined twice";
+      if (!table) {  // toml11 points at the second value: report its key
+        const std::uint32_t column = key_column_in(source_.line(pos.line), name, pos.column - 1);
+        if (column != 0) pos.column = column;
+      }
+      if (markers.size() >= 2 && markers.front().pos.line != pos.line)
+        message += " (first at line " + std::to_string(markers.front().pos.line) + ")";
+    } else if (head.find("not a valid string") != std::string::npos ||
+               head.find("not a valid multiline string") != std::string::npos) {
+      message = "invalid string: missing closing quote or invalid escape sequence";
+    } else if (head == "unknown value appeared") {
+      message = "invalid value (text must be quoted, e.g. mass = \"m1\")";
+    } else if (head == "an invalid key appeared") {
+      message =
+          "invalid key or table header (a header needs its closing ']'; bare keys use "
+          "only A-Z a-z 0-9 _ -)";
+    } else if (head == "invalid line format" && hint.rfind("expected newline, but got ", 0) == 0) {
+      message = "unexpected " + hint.substr(26) + " after the value (expected the end of the line)";
+    } else if (head.rfind("missing value after key-value separator", 0) == 0) {
+      message = "missing value after '='";
+    } else {
+      message = head;
+      if (!hint.empty() && hint != "here") message += " (" + hint + ")";
+    }
+    diags_.error(pos, "TOML syntax: " + message);
+  }
+
+  // the text of a TOML string value with the file position of each of its bytes
+  LocatedText located_string(const TomlValue& value) {
+    LocatedText out{value.as_string().str, position_of(value), {}};
+    std::string decoded;
+    std::vector<SourcePos> where;
+    if (source_.decode_string(out.pos, decoded, where) && decoded == out.text) {
+      out.byte_pos = std::move(where);
+      out.pos = out.byte_pos.front();
+    } else {
+      ++out.pos.column;  // not recognised: assume the text starts after the opening quote
+    }
+    return out;
+  }
+
+  // the literal text of a number value (integers in decimal, floats exactly as written)
+  std::optional<LocatedText> number_value(const std::string& what, const TomlValue& value) {
+    if (value.is_integer())
+      return LocatedText{std::to_string(value.as_integer()), position_of(value), {}};
+    const auto loc = value.location();
+    const std::string& line = loc.line_str();
+    std::string literal;
+    if (loc.column() >= 1 && loc.column() - 1 < line.size()) {
+      literal = line.substr(loc.column() - 1, loc.region());
+    } else {  // not expected: fall back to the value, correctly rounded
+      std::ostringstream shown;
+      shown.precision(17);
+      shown << value.as_floating();
+      literal = shown.str();
+    }
+    literal.erase(std::remove(literal.begin(), literal.end(), '_'), literal.end());
+    if (literal.find("inf") != std::string::npos || literal.find("nan") != std::string::npos) {
+      diags_.error(position_of(value), what + " must be a finite number, got " + literal);
+      return std::nullopt;
+    }
+    return LocatedText{literal, position_of(value), {}};
   }
 
   // a string-valued key, or an error
   std::optional<LocatedText> string_value(const std::string& key, const TomlValue& value) {
     if (!value.is_string()) {
-      diags_.error(position_of(value),
-                   "'" + key + "' must be a string, got " + type_name(value));
+      diags_.error(position_of(value), "'" + key + "' must be a string, got " + type_name(value));
       return std::nullopt;
     }
-    return LocatedText{value.as_string().str, content_position_of(value)};
+    return located_string(value);
   }
 
   // a string or number (number literal text kept exactly)
   std::optional<LocatedText> expression_value(const std::string& what, const TomlValue& value,
                                               bool numbers_allowed) {
-    if (value.is_string()) return LocatedText{value.as_string().str, content_position_of(value)};
+    if (value.is_string()) return located_string(value);
     if (numbers_allowed && (value.is_integer() || value.is_floating()))
-      return LocatedText{number_literal_of(value), position_of(value)};
-    diags_.error(position_of(value), what + " must be " +
-                                         (numbers_allowed ? "a number or a string expression"
-                                                          : "a string expression") +
-                                         ", got " + type_name(value));
+      return number_value(what, value);
+    diags_.error(position_of(value),
+                 what + " must be " +
+                     (numbers_allowed ? "a number or a string holding an expression"
+                                      : "a string holding an expression") +
+                     ", got " + type_name(value));
     return std::nullopt;
   }
 
   // [parameters], [constraints] or [contacts]: name = value entries
-  std::vector<ParsedEntry> entry_table(const std::string& table_key, const TomlValue& table,
-                                       bool numbers_allowed) {
+  std::vector<ParsedEntry> entry_table(const std::string& what, const std::string& table_key,
+                                       const TomlValue& table, bool numbers_allowed) {
     std::vector<ParsedEntry> entries;
     if (!table.is_table()) {
-      diags_.error(position_of(table), "'" + table_key + "' must be a table, got " +
-                                           type_name(table));
+      diags_.error(position_of(table), "'" + table_key + "' must be a table ([" + table_key +
+                                           "]), got " + type_name(table));
       return entries;
     }
     for (const auto& [key, value] : entries_in_file_order(table)) {
-      auto text = expression_value(table_key + " '" + key + "'", *value, numbers_allowed);
-      if (text) entries.push_back({LocatedText{key, key_position_of(key, *value)}, *text});
+      auto text = expression_value(what + " '" + key + "'", *value, numbers_allowed);
+      if (text) entries.push_back({LocatedText{key, key_position_of(key, *value), {}}, *text});
     }
     return entries;
   }
@@ -196,9 +518,13 @@ class Reader {
                                            std::string(type_name(value)));
       return;
     }
+    if (value.as_array().empty())
+      diags_.error(position_of(value),
+                   "'point' is empty: at least one material point ([[point]]) is needed");
     for (const TomlValue& item : value.as_array()) {
       if (!item.is_table()) {
-        diags_.error(position_of(item), "each point must be a table");
+        diags_.error(position_of(item),
+                     "each point must be a table ([[point]]), got " + std::string(type_name(item)));
         continue;
       }
       ParsedPoint point;
@@ -207,19 +533,20 @@ class Reader {
         if (key == "name") {
           point.name = string_value(key, *field);
         } else if (key == "mass") {
-          point.mass = expression_value("point 'mass'", *field, /*numbers_allowed=*/true);
+          point.mass = expression_value("'mass'", *field, /*numbers_allowed=*/true);
         } else if (key == "coordinates") {
           point.coordinates_pos = position_of(*field);
           read_coordinates(*field, point);
         } else {
+          static const std::vector<std::string> expected = {"name", "mass", "coordinates"};
           diags_.error(key_position_of(key, *field),
-                       "unknown key '" + key + "' in [[point]] (expected name, mass, coordinates)");
+                       "unknown key '" + key + "' in [[point]] (expected name, mass, coordinates)" +
+                           suggestion(key, expected));
         }
       }
-      if (!point.name) diags_.error(point.pos, "[[point]] is missing key 'name'");
-      if (!point.mass) diags_.error(point.pos, "[[point]] is missing key 'mass'");
-      if (!item.as_table().count("coordinates"))
-        diags_.error(point.pos, "[[point]] is missing key 'coordinates'");
+      for (const char* key : {"name", "mass", "coordinates"})
+        if (!item.as_table().count(key))
+          diags_.error(point.pos, std::string("[[point]] is missing key '") + key + "'");
       model.points.push_back(std::move(point));
     }
   }
@@ -237,17 +564,34 @@ class Reader {
                      "a coordinate name must be a string, got " + std::string(type_name(name)));
         continue;
       }
-      point.coordinates.push_back({name.as_string().str, content_position_of(name)});
+      point.coordinates.push_back(located_string(name));
     }
   }
 
+  const std::string& text_;
+  SourceText source_;
   Diagnostics& diags_;
 };
 
 }  // namespace
 
+SourcePos position_in(const LocatedText& t, std::size_t offset) {
+  if (!t.byte_pos.empty()) return t.byte_pos[std::min(offset, t.byte_pos.size() - 1)];
+  SourcePos pos = t.pos;
+  if (pos.line == 0) return pos;
+  for (std::size_t i = 0; i < offset && i < t.text.size(); ++i) {
+    if (t.text[i] == '\n') {
+      ++pos.line;
+      pos.column = 1;
+    } else if (pos.column != 0) {
+      ++pos.column;
+    }
+  }
+  return pos;
+}
+
 std::optional<ParsedModel> read_model(const std::string& text, Diagnostics& diags) {
-  return Reader(diags).read(text);
+  return Reader(text, diags).read();
 }
 
 }  // namespace impactgen

@@ -2,6 +2,7 @@
 // Checks TOML syntax, keys and value types only; meaning is checked by model_checker.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +15,16 @@ namespace impactgen {
 struct LocatedText {
   std::string text;
   SourcePos pos;
+  // Position in the file of every byte of `text`, plus one entry for the end of the text (the
+  // closing quote), when text comes from a TOML string: escapes such as \t and the trimmed
+  // newlines of multi-line strings make the text differ from the file. Empty when `text` is
+  // laid out in the file exactly as written from `pos` on (e.g. a number literal).
+  std::vector<SourcePos> byte_pos;
 };
+
+// The file position of byte `offset` of t.text (offset == t.text.size() is the end of the text).
+// Without byte_pos, columns count bytes from t.pos and a '\n' starts a new line at column 1.
+SourcePos position_in(const LocatedText& t, std::size_t offset);
 
 // `key = value` in a table; value.text is an expression or a number literal as written.
 struct ParsedEntry {
@@ -27,7 +37,7 @@ struct ParsedPoint {
   std::optional<LocatedText> name;
   std::optional<LocatedText> mass;
   std::vector<LocatedText> coordinates;
-  SourcePos coordinates_pos;
+  SourcePos coordinates_pos;  // the '[' of the coordinates array (0:0 when absent)
 };
 
 struct ParsedModel {
@@ -37,9 +47,11 @@ struct ParsedModel {
   std::vector<ParsedPoint> points;
   std::vector<ParsedEntry> constraints;
   std::vector<ParsedEntry> contacts;
+  SourcePos contacts_pos;  // the [contacts] header (0:0 when there is no such table)
 };
 
-// parses TOML text; entries keep file order; errors go to diags (file name taken from diags)
+// parses TOML text; entries keep file order; errors go to diags (file name taken from diags).
+// Returns nullopt when any error was found (all of the reader's errors are collected first).
 std::optional<ParsedModel> read_model(const std::string& text, Diagnostics& diags);
 
 }  // namespace impactgen

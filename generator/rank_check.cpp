@@ -9,104 +9,306 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-constexpr int kSamples = 4;
-constexpr int kDigits = 40;
+constexpr int kSamples = 4;       // usable samples wanted of each kind
+constexpr int kMaxAttempts = 24;  // random configurations tried at most
+constexpr int kDigits = 40;       // working precision
+constexpr int kMaxNewtonSteps = 200;
+constexpr int kMaxHalvings = 30;  // line search of one Gauss-Newton step
+constexpr int kMaxSlowSteps = 3;  // steps in a row that hardly reduce |f|: a local minimum
+constexpr int kMinManifoldSamples = 2;
 
-// gradient of expr over all coordinates at the substitution point, or nullopt if not real
-std::optional<std::vector<numeric>> numeric_gradient(const ex& expr, const Model& model,
-                                                     const GiNaC::exmap& point) {
-  std::vector<numeric> row;
-  for (const Coordinate& c : model.coordinates) {
+using Vector = std::vector<numeric>;
+using Matrix = std::vector<Vector>;
+
+// 10^e at the working precision
+numeric ten_to(int e) { return GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), e).evalf()); }
+
+// restores GiNaC::Digits on scope exit
+struct DigitsGuard {
+  long saved = GiNaC::Digits;
+  explicit DigitsGuard(long digits) { GiNaC::Digits = digits; }
+  ~DigitsGuard() { GiNaC::Digits = saved; }
+};
+
+// The model's rows (constraint values, constraint and contact gradients) with the default
+// parameters substituted, evaluated numerically at given configurations.
+class Rows {
+ public:
+  explicit Rows(const Model& model) : model_(model) {
+    GiNaC::exmap defaults;
+    for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
+    for (const ConstraintExpr& c : model.constraints) {
+      values_.push_back(c.expr.subs(defaults));
+      constraint_gradients_.push_back(gradient(values_.back()));
+    }
+    for (const ConstraintExpr& c : model.contacts)
+      contact_gradients_.push_back(gradient(c.expr.subs(defaults)));
+  }
+
+  std::size_t n() const { return model_.coordinates.size(); }
+
+  // f(x), or false when some value is not a finite real number there
+  bool values(const Vector& x, Vector& out) const { return evaluate(values_, x, out); }
+  // the constraint Jacobian G(x), row by row
+  bool constraint_jacobian(const Vector& x, Matrix& out) const {
+    return evaluate(constraint_gradients_, x, out);
+  }
+  // the contact gradients b(x), row by row
+  bool contact_jacobian(const Vector& x, Matrix& out) const {
+    return evaluate(contact_gradients_, x, out);
+  }
+
+ private:
+  std::vector<ex> gradient(const ex& e) const {
+    std::vector<ex> row;
+    for (const Coordinate& c : model_.coordinates) row.push_back(e.diff(c.position));
+    return row;
+  }
+
+  GiNaC::exmap at(const Vector& x) const {
+    GiNaC::exmap point;
+    for (std::size_t i = 0; i < n(); ++i) point[model_.coordinates[i].position] = x[i];
+    return point;
+  }
+
+  static bool value_of(const ex& e, const GiNaC::exmap& point, numeric& out) {
     ex value;
     try {
-      value = expr.diff(c.position).subs(point).evalf();
+      value = e.subs(point).evalf();
     } catch (const std::exception&) {
-      return std::nullopt;
+      return false;
     }
-    if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real())
-      return std::nullopt;
-    row.push_back(GiNaC::ex_to<numeric>(value));
+    if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real()) return false;
+    out = GiNaC::ex_to<numeric>(value);
+    return true;
   }
-  return row;
+
+  bool evaluate(const std::vector<ex>& exprs, const Vector& x, Vector& out) const {
+    const GiNaC::exmap point = at(x);
+    out.assign(exprs.size(), 0);
+    for (std::size_t i = 0; i < exprs.size(); ++i)
+      if (!value_of(exprs[i], point, out[i])) return false;
+    return true;
+  }
+
+  bool evaluate(const std::vector<std::vector<ex>>& rows, const Vector& x, Matrix& out) const {
+    const GiNaC::exmap point = at(x);
+    out.assign(rows.size(), Vector(n(), 0));
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (std::size_t i = 0; i < n(); ++i)
+        if (!value_of(rows[r][i], point, out[r][i])) return false;
+    return true;
+  }
+
+  const Model& model_;
+  std::vector<ex> values_;
+  std::vector<std::vector<ex>> constraint_gradients_;
+  std::vector<std::vector<ex>> contact_gradients_;
+};
+
+numeric dot(const Vector& a, const Vector& b) {
+  numeric s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
 }
 
-// removes from row its components along the orthonormal basis; returns true if it is independent
-bool extend_basis(std::vector<std::vector<numeric>>& basis, std::vector<numeric> row) {
-  numeric norm0 = 0;
-  for (const numeric& x : row) norm0 += x * x;
-  if (norm0.is_zero()) return false;
-  for (int pass = 0; pass < 2; ++pass) {  // twice is enough (Kahan-Parlett)
-    for (const auto& e : basis) {
-      numeric dot = 0;
-      for (std::size_t i = 0; i < row.size(); ++i) dot += e[i] * row[i];
-      for (std::size_t i = 0; i < row.size(); ++i) row[i] -= dot * e[i];
+numeric norm(const Vector& a) { return GiNaC::ex_to<numeric>(GiNaC::sqrt(dot(a, a)).evalf()); }
+
+// Solves the symmetric positive definite system m y = rhs by Gaussian elimination with partial
+// pivoting; false when it is numerically singular.
+bool solve(Matrix m, Vector rhs, Vector& y) {
+  const std::size_t k = rhs.size();
+  for (std::size_t c = 0; c < k; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < k; ++r)
+      if (GiNaC::abs(m[r][c]) > GiNaC::abs(m[pivot][c])) pivot = r;
+    if (m[pivot][c].is_zero()) return false;
+    std::swap(m[c], m[pivot]);
+    std::swap(rhs[c], rhs[pivot]);
+    for (std::size_t r = c + 1; r < k; ++r) {
+      const numeric factor = m[r][c] / m[c][c];
+      for (std::size_t j = c; j < k; ++j) m[r][j] -= factor * m[c][j];
+      rhs[r] -= factor * rhs[c];
     }
   }
-  numeric norm = 0;
-  for (const numeric& x : row) norm += x * x;
-  if (norm <= norm0 * numeric(1, 1) * GiNaC::pow(numeric(10), -2 * (kDigits - 10)).evalf())
-    return false;
-  const ex root = GiNaC::sqrt(norm).evalf();
-  for (numeric& x : row) x = x / GiNaC::ex_to<numeric>(root);
-  basis.push_back(std::move(row));
+  y.assign(k, 0);
+  for (std::size_t c = k; c-- > 0;) {
+    numeric s = rhs[c];
+    for (std::size_t j = c + 1; j < k; ++j) s -= m[c][j] * y[j];
+    y[c] = s / m[c][c];
+  }
   return true;
 }
+
+// Moves x onto {f = 0} by Levenberg-Marquardt steps with a line search (the steps are nearly
+// minimum-norm, so rank-deficient Jacobians are handled); false when it does not get there.
+bool project_onto_manifold(const Rows& rows, Vector& x) {
+  Vector f;
+  if (!rows.values(x, f)) return false;
+  if (f.empty()) return true;
+  const numeric target = ten_to(-(kDigits - 10)) * std::max(numeric(1), norm(f));
+  const numeric floor = ten_to(-(kDigits - 2));
+  const numeric slow(999, 1000);
+  int slow_steps = 0;
+  for (int step = 0; step < kMaxNewtonSteps; ++step) {
+    const numeric size = norm(f);
+    if (size <= target) return true;
+    Matrix g;
+    if (!rows.constraint_jacobian(x, g)) return false;
+    const std::size_t k = f.size();
+    Matrix m(k, Vector(k, 0));
+    numeric largest = 0;
+    for (std::size_t a = 0; a < k; ++a)
+      for (std::size_t b = 0; b < k; ++b) {
+        m[a][b] = dot(g[a], g[b]);
+        if (a == b) largest = std::max(largest, m[a][a]);
+      }
+    if (largest.is_zero()) return false;
+    // Levenberg-Marquardt weight |f|^2 (Yamashita-Fukushima): no bias left once f is small, and
+    // rank-deficient Jacobians (the cases this check is after) still converge fast
+    const numeric damping = std::min(numeric(1), size);
+    const numeric weight = std::max(floor, damping * damping) * largest;
+    for (std::size_t a = 0; a < k; ++a) m[a][a] += weight;
+    Vector rhs(k), y;
+    for (std::size_t a = 0; a < k; ++a) rhs[a] = -f[a];
+    if (!solve(m, rhs, y)) return false;
+    Vector dx(rows.n(), 0);
+    for (std::size_t a = 0; a < k; ++a)
+      for (std::size_t i = 0; i < rows.n(); ++i) dx[i] += y[a] * g[a][i];
+    numeric t = 1;
+    bool accepted = false;
+    for (int halving = 0; halving < kMaxHalvings && !accepted; ++halving, t = t / 2) {
+      Vector trial = x, f_trial;
+      for (std::size_t i = 0; i < trial.size(); ++i) trial[i] += t * dx[i];
+      const bool decreased = rows.values(trial, f_trial) && norm(f_trial) < size;
+      if (decreased) {
+        slow_steps = norm(f_trial) > slow * size ? slow_steps + 1 : 0;
+        x = std::move(trial);
+        f = std::move(f_trial);
+        accepted = true;
+      }
+    }
+    if (!accepted || slow_steps >= kMaxSlowSteps) return false;
+  }
+  return false;
+}
+
+// Which rows depend on the rows before them at one sample. A row is dependent when what remains
+// of it after removing its components along the earlier independent rows is at most
+// `tolerance` times its size; its size is the larger of its norm here and `scale` (its norm at
+// the unprojected configuration), so that a gradient vanishing here counts as dependent.
+struct SampleVerdict {
+  std::vector<bool> dependent;     // per constraint
+  std::vector<bool> vanishing;     // per constraint: the gradient itself is ~0
+  std::vector<bool> unstrikeable;  // per contact
+};
+
+SampleVerdict classify(const Matrix& g, const Matrix& b, const Vector& g_scale,
+                       const Vector& b_scale, const numeric& tolerance) {
+  SampleVerdict verdict;
+  Matrix basis;  // orthonormal
+  auto residual = [&](Vector row) {
+    for (int pass = 0; pass < 2; ++pass)  // twice is enough (Kahan-Parlett)
+      for (const Vector& e : basis) {
+        const numeric d = dot(e, row);
+        for (std::size_t i = 0; i < row.size(); ++i) row[i] -= d * e[i];
+      }
+    return row;
+  };
+  for (std::size_t a = 0; a < g.size(); ++a) {
+    const numeric size = std::max(norm(g[a]), g_scale[a]);
+    const Vector r = residual(g[a]);
+    const numeric rest = norm(r);
+    const bool dependent = size.is_zero() || rest <= tolerance * size;
+    verdict.dependent.push_back(dependent);
+    verdict.vanishing.push_back(size.is_zero() || norm(g[a]) <= tolerance * size);
+    if (dependent) continue;
+    Vector e = r;
+    for (numeric& x : e) x = x / rest;
+    basis.push_back(std::move(e));
+  }
+  for (std::size_t c = 0; c < b.size(); ++c) {
+    const numeric size = std::max(norm(b[c]), b_scale[c]);
+    verdict.unstrikeable.push_back(size.is_zero() || norm(residual(b[c])) <= tolerance * size);
+  }
+  return verdict;
+}
+
+// counts, over the usable samples of one kind, how often each row was dependent
+struct Tally {
+  int samples = 0;
+  std::vector<int> dependent, vanishing, unstrikeable;
+
+  Tally(std::size_t k, std::size_t contacts)
+      : dependent(k, 0), vanishing(k, 0), unstrikeable(contacts, 0) {}
+
+  void add(const SampleVerdict& v) {
+    ++samples;
+    for (std::size_t a = 0; a < dependent.size(); ++a) {
+      dependent[a] += v.dependent[a];
+      vanishing[a] += v.vanishing[a];
+    }
+    for (std::size_t c = 0; c < unstrikeable.size(); ++c) unstrikeable[c] += v.unstrikeable[c];
+  }
+};
 
 }  // namespace
 
 RankReport generic_rank(const Model& model) {
-  const long saved_digits = GiNaC::Digits;
-  GiNaC::Digits = kDigits;
+  const DigitsGuard digits(kDigits);
+  const Rows rows(model);
+  const std::size_t k = model.constraints.size(), contacts = model.contacts.size();
   std::mt19937 rng(20261214);  // fixed seed: the check is deterministic
   std::uniform_int_distribution<int> numerator(-160, 160);
-  const std::size_t k = model.constraints.size();
-  std::vector<int> dependent_count(k, 0);
-  std::vector<int> unstrikeable_count(model.contacts.size(), 0);
-  int evaluated = 0;
-  for (int sample = 0; sample < kSamples; ++sample) {
-    GiNaC::exmap point;
-    for (const Parameter& p : model.parameters) point[p.symbol] = p.default_value;
-    for (const Coordinate& c : model.coordinates) {
+  // as drawn, the arithmetic is exact up to rounding; on the manifold, up to the projection
+  const numeric tight = ten_to(-(kDigits - 15)), loose = ten_to(-10);
+  Tally everywhere(k, contacts), on_manifold(k, contacts);
+  for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
+    if (everywhere.samples >= kSamples && (k == 0 || on_manifold.samples >= kSamples)) break;
+    Vector x0(rows.n());
+    for (numeric& x : x0) {
       int n = numerator(rng);
       if (n == 0) n = 7;
-      point[c.position] = numeric(n, 64);
+      x = numeric(n, 64);
     }
-    std::vector<std::vector<numeric>> rows;
-    bool ok = true;
-    for (const ConstraintExpr& c : model.constraints) {
-      auto row = numeric_gradient(c.expr, model, point);
-      if (!row) { ok = false; break; }
-      rows.push_back(std::move(*row));
-    }
-    std::vector<std::vector<numeric>> contact_rows;
-    for (const ConstraintExpr& c : model.contacts) {
-      auto row = numeric_gradient(c.expr, model, point);
-      if (!row) { ok = false; break; }
-      contact_rows.push_back(std::move(*row));
-    }
-    if (!ok) continue;
-    ++evaluated;
-    std::vector<std::vector<numeric>> basis;
-    for (std::size_t a = 0; a < k; ++a)
-      if (!extend_basis(basis, rows[a])) ++dependent_count[a];
-    for (std::size_t c = 0; c < contact_rows.size(); ++c) {
-      auto extended = basis;
-      if (!extend_basis(extended, contact_rows[c])) ++unstrikeable_count[c];
-    }
+    Matrix g0, b0;
+    if (!rows.constraint_jacobian(x0, g0) || !rows.contact_jacobian(x0, b0)) continue;
+    Vector g_scale, b_scale;
+    for (const Vector& r : g0) g_scale.push_back(norm(r));
+    for (const Vector& r : b0) b_scale.push_back(norm(r));
+    if (everywhere.samples < kSamples)
+      everywhere.add(classify(g0, b0, Vector(k, 0), Vector(contacts, 0), tight));
+    if (k == 0) continue;
+    Vector x = x0;
+    Matrix g, b;
+    if (project_onto_manifold(rows, x) && rows.constraint_jacobian(x, g) &&
+        rows.contact_jacobian(x, b))
+      on_manifold.add(classify(g, b, g_scale, b_scale, loose));
   }
-  GiNaC::Digits = saved_digits;
+
+  // a row is dependent when it is so at every usable sample of a kind
+  auto always = [](const Tally& t, const std::vector<int>& counts, std::size_t i, int minimum) {
+    return t.samples >= minimum && counts[i] == t.samples;
+  };
   RankReport report;
-  if (evaluated == 0) return report;
-  for (std::size_t a = 0; a < k; ++a) {
-    if (dependent_count[a] == evaluated) {
+  for (std::size_t a = 0; a < k && !report.first_dependent_constraint; ++a) {
+    if (always(everywhere, everywhere.dependent, a, 1)) {
       report.first_dependent_constraint = a;
-      break;
+      report.vanishing_gradient = always(everywhere, everywhere.vanishing, a, 1);
+    } else if (always(on_manifold, on_manifold.dependent, a, kMinManifoldSamples)) {
+      report.first_dependent_constraint = a;
+      report.vanishing_gradient =
+          always(on_manifold, on_manifold.vanishing, a, kMinManifoldSamples);
     }
   }
-  if (!report.first_dependent_constraint) {
-    for (std::size_t c = 0; c < unstrikeable_count.size(); ++c)
-      if (unstrikeable_count[c] == evaluated) report.unstrikeable_contacts.push_back(c);
-  }
+  if (report.first_dependent_constraint) return report;
+  // Off the manifold the constraint gradients may span more than on it (f_b = (x + 2) f_a), so
+  // the manifold samples decide whenever there are enough of them.
+  const bool manifold_decides = on_manifold.samples >= kMinManifoldSamples;
+  for (std::size_t c = 0; c < contacts; ++c)
+    if (manifold_decides ? always(on_manifold, on_manifold.unstrikeable, c, kMinManifoldSamples)
+                         : always(everywhere, everywhere.unstrikeable, c, 1))
+      report.unstrikeable_contacts.push_back(c);
   return report;
 }
 

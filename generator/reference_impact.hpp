@@ -30,6 +30,22 @@ struct ReferenceImpact {
 ReferenceImpact reference_impact(const Model& model, std::size_t contact, const ExactState& state,
                                  int digits = 50);
 
+// The two-phase law (theory.md section 3) on several closed contacts, exactly: every active set
+// of each phase's LCP is tried (smallest first) by solving its KKT system with exact rationals.
+struct ReferenceMultiImpact {
+  ImpactStatus status = ImpactStatus::ok;
+  bool exact = true;
+  std::vector<GiNaC::numeric> velocities_after, velocities_inelastic, velocities_released;
+  std::vector<GiNaC::numeric> lambda_phase1, lambda_phase2, lambda_total;  // per contact
+  std::vector<GiNaC::numeric> normal_velocity_before, normal_velocity_after;
+  GiNaC::numeric kinetic_energy_before, kinetic_energy_inelastic, kinetic_energy_after;
+};
+
+// contacts: indices into Model::contacts; restitutions come from the model at the state
+ReferenceMultiImpact reference_multi_impact(const Model& model,
+                                            const std::vector<std::size_t>& contacts,
+                                            const ExactState& state, int digits = 50);
+
 // decimal text of a value with `digits` significant digits ("-0.9726027397260273972602...")
 std::string decimal_string(const GiNaC::numeric& value, int digits);
 

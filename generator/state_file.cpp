@@ -110,7 +110,7 @@ std::optional<ExactState> read_state(const std::string& json_text, const Model& 
   for (const auto& [key, value] : root.items()) {
     (void)value;
     if (key != "positions" && key != "velocities" && key != "parameters" && key != "t") {
-      error = "unknown key \"" + key + "\" (expected positions, velocities, parameters)";
+      error = "unknown key \"" + key + "\" (expected positions, velocities, parameters, t)";
       return std::nullopt;
     }
   }
@@ -127,6 +127,14 @@ std::optional<ExactState> read_state(const std::string& json_text, const Model& 
       !read_section(root, "velocities", coordinates, true, state.velocities, error) ||
       !read_section(root, "parameters", parameters, false, state.parameters, error))
     return std::nullopt;
+  if (root.contains("t")) {
+    auto t = exact_from_json(root["t"]);
+    if (!t) {
+      error = "\"t\" must be a finite number or a string holding a decimal or a fraction";
+      return std::nullopt;
+    }
+    state.time = *t;
+  }
   return state;
 }
 

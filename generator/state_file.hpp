@@ -16,6 +16,7 @@ struct ExactState {
   std::vector<GiNaC::numeric> positions;   // per coordinate
   std::vector<GiNaC::numeric> velocities;  // per coordinate
   std::vector<GiNaC::numeric> parameters;  // per parameter (defaults where omitted)
+  GiNaC::numeric time = 0;                 // the impact instant t (moving constraints)
 };
 
 // "3/5", "-0.125", "1e-3", "2.5E+2" -> exact rational; nullopt if malformed
@@ -24,7 +25,8 @@ std::optional<GiNaC::numeric> parse_exact_number(const std::string& text);
 // the exact rational value of a double (0.1 -> 3602879701896397/36028797018963968)
 GiNaC::numeric exact_value_of(double value);
 
-// reads STATE.json text: {"positions": {...}, "velocities": {...}, "parameters": {...}};
+// reads STATE.json text: {"positions": {...}, "velocities": {...}, "parameters": {...},
+// "t": ...} (t optional, default 0);
 // JSON numbers are doubles converted exactly, strings are exact decimals or fractions
 std::optional<ExactState> read_state(const std::string& json_text, const Model& model,
                                      std::string& error);

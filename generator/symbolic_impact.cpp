@@ -135,30 +135,57 @@ SymbolicModel build_symbolic_model(const Model& model) {
   }
   out.constraint_jacobian = G;
 
-  // Gram matrix a_ab (1.6), shared by every contact
-  std::vector<std::vector<ex>> gram(k, std::vector<ex>(k));
+  // all bilateral rows at velocity level: C v + c = 0
+  std::vector<std::vector<ex>>& C = out.bilateral_rows;
+  std::vector<ex>& c_offset = out.bilateral_offsets;
   for (std::size_t a = 0; a < k; ++a) {
-    for (std::size_t b = a; b < k; ++b) {
-      gram[a][b] = defs.define("a_" + std::to_string(a) + std::to_string(b),
-                               sum_over(n, [&](std::size_t i) { return G[a][i] * G[b][i] * inv_m[i]; }));
+    C.push_back(G[a]);
+    const ex dt = model.constraints[a].expr.diff(model.time);
+    require_differentiated(dt, "constraint '" + model.constraints[a].name + "'");
+    c_offset.push_back(defs.define("c_" + model.constraints[a].name, dt));
+  }
+  GiNaC::exmap at_rest;
+  for (const Coordinate& c : model.coordinates) at_rest[c.velocity] = 0;
+  for (const VelocityConstraint& h : model.velocity_constraints) {
+    std::vector<ex> row(n);
+    for (std::size_t i = 0; i < n; ++i)
+      row[i] = defs.define("C_" + h.name + "_" + model.coordinates[i].name,
+                           h.expr.diff(model.coordinates[i].velocity));
+    C.push_back(row);
+    c_offset.push_back(defs.define("c_" + h.name, h.expr.subs(at_rest)));
+  }
+  const std::size_t rows = C.size();
+
+  // Gram matrix a_ab (1.6) over every bilateral row, shared by every contact
+  std::vector<std::vector<ex>> gram(rows, std::vector<ex>(rows));
+  for (std::size_t a = 0; a < rows; ++a) {
+    for (std::size_t b = a; b < rows; ++b) {
+      gram[a][b] = defs.define("a_" + std::to_string(a) + "_" + std::to_string(b),
+                               sum_over(n, [&](std::size_t i) { return C[a][i] * C[b][i] * inv_m[i]; }));
       gram[b][a] = gram[a][b];
     }
   }
   MinorExpansion minors(gram, defs);
-  std::vector<std::vector<ex>> adj(k, std::vector<ex>(k));  // adj_ab = A_ba
-  for (std::size_t a = 0; a < k; ++a)
-    for (std::size_t b = a; b < k; ++b)
-      adj[a][b] = adj[b][a] = (k == 1) ? ex(1) : defs.define("cof_" + std::to_string(a) + std::to_string(b), minors.cofactor(b, a));
+  std::vector<std::vector<ex>> adj(rows, std::vector<ex>(rows));  // adj_ab = A_ba
+  for (std::size_t a = 0; a < rows; ++a)
+    for (std::size_t b = a; b < rows; ++b)
+      adj[a][b] = adj[b][a] =
+          (rows == 1) ? ex(1)
+                      : defs.define("cof_" + std::to_string(a) + "_" + std::to_string(b),
+                                    minors.cofactor(b, a));
   ex A = 1;
-  if (k > 0) A = defs.define("A", sum_over(k, [&](std::size_t j) { return gram[0][j] * adj[j][0]; }));
-  const ex inv_A = k > 0 ? defs.define("inv_A", 1 / A) : ex(1);
+  if (rows > 0)
+    A = defs.define("A", sum_over(rows, [&](std::size_t j) { return gram[0][j] * adj[j][0]; }));
+  const ex inv_A = rows > 0 ? defs.define("inv_A", 1 / A) : ex(1);
   ex diag_product = 1;
-  for (std::size_t a = 0; a < k; ++a) diag_product *= gram[a][a];
+  for (std::size_t a = 0; a < rows; ++a) diag_product *= gram[a][a];
+  const ex det_ratio = rows > 0 ? A / diag_product : ex(1);
 
   for (const ConstraintExpr& c : model.contacts) {
     SymbolicContact contact;
     contact.name = c.name;
     contact.phi = c.expr;
+    contact.restitution = c.restitution;
     std::vector<ex> b(n);
     for (std::size_t i = 0; i < n; ++i) {
       const ex d = c.expr.diff(model.coordinates[i].position);
@@ -166,19 +193,22 @@ SymbolicModel build_symbolic_model(const Model& model) {
       b[i] = defs.define("b_" + c.name + "_" + model.coordinates[i].name, d);
     }
     contact.gradient = b;
+    const ex b0 = c.expr.diff(model.time);
+    require_differentiated(b0, "contact '" + c.name + "'");
+    contact.time_derivative = defs.define("b0_" + c.name, b0);
     ContactImpact& imp = contact.impact;
     // a_b (1.6) and y = adj(a) a_b, so that a^-1 a_b = y / A
-    std::vector<ex> a_vec(k), y(k);
-    for (std::size_t a = 0; a < k; ++a)
+    std::vector<ex> a_vec(rows), y(rows);
+    for (std::size_t a = 0; a < rows; ++a)
       a_vec[a] = defs.define("a_" + c.name + "_" + std::to_string(a),
-                             sum_over(n, [&](std::size_t i) { return G[a][i] * b[i] * inv_m[i]; }));
-    for (std::size_t a = 0; a < k; ++a)
+                             sum_over(n, [&](std::size_t i) { return C[a][i] * b[i] * inv_m[i]; }));
+    for (std::size_t a = 0; a < rows; ++a)
       y[a] = defs.define("y_" + c.name + "_" + std::to_string(a),
-                         sum_over(k, [&](std::size_t j) { return adj[a][j] * a_vec[j]; }));
+                         sum_over(rows, [&](std::size_t j) { return adj[a][j] * a_vec[j]; }));
     // R_i (1.5)
     imp.R.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const ex along_constraints = sum_over(k, [&](std::size_t a) { return G[a][i] * y[a]; });
+      const ex along_constraints = sum_over(rows, [&](std::size_t a) { return C[a][i] * y[a]; });
       imp.R[i] = defs.define("R_" + c.name + "_" + model.coordinates[i].name,
                              inv_m[i] * (along_constraints * inv_A - b[i]));
     }
@@ -187,17 +217,65 @@ SymbolicModel build_symbolic_model(const Model& model) {
     }));
     imp.normal_velocity_before = defs.define(
         "gamma0_" + c.name,
-        sum_over(n, [&](std::size_t i) { return b[i] * model.coordinates[i].velocity; }));
-    imp.mu = defs.define("mu_" + c.name, 2 * imp.normal_velocity_before / imp.sum_m_R2);
+        sum_over(n, [&](std::size_t i) { return b[i] * model.coordinates[i].velocity; }) +
+            contact.time_derivative);
+    // (1.4), with the release scaled by the restitution (e = 1: the paper's factor 2)
+    imp.mu = defs.define("mu_" + c.name,
+                         (1 + c.restitution) * imp.normal_velocity_before / imp.sum_m_R2);
     for (std::size_t i = 0; i < n; ++i)
       imp.velocities_after.push_back(model.coordinates[i].velocity + imp.mu * imp.R[i]);
-    for (std::size_t a = 0; a < k; ++a) imp.multipliers.push_back(-imp.mu * y[a] * inv_A);
+    for (std::size_t a = 0; a < rows; ++a) imp.multipliers.push_back(-imp.mu * y[a] * inv_A);
     imp.normal_velocity_after =
-        sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; });
-    imp.det_ratio = k > 0 ? A / diag_product : ex(1);
+        sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; }) +
+        contact.time_derivative;
+    imp.det_ratio = det_ratio;
     imp.normal_ratio =
         imp.sum_m_R2 / sum_over(n, [&](std::size_t i) { return GiNaC::pow(b[i], 2) * inv_m[i]; });
     out.contacts.push_back(std::move(contact));
+  }
+
+  // u_free = v0 - M^-1 C^T a^-1 (C v0 + c), shared by every impact set
+  std::vector<ex> u_free(n);
+  if (!model.impacts.empty()) {
+    std::vector<ex> residual(rows), z(rows);
+    for (std::size_t a = 0; a < rows; ++a)
+      residual[a] = defs.define("r_" + std::to_string(a), sum_over(n, [&](std::size_t i) {
+        return C[a][i] * model.coordinates[i].velocity;
+      }) + c_offset[a]);
+    for (std::size_t a = 0; a < rows; ++a)
+      z[a] = defs.define("z_" + std::to_string(a),
+                         sum_over(rows, [&](std::size_t j) { return adj[a][j] * residual[j]; }) *
+                             inv_A);
+    for (std::size_t i = 0; i < n; ++i)
+      u_free[i] = defs.define(
+          "u_free_" + model.coordinates[i].name,
+          model.coordinates[i].velocity -
+              inv_m[i] * sum_over(rows, [&](std::size_t a) { return C[a][i] * z[a]; }));
+  }
+  for (const ImpactSet& set : model.impacts) {
+    SymbolicImpactSet s;
+    s.name = set.name;
+    s.contacts = set.contacts;
+    s.u_free = u_free;
+    s.det_ratio = det_ratio;
+    const std::size_t p = set.contacts.size();
+    s.delassus.assign(p, std::vector<ex>(p));
+    for (std::size_t j = 0; j < p; ++j) {
+      const SymbolicContact& cj = out.contacts[set.contacts[j]];
+      s.normal_velocities_before.push_back(cj.impact.normal_velocity_before);
+      s.R.push_back(cj.impact.R);
+      s.restitution.push_back(cj.restitution);
+      s.q1.push_back(sum_over(n, [&](std::size_t i) { return cj.gradient[i] * u_free[i]; }) +
+                     cj.time_derivative);
+      for (std::size_t l = j; l < p; ++l) {
+        const SymbolicContact& cl = out.contacts[set.contacts[l]];
+        // D_jl = b_j . P b_l = -b_j . R_l
+        s.delassus[j][l] = s.delassus[l][j] = defs.define(
+            "D_" + cj.name + "_" + cl.name,
+            -sum_over(n, [&](std::size_t i) { return cj.gradient[i] * cl.impact.R[i]; }));
+      }
+    }
+    out.impact_sets.push_back(std::move(s));
   }
   return out;
 }
