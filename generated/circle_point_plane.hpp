@@ -233,7 +233,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // Status: ok; not_approaching (b.v0 >= 0: velocities unchanged, mu = 0);
 // degenerate (A/prod a_aa or sum m R^2/(b M^-1 b) <= kNumCoordinates * epsilon, or overflow)
 // and non_finite_input leave *out untouched. conditioning = 1 / min of those ratios.
-// Total ops: 96
+// Total ops: 91
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -244,8 +244,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     if (!isfinite(q[i]) || !isfinite(v0[i])) return impactgen::ImpactStatus::non_finite_input;
   }
   if (!parameters_are_finite(params)) return impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = -v0[0];
-  const Scalar gamma0 = _tmp0;
+  const Scalar gamma0 = -v0[0];
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumConstraints; ++a) out->multipliers[a] = Scalar(0);
@@ -255,30 +254,31 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     out->conditioning = Scalar(1);
     return impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(4) * q[0] * q[2] * _tmp1 * _tmp1 - Scalar(4) * q[0] * q[2] * _tmp1 * _tmp1;
-  const Scalar _tmp3 = Scalar(2) * q[1];
-  const Scalar _tmp4 = Scalar(2) * q[0];
-  const Scalar _tmp5 = Scalar(2) * q[2];
-  const Scalar _tmp6 = _tmp1 * _tmp3 * _tmp3 + _tmp1 * _tmp4 * _tmp4 + _tmp1 * _tmp5 * _tmp5;
-  const Scalar _tmp7 = Scalar(4) * q[2] * q[2] * _tmp1 * _tmp1 - _tmp6 * _tmp1;
-  const Scalar _tmp8 = Scalar(1) / _tmp7;
-  const Scalar _tmp9 = -_tmp2 * _tmp1 * _tmp8;
-  const Scalar _tmp10 = (Scalar(1) + Scalar(4) * q[0] * q[0] * _tmp1 * _tmp1 * _tmp8) * _tmp1;
-  const Scalar _tmp11 = Scalar(4) * q[0] * q[1] * _tmp1 * _tmp1 * _tmp1 * _tmp8;
-  const Scalar _tmp12 = params.m * _tmp9 * _tmp9 + params.m * _tmp10 * _tmp10 + params.m * _tmp11 * _tmp11;
+  const Scalar _tmp0 = Scalar(1) / params.m;
+  const Scalar _tmp1 = _tmp0 * _tmp0;
+  const Scalar _tmp2 = Scalar(2) * q[1];
+  const Scalar _tmp3 = Scalar(2) * q[0];
+  const Scalar _tmp4 = Scalar(2) * q[2];
+  const Scalar _tmp5 = _tmp0 * _tmp2 * _tmp2 + _tmp0 * _tmp3 * _tmp3 + _tmp0 * _tmp4 * _tmp4;
+  const Scalar _tmp6 = Scalar(4) * _tmp1 * q[2] * q[2] - _tmp5 * _tmp0;
+  const Scalar _tmp7 = Scalar(1) / _tmp6;
+  const Scalar _tmp8 = _tmp0 * (Scalar(4) * _tmp1 * q[0] * q[0] * _tmp7 + Scalar(1));
+  const Scalar _tmp9 = -Scalar(4) * _tmp1 * q[0] * q[2] + Scalar(4) * _tmp1 * q[0] * q[2];
+  const Scalar _tmp10 = -_tmp9 * _tmp0 * _tmp7;
+  const Scalar _tmp11 = Scalar(4) * _tmp1 * q[0] * q[1] * _tmp0 * _tmp7;
+  const Scalar _tmp12 = params.m * _tmp10 * _tmp10 + params.m * _tmp8 * _tmp8 + params.m * _tmp11 * _tmp11;
   const Scalar _tmp13 = Scalar(1) / _tmp12;
-  const Scalar _tmp14 = _tmp0 + Scalar(2) * v0[0] * _tmp13 * _tmp10;
-  const Scalar v_after_0 = -_tmp14;
-  const Scalar v_after_1 = v0[1] - Scalar(8) * v0[0] * _tmp13 * q[0] * q[1] * _tmp1 * _tmp1 * _tmp1 * _tmp8;
-  const Scalar v_after_2 = v0[2] + Scalar(2) * v0[0] * _tmp2 * _tmp13 * _tmp1 * _tmp8;
-  const Scalar lambda_0 = Scalar(4) * v0[0] * _tmp13 * q[0] * _tmp1 * _tmp1 * _tmp8;
-  const Scalar lambda_1 = -Scalar(8) * v0[0] * _tmp13 * q[0] * q[2] * _tmp1 * _tmp1 * _tmp8;
+  const Scalar _tmp14 = v0[0] - Scalar(2) * _tmp8 * v0[0] * _tmp13;
+  const Scalar v_after_0 = _tmp14;
+  const Scalar v_after_1 = -Scalar(8) * v0[0] * _tmp1 * q[0] * q[1] * _tmp0 * _tmp7 * _tmp13 + v0[1];
+  const Scalar v_after_2 = v0[2] + Scalar(2) * v0[0] * _tmp9 * _tmp0 * _tmp7 * _tmp13;
+  const Scalar lambda_0 = Scalar(4) * v0[0] * _tmp1 * q[0] * _tmp7 * _tmp13;
+  const Scalar lambda_1 = -Scalar(8) * v0[0] * _tmp1 * q[0] * q[2] * _tmp7 * _tmp13;
   const Scalar mu = -Scalar(2) * v0[0] * _tmp13;
-  const Scalar gamma_after = _tmp14;
-  const Scalar _tmp15 = Scalar(1) / _tmp1;
-  const Scalar det_ratio = -_tmp15 * _tmp7 / _tmp6;
-  const Scalar normal_ratio = _tmp15 * _tmp12;
+  const Scalar gamma_after = -_tmp14;
+  const Scalar _tmp15 = Scalar(1) / _tmp0;
+  const Scalar det_ratio = -_tmp15 * _tmp6 / _tmp5;
+  const Scalar normal_ratio = _tmp12 * _tmp15;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar threshold = Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon();
   if (!(worst_ratio > threshold) || !isfinite(mu) || !isfinite(gamma_after) ||

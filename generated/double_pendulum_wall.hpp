@@ -183,14 +183,14 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // ---- contact 'wall': phi = d - x2 >= 0 ----
 
 // phi of contact 'wall' (>= 0 when not penetrating)
-// Total ops: 3
+// Total ops: 1
 template <typename Scalar>
 inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
   using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
   using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
-  const Scalar _value = -(-params.d + q[2]);
+  const Scalar _value = params.d - q[2];
   return _value;
 }
 
@@ -255,7 +255,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // Status: ok; not_approaching (b.v0 >= 0: velocities unchanged, mu = 0);
 // degenerate (A/prod a_aa or sum m R^2/(b M^-1 b) <= kNumCoordinates * epsilon, or overflow)
 // and non_finite_input leave *out untouched. conditioning = 1 / min of those ratios.
-// Total ops: 128
+// Total ops: 122
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -266,8 +266,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     if (!isfinite(q[i]) || !isfinite(v0[i])) return impactgen::ImpactStatus::non_finite_input;
   }
   if (!parameters_are_finite(params)) return impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = -v0[2];
-  const Scalar gamma0 = _tmp0;
+  const Scalar gamma0 = -v0[2];
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumConstraints; ++a) out->multipliers[a] = Scalar(0);
@@ -277,37 +276,38 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     out->conditioning = Scalar(1);
     return impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = Scalar(1) / params.m2;
-  const Scalar _tmp2 = Scalar(2) * q[1];
-  const Scalar _tmp3 = -Scalar(2) * q[3] + _tmp2;
-  const Scalar _tmp4 = _tmp3 * _tmp3;
-  const Scalar _tmp5 = Scalar(1) / params.m1;
-  const Scalar _tmp6 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp7 = _tmp6 * _tmp6;
-  const Scalar _tmp8 = _tmp1 * _tmp4 + _tmp5 * _tmp4 + _tmp1 * _tmp7 + _tmp5 * _tmp7;
-  const Scalar _tmp9 = Scalar(2) * q[0];
-  const Scalar _tmp10 = _tmp5 * _tmp2 * _tmp2 + _tmp5 * _tmp9 * _tmp9;
-  const Scalar _tmp11 = -Scalar(2) * _tmp5 * q[1] * _tmp3 + Scalar(2) * _tmp5 * q[0] * _tmp6;
-  const Scalar _tmp12 = -_tmp8 * _tmp10 + _tmp11 * _tmp11;
+  const Scalar _tmp0 = Scalar(1) / params.m1;
+  const Scalar _tmp1 = Scalar(2) * q[1];
+  const Scalar _tmp2 = -Scalar(2) * q[3] + _tmp1;
+  const Scalar _tmp3 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _tmp4 = -Scalar(2) * _tmp0 * q[1] * _tmp2 + Scalar(2) * _tmp0 * q[0] * _tmp3;
+  const Scalar _tmp5 = Scalar(1) / params.m2;
+  const Scalar _tmp6 = _tmp3 * _tmp3;
+  const Scalar _tmp7 = Scalar(2) * q[0];
+  const Scalar _tmp8 = _tmp0 * _tmp1 * _tmp1 + _tmp0 * _tmp7 * _tmp7;
+  const Scalar _tmp9 = Scalar(2) * _tmp4 * _tmp5 * q[0] * _tmp3 - _tmp5 * _tmp6 * _tmp8;
+  const Scalar _tmp10 = _tmp2 * _tmp2;
+  const Scalar _tmp11 = _tmp5 * _tmp10 + _tmp0 * _tmp10 + _tmp5 * _tmp6 + _tmp0 * _tmp6;
+  const Scalar _tmp12 = -_tmp4 * _tmp4 + _tmp11 * _tmp8;
   const Scalar _tmp13 = Scalar(1) / _tmp12;
-  const Scalar _tmp14 = _tmp1 * (_tmp1 * _tmp13 * _tmp10 * _tmp6 * _tmp6 + Scalar(1));
-  const Scalar _tmp15 = _tmp13 * _tmp5 * (Scalar(2) * _tmp11 * _tmp1 * q[1] * _tmp6 + _tmp1 * _tmp3 * _tmp10 * _tmp6);
-  const Scalar _tmp16 = -_tmp1 * _tmp1 * _tmp13 * _tmp3 * _tmp10 * _tmp6;
-  const Scalar _tmp17 = -Scalar(2) * _tmp11 * _tmp1 * q[0] * _tmp6 + _tmp1 * _tmp10 * _tmp6 * _tmp6;
-  const Scalar _tmp18 = -_tmp13 * _tmp17 * _tmp5;
-  const Scalar _tmp19 = params.m2 * _tmp14 * _tmp14 + params.m1 * _tmp15 * _tmp15 + _tmp16 * _tmp16 * params.m2 + _tmp18 * _tmp18 * params.m1;
+  const Scalar _tmp14 = -_tmp9 * _tmp0 * _tmp13;
+  const Scalar _tmp15 = _tmp5 * _tmp5 * _tmp2 * _tmp8 * _tmp13 * _tmp3;
+  const Scalar _tmp16 = Scalar(2) * _tmp4 * _tmp5 * q[1] * _tmp3 + _tmp5 * _tmp2 * _tmp8 * _tmp3;
+  const Scalar _tmp17 = -_tmp0 * _tmp16 * _tmp13;
+  const Scalar _tmp18 = _tmp5 * (Scalar(1) - _tmp5 * _tmp6 * _tmp8 * _tmp13);
+  const Scalar _tmp19 = params.m1 * _tmp14 * _tmp14 + params.m2 * _tmp15 * _tmp15 + _tmp17 * _tmp17 * params.m1 + params.m2 * _tmp18 * _tmp18;
   const Scalar _tmp20 = Scalar(1) / _tmp19;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp20 * v0[2] * _tmp13 * _tmp17 * _tmp5;
-  const Scalar v_after_1 = -(Scalar(2) * _tmp20 * v0[2] * _tmp15 - v0[1]);
-  const Scalar _tmp21 = Scalar(2) * _tmp20 * v0[2] * _tmp14 + _tmp0;
+  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp20 * v0[2] * _tmp9 * _tmp0 * _tmp13;
+  const Scalar v_after_1 = Scalar(2) * _tmp20 * v0[2] * _tmp0 * _tmp16 * _tmp13 + v0[1];
+  const Scalar _tmp21 = Scalar(2) * _tmp20 * v0[2] * _tmp18 - v0[2];
   const Scalar v_after_2 = -_tmp21;
-  const Scalar v_after_3 = Scalar(2) * _tmp20 * v0[2] * _tmp1 * _tmp1 * _tmp13 * _tmp3 * _tmp10 * _tmp6 + v0[3];
-  const Scalar lambda_0 = Scalar(2) * _tmp11 * _tmp20 * v0[2] * _tmp1 * _tmp13 * _tmp6;
-  const Scalar lambda_1 = Scalar(2) * _tmp20 * v0[2] * _tmp1 * _tmp13 * _tmp10 * _tmp6;
+  const Scalar v_after_3 = v0[3] - Scalar(2) * _tmp20 * v0[2] * _tmp15;
+  const Scalar lambda_0 = -Scalar(2) * _tmp20 * _tmp4 * v0[2] * _tmp5 * _tmp13 * _tmp3;
+  const Scalar lambda_1 = -Scalar(2) * _tmp20 * v0[2] * _tmp5 * _tmp8 * _tmp13 * _tmp3;
   const Scalar mu = -Scalar(2) * _tmp20 * v0[2];
   const Scalar gamma_after = _tmp21;
-  const Scalar det_ratio = -_tmp12 / (_tmp8 * _tmp10);
-  const Scalar normal_ratio = _tmp19 / _tmp1;
+  const Scalar det_ratio = _tmp12 / (_tmp11 * _tmp8);
+  const Scalar normal_ratio = _tmp19 / _tmp5;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar threshold = Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon();
   if (!(worst_ratio > threshold) || !isfinite(mu) || !isfinite(gamma_after) ||

@@ -231,7 +231,7 @@ inline Scalar normal_velocity_floor1(const Scalar q[kNumCoordinates], const Scal
 // Status: ok; not_approaching (b.v0 >= 0: velocities unchanged, mu = 0);
 // degenerate (A/prod a_aa or sum m R^2/(b M^-1 b) <= kNumCoordinates * epsilon, or overflow)
 // and non_finite_input leave *out untouched. conditioning = 1 / min of those ratios.
-// Total ops: 85
+// Total ops: 81
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -267,11 +267,11 @@ inline impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], co
   const Scalar _tmp12 = -_tmp2 * _tmp7 * _tmp0 * _tmp5;
   const Scalar _tmp13 = params.m2 * _tmp8 * _tmp8 + params.m2 * _tmp9 * _tmp9 + params.m1 * _tmp11 * _tmp11 + params.m1 * _tmp12 * _tmp12;
   const Scalar _tmp14 = Scalar(1) / _tmp13;
-  const Scalar v_after_0 = -(-v0[0] + Scalar(2) * v0[1] * _tmp2 * _tmp7 * _tmp0 * _tmp5 * _tmp14);
-  const Scalar _tmp15 = -(Scalar(2) * v0[1] * _tmp0 * _tmp10 * _tmp14 - v0[1]);
+  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[1] * _tmp2 * _tmp7 * _tmp0 * _tmp5 * _tmp14;
+  const Scalar _tmp15 = -Scalar(2) * v0[1] * _tmp0 * _tmp10 * _tmp14 + v0[1];
   const Scalar v_after_1 = _tmp15;
   const Scalar v_after_2 = v0[2] + Scalar(2) * v0[1] * _tmp9 * _tmp14;
-  const Scalar v_after_3 = -(-v0[3] + Scalar(2) * v0[1] * _tmp2 * _tmp7 * _tmp3 * _tmp1 * _tmp14);
+  const Scalar v_after_3 = v0[3] - Scalar(2) * v0[1] * _tmp2 * _tmp7 * _tmp3 * _tmp1 * _tmp14;
   const Scalar lambda_0 = -Scalar(2) * v0[1] * _tmp2 * _tmp7 * _tmp14;
   const Scalar mu = Scalar(2) * v0[1] * _tmp14;
   const Scalar gamma_after = _tmp15;
@@ -374,7 +374,7 @@ inline Scalar normal_velocity_floor2(const Scalar q[kNumCoordinates], const Scal
 // Status: ok; not_approaching (b.v0 >= 0: velocities unchanged, mu = 0);
 // degenerate (A/prod a_aa or sum m R^2/(b M^-1 b) <= kNumCoordinates * epsilon, or overflow)
 // and non_finite_input leave *out untouched. conditioning = 1 / min of those ratios.
-// Total ops: 84
+// Total ops: 79
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -403,21 +403,22 @@ inline impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], co
   const Scalar _tmp5 = _tmp4 * _tmp4;
   const Scalar _tmp6 = Scalar(1) / (_tmp0 * _tmp2 + _tmp3 * _tmp2 + _tmp0 * _tmp5 + _tmp3 * _tmp5);
   const Scalar _tmp7 = _tmp6 * _tmp0 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar _tmp8 = -_tmp6 * _tmp0 * _tmp3 * _tmp1 * _tmp1;
-  const Scalar _tmp9 = -_tmp6 * _tmp0 * _tmp0 * _tmp1 * _tmp4;
-  const Scalar _tmp10 = (_tmp6 * _tmp0 * _tmp1 * _tmp1 - Scalar(1)) * _tmp0;
-  const Scalar _tmp11 = params.m1 * _tmp8 * _tmp8 + _tmp7 * _tmp7 * params.m1 + params.m2 * _tmp9 * _tmp9 + params.m2 * _tmp10 * _tmp10;
-  const Scalar _tmp12 = Scalar(1) / _tmp11;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp7 * v0[3] * _tmp12;
-  const Scalar v_after_1 = v0[1] - Scalar(2) * v0[3] * _tmp6 * _tmp12 * _tmp0 * _tmp3 * _tmp1 * _tmp1;
-  const Scalar v_after_2 = -(-v0[2] + Scalar(2) * v0[3] * _tmp6 * _tmp12 * _tmp0 * _tmp0 * _tmp1 * _tmp4);
-  const Scalar _tmp13 = v0[3] + Scalar(2) * v0[3] * _tmp12 * _tmp10;
-  const Scalar v_after_3 = _tmp13;
-  const Scalar lambda_0 = Scalar(2) * v0[3] * _tmp6 * _tmp12 * _tmp0 * _tmp1;
-  const Scalar mu = Scalar(2) * v0[3] * _tmp12;
-  const Scalar gamma_after = _tmp13;
+  const Scalar _tmp8 = -_tmp6 * _tmp0 * _tmp3 * _tmp2;
+  const Scalar _tmp9 = (_tmp6 * _tmp0 * _tmp2 - Scalar(1)) * _tmp0;
+  const Scalar _tmp10 = _tmp0 * _tmp0;
+  const Scalar _tmp11 = -_tmp10 * _tmp6 * _tmp1 * _tmp4;
+  const Scalar _tmp12 = params.m1 * _tmp8 * _tmp8 + _tmp9 * _tmp9 * params.m2 + _tmp11 * _tmp11 * params.m2 + _tmp7 * _tmp7 * params.m1;
+  const Scalar _tmp13 = Scalar(1) / _tmp12;
+  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp7 * v0[3] * _tmp13;
+  const Scalar v_after_1 = -Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp13 * _tmp3 * _tmp2 + v0[1];
+  const Scalar v_after_2 = v0[2] - Scalar(2) * v0[3] * _tmp10 * _tmp6 * _tmp13 * _tmp1 * _tmp4;
+  const Scalar _tmp14 = v0[3] + Scalar(2) * v0[3] * _tmp13 * _tmp9;
+  const Scalar v_after_3 = _tmp14;
+  const Scalar lambda_0 = Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp13 * _tmp1;
+  const Scalar mu = Scalar(2) * v0[3] * _tmp13;
+  const Scalar gamma_after = _tmp14;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp11 / _tmp0;
+  const Scalar normal_ratio = _tmp12 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar threshold = Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon();
   if (!(worst_ratio > threshold) || !isfinite(mu) || !isfinite(gamma_after) ||

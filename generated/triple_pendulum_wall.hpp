@@ -380,7 +380,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp20 * v0[4] * _tmp35 * _tmp0 * _tmp30;
   const Scalar v_after_1 = v0[1] + Scalar(2) * _tmp20 * v0[4] * _tmp24 * _tmp35 * _tmp0;
   const Scalar v_after_2 = v0[2] - Scalar(2) * v0[4] * _tmp35 * _tmp27;
-  const Scalar v_after_3 = -(Scalar(2) * v0[4] * _tmp35 * _tmp32 - v0[3]);
+  const Scalar v_after_3 = -Scalar(2) * v0[4] * _tmp35 * _tmp32 + v0[3];
   const Scalar _tmp36 = v0[4] + Scalar(2) * _tmp28 * v0[4] * _tmp35 * _tmp11;
   const Scalar v_after_4 = _tmp36;
   const Scalar v_after_5 = v0[5] + Scalar(2) * _tmp20 * v0[4] * _tmp35 * _tmp9 * _tmp26 * _tmp11;

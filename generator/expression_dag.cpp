@@ -188,6 +188,23 @@ class DagBuilder {
       }
     }
     if (kind == NodeKind::mul && constant.is_zero()) return make_number(0);
+    // equal children: x + x -> 2 x, x x -> x^2 (definitions inlined side by side produce them)
+    std::sort(flat.begin(), flat.end());
+    std::vector<NodeId> merged;
+    for (std::size_t i = 0; i < flat.size();) {
+      std::size_t j = i;
+      while (j < flat.size() && flat[j] == flat[i]) ++j;
+      const long count = static_cast<long>(j - i);
+      if (count == 1) {
+        merged.push_back(flat[i]);
+      } else if (kind == NodeKind::add) {
+        merged.push_back(make_commutative(NodeKind::mul, {make_number(count), flat[i]}));
+      } else {
+        merged.push_back(make_power(flat[i], count));
+      }
+      i = j;
+    }
+    flat = std::move(merged);
     if ((kind == NodeKind::add && !constant.is_zero()) ||
         (kind == NodeKind::mul && constant != 1) || flat.empty())
       flat.push_back(make_number(constant));
@@ -285,8 +302,20 @@ class Printer {
       case NodeKind::input:
         precedence = kAtom;
         return node.text;
-      case NodeKind::add: return print_sum(node, precedence);
-      case NodeKind::mul: return print_product(node, precedence);
+      case NodeKind::add: return print_sum(node, precedence, false);
+      case NodeKind::mul: {
+        // -(a - b) is printed as b - a
+        if (node.children.size() == 2) {
+          for (std::size_t i = 0; i < 2; ++i) {
+            const Node& c = nodes_[node.children[i]];
+            const Node& other = nodes_[node.children[1 - i]];
+            if (c.kind == NodeKind::number && c.text != "pi" && c.value == -1 &&
+                other.kind == NodeKind::add && temp_names_[node.children[1 - i]].empty())
+              return print_sum(other, precedence, true);
+          }
+        }
+        return print_product(node, precedence);
+      }
       case NodeKind::power: return print_power(node, precedence);
       case NodeKind::function: {
         precedence = kAtom;
@@ -319,13 +348,15 @@ class Printer {
     return false;
   }
 
-  std::string print_sum(const Node& node, int& precedence) {
+  // a sum, or its negation with every term's sign flipped
+  std::string print_sum(const Node& node, int& precedence, bool negated) {
     precedence = kSum;
     std::string out;
     for (std::size_t i = 0; i < node.children.size(); ++i) {
       const NodeId c = node.children[i];
-      const bool negative = is_negative_term(c);
-      std::string term = negative ? print_negated(c) : wrap(c, kSum);
+      const bool written_negative = is_negative_term(c);
+      const bool negative = written_negative != negated;
+      std::string term = written_negative ? print_negated(c) : wrap(c, kSum);
       if (i == 0) {
         out = negative ? "-" + term : term;
         if (negative) ++ops;
@@ -505,8 +536,18 @@ CompiledRoutine compile_routine(const std::vector<std::vector<NamedOutput>>& pha
       ++refs[r];
       count(r);
     }
-  auto is_leaf = [&](NodeId id) {
+  auto is_atom = [&](NodeId id) {
     return nodes[id].kind == NodeKind::number || nodes[id].kind == NodeKind::input;
+  };
+  // numbers, inputs and their negations are cheaper to repeat than to name
+  auto is_leaf = [&](NodeId id) {
+    const Node& n = nodes[id];
+    if (is_atom(id)) return true;
+    if (n.kind != NodeKind::mul || n.children.size() != 2) return false;
+    const Node& a = nodes[n.children[0]];
+    const Node& b = nodes[n.children[1]];
+    return (a.kind == NodeKind::number && a.value == -1 && is_atom(n.children[1])) ||
+           (b.kind == NodeKind::number && b.value == -1 && is_atom(n.children[0]));
   };
 
   // temporaries in emission order (post-order from the outputs, phase by phase)

@@ -1,5 +1,6 @@
 // @file main.cpp: the impactgen command line (generate headers, evaluate a reference impact).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "atomic_file.hpp"
 #include "header_emitter.hpp"
 #include "impactgen/generic_impact.hpp"
+#include "impactgen/multi_contact.hpp"
 #include "model_checker.hpp"
 #include "reference_impact.hpp"
 #include "state_file.hpp"
@@ -20,16 +22,19 @@ namespace {
 
 constexpr const char* kUsage = R"(Usage:
   impactgen generate MODEL.toml... -o DIR    compile model files into DIR/<model file stem>.hpp
-  impactgen eval MODEL.toml --contact NAME --state STATE.json [--digits N]
+  impactgen eval MODEL.toml (--contact NAME... | --impact SET) --state STATE.json [--digits N]
                                              print the impact at STATE as JSON: the reference
                                              (exact or CLN, N digits, default 50) and the generic
-                                             double-precision path
+                                             double-precision path; several contacts use the
+                                             two-phase law and report both phases
   impactgen --help | --version
 
 Options:
   -o DIR, --out DIR, --out=DIR   output directory (generate); created if missing
-  --contact NAME                 the contact struck (eval)
-  --state FILE                   JSON: {"positions": {...}, "velocities": {...}, "parameters": {...}}
+  --contact NAME                 a contact struck (eval); repeat it for simultaneous contacts
+  --impact SET                   the contacts of an [impacts] set (eval)
+  --state FILE                   JSON: {"positions": {...}, "velocities": {...},
+                                 "parameters": {...}, "t": ...} (parameters and t optional)
   --digits N                     significant digits of the reference (eval), 10..1000
 
 Errors are reported as FILE:LINE:COL: error: MESSAGE; on any error nothing is written.
@@ -93,26 +98,59 @@ int generate(const std::vector<std::string>& models, const std::string& out_dir)
   return 0;
 }
 
-// a JSON object keyed by coordinate names
-nlohmann::ordered_json by_coordinate(const impactgen::Model& model,
-                                     const std::vector<std::string>& values) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < model.coordinates.size(); ++i)
-    out[model.coordinates[i].name] = values[i];
+// double copies of exact vectors and matrices, for the generic path
+Eigen::VectorXd to_vector(const std::vector<GiNaC::numeric>& x) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) out(static_cast<Eigen::Index>(i)) = x[i].to_double();
+  return out;
+}
+Eigen::MatrixXd to_matrix(const std::vector<std::vector<GiNaC::numeric>>& rows, std::size_t n) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(n));
+  for (std::size_t a = 0; a < rows.size(); ++a)
+    for (std::size_t i = 0; i < n; ++i)
+      out(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i)) = rows[a][i].to_double();
   return out;
 }
 
-int eval(const std::string& model_path, const std::string& contact_name,
-         const std::string& state_path, int digits) {
+// max |generic - reference| / max |v0|, when both computed an impact
+double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::numeric>& reference,
+                      const std::vector<GiNaC::numeric>& v0) {
+  GiNaC::numeric worst = 0, scale = 0;
+  for (std::size_t i = 0; i < v0.size(); ++i) {
+    const GiNaC::numeric d = GiNaC::abs(
+        impactgen::exact_value_of(generic(static_cast<Eigen::Index>(i))) - reference[i]);
+    worst = std::max(worst, d);
+    scale = std::max(scale, GiNaC::abs(v0[i]));
+  }
+  return scale.is_zero() ? 0.0 : (worst / scale).to_double();
+}
+
+int eval(const std::string& model_path, std::vector<std::string> contact_names,
+         const std::string& impact_name, const std::string& state_path, int digits) {
   impactgen::Diagnostics diags(model_path);
   auto model = impactgen::load_model(model_path, diags);
   if (!model) return report(diags);
-  std::size_t contact = model->contacts.size();
-  for (std::size_t c = 0; c < model->contacts.size(); ++c)
-    if (model->contacts[c].name == contact_name) contact = c;
-  if (contact == model->contacts.size()) {
-    std::cerr << model_path << ": error: no contact named '" << contact_name << "'\n";
-    return 1;
+  if (!impact_name.empty()) {
+    auto set = std::find_if(model->impacts.begin(), model->impacts.end(),
+                            [&](const impactgen::ImpactSet& s) { return s.name == impact_name; });
+    if (set == model->impacts.end()) {
+      std::cerr << model_path << ": error: no impact set named '" << impact_name << "'\n";
+      return 1;
+    }
+    for (std::size_t c : set->contacts) contact_names.push_back(model->contacts[c].name);
+  }
+  std::vector<std::size_t> contacts;
+  for (const std::string& name : contact_names) {
+    std::size_t c = 0;
+    while (c < model->contacts.size() && model->contacts[c].name != name) ++c;
+    if (c == model->contacts.size()) {
+      std::string known;
+      for (const auto& k : model->contacts) known += (known.empty() ? "" : ", ") + k.name;
+      std::cerr << model_path << ": error: no contact named '" << name << "' (contacts: " << known
+                << ")\n";
+      return 1;
+    }
+    contacts.push_back(c);
   }
   std::string state_text, error;
   if (!impactgen::read_file(state_path, state_text)) {
@@ -124,68 +162,125 @@ int eval(const std::string& model_path, const std::string& contact_name,
     std::cerr << state_path << ": error: " << error << "\n";
     return 1;
   }
-  impactgen::ReferenceImpact ref;
+  auto text = [&](const GiNaC::numeric& x) { return impactgen::decimal_string(x, digits); };
+  auto by_coordinate = [&](const std::vector<GiNaC::numeric>& values) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < model->coordinates.size(); ++i)
+      out[model->coordinates[i].name] = text(values[i]);
+    return out;
+  };
+  auto by_contact = [&](const std::vector<GiNaC::numeric>& values) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (std::size_t j = 0; j < contacts.size(); ++j)
+      out[model->contacts[contacts[j]].name] = text(values[j]);
+    return out;
+  };
+  const std::size_t n = model->coordinates.size();
+  const Eigen::VectorXd v0 = to_vector(state->velocities);
+  nlohmann::ordered_json out;
+  out["model"] = model->name;
+  out["digits"] = digits;
   try {
-    ref = impactgen::reference_impact(*model, contact, *state, digits);
+    if (contacts.size() == 1 && impact_name.empty()) {
+      const auto ref = impactgen::reference_impact(*model, contacts[0], *state, digits);
+      out["contact"] = contact_names[0];
+      out["status"] = impactgen::to_string(ref.status);
+      out["exact"] = ref.exact;
+      if (ref.status == impactgen::ImpactStatus::ok ||
+          ref.status == impactgen::ImpactStatus::not_approaching) {
+        out["velocities_after"] = by_coordinate(ref.velocities_after);
+        out["mu"] = text(ref.mu);
+        nlohmann::ordered_json multipliers = nlohmann::ordered_json::object();
+        for (std::size_t a = 0; a < model->constraints.size(); ++a)
+          multipliers[model->constraints[a].name] = text(ref.multipliers[a]);
+        for (std::size_t a = 0; a < model->velocity_constraints.size(); ++a)
+          multipliers[model->velocity_constraints[a].name] =
+              text(ref.multipliers[model->constraints.size() + a]);
+        out["multipliers"] = multipliers;
+        out["normal_velocity_after"] = text(ref.normal_velocity_after);
+        out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
+      }
+      out["normal_velocity_before"] = text(ref.normal_velocity_before);
+      out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
+      // the generic double path on the same data rounded to double
+      const Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
+      const Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses);
+      nlohmann::ordered_json g;
+      Eigen::VectorXd velocities;
+      impactgen::ImpactStatus status;
+      if (ref.restitution == 1) {
+        const auto generic =
+            impactgen::generic_impact<double>(C, b, m, v0, ref.contact_offset.to_double());
+        status = generic.status;
+        velocities = generic.velocities_after;
+        g["mu"] = generic.mu;
+        g["cond_j"] = generic.cond_j;
+      } else {
+        const auto generic = impactgen::multi_contact_impact(
+            C, to_vector(ref.bilateral_offsets), b.transpose(),
+            Eigen::VectorXd::Constant(1, ref.contact_offset.to_double()), m, v0,
+            ref.restitution.to_double());
+        status = generic.status;
+        velocities = generic.velocities_after;
+      }
+      g["status"] = impactgen::to_string(status);
+      if (status == impactgen::ImpactStatus::ok ||
+          status == impactgen::ImpactStatus::not_approaching) {
+        nlohmann::ordered_json gv = nlohmann::ordered_json::object();
+        for (std::size_t i = 0; i < n; ++i)
+          gv[model->coordinates[i].name] = velocities(static_cast<Eigen::Index>(i));
+        g["velocities_after"] = gv;
+        if (ref.status == status)
+          g["relative_error"] = relative_error(velocities, ref.velocities_after, state->velocities);
+      }
+      out["generic"] = g;
+    } else {
+      const auto ref = impactgen::reference_multi_impact(*model, contacts, *state, digits);
+      out["contacts"] = contact_names;
+      if (!impact_name.empty()) out["impact"] = impact_name;
+      out["status"] = impactgen::to_string(ref.status);
+      out["exact"] = ref.exact;
+      out["normal_velocity_before"] = by_contact(ref.normal_velocity_before);
+      out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
+      if (ref.status == impactgen::ImpactStatus::ok ||
+          ref.status == impactgen::ImpactStatus::not_approaching) {
+        out["velocities_after"] = by_coordinate(ref.velocities_after);
+        out["phase1"] = {{"velocities", by_coordinate(ref.velocities_inelastic)},
+                         {"impulses", by_contact(ref.lambda_phase1)},
+                         {"kinetic_energy", text(ref.kinetic_energy_inelastic)}};
+        out["release"] = {{"velocities", by_coordinate(ref.velocities_released)}};
+        out["phase2"] = {{"impulses", by_contact(ref.lambda_phase2)}};
+        out["impulses_total"] = by_contact(ref.lambda_total);
+        out["normal_velocity_after"] = by_contact(ref.normal_velocity_after);
+        out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
+      }
+      const auto generic = impactgen::multi_contact_impact(
+          to_matrix(ref.bilateral_rows, n), to_vector(ref.bilateral_offsets),
+          to_matrix(ref.contact_gradients, n), to_vector(ref.contact_offsets),
+          to_vector(ref.masses), v0, to_vector(ref.restitution));
+      nlohmann::ordered_json g;
+      g["status"] = impactgen::to_string(generic.status);
+      if (!generic.message.empty()) g["message"] = generic.message;
+      if (generic.status == impactgen::ImpactStatus::ok ||
+          generic.status == impactgen::ImpactStatus::not_approaching) {
+        nlohmann::ordered_json gv = nlohmann::ordered_json::object();
+        for (std::size_t i = 0; i < n; ++i)
+          gv[model->coordinates[i].name] = generic.velocities_after(static_cast<Eigen::Index>(i));
+        g["velocities_after"] = gv;
+        nlohmann::ordered_json impulses = nlohmann::ordered_json::object();
+        for (std::size_t j = 0; j < contacts.size(); ++j)
+          impulses[contact_names[j]] = generic.lambda_total(static_cast<Eigen::Index>(j));
+        g["impulses_total"] = impulses;
+        if (ref.status == generic.status)
+          g["relative_error"] =
+              relative_error(generic.velocities_after, ref.velocities_after, state->velocities);
+      }
+      out["generic"] = g;
+    }
   } catch (const std::exception& e) {
     std::cerr << state_path << ": error: " << e.what() << "\n";
     return 1;
   }
-  auto text = [&](const GiNaC::numeric& x) { return impactgen::decimal_string(x, digits); };
-  nlohmann::ordered_json out;
-  out["model"] = model->name;
-  out["contact"] = contact_name;
-  out["status"] = impactgen::to_string(ref.status);
-  out["digits"] = digits;
-  out["exact"] = ref.exact;
-  if (ref.status == impactgen::ImpactStatus::ok ||
-      ref.status == impactgen::ImpactStatus::not_approaching) {
-    std::vector<std::string> v;
-    for (const auto& x : ref.velocities_after) v.push_back(text(x));
-    out["velocities_after"] = by_coordinate(*model, v);
-    out["mu"] = text(ref.mu);
-    nlohmann::ordered_json multipliers = nlohmann::ordered_json::object();
-    for (std::size_t a = 0; a < model->constraints.size(); ++a)
-      multipliers[model->constraints[a].name] = text(ref.multipliers[a]);
-    out["multipliers"] = multipliers;
-    out["normal_velocity_after"] = text(ref.normal_velocity_after);
-    out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
-  }
-  out["normal_velocity_before"] = text(ref.normal_velocity_before);
-  out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
-
-  // the generic double path on the same data, rounded to double
-  const std::size_t n = model->coordinates.size(), k = model->constraints.size();
-  Eigen::MatrixXd G(k, n);
-  Eigen::VectorXd b(n), m(n), v0(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t a = 0; a < k; ++a) G(a, i) = ref.constraint_jacobian[a][i].to_double();
-    b(i) = ref.contact_gradient[i].to_double();
-    m(i) = ref.masses[i].to_double();
-    v0(i) = state->velocities[i].to_double();
-  }
-  const auto generic = impactgen::generic_impact<double>(G, b, m, v0);
-  nlohmann::ordered_json g;
-  g["status"] = impactgen::to_string(generic.status);
-  if (generic.status == impactgen::ImpactStatus::ok ||
-      generic.status == impactgen::ImpactStatus::not_approaching) {
-    nlohmann::ordered_json gv = nlohmann::ordered_json::object();
-    for (std::size_t i = 0; i < n; ++i) gv[model->coordinates[i].name] = generic.velocities_after(i);
-    g["velocities_after"] = gv;
-    g["mu"] = generic.mu;
-    // error of the generic path against the reference, max over coordinates, relative to |v0|
-    GiNaC::numeric worst = 0, scale = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const GiNaC::numeric d =
-          GiNaC::abs(impactgen::exact_value_of(generic.velocities_after(i)) - ref.velocities_after[i]);
-      worst = std::max(worst, d);
-      scale = std::max(scale, GiNaC::abs(state->velocities[i]));
-    }
-    if (ref.status == generic.status && !scale.is_zero())
-      g["relative_error"] = (worst / scale).to_double();
-  }
-  g["cond_j"] = generic.cond_j;
-  out["generic"] = g;
   std::cout << out.dump(2) << "\n";
   return 0;
 }
@@ -204,7 +299,8 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   std::vector<std::string> positional;
-  std::string out_dir, contact, state;
+  std::string out_dir, impact, state;
+  std::vector<std::string> contacts;
   int digits = 50;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -219,7 +315,9 @@ int main(int argc, char** argv) {
     if (a == "-o" || a == "--out" || a.rfind("--out=", 0) == 0) {
       out_dir = value(a == "-o" ? "-o" : "--out");
     } else if (a == "--contact" || a.rfind("--contact=", 0) == 0) {
-      contact = value("--contact");
+      contacts.push_back(value("--contact"));
+    } else if (a == "--impact" || a.rfind("--impact=", 0) == 0) {
+      impact = value("--impact");
     } else if (a == "--state" || a.rfind("--state=", 0) == 0) {
       state = value("--state");
     } else if (a == "--digits" || a.rfind("--digits=", 0) == 0) {
@@ -242,11 +340,12 @@ int main(int argc, char** argv) {
   }
   if (command == "generate") return generate(positional, out_dir);
   if (command == "eval") {
-    if (positional.size() != 1 || contact.empty() || state.empty()) {
-      std::cerr << "impactgen eval: need MODEL.toml, --contact NAME and --state STATE.json\n";
+    if (positional.size() != 1 || (contacts.empty() && impact.empty()) || state.empty()) {
+      std::cerr << "impactgen eval: need MODEL.toml, --contact NAME (repeatable) or --impact "
+                   "SET, and --state STATE.json\n";
       return 2;
     }
-    return eval(positional[0], contact, state, digits);
+    return eval(positional[0], contacts, impact, state, digits);
   }
   std::cerr << "impactgen: unknown command '" << command << "'\n" << kUsage;
   return 2;

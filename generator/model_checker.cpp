@@ -105,8 +105,16 @@ class Checker {
     if (parsed_.description) model.description = parsed_.description->text;
     read_parameters(model);
     read_points(model);
+    // constraints, contacts and velocity constraints may move: they see the time t
+    time_symbols_ = symbols_;
+    time_symbols_["t"] = model.time;
     read_constraint_table(parsed_.constraints, "constraint", model, model.constraints);
     read_constraint_table(parsed_.contacts, "contact", model, model.contacts);
+    read_velocity_constraints(model);
+    read_impact_sets(model);
+    for (const auto& c : model.constraints) model.uses_time |= c.expr.has(model.time);
+    for (const auto& c : model.contacts) model.uses_time |= c.expr.has(model.time);
+    for (const auto& h : model.velocity_constraints) model.uses_time |= h.expr.has(model.time);
     if (parsed_.contacts.empty()) {
       if (parsed_.contacts_pos.line != 0)
         diags_.error(parsed_.contacts_pos,
@@ -174,9 +182,10 @@ class Checker {
   // in the file (escapes and multi-line strings included). `rewrite` may reword the messages.
   std::optional<GiNaC::ex> parse(
       const LocatedText& text, const SymbolMap& symbols,
-      const std::function<std::string(const std::string&)>& rewrite = {}) {
+      const std::function<std::string(const std::string&)>& rewrite = {},
+      const decltype(ExpressionContext::extra_function)& extra_function = {}) {
     Diagnostics local(diags_.file());
-    auto result = parse_expression(text.text, {1, 1}, {&symbols, {}}, local);
+    auto result = parse_expression(text.text, {1, 1}, {&symbols, extra_function}, local);
     for (const Diagnostic& d : local.items()) {
       const SourcePos pos = position_in(text, offset_in_text(text.text, d.pos));
       diags_.error(pos, rewrite ? rewrite(d.message) : d.message);
@@ -313,7 +322,7 @@ class Checker {
       const bool name_ok =
           check_name(entry.key, what) &&
           claim(entry.key, what, "routine", "constraints and contacts need distinct names");
-      auto expr = parse(entry.value, symbols_);
+      auto expr = parse(entry.value, time_symbols_, {}, dot_outside_velocity_constraints());
       if (!expr || !name_ok || is_poisoned(*expr)) continue;
       const bool uses_coordinate =
           std::any_of(model.coordinates.begin(), model.coordinates.end(),
@@ -325,7 +334,132 @@ class Checker {
                          " (expected an expression in the coordinates)");
         continue;
       }
-      out.push_back({entry.key.text, entry.value.text, *expr, entry.key.pos});
+      ConstraintExpr parsed{entry.key.text, entry.value.text, *expr, entry.key.pos};
+      if (entry.restitution) {
+        auto e = check_restitution(*entry.restitution, entry.key.text, model);
+        if (!e) continue;
+        parsed.restitution = *e;
+      }
+      out.push_back(std::move(parsed));
+    }
+  }
+
+  // dot(x) is only meaningful in [velocity_constraints]
+  std::function<std::optional<GiNaC::ex>(std::string_view, const std::vector<GiNaC::ex>&)>
+  dot_outside_velocity_constraints() const {
+    return [](std::string_view name, const std::vector<GiNaC::ex>&) -> std::optional<GiNaC::ex> {
+      if (name != "dot") return std::nullopt;
+      throw std::invalid_argument(
+          "dot() may only appear in [velocity_constraints] (positions constraints are "
+          "differentiated by impactgen)");
+    };
+  }
+
+  // a restitution coefficient: an expression in parameters with a default value in [0, 1]
+  std::optional<GiNaC::ex> check_restitution(const LocatedText& text, const std::string& contact,
+                                             const Model& model) {
+    SymbolMap parameters;
+    for (const Parameter& p : model.parameters) parameters[p.name] = p.symbol;
+    auto e = parse(text, parameters);
+    if (!e) return std::nullopt;
+    GiNaC::exmap defaults;
+    for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
+    GiNaC::ex value = e->subs(defaults);
+    if (!GiNaC::is_a<GiNaC::numeric>(value)) value = value.evalf();
+    const bool ok = GiNaC::is_a<GiNaC::numeric>(value) &&
+                    GiNaC::ex_to<GiNaC::numeric>(value).is_real() &&
+                    GiNaC::ex_to<GiNaC::numeric>(value) >= 0 &&
+                    GiNaC::ex_to<GiNaC::numeric>(value) <= 1;
+    if (!ok) {
+      diags_.error(text.pos, "restitution of contact '" + contact +
+                                 "' must lie in [0, 1]; with the default parameters it is " +
+                                 shown(value));
+      return std::nullopt;
+    }
+    return e;
+  }
+
+  // [velocity_constraints]: expressions linear in dot(x), meaning expression = 0
+  void read_velocity_constraints(Model& model) {
+    auto dot = [&](std::string_view name,
+                   const std::vector<GiNaC::ex>& args) -> std::optional<GiNaC::ex> {
+      if (name != "dot") return std::nullopt;
+      if (args.size() != 1) throw std::invalid_argument("dot() takes one coordinate");
+      for (const Coordinate& c : model.coordinates)
+        if (args[0].is_equal(c.position)) return GiNaC::ex(c.velocity);
+      throw std::invalid_argument("dot() takes a coordinate name, e.g. dot(x1)");
+    };
+    for (const ParsedEntry& entry : parsed_.velocity_constraints) {
+      const bool name_ok =
+          check_name(entry.key, "velocity constraint") &&
+          claim(entry.key, "velocity constraint", "routine",
+                "constraints, velocity constraints and contacts need distinct names");
+      auto expr = parse(entry.value, time_symbols_, {}, dot);
+      if (!expr || !name_ok || is_poisoned(*expr)) continue;
+      bool uses_velocity = false, linear = true;
+      for (const Coordinate& c : model.coordinates) {
+        const GiNaC::ex coefficient = expr->diff(c.velocity);
+        if (!coefficient.is_zero()) uses_velocity = true;
+        for (const Coordinate& d : model.coordinates)
+          if (!coefficient.diff(d.velocity).normal().is_zero()) linear = false;
+      }
+      if (!uses_velocity) {
+        diags_.error(entry.value.pos,
+                     "velocity constraint '" + entry.key.text +
+                         "' depends on no velocity: write it with dot(x) of the coordinates "
+                         "(a position constraint belongs in [constraints])");
+        continue;
+      }
+      if (!linear) {
+        diags_.error(entry.value.pos, "velocity constraint '" + entry.key.text +
+                                          "' must be linear in the velocities dot(...)");
+        continue;
+      }
+      model.velocity_constraints.push_back(
+          {entry.key.text, entry.value.text, *expr, entry.key.pos});
+    }
+  }
+
+  // [impacts]: named sets of contacts closed at once
+  void read_impact_sets(Model& model) {
+    constexpr std::size_t kMaxContacts = 12;  // 2^12 active sets in the generated routine
+    for (const ParsedImpactSet& set : parsed_.impacts) {
+      if (!check_name(set.name, "impact set") ||
+          !claim(set.name, "impact set", "routine",
+                 "impact sets, constraints and contacts need distinct names"))
+        continue;
+      ImpactSet out{set.name.text, {}, set.name.pos};
+      bool ok = true;
+      for (const LocatedText& name : set.contacts) {
+        std::size_t index = model.contacts.size();
+        for (std::size_t c = 0; c < model.contacts.size(); ++c)
+          if (model.contacts[c].name == name.text) index = c;
+        if (index == model.contacts.size()) {
+          diags_.error(name.pos, "impact set '" + set.name.text + "' names '" + name.text +
+                                     "', which is not a contact of this model");
+          ok = false;
+        } else if (std::find(out.contacts.begin(), out.contacts.end(), index) !=
+                   out.contacts.end()) {
+          diags_.error(name.pos, "impact set '" + set.name.text + "' lists contact '" +
+                                     name.text + "' twice");
+          ok = false;
+        } else {
+          out.contacts.push_back(index);
+        }
+      }
+      if (ok && out.contacts.empty()) {
+        diags_.error(set.pos, "impact set '" + set.name.text + "' is empty");
+        ok = false;
+      }
+      if (ok && out.contacts.size() > kMaxContacts) {
+        diags_.error(set.pos, "impact set '" + set.name.text + "' has " +
+                                  std::to_string(out.contacts.size()) +
+                                  " contacts; generated routines handle at most " +
+                                  std::to_string(kMaxContacts) +
+                                  " (use the generic runtime path for more)");
+        ok = false;
+      }
+      if (ok) model.impacts.push_back(std::move(out));
     }
   }
 
@@ -362,6 +496,7 @@ class Checker {
   const ParsedModel& parsed_;
   Diagnostics& diags_;
   SymbolMap symbols_;
+  SymbolMap time_symbols_;  // symbols_ and the time t
   std::vector<GiNaC::ex> poisoned_;
   std::map<std::string, std::map<std::string, std::pair<std::string, SourcePos>>> claimed_;
 };

@@ -356,18 +356,24 @@ class Reader {
       } else if (key == "constraints") {
         model.constraints = entry_table("constraint", key, *value, /*numbers_allowed=*/false);
       } else if (key == "contacts") {
-        model.contacts = entry_table("contact", key, *value, /*numbers_allowed=*/false);
+        model.contacts = contact_table(key, *value);
         model.contacts_pos = position_of(*value);
+      } else if (key == "velocity_constraints") {
+        model.velocity_constraints =
+            entry_table("velocity constraint", key, *value, /*numbers_allowed=*/false);
+      } else if (key == "impacts") {
+        model.impacts = impact_table(key, *value);
       } else if (key == "point") {
         has_points = true;
         read_points(*value, model);
       } else {
-        static const std::vector<std::string> expected = {"name",  "description", "parameters",
-                                                          "point", "constraints", "contacts"};
+        static const std::vector<std::string> expected = {
+            "name",        "description", "parameters",           "point",
+            "constraints", "contacts",    "velocity_constraints", "impacts"};
         diags_.error(key_position_of(key, *value),
                      "unknown key '" + key +
                          "' (expected name, description, parameters, point, constraints, "
-                         "contacts)" +
+                         "contacts, velocity_constraints, impacts)" +
                          suggestion(key, expected));
       }
     }
@@ -506,9 +512,81 @@ class Reader {
     }
     for (const auto& [key, value] : entries_in_file_order(table)) {
       auto text = expression_value(what + " '" + key + "'", *value, numbers_allowed);
-      if (text) entries.push_back({LocatedText{key, key_position_of(key, *value), {}}, *text});
+      if (text)
+        entries.push_back({LocatedText{key, key_position_of(key, *value), {}}, *text, std::nullopt});
     }
     return entries;
+  }
+
+  // [contacts]: name = "phi" or name = { phi = "...", restitution = e }
+  std::vector<ParsedEntry> contact_table(const std::string& table_key, const TomlValue& table) {
+    std::vector<ParsedEntry> entries;
+    if (!table.is_table()) {
+      diags_.error(position_of(table), "'" + table_key + "' must be a table ([" + table_key +
+                                           "]), got " + type_name(table));
+      return entries;
+    }
+    for (const auto& [key, value] : entries_in_file_order(table)) {
+      const LocatedText name{key, key_position_of(key, *value), {}};
+      if (!value->is_table()) {
+        auto text = expression_value("contact '" + key + "'", *value, /*numbers_allowed=*/false);
+        if (text) entries.push_back({name, *text, std::nullopt});
+        continue;
+      }
+      ParsedEntry entry{name, {}, std::nullopt};
+      bool has_phi = false;
+      for (const auto& [field, field_value] : entries_in_file_order(*value)) {
+        if (field == "phi") {
+          auto text = expression_value("'phi' of contact '" + key + "'", *field_value, false);
+          if (text) entry.value = *text;
+          has_phi = text.has_value();
+        } else if (field == "restitution") {
+          entry.restitution = expression_value("'restitution' of contact '" + key + "'",
+                                               *field_value, /*numbers_allowed=*/true);
+        } else {
+          static const std::vector<std::string> expected = {"phi", "restitution"};
+          diags_.error(key_position_of(field, *field_value),
+                       "unknown key '" + field + "' in contact '" + key +
+                           "' (expected phi, restitution)" + suggestion(field, expected));
+        }
+      }
+      if (!value->as_table().count("phi"))
+        diags_.error(position_of(*value),
+                     "contact '" + key + "' is missing key 'phi' (the expression phi >= 0)");
+      else if (has_phi)
+        entries.push_back(std::move(entry));
+    }
+    return entries;
+  }
+
+  // [impacts]: name = ["contact", ...]
+  std::vector<ParsedImpactSet> impact_table(const std::string& table_key,
+                                            const TomlValue& table) {
+    std::vector<ParsedImpactSet> sets;
+    if (!table.is_table()) {
+      diags_.error(position_of(table), "'" + table_key + "' must be a table ([" + table_key +
+                                           "]), got " + type_name(table));
+      return sets;
+    }
+    for (const auto& [key, value] : entries_in_file_order(table)) {
+      ParsedImpactSet set{{key, key_position_of(key, *value), {}}, {}, position_of(*value)};
+      if (!value->is_array()) {
+        diags_.error(position_of(*value), "impact set '" + key +
+                                              "' must be an array of contact names, got " +
+                                              type_name(*value));
+        continue;
+      }
+      for (const TomlValue& item : value->as_array()) {
+        if (!item.is_string()) {
+          diags_.error(position_of(item),
+                       "a contact name must be a string, got " + std::string(type_name(item)));
+          continue;
+        }
+        set.contacts.push_back(located_string(item));
+      }
+      sets.push_back(std::move(set));
+    }
+    return sets;
   }
 
   // the [[point]] array of tables

@@ -30,6 +30,14 @@ SourcePos position_in(const LocatedText& t, std::size_t offset);
 struct ParsedEntry {
   LocatedText key;
   LocatedText value;
+  std::optional<LocatedText> restitution;  // contacts written { phi = ..., restitution = ... }
+};
+
+// `name = ["contact_a", "contact_b"]` in [impacts]
+struct ParsedImpactSet {
+  LocatedText name;
+  std::vector<LocatedText> contacts;
+  SourcePos pos;  // the '[' of the list
 };
 
 struct ParsedPoint {
@@ -48,6 +56,8 @@ struct ParsedModel {
   std::vector<ParsedEntry> constraints;
   std::vector<ParsedEntry> contacts;
   SourcePos contacts_pos;  // the [contacts] header (0:0 when there is no such table)
+  std::vector<ParsedEntry> velocity_constraints;
+  std::vector<ParsedImpactSet> impacts;
 };
 
 // parses TOML text; entries keep file order; errors go to diags (file name taken from diags).

@@ -197,8 +197,11 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
   const NumericSystem sys = evaluate_system(model, {contact}, state);
   out.exact = sys.exact;
   out.masses = sys.masses;
-  out.constraint_jacobian = sys.G;
+  out.constraint_jacobian = sys.C;
+  out.bilateral_offsets = sys.c;
   out.contact_gradient = sys.B[0];
+  out.contact_offset = sys.b0[0];
+  out.restitution = sys.restitution[0];
   const std::size_t n = model.coordinates.size(), k = sys.C.size();
   const auto& b = out.contact_gradient;
   const auto& v0 = state.velocities;
@@ -248,6 +251,12 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
   ReferenceMultiImpact out;
   const NumericSystem sys = evaluate_system(model, contacts, state);
   out.exact = sys.exact;
+  out.masses = sys.masses;
+  out.bilateral_rows = sys.C;
+  out.bilateral_offsets = sys.c;
+  out.contact_gradients = sys.B;
+  out.contact_offsets = sys.b0;
+  out.restitution = sys.restitution;
   const std::vector<numeric>& v0 = state.velocities;
   const std::size_t p = contacts.size(), n = v0.size();
   bool approaching = false;

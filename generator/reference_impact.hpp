@@ -22,8 +22,11 @@ struct ReferenceImpact {
   GiNaC::numeric mu, normal_velocity_before, normal_velocity_after;
   GiNaC::numeric kinetic_energy_before, kinetic_energy_after;
   std::vector<GiNaC::numeric> masses;                           // at the state's parameters
-  std::vector<std::vector<GiNaC::numeric>> constraint_jacobian;  // G (k x n)
+  std::vector<std::vector<GiNaC::numeric>> constraint_jacobian;  // C: every bilateral row
+  std::vector<GiNaC::numeric> bilateral_offsets;                // c (C v + c = 0)
   std::vector<GiNaC::numeric> contact_gradient;                 // b (n)
+  GiNaC::numeric contact_offset = 0;                            // dphi/dt
+  GiNaC::numeric restitution = 1;
 };
 
 // the impact on contact `contact` at `state`, with `digits` significant digits where inexact
@@ -39,6 +42,9 @@ struct ReferenceMultiImpact {
   std::vector<GiNaC::numeric> lambda_phase1, lambda_phase2, lambda_total;  // per contact
   std::vector<GiNaC::numeric> normal_velocity_before, normal_velocity_after;
   GiNaC::numeric kinetic_energy_before, kinetic_energy_inelastic, kinetic_energy_after;
+  // the data at the state, for the generic double path
+  std::vector<GiNaC::numeric> masses, bilateral_offsets, contact_offsets, restitution;
+  std::vector<std::vector<GiNaC::numeric>> bilateral_rows, contact_gradients;
 };
 
 // contacts: indices into Model::contacts; restitutions come from the model at the state

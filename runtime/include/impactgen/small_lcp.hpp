@@ -129,7 +129,7 @@ template <typename Scalar, std::size_t N, std::size_t P>
 ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
                            const Scalar (&D)[P][P], const Scalar (&q1)[P],
                            const Scalar (&restitution)[P], const Scalar (&masses)[N],
-                           const Scalar (&gamma0)[P], const Scalar (&v0)[N],
+                           const Scalar (&gamma0)[P], const Scalar* v0,
                            MultiImpactResult<Scalar, N, P>* out) noexcept {
   using std::isfinite;
   Scalar lambda1[P], g1[P], lambda2[P], g2[P], q2[P];
