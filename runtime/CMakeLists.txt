@@ -8,6 +8,8 @@ target_compile_features(impactgen_runtime_headers INTERFACE cxx_std_17)
 add_library(impactgen_runtime STATIC
   src/generic_impact.cpp
   src/impact_checks.cpp
+  src/lcp_solver.cpp
+  src/multi_contact.cpp
 )
 add_library(impactgen::runtime ALIAS impactgen_runtime)
 target_link_libraries(impactgen_runtime PUBLIC impactgen_runtime_headers Eigen3::Eigen)

@@ -4,12 +4,8 @@ include(GoogleTest)
 
 file(GLOB example_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml")
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/test_generic_impact.cpp")  # TEMP while in progress
-  add_subdirectory(runtime)
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/runtime_multi/CMakeLists.txt")  # TEMP while in progress
-  add_subdirectory(runtime_multi)
-endif()
+add_subdirectory(runtime)
+add_subdirectory(runtime_multi)
 
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")

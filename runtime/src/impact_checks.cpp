@@ -55,6 +55,24 @@ Scalar bilateral_velocity_residual(const Eigen::MatrixX<Scalar>& G,
 }
 
 template <typename Scalar>
+Scalar bilateral_velocity_residual(const Eigen::MatrixX<Scalar>& G,
+                                   const Eigen::VectorX<Scalar>& masses,
+                                   const Eigen::VectorX<Scalar>& v0,
+                                   const Eigen::VectorX<Scalar>& v) {
+  require(G.cols() == v0.size() && v.size() == v0.size() && masses.size() == v0.size(),
+          "impactgen::bilateral_velocity_residual: G, masses, v0, v differ in size");
+  const Eigen::VectorX<Scalar> sqrt_m = masses.cwiseSqrt();
+  const Eigen::VectorX<Scalar> dv = v - v0;
+  const Scalar speed = std::max(sqrt_m.cwiseProduct(v0).norm(), sqrt_m.cwiseProduct(v).norm());
+  Scalar worst = Scalar(0);
+  for (Eigen::Index a = 0; a < G.rows(); ++a) {
+    const Scalar g_norm = G.row(a).transpose().cwiseQuotient(sqrt_m).norm();  // |G_a|_{M^-1}
+    worst = std::max(worst, ratio(std::abs(G.row(a).dot(dv)), g_norm * speed));
+  }
+  return worst;
+}
+
+template <typename Scalar>
 Scalar energy_residual(const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v0,
                        const Eigen::VectorX<Scalar>& v) {
   const Scalar t0 = kinetic_energy(masses, v0);
@@ -75,27 +93,25 @@ Scalar kkt_residual(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar
   // M^-1/2 (M (v - v0) + G^T lambda + mu b) = M^1/2 (v - v0) + J^T lambda + mu c
   const Eigen::MatrixX<Scalar> J = G * sqrt_m.cwiseInverse().asDiagonal();
   const Eigen::VectorX<Scalar> c = b.cwiseQuotient(sqrt_m);
-  const Eigen::VectorX<Scalar> r =
-      sqrt_m.cwiseProduct(v - v0) + J.transpose() * lambda + mu * c;
-  Scalar den = sqrt_m.cwiseProduct(v0).norm() + sqrt_m.cwiseProduct(v).norm() +
-               std::abs(mu) * c.norm();
+  const Eigen::VectorX<Scalar> r = sqrt_m.cwiseProduct(v - v0) + J.transpose() * lambda + mu * c;
+  Scalar den =
+      sqrt_m.cwiseProduct(v0).norm() + sqrt_m.cwiseProduct(v).norm() + std::abs(mu) * c.norm();
   for (Eigen::Index a = 0; a < G.rows(); ++a) den += std::abs(lambda(a)) * J.row(a).norm();
   return ratio(r.norm(), den);
 }
 
 template <typename Scalar>
 Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar>& b,
-                            const Eigen::VectorX<Scalar>& masses,
-                            const Eigen::VectorX<Scalar>& v0, const Eigen::VectorX<Scalar>& v,
-                            const Eigen::VectorX<Scalar>& v_star,
+                            const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v0,
+                            const Eigen::VectorX<Scalar>& v, const Eigen::VectorX<Scalar>& v_star,
                             std::type_identity_t<Scalar> gamma_offset,
                             std::type_identity_t<Scalar>* competitor_violation) {
   const Eigen::Index n = b.size();
-  require(G.cols() == n && masses.size() == n && v0.size() == n && v.size() == n &&
-              v_star.size() == n,
-          "impactgen::minimum_property_gap: G, b, masses, v0, v, v_star differ in size");
+  require(
+      G.cols() == n && masses.size() == n && v0.size() == n && v.size() == n && v_star.size() == n,
+      "impactgen::minimum_property_gap: G, b, masses, v0, v, v_star differ in size");
   if (competitor_violation != nullptr) {
-    *competitor_violation = std::max(bilateral_velocity_residual(G, v0, v_star),
+    *competitor_violation = std::max(bilateral_velocity_residual(G, masses, v0, v_star),
                                      normal_reversal_residual(b, v0, v_star, gamma_offset));
   }
   const Eigen::VectorX<Scalar> w = v_star - v;
@@ -109,19 +125,21 @@ Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::Vector
                          : -std::numeric_limits<Scalar>::infinity();
 }
 
-#define IMPACTGEN_CHECKS_INSTANTIATION(T)                                                      \
-  template T kinetic_energy(const Eigen::VectorX<T>&, const Eigen::VectorX<T>&);               \
-  template T normal_reversal_residual(const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,      \
-                                      const Eigen::VectorX<T>&, T);                            \
-  template T bilateral_velocity_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,   \
-                                         const Eigen::VectorX<T>&);                            \
-  template T energy_residual(const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,               \
-                             const Eigen::VectorX<T>&);                                        \
-  template T kkt_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,                  \
-                          const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,                  \
-                          const Eigen::VectorX<T>&, const Eigen::VectorX<T>&, T);              \
-  template T minimum_property_gap(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,          \
-                                  const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,          \
+#define IMPACTGEN_CHECKS_INSTANTIATION(T)                                                     \
+  template T kinetic_energy(const Eigen::VectorX<T>&, const Eigen::VectorX<T>&);              \
+  template T normal_reversal_residual(const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,     \
+                                      const Eigen::VectorX<T>&, T);                           \
+  template T bilateral_velocity_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,  \
+                                         const Eigen::VectorX<T>&);                           \
+  template T bilateral_velocity_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,  \
+                                         const Eigen::VectorX<T>&, const Eigen::VectorX<T>&); \
+  template T energy_residual(const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,              \
+                             const Eigen::VectorX<T>&);                                       \
+  template T kkt_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,                 \
+                          const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,                 \
+                          const Eigen::VectorX<T>&, const Eigen::VectorX<T>&, T);             \
+  template T minimum_property_gap(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,         \
+                                  const Eigen::VectorX<T>&, const Eigen::VectorX<T>&,         \
                                   const Eigen::VectorX<T>&, const Eigen::VectorX<T>&, T, T*);
 
 IMPACTGEN_CHECKS_INSTANTIATION(float)

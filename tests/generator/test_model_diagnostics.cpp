@@ -247,7 +247,7 @@ coordinates = ["x", "y"]
 floor = "y"
 )m"),
             "m.toml:2:1: error: unknown key 'colour' (expected name, description, parameters, "
-            "point, constraints, contacts)\n");
+            "point, constraints, contacts, velocity_constraints, impacts)\n");
 }
 
 TEST(ModelDiagnostics, UnknownTopLevelTableWithSuggestion) {
@@ -263,7 +263,7 @@ coordinates = ["x", "y"]
 floor = "y"
 )m"),
             "m.toml:8:2: error: unknown key 'contact' (expected name, description, parameters, "
-            "point, constraints, contacts); did you mean 'contacts'?\n");
+            "point, constraints, contacts, velocity_constraints, impacts); did you mean 'contacts'?\n");
 }
 
 TEST(ModelDiagnostics, UnknownPointKey) {
@@ -1114,7 +1114,7 @@ coordinates = ["x", "y"]
 floor = 2
 )m"),
             "m.toml:2:1: error: unknown key 'colour' (expected name, description, parameters, "
-            "point, constraints, contacts)\n"
+            "point, constraints, contacts, velocity_constraints, impacts)\n"
             "m.toml:6:1: error: unknown key 'weight' in [[point]] (expected name, mass, "
             "coordinates)\n"
             "m.toml:4:1: error: [[point]] is missing key 'mass'\n"

@@ -27,7 +27,9 @@
 // std::invalid_argument.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,13 +45,15 @@ namespace impactgen {
 
 // QR path, redundant constraints: with column pivoting |R_00| >= ... >= |R_k-1,k-1|, and
 // |R_k-1,k-1| / |R_00| estimates 1/cond(J). Householder QR is backward stable with a backward
-// error below ~ max(n, k) eps |J|, so a ratio at or below this threshold means J is
-// indistinguishable from a rank-deficient matrix at working precision (cond(J) >~ 1/(n eps),
-// ~1e14 in double). Exactly duplicated rows give ratios ~ eps or 0. Same choice as Eigen's
-// default rank threshold for ColPivHouseholderQR.
+// error ~ max(n, k) eps |J|, so a ratio at or below 8 max(n, k) eps means J is indistinguishable
+// from a rank-deficient matrix at working precision (cond(J) >~ 5e14 / max(n, k) in double).
+// Exactly or rounding-level dependent rows (a row a multiple or a combination of others, formed
+// in floating point) give ratios up to ~0.7 max(n, k) eps in tests with n <= 12: the factor 8
+// leaves a margin of about 10 over that.
 template <typename Scalar>
 Scalar rank_threshold(Eigen::Index n, Eigen::Index k) {
-  return Scalar(std::max<Eigen::Index>({n, k, 1})) * std::numeric_limits<Scalar>::epsilon();
+  return Scalar(8) * Scalar(std::max<Eigen::Index>({n, k, 1})) *
+         std::numeric_limits<Scalar>::epsilon();
 }
 
 // QR path, unstrikeable contact: tangent_ratio = sum m R^2 / (b^T M^-1 b) = sin^2 of the angle
@@ -63,15 +67,19 @@ Scalar tangent_threshold(Eigen::Index n, Eigen::Index /*k*/) {
 }
 
 // KKT paths: the KKT matrix is first equilibrated symmetrically (M^-1/2 on the velocity block,
-// unit J rows and unit M^-1/2 b), so its eigenvalues are O(1) for a sound problem; its smallest
-// singular value behaves like sigma_min([J; c])^2, i.e. the KKT matrix squares the conditioning.
-// It is declared singular (degenerate) when the smallest pivot of FullPivLU relative to the
-// largest (two_phase_impact), or the LU reciprocal condition estimate (kkt_impact), is at or
-// below (n + k + 1) eps. This flags constraint sets with cond(J) >~ 1e7 in double, earlier
-// than the QR path does: this is the price of the normal-equations-like KKT form.
+// unit J rows and unit M^-1/2 b), so its entries are O(1) and its eigenvalues are O(1) for a
+// sound problem; its smallest singular value behaves like sigma_min([J^T c])^2 (the KKT form
+// squares the conditioning). It is declared singular (degenerate) when the smallest FullPivLU
+// pivot is at or below 16 (n + k + 1) eps times the largest. Exactly dependent rows, or b in
+// the span of G, give ratios up to ~1.3 (n + k + 1) eps in tests with n <= 12 (a margin of
+// ~10). Sound problems are flagged once cond([J^T c]) >~ 1e6..1e7 in double, much earlier than
+// the QR path: the price of the KKT form, which is a reference and a baseline, not the
+// recommended routine. (PartialPivLU was measured too: its pivots reveal rank less reliably,
+// its rcond() returns ~0.1 on exactly singular KKT matrices, and its blocked kernel costs
+// seconds of compile time per fixed size.)
 template <typename Scalar>
 Scalar kkt_threshold(Eigen::Index n, Eigen::Index k) {
-  return Scalar(n + k + 1) * std::numeric_limits<Scalar>::epsilon();
+  return Scalar(16) * Scalar(n + k + 1) * std::numeric_limits<Scalar>::epsilon();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -87,8 +95,8 @@ struct GenericImpact {
   Scalar normal_velocity_before = Scalar(0);     // gamma0 = b.v0 + off
   Scalar normal_velocity_after = Scalar(0);      // b.v + off as computed (= -gamma0 if ok)
   // estimate of cond(J), J = G M^-1/2: |R_00| / |R_k-1,k-1| of the pivoted QR of J^T (a lower
-  // estimate within a small factor); 1 if k = 0, +inf if rank deficient. kkt_impact does not
-  // factor J and leaves 0 ("not estimated"); 0 also when the status precedes the geometry
+  // estimate, within a small factor); 1 if k = 0, +inf if k > n or a pivot is 0. kkt_impact does
+  // not factor J and leaves 0 ("not estimated"); 0 also when the status precedes the geometry
   // (non_finite_input, non-positive mass).
   Scalar cond_j = Scalar(0);
   // |P b|_M^2 / (b^T M^-1 b) = sin^2 of the angle between b and span(G) in the M^-1 metric;
@@ -128,8 +136,8 @@ void check_sizes(const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scala
 
 template <typename Scalar, int N, int K>
 bool inputs_finite(const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scalar, N, 1>& b,
-                   const Eigen::Matrix<Scalar, N, 1>& masses,
-                   const Eigen::Matrix<Scalar, N, 1>& v0, Scalar gamma_offset) {
+                   const Eigen::Matrix<Scalar, N, 1>& masses, const Eigen::Matrix<Scalar, N, 1>& v0,
+                   Scalar gamma_offset) {
   return G.allFinite() && b.allFinite() && masses.allFinite() && v0.allFinite() &&
          std::isfinite(gamma_offset);
 }
@@ -165,6 +173,21 @@ TwoPhaseImpact<Scalar, N, K> unchanged_two_phase(ImpactStatus status,
   return r;
 }
 
+// y <- Q^T y (transpose) or Q y, Q = H_0 ... H_k-1 the Householder reflectors of a QR. One
+// reflector at a time: HouseholderSequence's products also instantiate a blocked (GEMM) path
+// that costs seconds of compile time per fixed size and nothing at run time for one vector.
+template <typename QR, typename Vec>
+void apply_householder(const QR& qr, Vec& y, bool transpose) {
+  using Scalar = typename Vec::Scalar;
+  const Eigen::Index n = y.size(), k = qr.hCoeffs().size();
+  Scalar workspace;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const Eigen::Index i = transpose ? j : k - 1 - j;  // Q^T = H_k-1 ... H_0 (real H_i = H_i^T)
+    y.tail(n - i).applyHouseholderOnTheLeft(qr.matrixQR().col(i).tail(n - i - 1), qr.hCoeffs()(i),
+                                            &workspace);
+  }
+}
+
 // size of the KKT system [[M, G^T, b], [G, 0, 0], [b^T, 0, 0]]
 template <int N, int K>
 inline constexpr int kKktSize = (N == Eigen::Dynamic || K == Eigen::Dynamic) ? Eigen::Dynamic
@@ -181,25 +204,71 @@ bool equilibrated_kkt(const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<
   const Eigen::Index n = b.size(), k = G.rows(), s = n + k + 1;
   const Eigen::Matrix<Scalar, N, 1> inv_sqrt_m = masses.cwiseSqrt().cwiseInverse();
   Eigen::Matrix<Scalar, K, N> J = G * inv_sqrt_m.asDiagonal();
-  Eigen::Matrix<Scalar, N, 1> c = b.cwiseProduct(inv_sqrt_m);
-  d.resize(s);
-  d.head(n) = inv_sqrt_m;
+  Eigen::Matrix<Scalar, K, 1> row_scale(k);
   for (Eigen::Index a = 0; a < k; ++a) {
     const Scalar norm = J.row(a).stableNorm();
     if (!(norm > Scalar(0))) return false;
     J.row(a) /= norm;
-    d(n + a) = Scalar(1) / norm;
+    row_scale(a) = Scalar(1) / norm;
   }
+  Eigen::Matrix<Scalar, N, 1> c = b.cwiseProduct(inv_sqrt_m);
   const Scalar c_norm = c.stableNorm();
   if (!(c_norm > Scalar(0))) return false;
   c /= c_norm;
-  d(n + k) = Scalar(1) / c_norm;
-  kkt.setZero(s, s);
-  kkt.topLeftCorner(n, n).diagonal().setOnes();
-  kkt.block(0, n, n, k) = J.transpose();
-  kkt.block(n, 0, k, n) = J;
-  kkt.block(0, n + k, n, 1) = c;
-  kkt.block(n + k, 0, 1, n) = c.transpose();
+  // comma initializers keep the blocks fixed-size when N and K are (runtime-sized blocks of
+  // fixed-size objects make GCC 12 emit false -Warray-bounds warnings from vectorized copies)
+  d.resize(s);
+  d << inv_sqrt_m, row_scale, Scalar(1) / c_norm;
+  kkt.resize(s, s);
+  kkt << Eigen::Matrix<Scalar, N, N>::Identity(n, n), J.transpose(), c,                  //
+      J, Eigen::Matrix<Scalar, K, K>::Zero(k, k), Eigen::Matrix<Scalar, K, 1>::Zero(k),  //
+      c.transpose(), Eigen::Matrix<Scalar, 1, K>::Zero(1, k), Scalar(0);
+  return true;
+}
+
+// the first n entries of x, fixed-size when N is
+template <int N, typename Vec>
+auto head(const Vec& x, Eigen::Index n) {
+  if constexpr (N == Eigen::Dynamic) {
+    return x.head(n);
+  } else {
+    return x.template head<N>();
+  }
+}
+
+// the k entries of x after the first n, fixed-size when K is
+template <int K, typename Vec>
+auto segment(const Vec& x, Eigen::Index n, Eigen::Index k) {
+  if constexpr (K == Eigen::Dynamic) {
+    return x.segment(n, k);
+  } else {
+    return x.template segment<K>(n);
+  }
+}
+
+// Solves [[M, G^T, b], [G, 0, 0], [b^T, 0, 0]] x = (0, 0, r_b) through FullPivLU of the
+// equilibrated matrix D K D (y = D^-1 x). Returns false if k > n or the matrix is singular at
+// working precision (see kkt_threshold). Shared by two_phase_impact and kkt_impact so that a
+// fixed size instantiates one factorization.
+template <typename Scalar, int N, int K>
+bool solve_kkt(const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scalar, N, 1>& b,
+               const Eigen::Matrix<Scalar, N, 1>& masses, Scalar r_b,
+               Eigen::Matrix<Scalar, kKktSize<N, K>, 1>& x,
+               Eigen::Matrix<Scalar, kKktSize<N, K>, 1>& y) {
+  constexpr int S = kKktSize<N, K>;
+  const Eigen::Index n = b.size(), k = G.rows();
+  if (k > n) return false;
+  Eigen::Matrix<Scalar, S, S> kkt;
+  Eigen::Matrix<Scalar, S, 1> d;
+  if (!equilibrated_kkt(G, b, masses, kkt, d)) return false;
+  Eigen::FullPivLU<Eigen::Matrix<Scalar, S, S>> lu(kkt);
+  lu.setThreshold(kkt_threshold<Scalar>(n, k));
+  if (!lu.isInvertible()) return false;
+  Eigen::Matrix<Scalar, S, 1> rhs;
+  rhs.setZero(n + k + 1);
+  rhs(n + k) = r_b * d(n + k);
+  y = lu.solve(rhs);
+  x = d.cwiseProduct(y);
   return true;
 }
 
@@ -237,8 +306,8 @@ GenericImpact<Scalar, N, K> generic_impact(const Eigen::Matrix<Scalar, K, N>& G,
   const Scalar c_max = n > 0 ? c.cwiseAbs().maxCoeff() : Scalar(0);
   bool degenerate = !(c_max > Scalar(0));
   const Vec cs = degenerate ? Vec(c) : Vec(c / c_max);
-  Vec ts = cs;  // tangent part of cs: cs - Q1 Q1^T cs
-  Eigen::Matrix<Scalar, K, 1> lambda_dir;  // Pi R1^-1 y1 (scaled by 1 / c_max)
+  Vec ts = cs;                             // tangent part of cs: cs - Q1 Q1^T cs
+  Eigen::Matrix<Scalar, K, 1> lambda_dir;  // a^-1 J c / c_max = Pi R1^-1 (Q^T cs)_1 (lambda/-mu)
   lambda_dir.setZero(k);
   Scalar cond_j = Scalar(1);
   if constexpr (K != 0) {
@@ -247,27 +316,40 @@ GenericImpact<Scalar, N, K> generic_impact(const Eigen::Matrix<Scalar, K, N>& G,
       cond_j = inf;
       ts.setZero();
     } else if (k > 0) {
-      const Eigen::Matrix<Scalar, N, K> jt = inv_sqrt_m.asDiagonal() * G.transpose();
+      // J^T scaled by one factor 1 / max |J_ai| (cond, range and the least-squares solution
+      // up to that factor are unchanged) so that column norms cannot overflow.
+      Eigen::Matrix<Scalar, N, K> jt = inv_sqrt_m.asDiagonal() * G.transpose();
+      const Scalar j_max = jt.cwiseAbs().maxCoeff();
+      if (j_max > Scalar(0)) jt /= j_max;
       const Eigen::ColPivHouseholderQR<Eigen::Matrix<Scalar, N, K>> qr(jt);
       const Scalar r_first = std::abs(qr.matrixR()(0, 0));
       const Scalar r_last = std::abs(qr.matrixR()(k - 1, k - 1));
       cond_j = r_last > Scalar(0) ? r_first / r_last : inf;
       if (!(r_last > rank_threshold<Scalar>(n, k) * r_first)) degenerate = true;
-      Vec y = qr.householderQ().adjoint() * cs;
+      Vec y = cs;
+      detail::apply_householder(qr, y, /*transpose=*/true);  // y = Q^T cs
       if (!degenerate) {
-        const Eigen::Matrix<Scalar, K, 1> y1 = y.head(k);
-        const Eigen::Matrix<Scalar, K, 1> x =
-            qr.matrixR().topLeftCorner(k, k).template triangularView<Eigen::Upper>().solve(y1);
-        lambda_dir = qr.colsPermutation() * x;
+        const Eigen::Matrix<Scalar, K, 1> y1 = detail::head<K>(y, k);
+        Eigen::Matrix<Scalar, K, 1> x;
+        if constexpr (K == Eigen::Dynamic) {
+          x = qr.matrixR().topLeftCorner(k, k).template triangularView<Eigen::Upper>().solve(y1);
+        } else {
+          x = qr.matrixR()
+                  .template topLeftCorner<K, K>()
+                  .template triangularView<Eigen::Upper>()
+                  .solve(y1);
+        }
+        lambda_dir = qr.colsPermutation() * (x / j_max);
       }
-      y.head(k).setZero();
-      ts = qr.householderQ() * y;
+      for (Eigen::Index i = 0; i < k; ++i) y(i) = Scalar(0);
+      ts = y;
+      detail::apply_householder(qr, ts, /*transpose=*/false);  // ts = Q y
     }
   }
   const Scalar cs_norm2 = cs.squaredNorm();
   const Scalar ts_norm2 = ts.squaredNorm();
-  const Scalar tangent_ratio = cs_norm2 > Scalar(0) ? std::min(ts_norm2 / cs_norm2, Scalar(1))
-                                                    : Scalar(0);
+  const Scalar tangent_ratio =
+      cs_norm2 > Scalar(0) ? std::min(ts_norm2 / cs_norm2, Scalar(1)) : Scalar(0);
   if (!(tangent_ratio > tangent_threshold<Scalar>(n, k))) degenerate = true;
 
   auto finish = [&](GenericImpact<Scalar, N, K> r) {
@@ -303,12 +385,11 @@ GenericImpact<Scalar, N, K> generic_impact(const Eigen::Matrix<Scalar, K, N>& G,
 // M (u - v0) + G^T l + nu b = 0; release v = v0 + (1 + e)(u - v0). restitution e in [0, 1]
 // (e = 1: the paper's absolutely elastic impact); outside [0, 1] throws std::invalid_argument.
 template <typename Scalar, int N, int K>
-TwoPhaseImpact<Scalar, N, K> two_phase_impact(const Eigen::Matrix<Scalar, K, N>& G,
-                                              const Eigen::Matrix<Scalar, N, 1>& b,
-                                              const Eigen::Matrix<Scalar, N, 1>& masses,
-                                              const Eigen::Matrix<Scalar, N, 1>& v0,
-                                              std::type_identity_t<Scalar> restitution = Scalar(1),
-                                              std::type_identity_t<Scalar> gamma_offset = Scalar(0)) {
+TwoPhaseImpact<Scalar, N, K> two_phase_impact(
+    const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scalar, N, 1>& b,
+    const Eigen::Matrix<Scalar, N, 1>& masses, const Eigen::Matrix<Scalar, N, 1>& v0,
+    std::type_identity_t<Scalar> restitution = Scalar(1),
+    std::type_identity_t<Scalar> gamma_offset = Scalar(0)) {
   constexpr int S = detail::kKktSize<N, K>;
   detail::check_sizes(G, b, masses, v0);
   const Eigen::Index n = b.size(), k = G.rows();
@@ -328,27 +409,17 @@ TwoPhaseImpact<Scalar, N, K> two_phase_impact(const Eigen::Matrix<Scalar, K, N>&
     return detail::unchanged_two_phase<Scalar, N, K>(ImpactStatus::not_approaching, v0, k, gamma0,
                                                      e);
   }
-  Eigen::Matrix<Scalar, S, S> kkt;
-  Eigen::Matrix<Scalar, S, 1> d;
-  if (k > n || !detail::equilibrated_kkt(G, b, masses, kkt, d)) {
+  Eigen::Matrix<Scalar, S, 1> x, y;  // x = (u - v0, l, nu)
+  if (!detail::solve_kkt(G, b, masses, Scalar(-gamma0), x, y)) {
     return detail::unchanged_two_phase<Scalar, N, K>(ImpactStatus::degenerate, v0, k, gamma0, e);
   }
-  Eigen::FullPivLU<Eigen::Matrix<Scalar, S, S>> lu(kkt);
-  lu.setThreshold(kkt_threshold<Scalar>(n, k));
-  if (!lu.isInvertible()) {
-    return detail::unchanged_two_phase<Scalar, N, K>(ImpactStatus::degenerate, v0, k, gamma0, e);
-  }
-  Eigen::Matrix<Scalar, S, 1> rhs;
-  rhs.setZero(n + k + 1);
-  rhs(n + k) = -gamma0 * d(n + k);
-  const Eigen::Matrix<Scalar, S, 1> x = d.cwiseProduct(lu.solve(rhs));  // (u - v0, l, nu)
 
   TwoPhaseImpact<Scalar, N, K> r;
   r.status = ImpactStatus::ok;
   r.restitution = e;
-  r.velocities_inelastic = v0 + x.head(n);
-  r.velocities_after = v0 + (Scalar(1) + e) * x.head(n);
-  r.phase1_multipliers = x.segment(n, k);
+  r.velocities_inelastic = v0 + detail::head<N>(x, n);
+  r.velocities_after = v0 + (Scalar(1) + e) * detail::head<N>(x, n);
+  r.phase1_multipliers = detail::segment<K>(x, n, k);
   r.phase1_mu = x(n + k);
   r.multipliers = (Scalar(1) + e) * r.phase1_multipliers;
   r.mu = (Scalar(1) + e) * r.phase1_mu;
@@ -363,8 +434,9 @@ TwoPhaseImpact<Scalar, N, K> two_phase_impact(const Eigen::Matrix<Scalar, K, N>&
 }
 
 // returns the impact as one dense KKT solve, [[M, G^T, b], [G, 0, 0], [b^T, 0, 0]]
-// (v - v0, lambda, mu) = (0, 0, -2 gamma0), by PartialPivLU of the symmetrically equilibrated
-// matrix: a baseline for benchmarks (error ~ cond(J)^2 u at worst). cond_j is left 0 (not
+// (v - v0, lambda, mu) = (0, 0, -2 gamma0), by FullPivLU of the symmetrically equilibrated
+// matrix (no use of the structure): a baseline for benchmarks, error ~ cond(J)^2 u at worst.
+// Degenerate when the LU is rank deficient (see kkt_threshold). cond_j is left 0 (not
 // estimated); tangent_ratio is recovered from the solution, |v - v0|_M^2 / (mu^2 b^T M^-1 b).
 template <typename Scalar, int N, int K>
 GenericImpact<Scalar, N, K> kkt_impact(const Eigen::Matrix<Scalar, K, N>& G,
@@ -386,32 +458,21 @@ GenericImpact<Scalar, N, K> kkt_impact(const Eigen::Matrix<Scalar, K, N>& G,
   if (gamma0 >= Scalar(0)) {
     return detail::unchanged<Scalar, N, K>(ImpactStatus::not_approaching, v0, k, gamma0);
   }
-  Eigen::Matrix<Scalar, S, S> kkt;
-  Eigen::Matrix<Scalar, S, 1> d;
-  if (k > n || !detail::equilibrated_kkt(G, b, masses, kkt, d)) {
+  Eigen::Matrix<Scalar, S, 1> x, y;  // x = (v - v0, lambda, mu), y = D^-1 x
+  if (!detail::solve_kkt(G, b, masses, Scalar(-2 * gamma0), x, y)) {
     return detail::unchanged<Scalar, N, K>(ImpactStatus::degenerate, v0, k, gamma0);
   }
-  const Eigen::PartialPivLU<Eigen::Matrix<Scalar, S, S>> lu(kkt);
-  const Scalar rcond = lu.rcond();
-  if (!(rcond > kkt_threshold<Scalar>(n, k))) {  // also catches a NaN estimate
-    return detail::unchanged<Scalar, N, K>(ImpactStatus::degenerate, v0, k, gamma0);
-  }
-  Eigen::Matrix<Scalar, S, 1> rhs;
-  rhs.setZero(n + k + 1);
-  rhs(n + k) = Scalar(-2) * gamma0 * d(n + k);
-  const Eigen::Matrix<Scalar, S, 1> y = lu.solve(rhs);  // equilibrated unknowns, x = D y
-  const Eigen::Matrix<Scalar, S, 1> x = d.cwiseProduct(y);  // (v - v0, lambda, mu)
 
   GenericImpact<Scalar, N, K> r;
   r.status = ImpactStatus::ok;
-  r.velocities_after = v0 + x.head(n);
-  r.multipliers = x.segment(n, k);
+  r.velocities_after = v0 + detail::head<N>(x, n);
+  r.multipliers = detail::segment<K>(x, n, k);
   r.mu = x(n + k);
   r.normal_velocity_before = gamma0;
   r.normal_velocity_after = b.dot(r.velocities_after) + gamma_offset;
   r.cond_j = Scalar(0);
   // |v - v0|_M^2 / (mu^2 |c|^2) = |y_v|^2 / y_mu^2 (y_v = M^1/2 (v - v0), y_mu = mu |c|)
-  r.tangent_ratio = y.head(n).squaredNorm() / (y(n + k) * y(n + k));
+  r.tangent_ratio = detail::head<N>(y, n).squaredNorm() / (y(n + k) * y(n + k));
   if (!(x.allFinite() && r.velocities_after.allFinite() && std::isfinite(r.normal_velocity_after) &&
         std::isfinite(r.tangent_ratio))) {
     return detail::unchanged<Scalar, N, K>(ImpactStatus::degenerate, v0, k, gamma0);
@@ -422,20 +483,20 @@ GenericImpact<Scalar, N, K> kkt_impact(const Eigen::Matrix<Scalar, K, N>& G,
 // ---------------------------------------------------------------------------------------------
 // Explicit instantiations of the dynamic-size versions live in generic_impact.cpp.
 
-#define IMPACTGEN_GENERIC_IMPACT_INSTANTIATION(EXTERN, T)                                        \
-  EXTERN template struct GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic>;                       \
-  EXTERN template struct TwoPhaseImpact<T, Eigen::Dynamic, Eigen::Dynamic>;                      \
-  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> generic_impact(               \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                                   \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, const Eigen::Matrix<T, Eigen::Dynamic, 1>&,    \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T);                                            \
-  EXTERN template TwoPhaseImpact<T, Eigen::Dynamic, Eigen::Dynamic> two_phase_impact(            \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                                   \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, const Eigen::Matrix<T, Eigen::Dynamic, 1>&,    \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T, T);                                         \
-  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> kkt_impact(                   \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                                   \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, const Eigen::Matrix<T, Eigen::Dynamic, 1>&,    \
+#define IMPACTGEN_GENERIC_IMPACT_INSTANTIATION(EXTERN, T)                                     \
+  EXTERN template struct GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic>;                    \
+  EXTERN template struct TwoPhaseImpact<T, Eigen::Dynamic, Eigen::Dynamic>;                   \
+  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> generic_impact(            \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                                \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, const Eigen::Matrix<T, Eigen::Dynamic, 1>&, \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T);                                         \
+  EXTERN template TwoPhaseImpact<T, Eigen::Dynamic, Eigen::Dynamic> two_phase_impact(         \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                                \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, const Eigen::Matrix<T, Eigen::Dynamic, 1>&, \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T, T);                                      \
+  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> kkt_impact(                \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                                \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, const Eigen::Matrix<T, Eigen::Dynamic, 1>&, \
       const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T);
 
 IMPACTGEN_GENERIC_IMPACT_INSTANTIATION(extern, float)

@@ -35,6 +35,16 @@ Scalar bilateral_velocity_residual(const Eigen::MatrixX<Scalar>& G,
                                    const Eigen::VectorX<Scalar>& v0,
                                    const Eigen::VectorX<Scalar>& v);
 
+// returns max_a |G_a (v - v0)| / (|G_a|_{M^-1} max(|v0|_M, |v|_M)): the same check in the
+// kinetic metric (Cauchy-Schwarz: |G_a w| <= |G_a|_{M^-1} |w|_M), invariant to the units of the
+// coordinates and the masses. Prefer it when the masses differ widely: the Euclidean version
+// above can exceed cond * eps by up to sqrt(max m / min m) on a correct result.
+template <typename Scalar>
+Scalar bilateral_velocity_residual(const Eigen::MatrixX<Scalar>& G,
+                                   const Eigen::VectorX<Scalar>& masses,
+                                   const Eigen::VectorX<Scalar>& v0,
+                                   const Eigen::VectorX<Scalar>& v);
+
 // returns |T - T0| / T0 with T = kinetic_energy(masses, v), T0 = kinetic_energy(masses, v0)
 // (+inf if T0 = 0 < T).
 template <typename Scalar>
@@ -55,13 +65,13 @@ Scalar kkt_residual(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar
 // cancellation as (1/2 |v* - v|_M^2 + (v* - v)^T M (v - v0)) / D(v) (+-inf or 0 if D(v) = 0).
 // Non-negative (up to rounding) for every admissible competitor v* (G v* = G v0 and
 // b.v* + off = -(b.v0 + off)) if v is the real impact (paper (1.8)). If competitor_violation is
-// given it receives max(bilateral_velocity_residual(G, v0, v*),
-// normal_reversal_residual(b, v0, v*, off)): how far v* is from admissible.
+// given it receives max(bilateral_velocity_residual(G, masses, v0, v*),
+// normal_reversal_residual(b, v0, v*, off)), the bilateral part in the kinetic metric (the
+// overload with masses): how far v* is from admissible.
 template <typename Scalar>
 Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar>& b,
-                            const Eigen::VectorX<Scalar>& masses,
-                            const Eigen::VectorX<Scalar>& v0, const Eigen::VectorX<Scalar>& v,
-                            const Eigen::VectorX<Scalar>& v_star,
+                            const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v0,
+                            const Eigen::VectorX<Scalar>& v, const Eigen::VectorX<Scalar>& v_star,
                             std::type_identity_t<Scalar> gamma_offset = Scalar(0),
                             std::type_identity_t<Scalar>* competitor_violation = nullptr);
 
