@@ -4,6 +4,7 @@
 // so double results must match exact values to 64 u relative to |v0|.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -204,6 +205,63 @@ TEST(ImpactSets, SkateRespectsItsKnifeEdge) {
     EXPECT_NEAR(residual, 0.0, kTol * 4);
   }
   EXPECT_NEAR(out.normal_velocity_after, -out.normal_velocity_before, kTol * 4);
+}
+
+// runs a command and returns its standard output
+std::string run(const std::string& command, int& status) {
+  std::string output;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  while (std::size_t got = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, got);
+  status = pclose(pipe);
+  return output;
+}
+
+// `impactgen eval` reproduces the multi-contact and moving cases to 40 digits
+TEST(ImpactSets, EvalReproducesMultiContactCasesTo40Digits) {
+  struct Target {
+    std::string case_name, model, selection;
+  };
+  const Target targets[] = {
+      {"f_cradle_3_100", "tests/models/scenes/cradle3.toml", "--impact both"},
+      {"i_obtuse_corner", "models/ball_corner.toml", "--contact slope --contact floor"},
+      {"h_paddle", "models/paddle_ball.toml", "--contact paddle"},
+  };
+  for (const Target& target : targets) {
+    SCOPED_TRACE(target.case_name);
+    const json c = find_case(target.case_name);
+    const impactgen::Model model = load(target.model);
+    json state;
+    std::size_t i = 0;
+    for (const json& point : c["positions"])
+      for (const json& x : point) state["positions"][model.coordinates[i++].name] = x;
+    i = 0;
+    for (const json& point : c["v0"])
+      for (const json& x : point) state["velocities"][model.coordinates[i++].name] = x;
+    state["t"] = "0";
+    const std::string path = testing::TempDir() + "/multi_" + target.case_name + ".json";
+    std::ofstream(path) << state.dump();
+    int status = 0;
+    const std::string output =
+        run(std::string("'") + IMPACTGEN_BINARY + "' eval '" + IMPACTGEN_SOURCE_DIR + "/" +
+                target.model + "' " + target.selection + " --state '" + path + "' --digits 45",
+            status);
+    ASSERT_EQ(status, 0) << output;
+    const json result = json::parse(output);
+    ASSERT_EQ(result["status"], "ok");
+    std::vector<numeric> expected;
+    for (const json& point : c["two_phase_lcp"]["v_plus"])
+      for (const json& x : point) expected.push_back(*impactgen::parse_exact_number(x));
+    const numeric tolerance = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -40));
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const auto value = impactgen::parse_exact_number(
+          result["velocities_after"][model.coordinates[k].name].get<std::string>());
+      ASSERT_TRUE(value);
+      EXPECT_TRUE(GiNaC::abs(*value - expected[k]) <=
+                  tolerance * std::max(numeric(1), GiNaC::abs(expected[k])));
+    }
+    ASSERT_EQ(result["generic"]["status"], "ok");
+  }
 }
 
 }  // namespace
