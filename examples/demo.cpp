@@ -12,7 +12,9 @@
 #include "dumbbell_floor.hpp"
 #include "impactgen/admissible_state.hpp"
 #include "impactgen/generic_impact.hpp"
+#include "impactgen/multi_contact.hpp"
 #include "model_checker.hpp"
+#include "newtons_cradle.hpp"
 #include "pendulum_slanted_wall.hpp"
 #include "reference_impact.hpp"
 #include "sphere_point_plane.hpp"
@@ -112,6 +114,49 @@ bool demo(const char* name, const char* contact_name, std::vector<double> q_gues
          ref.status == impactgen::ImpactStatus::ok;
 }
 
+// Newton's cradle: four contacts closed at once, the two-phase law three ways
+bool demo_cradle() {
+  const double q[5] = {0, 2, 4, 6, 8}, v0[5] = {1, 0, 0, 0, 0};
+  const newtons_cradle::Parameters<double> params;
+  newtons_cradle::MultiImpactResult_cradle<double> generated;
+  const auto status = newtons_cradle::impact_cradle(q, v0, params, &generated);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(4, 5);
+  for (int j = 0; j < 4; ++j) B(j, j) = -1, B(j, j + 1) = 1;
+  const auto generic = impactgen::multi_contact_impact(
+      Eigen::MatrixXd(0, 5), Eigen::VectorXd(0), B, Eigen::VectorXd::Zero(4),
+      Eigen::VectorXd::Ones(5), Eigen::Map<const Eigen::VectorXd>(v0, 5), 1.0);
+  impactgen::Diagnostics diags("newtons_cradle");
+  const auto ir =
+      impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/newtons_cradle.toml", diags);
+  if (!ir) {
+    std::fputs(diags.to_string().c_str(), stderr);
+    return false;
+  }
+  impactgen::ExactState exact;
+  for (int i = 0; i < 5; ++i) {
+    exact.positions.push_back(impactgen::exact_value_of(q[i]));
+    exact.velocities.push_back(impactgen::exact_value_of(v0[i]));
+  }
+  for (const auto& p : ir->parameters) exact.parameters.push_back(p.default_value);
+  const auto ref = impactgen::reference_multi_impact(*ir, ir->impacts[0].contacts, exact, 50);
+  std::printf("\nnewtons_cradle / cradle (4 contacts at once, two-phase law)  status: generated %s, "
+              "generic %s, reference %s\n",
+              impactgen::to_string(status), impactgen::to_string(generic.status),
+              impactgen::to_string(ref.status));
+  std::printf("  %-6s %24s %24s   %s\n", "coord", "generated (enumeration)", "generic (Lemke)",
+              "reference (exact)");
+  for (int i = 0; i < 5; ++i)
+    std::printf("  %-6s %24.17g %24.17g   %s\n", newtons_cradle::kCoordinateNames[i],
+                generated.velocities_after[static_cast<std::size_t>(i)],
+                generic.velocities_after(i),
+                impactgen::decimal_string(ref.velocities_after[static_cast<std::size_t>(i)], 17)
+                    .c_str());
+  std::printf("  (this law gives (-3/5, 2/5, 2/5, 2/5, 2/5); a real cradle gives (0, 0, 0, 0, 1): "
+              "see README)\n");
+  return status == impactgen::ImpactStatus::ok && generic.status == impactgen::ImpactStatus::ok &&
+         ref.status == impactgen::ImpactStatus::ok;
+}
+
 }  // namespace
 
 // binds a generated namespace and one of its contacts to the demo's interface
@@ -161,6 +206,7 @@ int main() {
   ok &= demo<triple_pendulum_wall_wall>("triple_pendulum_wall", "wall",
                                         {0.6, -0.8, 1.08, -1.44, 1.5, -1.87},
                                         {0.8, 0.6, 1.5, 1.0, 2.0, 1.0});
+  ok &= demo_cradle();
   std::printf("\n%s\n", ok ? "all impacts computed" : "SOME IMPACTS FAILED");
   return ok ? 0 : 1;
 }
