@@ -330,6 +330,7 @@ MultiContactImpact multi_contact_impact(const MatrixXd& C_in, const VectorXd& c,
     out.iterations_phase1 = phase == 1 ? lcp.iterations : iterations_before;
     out.iterations_phase2 = phase == 2 ? lcp.iterations : 0;
     out.lcp_residual = lcp.residual;
+    out.solver_failure = true;
     return out;
   };
 

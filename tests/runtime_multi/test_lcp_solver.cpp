@@ -82,7 +82,7 @@ double relative_residual(const MatrixXd& M, const VectorXd& q, const LcpResult& 
   return scale > 0 ? res / scale : 0.0;
 }
 
-// A random symmetric PSD matrix A A^T with A p x rank (entries N(0, 1)).
+// returns a random symmetric PSD matrix A A^T with A p x rank (entries N(0, 1))
 MatrixXd random_psd(std::mt19937_64& rng, Index p, Index rank) {
   std::normal_distribution<double> normal(0.0, 1.0);
   MatrixXd A(p, rank);
@@ -132,7 +132,8 @@ TEST(LcpSolver, HandSolvedProblems) {
 }
 
 // Random positive definite problems agree with exhaustive enumeration of the bases. M = A A^T +
-// I/10 has cond <~ 1e3 for p <= 6, so w agrees to ~ cond eps |q|: 1e3 cond eps margin-free.
+// I/10 has cond <~ 1e3 for p <= 6, so w agrees to ~ cond eps (|q| + |M| |z|); the bound
+// 1e3 cond eps allows for the element growth of pivoting.
 TEST(LcpSolver, RandomPositiveDefiniteAgreeWithEnumeration) {
   std::mt19937_64 rng(20240601);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -313,7 +314,7 @@ TEST(LcpSolver, IllConditionedStaysBackwardStable) {
   }
 }
 
-// The polish step is what makes singular problems exact: without it the answer is still valid.
+// Disabling the polish still gives a valid solution (the refinements only sharpen it).
 TEST(LcpSolver, PolishCanBeDisabled) {
   std::mt19937_64 rng(3);
   const Index p = 6;
@@ -329,6 +330,54 @@ TEST(LcpSolver, PolishCanBeDisabled) {
     EXPECT_LE((a.w - b.w).cwiseAbs().maxCoeff(), 1e3 * p * kEps * (1 + M.norm() * a.z.norm()));
   } else {
     EXPECT_EQ(a.status, b.status);
+  }
+}
+
+// Regressions from the multi-contact stress runs: Delassus matrices of jammed contacts (rank 2
+// and 3 with 5 and 4 contacts) whose solution set is degenerate. (a) every w_i is 0 at the
+// solution but the active block is ill-conditioned: only the refinement over the tight rows
+// brings the residual to rounding level; (b) z0 and a w tie within rounding (the ratio test
+// must see the tie and let z0 leave); (c) z0 reaches its rounding level before leaving
+// (degenerate termination), while the only remaining pivot entries are noise.
+TEST(LcpSolver, JammedContactRegressions) {
+  struct Case {
+    MatrixXd M;
+    VectorXd q;
+  };
+  std::vector<Case> cases;
+  cases.push_back({mat({{4.2489017480436484, -1.7029757039739069, -3.2130218590933701,
+                         0.099456308130679738, 1.6003169432874582},
+                        {-1.7029757039739069, 1.7288808745315816, 1.2369942015663702,
+                         0.72750728235362716, -0.63557671485237721},
+                        {-3.2130218590933701, 1.2369942015663702, 2.4321550103851823,
+                         -0.11246328253455629, -1.210443901724598},
+                        {0.099456308130679738, 0.72750728235362716, -0.11246328253455629,
+                         0.56511501603980596, 0.041739797916983734},
+                        {1.6003169432874582, -0.63557671485237721, -1.210443901724598,
+                         0.041739797916983734, 0.60277991614984106}}),
+                   vec({1.5857349173391326, 0.21580659279502401, -1.2404662933358912,
+                        0.66151442624261325, 0.60200405225182008})});
+  cases.push_back(
+      {mat({{4.0585491782982412, -0.53079629823034513, -1.8319326116998331, -3.3185231055753017},
+            {-0.53079629823034513, 0.47331176510228334, -0.73884762263547388, 0.67208861020443844},
+            {-1.8319326116998331, -0.73884762263547388, 3.1971744243463283, 0.92115490921452592},
+            {-3.3185231055753017, 0.67208861020443844, 0.92115490921452592, 2.8552456050924717}}),
+       vec({-1.0235627770930209, -0.29147905011013253, 1.4921354688817114, 0.77799187147811188})});
+  cases.push_back(
+      {mat({{5.1527352890156379, 0.084371615357409446, 1.0283886183006603, 0.036228615989632514},
+            {0.084371615357409446, 0.34397298549025423, 0.44196584757538238, 0.016714222031807384},
+            {1.0283886183006603, 0.44196584757538238, 0.73279320859256214, 0.027235348469510486},
+            {0.036228615989632514, 0.016714222031807384, 0.027235348469510486,
+             0.0010133129422556708}}),
+       vec({-1.7450430000331616, -0.39654208869290231, -0.80489522423085791,
+            -0.029584460510127791})});
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const LcpResult r = solve_lcp(cases[k].M, cases[k].q);
+    ASSERT_EQ(r.status, LcpStatus::solved) << "case " << k;
+    EXPECT_GE(r.z.minCoeff(), 0.0);
+    EXPECT_LE(r.residual, 256 * 6 * kEps) << "case " << k;
+    // independent check in the units of w: rounding of M z with |z| up to ~1e2 (case b)
+    EXPECT_LE(relative_residual(cases[k].M, cases[k].q, r), 1e3 * kEps) << "case " << k;
   }
 }
 

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
@@ -61,6 +60,7 @@ double fraction(const std::string& s) {
 // point i, coordinate j -> q[dim i + j])
 VectorXd fractions(const nlohmann::json& j) {
   std::vector<double> out;
+  // appends the fractions of x in order
   std::function<void(const nlohmann::json&)> walk = [&](const nlohmann::json& x) {
     if (x.is_array()) {
       for (const auto& y : x) walk(y);
@@ -153,8 +153,8 @@ void expect_close(const VectorXd& actual, const VectorXd& expected, double tol,
 
 // returns the tolerance for a result of the exact scenes: the scenes are well conditioned
 // (cond(J) = 1 for one bilateral row, cond(D) <= 9, sin^2 of every contact angle to span C
-// >= 1/4) and every input carries one rounding, so results are correct to a few eps of their
-// magnitude; 64 eps max(1, |x|) leaves a margin of ~10.
+// >= 0.03, i.e. kappa = cond(J) / sin <= 6) and every input carries one rounding, so results
+// are correct to a few kappa eps of their magnitude; 64 eps max(1, |x|) leaves a margin.
 double exact_tol(const VectorXd& expected) {
   return 64 * kEps * std::max(1.0, expected.size() ? expected.cwiseAbs().maxCoeff() : 0.0);
 }
@@ -190,6 +190,7 @@ TEST(MultiContactExact, AllCasesOfTheFile) {
     const MultiContactImpact r = multi_contact_impact(h->C, h->c, h->B, h->b0, m, v0, 1.0);
     ASSERT_EQ(r.status, ImpactStatus::ok) << r.message;
     const auto& t = kase.at("two_phase_lcp");
+    // expects a vector result to match the block's field
     const auto check = [&](const VectorXd& actual, const char* key) {
       const VectorXd expected = fractions(t.at(key));
       expect_close(actual, expected, exact_tol(expected), key);
@@ -201,6 +202,7 @@ TEST(MultiContactExact, AllCasesOfTheFile) {
     check(r.lambda_total, "lambda_unilateral_total");
     check(r.kappa, "kappa_bilateral_total");
     check(r.gamma_after, "gamma_plus");
+    // expects a scalar result to match the block's field
     const auto scalar = [&](double actual, const char* key) {
       const double expected = fraction(t.at(key).get<std::string>());
       EXPECT_NEAR(actual, expected, 64 * kEps * std::max(1.0, std::abs(expected))) << key;
@@ -247,7 +249,7 @@ TEST(MultiContactScenes, NewtonsCradleFiveBalls) {
   const MultiContactImpact r = multi_contact_impact(MatrixXd(0, 5), VectorXd(0), B,
                                                     VectorXd::Zero(4), m, vec({1, 0, 0, 0, 0}));
   ASSERT_EQ(r.status, ImpactStatus::ok) << r.message;
-  // exact data, cond(D) = 1/(2 - 2 cos(pi/5))/... <= 10: a few eps
+  // exact data, cond(D) = (2 - 2 cos(4 pi/5)) / (2 - 2 cos(pi/5)) = 9.5: a few eps
   const double tol = 64 * kEps;
   expect_close(r.velocities_after, vec({-0.6, 0.4, 0.4, 0.4, 0.4}), tol, "v+");
   expect_close(r.u, VectorXd::Constant(5, 0.2), tol, "u");
@@ -746,6 +748,7 @@ TEST(MultiContactDegenerate, RedundantBilateralRows) {
     const MultiContactImpact r = multi_contact_impact(Cr, vec({0, 0, 1}), B, vec({0}), m, v0);
     EXPECT_EQ(r.status, ImpactStatus::degenerate);
     EXPECT_EQ(r.detail, MultiContactDetail::bilateral_inconsistent);
+    EXPECT_FALSE(r.solver_failure);
     EXPECT_FALSE(r.message.empty());
   }
   {
@@ -844,11 +847,13 @@ TEST(MultiContactDegenerate, PinnedBetweenOppositeWalls) {
 // A thin wedge: floor y >= 0 and a wall at angle theta above it, the point at the apex moving
 // into the closed side, v0 = (-1, 0). Exactly, the point is stopped (u = 0) and reversed,
 // v+ = (1, 0), for every theta > 0. D = [[1, -cos], [-cos, 1]] has cond ~ 4 / theta^2, so the
-// Delassus formulation resolves the wedge while theta^2 >> eps (error ~ eps / theta^2); for
-// eps < theta^2 < ... (theta ~ 1e-9 .. 1e-12) D is singular in double and the impact is
-// reported ill_conditioned; for theta below the rounding level of q (1e-17) the data are an
+// Delassus formulation resolves the wedge while theta^2 >> eps (error ~ eps / theta^2). For
+// theta^2 < eps (theta = 1e-9, 1e-12) cos(theta) rounds to 1, D is exactly singular in double
+// and the LCP infeasible at working precision although theta itself is well resolved by the
+// contact rows: reported ill_conditioned (the limit of the Delassus form, which squares the
+// conditioning). For theta below the rounding level of q (1e-17) the data are an
 // eps-perturbation of a slot (theta = 0) where v0 is admissible, and the relaxed retry returns
-// that exact answer for perturbed data, v+ = v0, flagged relaxed_phase1.
+// that exact answer for the perturbed data, v+ = v0, flagged relaxed_phase1.
 TEST(MultiContactDegenerate, ThinWedge) {
   const VectorXd m = vec({1, 1});
   const VectorXd v0 = vec({-1, 0});
@@ -888,6 +893,7 @@ TEST(MultiContactDegenerate, InfeasibleContactsAreReported) {
     EXPECT_EQ(r.status, ImpactStatus::degenerate);
     EXPECT_EQ(r.detail, MultiContactDetail::infeasible);
     EXPECT_EQ(r.failed_phase, 1);
+    EXPECT_TRUE(r.solver_failure);
     EXPECT_FALSE(r.message.empty());
     EXPECT_EQ(r.velocities_after, vec({0}));
     EXPECT_TRUE(r.lambda_total.allFinite());

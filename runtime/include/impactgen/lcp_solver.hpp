@@ -30,10 +30,10 @@
 //      it does not increase the residual; w is finally recomputed from the unscaled M and q.
 //
 // For a positive semidefinite M (the Delassus matrices of impacts) Lemke's method terminates
-// either with a solution or on a secondary ray, and a ray proves that the LCP is infeasible
-// (no z >= 0 with M z + q >= 0). For PSD M the vector w (and M z) is unique over the solution
-// set even when z is not (singular M): compare w, not z, between solvers. Other matrix classes
-// are accepted (e.g. P-matrices, copositive-plus) but a ray is then not a proof.
+// either with a solution or on a secondary ray, and in exact arithmetic a ray proves that the
+// LCP is infeasible (no z >= 0 with M z + q >= 0). For symmetric PSD M the vector w (and M z) is
+// unique over the solution set even when z is not (singular M): compare w, not z. Other matrix
+// classes are accepted (e.g. P-matrices, copositive-plus) but a ray is then not a proof.
 #pragma once
 
 #include <Eigen/Dense>

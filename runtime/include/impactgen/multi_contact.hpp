@@ -24,19 +24,20 @@
 // (Householder QR with column pivoting, rank-revealing: redundant bilateral rows are dropped at
 // rank_tolerance = 8 max(n, r) eps relative to the largest pivot, the same rule as
 // generic_impact). With Q2 an orthonormal basis of null J, T = B M^-1/2 Q2 and D = T T^T (PSD by
-// construction); P B^T Lambda = M^-1/2 Q2 T^T Lambda. gamma0 = B v0 + b0 is computed directly and
-// B u_free + b0 = gamma0 - B (v0 - u_free), so an admissible v0 keeps a tiny approach exact.
-// Both LCPs are solved by solve_lcp (Lemke, lexicographic; lcp_solver.hpp); with a singular D
-// (duplicated or redundant contacts) the impulses are not unique but all velocities are.
-// The phase-2 data q2 = B w + b0 are formed as q1 + D (Lambda1 + e .* Lambda1) (consistent with
-// the computed D, exact in relative terms for tiny approaches); if that LCP fails they are
-// formed directly as B w + b0 (better when large impulses cancel: contacts jamming the body).
-// Rounding-level inconsistency: when contacts pin the body (opposite normals, or more contacts
-// than tangent directions), q is consistent with D only up to rounding and the computed LCP can
-// be infeasible although the exact one is not. An LCP that ends on a secondary ray is therefore
-// solved once more with q + tau, tau_j = 16 (n + r + 1) eps (|E_j| |v|_M + |b0_j| + (|D| |L|)_j)
-// its rounding level; if that succeeds the impact is ok (exact for data perturbed at the
-// rounding level) and relaxed_phase1 / relaxed_phase2 say so, the contacts may then penetrate
+// construction); P B^T Lambda = M^-1/2 Q2 T^T Lambda. A contact with |T_j|^2 <= n eps |E_j|^2
+// (E = B M^-1/2; sin^2 of its angle to span C) lies in span C (generic_impact's rule). gamma0 = B
+// v0 + b0 is computed directly and B u_free + b0 = gamma0 - B (v0 - u_free), so an admissible v0
+// keeps a tiny approach exact. Both LCPs are solved by solve_lcp (Lemke, lexicographic;
+// lcp_solver.hpp); with a singular D (duplicated or redundant contacts) the impulses are not unique
+// but all velocities are. The phase-2 data q2 = B w + b0 are formed as q1 + D (Lambda1 + e .*
+// Lambda1) (consistent with the computed D, exact in relative terms for tiny approaches); if that
+// LCP fails they are formed directly as B w + b0 (better when large impulses cancel: contacts
+// jamming the body). Rounding-level inconsistency: when contacts pin the body (opposite normals, or
+// more contacts than tangent directions), q is consistent with D only up to rounding and the
+// computed LCP can be infeasible although the exact one is not. An LCP that ends on a secondary ray
+// is therefore solved once more with q + tau, tau_j = 16 (n + r + 1) eps (|E_j| |v|_M + |b0_j| +
+// (|D| |L|)_j) its rounding level; if that succeeds the impact is ok (exact for data perturbed at
+// the rounding level) and relaxed_phase1 / relaxed_phase2 say so, the contacts may then penetrate
 // by up to tau. Limits: D = T T^T squares the conditioning, so contacts whose tangent normals
 // are within ~sqrt(eps) (1e-8 rad) of opposite make D singular in double; the impact is then
 // reported degenerate (ill_conditioned) rather than guessed.
@@ -93,8 +94,10 @@ const char* to_string(MultiContactDetail detail) noexcept;
 struct MultiContactImpact {
   ImpactStatus status = ImpactStatus::degenerate;
   MultiContactDetail detail = MultiContactDetail::none;  // why degenerate
-  std::string message;   // human-readable explanation of a degenerate status (else empty)
-  int failed_phase = 0;  // 1 or 2 when an LCP failed, else 0
+  std::string message;          // human-readable explanation of a degenerate status (else empty)
+  bool solver_failure = false;  // degenerate because an LCP failed (infeasible, ill_conditioned,
+                                // lcp_did_not_converge, lcp_inaccurate), not because of the input
+  int failed_phase = 0;         // 1 or 2 when an LCP failed, else 0
 
   Eigen::VectorXd velocities_after;     // v+
   Eigen::VectorXd u;                    // end of phase 1 (inelastic)
