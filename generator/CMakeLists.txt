@@ -6,6 +6,9 @@ add_library(impactgen_core STATIC
   model_checker.cpp
   rank_check.cpp
   symbolic_impact.cpp
+  bilateral_projection.cpp
+  cofactor_projection.cpp
+  qr_projection.cpp
   expression_dag.cpp
   header_emitter.cpp
   reference_impact.cpp

@@ -34,8 +34,8 @@ std::string rational_text(const numeric& value) {
 // functions the printer knows, with their C++ spelling
 const std::map<std::string, std::string>& function_spellings() {
   static const std::map<std::string, std::string> names = {
-      {"sin", "sin"},   {"cos", "cos"},   {"tan", "tan"},   {"asin", "asin"}, {"acos", "acos"},
-      {"atan", "atan"}, {"sinh", "sinh"}, {"cosh", "cosh"}, {"tanh", "tanh"}, {"exp", "exp"},
+      {"sin", "sin"},   {"cos", "cos"},   {"tan", "tan"},    {"asin", "asin"}, {"acos", "acos"},
+      {"atan", "atan"}, {"sinh", "sinh"}, {"cosh", "cosh"},  {"tanh", "tanh"}, {"exp", "exp"},
       {"log", "log"},   {"abs", "abs"},   {"atan2", "atan2"}};
   return names;
 }
@@ -174,14 +174,14 @@ class DagBuilder {
       } else if (auto inner = kind == NodeKind::mul ? sign_wrapped(c) : std::nullopt) {
         constant = -constant;
         flat.push_back(*inner);
-      } else if (kind == NodeKind::mul && nodes[c].kind == NodeKind::mul &&
-                 std::any_of(nodes[c].children.begin(), nodes[c].children.end(),
-                             [&](NodeId g) { return is_rational_number(g); })) {
-        // a product with a coefficient inside a product: merge (no sharing is lost, GiNaC
-        // would have merged them too had they not been separated by a definition)
+      } else if (kind == NodeKind::mul && nodes[c].kind == NodeKind::mul) {
+        // products are flat multisets: whether GiNaC nested a factor (a definition, or a sign
+        // taken out of a sum) must not change the structure, hence the hashes and the order
         for (NodeId g : nodes[c].children) {
-          if (is_rational_number(g)) constant *= nodes[g].value;
-          else flat.push_back(g);
+          if (is_rational_number(g))
+            constant *= nodes[g].value;
+          else
+            flat.push_back(g);
         }
       } else {
         flat.push_back(c);
@@ -302,7 +302,8 @@ class Printer {
       case NodeKind::input:
         precedence = kAtom;
         return node.text;
-      case NodeKind::add: return print_sum(node, precedence, false);
+      case NodeKind::add:
+        return print_sum(node, precedence, false);
       case NodeKind::mul: {
         // -(a - b) is printed as b - a
         if (node.children.size() == 2) {
@@ -316,7 +317,8 @@ class Printer {
         }
         return print_product(node, precedence);
       }
-      case NodeKind::power: return print_power(node, precedence);
+      case NodeKind::power:
+        return print_power(node, precedence);
       case NodeKind::function: {
         precedence = kAtom;
         ++ops;
@@ -481,9 +483,7 @@ std::string decimal_literal(const numeric& value, int digits) {
   const numeric magnitude = GiNaC::abs(value);
   // decimal exponent e with 10^e <= |value| < 10^(e+1), by exact comparisons
   long e = 0;
-  auto ten_to = [](long k) {
-    return GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), numeric(k)));
-  };
+  auto ten_to = [](long k) { return GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), numeric(k))); };
   while (magnitude >= ten_to(e + 1)) ++e;
   while (magnitude < ten_to(e)) --e;
   // mantissa as an integer of `digits` digits, rounded half up (exact rational arithmetic)

@@ -8,8 +8,15 @@
 
 namespace impactgen {
 
+// How a header is named and what the banner records of the command line.
+struct EmitOptions {
+  std::string suffix;               // appended to the namespace (and, by the caller, the file)
+  bool strategy_requested = false;  // --strategy given (else the automatic choice)
+};
+
 // Writes the whole header text; deterministic bytes for the same model file and generator.
-std::string emit_header(const Model& model, const SymbolicModel& symbolic);
+std::string emit_header(const Model& model, const SymbolicModel& symbolic,
+                        const EmitOptions& options = {});
 
 // FNV-1a 64-bit hash of bytes, printed in the banner to tie a header to its model file
 std::uint64_t fnv1a64(const std::string& bytes);

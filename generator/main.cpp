@@ -1,6 +1,7 @@
 // @file main.cpp: the impactgen command line (generate headers, evaluate a reference impact).
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -21,7 +22,8 @@
 namespace {
 
 constexpr const char* kUsage = R"(Usage:
-  impactgen generate MODEL.toml... -o DIR    compile model files into DIR/<model file stem>.hpp
+  impactgen generate MODEL.toml... -o DIR [--strategy S] [--suffix X]
+                                             compile model files into DIR/<model file stem>X.hpp
   impactgen eval MODEL.toml (--contact NAME... | --impact SET) --state STATE.json [--digits N]
                                              print the impact at STATE as JSON: the reference
                                              (exact or CLN, N digits, default 50) and the generic
@@ -31,6 +33,12 @@ constexpr const char* kUsage = R"(Usage:
 
 Options:
   -o DIR, --out DIR, --out=DIR   output directory (generate); created if missing
+  --strategy S                   how generated routines evaluate the projection (generate):
+                                 auto (default: cofactor for at most one bilateral row, else
+                                 qr), cofactor (the paper's closed form, error ~ cond(J)^2 u)
+                                 or qr (unrolled MGS2, error ~ cond(J) u)
+  --suffix X                     appended to the file stem and the namespace (generate), to
+                                 include several strategies of one model in one program
   --contact NAME                 a contact struck (eval); repeat it for simultaneous contacts
   --impact SET                   the contacts of an [impacts] set (eval)
   --state FILE                   JSON: {"positions": {...}, "velocities": {...},
@@ -46,13 +54,23 @@ int report(const impactgen::Diagnostics& diags) {
   return 1;
 }
 
+// what `generate` was asked for beyond the files
+struct GenerateOptions {
+  impactgen::StrategyChoice strategy = impactgen::StrategyChoice::automatic;
+  std::string suffix;
+};
+
 // loads, checks and compiles one model to header text
-bool compile_model(const std::string& path, std::string& header, impactgen::Diagnostics& diags) {
+bool compile_model(const std::string& path, const GenerateOptions& options, std::string& header,
+                   impactgen::Diagnostics& diags) {
   auto model = impactgen::load_model(path, diags);
   if (!model) return false;
   try {
-    const impactgen::SymbolicModel symbolic = impactgen::build_symbolic_model(*model);
-    header = impactgen::emit_header(*model, symbolic);
+    const impactgen::SymbolicModel symbolic =
+        impactgen::build_symbolic_model(*model, options.strategy);
+    header = impactgen::emit_header(
+        *model, symbolic,
+        {options.suffix, options.strategy != impactgen::StrategyChoice::automatic});
   } catch (const std::exception& e) {
     diags.error({}, e.what());
     return false;
@@ -60,7 +78,8 @@ bool compile_model(const std::string& path, std::string& header, impactgen::Diag
   return true;
 }
 
-int generate(const std::vector<std::string>& models, const std::string& out_dir) {
+int generate(const std::vector<std::string>& models, const std::string& out_dir,
+             const GenerateOptions& options) {
   if (models.empty() || out_dir.empty()) {
     std::cerr << "impactgen generate: need MODEL.toml and -o DIR\n" << kUsage;
     return 2;
@@ -71,20 +90,20 @@ int generate(const std::vector<std::string>& models, const std::string& out_dir)
   for (const std::string& path : models) {
     impactgen::Diagnostics diags(path);
     std::string header;
-    if (!compile_model(path, header, diags)) {
+    if (!compile_model(path, options, header, diags)) {
       report(diags);
       ok = false;
       continue;
     }
     const std::string stem = std::filesystem::path(path).stem().string();
-    outputs.emplace_back((std::filesystem::path(out_dir) / (stem + ".hpp")).string(), header);
+    outputs.emplace_back(
+        (std::filesystem::path(out_dir) / (stem + options.suffix + ".hpp")).string(), header);
   }
   if (!ok) return 1;
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
-    std::cerr << out_dir << ": error: cannot create the output directory: " << ec.message()
-              << "\n";
+    std::cerr << out_dir << ": error: cannot create the output directory: " << ec.message() << "\n";
     return 1;
   }
   for (const auto& [path, text] : outputs) {
@@ -117,8 +136,8 @@ double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::n
                       const std::vector<GiNaC::numeric>& v0) {
   GiNaC::numeric worst = 0, scale = 0;
   for (std::size_t i = 0; i < v0.size(); ++i) {
-    const GiNaC::numeric d = GiNaC::abs(
-        impactgen::exact_value_of(generic(static_cast<Eigen::Index>(i))) - reference[i]);
+    const GiNaC::numeric d =
+        GiNaC::abs(impactgen::exact_value_of(generic(static_cast<Eigen::Index>(i))) - reference[i]);
     worst = std::max(worst, d);
     scale = std::max(scale, GiNaC::abs(v0[i]));
   }
@@ -302,6 +321,7 @@ int main(int argc, char** argv) {
   std::string out_dir, impact, state;
   std::vector<std::string> contacts;
   int digits = 50;
+  GenerateOptions generate_options;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const std::string& flag) -> std::string {
@@ -328,6 +348,28 @@ int main(int argc, char** argv) {
         std::cerr << "impactgen: --digits must be an integer in 10..1000\n";
         return 2;
       }
+    } else if (a == "--strategy" || a.rfind("--strategy=", 0) == 0) {
+      const std::string text = value("--strategy");
+      if (text == "auto")
+        generate_options.strategy = impactgen::StrategyChoice::automatic;
+      else if (text == "cofactor")
+        generate_options.strategy = impactgen::StrategyChoice::cofactor;
+      else if (text == "qr")
+        generate_options.strategy = impactgen::StrategyChoice::qr;
+      else {
+        std::cerr << "impactgen: --strategy must be auto, cofactor or qr (got '" << text << "')\n";
+        return 2;
+      }
+    } else if (a == "--suffix" || a.rfind("--suffix=", 0) == 0) {
+      generate_options.suffix = value("--suffix");
+      const bool identifier = std::all_of(
+          generate_options.suffix.begin(), generate_options.suffix.end(),
+          [](char c) { return c == '_' || std::isalnum(static_cast<unsigned char>(c)); });
+      if (!identifier) {
+        std::cerr << "impactgen: --suffix must be letters, digits and '_' (it extends a C++ "
+                     "namespace)\n";
+        return 2;
+      }
     } else if (a == "--help") {
       std::cout << kUsage;
       return 0;
@@ -338,7 +380,7 @@ int main(int argc, char** argv) {
       positional.push_back(a);
     }
   }
-  if (command == "generate") return generate(positional, out_dir);
+  if (command == "generate") return generate(positional, out_dir, generate_options);
   if (command == "eval") {
     if (positional.size() != 1 || (contacts.empty() && impact.empty()) || state.empty()) {
       std::cerr << "impactgen eval: need MODEL.toml, --contact NAME (repeatable) or --impact "

@@ -1,8 +1,9 @@
 // @file symbolic_impact.cpp: gradients, Gram matrix, memoised cofactors and the impact formulas.
 #include "symbolic_impact.hpp"
 
-#include <map>
 #include <stdexcept>
+
+#include "bilateral_projection.hpp"
 
 namespace impactgen {
 namespace {
@@ -24,69 +25,6 @@ void require_differentiated(const ex& e, const std::string& what) {
   }
 }
 
-// determinant and cofactors of a symmetric k x k matrix by Laplace expansion with memoised
-// minors (minor of the rows from `first_row` on and the columns in `cols`)
-class MinorExpansion {
- public:
-  MinorExpansion(const std::vector<std::vector<ex>>& a, Definitions& defs)
-      : a_(a), defs_(defs), k_(a.size()) {}
-
-  // determinant of the submatrix without row `skip_row` and column `skip_col` (k-1 x k-1)
-  ex cofactor(std::size_t row, std::size_t col) {
-    std::vector<std::size_t> rows, cols;
-    for (std::size_t i = 0; i < k_; ++i) {
-      if (i != row) rows.push_back(i);
-      if (i != col) cols.push_back(i);
-    }
-    const ex minor = det(rows, cols);
-    return ((row + col) % 2 == 0) ? minor : ex(-minor);
-  }
-
-  // determinant of the submatrix with the given rows and columns
-  ex det(const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols) {
-    if (rows.empty()) return 1;
-    if (rows.size() == 1) return a_[rows[0]][cols[0]];
-    const auto key = std::make_pair(rows, cols);
-    auto it = memo_.find(key);
-    if (it != memo_.end()) return it->second;
-    std::vector<std::size_t> sub_rows(rows.begin() + 1, rows.end());
-    ex sum = 0;
-    for (std::size_t j = 0; j < cols.size(); ++j) {
-      const ex& entry = a_[rows[0]][cols[j]];
-      if (entry.is_zero()) continue;
-      std::vector<std::size_t> sub_cols;
-      for (std::size_t c = 0; c < cols.size(); ++c)
-        if (c != j) sub_cols.push_back(cols[c]);
-      const ex term = entry * det(sub_rows, sub_cols);
-      sum = (j % 2 == 0) ? sum + term : sum - term;
-    }
-    std::string name = "minor";
-    for (auto r : rows) name += std::to_string(r);
-    name += "_";
-    for (auto c : cols) name += std::to_string(c);
-    const ex named = defs_.define(name, sum);
-    memo_.emplace(key, named);
-    return named;
-  }
-
- private:
-  const std::vector<std::vector<ex>>& a_;
-  Definitions& defs_;
-  std::size_t k_;
-  std::map<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>, ex> memo_;
-};
-
-// sum over i of terms(i), skipping structural zeros
-template <typename Term>
-ex sum_over(std::size_t n, Term term) {
-  ex sum = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    ex t = term(i);
-    if (!t.is_zero()) sum += t;
-  }
-  return sum;
-}
-
 }  // namespace
 
 ex Definitions::define(const std::string& name, const ex& value) {
@@ -105,7 +43,7 @@ ex Definitions::expand_definitions(const ex& e) const {
   return current;
 }
 
-SymbolicModel build_symbolic_model(const Model& model) {
+SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
   SymbolicModel out;
   Definitions& defs = out.definitions;
   const std::size_t n = model.coordinates.size();
@@ -114,8 +52,8 @@ SymbolicModel build_symbolic_model(const Model& model) {
   std::vector<ex> inv_m(n);
   for (std::size_t i = 0; i < n; ++i) {
     out.masses.push_back(model.mass_of(i));
-    out.kinetic_energy += GiNaC::numeric(1, 2) * model.mass_of(i) *
-                          GiNaC::pow(model.coordinates[i].velocity, 2);
+    out.kinetic_energy +=
+        GiNaC::numeric(1, 2) * model.mass_of(i) * GiNaC::pow(model.coordinates[i].velocity, 2);
   }
   // one inverse per point: its coordinates share the mass
   std::vector<ex> inv_m_of_point(model.points.size());
@@ -156,31 +94,14 @@ SymbolicModel build_symbolic_model(const Model& model) {
   }
   const std::size_t rows = C.size();
 
-  // Gram matrix a_ab (1.6) over every bilateral row, shared by every contact
-  std::vector<std::vector<ex>> gram(rows, std::vector<ex>(rows));
-  for (std::size_t a = 0; a < rows; ++a) {
-    for (std::size_t b = a; b < rows; ++b) {
-      gram[a][b] = defs.define("a_" + std::to_string(a) + "_" + std::to_string(b),
-                               sum_over(n, [&](std::size_t i) { return C[a][i] * C[b][i] * inv_m[i]; }));
-      gram[b][a] = gram[a][b];
-    }
-  }
-  MinorExpansion minors(gram, defs);
-  std::vector<std::vector<ex>> adj(rows, std::vector<ex>(rows));  // adj_ab = A_ba
-  for (std::size_t a = 0; a < rows; ++a)
-    for (std::size_t b = a; b < rows; ++b)
-      adj[a][b] = adj[b][a] =
-          (rows == 1) ? ex(1)
-                      : defs.define("cof_" + std::to_string(a) + "_" + std::to_string(b),
-                                    minors.cofactor(b, a));
-  ex A = 1;
-  if (rows > 0)
-    A = defs.define("A", sum_over(rows, [&](std::size_t j) { return gram[0][j] * adj[j][0]; }));
-  const ex inv_A = rows > 0 ? defs.define("inv_A", 1 / A) : ex(1);
-  ex diag_product = 1;
-  for (std::size_t a = 0; a < rows; ++a) diag_product *= gram[a][a];
-  const ex det_ratio = rows > 0 ? A / diag_product : ex(1);
+  std::vector<std::string> coordinate_names;
+  for (const Coordinate& c : model.coordinates) coordinate_names.push_back(c.name);
+  out.strategy = resolve_strategy(choice, rows);
+  const auto projection =
+      make_projection(out.strategy, {C, inv_m, out.masses, coordinate_names}, defs);
+  const ex det_ratio = projection->det_ratio();
 
+  std::vector<ProjectedGradient> projected;  // per contact
   for (const ConstraintExpr& c : model.contacts) {
     SymbolicContact contact;
     contact.name = c.name;
@@ -197,34 +118,21 @@ SymbolicModel build_symbolic_model(const Model& model) {
     require_differentiated(b0, "contact '" + c.name + "'");
     contact.time_derivative = defs.define("b0_" + c.name, b0);
     ContactImpact& imp = contact.impact;
-    // a_b (1.6) and y = adj(a) a_b, so that a^-1 a_b = y / A
-    std::vector<ex> a_vec(rows), y(rows);
-    for (std::size_t a = 0; a < rows; ++a)
-      a_vec[a] = defs.define("a_" + c.name + "_" + std::to_string(a),
-                             sum_over(n, [&](std::size_t i) { return C[a][i] * b[i] * inv_m[i]; }));
-    for (std::size_t a = 0; a < rows; ++a)
-      y[a] = defs.define("y_" + c.name + "_" + std::to_string(a),
-                         sum_over(rows, [&](std::size_t j) { return adj[a][j] * a_vec[j]; }));
-    // R_i (1.5)
-    imp.R.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const ex along_constraints = sum_over(rows, [&](std::size_t a) { return C[a][i] * y[a]; });
-      imp.R[i] = defs.define("R_" + c.name + "_" + model.coordinates[i].name,
-                             inv_m[i] * (along_constraints * inv_A - b[i]));
-    }
-    imp.sum_m_R2 = defs.define("sum_m_R2_" + c.name, sum_over(n, [&](std::size_t i) {
-      return model.mass_of(i) * GiNaC::pow(imp.R[i], 2);
-    }));
-    imp.normal_velocity_before = defs.define(
-        "gamma0_" + c.name,
-        sum_over(n, [&](std::size_t i) { return b[i] * model.coordinates[i].velocity; }) +
-            contact.time_derivative);
+    projected.push_back(projection->project(c.name, b));
+    const ProjectedGradient& pg = projected.back();
+    imp.R = pg.R;
+    imp.sum_m_R2 = pg.sum_m_R2;
+    imp.normal_velocity_before =
+        defs.define("gamma0_" + c.name, sum_over(n, [&](std::size_t i) {
+                                          return b[i] * model.coordinates[i].velocity;
+                                        }) + contact.time_derivative);
     // (1.4), with the release scaled by the restitution (e = 1: the paper's factor 2)
     imp.mu = defs.define("mu_" + c.name,
                          (1 + c.restitution) * imp.normal_velocity_before / imp.sum_m_R2);
     for (std::size_t i = 0; i < n; ++i)
       imp.velocities_after.push_back(model.coordinates[i].velocity + imp.mu * imp.R[i]);
-    for (std::size_t a = 0; a < rows; ++a) imp.multipliers.push_back(-imp.mu * y[a] * inv_A);
+    for (std::size_t a = 0; a < rows; ++a)
+      imp.multipliers.push_back(-imp.mu * pg.multiplier_direction[a]);
     imp.normal_velocity_after =
         sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; }) +
         contact.time_derivative;
@@ -237,20 +145,16 @@ SymbolicModel build_symbolic_model(const Model& model) {
   // u_free = v0 - M^-1 C^T a^-1 (C v0 + c), shared by every impact set
   std::vector<ex> u_free(n);
   if (!model.impacts.empty()) {
-    std::vector<ex> residual(rows), z(rows);
+    std::vector<ex> residual(rows);
     for (std::size_t a = 0; a < rows; ++a)
-      residual[a] = defs.define("r_" + std::to_string(a), sum_over(n, [&](std::size_t i) {
-        return C[a][i] * model.coordinates[i].velocity;
-      }) + c_offset[a]);
-    for (std::size_t a = 0; a < rows; ++a)
-      z[a] = defs.define("z_" + std::to_string(a),
-                         sum_over(rows, [&](std::size_t j) { return adj[a][j] * residual[j]; }) *
-                             inv_A);
+      residual[a] =
+          defs.define("r_" + std::to_string(a), sum_over(n, [&](std::size_t i) {
+                                                  return C[a][i] * model.coordinates[i].velocity;
+                                                }) + c_offset[a]);
+    const std::vector<ex> correction = projection->correction(residual);
     for (std::size_t i = 0; i < n; ++i)
-      u_free[i] = defs.define(
-          "u_free_" + model.coordinates[i].name,
-          model.coordinates[i].velocity -
-              inv_m[i] * sum_over(rows, [&](std::size_t a) { return C[a][i] * z[a]; }));
+      u_free[i] = defs.define("u_free_" + model.coordinates[i].name,
+                              model.coordinates[i].velocity - correction[i]);
   }
   for (const ImpactSet& set : model.impacts) {
     SymbolicImpactSet s;
@@ -270,9 +174,10 @@ SymbolicModel build_symbolic_model(const Model& model) {
       for (std::size_t l = j; l < p; ++l) {
         const SymbolicContact& cl = out.contacts[set.contacts[l]];
         // D_jl = b_j . P b_l = -b_j . R_l
-        s.delassus[j][l] = s.delassus[l][j] = defs.define(
-            "D_" + cj.name + "_" + cl.name,
-            -sum_over(n, [&](std::size_t i) { return cj.gradient[i] * cl.impact.R[i]; }));
+        s.delassus[j][l] = s.delassus[l][j] =
+            defs.define("D_" + cj.name + "_" + cl.name,
+                        projection->coupling(cj.gradient, projected[set.contacts[j]],
+                                             projected[set.contacts[l]]));
       }
     }
     out.impact_sets.push_back(std::move(s));

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "bilateral_projection.hpp"
 #include "model_ir.hpp"
 
 namespace impactgen {
@@ -64,6 +65,7 @@ struct SymbolicImpactSet {
 };
 
 struct SymbolicModel {
+  Strategy strategy = Strategy::cofactor;                   // how the projection is evaluated
   std::vector<GiNaC::ex> masses;                           // m_i per coordinate
   std::vector<GiNaC::ex> constraint_residuals;             // f_a
   std::vector<std::vector<GiNaC::ex>> constraint_jacobian;  // G_ai = df_a/dx_i
@@ -79,6 +81,7 @@ struct SymbolicModel {
 
 // builds every formula of the model; throws std::runtime_error on a derivative it cannot
 // express in code (e.g. of a non-differentiable function)
-SymbolicModel build_symbolic_model(const Model& model);
+SymbolicModel build_symbolic_model(const Model& model,
+                                   StrategyChoice choice = StrategyChoice::automatic);
 
 }  // namespace impactgen

@@ -18,9 +18,11 @@
 //     t^ = t / |t|, w0 = M^1/2 v0, |v - v0|_M <= 2 |v0|_M: the direction error enters twice and
 //     the size of the release doubles it again, so err <= 4 (n + 3) u kappa_cof <= 16 n u
 //     kappa_cof.
-//   generic QR (generic_impact):  kappa_qr = (cond(J) + 1) / sqrt(nr)
+//   generic QR (generic_impact) and the generated qr strategy (MGS2 of J, backward stable):
+//                                 kappa_qr = (cond(J) + 1) / sqrt(nr)
 //     the same argument for a backward-stable projection (Householder QR of J^T) where the
 //     error of t is cond(J) u |c| instead of cond(a) u |c|.
+//   A generated routine is held to its own strategy's bound, kappa_gen.
 //   KKT / two-phase:              kappa_kkt = cond(a) + 1 / nr
 //     FullPivLU of the equilibrated (n + k + 1) KKT matrix (backward error ~ (n + k + 1) u <= 2 n
 //     u, growth ~1) has cond ~ 1 / sigma_min([J~; c~])^2 ~ max(cond(a), 1 / nr) (J~, c~: the
@@ -82,6 +84,11 @@ double kappa_cof(const Conditioning& c) {
 }
 double kappa_qr(const Conditioning& c) { return (c.cond_j + 1) / std::sqrt(c.normal_ratio); }
 double kappa_kkt(const Conditioning& c) { return c.cond_j * c.cond_j + 1 / c.normal_ratio; }
+// the bound of the generated routine: its strategy's (header constant kStrategy)
+template <typename Model>
+double kappa_gen(const Conditioning& c) {
+  return Model::kQr ? kappa_qr(c) : kappa_cof(c);
+}
 
 // C n kappa u
 double tol(double kappa, std::size_t n, double u) {
@@ -347,19 +354,20 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
       ASSERT_EQ(generic.status, ImpactStatus::ok) << describe(s, i);
       const double v0_norm = static_cast<double>(m_norm(s.data.masses, v0));
       // both sides within their bounds of the exact impact
-      const double bound = tol(kappa_cof(s.cond), n, u) + tol(kappa_qr(s.cond), n, u);
+      const double bound = tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u);
       velocity.add(m_dist(s.data.masses, g.v, generic.velocities_after) / v0_norm, bound, s, i);
       // mu = 2 gamma0 / |t|^2: relative error 2 |dt| / |t|, half the velocity bound
       mu.add(std::abs(g.result.mu - generic.mu) / std::abs(generic.mu), bound, s, i);
       // each factor of the estimate carries a relative error <= the cofactor bound
-      const double expected = 1 / std::min(hadamard_ratio(s), s.cond.normal_ratio);
+      const double ratio = std::min(hadamard_ratio(s), s.cond.normal_ratio);
+      const double expected = Model::kQr ? 1 / std::sqrt(ratio) : 1 / ratio;
       conditioning.add(std::abs(g.result.conditioning - expected) / expected,
-                       tol(kappa_cof(s.cond), n, u) + tol(kappa_qr(s.cond), n, u), s, i);
+                       tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u), s, i);
       // against the long double generic path: the cofactor bound alone (+ the reference's own)
       const auto ref = accurate(s);
       ASSERT_EQ(ref.status, ImpactStatus::ok);
       accuracy.add(m_dist(s.data.masses, g.v, ref.velocities_after) / v0_norm,
-                   tol(kappa_cof(s.cond), n, u) + tol(kappa_qr(s.cond), n, unit_roundoff<LD>()), s,
+                   tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, unit_roundoff<LD>()), s,
                    i);
     }
     velocity.expect_ok(static_cast<int>(kStatesPerContact));
@@ -398,7 +406,7 @@ TYPED_TEST(ModelProperties, EachMethodWithinItsBoundOnWideMassRatios) {
       const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
       const double ref_tol = tol(kappa_qr(s.cond), n, u_ld);
       cof.add(m_dist(s.data.masses, g.v, ref.velocities_after) / v0_m,
-              tol(kappa_cof(s.cond), n, u) + ref_tol, s, i);
+              tol(kappa_gen<Model>(s.cond), n, u) + ref_tol, s, i);
       qr.add(m_dist(s.data.masses, generic.velocities_after, ref.velocities_after) / v0_m,
              tol(kappa_qr(s.cond), n, u) + ref_tol, s, i);
       kkt.add(m_dist(s.data.masses, two.velocities_after, ref.velocities_after) / v0_m,
@@ -433,7 +441,7 @@ TYPED_TEST(ModelProperties, NormalVelocityIsReversed) {
           Model::normal_velocity(c, s.q.data(), g.result.velocities_after.data(), s.params);
       const double b_norm = s.data.b.norm();
       const double rounding = n * u * b_norm * (v0.norm() + g.v.norm());
-      const double bound = tol(kappa_cof(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) *
+      const double bound = tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) *
                                static_cast<double>(m_norm(s.data.masses, v0)) +
                            rounding;
       reversed.add(std::abs(gamma + gamma0), bound, s, i);
@@ -466,7 +474,7 @@ TYPED_TEST(ModelProperties, KineticEnergyIsConserved) {
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const double t0 = Model::kinetic_energy(s.v0.data(), s.params);
       const double t = Model::kinetic_energy(g.result.velocities_after.data(), s.params);
-      const double e = tol(kappa_cof(s.cond), n, u);
+      const double e = tol(kappa_gen<Model>(s.cond), n, u);
       energy.add(std::abs(t - t0) / t0, 2 * e + e * e + 2 * (n + 2) * u, s, i);
       const double t_lib = impactgen::kinetic_energy<double>(s.data.masses, g.v);
       library.add(std::abs(t - t_lib) / t_lib, 2 * (n + 2) * u, s, i);
@@ -495,7 +503,7 @@ TYPED_TEST(ModelProperties, BilateralVelocityConstraintsHold) {
       const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
       for (Eigen::Index a = 0; a < s.data.G.rows(); ++a) {
         const Eigen::VectorXd ga = s.data.G.row(a).transpose();
-        const double bound = tol(kappa_cof(s.cond), n, u) * inv_m_norm(s.data.masses, ga) * v0_m +
+        const double bound = tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, ga) * v0_m +
                              tangent_rounding(s, a) + n * u * ga.norm() * g.v.norm();
         held.add(std::abs(ga.dot(g.v)), bound, s, i);
       }
@@ -542,7 +550,7 @@ TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
       ASSERT_EQ(generic.status, ImpactStatus::ok);
       const double v0_m = static_cast<double>(m_norm(m, v0));
       const double r_v = static_cast<double>(m_norm(m, Eigen::VectorXd(g.v - v0)));
-      const double d_v = tol(kappa_cof(s.cond), n, u) * v0_m;
+      const double d_v = tol(kappa_gen<Model>(s.cond), n, u) * v0_m;
       auto check = [&](const Eigen::VectorXd& w) {
         ++competitors;
         const double r_w = static_cast<double>(m_norm(m, Eigen::VectorXd(w - v0)));
@@ -595,7 +603,7 @@ TYPED_TEST(ModelProperties, TwoPhaseEqualsGenerated) {
       const auto two = impactgen::two_phase_impact(s.data.G, s.data.b, s.data.masses, v0);
       ASSERT_EQ(two.status, ImpactStatus::ok) << describe(s, i);
       const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
-      const double bound = tol(kappa_kkt(s.cond), n, u) + tol(kappa_cof(s.cond), n, u);
+      const double bound = tol(kappa_kkt(s.cond), n, u) + tol(kappa_gen<Model>(s.cond), n, u);
       after.add(m_dist(s.data.masses, two.velocities_after, g.v) / v0_m, bound, s, i);
       const Eigen::VectorXd mid = (v0 + g.v) / 2;
       inelastic.add(m_dist(s.data.masses, two.velocities_inelastic, mid) / v0_m, bound / 2, s, i);
@@ -632,7 +640,7 @@ TYPED_TEST(ModelProperties, MultipliersSatisfyKkt) {
       const Eigen::VectorXd v0 = vec(s.v0);
       const double r = impactgen::kkt_residual<double>(s.data.G, s.data.b, s.data.masses, v0, g.v,
                                                        g.lambda, g.result.mu);
-      kkt.add(r, tol(kappa_cof(s.cond), n, u) + (n + Model::kK + 2) * u, s, i);
+      kkt.add(r, tol(kappa_gen<Model>(s.cond), n, u) + (n + Model::kK + 2) * u, s, i);
       // mu = 2 gamma0 / sum m R^2 < 0 for an approaching contact
       sign.add(g.result.mu < 0 ? 0.0 : 1.0, 0.5, s, i);
     }
@@ -676,8 +684,8 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
       if (gf.status == ImpactStatus::ok) {
         ++float_checked;
         single.add(m_dist(s.data.masses, gf.v, gd.v) / v0_m,
-                   tol(kappa_cof(s.cond), n, unit_roundoff<float>()) +
-                       tol(kappa_cof(s.cond), n, unit_roundoff<double>()),
+                   tol(kappa_gen<Model>(s.cond), n, unit_roundoff<float>()) +
+                       tol(kappa_gen<Model>(s.cond), n, unit_roundoff<double>()),
                    s, i);
       }
       const auto ref = accurate(s);
@@ -685,7 +693,7 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
       const double e_ld = m_dist(s.data.masses, gl.v, ref.velocities_after) / v0_m;
       const double e_d = m_dist(s.data.masses, gd.v, ref.velocities_after) / v0_m;
       extended.add(e_ld,
-                   tol(kappa_cof(s.cond), n, unit_roundoff<LD>()) +
+                   tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()) +
                        tol(kappa_qr(s.cond), n, unit_roundoff<LD>()),
                    s, i);
       sum_ld += e_ld;
@@ -858,13 +866,13 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
         err_l2 += m * dl * dl;
       }
       const double v0_m = std::sqrt(v0_m2.to_double());
-      vd.add(std::sqrt(err_d2.to_double()) / v0_m, tol(kappa_cof(s.cond), n, u), s, i);
-      vl.add(std::sqrt(err_l2.to_double()) / v0_m, tol(kappa_cof(s.cond), n, unit_roundoff<LD>()),
+      vd.add(std::sqrt(err_d2.to_double()) / v0_m, tol(kappa_gen<Model>(s.cond), n, u), s, i);
+      vl.add(std::sqrt(err_l2.to_double()) / v0_m, tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()),
              s, i);
       const double mu_ref = ref.mu.to_double();
       mu.add(std::abs((impactgen::exact_value_of(gd.result.mu) - ref.mu).to_double()) /
                  std::abs(mu_ref),
-             tol(kappa_cof(s.cond), n, u), s, i);
+             tol(kappa_gen<Model>(s.cond), n, u), s, i);
       // |G^T (lambda - lambda_ref)|_{M^-1} against the kkt_residual scale
       Eigen::VectorXd lam_diff(static_cast<Eigen::Index>(k));
       double scale = 2 * v0_m + std::abs(mu_ref) * inv_m_norm(s.data.masses, s.data.b);
@@ -875,7 +883,7 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
                  inv_m_norm(s.data.masses, s.data.G.row(static_cast<Eigen::Index>(a)).transpose());
       }
       const Eigen::VectorXd imp = s.data.G.transpose() * lam_diff;
-      impulse.add(inv_m_norm(s.data.masses, imp) / scale, tol(kappa_cof(s.cond), n, u), s, i);
+      impulse.add(inv_m_norm(s.data.masses, imp) / scale, tol(kappa_gen<Model>(s.cond), n, u), s, i);
     }
     data.expect_ok();
     vd.expect_ok(static_cast<int>(kReferenceStates));

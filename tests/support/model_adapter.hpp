@@ -82,6 +82,7 @@ void for_each_parameter(Params& params, F&& f) {
     static constexpr std::size_t kContacts = ::NS::kNumContacts;                              \
     static constexpr std::size_t kP = ::NS::kNumParameters;                                   \
     static constexpr double kLength = LENGTH;                                                 \
+    static constexpr bool kQr = ::NS::kStrategy[0] == 'q'; /* "qr", else "cofactor" */       \
     template <typename S>                                                                     \
     using Parameters = ::NS::Parameters<S>;                                                   \
     template <typename S>                                                                     \

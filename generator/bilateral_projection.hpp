@@ -1,0 +1,81 @@
+// @file bilateral_projection.hpp: the one place the strategies differ. Each strategy builds,
+// over named intermediates, the M-orthogonal projection P = M^-1 - M^-1 C^T a^-1 C M^-1 onto
+// the velocities admitted by the bilateral rows C (theory.md sections 2 and 4).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace impactgen {
+
+struct Definitions;
+
+// How the generated routines evaluate the projection.
+enum class Strategy {
+  cofactor,  // the paper's closed form: Gram matrix a, its cofactors (error ~ cond(J)^2 u)
+  qr,        // unrolled MGS2 on J = C M^-1/2 (error ~ cond(J) u)
+};
+
+// The strategy requested on the command line; `automatic` resolves per model.
+enum class StrategyChoice { automatic, cofactor, qr };
+
+// "cofactor" or "qr"
+const char* to_string(Strategy strategy);
+
+// auto: cofactor for at most one bilateral row (both forms coincide up to rounding and the
+// closed form is cheaper), qr otherwise (see docs/benchmarks.md for the measurements)
+Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows);
+
+// A contact gradient b after projection: R = -P b and what the impact formulas need of it.
+struct ProjectedGradient {
+  std::vector<GiNaC::ex> R;                     // R_i = -(P b)_i, paper (1.5)
+  GiNaC::ex sum_m_R2;                           // sum m_i R_i^2 = b . P b
+  std::vector<GiNaC::ex> multiplier_direction;  // y = a^-1 C M^-1 b: lambda = -mu y
+  std::vector<GiNaC::ex> scaled;                // M^1/2 R (qr: -r; empty for cofactor)
+};
+
+class BilateralProjection {
+ public:
+  virtual ~BilateralProjection() = default;
+  // projects the gradient b of a contact named `name`
+  virtual ProjectedGradient project(const std::string& name, const std::vector<GiNaC::ex>& b) = 0;
+  // M^-1 C^T a^-1 r for a residual r of the bilateral rows (u_free = v0 - this at C v0 + c)
+  virtual std::vector<GiNaC::ex> correction(const std::vector<GiNaC::ex>& residual) = 0;
+  // b_j . P b_l for two projected gradients (the Delassus entry)
+  virtual GiNaC::ex coupling(const std::vector<GiNaC::ex>& b_j, const ProjectedGradient& j,
+                             const ProjectedGradient& l) = 0;
+  // A / prod a_aa in (0, 1]: 1 for orthogonal rows, 0 for dependent ones
+  virtual GiNaC::ex det_ratio() const = 0;
+};
+
+// What a projection is built from (held by reference: must outlive the projection).
+struct ProjectionInputs {
+  const std::vector<std::vector<GiNaC::ex>>& C;      // bilateral rows, k x n
+  const std::vector<GiNaC::ex>& inv_m;               // 1 / m_i (named per point)
+  const std::vector<GiNaC::ex>& masses;              // m_i
+  const std::vector<std::string>& coordinate_names;  // for the intermediates' names
+};
+
+// builds the projection in `defs` with the given strategy
+std::unique_ptr<BilateralProjection> make_projection(Strategy strategy, const ProjectionInputs& in,
+                                                     Definitions& defs);
+std::unique_ptr<BilateralProjection> make_cofactor_projection(const ProjectionInputs& in,
+                                                              Definitions& defs);
+std::unique_ptr<BilateralProjection> make_qr_projection(const ProjectionInputs& in,
+                                                        Definitions& defs);
+
+// sum over i < n of term(i), skipping structural zeros
+template <typename Term>
+GiNaC::ex sum_over(std::size_t n, Term term) {
+  GiNaC::ex sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    GiNaC::ex t = term(i);
+    if (!t.is_zero()) sum += t;
+  }
+  return sum;
+}
+
+}  // namespace impactgen
