@@ -276,6 +276,24 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::floor: return contact_offset_floor(q, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::floor: return restitution_floor(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -284,5 +302,73 @@ inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordi
   }
   return impactgen::ImpactStatus::degenerate;
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "ball_floor";
+  static constexpr const char* kStrategy = ::ball_floor::kStrategy;
+  static constexpr bool kUsesTime = false;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::ball_floor::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::ball_floor::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::ball_floor::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::ball_floor::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::ball_floor::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::ball_floor::kNumParameters;
+  using Contact = ::ball_floor::Contact;
+  template <typename Scalar>
+  using Parameters = ::ball_floor::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::ball_floor::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::ball_floor::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::ball_floor::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::ball_floor::constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::ball_floor::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::ball_floor::bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::ball_floor::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::ball_floor::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::ball_floor::contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::ball_floor::contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::ball_floor::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::ball_floor::normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::ball_floor::impact(contact, q, v0, params, out);
+  }
+};
 
 }  // namespace ball_floor

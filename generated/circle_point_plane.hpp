@@ -352,6 +352,24 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return contact_offset_wall(q, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return restitution_wall(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -360,5 +378,73 @@ inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordi
   }
   return impactgen::ImpactStatus::degenerate;
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "circle_point_plane";
+  static constexpr const char* kStrategy = ::circle_point_plane::kStrategy;
+  static constexpr bool kUsesTime = false;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::circle_point_plane::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::circle_point_plane::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::circle_point_plane::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::circle_point_plane::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::circle_point_plane::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::circle_point_plane::kNumParameters;
+  using Contact = ::circle_point_plane::Contact;
+  template <typename Scalar>
+  using Parameters = ::circle_point_plane::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::circle_point_plane::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::circle_point_plane::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::circle_point_plane::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::circle_point_plane::constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::circle_point_plane::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::circle_point_plane::bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::circle_point_plane::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::circle_point_plane::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::circle_point_plane::contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::circle_point_plane::contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::circle_point_plane::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::circle_point_plane::normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::circle_point_plane::impact(contact, q, v0, params, out);
+  }
+};
 
 }  // namespace circle_point_plane

@@ -552,6 +552,24 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::heel: return contact_offset_heel(q, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::heel: return restitution_heel(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -560,5 +578,73 @@ inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordi
   }
   return impactgen::ImpactStatus::degenerate;
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "compass_gait";
+  static constexpr const char* kStrategy = ::compass_gait::kStrategy;
+  static constexpr bool kUsesTime = false;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::compass_gait::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::compass_gait::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::compass_gait::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::compass_gait::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::compass_gait::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::compass_gait::kNumParameters;
+  using Contact = ::compass_gait::Contact;
+  template <typename Scalar>
+  using Parameters = ::compass_gait::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::compass_gait::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::compass_gait::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::compass_gait::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::compass_gait::constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::compass_gait::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::compass_gait::bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::compass_gait::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::compass_gait::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::compass_gait::contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::compass_gait::contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::compass_gait::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::compass_gait::normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::compass_gait::impact(contact, q, v0, params, out);
+  }
+};
 
 }  // namespace compass_gait

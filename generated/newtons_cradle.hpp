@@ -726,6 +726,30 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::c01: return contact_offset_c01(q, params);
+    case Contact::c12: return contact_offset_c12(q, params);
+    case Contact::c23: return contact_offset_c23(q, params);
+    case Contact::c34: return contact_offset_c34(q, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::c01: return restitution_c01(params);
+    case Contact::c12: return restitution_c12(params);
+    case Contact::c23: return restitution_c23(params);
+    case Contact::c34: return restitution_c34(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -848,5 +872,73 @@ inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], co
   const Scalar D[4][4] = {{D_0_0, D_0_1, D_0_2, D_0_3}, {D_0_1, D_1_1, D_1_2, D_1_3}, {D_0_2, D_1_2, D_2_2, D_2_3}, {D_0_3, D_1_3, D_2_3, D_3_3}};
   return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "newtons_cradle";
+  static constexpr const char* kStrategy = ::newtons_cradle::kStrategy;
+  static constexpr bool kUsesTime = false;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::newtons_cradle::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::newtons_cradle::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::newtons_cradle::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::newtons_cradle::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::newtons_cradle::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::newtons_cradle::kNumParameters;
+  using Contact = ::newtons_cradle::Contact;
+  template <typename Scalar>
+  using Parameters = ::newtons_cradle::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::newtons_cradle::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::newtons_cradle::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::newtons_cradle::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::newtons_cradle::constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::newtons_cradle::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::newtons_cradle::bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::newtons_cradle::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::newtons_cradle::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::newtons_cradle::contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::newtons_cradle::contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::newtons_cradle::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::newtons_cradle::normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::newtons_cradle::impact(contact, q, v0, params, out);
+  }
+};
 
 }  // namespace newtons_cradle

@@ -281,6 +281,24 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::paddle: return contact_offset_paddle(q, t, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::paddle: return restitution_paddle(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -289,5 +307,73 @@ inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordi
   }
   return impactgen::ImpactStatus::degenerate;
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "paddle_ball";
+  static constexpr const char* kStrategy = ::paddle_ball::kStrategy;
+  static constexpr bool kUsesTime = true;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::paddle_ball::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::paddle_ball::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::paddle_ball::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::paddle_ball::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::paddle_ball::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::paddle_ball::kNumParameters;
+  using Contact = ::paddle_ball::Contact;
+  template <typename Scalar>
+  using Parameters = ::paddle_ball::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::paddle_ball::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::paddle_ball::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::paddle_ball::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::paddle_ball::constraint_residuals(q, t, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::paddle_ball::constraint_jacobian(q, t, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::paddle_ball::bilateral_rows(q, t, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::paddle_ball::bilateral_offsets(q, t, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+    return ::paddle_ball::phi(contact, q, t, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::paddle_ball::contact_jacobian(contact, q, t, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+    return ::paddle_ball::contact_offset(contact, q, t, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::paddle_ball::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::paddle_ball::normal_velocity(contact, q, t, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::paddle_ball::impact(contact, q, t, v0, params, out);
+  }
+};
 
 }  // namespace paddle_ball

@@ -484,6 +484,26 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::left: return contact_offset_left(q, params);
+    case Contact::right: return contact_offset_right(q, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::left: return restitution_left(params);
+    case Contact::right: return restitution_right(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -582,5 +602,73 @@ inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], cons
   const Scalar D[2][2] = {{D_0_0, D_0_1}, {D_0_1, D_1_1}};
   return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "rod_two_supports";
+  static constexpr const char* kStrategy = ::rod_two_supports::kStrategy;
+  static constexpr bool kUsesTime = false;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::rod_two_supports::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::rod_two_supports::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::rod_two_supports::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::rod_two_supports::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::rod_two_supports::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::rod_two_supports::kNumParameters;
+  using Contact = ::rod_two_supports::Contact;
+  template <typename Scalar>
+  using Parameters = ::rod_two_supports::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::rod_two_supports::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::rod_two_supports::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::rod_two_supports::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::rod_two_supports::constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::rod_two_supports::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::rod_two_supports::bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::rod_two_supports::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::rod_two_supports::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::rod_two_supports::contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::rod_two_supports::contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::rod_two_supports::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::rod_two_supports::normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::rod_two_supports::impact(contact, q, v0, params, out);
+  }
+};
 
 }  // namespace rod_two_supports

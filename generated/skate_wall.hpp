@@ -380,6 +380,24 @@ inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], 
   return Scalar(0);
 }
 
+// dphi/dt of the given contact
+template <typename Scalar>
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return contact_offset_wall(q, params);
+  }
+  return Scalar(0);
+}
+
+// restitution of the given contact
+template <typename Scalar>
+inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return restitution_wall(params);
+  }
+  return Scalar(1);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
 inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -388,5 +406,73 @@ inline impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordi
   }
   return impactgen::ImpactStatus::degenerate;
 }
+
+// ---- the model as a type ----
+
+// Every routine above as a static member: pass `Model` as a template argument.
+struct Model {
+  static constexpr const char* kName = "skate_wall";
+  static constexpr const char* kStrategy = ::skate_wall::kStrategy;
+  static constexpr bool kUsesTime = false;  // routines take t after q
+  static constexpr std::size_t kNumCoordinates = ::skate_wall::kNumCoordinates;
+  static constexpr std::size_t kNumConstraints = ::skate_wall::kNumConstraints;
+  static constexpr std::size_t kNumVelocityConstraints = ::skate_wall::kNumVelocityConstraints;
+  static constexpr std::size_t kNumBilateralRows = ::skate_wall::kNumBilateralRows;
+  static constexpr std::size_t kNumContacts = ::skate_wall::kNumContacts;
+  static constexpr std::size_t kNumParameters = ::skate_wall::kNumParameters;
+  using Contact = ::skate_wall::Contact;
+  template <typename Scalar>
+  using Parameters = ::skate_wall::Parameters<Scalar>;
+  template <typename Scalar>
+  using ImpactResult = ::skate_wall::ImpactResult<Scalar>;
+  template <typename Scalar>
+  static void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
+    return ::skate_wall::masses(params, m);
+  }
+  template <typename Scalar>
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::skate_wall::kinetic_energy(v, params);
+  }
+  template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return ::skate_wall::constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return ::skate_wall::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return ::skate_wall::bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return ::skate_wall::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::skate_wall::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return ::skate_wall::contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::skate_wall::contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
+    return ::skate_wall::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return ::skate_wall::normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+    return ::skate_wall::impact(contact, q, v0, params, out);
+  }
+};
 
 }  // namespace skate_wall

@@ -50,6 +50,7 @@ class HeaderWriter {
     for (std::size_t c = 0; c < sym_.contacts.size(); ++c) contact_routines(c);
     dispatch_routines();
     for (const SymbolicImpactSet& set : sym_.impact_sets) impact_set_routine(set);
+    model_type();
     out_ << "}  // namespace " << model_.name << options_.suffix << "\n";
     return out_.str();
   }
@@ -462,11 +463,69 @@ class HeaderWriter {
          << p_in << ") noexcept {\n  switch (contact) {\n"
          << cases("normal_velocity(" + q_args + ", v0, params)")
          << "  }\n  return Scalar(0);\n}\n\n";
+    out_ << "// dphi/dt of the given contact\ntemplate <typename Scalar>\n"
+         << "inline Scalar contact_offset(Contact contact, " << q_in << ", " << p_in
+         << ") noexcept {\n  switch (contact) {\n"
+         << cases("contact_offset(" + q_args + ", params)") << "  }\n  return Scalar(0);\n}\n\n";
+    out_ << "// restitution of the given contact\ntemplate <typename Scalar>\n"
+         << "inline Scalar restitution(Contact contact, " << p_in << ") noexcept {\n"
+         << "  switch (contact) {\n"
+         << cases("restitution(params)") << "  }\n  return Scalar(1);\n}\n\n";
     out_ << "// impact on the given contact (see impact_<contact>)\ntemplate <typename Scalar>\n"
          << "inline impactgen::ImpactStatus impact(Contact contact, " << q_in << ", " << v0_in
          << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n  switch (contact) {\n"
          << cases("impact(" + q_args + ", v0, params, out)") << "  }\n"
          << "  return impactgen::ImpactStatus::degenerate;\n}\n\n";
+  }
+
+  // the header's routines as static members of one type, so generic code (tests, benchmarks,
+  // a controller's templates) can take a model as a template argument
+  void model_type() {
+    const std::string ns = "::" + model_.name + options_.suffix + "::";
+    out_ << "// ---- the model as a type ----\n\n"
+         << "// Every routine above as a static member: pass `Model` as a template argument.\n"
+         << "struct Model {\n"
+         << "  static constexpr const char* kName = \"" << model_.name << options_.suffix << "\";\n"
+         << "  static constexpr const char* kStrategy = " << ns << "kStrategy;\n"
+         << "  static constexpr bool kUsesTime = " << (model_.uses_time ? "true" : "false")
+         << ";  // routines take t after q\n";
+    for (const char* size : {"kNumCoordinates", "kNumConstraints", "kNumVelocityConstraints",
+                             "kNumBilateralRows", "kNumContacts", "kNumParameters"})
+      out_ << "  static constexpr std::size_t " << size << " = " << ns << size << ";\n";
+    out_ << "  using Contact = " << ns << "Contact;\n"
+         << "  template <typename Scalar>\n  using Parameters = " << ns << "Parameters<Scalar>;\n"
+         << "  template <typename Scalar>\n  using ImpactResult = " << ns
+         << "ImpactResult<Scalar>;\n";
+    const std::string c_in = "Contact contact, ";
+    struct Forward {
+      const char* result;
+      const char* name;
+      std::string inputs, args;
+    };
+    const std::vector<Forward> forwards = {
+        {"void", "masses", p_in + ", Scalar* m", "params, m"},
+        {"Scalar", "kinetic_energy", v_in + ", " + p_in, "v, params"},
+        {"void", "constraint_residuals", q_in + ", " + p_in + ", Scalar* f",
+         q_args + ", params, f"},
+        {"void", "constraint_jacobian", q_in + ", " + p_in + ", Scalar* G", q_args + ", params, G"},
+        {"void", "bilateral_rows", q_in + ", " + p_in + ", Scalar* C", q_args + ", params, C"},
+        {"void", "bilateral_offsets", q_in + ", " + p_in + ", Scalar* c", q_args + ", params, c"},
+        {"Scalar", "phi", c_in + q_in + ", " + p_in, "contact, " + q_args + ", params"},
+        {"void", "contact_jacobian", c_in + q_in + ", " + p_in + ", Scalar* b",
+         "contact, " + q_args + ", params, b"},
+        {"Scalar", "contact_offset", c_in + q_in + ", " + p_in, "contact, " + q_args + ", params"},
+        {"Scalar", "restitution", c_in + p_in, "contact, params"},
+        {"Scalar", "normal_velocity", c_in + q_in + ", " + v0_in + ", " + p_in,
+         "contact, " + q_args + ", v0, params"},
+        {"impactgen::ImpactStatus", "impact",
+         c_in + q_in + ", " + v0_in + ", " + p_in + ", ImpactResult<Scalar>* out",
+         "contact, " + q_args + ", v0, params, out"},
+    };
+    for (const Forward& f : forwards)
+      out_ << "  template <typename Scalar>\n  static " << f.result << " " << f.name << "("
+           << f.inputs << ") noexcept {\n    return " << ns << f.name << "(" << f.args
+           << ");\n  }\n";
+    out_ << "};\n\n";
   }
 
   const Model& model_;
