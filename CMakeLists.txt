@@ -34,3 +34,7 @@ if(IMPACTGEN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+if(IMPACTGEN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
