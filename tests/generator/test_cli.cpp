@@ -173,6 +173,66 @@ TEST_F(Cli, GenerateWritesTheHeader) {
   EXPECT_EQ(read_bytes(dir_ / "out3" / "m.hpp"), header);
 }
 
+// A model with two bilateral rows: auto picks qr for it.
+constexpr const char* kTwoRodModel = R"(name = "two_rods"
+
+[parameters]
+l = 1
+
+[[point]]
+name = "p"
+mass = 2
+coordinates = ["x", "y"]
+
+[[point]]
+name = "r"
+mass = 3
+coordinates = ["u", "w"]
+
+[constraints]
+rod = "x^2 + y^2 - l^2"
+link = "(u - x)^2 + (w - y)^2 - l^2"
+
+[contacts]
+floor = "w + 2"
+)";
+
+TEST_F(Cli, StrategyAndSuffix) {
+  write_bytes(dir_ / "m.toml", kGoodModel);
+  write_bytes(dir_ / "two_rods.toml", kTwoRodModel);
+  ASSERT_EQ(impactgen("generate m.toml two_rods.toml -o auto").exit_code, 0);
+  const std::string one_row = read_bytes(dir_ / "auto" / "m.hpp");
+  const std::string two_rows = read_bytes(dir_ / "auto" / "two_rods.hpp");
+  EXPECT_NE(one_row.find("// Strategy: cofactor (auto: at most one bilateral row)"),
+            std::string::npos);
+  EXPECT_NE(two_rows.find("// Strategy: qr (auto: several bilateral rows)"), std::string::npos);
+  EXPECT_NE(two_rows.find("constexpr const char* kStrategy = \"qr\";"), std::string::npos);
+
+  const RunResult qr = impactgen("generate two_rods.toml -o out --strategy qr --suffix _qr");
+  ASSERT_EQ(qr.exit_code, 0) << qr.err;
+  EXPECT_EQ(listing(dir_ / "out"), std::set<std::string>{"two_rods_qr.hpp"});
+  const std::string suffixed = read_bytes(dir_ / "out" / "two_rods_qr.hpp");
+  EXPECT_NE(suffixed.find("namespace two_rods_qr {"), std::string::npos);
+  EXPECT_NE(suffixed.find("// Regenerate: impactgen generate two_rods.toml -o <dir> --strategy qr "
+                          "--suffix _qr"),
+            std::string::npos);
+  EXPECT_NE(suffixed.find("// Strategy: qr (requested)"), std::string::npos);
+
+  ASSERT_EQ(impactgen("generate two_rods.toml -o cof --strategy=cofactor").exit_code, 0);
+  const std::string cofactor = read_bytes(dir_ / "cof" / "two_rods.hpp");
+  EXPECT_NE(cofactor.find("constexpr const char* kStrategy = \"cofactor\";"), std::string::npos);
+  EXPECT_NE(cofactor.find("cofactor form"), std::string::npos);
+  EXPECT_NE(cofactor, two_rows);
+
+  const RunResult bad = impactgen("generate m.toml -o bad --strategy lu");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--strategy must be auto, cofactor or qr (got 'lu')"), std::string::npos)
+      << bad.err;
+  EXPECT_EQ(impactgen("generate m.toml -o bad --suffix 'a-b'").exit_code, 2);
+  EXPECT_EQ(impactgen("generate m.toml -o bad --strategy").exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 TEST_F(Cli, GeneratingAgainIsByteIdenticalAndKeepsTheFile) {
   write_bytes(dir_ / "m.toml", kGoodModel);
   ASSERT_EQ(impactgen("generate m.toml -o out").exit_code, 0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 #include "header_emitter.hpp"
 #include "model_checker.hpp"
@@ -14,24 +15,22 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-const char* const kModels[] = {"ball_floor",         "pendulum_slanted_wall",
-                               "double_pendulum_wall", "dumbbell_floor",
-                               "sphere_point_plane", "circle_point_plane",
-                               "triple_pendulum_wall"};
+const char* const kModels[] = {
+    "ball_floor",         "pendulum_slanted_wall", "double_pendulum_wall", "dumbbell_floor",
+    "sphere_point_plane", "circle_point_plane",    "triple_pendulum_wall"};
 
 // loads models/<name>.toml or fails the test
 impactgen::Model load(const std::string& name) {
   impactgen::Diagnostics diags(name);
-  auto model = impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name +
-                                         ".toml",
-                                     diags);
+  auto model =
+      impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name + ".toml", diags);
   if (!model) throw std::runtime_error(diags.to_string());
   return *model;
 }
 
 // exact values of every input and every intermediate symbol at a random rational point
-GiNaC::exmap random_exact_point(const impactgen::Model& model,
-                                const impactgen::SymbolicModel& sym, std::mt19937& rng) {
+GiNaC::exmap random_exact_point(const impactgen::Model& model, const impactgen::SymbolicModel& sym,
+                                std::mt19937& rng) {
   std::uniform_int_distribution<int> numerator(-97, 97);
   GiNaC::exmap at;
   for (const auto& c : model.coordinates) {
@@ -44,12 +43,20 @@ GiNaC::exmap random_exact_point(const impactgen::Model& model,
   return at;
 }
 
-class SymbolicIdentities : public testing::TestWithParam<const char*> {};
+// every strategy must produce the same impact map: the tests run over (model, strategy)
+class SymbolicIdentities
+    : public testing::TestWithParam<std::tuple<const char*, impactgen::StrategyChoice>> {
+ protected:
+  impactgen::Model load_model() const { return load(std::get<0>(GetParam())); }
+  impactgen::SymbolicModel build(const impactgen::Model& model) const {
+    return impactgen::build_symbolic_model(model, std::get<1>(GetParam()));
+  }
+};
 
 // (1.7): sum_i G_ai R_i = 0 and b.R = -sum m_i R_i^2, exactly, at random rational points
 TEST_P(SymbolicIdentities, HoldExactlyAtRandomRationalPoints) {
-  const impactgen::Model model = load(GetParam());
-  const impactgen::SymbolicModel sym = impactgen::build_symbolic_model(model);
+  const impactgen::Model model = load_model();
+  const impactgen::SymbolicModel sym = build(model);
   std::mt19937 rng(7);
   int checked = 0;
   for (int trial = 0; trial < 10; ++trial) {
@@ -73,9 +80,8 @@ TEST_P(SymbolicIdentities, HoldExactlyAtRandomRationalPoints) {
       }
       EXPECT_TRUE((bR + mR2).is_zero()) << contact.name << ": b.R + sum m R^2 = " << bR + mR2;
       // (1.8): b.v = -b.v0 exactly
-      const ex gamma_sum = (contact.impact.normal_velocity_after +
-                            contact.impact.normal_velocity_before)
-                               .subs(at);
+      const ex gamma_sum =
+          (contact.impact.normal_velocity_after + contact.impact.normal_velocity_before).subs(at);
       EXPECT_TRUE(gamma_sum.is_zero()) << contact.name;
       ++checked;
     }
@@ -83,10 +89,10 @@ TEST_P(SymbolicIdentities, HoldExactlyAtRandomRationalPoints) {
   EXPECT_GT(checked, 0);
 }
 
-// the cofactor formulas equal the independent KKT solution of the reference, exactly
-TEST_P(SymbolicIdentities, CofactorFormulaEqualsExactKktSolution) {
-  const impactgen::Model model = load(GetParam());
-  const impactgen::SymbolicModel sym = impactgen::build_symbolic_model(model);
+// the formulas (cofactor or qr) equal the independent KKT solution of the reference, exactly
+TEST_P(SymbolicIdentities, FormulaEqualsExactKktSolution) {
+  const impactgen::Model model = load_model();
+  const impactgen::SymbolicModel sym = build(model);
   std::mt19937 rng(11);
   int compared = 0;
   for (int trial = 0; trial < 6; ++trial) {
@@ -120,14 +126,23 @@ TEST_P(SymbolicIdentities, CofactorFormulaEqualsExactKktSolution) {
 
 // building the same model twice in one process (new symbols, new GiNaC hashes) prints the same
 TEST_P(SymbolicIdentities, HeaderIsDeterministicWithinAProcess) {
-  const impactgen::Model first = load(GetParam());
-  const std::string a = impactgen::emit_header(first, impactgen::build_symbolic_model(first));
-  const impactgen::Model second = load(GetParam());
-  const std::string b = impactgen::emit_header(second, impactgen::build_symbolic_model(second));
+  const impactgen::Model first = load_model();
+  const std::string a = impactgen::emit_header(first, build(first));
+  const impactgen::Model second = load_model();
+  const std::string b = impactgen::emit_header(second, build(second));
   EXPECT_EQ(a, b);
 }
 
-INSTANTIATE_TEST_SUITE_P(ExampleModels, SymbolicIdentities, testing::ValuesIn(kModels));
+INSTANTIATE_TEST_SUITE_P(ExampleModels, SymbolicIdentities,
+                         testing::Combine(testing::ValuesIn(kModels),
+                                          testing::Values(impactgen::StrategyChoice::cofactor,
+                                                          impactgen::StrategyChoice::qr)),
+                         [](const testing::TestParamInfo<SymbolicIdentities::ParamType>& info) {
+                           return std::string(std::get<0>(info.param)) +
+                                  (std::get<1>(info.param) == impactgen::StrategyChoice::qr
+                                       ? "_qr"
+                                       : "_cofactor");
+                         });
 
 // the fully expanded identity G R = 0 holds as a rational function (small models)
 TEST(SymbolicIdentities, GRVanishesSymbolicallyForPendulum) {
