@@ -236,7 +236,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 220
+// Total ops: 147
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -259,48 +259,53 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   }
   const Scalar _tmp0 = Scalar(1) / params.m;
   const Scalar _tmp1 = sqrt(_tmp0);
-  const Scalar _tmp2 = _tmp1 * _tmp1;
-  const Scalar _tmp3 = Scalar(2) * _tmp1 * q[0];
+  const Scalar _tmp2 = Scalar(2) * _tmp1 * q[0];
+  const Scalar _tmp3 = Scalar(2) * _tmp1 * q[1];
   const Scalar _tmp4 = Scalar(2) * _tmp1 * q[2];
-  const Scalar _tmp5 = Scalar(2) * _tmp1 * q[1];
-  const Scalar _tmp6 = _tmp3 * _tmp3 + _tmp4 * _tmp4 + _tmp5 * _tmp5;
-  const Scalar _tmp7 = Scalar(1) / sqrt(_tmp6);
+  const Scalar _tmp5 = _tmp2 * _tmp2 + _tmp3 * _tmp3 + _tmp4 * _tmp4;
+  const Scalar _tmp6 = Scalar(1) / sqrt(_tmp5);
+  const Scalar _tmp7 = _tmp6 * _tmp2;
   const Scalar _tmp8 = _tmp7 * _tmp7;
-  const Scalar _tmp9 = q[0] * q[0];
-  const Scalar _tmp10 = _tmp2 * _tmp2;
-  const Scalar _tmp11 = _tmp1 - Scalar(4) * _tmp1 * q[2] * q[2] * _tmp2 * _tmp8;
-  const Scalar _tmp12 = Scalar(8) * _tmp7 * _tmp9 * q[2] * _tmp10 * _tmp8 + Scalar(8) * _tmp7 * q[2] * _tmp10 * q[1] * q[1] * _tmp8 - Scalar(2) * _tmp1 * _tmp7 * _tmp11 * q[2];
-  const Scalar _tmp13 = -Scalar(4) * _tmp1 * q[0] * q[2] * _tmp2 * _tmp8 + Scalar(2) * _tmp1 * _tmp7 * q[0] * _tmp12;
-  const Scalar _tmp14 = _tmp11 + Scalar(2) * _tmp1 * _tmp7 * q[2] * _tmp12;
-  const Scalar _tmp15 = Scalar(4) * _tmp1 * q[1] * q[2] * _tmp2 * _tmp8 - Scalar(2) * _tmp1 * _tmp7 * q[1] * _tmp12;
-  const Scalar _tmp16 = _tmp13 * _tmp13 + _tmp14 * _tmp14 + _tmp15 * _tmp15;
-  const Scalar _tmp17 = Scalar(1) / sqrt(_tmp16);
-  const Scalar _tmp18 = _tmp1 - Scalar(4) * _tmp1 * _tmp9 * _tmp2 * _tmp8;
-  const Scalar _tmp19 = _tmp17 * _tmp18 * _tmp13 - Scalar(4) * _tmp1 * _tmp17 * _tmp14 * q[0] * q[2] * _tmp2 * _tmp8 + Scalar(4) * _tmp1 * _tmp17 * _tmp15 * q[0] * q[1] * _tmp2 * _tmp8;
-  const Scalar _tmp20 = _tmp18 - _tmp17 * _tmp19 * _tmp13;
-  const Scalar _tmp21 = Scalar(4) * _tmp1 * q[0] * q[2] * _tmp2 * _tmp8 + _tmp17 * _tmp14 * _tmp19;
-  const Scalar _tmp22 = _tmp17 * _tmp15 * _tmp19 - Scalar(4) * _tmp1 * q[0] * q[1] * _tmp2 * _tmp8;
-  const Scalar _tmp23 = Scalar(2) * _tmp1 * _tmp7 * _tmp20 * q[0] - Scalar(2) * _tmp1 * _tmp7 * _tmp21 * q[2] + Scalar(2) * _tmp1 * _tmp7 * _tmp22 * q[1];
-  const Scalar _tmp24 = Scalar(2) * _tmp1 * _tmp23 * _tmp7 * q[1] - _tmp22;
-  const Scalar _tmp25 = Scalar(2) * _tmp1 * _tmp23 * _tmp7 * q[0] - _tmp20;
-  const Scalar _tmp26 = Scalar(2) * _tmp1 * _tmp23 * _tmp7 * q[2] + _tmp21;
-  const Scalar _tmp27 = -_tmp17 * _tmp15 * _tmp24 + _tmp17 * _tmp25 * _tmp13 + _tmp17 * _tmp14 * _tmp26;
-  const Scalar _tmp28 = _tmp17 * _tmp27 * _tmp15 + _tmp24;
-  const Scalar _tmp29 = -_tmp25 + _tmp17 * _tmp27 * _tmp13;
-  const Scalar _tmp30 = _tmp17 * _tmp27 * _tmp14 - _tmp26;
-  const Scalar _tmp31 = _tmp28 * _tmp28 + _tmp29 * _tmp29 + _tmp30 * _tmp30;
-  const Scalar _tmp32 = Scalar(1) / _tmp31;
-  const Scalar _tmp33 = -v0[0] + Scalar(2) * _tmp1 * _tmp32 * v0[0] * _tmp29;
-  const Scalar v_after_0 = -_tmp33;
-  const Scalar v_after_1 = v0[1] + Scalar(2) * _tmp1 * _tmp32 * v0[0] * _tmp28;
-  const Scalar v_after_2 = v0[2] - Scalar(2) * _tmp1 * _tmp32 * v0[0] * _tmp30;
-  const Scalar _tmp34 = -_tmp27 + _tmp19;
-  const Scalar lambda_0 = -Scalar(2) * _tmp32 * _tmp7 * v0[0] * (Scalar(2) * _tmp7 * q[0] * _tmp2 + _tmp23 - _tmp17 * _tmp34 * (-_tmp12 + Scalar(2) * _tmp7 * q[2] * _tmp2));
-  const Scalar lambda_1 = -Scalar(2) * _tmp17 * _tmp32 * v0[0] * _tmp34;
-  const Scalar mu = -Scalar(2) * _tmp32 * v0[0];
-  const Scalar gamma_after = _tmp33;
-  const Scalar det_ratio = _tmp16 * _tmp6 / (_tmp2 * _tmp6);
-  const Scalar normal_ratio = _tmp31 / _tmp0;
+  const Scalar _tmp9 = -_tmp1;
+  const Scalar _tmp10 = _tmp8 * _tmp1 + _tmp9;
+  const Scalar _tmp11 = _tmp4 * _tmp6;
+  const Scalar _tmp12 = _tmp9 + _tmp1 * _tmp11 * _tmp11;
+  const Scalar _tmp13 = _tmp6 * _tmp3;
+  const Scalar _tmp14 = _tmp11 * _tmp12 + _tmp8 * _tmp1 * _tmp11 + _tmp13 * _tmp13 * _tmp1 * _tmp11;
+  const Scalar _tmp15 = -_tmp1 * _tmp11 * _tmp7;
+  const Scalar _tmp16 = _tmp7 * _tmp14 + _tmp15;
+  const Scalar _tmp17 = _tmp13 * _tmp1 * _tmp11 - _tmp13 * _tmp14;
+  const Scalar _tmp18 = _tmp11 * _tmp14 - _tmp12;
+  const Scalar _tmp19 = _tmp16 * _tmp16 + _tmp17 * _tmp17 + _tmp18 * _tmp18;
+  const Scalar _tmp20 = Scalar(1) / sqrt(_tmp19);
+  const Scalar _tmp21 = _tmp16 * _tmp20;
+  const Scalar _tmp22 = -_tmp20 * _tmp17;
+  const Scalar _tmp23 = _tmp20 * _tmp18;
+  const Scalar _tmp24 = _tmp13 * _tmp22 * _tmp1 * _tmp7 + _tmp21 * _tmp10 + _tmp1 * _tmp11 * _tmp7 * _tmp23;
+  const Scalar _tmp25 = -_tmp10 + _tmp21 * _tmp24;
+  const Scalar _tmp26 = -_tmp22 * _tmp24 + _tmp13 * _tmp1 * _tmp7;
+  const Scalar _tmp27 = _tmp23 * _tmp24 + _tmp15;
+  const Scalar _tmp28 = -_tmp13 * _tmp26 + _tmp11 * _tmp27 + _tmp25 * _tmp7;
+  const Scalar _tmp29 = _tmp25 - _tmp28 * _tmp7;
+  const Scalar _tmp30 = _tmp28 * _tmp11 - _tmp27;
+  const Scalar _tmp31 = _tmp26 + _tmp13 * _tmp28;
+  const Scalar _tmp32 = _tmp30 * _tmp23 - _tmp21 * _tmp29 + _tmp22 * _tmp31;
+  const Scalar _tmp33 = _tmp29 + _tmp21 * _tmp32;
+  const Scalar _tmp34 = -_tmp23 * _tmp32 + _tmp30;
+  const Scalar _tmp35 = -_tmp22 * _tmp32 + _tmp31;
+  const Scalar _tmp36 = _tmp33 * _tmp33 + _tmp34 * _tmp34 + _tmp35 * _tmp35;
+  const Scalar _tmp37 = Scalar(1) / _tmp36;
+  const Scalar _tmp38 = v0[0] - Scalar(2) * v0[0] * _tmp33 * _tmp37 * _tmp1;
+  const Scalar v_after_0 = _tmp38;
+  const Scalar v_after_1 = v0[1] + Scalar(2) * v0[0] * _tmp35 * _tmp37 * _tmp1;
+  const Scalar v_after_2 = v0[2] + Scalar(2) * v0[0] * _tmp37 * _tmp1 * _tmp34;
+  const Scalar _tmp39 = _tmp32 + _tmp24;
+  const Scalar lambda_0 = -Scalar(2) * v0[0] * _tmp6 * _tmp37 * (_tmp28 + (_tmp1 * _tmp11 - _tmp14) * _tmp20 * _tmp39 + _tmp1 * _tmp7);
+  const Scalar lambda_1 = Scalar(2) * v0[0] * _tmp37 * _tmp20 * _tmp39;
+  const Scalar mu = -Scalar(2) * v0[0] * _tmp37;
+  const Scalar gamma_after = -_tmp38;
+  const Scalar det_ratio = _tmp19 * _tmp5 / (_tmp5 * (_tmp1 * _tmp1));
+  const Scalar normal_ratio = _tmp36 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);
   if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||

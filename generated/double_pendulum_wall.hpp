@@ -258,7 +258,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 211
+// Total ops: 157
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -279,56 +279,59 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     out->conditioning = Scalar(1);
     return impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m1;
+  const Scalar _tmp0 = Scalar(1) / params.m2;
   const Scalar _tmp1 = sqrt(_tmp0);
   const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = _tmp1 * _tmp1;
-  const Scalar _tmp4 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp5 = Scalar(2) * q[0] * _tmp1;
-  const Scalar _tmp6 = Scalar(2) * q[1] * _tmp1;
-  const Scalar _tmp7 = _tmp5 * _tmp5 + _tmp6 * _tmp6;
-  const Scalar _tmp8 = Scalar(1) / sqrt(_tmp7);
-  const Scalar _tmp9 = -Scalar(2) * _tmp3 * q[1] * _tmp4 * _tmp8 + Scalar(2) * _tmp3 * q[0] * _tmp8 * _tmp2;
-  const Scalar _tmp10 = _tmp1 * _tmp2 - Scalar(2) * _tmp9 * q[0] * _tmp8 * _tmp1;
-  const Scalar _tmp11 = _tmp4 * _tmp1;
-  const Scalar _tmp12 = Scalar(2) * _tmp9 * q[1] * _tmp8 * _tmp1 + _tmp11;
-  const Scalar _tmp13 = Scalar(2) * q[0] * _tmp8 * _tmp1 * _tmp10 - Scalar(2) * q[1] * _tmp8 * _tmp1 * _tmp12;
-  const Scalar _tmp14 = -_tmp10 + Scalar(2) * q[0] * _tmp8 * _tmp1 * _tmp13;
-  const Scalar _tmp15 = Scalar(1) / params.m2;
-  const Scalar _tmp16 = sqrt(_tmp15);
-  const Scalar _tmp17 = -_tmp16 * _tmp4;
-  const Scalar _tmp18 = _tmp17 * _tmp17;
-  const Scalar _tmp19 = _tmp16 * _tmp2;
-  const Scalar _tmp20 = _tmp19 * _tmp19;
-  const Scalar _tmp21 = Scalar(2) * q[1] * _tmp8 * _tmp1 * _tmp13 + _tmp12;
-  const Scalar _tmp22 = _tmp18 + _tmp20 + _tmp14 * _tmp14 + _tmp21 * _tmp21;
-  const Scalar _tmp23 = Scalar(1) / sqrt(_tmp22);
-  const Scalar _tmp24 = _tmp23 * _tmp23;
-  const Scalar _tmp25 = _tmp16 * _tmp16;
-  const Scalar _tmp26 = Scalar(2) * _tmp21 * _tmp24 * q[1] * _tmp8 * _tmp1 * _tmp25 * _tmp2 + Scalar(2) * _tmp14 * _tmp24 * q[0] * _tmp8 * _tmp1 * _tmp25 * _tmp2;
-  const Scalar _tmp27 = _tmp14 * _tmp24 * _tmp25 * _tmp2 - Scalar(2) * q[0] * _tmp8 * _tmp1 * _tmp26;
-  const Scalar _tmp28 = -_tmp16 + _tmp16 * _tmp24 * _tmp2 * _tmp2 * _tmp25;
-  const Scalar _tmp29 = Scalar(2) * q[1] * _tmp8 * _tmp1 * _tmp26 - _tmp21 * _tmp24 * _tmp25 * _tmp2;
-  const Scalar _tmp30 = _tmp14 * _tmp23 * _tmp27 + _tmp16 * _tmp23 * _tmp28 * _tmp2 + _tmp24 * _tmp23 * _tmp25 * _tmp25 * _tmp2 * _tmp4 * _tmp4 - _tmp29 * _tmp21 * _tmp23;
-  const Scalar _tmp31 = -_tmp27 + _tmp14 * _tmp30 * _tmp23;
-  const Scalar _tmp32 = _tmp29 + _tmp21 * _tmp30 * _tmp23;
-  const Scalar _tmp33 = _tmp16 * _tmp30 * _tmp23 * _tmp4 - _tmp16 * _tmp24 * _tmp4 * _tmp25 * _tmp2;
-  const Scalar _tmp34 = -_tmp16 * _tmp30 * _tmp23 * _tmp2 + _tmp28;
-  const Scalar _tmp35 = _tmp31 * _tmp31 + _tmp32 * _tmp32 + _tmp33 * _tmp33 + _tmp34 * _tmp34;
-  const Scalar _tmp36 = Scalar(1) / _tmp35;
-  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[2] * _tmp36 * _tmp1 * _tmp31;
-  const Scalar v_after_1 = -Scalar(2) * v0[2] * _tmp36 * _tmp1 * _tmp32 + v0[1];
-  const Scalar _tmp37 = v0[2] + Scalar(2) * _tmp16 * v0[2] * _tmp36 * _tmp34;
-  const Scalar v_after_2 = _tmp37;
-  const Scalar v_after_3 = v0[3] + Scalar(2) * _tmp16 * v0[2] * _tmp33 * _tmp36;
-  const Scalar _tmp38 = -_tmp23 * _tmp25 * _tmp2 + _tmp30;
-  const Scalar lambda_0 = Scalar(2) * v0[2] * _tmp36 * _tmp8 * ((_tmp9 + _tmp13) * _tmp38 * _tmp23 + _tmp26);
-  const Scalar lambda_1 = Scalar(2) * v0[2] * _tmp36 * _tmp38 * _tmp23;
-  const Scalar mu = -Scalar(2) * v0[2] * _tmp36;
-  const Scalar gamma_after = -_tmp37;
-  const Scalar _tmp39 = -_tmp1 * _tmp2;
-  const Scalar det_ratio = _tmp7 * _tmp22 / ((_tmp18 + _tmp39 * _tmp39 + _tmp11 * _tmp11 + _tmp20) * _tmp7);
-  const Scalar normal_ratio = _tmp35 / _tmp15;
+  const Scalar _tmp3 = _tmp1 * _tmp2;
+  const Scalar _tmp4 = _tmp3 * _tmp3;
+  const Scalar _tmp5 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp6 = -_tmp1 * _tmp5;
+  const Scalar _tmp7 = _tmp6 * _tmp6;
+  const Scalar _tmp8 = Scalar(1) / params.m1;
+  const Scalar _tmp9 = sqrt(_tmp8);
+  const Scalar _tmp10 = -_tmp9 * _tmp2;
+  const Scalar _tmp11 = Scalar(2) * q[0] * _tmp9;
+  const Scalar _tmp12 = Scalar(2) * q[1] * _tmp9;
+  const Scalar _tmp13 = _tmp11 * _tmp11 + _tmp12 * _tmp12;
+  const Scalar _tmp14 = Scalar(1) / sqrt(_tmp13);
+  const Scalar _tmp15 = _tmp11 * _tmp14;
+  const Scalar _tmp16 = _tmp12 * _tmp14;
+  const Scalar _tmp17 = _tmp5 * _tmp9;
+  const Scalar _tmp18 = _tmp10 * _tmp15 + _tmp16 * _tmp17;
+  const Scalar _tmp19 = -_tmp10 + _tmp18 * _tmp15;
+  const Scalar _tmp20 = -_tmp18 * _tmp16 + _tmp17;
+  const Scalar _tmp21 = _tmp19 * _tmp15 - _tmp20 * _tmp16;
+  const Scalar _tmp22 = -_tmp21 * _tmp15 + _tmp19;
+  const Scalar _tmp23 = _tmp20 + _tmp21 * _tmp16;
+  const Scalar _tmp24 = _tmp4 + _tmp7 + _tmp22 * _tmp22 + _tmp23 * _tmp23;
+  const Scalar _tmp25 = Scalar(1) / sqrt(_tmp24);
+  const Scalar _tmp26 = _tmp25 * _tmp23;
+  const Scalar _tmp27 = _tmp3 * _tmp25;
+  const Scalar _tmp28 = -_tmp22 * _tmp25;
+  const Scalar _tmp29 = _tmp1 * _tmp26 * _tmp16 * _tmp27 + _tmp1 * _tmp28 * _tmp27 * _tmp15;
+  const Scalar _tmp30 = _tmp29 * _tmp15 - _tmp1 * _tmp28 * _tmp27;
+  const Scalar _tmp31 = -_tmp1 + _tmp1 * _tmp27 * _tmp27;
+  const Scalar _tmp32 = _tmp25 * _tmp6;
+  const Scalar _tmp33 = _tmp1 * _tmp26 * _tmp27 - _tmp29 * _tmp16;
+  const Scalar _tmp34 = _tmp31 * _tmp27 + _tmp1 * _tmp32 * _tmp32 * _tmp27 - _tmp28 * _tmp30 + _tmp26 * _tmp33;
+  const Scalar _tmp35 = _tmp30 + _tmp34 * _tmp28;
+  const Scalar _tmp36 = -_tmp1 * _tmp32 * _tmp27 + _tmp34 * _tmp32;
+  const Scalar _tmp37 = _tmp34 * _tmp26 - _tmp33;
+  const Scalar _tmp38 = -_tmp31 + _tmp34 * _tmp27;
+  const Scalar _tmp39 = _tmp36 * _tmp36 + _tmp37 * _tmp37 + _tmp38 * _tmp38 + _tmp35 * _tmp35;
+  const Scalar _tmp40 = Scalar(1) / _tmp39;
+  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[2] * _tmp35 * _tmp9 * _tmp40;
+  const Scalar v_after_1 = -Scalar(2) * v0[2] * _tmp37 * _tmp9 * _tmp40 + v0[1];
+  const Scalar _tmp41 = Scalar(2) * _tmp1 * v0[2] * _tmp38 * _tmp40 - v0[2];
+  const Scalar v_after_2 = -_tmp41;
+  const Scalar v_after_3 = v0[3] - Scalar(2) * _tmp1 * v0[2] * _tmp36 * _tmp40;
+  const Scalar _tmp42 = -_tmp1 * _tmp27 + _tmp34;
+  const Scalar lambda_0 = Scalar(2) * v0[2] * _tmp14 * (_tmp29 + _tmp25 * _tmp42 * (_tmp21 - _tmp18)) * _tmp40;
+  const Scalar lambda_1 = Scalar(2) * v0[2] * _tmp25 * _tmp42 * _tmp40;
+  const Scalar mu = -Scalar(2) * v0[2] * _tmp40;
+  const Scalar gamma_after = _tmp41;
+  const Scalar det_ratio = _tmp24 * _tmp13 / (_tmp13 * (_tmp4 + _tmp17 * _tmp17 + _tmp10 * _tmp10 + _tmp7));
+  const Scalar normal_ratio = _tmp39 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);
   if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||

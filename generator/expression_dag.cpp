@@ -42,8 +42,8 @@ const std::map<std::string, std::string>& function_spellings() {
 
 class DagBuilder {
  public:
-  DagBuilder(const InputNames& inputs, const GiNaC::exmap& definitions)
-      : inputs_(inputs), definitions_(definitions) {}
+  DagBuilder(const InputNames& inputs, const GiNaC::exmap& definitions, const GiNaC::exset& grouped)
+      : inputs_(inputs), definitions_(definitions), grouped_(grouped) {}
 
   std::vector<Node> nodes;
 
@@ -87,7 +87,13 @@ class DagBuilder {
       auto input = inputs_.find(e);
       if (input != inputs_.end()) return make(NodeKind::input, input->second, 0, {});
       auto def = definitions_.find(e);
-      if (def != definitions_.end()) return convert(def->second);
+      if (def != definitions_.end()) {
+        const NodeId value = convert(def->second);
+        if (!grouped_.count(e) || nodes[value].kind == NodeKind::number ||
+            nodes[value].kind == NodeKind::input || nodes[value].kind == NodeKind::group)
+          return value;
+        return make(NodeKind::group, "", 0, {value});
+      }
       throw std::runtime_error("internal: symbol '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() +
                                "' is neither an input nor defined");
     }
@@ -267,6 +273,7 @@ class DagBuilder {
 
   const InputNames& inputs_;
   const GiNaC::exmap& definitions_;
+  const GiNaC::exset& grouped_;
   std::map<ex, NodeId, GiNaC::ex_is_less> memo_;
   std::map<std::tuple<NodeKind, std::string, std::vector<NodeId>>, NodeId> unique_;
 };
@@ -319,6 +326,8 @@ class Printer {
       }
       case NodeKind::power:
         return print_power(node, precedence);
+      case NodeKind::group:
+        return print(node.children[0], false, precedence);
       case NodeKind::function: {
         precedence = kAtom;
         ++ops;
@@ -510,8 +519,9 @@ std::string scalar_literal(const numeric& value) {
 }
 
 CompiledRoutine compile_routine(const std::vector<std::vector<NamedOutput>>& phases,
-                                const InputNames& inputs, const GiNaC::exmap& definitions) {
-  DagBuilder dag(inputs, definitions);
+                                const InputNames& inputs, const GiNaC::exmap& definitions,
+                                const GiNaC::exset& grouped) {
+  DagBuilder dag(inputs, definitions, grouped);
   std::vector<std::vector<NodeId>> roots(phases.size());
   for (std::size_t p = 0; p < phases.size(); ++p)
     for (const NamedOutput& out : phases[p]) roots[p].push_back(dag.convert(out.value));

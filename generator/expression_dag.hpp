@@ -14,7 +14,9 @@ namespace impactgen {
 
 using NodeId = std::size_t;
 
-enum class NodeKind { number, input, add, mul, power, function };
+// group: a value computed once as a unit (a factor products do not merge into; see
+// compile_routine's `grouped`)
+enum class NodeKind { number, input, add, mul, power, function, group };
 
 struct Node {
   NodeKind kind;
@@ -48,9 +50,12 @@ struct NamedOutput {
 };
 
 // converts, shares common subexpressions across all outputs and prints C++17 code
-// over `Scalar`; `definitions` maps intermediate symbols to their formulas (inlined)
+// over `Scalar`; `definitions` maps intermediate symbols to their formulas (inlined). The
+// definitions of `grouped` symbols stay units: products holding them are not flattened through
+// them, so a factor like q_i = w_i / |w| is computed once and shared, in the order written.
 CompiledRoutine compile_routine(const std::vector<std::vector<NamedOutput>>& phases,
-                                const InputNames& inputs, const GiNaC::exmap& definitions);
+                                const InputNames& inputs, const GiNaC::exmap& definitions,
+                                const GiNaC::exset& grouped = {});
 
 // correctly rounded decimal scientific text ("3.33e-1") of a rational, `digits` digits
 std::string decimal_literal(const GiNaC::numeric& value, int digits);

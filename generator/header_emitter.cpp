@@ -183,8 +183,8 @@ class HeaderWriter {
     std::vector<NamedOutput> outs;
     for (std::size_t i = 0; i < values.size(); ++i)
       outs.push_back({"_out" + std::to_string(i), values[i]});
-    const CompiledRoutine r =
-        compile_routine({outs}, input_names(model_, velocity_array), sym_.definitions.by_symbol);
+    const CompiledRoutine r = compile_routine({outs}, input_names(model_, velocity_array),
+                                              sym_.definitions.by_symbol, sym_.definitions.grouped);
     out_ << "// " << comment << "\n// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\ninline void " << name << "(" << inputs << ", Scalar* "
          << output << ") noexcept {\n"
@@ -200,8 +200,9 @@ class HeaderWriter {
   void scalar_routine(const std::string& comment, const std::string& name,
                       const std::string& inputs, const ex& value,
                       const std::string& velocity_array = "v") {
-    const CompiledRoutine r = compile_routine(
-        {{{"_value", value}}}, input_names(model_, velocity_array), sym_.definitions.by_symbol);
+    const CompiledRoutine r =
+        compile_routine({{{"_value", value}}}, input_names(model_, velocity_array),
+                        sym_.definitions.by_symbol, sym_.definitions.grouped);
     out_ << "// " << comment << "\n// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\ninline Scalar " << name << "(" << inputs
          << ") noexcept {\n"
@@ -286,8 +287,8 @@ class HeaderWriter {
     after.push_back({"gamma_after", imp.normal_velocity_after});
     after.push_back({"det_ratio", imp.det_ratio});
     after.push_back({"normal_ratio", imp.normal_ratio});
-    const CompiledRoutine r =
-        compile_routine({before, after}, input_names(model_, "v0"), sym_.definitions.by_symbol);
+    const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
+                                              sym_.definitions.by_symbol, sym_.definitions.grouped);
     out_ << "// Absolutely elastic impact on contact '" << contact.name
          << "' (Kirgetov (1.3)-(1.6), " << strategy_text() << "):\n";
     if (sym_.strategy == Strategy::qr)
@@ -365,8 +366,8 @@ class HeaderWriter {
     for (std::size_t i = 0; i < n_; ++i)
       after.push_back({"m_" + std::to_string(i), sym_.masses[i]});
     after.push_back({"det_ratio", set.det_ratio});
-    const CompiledRoutine r =
-        compile_routine({before, after}, input_names(model_, "v0"), sym_.definitions.by_symbol);
+    const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
+                                              sym_.definitions.by_symbol, sym_.definitions.grouped);
     const std::string P = std::to_string(p);
     out_ << "// ---- impact set '" << set.name << "':";
     for (std::size_t c : set.contacts) out_ << " " << model_.contacts[c].name;

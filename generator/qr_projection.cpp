@@ -40,7 +40,7 @@ class QrProjection final : public BilateralProjection {
     for (std::size_t a = 0; a < k_; ++a) {
       std::vector<ex> w(n_);
       for (std::size_t i = 0; i < n_; ++i)
-        w[i] = defs.define("J_" + std::to_string(a) + "_" + names_[i], C_[a][i] * s_[i]);
+        w[i] = defs.define_grouped("J_" + std::to_string(a) + "_" + names_[i], C_[a][i] * s_[i]);
       const ex row_norm2 =
           defs.define("J_norm2_" + std::to_string(a),
                       sum_over(n_, [&](std::size_t i) { return GiNaC::pow(w[i], 2); }));
@@ -57,7 +57,7 @@ class QrProjection final : public BilateralProjection {
         L_[a][b] = defs.define("L_" + std::to_string(a) + "_" + std::to_string(b), L_[a][b]);
       Q_[a].resize(n_);
       for (std::size_t i = 0; i < n_; ++i)
-        Q_[a][i] = defs.define("Q_" + std::to_string(a) + "_" + names_[i], w[i] * inv_diag);
+        Q_[a][i] = defs.define_grouped("Q_" + std::to_string(a) + "_" + names_[i], w[i] * inv_diag);
       // A / prod a_aa = prod L_aa^2 / |J_a|^2, each factor in (0, 1] without cancellation
       det_ratio_ *= norm2 / row_norm2;
     }

@@ -35,6 +35,12 @@ ex Definitions::define(const std::string& name, const ex& value) {
   return symbol;
 }
 
+ex Definitions::define_grouped(const std::string& name, const ex& value) {
+  const ex symbol = define(name, value);
+  if (GiNaC::is_a<GiNaC::symbol>(symbol) && by_symbol.count(symbol)) grouped.insert(symbol);
+  return symbol;
+}
+
 ex Definitions::expand_definitions(const ex& e) const {
   ex current = e;
   // definitions only refer to earlier ones: substituting in reverse order resolves all

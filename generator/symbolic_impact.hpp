@@ -19,9 +19,12 @@ namespace impactgen {
 struct Definitions {
   std::vector<std::pair<GiNaC::realsymbol, GiNaC::ex>> items;
   GiNaC::exmap by_symbol;
+  GiNaC::exset grouped;  // symbols whose value code computes as a unit (see compile_routine)
 
   // returns `value` itself when it is trivial (number, input symbol), else a new named symbol
   GiNaC::ex define(const std::string& name, const GiNaC::ex& value);
+  // the same, and the value stays a unit in the generated code (shared, not multiplied out)
+  GiNaC::ex define_grouped(const std::string& name, const GiNaC::ex& value);
   // substitutes every definition recursively: the formula in inputs only (for tests)
   GiNaC::ex expand_definitions(const GiNaC::ex& e) const;
 };

@@ -12,9 +12,7 @@ using GiNaC::realsymbol;
 // compiles one output named "r" over inputs x -> q[0], y -> q[1], z -> q[2]
 struct Fixture {
   realsymbol x{"x"}, y{"y"}, z{"z"};
-  impactgen::InputNames names() const {
-    return {{x, "q[0]"}, {y, "q[1]"}, {z, "q[2]"}};
-  }
+  impactgen::InputNames names() const { return {{x, "q[0]"}, {y, "q[1]"}, {z, "q[2]"}}; }
   impactgen::CompiledRoutine compile(const ex& e, const GiNaC::exmap& defs = {}) const {
     return impactgen::compile_routine({{{"r", e}}}, names(), defs);
   }
@@ -95,6 +93,34 @@ TEST(ExpressionDag, OrderDoesNotDependOnGinacHashes) {
     if (run == 0) first = code;
     EXPECT_EQ(code, first);
   }
+}
+
+TEST(ExpressionDag, ProductsAreFlatWhateverTheNesting) {
+  // x * (y * z) through a definition and x * y * z directly: one structure, one text
+  Fixture f;
+  realsymbol s("s");
+  GiNaC::exmap defs{{s, -2 * f.y * f.z}};
+  const auto nested = impactgen::compile_routine({{{"r", f.x * s}}}, f.names(), defs);
+  const auto flat = impactgen::compile_routine({{{"r", -2 * f.x * f.y * f.z}}}, f.names(), {});
+  ASSERT_EQ(nested.phases[0].size(), 1u);
+  EXPECT_EQ(nested.phases[0][0].rhs, flat.phases[0][0].rhs);
+}
+
+TEST(ExpressionDag, GroupedDefinitionsStayUnitsAndAreShared) {
+  Fixture f;
+  realsymbol g("g");  // like q_i = w_i / |w|: one product, used by several others
+  GiNaC::exmap defs{{g, 2 * f.x * f.y}};
+  const auto grouped = impactgen::compile_routine({{{"r1", g * f.z}, {"r2", g * f.x}}}, f.names(),
+                                                  defs, GiNaC::exset{g});
+  ASSERT_EQ(grouped.temp_count, 1u);
+  EXPECT_EQ(grouped.phases[0][0].rhs, "Scalar(2) * q[0] * q[1]");
+  EXPECT_EQ(grouped.phases[0][1].rhs, "_tmp0 * q[2]");
+  EXPECT_EQ(grouped.phases[0][2].rhs, "_tmp0 * q[0]");
+  // without grouping the factors are multiplied out into each product
+  const auto inlined =
+      impactgen::compile_routine({{{"r1", g * f.z}, {"r2", g * f.x}}}, f.names(), defs);
+  EXPECT_EQ(inlined.temp_count, 0u);
+  EXPECT_GT(inlined.op_count, grouped.op_count);
 }
 
 TEST(ExpressionDag, RefusesFunctionsItCannotPrint) {
