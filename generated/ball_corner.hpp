@@ -506,7 +506,7 @@ inline impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], co
   const Scalar e[2] = {e_0, e_1};
   const Scalar R[2][kNumCoordinates] = {{R_0_0, R_0_1}, {R_1_0, R_1_1}};
   const Scalar D[2][2] = {{D_0_0, D_0_1}, {D_0_1, D_1_1}};
-  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);
+  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, conditioning);
 }
 
 // ---- the model as a type ----

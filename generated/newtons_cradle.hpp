@@ -870,7 +870,7 @@ inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], co
   const Scalar e[4] = {e_0, e_1, e_2, e_3};
   const Scalar R[4][kNumCoordinates] = {{R_0_0, R_0_1, R_0_2, R_0_3, R_0_4}, {R_1_0, R_1_1, R_1_2, R_1_3, R_1_4}, {R_2_0, R_2_1, R_2_2, R_2_3, R_2_4}, {R_3_0, R_3_1, R_3_2, R_3_3, R_3_4}};
   const Scalar D[4][4] = {{D_0_0, D_0_1, D_0_2, D_0_3}, {D_0_1, D_1_1, D_1_2, D_1_3}, {D_0_2, D_1_2, D_2_2, D_2_3}, {D_0_3, D_1_3, D_2_3, D_3_3}};
-  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);
+  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, conditioning);
 }
 
 // ---- the model as a type ----

@@ -600,7 +600,7 @@ inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], cons
   const Scalar e[2] = {e_0, e_1};
   const Scalar R[2][kNumCoordinates] = {{R_0_0, R_0_1, R_0_2, R_0_3}, {R_1_0, R_1_1, R_1_2, R_1_3}};
   const Scalar D[2][2] = {{D_0_0, D_0_1}, {D_0_1, D_1_1}};
-  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);
+  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, conditioning);
 }
 
 // ---- the model as a type ----

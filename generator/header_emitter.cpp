@@ -439,7 +439,8 @@ class HeaderWriter {
       out_ << "}";
     }
     out_ << "};\n"
-         << "  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out);\n}\n\n";
+         << "  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, "
+            "conditioning);\n}\n\n";
   }
 
   void dispatch_routines() {
