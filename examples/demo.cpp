@@ -1,6 +1,7 @@
 // @file demo.cpp: for each example model, one impact computed three ways: by the generated
-// routine (cofactor form), by the generic Eigen path (QR) and by the high-precision reference
-// (exact rationals / CLN at 50 digits), with the errors of the first two against the third.
+// routine (its strategy: cofactor or qr), by the generic Eigen path (QR) and by the high-precision
+// reference (exact rationals / CLN at 50 digits), with the errors of the first two against the
+// third.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -24,12 +25,15 @@
 namespace {
 
 // Builds an admissible approaching state from a guess, then prints the three computations.
+// `Model` is a generated header's `struct Model`.
 template <typename Model>
-bool demo(const char* name, const char* contact_name, std::vector<double> q_guess,
+bool demo(typename Model::Contact contact, std::vector<double> q_guess,
           std::vector<double> v_guess) {
-  using P = typename Model::Params;
-  const P params;
-  const int n = static_cast<int>(Model::N), k = static_cast<int>(Model::K);
+  const char* name = Model::kName;
+  const std::size_t contact_index = static_cast<std::size_t>(contact);
+  const typename Model::template Parameters<double> params;
+  const int n = static_cast<int>(Model::kNumCoordinates);
+  const int k = static_cast<int>(Model::kNumConstraints);
   auto jacobian_G = [&](const Eigen::VectorXd& q) {
     Eigen::MatrixXd G(k, n);
     std::vector<double> g(static_cast<std::size_t>(k * n) + 1);
@@ -40,14 +44,14 @@ bool demo(const char* name, const char* contact_name, std::vector<double> q_gues
   };
   auto gradient_b = [&](const Eigen::VectorXd& q) {
     Eigen::VectorXd b(n);
-    Model::contact_jacobian(q.data(), params, b.data());
+    Model::contact_jacobian(contact, q.data(), params, b.data());
     return b;
   };
   impactgen::ManifoldEquations eq;
   eq.residuals = [&](const Eigen::VectorXd& q) {
     Eigen::VectorXd r(k + 1);
     Model::constraint_residuals(q.data(), params, r.data());
-    r(k) = Model::phi(q.data(), params);
+    r(k) = Model::phi(contact, q.data(), params);
     return r;
   };
   eq.jacobian = [&](const Eigen::VectorXd& q) {
@@ -69,13 +73,13 @@ bool demo(const char* name, const char* contact_name, std::vector<double> q_gues
       impactgen::project_velocities(G, m, Eigen::Map<Eigen::VectorXd>(v_guess.data(), n));
   if (b.dot(v0) > 0) v0 = -v0;  // make the contact approach
 
-  typename Model::Result generated;
-  const auto status = Model::impact(q.data(), v0.data(), params, &generated);
+  typename Model::template ImpactResult<double> generated;
+  const auto status = Model::impact(contact, q.data(), v0.data(), params, &generated);
   const auto generic = impactgen::generic_impact<double>(G, b, m, v0);
 
   impactgen::Diagnostics diags(name);
-  const auto ir = impactgen::load_model(
-      std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name + ".toml", diags);
+  const auto ir =
+      impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name + ".toml", diags);
   if (!ir) {
     std::fputs(diags.to_string().c_str(), stderr);
     return false;
@@ -86,26 +90,28 @@ bool demo(const char* name, const char* contact_name, std::vector<double> q_gues
     exact.velocities.push_back(impactgen::exact_value_of(v0(i)));
   }
   for (const auto& p : ir->parameters) exact.parameters.push_back(p.default_value);
-  std::size_t contact = 0;
-  while (ir->contacts[contact].name != contact_name) ++contact;
-  const auto ref = impactgen::reference_impact(*ir, contact, exact, 50);
+  const auto ref = impactgen::reference_impact(*ir, contact_index, exact, 50);
+  const char* contact_name = ir->contacts[contact_index].name.c_str();
 
-  std::printf("\n%s / %s  (n = %d, k = %d, cond(J) = %.3g)  status: generated %s, generic %s, "
-              "reference %s\n",
-              name, contact_name, n, k, generic.cond_j, impactgen::to_string(status),
-              impactgen::to_string(generic.status), impactgen::to_string(ref.status));
-  std::printf("  %-6s %24s %24s   %s\n", "coord", "generated (cofactor)", "generic (Eigen QR)",
+  std::printf(
+      "\n%s / %s  (n = %d, k = %d, cond(J) = %.3g)  status: generated %s, generic %s, "
+      "reference %s\n",
+      name, contact_name, n, k, generic.cond_j, impactgen::to_string(status),
+      impactgen::to_string(generic.status), impactgen::to_string(ref.status));
+  const std::string generated_label = std::string("generated (") + Model::kStrategy + ")";
+  std::printf("  %-6s %24s %24s   %s\n", "coord", generated_label.c_str(), "generic (Eigen QR)",
               "reference (50 digits)");
   double scale = v0.cwiseAbs().maxCoeff(), err_generated = 0, err_generic = 0;
   for (int i = 0; i < n; ++i) {
     const GiNaC::numeric& r = ref.velocities_after[static_cast<std::size_t>(i)];
     const double g = generated.velocities_after[static_cast<std::size_t>(i)];
     const double e = generic.velocities_after(i);
-    err_generated = std::max(err_generated,
-                             GiNaC::abs(impactgen::exact_value_of(g) - r).to_double() / scale);
-    err_generic = std::max(err_generic,
-                           GiNaC::abs(impactgen::exact_value_of(e) - r).to_double() / scale);
-    std::printf("  %-6s %24.17g %24.17g   %s\n", Model::coordinate_name(i), g, e,
+    err_generated =
+        std::max(err_generated, GiNaC::abs(impactgen::exact_value_of(g) - r).to_double() / scale);
+    err_generic =
+        std::max(err_generic, GiNaC::abs(impactgen::exact_value_of(e) - r).to_double() / scale);
+    std::printf("  %-6s %24.17g %24.17g   %s\n",
+                ir->coordinates[static_cast<std::size_t>(i)].name.c_str(), g, e,
                 impactgen::decimal_string(r, 50).c_str());
   }
   std::printf("  max error / max|v0|: generated %.2e, generic %.2e (unit roundoff 1.1e-16)\n",
@@ -126,8 +132,8 @@ bool demo_cradle() {
       Eigen::MatrixXd(0, 5), Eigen::VectorXd(0), B, Eigen::VectorXd::Zero(4),
       Eigen::VectorXd::Ones(5), Eigen::Map<const Eigen::VectorXd>(v0, 5), 1.0);
   impactgen::Diagnostics diags("newtons_cradle");
-  const auto ir =
-      impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/newtons_cradle.toml", diags);
+  const auto ir = impactgen::load_model(
+      std::string(IMPACTGEN_SOURCE_DIR) + "/models/newtons_cradle.toml", diags);
   if (!ir) {
     std::fputs(diags.to_string().c_str(), stderr);
     return false;
@@ -139,73 +145,43 @@ bool demo_cradle() {
   }
   for (const auto& p : ir->parameters) exact.parameters.push_back(p.default_value);
   const auto ref = impactgen::reference_multi_impact(*ir, ir->impacts[0].contacts, exact, 50);
-  std::printf("\nnewtons_cradle / cradle (4 contacts at once, two-phase law)  status: generated %s, "
-              "generic %s, reference %s\n",
-              impactgen::to_string(status), impactgen::to_string(generic.status),
-              impactgen::to_string(ref.status));
+  std::printf(
+      "\nnewtons_cradle / cradle (4 contacts at once, two-phase law)  status: generated %s, "
+      "generic %s, reference %s\n",
+      impactgen::to_string(status), impactgen::to_string(generic.status),
+      impactgen::to_string(ref.status));
   std::printf("  %-6s %24s %24s   %s\n", "coord", "generated (enumeration)", "generic (Lemke)",
               "reference (exact)");
   for (int i = 0; i < 5; ++i)
-    std::printf("  %-6s %24.17g %24.17g   %s\n", newtons_cradle::kCoordinateNames[i],
-                generated.velocities_after[static_cast<std::size_t>(i)],
-                generic.velocities_after(i),
-                impactgen::decimal_string(ref.velocities_after[static_cast<std::size_t>(i)], 17)
-                    .c_str());
-  std::printf("  (this law gives (-3/5, 2/5, 2/5, 2/5, 2/5); a real cradle gives (0, 0, 0, 0, 1): "
-              "see README)\n");
+    std::printf(
+        "  %-6s %24.17g %24.17g   %s\n", newtons_cradle::kCoordinateNames[i],
+        generated.velocities_after[static_cast<std::size_t>(i)], generic.velocities_after(i),
+        impactgen::decimal_string(ref.velocities_after[static_cast<std::size_t>(i)], 17).c_str());
+  std::printf(
+      "  (this law gives (-3/5, 2/5, 2/5, 2/5, 2/5); a real cradle gives (0, 0, 0, 0, 1): "
+      "see README)\n");
   return status == impactgen::ImpactStatus::ok && generic.status == impactgen::ImpactStatus::ok &&
          ref.status == impactgen::ImpactStatus::ok;
 }
 
 }  // namespace
 
-// binds a generated namespace and one of its contacts to the demo's interface
-#define IMPACTGEN_DEMO_MODEL(ns, contact)                                                    \
-  struct ns##_##contact {                                                                    \
-    static constexpr std::size_t N = ns::kNumCoordinates, K = ns::kNumConstraints;           \
-    using Params = ns::Parameters<double>;                                                   \
-    using Result = ns::ImpactResult<double>;                                                 \
-    static void constraint_jacobian(const double* q, const Params& p, double* G) {           \
-      ns::constraint_jacobian(q, p, G);                                                      \
-    }                                                                                        \
-    static void constraint_residuals(const double* q, const Params& p, double* f) {          \
-      ns::constraint_residuals(q, p, f);                                                     \
-    }                                                                                        \
-    static void contact_jacobian(const double* q, const Params& p, double* b) {              \
-      ns::contact_jacobian_##contact(q, p, b);                                               \
-    }                                                                                        \
-    static double phi(const double* q, const Params& p) { return ns::phi_##contact(q, p); } \
-    static void masses(const Params& p, double* m) { ns::masses(p, m); }                     \
-    static impactgen::ImpactStatus impact(const double* q, const double* v0, const Params& p, \
-                                          Result* out) {                                     \
-      return ns::impact_##contact(q, v0, p, out);                                            \
-    }                                                                                        \
-    static const char* coordinate_name(int i) { return ns::kCoordinateNames[i]; }            \
-  };
-
-IMPACTGEN_DEMO_MODEL(ball_floor, floor)
-IMPACTGEN_DEMO_MODEL(pendulum_slanted_wall, wall)
-IMPACTGEN_DEMO_MODEL(double_pendulum_wall, wall)
-IMPACTGEN_DEMO_MODEL(dumbbell_floor, floor1)
-IMPACTGEN_DEMO_MODEL(sphere_point_plane, plane)
-IMPACTGEN_DEMO_MODEL(circle_point_plane, wall)
-IMPACTGEN_DEMO_MODEL(triple_pendulum_wall, wall)
-
 int main() {
   std::printf("impactgen demo: one impact per example model, three ways\n");
   bool ok = true;
-  ok &= demo<ball_floor_floor>("ball_floor", "floor", {0.3, 0.0}, {1.0, -2.0});
-  ok &= demo<pendulum_slanted_wall_wall>("pendulum_slanted_wall", "wall", {0.6, -0.8}, {4, 3});
-  ok &= demo<double_pendulum_wall_wall>("double_pendulum_wall", "wall", {0.6, -0.8, 2.2, -2.0},
-                                        {0.8, 0.6, 2.0, 2.2});
-  ok &= demo<dumbbell_floor_floor1>("dumbbell_floor", "floor1", {0, 0, 0.8, 0.6},
+  ok &= demo<ball_floor::Model>(ball_floor::Contact::floor, {0.3, 0.0}, {1.0, -2.0});
+  ok &=
+      demo<pendulum_slanted_wall::Model>(pendulum_slanted_wall::Contact::wall, {0.6, -0.8}, {4, 3});
+  ok &= demo<double_pendulum_wall::Model>(double_pendulum_wall::Contact::wall,
+                                          {0.6, -0.8, 2.2, -2.0}, {0.8, 0.6, 2.0, 2.2});
+  ok &= demo<dumbbell_floor::Model>(dumbbell_floor::Contact::floor1, {0, 0, 0.8, 0.6},
                                     {1, -2, 0.4, -1.2});
-  ok &= demo<sphere_point_plane_plane>("sphere_point_plane", "plane", {3, 0, 4}, {4, 1, -3});
-  ok &= demo<circle_point_plane_wall>("circle_point_plane", "wall", {1.2, 1.25, 1},
-                                      {1.0, -0.5, 0.0});
-  ok &= demo<triple_pendulum_wall_wall>("triple_pendulum_wall", "wall",
-                                        {0.6, -0.8, 1.08, -1.44, 1.5, -1.87},
-                                        {0.8, 0.6, 1.5, 1.0, 2.0, 1.0});
+  ok &= demo<sphere_point_plane::Model>(sphere_point_plane::Contact::plane, {3, 0, 4}, {4, 1, -3});
+  ok &= demo<circle_point_plane::Model>(circle_point_plane::Contact::wall, {1.2, 1.25, 1},
+                                        {1.0, -0.5, 0.0});
+  ok &= demo<triple_pendulum_wall::Model>(triple_pendulum_wall::Contact::wall,
+                                          {0.6, -0.8, 1.08, -1.44, 1.5, -1.87},
+                                          {0.8, 0.6, 1.5, 1.0, 2.0, 1.0});
   ok &= demo_cradle();
   std::printf("\n%s\n", ok ? "all impacts computed" : "SOME IMPACTS FAILED");
   return ok ? 0 : 1;
