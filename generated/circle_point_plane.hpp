@@ -236,7 +236,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 147
+// Total ops: 145
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -304,7 +304,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   const Scalar lambda_1 = Scalar(2) * v0[0] * _tmp37 * _tmp20 * _tmp39;
   const Scalar mu = -Scalar(2) * v0[0] * _tmp37;
   const Scalar gamma_after = -_tmp38;
-  const Scalar det_ratio = _tmp19 * _tmp5 / (_tmp5 * (_tmp1 * _tmp1));
+  const Scalar det_ratio = _tmp19 / (_tmp1 * _tmp1);
   const Scalar normal_ratio = _tmp36 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);

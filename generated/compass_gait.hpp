@@ -344,7 +344,7 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 447
+// Total ops: 445
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -499,7 +499,7 @@ inline impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates], cons
   const Scalar mu = -_tmp2 * _tmp115;
   const Scalar gamma_after = _tmp117 * params.l * _tmp0 + _tmp116 * _tmp1;
   const Scalar _tmp121 = Scalar(1) / (_tmp5 * _tmp5 + _tmp20);
-  const Scalar det_ratio = _tmp8 * _tmp37 * _tmp80 * _tmp22 * _tmp121 * _tmp121 / (_tmp8 * (_tmp74 + _tmp77 + _tmp50 * _tmp50 + _tmp52 * _tmp52));
+  const Scalar det_ratio = _tmp37 * _tmp80 * _tmp22 * _tmp121 * _tmp121 / (_tmp74 + _tmp77 + _tmp50 * _tmp50 + _tmp52 * _tmp52);
   const Scalar _tmp122 = -params.l * _tmp0;
   const Scalar normal_ratio = _tmp114 / (_tmp3 * _tmp1 * _tmp1 + _tmp17 * _tmp122 * _tmp122);
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;

@@ -258,7 +258,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 157
+// Total ops: 155
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -330,7 +330,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   const Scalar lambda_1 = Scalar(2) * v0[2] * _tmp25 * _tmp42 * _tmp40;
   const Scalar mu = -Scalar(2) * v0[2] * _tmp40;
   const Scalar gamma_after = _tmp41;
-  const Scalar det_ratio = _tmp24 * _tmp13 / (_tmp13 * (_tmp4 + _tmp17 * _tmp17 + _tmp10 * _tmp10 + _tmp7));
+  const Scalar det_ratio = _tmp24 / (_tmp4 + _tmp17 * _tmp17 + _tmp10 * _tmp10 + _tmp7);
   const Scalar normal_ratio = _tmp39 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);

@@ -246,7 +246,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 205
+// Total ops: 203
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -328,7 +328,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   const Scalar lambda_1 = -Scalar(2) * _tmp50 * _tmp28 * v0[2] * _tmp52;
   const Scalar mu = -Scalar(2) * _tmp50 * v0[2];
   const Scalar gamma_after = -_tmp51;
-  const Scalar det_ratio = _tmp10 * _tmp27 / ((_tmp15 * _tmp15 + _tmp13 * _tmp13) * _tmp10);
+  const Scalar det_ratio = _tmp27 / (_tmp15 * _tmp15 + _tmp13 * _tmp13);
   const Scalar normal_ratio = _tmp49 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);

@@ -323,7 +323,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
 // rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
 // kNumCoordinates * conditioning * epsilon.
-// Total ops: 295
+// Total ops: 293
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -436,7 +436,7 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   const Scalar lambda_2 = -Scalar(2) * v0[4] * _tmp53 * _tmp79 * _tmp77;
   const Scalar mu = -Scalar(2) * v0[4] * _tmp77;
   const Scalar gamma_after = -_tmp78;
-  const Scalar det_ratio = _tmp30 * _tmp12 * _tmp52 / (_tmp12 * (_tmp4 + _tmp34 * _tmp34 + _tmp36 * _tmp36 + _tmp50) * (_tmp26 + _tmp17 * _tmp17 + _tmp9 * _tmp9 + _tmp28));
+  const Scalar det_ratio = _tmp30 * _tmp52 / ((_tmp4 + _tmp34 * _tmp34 + _tmp36 * _tmp36 + _tmp50) * (_tmp26 + _tmp17 * _tmp17 + _tmp9 * _tmp9 + _tmp28));
   const Scalar normal_ratio = _tmp76 / _tmp0;
   const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
   const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);

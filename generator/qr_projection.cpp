@@ -58,8 +58,9 @@ class QrProjection final : public BilateralProjection {
       Q_[a].resize(n_);
       for (std::size_t i = 0; i < n_; ++i)
         Q_[a][i] = defs.define_grouped("Q_" + std::to_string(a) + "_" + names_[i], w[i] * inv_diag);
-      // A / prod a_aa = prod L_aa^2 / |J_a|^2, each factor in (0, 1] without cancellation
-      det_ratio_ *= norm2 / row_norm2;
+      // A / prod a_aa = prod L_aa^2 / |J_a|^2, each factor in (0, 1] without cancellation (the
+      // first row has nothing to be projected against: its factor is 1)
+      if (a > 0) det_ratio_ *= norm2 / row_norm2;
     }
   }
 
