@@ -21,11 +21,13 @@ gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
 file(GLOB scene_models CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/models/scenes/*.toml")
 impactgen_generate(impactgen_test_scene_headers MODELS ${scene_models}
                    OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_scenes")
+# The hard-case families (test_hard_cases.cpp; also used by bench/error_sweep.cpp).
+include("${CMAKE_CURRENT_SOURCE_DIR}/support/hard_cases.cmake")
 file(GLOB model_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp")
 add_executable(test_models ${model_tests})
 target_include_directories(test_models PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_link_libraries(test_models PRIVATE impactgen_example_headers impactgen_test_scene_headers
-                                          impactgen::runtime
+                                          impactgen::runtime impactgen_hard_cases
                                           impactgen_core GTest::gtest_main)
 target_compile_definitions(test_models PRIVATE
   IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,300 @@
+// @file test_hard_cases.cpp: accuracy over the hard-case families (tests/support/hard_cases.hpp),
+// one test suite instance per family, every case in double and in float, every method measured
+// against the 50-digit reference fed with the exact value of each input actually used.
+//
+// Bounds (the reasoning of tests/models/test_model_properties.cpp, whose file comment derives
+// them; nothing here is tuned to the measurements). From the reference's exact data:
+// cond(J), J = C M^-1/2, cond(a) = cond(J)^2, the normal ratio nr = |P b|_M^2 / (b^T M^-1 b)
+// and the Hadamard ratio det(a) / prod a_aa. With u the unit roundoff of the case's precision
+// and n the number of coordinates, err = |v - v_ref|_M / |v0|_M is held to tol = 16 n kappa u:
+//   generated cofactor            kappa_cof = (cond(a) + 1) / sqrt(nr)
+//   generated qr, generic QR      kappa_qr  = (cond(J) + 1) / sqrt(nr)
+//   dense KKT (FullPivLU)         kappa_kkt = cond(a) + 1 / nr
+//   generated default (auto)      its strategy's kappa
+// A not_approaching result is held to the same bound as v = v0 (a grazing case whose b.v0 is
+// below the rounding of its evaluation: the impulse it skips is ~ u |v0|_M / sqrt(nr)).
+//
+// The default routine is also held to the target, err <= 10 cond u with
+// cond = max(cond(J), 1 / sqrt(nr)) wherever cond <= 1e6 (double). cond(J) alone cannot bound
+// the normal_in_span family, where cond(J) = 1: there no method can beat u / sqrt(nr), because
+// rounding b (or v0) by u moves the tangent part of b by u / sqrt(nr) relative to its size.
+//
+// Status of the generated routines. A routine's conditioning is 1 / rho (cofactor) or
+// 1 / sqrt(rho) (qr), rho = min(det(a) / prod a_aa, nr), and the status is degenerate exactly
+// when n * conditioning * eps >= 1. With the same formula on the exact rho (x = n cond_true
+// eps), the test demands degenerate where x >= 4 and ok where x <= 1/4, with the returned
+// conditioning within a factor 2 of cond_true there (a rounding error of rho of a few units of
+// u, relative to rho >= 4 n eps, or (4 n eps)^2 for qr, moves it by far less). In the band
+// between, either status is right. Every ok result of every method has finite outputs.
+//
+// Grazing (the two grazing families): v stays accurate (the bounds above hold), and so does
+// gamma+ in absolute terms, |gamma+ - gamma+_ref| <= (tol + n u) |M^-1/2 b| |v0|_M (the error
+// of v seen through b, plus the rounding of b.v); relative to |gamma+| = |b.v0| that is
+// ~ u / approach ratio: gamma+ is not accurate relatively, and at approach ratios near u its
+// sign is not either (theory.md section 4). The test prints that relative error.
+//
+// IMPACTGEN_TEST_VERBOSE=1 prints, per family, method and precision: the worst err / tol, the
+// worst err / (cond(J) u) and err / (cond u) over ok results with cond(J) <= 1e6.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hard_cases.hpp"
+
+namespace {
+
+using impactgen::ImpactStatus;
+using namespace impactgen_hard;
+
+constexpr double kC = 16;               // tol = kC n kappa u (test_model_properties.cpp)
+constexpr double kTargetFactor = 10;    // the target: 10 cond u
+constexpr double kTargetMaxCond = 1e6;  // ... wherever cond <= 1e6
+constexpr double kBand = 4;             // status: degenerate for x >= 4, ok for x <= 1/4
+
+bool verbose() { return std::getenv("IMPACTGEN_TEST_VERBOSE") != nullptr; }
+
+double epsilon(Precision p) { return 2 * unit_roundoff(p); }
+
+double kappa_cof(const CaseEvaluation& e) { return (e.cond_a + 1) / std::sqrt(e.normal_ratio); }
+double kappa_qr(const CaseEvaluation& e) { return (e.cond_j + 1) / std::sqrt(e.normal_ratio); }
+double kappa_kkt(const CaseEvaluation& e) { return e.cond_a + 1 / e.normal_ratio; }
+
+bool uses_cofactor(const CaseEvaluation& e, Method m) {
+  return m == Method::generated_cofactor ||
+         (m == Method::generated_default && e.default_strategy == "cofactor");
+}
+
+bool is_generated(Method m) {
+  return m == Method::generated_cofactor || m == Method::generated_qr ||
+         m == Method::generated_default;
+}
+
+// the method's stated bound tol = kC n kappa u
+double tolerance(const CaseEvaluation& e, Method m) {
+  double kappa = kappa_qr(e);
+  if (uses_cofactor(e, m)) kappa = kappa_cof(e);
+  if (m == Method::dense_kkt_lu) kappa = kappa_kkt(e);
+  return kC * static_cast<double>(e.n) * kappa * unit_roundoff(e.input.precision);
+}
+
+// the conditioning a generated routine should report, from the exact ratios
+double exact_conditioning(const CaseEvaluation& e, Method m) {
+  const double rho = std::min(e.det_ratio, e.normal_ratio);
+  return uses_cofactor(e, m) ? 1 / rho : 1 / std::sqrt(rho);
+}
+
+// max(cond(J), 1 / sqrt(nr)): the conditioning of the projection of b
+double target_conditioning(const CaseEvaluation& e) {
+  return std::max(e.cond_j, 1 / std::sqrt(e.normal_ratio));
+}
+
+std::string describe(const CaseEvaluation& e) {
+  std::ostringstream out;
+  out.precision(6);
+  out << e.input.model << "/" << e.input.family << " parameter " << e.input.parameter << " ("
+      << to_string(e.input.precision) << "): cond(J) " << e.cond_j << ", nr " << e.normal_ratio
+      << ", det ratio " << e.det_ratio << ", approach ratio " << e.approach_ratio << ", reference "
+      << impactgen::to_string(e.reference_status);
+  return out.str();
+}
+
+std::string describe(const CaseEvaluation& e, const MethodRun& r) {
+  std::ostringstream out;
+  out.precision(6);
+  out << to_string(r.method) << " " << impactgen::to_string(r.status) << " err " << r.rel_error
+      << " conditioning " << r.conditioning << " at " << describe(e);
+  return out.str();
+}
+
+// The family's cases in both precisions, evaluated once per test program.
+const std::vector<CaseEvaluation>& evaluations(std::size_t family) {
+  static std::map<std::size_t, std::vector<CaseEvaluation>> cache;
+  auto it = cache.find(family);
+  if (it == cache.end()) {
+    const HardFamily& f = hard_families()[family];
+    std::vector<CaseEvaluation> out;
+    for (Precision p : {Precision::double_, Precision::float_})
+      for (double parameter : f.sweep) out.push_back(evaluate(f.make(parameter, p)));
+    it = cache.emplace(family, std::move(out)).first;
+  }
+  return it->second;
+}
+
+// The worst of observed / bound per (method, precision), for the summary.
+struct Worst {
+  double ratio = 0;
+  std::string where;
+  void add(double observed, double bound, const std::string& what) {
+    const double r = observed == 0 ? 0.0 : observed / bound;
+    if (r > ratio || std::isnan(r)) {
+      ratio = std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
+      where = what;
+    }
+  }
+};
+
+class HardCaseFamily : public ::testing::TestWithParam<std::size_t> {
+ protected:
+  const HardFamily& family() const { return hard_families()[GetParam()]; }
+  const std::vector<CaseEvaluation>& cases() const { return evaluations(GetParam()); }
+};
+
+// The states are what hard_cases.hpp promises: on the manifold and tangent to working
+// precision (4 u relative: the rounding of q, of the lengths and of v0, each <= u relative,
+// enter f = |p - p'|^2 - l^2 and C v0 at most twice), approaching (the reference's b.v0 < 0)
+// except where the approach ratio is below 8 u and rounding decides, and in double never
+// exactly singular. In float, rounding may land a nearly singular state on the singular set
+// (a contact normal rounded into the rod's direction, a rod of a far-off pendulum rounded to
+// length 0): the reference is degenerate there, and so must every method be.
+TEST_P(HardCaseFamily, StatesAreAdmissible) {
+  int singular = 0;
+  for (const CaseEvaluation& e : cases()) {
+    const double u = unit_roundoff(e.input.precision);
+    EXPECT_LE(e.manifold_residual, 4 * u) << describe(e);
+    EXPECT_LE(e.tangency_residual, 4 * u) << describe(e);
+    if (e.input.precision == Precision::double_) {
+      EXPECT_NE(e.reference_status, ImpactStatus::degenerate) << describe(e);
+      EXPECT_TRUE(std::isfinite(e.cond_j)) << describe(e);
+    }
+    singular += e.reference_status == ImpactStatus::degenerate || !std::isfinite(e.cond_j);
+    if (e.reference_status == ImpactStatus::not_approaching) {
+      EXPECT_LE(e.approach_ratio, 8 * u) << describe(e);
+    }
+  }
+  if (verbose() && singular > 0)
+    std::printf("  %-44s %d float states exactly singular\n",
+                (family().model + "/" + family().family).c_str(), singular);
+}
+
+// Every method: an ok (or not_approaching) result within its stated bound, with finite outputs;
+// gamma+ within its absolute bound.
+TEST_P(HardCaseFamily, EveryMethodWithinItsBound) {
+  std::map<std::pair<Method, Precision>, Worst> worst;
+  int compared = 0;
+  for (const CaseEvaluation& e : cases()) {
+    const double u = unit_roundoff(e.input.precision);
+    for (const MethodRun& r : e.runs) {
+      EXPECT_NE(r.status, ImpactStatus::non_finite_input) << describe(e, r);  // inputs finite
+      if (r.status == ImpactStatus::ok) {
+        EXPECT_TRUE(r.outputs_finite) << describe(e, r);
+      }
+      if (e.reference_status == ImpactStatus::degenerate) {
+        EXPECT_NE(r.status, ImpactStatus::ok) << describe(e, r);
+      }
+      if (r.status != ImpactStatus::ok && r.status != ImpactStatus::not_approaching) continue;
+      if (e.reference_status == ImpactStatus::degenerate) continue;
+      ++compared;
+      if (e.reference_status == ImpactStatus::not_approaching &&
+          r.status == ImpactStatus::not_approaching) {  // both v = v0 (also for singular data)
+        EXPECT_EQ(r.rel_error, 0.0) << describe(e, r);
+        continue;
+      }
+      const double tol = tolerance(e, r.method);
+      EXPECT_LE(r.rel_error, tol) << describe(e, r) << ", bound " << tol;
+      const double gamma_tol = tol + static_cast<double>(e.n) * u;
+      EXPECT_LE(r.gamma_after_error, gamma_tol) << describe(e, r) << ", gamma+ bound " << gamma_tol;
+      worst[{r.method, e.input.precision}].add(r.rel_error, tol, describe(e, r));
+    }
+  }
+  EXPECT_GT(compared, 0);
+  if (verbose())
+    for (const auto& [key, w] : worst)
+      std::printf("  %-44s %-20s %-6s worst err/tol %.3g\n",
+                  (family().model + "/" + family().family).c_str(), to_string(key.first),
+                  to_string(key.second), w.ratio);
+}
+
+// The default generated routine within 10 cond u where cond <= 1e6 (double).
+TEST_P(HardCaseFamily, DefaultWithinTargetUpToCondOneMillion) {
+  Worst by_cond_j, by_cond;
+  int checked = 0;
+  for (const CaseEvaluation& e : cases()) {
+    if (e.input.precision != Precision::double_) continue;
+    const double cond = target_conditioning(e), u = unit_roundoff(e.input.precision);
+    if (!(cond <= kTargetMaxCond) || e.reference_status != ImpactStatus::ok) continue;
+    const MethodRun& r = e.run(Method::generated_default);
+    ASSERT_TRUE(r.status == ImpactStatus::ok || r.status == ImpactStatus::not_approaching)
+        << describe(e, r);
+    ++checked;
+    EXPECT_LE(r.rel_error, kTargetFactor * cond * u) << describe(e, r);
+    by_cond.add(r.rel_error, cond * u, describe(e, r));
+    by_cond_j.add(r.rel_error, e.cond_j * u, describe(e, r));
+  }
+  EXPECT_GT(checked, 0);
+  if (verbose())
+    std::printf("  %-44s default (%s): max err/(cond(J) u) %.3g, max err/(cond u) %.3g over %d\n",
+                (family().model + "/" + family().family).c_str(),
+                cases().front().default_strategy.c_str(), by_cond_j.ratio, by_cond.ratio, checked);
+}
+
+// Generated routines: degenerate exactly where n * conditioning * eps >= 1 (up to the band),
+// and an accurate conditioning estimate where the result is trustworthy.
+TEST_P(HardCaseFamily, GeneratedStatusFiresWhereTheEstimateReachesOne) {
+  int degenerate = 0, ok = 0;
+  for (const CaseEvaluation& e : cases()) {
+    if (e.reference_status != ImpactStatus::ok) continue;
+    for (const MethodRun& r : e.runs) {
+      if (!is_generated(r.method) || r.status == ImpactStatus::not_approaching) continue;
+      const double cond = exact_conditioning(e, r.method);
+      const double x = static_cast<double>(e.n) * cond * epsilon(e.input.precision);
+      if (x >= kBand) {
+        EXPECT_EQ(r.status, ImpactStatus::degenerate)
+            << describe(e, r) << ", x = " << x
+            << (r.conditioning < 0 ? " (a negative conditioning: the computed det(a) < 0 passed "
+                                     "the check n * conditioning * eps < 1)"
+                                   : "");
+        degenerate += r.status == ImpactStatus::degenerate;
+      } else if (x <= 1 / kBand) {
+        EXPECT_EQ(r.status, ImpactStatus::ok) << describe(e, r) << ", x = " << x;
+        if (r.status != ImpactStatus::ok) continue;
+        ++ok;
+        EXPECT_LE(r.conditioning, 2 * cond) << describe(e, r) << ", exact " << cond;
+        EXPECT_GE(r.conditioning, cond / 2) << describe(e, r) << ", exact " << cond;
+      }
+    }
+  }
+  EXPECT_GT(ok, 0);
+  if (verbose())
+    std::printf("  %-44s generated: %d ok, %d degenerate outside the band\n",
+                (family().model + "/" + family().family).c_str(), ok, degenerate);
+}
+
+// Grazing: v within its bound at every approach ratio (also asserted, with gamma+ in absolute
+// terms, by EveryMethodWithinItsBound); the relative error of gamma+ is printed.
+TEST_P(HardCaseFamily, GrazingKeepsVelocitiesAccurate) {
+  if (family().family != "grazing") GTEST_SKIP() << "not a grazing family";
+  int checked = 0;
+  for (const CaseEvaluation& e : cases()) {
+    const double u = unit_roundoff(e.input.precision);
+    for (const MethodRun& r : e.runs) {
+      if (r.status != ImpactStatus::ok || e.reference_status != ImpactStatus::ok) continue;
+      ++checked;
+      EXPECT_LE(r.rel_error, tolerance(e, r.method)) << describe(e, r);
+      if (verbose() &&
+          (r.method == Method::generated_default || r.method == Method::generic_qr_dynamic))
+        std::printf(
+            "  %-36s %-6s ratio %8.2e %-20s err(v) %8.2e rel err(gamma+) %8.2e (u/ratio %8.2e)\n",
+            (family().model + "/grazing").c_str(), to_string(e.input.precision), e.input.parameter,
+            to_string(r.method), r.rel_error, r.gamma_after_rel_error, u / e.approach_ratio);
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+std::string family_name(const ::testing::TestParamInfo<std::size_t>& info) {
+  const HardFamily& f = hard_families()[info.param];
+  return f.model + "_" + f.family;
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, HardCaseFamily,
+                         ::testing::Range<std::size_t>(0, hard_families().size()), family_name);
+
+}  // namespace

@@ -1,0 +1,489 @@
+// @file hard_case_eval.cpp: evaluate() of hard_cases.hpp: every method on one hard case, in the
+// case's precision, measured exactly against the 50-digit reference.
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "diagnostics.hpp"
+#include "hard_cases.hpp"
+#include "impactgen/generic_impact.hpp"
+#include "model_adapter.hpp"  // for_each_parameter
+#include "model_checker.hpp"
+#include "reference_impact.hpp"
+#include "state_file.hpp"
+
+// The models of the families, each in three strategies: auto (no suffix), cofactor, qr. The auto
+// headers of models/*.toml come from the example headers, those of models/hard/*.toml and the
+// suffixed ones from tests/support/hard_cases.cmake.
+#include "double_pendulum_wall.hpp"
+#include "double_pendulum_wall_cofactor.hpp"
+#include "double_pendulum_wall_qr.hpp"
+#include "offset_pendulum.hpp"
+#include "offset_pendulum_cofactor.hpp"
+#include "offset_pendulum_qr.hpp"
+#include "pendulum_slanted_wall.hpp"
+#include "pendulum_slanted_wall_cofactor.hpp"
+#include "pendulum_slanted_wall_qr.hpp"
+#include "point_two_spheres.hpp"
+#include "point_two_spheres_cofactor.hpp"
+#include "point_two_spheres_qr.hpp"
+#include "rigid_triangle.hpp"
+#include "rigid_triangle_cofactor.hpp"
+#include "rigid_triangle_qr.hpp"
+#include "sphere_point_plane.hpp"
+#include "sphere_point_plane_cofactor.hpp"
+#include "sphere_point_plane_qr.hpp"
+#include "triple_pendulum_wall.hpp"
+#include "triple_pendulum_wall_cofactor.hpp"
+#include "triple_pendulum_wall_qr.hpp"
+
+namespace impactgen_hard {
+namespace {
+
+using GiNaC::numeric;
+using impactgen::ImpactStatus;
+using Matrix = std::vector<std::vector<numeric>>;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kReferenceDigits = 50;
+constexpr int kEigenDigits = 80;  // cond(a) up to ~1e40 resolved to 40 digits
+
+// --- exact and high-precision linear algebra on the reference's data -------------------------
+
+numeric dot(const std::vector<numeric>& x, const std::vector<numeric>& y) {
+  numeric s = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) s += x[i] * y[i];
+  return s;
+}
+
+// a = V diag(lambda) V^T for the symmetric matrix a, by cyclic Jacobi rotations at the current
+// Digits (V's columns are the eigenvectors)
+void eigen_decomposition(Matrix a, std::vector<numeric>& lambda, Matrix& V) {
+  const std::size_t k = a.size();
+  V.assign(k, std::vector<numeric>(k, 0));
+  for (std::size_t p = 0; p < k; ++p) V[p][p] = 1;
+  for (auto& row : a)
+    for (numeric& x : row) x = GiNaC::ex_to<numeric>(x.evalf());
+  const numeric tiny = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -2 * kEigenDigits + 10));
+  // applies the rotation (c, s) to columns p, q of x
+  auto rotate_columns = [k](Matrix& x, std::size_t p, std::size_t q, const numeric& c,
+                            const numeric& s) {
+    for (std::size_t r = 0; r < k; ++r) {
+      const numeric xp = x[r][p], xq = x[r][q];
+      x[r][p] = c * xp - s * xq;
+      x[r][q] = s * xp + c * xq;
+    }
+  };
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    numeric off = 0, diag = 0;
+    for (std::size_t p = 0; p < k; ++p) {
+      diag += a[p][p] * a[p][p];
+      for (std::size_t q = p + 1; q < k; ++q) off += a[p][q] * a[p][q];
+    }
+    if (off <= tiny * diag) break;
+    for (std::size_t p = 0; p < k; ++p) {
+      for (std::size_t q = p + 1; q < k; ++q) {
+        if (a[p][q].is_zero()) continue;
+        const numeric theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const numeric t = (theta >= 0 ? numeric(1) : numeric(-1)) /
+                          (GiNaC::abs(theta) + GiNaC::sqrt(theta * theta + 1));
+        const numeric c = 1 / GiNaC::sqrt(t * t + 1), s = t * c;
+        rotate_columns(a, p, q, c, s);  // a <- R^T a R, R the rotation in the (p, q) plane
+        for (std::size_t r = 0; r < k; ++r) {
+          const numeric ap = a[p][r], aq = a[q][r];
+          a[p][r] = c * ap - s * aq;
+          a[q][r] = s * ap + c * aq;
+        }
+        a[p][q] = a[q][p] = 0;
+        rotate_columns(V, p, q, c, s);
+      }
+    }
+  }
+  lambda.clear();
+  for (std::size_t p = 0; p < k; ++p) lambda.push_back(a[p][p]);
+}
+
+// cond(a), cond(J), the normal ratio and the Hadamard ratio from the exact data, through the
+// eigen-decomposition of a at kEigenDigits digits (a counts as singular when its smallest
+// eigenvalue is below 1e-70 times its largest: cond(J) = inf)
+void conditioning(const impactgen::ReferenceImpact& ref, CaseEvaluation& e) {
+  const auto& C = ref.constraint_jacobian;
+  const auto& b = ref.contact_gradient;
+  const auto& m = ref.masses;
+  const std::size_t k = C.size(), n = m.size();
+  if (k == 0) return;
+  auto inner = [&](const std::vector<numeric>& x, const std::vector<numeric>& y) {
+    numeric s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += x[i] * y[i] / m[i];
+    return s;
+  };
+  Matrix a(k, std::vector<numeric>(k));
+  std::vector<numeric> ab(k);
+  numeric diag = 1;
+  for (std::size_t p = 0; p < k; ++p) {
+    for (std::size_t q = 0; q < k; ++q) a[p][q] = inner(C[p], C[q]);
+    ab[p] = inner(C[p], b);
+    diag *= a[p][p];
+  }
+  const long saved = GiNaC::Digits;
+  GiNaC::Digits = kEigenDigits;
+  std::vector<numeric> lambda;
+  Matrix V;
+  eigen_decomposition(a, lambda, V);
+  numeric lo = lambda[0], hi = lambda[0], det = 1, along = 0;  // along = a_b . a^-1 a_b
+  for (std::size_t i = 0; i < k; ++i) {
+    lo = std::min(lo, lambda[i]);
+    hi = std::max(hi, lambda[i]);
+    det *= lambda[i];
+  }
+  const bool singular = !(lo > hi * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -70)));
+  if (!singular) {
+    for (std::size_t i = 0; i < k; ++i) {
+      numeric component = 0;
+      for (std::size_t p = 0; p < k; ++p) component += V[p][i] * ab[p];
+      along += component * component / lambda[i];
+    }
+  }
+  const numeric bmb = inner(b, b);
+  e.det_ratio = singular || diag.is_zero() ? 0.0 : (det / diag).to_double();
+  e.cond_a = singular ? std::numeric_limits<double>::infinity() : (hi / lo).to_double();
+  e.cond_j = std::sqrt(e.cond_a);
+  e.normal_ratio = singular ? kNaN : ((bmb - along) / bmb).to_double();
+  GiNaC::Digits = saved;
+}
+
+// --- the methods -----------------------------------------------------------------------------
+
+bool is_generated(Method m) {
+  return m == Method::generated_cofactor || m == Method::generated_qr ||
+         m == Method::generated_default;
+}
+
+// What a method returned, in double (exact: float -> double is exact).
+struct Outcome {
+  ImpactStatus status = ImpactStatus::degenerate;
+  std::vector<double> v, lambda;
+  double mu = 0, gamma_after = 0, conditioning = kNaN;
+};
+
+template <typename T>
+bool all_finite(const std::vector<T>& xs) {
+  for (const T& x : xs)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+// Parameters<S> of a generated model from values in model-file order
+template <typename Model, typename S>
+typename Model::template Parameters<S> parameters_of(const std::vector<double>& values) {
+  typename Model::template Parameters<S> p{};
+  std::size_t i = 0;
+  impactgen_test::for_each_parameter<Model::kNumParameters>(
+      p, [&](S& x) { x = static_cast<S>(values[i++]); });
+  return p;
+}
+
+template <typename Model, typename S>
+Outcome run_generated(std::size_t contact, const std::vector<double>& q,
+                      const std::vector<double>& v0, const std::vector<double>& values) {
+  constexpr std::size_t n = Model::kNumCoordinates;
+  std::array<S, n> qs{}, vs{};
+  for (std::size_t i = 0; i < n; ++i) {
+    qs[i] = static_cast<S>(q[i]);
+    vs[i] = static_cast<S>(v0[i]);
+  }
+  const auto params = parameters_of<Model, S>(values);
+  typename Model::template ImpactResult<S> r{};
+  Outcome o;
+  o.status = Model::impact(static_cast<typename Model::Contact>(contact), qs.data(), vs.data(),
+                           params, &r);
+  if (o.status != ImpactStatus::ok && o.status != ImpactStatus::not_approaching) return o;
+  o.v.assign(r.velocities_after.begin(), r.velocities_after.end());
+  o.lambda.assign(r.multipliers.begin(), r.multipliers.end());
+  o.mu = r.mu;
+  o.gamma_after = r.normal_velocity_after;
+  if (o.status == ImpactStatus::ok) o.conditioning = r.conditioning;
+  return o;
+}
+
+template <typename Result>
+Outcome outcome_of(const Result& r) {
+  Outcome o;
+  o.status = r.status;
+  if (o.status != ImpactStatus::ok && o.status != ImpactStatus::not_approaching) return o;
+  for (Eigen::Index i = 0; i < r.velocities_after.size(); ++i)
+    o.v.push_back(static_cast<double>(r.velocities_after(i)));
+  for (Eigen::Index a = 0; a < r.multipliers.size(); ++a)
+    o.lambda.push_back(static_cast<double>(r.multipliers(a)));
+  o.mu = r.mu;
+  o.gamma_after = r.normal_velocity_after;
+  return o;
+}
+
+// the generic runtime routines on the data (C, b, m) evaluated by the generated model in S
+template <typename Model, typename S>
+Outcome run_generic(Method method, std::size_t contact, const std::vector<double>& q,
+                    const std::vector<double>& v0, const std::vector<double>& values) {
+  constexpr int n = static_cast<int>(Model::kNumCoordinates);
+  constexpr int k = static_cast<int>(Model::kNumBilateralRows);
+  std::array<S, n> qs{}, b{}, m{};
+  std::array<S, static_cast<std::size_t>(k * n)> C{};
+  Eigen::Matrix<S, n, 1> v0s;
+  for (int i = 0; i < n; ++i) {
+    qs[i] = static_cast<S>(q[i]);
+    v0s(i) = static_cast<S>(v0[i]);
+  }
+  const auto params = parameters_of<Model, S>(values);
+  Model::bilateral_rows(qs.data(), params, C.data());
+  Model::contact_jacobian(static_cast<typename Model::Contact>(contact), qs.data(), params,
+                          b.data());
+  Model::masses(params, m.data());
+  const Eigen::Matrix<S, k, n> G =
+      Eigen::Map<const Eigen::Matrix<S, k, n, Eigen::RowMajor>>(C.data());
+  const Eigen::Matrix<S, n, 1> bv = Eigen::Map<const Eigen::Matrix<S, n, 1>>(b.data());
+  const Eigen::Matrix<S, n, 1> mv = Eigen::Map<const Eigen::Matrix<S, n, 1>>(m.data());
+  using MatX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+  switch (method) {
+    case Method::generic_qr_fixed:
+      return outcome_of(impactgen::generic_impact(G, bv, mv, v0s));
+    case Method::generic_qr_dynamic:
+      return outcome_of(impactgen::generic_impact(MatX(G), VecX(bv), VecX(mv), VecX(v0s)));
+    case Method::dense_kkt_lu:
+      return outcome_of(impactgen::kkt_impact(MatX(G), VecX(bv), VecX(mv), VecX(v0s)));
+    default:
+      throw std::logic_error("run_generic: not a generic method");
+  }
+}
+
+// every method in scalar S
+template <typename Cofactor, typename Qr, typename Default, typename S>
+std::vector<Outcome> run_all(std::size_t contact, const std::vector<double>& q,
+                             const std::vector<double>& v0, const std::vector<double>& values) {
+  std::vector<Outcome> out;
+  for (Method method : kMethods) {
+    switch (method) {
+      case Method::generated_cofactor:
+        out.push_back(run_generated<Cofactor, S>(contact, q, v0, values));
+        break;
+      case Method::generated_qr:
+        out.push_back(run_generated<Qr, S>(contact, q, v0, values));
+        break;
+      case Method::generated_default:
+        out.push_back(run_generated<Default, S>(contact, q, v0, values));
+        break;
+      default:
+        out.push_back(run_generic<Default, S>(method, contact, q, v0, values));
+        break;
+    }
+  }
+  return out;
+}
+
+// A model's three headers behind one interface.
+struct ModelRunner {
+  std::size_t n = 0, k = 0;
+  std::string default_strategy;
+  std::vector<double> defaults;  // parameter defaults, model-file order
+  std::vector<Outcome> (*run_double)(std::size_t, const std::vector<double>&,
+                                     const std::vector<double>&, const std::vector<double>&);
+  std::vector<Outcome> (*run_float)(std::size_t, const std::vector<double>&,
+                                    const std::vector<double>&, const std::vector<double>&);
+  // q, params -> max relative residual of [f; phi_c] (evaluated in long double)
+  double (*manifold_residual)(std::size_t, const std::vector<double>&, const std::vector<double>&);
+};
+
+template <typename Model>
+double manifold_residual(std::size_t contact, const std::vector<double>& q,
+                         const std::vector<double>& values) {
+  using LD = long double;
+  constexpr std::size_t n = Model::kNumCoordinates, k = Model::kNumConstraints;
+  std::array<LD, n> ql{}, b{};
+  std::array<LD, k + 1> f{};
+  std::array<LD, k * n + 1> G{};
+  LD q_norm = 1;
+  for (std::size_t i = 0; i < n; ++i) ql[i] = q[i];
+  for (std::size_t i = 0; i < n; ++i) q_norm += ql[i] * ql[i];
+  q_norm = std::max<LD>(1, std::sqrt(q_norm - 1));
+  const auto params = parameters_of<Model, LD>(values);
+  const auto c = static_cast<typename Model::Contact>(contact);
+  Model::constraint_residuals(ql.data(), params, f.data());
+  Model::constraint_jacobian(ql.data(), params, G.data());
+  Model::contact_jacobian(c, ql.data(), params, b.data());
+  auto norm = [](const LD* x) {
+    LD s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += x[i] * x[i];
+    return std::sqrt(s);
+  };
+  double worst =
+      static_cast<double>(std::abs(Model::phi(c, ql.data(), params)) / (norm(b.data()) * q_norm));
+  for (std::size_t a = 0; a < k; ++a)
+    worst = std::max(worst, static_cast<double>(std::abs(f[a]) / (norm(&G[a * n]) * q_norm)));
+  return worst;
+}
+
+template <typename Cofactor, typename Qr, typename Default>
+ModelRunner make_runner() {
+  ModelRunner r;
+  r.n = Default::kNumCoordinates;
+  r.k = Default::kNumBilateralRows;
+  r.default_strategy = Default::kStrategy;
+  typename Default::template Parameters<double> p{};
+  impactgen_test::for_each_parameter<Default::kNumParameters>(
+      p, [&](double& x) { r.defaults.push_back(x); });
+  r.run_double = &run_all<Cofactor, Qr, Default, double>;
+  r.run_float = &run_all<Cofactor, Qr, Default, float>;
+  r.manifold_residual = &manifold_residual<Default>;
+  return r;
+}
+
+#define IMPACTGEN_HARD_MODEL(stem) \
+  { #stem, make_runner < stem##_cofactor::Model, stem##_qr::Model, stem::Model>() }
+
+const std::map<std::string, ModelRunner>& runners() {
+  static const std::map<std::string, ModelRunner> map = {
+      IMPACTGEN_HARD_MODEL(double_pendulum_wall),  IMPACTGEN_HARD_MODEL(offset_pendulum),
+      IMPACTGEN_HARD_MODEL(pendulum_slanted_wall), IMPACTGEN_HARD_MODEL(point_two_spheres),
+      IMPACTGEN_HARD_MODEL(rigid_triangle),        IMPACTGEN_HARD_MODEL(sphere_point_plane),
+      IMPACTGEN_HARD_MODEL(triple_pendulum_wall)};
+  return map;
+}
+
+// the model IR of a stem, loaded once
+const impactgen::Model& model_ir(const std::string& stem) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<impactgen::Model>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(stem);
+  if (it == cache.end()) {
+    impactgen::Diagnostics diags;
+    auto model = impactgen::load_model(model_path(stem), diags);
+    if (!model) throw std::runtime_error("hard cases: cannot load model " + stem);
+    it = cache.emplace(stem, std::make_unique<impactgen::Model>(std::move(*model))).first;
+  }
+  return *it->second;
+}
+
+// |x|_M^2 = sum m x^2
+numeric m_norm2(const std::vector<numeric>& m, const std::vector<numeric>& x) {
+  numeric s = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) s += m[i] * x[i] * x[i];
+  return s;
+}
+
+double ratio_sqrt(const numeric& num2, const numeric& den2) {
+  return num2.is_zero() ? 0.0 : std::sqrt((num2 / den2).to_double());
+}
+
+}  // namespace
+
+const MethodRun& CaseEvaluation::run(Method method) const {
+  for (const MethodRun& r : runs)
+    if (r.method == method) return r;
+  throw std::logic_error("CaseEvaluation::run: method not run");
+}
+
+CaseEvaluation evaluate(const HardCase& hard_case) {
+  const auto found = runners().find(hard_case.model);
+  if (found == runners().end()) throw std::runtime_error("hard cases: no model " + hard_case.model);
+  const ModelRunner& runner = found->second;
+  const impactgen::Model& ir = model_ir(hard_case.model);
+  CaseEvaluation e;
+  e.input = hard_case;
+  e.n = runner.n;
+  e.k = runner.k;
+  e.default_strategy = runner.default_strategy;
+  std::size_t contact = ir.contacts.size();
+  for (std::size_t c = 0; c < ir.contacts.size(); ++c)
+    if (ir.contacts[c].name == hard_case.contact) contact = c;
+  if (contact == ir.contacts.size() || hard_case.q.size() != e.n || hard_case.v0.size() != e.n ||
+      runner.defaults.size() != ir.parameters.size())
+    throw std::runtime_error("hard cases: bad case for " + hard_case.model);
+  // the inputs actually used: every value rounded to the case's precision
+  const bool single = hard_case.precision == Precision::float_;
+  auto used = [&](double x) { return single ? static_cast<double>(static_cast<float>(x)) : x; };
+  std::vector<double> q, v0, values = runner.defaults;
+  for (std::size_t i = 0; i < e.n; ++i) {
+    q.push_back(used(hard_case.q[i]));
+    v0.push_back(used(hard_case.v0[i]));
+  }
+  for (const auto& [name, value] : hard_case.parameters) {
+    std::size_t j = 0;
+    while (j < ir.parameters.size() && ir.parameters[j].name != name) ++j;
+    if (j == ir.parameters.size())
+      throw std::runtime_error("hard cases: " + hard_case.model + " has no parameter " + name);
+    values[j] = value;
+  }
+  for (double& x : values) x = used(x);
+  e.input.q = q;
+  e.input.v0 = v0;
+
+  impactgen::ExactState exact;
+  for (std::size_t i = 0; i < e.n; ++i) {
+    exact.positions.push_back(impactgen::exact_value_of(q[i]));
+    exact.velocities.push_back(impactgen::exact_value_of(v0[i]));
+  }
+  for (double x : values) exact.parameters.push_back(impactgen::exact_value_of(x));
+  const impactgen::ReferenceImpact ref =
+      impactgen::reference_impact(ir, contact, exact, kReferenceDigits);
+  e.reference_status = ref.status;
+  conditioning(ref, e);
+  e.manifold_residual = runner.manifold_residual(contact, q, values);
+  const std::vector<numeric>& b = ref.contact_gradient;
+  const std::vector<numeric>& m = ref.masses;
+  const std::vector<numeric>& v0x = exact.velocities;
+  const numeric v0_2 = dot(v0x, v0x), v0_m2 = m_norm2(m, v0x);
+  e.approach_ratio = ratio_sqrt(dot(b, v0x) * dot(b, v0x), dot(b, b) * v0_2);
+  for (const auto& row : ref.constraint_jacobian)
+    e.tangency_residual = std::max(e.tangency_residual,
+                                   ratio_sqrt(dot(row, v0x) * dot(row, v0x), dot(row, row) * v0_2));
+  numeric c_norm2 = 0;  // |M^-1/2 b|^2
+  for (std::size_t i = 0; i < e.n; ++i) c_norm2 += b[i] * b[i] / m[i];
+
+  const std::vector<Outcome> outcomes =
+      single ? runner.run_float(contact, q, v0, values) : runner.run_double(contact, q, v0, values);
+  const bool comparable =
+      ref.status == ImpactStatus::ok || ref.status == ImpactStatus::not_approaching;
+  for (std::size_t j = 0; j < outcomes.size(); ++j) {
+    const Outcome& o = outcomes[j];
+    MethodRun r;
+    r.method = kMethods[j];
+    r.status = o.status;
+    r.conditioning = o.conditioning;
+    const bool has_result =
+        o.status == ImpactStatus::ok || o.status == ImpactStatus::not_approaching;
+    if (o.status == ImpactStatus::ok)
+      r.outputs_finite = all_finite(o.v) && all_finite(o.lambda) && std::isfinite(o.mu) &&
+                         std::isfinite(o.gamma_after) &&
+                         (!is_generated(r.method) || std::isfinite(o.conditioning));
+    if (!has_result || !comparable || !all_finite(o.v) || !std::isfinite(o.mu) ||
+        !std::isfinite(o.gamma_after)) {
+      r.rel_error = r.mu_rel_error = r.gamma_after_error = r.gamma_after_rel_error = kNaN;
+      e.runs.push_back(r);
+      continue;
+    }
+    std::vector<numeric> diff;
+    for (std::size_t i = 0; i < e.n; ++i)
+      diff.push_back(impactgen::exact_value_of(o.v[i]) - ref.velocities_after[i]);
+    r.rel_error = ratio_sqrt(m_norm2(m, diff), v0_m2);
+    r.mu_rel_error =
+        ref.mu.is_zero()
+            ? kNaN
+            : std::abs(((impactgen::exact_value_of(o.mu) - ref.mu) / ref.mu).to_double());
+    const numeric dg = impactgen::exact_value_of(o.gamma_after) - ref.normal_velocity_after;
+    r.gamma_after_error = ratio_sqrt(dg * dg, c_norm2 * v0_m2);
+    r.gamma_after_rel_error =
+        ref.normal_velocity_after.is_zero()
+            ? kNaN
+            : ratio_sqrt(dg * dg, ref.normal_velocity_after * ref.normal_velocity_after);
+    e.runs.push_back(r);
+  }
+  return e;
+}
+
+}  // namespace impactgen_hard
