@@ -203,9 +203,9 @@ inline Scalar normal_velocity_slope(const Scalar q[kNumCoordinates], const Scala
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 37
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_slope(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -241,9 +241,9 @@ inline impactgen::ImpactStatus impact_slope(const Scalar q[kNumCoordinates], con
   const Scalar gamma_after = params.ny * _tmp7 - _tmp6 * params.nx;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = _tmp4 / (params.ny * params.ny * _tmp1 + params.nx * params.nx * _tmp1);
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1)) {
@@ -328,9 +328,9 @@ inline Scalar normal_velocity_floor(const Scalar q[kNumCoordinates], const Scala
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 12
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -362,9 +362,9 @@ inline impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], con
   const Scalar gamma_after = _tmp3;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = params.m * _tmp1 / _tmp0;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1)) {
@@ -451,8 +451,8 @@ using MultiImpactResult_corner = impactgen::MultiImpactResult<Scalar, kNumCoordi
 // phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (redundant constraints: kNumCoordinates * 1 / rho * epsilon >= 1 with
-// rho = A / prod a_aa; or no active set solves the LCP) and non_finite_input leave *out untouched.
+// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * 1 / d * epsilon >= 1;
+// or no active set solves the LCP) and non_finite_input leave *out untouched.
 // Total ops (before the LCP): 15
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_corner<Scalar>* out) noexcept {
@@ -496,7 +496,8 @@ inline impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], co
   const Scalar m_1 = params.m;
   const Scalar det_ratio = Scalar(1);
   const Scalar conditioning = Scalar(1) / det_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
+  if (!(det_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
     return impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1};

@@ -197,9 +197,9 @@ inline Scalar normal_velocity_floor(const Scalar q[kNumCoordinates], const Scala
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 12
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -231,9 +231,9 @@ inline impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], con
   const Scalar gamma_after = _tmp3;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = params.m * _tmp1 / _tmp0;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1)) {

@@ -233,9 +233,9 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 //   mu = (1 + e) gamma0 / |r|^2, v = v0 + mu R, lambda = -mu L^-T Q^T M^-1/2 b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / sqrt(rho),
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 145
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -306,9 +306,9 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
   const Scalar gamma_after = -_tmp38;
   const Scalar det_ratio = _tmp19 / (_tmp1 * _tmp1);
   const Scalar normal_ratio = _tmp36 / _tmp0;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / sqrt(worst_ratio);
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / sqrt(det_ratio * normal_ratio);
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||

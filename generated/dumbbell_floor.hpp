@@ -232,9 +232,9 @@ inline Scalar normal_velocity_floor1(const Scalar q[kNumCoordinates], const Scal
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 84
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -281,9 +281,9 @@ inline impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], co
   const Scalar gamma_after = _tmp15;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = _tmp13 / _tmp3;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -378,9 +378,9 @@ inline Scalar normal_velocity_floor2(const Scalar q[kNumCoordinates], const Scal
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 87
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -427,9 +427,9 @@ inline impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], co
   const Scalar gamma_after = _tmp15;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = _tmp13 / _tmp0;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||

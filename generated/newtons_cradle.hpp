@@ -219,9 +219,9 @@ inline Scalar normal_velocity_c01(const Scalar q[kNumCoordinates], const Scalar 
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 28
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -256,9 +256,9 @@ inline impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], const
   const Scalar gamma_after = -v0[0] + v0[1] + Scalar(4) * _tmp0 * _tmp3 * _tmp1;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(2) * params.m * _tmp2 / (Scalar(2) * _tmp1);
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -355,9 +355,9 @@ inline Scalar normal_velocity_c12(const Scalar q[kNumCoordinates], const Scalar 
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 24
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -393,9 +393,9 @@ inline impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], const
   const Scalar gamma_after = v0[2] + Scalar(4) * _tmp0 * _tmp3 * _tmp1 - v0[1];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(2) * params.m * _tmp2 / (Scalar(2) * _tmp1);
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -492,9 +492,9 @@ inline Scalar normal_velocity_c23(const Scalar q[kNumCoordinates], const Scalar 
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 27
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -529,9 +529,9 @@ inline impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], const
   const Scalar gamma_after = v0[3] + Scalar(4) * _tmp0 * _tmp3 * _tmp1 - v0[2];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(2) * params.m * _tmp2 / (Scalar(2) * _tmp1);
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -628,9 +628,9 @@ inline Scalar normal_velocity_c34(const Scalar q[kNumCoordinates], const Scalar 
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 24
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -666,9 +666,9 @@ inline impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates], const
   const Scalar gamma_after = -v0[3] - Scalar(4) * _tmp0 * _tmp3 * _tmp1 + v0[4];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(2) * params.m * _tmp2 / (Scalar(2) * _tmp1);
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -773,8 +773,8 @@ using MultiImpactResult_cradle = impactgen::MultiImpactResult<Scalar, kNumCoordi
 // phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
 // enumeration (2^4 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (redundant constraints: kNumCoordinates * 1 / rho * epsilon >= 1 with
-// rho = A / prod a_aa; or no active set solves the LCP) and non_finite_input leave *out untouched.
+// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * 1 / d * epsilon >= 1;
+// or no active set solves the LCP) and non_finite_input leave *out untouched.
 // Total ops (before the LCP): 10
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_cradle<Scalar>* out) noexcept {
@@ -860,7 +860,8 @@ inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], co
   const Scalar m_4 = params.m;
   const Scalar det_ratio = Scalar(1);
   const Scalar conditioning = Scalar(1) / det_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
+  if (!(det_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
     return impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3, u_free_4};

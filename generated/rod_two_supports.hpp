@@ -235,9 +235,9 @@ inline Scalar normal_velocity_left(const Scalar q[kNumCoordinates], const Scalar
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 84
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -284,9 +284,9 @@ inline impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates], cons
   const Scalar gamma_after = _tmp15;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = _tmp13 / _tmp3;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -381,9 +381,9 @@ inline Scalar normal_velocity_right(const Scalar q[kNumCoordinates], const Scala
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
-// non_finite_input leave *out untouched. conditioning = 1 / rho,
-// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is about
-// kNumCoordinates * conditioning * epsilon.
+// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// the relative error of v is about kNumCoordinates * conditioning * epsilon.
 // Total ops: 87
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
@@ -430,9 +430,9 @@ inline impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates], con
   const Scalar gamma_after = _tmp15;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = _tmp13 / _tmp0;
-  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;
-  const Scalar conditioning = Scalar(1) / worst_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||
       !isfinite(mu) || !isfinite(gamma_after) ||
       !isfinite(v_after_0) ||
       !isfinite(v_after_1) ||
@@ -525,8 +525,8 @@ using MultiImpactResult_flat = impactgen::MultiImpactResult<Scalar, kNumCoordina
 // phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (redundant constraints: kNumCoordinates * 1 / rho * epsilon >= 1 with
-// rho = A / prod a_aa; or no active set solves the LCP) and non_finite_input leave *out untouched.
+// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * 1 / d * epsilon >= 1;
+// or no active set solves the LCP) and non_finite_input leave *out untouched.
 // Total ops (before the LCP): 77
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_flat<Scalar>* out) noexcept {
@@ -590,7 +590,8 @@ inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], cons
   const Scalar m_3 = params.m2;
   const Scalar det_ratio = Scalar(1);
   const Scalar conditioning = Scalar(1) / det_ratio;
-  if (!(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
+  if (!(det_ratio > Scalar(0)) ||
+      !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
     return impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3};

@@ -156,13 +156,16 @@ class HeaderWriter {
     return sym_.strategy == Strategy::qr ? "qr form: unrolled MGS2 on J = C M^-1/2"
                                          : "cofactor form";
   }
-  // the error amplification of the strategy in terms of the smallest ratio rho
+  // the error amplification of the strategy, from the Hadamard ratio d = A / prod a_aa and
+  // the normal ratio nr (as the bounds kappa = cond(J) / sqrt(nr), cond(a) / sqrt(nr))
   std::string conditioning_text() const {
-    return sym_.strategy == Strategy::qr ? "1 / sqrt(rho)" : "1 / rho";
+    return sym_.strategy == Strategy::qr ? "1 / sqrt(d nr)" : "1 / (d sqrt(nr))";
   }
-  std::string conditioning_of(const std::string& ratio) const {
-    return sym_.strategy == Strategy::qr ? "Scalar(1) / sqrt(" + ratio + ")"
-                                         : "Scalar(1) / " + ratio;
+  std::string conditioning_of(const std::string& d, const std::string& nr) const {
+    if (nr.empty())
+      return sym_.strategy == Strategy::qr ? "Scalar(1) / sqrt(" + d + ")" : "Scalar(1) / " + d;
+    return sym_.strategy == Strategy::qr ? "Scalar(1) / sqrt(" + d + " * " + nr + ")"
+                                         : "Scalar(1) / (" + d + " * sqrt(" + nr + "))";
   }
 
   // prints a routine's header comment, signature and the compiled body up to the outputs
@@ -302,8 +305,9 @@ class HeaderWriter {
     out_ << "// Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);\n"
          << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and\n"
          << "// non_finite_input leave *out untouched. conditioning = " << conditioning_text()
-         << ",\n// rho = min(A / prod a_aa, sum m R^2 / (b M^-1 b)); the relative error of v is "
-            "about\n// kNumCoordinates * conditioning * epsilon.\n"
+         << " with\n// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] "
+            "(degenerate unless > 0);\n// the relative error of v is about kNumCoordinates * "
+            "conditioning * epsilon.\n"
          << "// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\n"
          << "inline impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", " << v0_in
@@ -327,11 +331,13 @@ class HeaderWriter {
          << "    out->normal_velocity_after = gamma0;\n    out->conditioning = Scalar(1);\n"
          << "    return impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
-    out_ << "  const Scalar worst_ratio = det_ratio < normal_ratio ? det_ratio : normal_ratio;\n"
-         << "  const Scalar conditioning = " << conditioning_of("worst_ratio") << ";\n"
-         << "  if (!(conditioning * Scalar(kNumCoordinates) * "
-            "std::numeric_limits<Scalar>::epsilon() "
-            "< Scalar(1)) ||\n      !isfinite(mu) || !isfinite(gamma_after)";
+    // a ratio rounded to <= 0 (cancellation in A) must not pass as a negative conditioning
+    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "normal_ratio")
+         << ";\n"
+         << "  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
+         << "      !(conditioning * Scalar(kNumCoordinates) * "
+            "std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||\n"
+            "      !isfinite(mu) || !isfinite(gamma_after)";
     for (std::size_t i = 0; i < n_; ++i) out_ << " ||\n      !isfinite(v_after_" << i << ")";
     for (std::size_t a = 0; a < k_; ++a) out_ << " ||\n      !isfinite(lambda_" << a << ")";
     out_ << ") {\n    return impactgen::ImpactStatus::degenerate;\n  }\n";
@@ -383,9 +389,9 @@ class HeaderWriter {
             "LCP, by active-set\n"
          << "// enumeration (2^" << p << " sets, bounded time); projection: " << strategy_text()
          << ".\n// Status: ok; not_approaching (no contact approaches: velocities unchanged); "
-            "degenerate\n// (redundant constraints: kNumCoordinates * "
-         << conditioning_text()
-         << " * epsilon >= 1 with\n// rho = A / prod a_aa; or no active set solves the LCP) and "
+            "degenerate\n// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * "
+         << (sym_.strategy == Strategy::qr ? "1 / sqrt(d)" : "1 / d")
+         << " * epsilon >= 1;\n// or no active set solves the LCP) and "
             "non_finite_input leave *out untouched.\n"
          << "// Total ops (before the LCP): " << r.op_count << "\n"
          << "template <typename Scalar>\n"
@@ -414,10 +420,11 @@ class HeaderWriter {
             "params);\n"
          << "    return impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
-    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio") << ";\n"
-         << "  if (!(conditioning * Scalar(kNumCoordinates) * "
-            "std::numeric_limits<Scalar>::epsilon() "
-            "< Scalar(1))) {\n    return impactgen::ImpactStatus::degenerate;\n  }\n";
+    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "") << ";\n"
+         << "  if (!(det_ratio > Scalar(0)) ||\n"
+         << "      !(conditioning * Scalar(kNumCoordinates) * "
+            "std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {\n"
+            "    return impactgen::ImpactStatus::degenerate;\n  }\n";
     auto list = [&](const std::string& prefix, std::size_t count) {
       std::string s;
       for (std::size_t i = 0; i < count; ++i) s += (i ? ", " : "") + prefix + std::to_string(i);

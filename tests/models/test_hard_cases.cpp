@@ -19,13 +19,13 @@
 // the normal_in_span family, where cond(J) = 1: there no method can beat u / sqrt(nr), because
 // rounding b (or v0) by u moves the tangent part of b by u / sqrt(nr) relative to its size.
 //
-// Status of the generated routines. A routine's conditioning is 1 / rho (cofactor) or
-// 1 / sqrt(rho) (qr), rho = min(det(a) / prod a_aa, nr), and the status is degenerate exactly
-// when n * conditioning * eps >= 1. With the same formula on the exact rho (x = n cond_true
-// eps), the test demands degenerate where x >= 4 and ok where x <= 1/4, with the returned
-// conditioning within a factor 2 of cond_true there (a rounding error of rho of a few units of
-// u, relative to rho >= 4 n eps, or (4 n eps)^2 for qr, moves it by far less). In the band
-// between, either status is right. Every ok result of every method has finite outputs.
+// Status of the generated routines. A routine's conditioning is 1 / (d sqrt(nr)) (cofactor) or
+// 1 / sqrt(d nr) (qr), d = det(a) / prod a_aa (the bounds' cond(a) and cond(J) up to a small
+// factor), and the status is degenerate exactly when n * conditioning * eps >= 1. With the
+// same formula on the exact ratios (x = n cond_true eps), the test demands degenerate where
+// x >= 4 and ok where x <= 1/4, with the returned conditioning within a factor 2 of cond_true
+// there (a rounding error of d or nr of a few units of u, relative to ratios of at least
+// (4 n eps)^2, moves it by far less). In the band between, either status is right. Every ok result of every method has finite outputs.
 //
 // Grazing (the two grazing families): v stays accurate (the bounds above hold), and so does
 // gamma+ in absolute terms, |gamma+ - gamma+_ref| <= (tol + n u) |M^-1/2 b| |v0|_M (the error
@@ -87,8 +87,8 @@ double tolerance(const CaseEvaluation& e, Method m) {
 
 // the conditioning a generated routine should report, from the exact ratios
 double exact_conditioning(const CaseEvaluation& e, Method m) {
-  const double rho = std::min(e.det_ratio, e.normal_ratio);
-  return uses_cofactor(e, m) ? 1 / rho : 1 / std::sqrt(rho);
+  const double d = e.det_ratio, nr = e.normal_ratio;
+  return uses_cofactor(e, m) ? 1 / (d * std::sqrt(nr)) : 1 / std::sqrt(d * nr);
 }
 
 // max(cond(J), 1 / sqrt(nr)): the conditioning of the projection of b

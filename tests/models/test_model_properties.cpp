@@ -359,8 +359,8 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
       // mu = 2 gamma0 / |t|^2: relative error 2 |dt| / |t|, half the velocity bound
       mu.add(std::abs(g.result.mu - generic.mu) / std::abs(generic.mu), bound, s, i);
       // each factor of the estimate carries a relative error <= the cofactor bound
-      const double ratio = std::min(hadamard_ratio(s), s.cond.normal_ratio);
-      const double expected = Model::kQr ? 1 / std::sqrt(ratio) : 1 / ratio;
+      const double d = hadamard_ratio(s), nr = s.cond.normal_ratio;
+      const double expected = Model::kQr ? 1 / std::sqrt(d * nr) : 1 / (d * std::sqrt(nr));
       conditioning.add(std::abs(g.result.conditioning - expected) / expected,
                        tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u), s, i);
       // against the long double generic path: the cofactor bound alone (+ the reference's own)
