@@ -59,6 +59,7 @@
 #include "model_checker.hpp"
 #include "reference_impact.hpp"
 #include "state_file.hpp"
+#include "worst_ratio.hpp"
 
 namespace {
 
@@ -239,38 +240,13 @@ std::string describe(const AdmissibleState<Model>& s, std::size_t index) {
 }
 
 // The largest observed / bound of a property over many states, with the state it came from.
-class Worst {
+class Worst : public WorstRatio {
  public:
-  explicit Worst(std::string what) : what_(std::move(what)) {}
-  // records observed against bound for the state; a NaN counts as infinitely bad
+  using WorstRatio::WorstRatio;
   template <typename Model>
   void add(double observed, double bound, const AdmissibleState<Model>& s, std::size_t index) {
-    double r = observed == 0 ? 0.0 : observed / bound;
-    if (std::isnan(r)) r = std::numeric_limits<double>::infinity();
-    ++count_;
-    if (r > ratio_) {
-      ratio_ = r;
-      if (r > 1) {
-        std::ostringstream o;
-        o.precision(6);
-        o << "observed " << observed << " > bound " << bound << " at " << describe(s, index);
-        detail_ = o.str();
-      }
-    }
+    record(observed, bound, [&] { return describe(s, index); });
   }
-  // expects every recorded ratio <= 1 (and at least `min_count` recorded)
-  void expect_ok(int min_count = 1) const {
-    EXPECT_GE(count_, min_count) << what_ << ": too few checks";
-    EXPECT_LE(ratio_, 1.0) << what_ << ": " << detail_;
-    if (std::getenv("IMPACTGEN_TEST_VERBOSE") != nullptr)
-      std::printf("  %-58s worst observed/bound %.3g over %d\n", what_.c_str(), ratio_, count_);
-  }
-
- private:
-  std::string what_;
-  double ratio_ = 0;
-  int count_ = 0;
-  std::string detail_;
 };
 
 template <typename Model>
@@ -752,31 +728,16 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
         EXPECT_EQ(r.normal_velocity_after, r.normal_velocity_before);
       }
       // non-finite input, one value at a time
-      for (const double bad :
-           {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-            -std::numeric_limits<double>::infinity()}) {
-        for (std::size_t j = 0; j < 2 * n + Model::kP; ++j) {
-          auto q = s.q;
-          auto v0 = s.v0;
-          auto params = s.params;
-          if (j < n) {
-            q[j] = bad;
-          } else if (j < 2 * n) {
-            v0[j - n] = bad;
-          } else {
-            std::size_t p = 0;
-            for_each_parameter<Model::kP>(params, [&](double& x) {
-              if (p++ == j - 2 * n) x = bad;
-            });
-          }
-          Result r = sentinel();
-          const ImpactStatus st = Model::impact(c, q.data(), v0.data(), params, &r);
-          EXPECT_EQ(st, ImpactStatus::non_finite_input)
-              << "input " << j << " = " << bad << " at " << describe(s, i);
-          EXPECT_TRUE(same(r, sentinel()))
-              << "output changed, input " << j << " = " << bad << " at " << describe(s, i);
-        }
-      }
+      for_each_non_finite_input<Model>(
+          s.q, s.v0, s.params,
+          [&](const auto& q, const auto& v0, const auto& params, std::size_t j, double bad) {
+            Result r = sentinel();
+            const ImpactStatus st = Model::impact(c, q.data(), v0.data(), params, &r);
+            EXPECT_EQ(st, ImpactStatus::non_finite_input)
+                << "input " << j << " = " << bad << " at " << describe(s, i);
+            EXPECT_TRUE(same(r, sentinel()))
+                << "output changed, input " << j << " = " << bad << " at " << describe(s, i);
+          });
     }
   }
 }

@@ -134,43 +134,34 @@ struct StateSet {
 
 namespace detail {
 
-// max_i |F_i| / (|grad F_i| max(|q|, length)): relative residual of [f; phi_c] at q
-template <typename Model>
-double manifold_residual(std::size_t contact, const std::array<double, Model::kN>& q,
-                         const typename Model::template Parameters<double>& params,
-                         Eigen::VectorXd* F_out = nullptr, Eigen::MatrixXd* jac_out = nullptr) {
-  constexpr std::size_t n = Model::kN, k = Model::kK;
-  std::array<double, k + 1> f{};
-  Model::constraint_residuals(q.data(), params, f.data());
-  f[k] = Model::phi(contact, q.data(), params);
-  const ModelData<Model, double> d = model_data<Model, double>(contact, q.data(), params);
-  Eigen::MatrixXd jac(k + 1, n);
-  jac.topRows(k) = d.G;
-  jac.row(k) = d.b.transpose();
-  const double q_norm =
-      std::max(Eigen::Map<const Eigen::VectorXd>(q.data(), n).norm(), Model::kLength);
+// max_i |F_i| / (|grad F_i| max(|q|, length)): the relative residual of rows F with Jacobian jac
+inline double relative_residual(const Eigen::VectorXd& F, const Eigen::MatrixXd& jac,
+                                const Eigen::VectorXd& q, double length) {
+  const double q_norm = std::max(q.norm(), length);
   double worst = 0;
-  for (std::size_t a = 0; a <= k; ++a) {
-    const double scale = jac.row(static_cast<Eigen::Index>(a)).norm() * q_norm;
-    worst = std::max(worst, std::abs(f[a]) / scale);
+  for (Eigen::Index a = 0; a < F.size(); ++a) {
+    const double scale = jac.row(a).norm() * q_norm;
+    worst = std::max(worst, std::abs(F(a)) / scale);
   }
-  if (F_out != nullptr) *F_out = Eigen::Map<const Eigen::VectorXd>(f.data(), k + 1);
-  if (jac_out != nullptr) *jac_out = jac;
   return worst;
 }
 
-// projects q onto {f = 0, phi_c = 0} by minimum-norm Gauss-Newton steps; the final relative
-// residual, or +inf if the iteration diverged
-template <typename Model>
-double project(std::size_t contact, std::array<double, Model::kN>& q,
-               const typename Model::template Parameters<double>& params) {
-  constexpr std::size_t n = Model::kN;
+// projects q onto {F = 0} by minimum-norm Gauss-Newton steps, where rows(q, F, jac) evaluates
+// the rows F and their Jacobian at q; the final relative residual, or +inf if the iteration
+// diverged
+template <std::size_t N, typename Rows>
+double gauss_newton_project(std::array<double, N>& q, double length, const Rows& rows) {
+  Eigen::Map<Eigen::VectorXd> qv(q.data(), N);
+  auto residual = [&](Eigen::VectorXd& F, Eigen::MatrixXd& jac) {
+    rows(q, F, jac);
+    return relative_residual(F, jac, qv, length);
+  };
   double best = std::numeric_limits<double>::infinity();
   int stalled = 0;
+  Eigen::VectorXd F;
+  Eigen::MatrixXd jac;
   for (int it = 0; it < 60 && stalled < 3; ++it) {
-    Eigen::VectorXd F;
-    Eigen::MatrixXd jac;
-    const double r = manifold_residual<Model>(contact, q, params, &F, &jac);
+    const double r = residual(F, jac);
     if (!std::isfinite(r)) return std::numeric_limits<double>::infinity();
     if (r < best) {
       best = r;
@@ -180,14 +171,59 @@ double project(std::size_t contact, std::array<double, Model::kN>& q,
     }
     if (r <= 1e-16) break;
     const Eigen::VectorXd step = jac.completeOrthogonalDecomposition().solve(-F);
-    Eigen::Map<Eigen::VectorXd> qv(q.data(), n);
     qv += step;
-    if (!(qv.norm() < 1e3 * Model::kLength)) return std::numeric_limits<double>::infinity();
+    if (!(qv.norm() < 1e3 * length)) return std::numeric_limits<double>::infinity();
   }
-  return manifold_residual<Model>(contact, q, params);
+  return residual(F, jac);
+}
+
+// [f; phi_c] and its Jacobian [G; b] at q
+template <typename Model>
+void contact_rows(std::size_t contact, const std::array<double, Model::kN>& q,
+                  const typename Model::template Parameters<double>& params, Eigen::VectorXd& F,
+                  Eigen::MatrixXd& jac) {
+  constexpr std::size_t n = Model::kN, k = Model::kK;
+  std::array<double, k + 1> f{};
+  Model::constraint_residuals(q.data(), params, f.data());
+  f[k] = Model::phi(contact, q.data(), params);
+  const ModelData<Model, double> d = model_data<Model, double>(contact, q.data(), params);
+  jac.resize(k + 1, n);
+  jac.topRows(k) = d.G;
+  jac.row(k) = d.b.transpose();
+  F = Eigen::Map<const Eigen::VectorXd>(f.data(), k + 1);
+}
+
+// projects q onto {f = 0, phi_c = 0}
+template <typename Model>
+double project(std::size_t contact, std::array<double, Model::kN>& q,
+               const typename Model::template Parameters<double>& params) {
+  return gauss_newton_project(q, Model::kLength, [&](const auto& x, auto& F, auto& jac) {
+    contact_rows<Model>(contact, x, params, F, jac);
+  });
 }
 
 }  // namespace detail
+
+// Draws parameters near the defaults: each mass parameter scaled by a log-uniform factor in
+// [1/mass_factor, mass_factor], every other parameter by 1 + U(-0.02, 0.02) (a zero one set to
+// U(-0.02, 0.02)); the last `fixed_trailing` parameters are left alone.
+template <typename Model>
+void perturb_parameters(typename Model::template Parameters<double>& params,
+                        const std::array<bool, Model::kP>& is_mass, Random& rng, double mass_factor,
+                        std::size_t fixed_trailing = 0) {
+  std::size_t j = 0;
+  for_each_parameter<Model::kP>(params, [&](double& x) {
+    const std::size_t index = j++;
+    if (index + fixed_trailing >= Model::kP) return;
+    if (is_mass[index]) {
+      x *= std::exp(rng.uniform(-std::log(mass_factor), std::log(mass_factor)));
+    } else if (x != 0) {
+      x *= 1 + rng.uniform(-0.02, 0.02);
+    } else {
+      x = rng.uniform(-0.02, 0.02);
+    }
+  });
+}
 
 // `count` admissible states of contact `contact`, reproducible from `seed`; every odd-numbered
 // state has random parameters: each mass parameter scaled by a log-uniform factor in
@@ -208,18 +244,7 @@ StateSet<Model> admissible_states(std::size_t contact, std::size_t count, std::u
     AdmissibleState<Model> s;
     s.contact = contact;
     s.perturbed = out.states.size() % 2 == 1;
-    if (s.perturbed) {
-      std::size_t j = 0;
-      for_each_parameter<Model::kP>(s.params, [&](double& x) {
-        if (is_mass[j++]) {
-          x *= std::exp(rng.uniform(-std::log(mass_factor), std::log(mass_factor)));
-        } else if (x != 0) {
-          x *= 1 + rng.uniform(-0.02, 0.02);
-        } else {
-          x = rng.uniform(-0.02, 0.02);
-        }
-      });
-    }
+    if (s.perturbed) perturb_parameters<Model>(s.params, is_mass, rng, mass_factor);
     // positions
     for (std::size_t i = 0; i < n; ++i) s.q[i] = 0.7 * Model::kLength * rng.normal();
     s.manifold_residual = detail::project<Model>(contact, s.q, s.params);

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -174,6 +175,35 @@ std::array<bool, Model::kP> mass_parameters() {
     out[j] = perturbed != base;
   }
   return out;
+}
+
+// calls f(q, v0, params, j, bad) with input j of an impact routine (the positions, then the
+// velocities, then the parameters) replaced by bad, for each of NaN, +inf and -inf and every j
+template <typename Model, typename F>
+void for_each_non_finite_input(const std::array<double, Model::kN>& q,
+                               const std::array<double, Model::kN>& v0,
+                               const typename Model::template Parameters<double>& params, F&& f) {
+  constexpr std::size_t n = Model::kN;
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    for (std::size_t j = 0; j < 2 * n + Model::kP; ++j) {
+      auto q_bad = q;
+      auto v0_bad = v0;
+      auto params_bad = params;
+      if (j < n) {
+        q_bad[j] = bad;
+      } else if (j < 2 * n) {
+        v0_bad[j - n] = bad;
+      } else {
+        std::size_t p = 0;
+        for_each_parameter<Model::kP>(params_bad, [&](double& x) {
+          if (p++ == j - 2 * n) x = bad;
+        });
+      }
+      f(q_bad, v0_bad, params_bad, j, bad);
+    }
+  }
 }
 
 }  // namespace impactgen_test
