@@ -1,0 +1,922 @@
+// @file test_impact_set_properties.cpp: properties of the generated two-phase routines of every
+// [impacts] set (newtons_cradle/cradle, rod_two_supports/flat, ball_corner/corner and the scene
+// cradle3/both) over random admissible states with every contact of the set closed
+// (tests/support/impact_set_states.hpp), and their restitution. docs/theory.md "Several contacts"
+// states the law and the properties.
+//
+// Error bounds. Per state (all in the kinetic metric w = M^1/2 v, relative to |v0|_M; u = unit
+// roundoff, n coordinates, P contacts, mr = max m / min m): J = C M^-1/2 with cond(a) =
+// cond(J)^2, E = B M^-1/2, N an orthonormal basis of null J, T = E N (the normals in the tangent
+// space), D = T T^T the Delassus matrix (cond(D) = cond(T)^2, |D^-1|_2 = 1 / sigma_min(T)^2), and
+// rho = |E|_2 / sigma_min(T) >= 1 (1 / sqrt(normal ratio) for P = 1).
+//   Data. Each method forms the tangent normals T_j (as R_j = -P b_j), D and q1 = B u_free. As
+//     for one contact (test_model_properties.cpp) the tangent part of a normal carries an error
+//     <= delta |E_j|, delta_gen = (n + 3) (cond(a) + 1) u for the cofactor strategy, (n + 3)
+//     (cond(J) + 1) u for the qr strategy (MGS2 of J) and delta_generic = (n + 3) (cond(J) + 1) u
+//     for the generic path's orthogonal decomposition of J^T. So |dT|_2
+//     <= sqrt(P) delta |E|_2, |dD|_2 <= 2 sqrt(P) delta |E|_2^2, and |dq_j| <= n u |b_j| |v0| <=
+//     n u sqrt(mr) |E_j| |v0|_M.
+//   One phase on a fixed active set S: v - v_free = T_S^T lambda_S with lambda_S = -D_SS^-1 q_S
+//     and |T_S^T D_SS^-1| = 1 / sigma_min(T_S) <= 1 / sigma_min(T) (interlacing), |lambda| <=
+//     |v_free|_M / sigma_min. A data error moves the velocity by <= (|dD| |lambda| + |dq|) /
+//     sigma_min + |dT| |lambda| <= (3 sqrt(P) delta rho^2 + n u sqrt(mr) rho) |v0|_M. Gaussian
+//     elimination with partial pivoting on D_SS (growth <= 2^(P-1), backward error <= 3 P
+//     2^(P-1) u |D|) adds 3 P 2^(P-1) cond(D) u, and forming v = v_free - sum_j lambda_j R_j (P + 1
+//     terms) adds (P + 1) (1 + sqrt(P) rho) u. So each phase has, relative to its input's size,
+//       eps_data = 3 sqrt(P) delta rho^2 + n u sqrt(mr) rho + 3 P 2^(P-1) cond(T)^2 u
+//                  + (P + 1) (1 + sqrt(P) rho) u.
+//     The active set is then the exact one, or the error stays within the same bound (the
+//     solution of an LCP with positive definite D is piecewise linear and continuous in q and D).
+//   Acceptance tolerance of the generated LCP (small_lcp.hpp): a set passes when its lambda_i >=
+//     -tol and w_i >= -tol, tol = 64 P eps (max|D| max|lambda| + max|q|) (one tolerance for
+//     impulses and velocities, as the runtime has it), and the clamped result
+//     solves exactly the LCP with q shifted by <= sqrt(P) tol max(1, |D|_2), which moves the
+//     velocity by <= that shift / sigma_min(T). This term applies only where a clamp is possible:
+//     where some contact has both lambda_j <= Delta / sigma_min^2 and g_j <= Delta (1 + cond(D))
+//     in the generic solution (Delta = the shift plus both methods' data errors in q), called
+//     "ambiguous" below; those states are counted and must be rare.
+//   The law. u carries the phase-1 error; w = u + P B^T (e lambda1) carries (1 + e) times it; v+
+//     adds the phase-2 error (relative to |w|_M; projections are 1-Lipschitz).
+// A comparison of two methods uses the sum of their bounds. Derived checks (normal velocities,
+// complementarity, energy) propagate these through the quantity checked (|b_j . dv| <= |E_j|
+// |dv|_M; impulses |dlambda| <= (|dv|_M + sqrt(P) delta |E| |lambda|) / sigma_min) and add the
+// rounding of the check itself (n u |b_j| |v| for b_j . v; 2 (n + 2) u for two kinetic
+// energies); each test states its own. These are worst-case bounds: the observed errors stay
+// below 1/50 of them (IMPACTGEN_TEST_VERBOSE=1 prints the worst observed/bound of each check).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "admissible_states.hpp"
+#include "ball_corner.hpp"
+#include "ball_corner_restitution.hpp"
+#include "cradle3.hpp"
+#include "cradle3_restitution.hpp"
+#include "impact_set_states.hpp"
+#include "impactgen/multi_contact.hpp"
+#include "model_adapter.hpp"
+#include "newtons_cradle.hpp"
+#include "newtons_cradle_restitution.hpp"
+#include "rod_two_supports.hpp"
+#include "rod_two_supports_restitution.hpp"
+#include "worst_ratio.hpp"
+
+// characteristic lengths: the spread of the points in the default model
+IMPACTGEN_TEST_MODEL_ADAPTER(newtons_cradle, 8.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(rod_two_supports, 1.5)
+IMPACTGEN_TEST_MODEL_ADAPTER(ball_corner, 1.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(cradle3, 4.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(newtons_cradle_restitution, 8.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(rod_two_supports_restitution, 1.5)
+IMPACTGEN_TEST_MODEL_ADAPTER(ball_corner_restitution, 1.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(cradle3_restitution, 4.0)
+IMPACTGEN_TEST_SET_ADAPTER(newtons_cradle, cradle, 0, restitution_c01(p), restitution_c12(p),
+                           restitution_c23(p), restitution_c34(p))
+IMPACTGEN_TEST_SET_ADAPTER(rod_two_supports, flat, 0, restitution_left(p), restitution_right(p))
+IMPACTGEN_TEST_SET_ADAPTER(ball_corner, corner, 0, restitution_slope(p), restitution_floor(p))
+IMPACTGEN_TEST_SET_ADAPTER(cradle3, both, 0, restitution_c01(p), restitution_c12(p))
+IMPACTGEN_TEST_SET_ADAPTER(newtons_cradle_restitution, cradle, 4, restitution_c01(p),
+                           restitution_c12(p), restitution_c23(p), restitution_c34(p))
+IMPACTGEN_TEST_SET_ADAPTER(rod_two_supports_restitution, flat, 2, restitution_left(p),
+                           restitution_right(p))
+IMPACTGEN_TEST_SET_ADAPTER(ball_corner_restitution, corner, 2, restitution_slope(p),
+                           restitution_floor(p))
+IMPACTGEN_TEST_SET_ADAPTER(cradle3_restitution, both, 2, restitution_c01(p), restitution_c12(p))
+
+namespace {
+
+using impactgen::ImpactStatus;
+using namespace impactgen_test;
+
+constexpr std::size_t kStates = 256;  // per set and family
+constexpr double kU = std::numeric_limits<double>::epsilon() / 2;
+
+// a fixed seed per set and family (FNV-1a of the set's name)
+std::uint64_t seed_of(const char* name, std::uint64_t salt) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char* p = name; *p != 0; ++p)
+    h = (h ^ static_cast<unsigned char>(*p)) * 1099511628211ull;
+  return h ^ (0x9e3779b97f4a7c15ull * (salt + 1));
+}
+
+template <typename Set>
+const SetStateSet<Set>& states_of(Family family) {
+  static const SetStateSet<Set> mixed =
+      set_states<Set>(Family::mixed, kStates, seed_of(Set::kName, 1));
+  static const SetStateSet<Set> approaching =
+      set_states<Set>(Family::approaching, kStates, seed_of(Set::kName, 2));
+  return family == Family::mixed ? mixed : approaching;
+}
+
+constexpr Family kFamilies[] = {Family::mixed, Family::approaching};
+
+// ---------------------------------------------------------------------------------------------
+// Small helpers.
+
+template <std::size_t N>
+Eigen::VectorXd vec(const std::array<double, N>& a) {
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Eigen::Index>(N));
+}
+
+// |w|_M
+double m_norm(const Eigen::VectorXd& masses, const Eigen::VectorXd& w) {
+  return std::sqrt((masses.array() * w.array().square()).sum());
+}
+
+// text of a state, for failure messages
+template <typename Set>
+std::string describe(const SetState<Set>& s, std::size_t index) {
+  std::ostringstream out;
+  out.precision(17);
+  out << Set::kName << " " << to_string(s.family) << " state " << index << ": q = (";
+  for (std::size_t i = 0; i < Set::kN; ++i) out << (i ? ", " : "") << s.q[i];
+  out << "), v0 = (";
+  for (std::size_t i = 0; i < Set::kN; ++i) out << (i ? ", " : "") << s.v0[i];
+  out << "), parameters = (";
+  const auto p = parameter_values<Set, double>(s.params);
+  for (std::size_t j = 0; j < Set::kP; ++j) out << (j ? ", " : "") << p[j];
+  const SetConditioning& c = s.geometry.cond;
+  out << "), cond(J) = " << c.cond_j << ", cond(T) = " << c.cond_t() << ", rho = " << c.rho();
+  return out.str();
+}
+
+// The largest observed / bound of a property over many states, with the state it came from.
+class Worst : public WorstRatio {
+ public:
+  using WorstRatio::WorstRatio;
+  template <typename Set>
+  void add(double observed, double bound, const SetState<Set>& s, std::size_t index) {
+    record(observed, bound, [&] { return describe(s, index); });
+  }
+};
+
+template <typename Set>
+std::string label(Family family, const char* what) {
+  return std::string(Set::kName) + " " + to_string(family) + ": " + what;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Both methods at one state, and the bounds of the file comment.
+
+template <typename Set>
+struct Outcome {
+  ImpactStatus status = ImpactStatus::degenerate;
+  typename Set::template Result<double> out{};
+  impactgen::MultiContactImpact generic;
+  std::array<double, Set::kSetSize> e{};
+  Eigen::VectorXd v, u;  // generated v+ and u
+};
+
+// the generated routine and the generic path at state s, with parameters `params` (default:
+// those of the state)
+template <typename Set>
+Outcome<Set> run(const SetState<Set>& s, const typename Set::template Parameters<double>& params) {
+  Outcome<Set> o;
+  o.status = Set::impact(s.q.data(), s.v0.data(), params, &o.out);
+  o.e = Set::restitutions(params);
+  const Eigen::VectorXd e = vec(o.e);
+  o.generic = impactgen::multi_contact_impact(s.data.C, s.data.c, s.data.B,
+                                              Eigen::VectorXd::Zero(s.data.B.rows()), s.data.masses,
+                                              vec(s.v0), e);
+  o.v = vec(o.out.velocities_after);
+  o.u = vec(o.out.velocities_inelastic);
+  return o;
+}
+
+template <typename Set>
+Outcome<Set> run(const SetState<Set>& s) {
+  return run(s, s.params);
+}
+
+// Bounds of one state (file comment); velocities relative to |v0|_M.
+struct Bounds {
+  double v0_m = 0;
+  double e_norm = 0;                        // |E|_2
+  double inv_sigma = 0;                     // 1 / sigma_min(T)
+  double delta_gen = 0, delta_generic = 0;  // tangent-normal errors, relative to |E_j|
+  double data_gen = 0, data_generic = 0;    // eps_data of each method, per phase
+  bool ambiguous[2] = {false, false};       // per phase
+  double delta_q[2] = {0, 0};               // Delta: shift plus both data errors in q, per phase
+  double lcp[2] = {0, 0};                   // acceptance term of the generated LCP, per phase
+  double u_gen = 0, u_both = 0;             // u: generated vs exact, generated vs generic
+  double v_gen = 0, v_both = 0;             // v+: the same
+  double lambda_norm[2] = {0, 0};           // |lambda_k|_2 of the generic solution
+  double sqrt_p = 1;
+
+  // |dlambda_k| <= (|dv|_M + sqrt(P) delta |E| |lambda|) / sigma_min, dv the velocity bound of
+  // phase k (u or v+) of the generated routine, or of both methods
+  double impulse(int phase, bool both) const {
+    const double eps = phase == 0 ? (both ? u_both : u_gen) : (both ? v_both : v_gen);
+    const double delta = both ? delta_gen + delta_generic : delta_gen;
+    return (eps * v0_m + sqrt_p * delta * e_norm * lambda_norm[phase]) * inv_sigma;
+  }
+};
+
+template <typename Set>
+Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
+  constexpr double n = static_cast<double>(Set::kN), P = static_cast<double>(Set::kSetSize);
+  const SetConditioning& c = s.geometry.cond;
+  const impactgen::MultiContactImpact& g = o.generic;
+  const Eigen::VectorXd& m = s.data.masses;
+  const double rho = c.rho(), cond_d = c.cond_t() * c.cond_t(), sqrt_mr = std::sqrt(s.mass_ratio);
+  Bounds b;
+  b.sqrt_p = std::sqrt(P);
+  b.v0_m = m_norm(m, vec(s.v0));
+  b.e_norm = c.e_norm;
+  b.inv_sigma = 1 / c.sigma_min;
+  b.delta_gen = (n + 3) * ((Set::kQr ? c.cond_j : c.cond_j * c.cond_j) + 1) * kU;
+  b.delta_generic = (n + 3) * (c.cond_j + 1) * kU;
+  const double rest = n * kU * sqrt_mr * rho + 3 * P * std::exp2(P - 1) * cond_d * kU +
+                      (P + 1) * (1 + b.sqrt_p * rho) * kU;
+  b.data_gen = 3 * b.sqrt_p * b.delta_gen * rho * rho + rest;
+  b.data_generic = 3 * b.sqrt_p * b.delta_generic * rho * rho + rest;
+  const double e_max = *std::max_element(o.e.begin(), o.e.end());
+  const Eigen::MatrixXd D = s.geometry.T * s.geometry.T.transpose();
+  const double d_max = D.cwiseAbs().maxCoeff(), d_2 = c.sigma_max * c.sigma_max;
+  // phase inputs q, impulses lambda, gaps g and input sizes V of the generic solution
+  const Eigen::VectorXd q[2] = {s.data.B * vec(s.v0), s.data.B * g.w};
+  const Eigen::VectorXd lambda[2] = {g.lambda_phase1, g.lambda_phase2};
+  const Eigen::VectorXd gap[2] = {s.data.B * g.u, s.data.B * g.velocities_after};
+  const double size[2] = {b.v0_m, std::max(b.v0_m, m_norm(m, g.w))};
+  double phase_gen[2], phase_both[2];
+  for (int k = 0; k < 2; ++k) {
+    b.lambda_norm[k] = lambda[k].norm();
+    const double tol =
+        64 * P * 2 * kU * (d_max * lambda[k].cwiseAbs().maxCoeff() + q[k].cwiseAbs().maxCoeff());
+    const double shift = b.sqrt_p * tol * std::max(1.0, d_2);
+    // |dq| + |dD| |lambda| of both methods
+    double delta_q =
+        shift + 2 * n * kU * sqrt_mr * c.e_norm * size[k] +
+        2 * b.sqrt_p * (b.delta_gen + b.delta_generic) * c.e_norm * c.e_norm * b.lambda_norm[k];
+    // phase 2: q2 = B w also carries the phase-1 velocity errors
+    if (k == 1) delta_q += c.e_norm * (1 + e_max) * (b.data_gen + b.data_generic) * b.v0_m;
+    b.delta_q[k] = delta_q;
+    for (Eigen::Index j = 0; j < lambda[k].size(); ++j)
+      b.ambiguous[k] |= lambda[k](j) * c.sigma_min * c.sigma_min <= delta_q &&
+                        gap[k](j) <= delta_q * (1 + cond_d);
+    b.lcp[k] = b.ambiguous[k] ? shift / (c.sigma_min * b.v0_m) : 0.0;
+    phase_gen[k] = b.data_gen * size[k] / b.v0_m + b.lcp[k];
+    phase_both[k] = (b.data_gen + b.data_generic) * size[k] / b.v0_m + b.lcp[k];
+  }
+  b.u_gen = phase_gen[0];
+  b.u_both = phase_both[0];
+  b.v_gen = (1 + e_max) * phase_gen[0] + phase_gen[1];
+  b.v_both = (1 + e_max) * phase_both[0] + phase_both[1];
+  return b;
+}
+
+// The conditioning a set routine reports: its bilateral projection's, 1 / h (cofactor) or
+// 1 / sqrt(h) (qr) with h = A / prod a_aa (1 without bilateral rows and for one row), and the
+// bound on its relative error: each of the factors of h (one per row) carries a relative error
+// <= (n + 3) (cond(a) + 1) u, in the routine and in this evaluation (LU of a = J J^T).
+template <typename Set>
+std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
+  const SetData& d = s.data;
+  if (d.C.rows() <= 1) return {1.0, 0.0};
+  const Eigen::MatrixXd J = d.C * d.masses.cwiseSqrt().cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd a = J * J.transpose();
+  const double h = a.determinant() / a.diagonal().prod();
+  const double cond_a = s.geometry.cond.cond_j * s.geometry.cond.cond_j;
+  return {Set::kQr ? 1 / std::sqrt(h) : 1 / h,
+          2 * static_cast<double>(d.C.rows()) * (Set::kN + 3) * (cond_a + 1) * kU};
+}
+
+// counts of statuses (and of ambiguous states), printed with IMPACTGEN_TEST_VERBOSE
+class Counts {
+ public:
+  explicit Counts(std::string what) : what_(std::move(what)) {}
+  void add(const std::string& key) { ++counts_[key]; }
+  int operator[](const std::string& key) const {
+    const auto it = counts_.find(key);
+    return it == counts_.end() ? 0 : it->second;
+  }
+  ~Counts() {
+    if (std::getenv("IMPACTGEN_TEST_VERBOSE") == nullptr) return;
+    std::printf("  %-66s", what_.c_str());
+    for (const auto& [key, count] : counts_) std::printf(" %s %d", key.c_str(), count);
+    std::printf("\n");
+  }
+
+ private:
+  std::string what_;
+  std::map<std::string, int> counts_;
+};
+
+// runs both methods at every state of the family (with the parameters params_of(state)), expects
+// ok from both, and calls f(state, index, outcome, bounds)
+template <typename Set, typename Params, typename F>
+void for_each_outcome(Family family, const Params& params_of, const F& f) {
+  const auto& states = states_of<Set>(family).states;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const SetState<Set>& s = states[i];
+    const Outcome<Set> o = run(s, params_of(s));
+    ASSERT_EQ(o.status, ImpactStatus::ok)
+        << impactgen::to_string(o.status) << " at " << describe(s, i);
+    ASSERT_EQ(o.generic.status, ImpactStatus::ok)
+        << impactgen::to_string(o.generic.status) << " (" << impactgen::to_string(o.generic.detail)
+        << ") " << o.generic.message << " at " << describe(s, i);
+    f(s, i, o, bounds(s, o));
+  }
+}
+
+template <typename Set, typename F>
+void for_each_outcome(Family family, const F& f) {
+  for_each_outcome<Set>(
+      family, [](const SetState<Set>& s) { return s.params; }, f);
+}
+
+// at most this many ambiguous states (file comment) per set and family: 1 in 64
+constexpr int kMaxAmbiguous = static_cast<int>(kStates / 64);
+
+// ---------------------------------------------------------------------------------------------
+// The typed suite over every impact set of the example models (e = 1).
+
+template <typename Set>
+class ImpactSetProperties : public ::testing::Test {};
+
+using AllSets = ::testing::Types<newtons_cradle_cradle_set, rod_two_supports_flat_set,
+                                 ball_corner_corner_set, cradle3_both_set>;
+
+struct SetName {
+  template <typename T>
+  static std::string GetName(int) {
+    return T::kName;
+  }
+};
+
+TYPED_TEST_SUITE(ImpactSetProperties, AllSets, SetName);
+
+// The states are what impact_set_states.hpp promises, with bounded rejects.
+TYPED_TEST(ImpactSetProperties, StatesAreAdmissible) {
+  using Set = TypeParam;
+  for (const Family family : kFamilies) {
+    const SetStateSet<Set>& set = states_of<Set>(family);
+    const SetGenerationStats& st = set.stats;
+    SCOPED_TRACE(label<Set>(family, "state generation"));
+    ASSERT_EQ(set.states.size(), kStates);
+    // rejects other than the not-approaching draws: at most a quarter of all attempts
+    EXPECT_LE(st.projection_failures + st.penetrating + st.ill_conditioned + st.sign_failures,
+              st.attempts / 4)
+        << "projection failures " << st.projection_failures << ", penetrating " << st.penetrating
+        << ", ill-conditioned " << st.ill_conditioned << ", sign failures " << st.sign_failures
+        << " of " << st.attempts;
+    EXPECT_LE(st.max_manifold_residual, kManifoldTolerance);
+    if (family == Family::approaching) {
+      EXPECT_EQ(st.not_approaching, 0);
+    }
+    int perturbed = 0;
+    for (std::size_t i = 0; i < set.states.size(); ++i) {
+      const SetState<Set>& s = set.states[i];
+      perturbed += s.perturbed;
+      const Eigen::VectorXd v0 = vec(s.v0);
+      // every contact of the set closed: phi_j = 0 to the projection's tolerance
+      for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+        const double phi = Set::phi(Set::contact(j), s.q.data(), s.params);
+        const double scale = s.data.B.row(static_cast<Eigen::Index>(j)).norm() *
+                             std::max(vec(s.q).norm(), Set::kLength);
+        EXPECT_LE(std::abs(phi), kManifoldTolerance * scale) << describe(s, i);
+      }
+      // tangent: C v0 = 0 up to the rounding of its construction (M^-1/2 times an SVD null
+      // vector: <= n u sqrt(max m / min m) |C_a| |v0|, with a factor 4)
+      for (Eigen::Index a = 0; a < s.data.C.rows(); ++a)
+        EXPECT_LE(std::abs(s.data.C.row(a).dot(v0)),
+                  4 * Set::kN * kU * std::sqrt(s.mass_ratio) * s.data.C.row(a).norm() * v0.norm())
+            << describe(s, i);
+      if (family == Family::approaching) {
+        EXPECT_TRUE((s.gamma0.array() < 0).all()) << describe(s, i);
+      } else {
+        EXPECT_TRUE((s.gamma0.array() < 0).any()) << describe(s, i);
+      }
+      EXPECT_LE(s.geometry.cond.cond_j, kMaxCondJ);
+      EXPECT_LE(s.geometry.cond.rho() * s.geometry.cond.rho(), 1 / kMinNormalRatio);
+    }
+    EXPECT_EQ(perturbed, static_cast<int>(kStates / 2));
+  }
+}
+
+// Statuses. Every admissible state with an approaching contact gives ok in both methods; every
+// draw with no approaching contact gives not_approaching in both, with v+ = u = v0 bit for bit,
+// zero impulses and equal energies; v0 = 0 likewise; a NaN or an infinity in any input gives
+// non_finite_input and leaves *out untouched. No other status occurs (counted), and how often a
+// mixed draw approaches nowhere agrees with the geometry (below).
+TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
+  using Set = TypeParam;
+  using Result = typename Set::template Result<double>;
+  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+  auto sentinel = [] {
+    Result r;
+    r.velocities_after.fill(-12345.6789);
+    r.velocities_inelastic.fill(2468.1357);
+    r.lambda_phase1.fill(98765.4321);
+    r.lambda_phase2.fill(-4242.4242);
+    r.lambda_total.fill(3131.3131);
+    r.carried_impulse.fill(true);
+    r.normal_velocity_before.fill(-2727.2727);
+    r.normal_velocity_after.fill(1717.1717);
+    r.kinetic_energy_before = -1.5;
+    r.kinetic_energy_after = -2.5;
+    return r;
+  };
+  auto same = [](const Result& a, const Result& b) {
+    return a.velocities_after == b.velocities_after &&
+           a.velocities_inelastic == b.velocities_inelastic && a.lambda_phase1 == b.lambda_phase1 &&
+           a.lambda_phase2 == b.lambda_phase2 && a.lambda_total == b.lambda_total &&
+           a.carried_impulse == b.carried_impulse &&
+           a.normal_velocity_before == b.normal_velocity_before &&
+           a.normal_velocity_after == b.normal_velocity_after &&
+           a.kinetic_energy_before == b.kinetic_energy_before &&
+           a.kinetic_energy_after == b.kinetic_energy_after;
+  };
+  // the not-approaching result of v (no contact approaches at v)
+  auto expect_unchanged = [&](const SetState<Set>& s, const std::array<double, n>& v,
+                              const char* what) {
+    Result r = sentinel();
+    EXPECT_EQ(Set::impact(s.q.data(), v.data(), s.params, &r), ImpactStatus::not_approaching)
+        << what;
+    EXPECT_EQ(r.velocities_after, v) << what;
+    EXPECT_EQ(r.velocities_inelastic, v) << what;
+    for (std::size_t j = 0; j < p; ++j) {
+      EXPECT_EQ(r.lambda_phase1[j], 0.0);
+      EXPECT_EQ(r.lambda_phase2[j], 0.0);
+      EXPECT_EQ(r.lambda_total[j], 0.0);
+      EXPECT_FALSE(r.carried_impulse[j]);
+      EXPECT_EQ(r.normal_velocity_before[j],
+                Set::normal_velocity(Set::contact(j), s.q.data(), v.data(), s.params));
+      EXPECT_EQ(r.normal_velocity_after[j], r.normal_velocity_before[j]);
+    }
+    EXPECT_EQ(r.kinetic_energy_before, Set::kinetic_energy(v.data(), s.params));
+    EXPECT_EQ(r.kinetic_energy_after, r.kinetic_energy_before);
+    const auto generic =
+        impactgen::multi_contact_impact(s.data.C, s.data.c, s.data.B, Eigen::VectorXd::Zero(p),
+                                        s.data.masses, vec(v), vec(Set::restitutions(s.params)));
+    EXPECT_EQ(generic.status, ImpactStatus::not_approaching) << what;
+  };
+  for (const Family family : kFamilies) {
+    const SetStateSet<Set>& set = states_of<Set>(family);
+    Counts counts(label<Set>(family, "statuses (generated/generic)"));
+    for (std::size_t i = 0; i < set.states.size(); ++i) {
+      const SetState<Set>& s = set.states[i];
+      const Outcome<Set> o = run(s);
+      counts.add(std::string(impactgen::to_string(o.status)) + "/" +
+                 impactgen::to_string(o.generic.status));
+      EXPECT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
+      EXPECT_EQ(o.generic.status, ImpactStatus::ok)
+          << impactgen::to_string(o.generic.detail) << " " << o.generic.message << " at "
+          << describe(s, i);
+      // the generic path never needed its relaxed retry on these well-conditioned states
+      EXPECT_FALSE(o.generic.relaxed_phase1 || o.generic.relaxed_phase2) << describe(s, i);
+    }
+    EXPECT_EQ(counts["ok/ok"], static_cast<int>(kStates));
+    for (std::size_t i = 0; i < set.not_approaching.size(); ++i) {
+      const SetState<Set>& s = set.not_approaching[i];
+      counts.add("not_approaching draw");
+      expect_unchanged(s, s.v0, describe(s, i).c_str());
+    }
+    // How many mixed draws approach nowhere is explained by the geometry: for P = 2 the isotropic
+    // z of a draw has T z >= 0 with probability (pi - theta) / (2 pi), theta the angle between the
+    // tangent normals T_1 and T_2 (a wedge of the plane they span). The count of the seeded draws
+    // must lie within 4 standard deviations of the sum of those probabilities.
+    if (family == Family::mixed && p == 2) {
+      double expected = 0, variance = 0;
+      for (const auto* list : {&set.states, &set.not_approaching}) {
+        for (const SetState<Set>& s : *list) {
+          const Eigen::MatrixXd& T = s.geometry.T;
+          const double cos_theta = T.row(0).dot(T.row(1)) / (T.row(0).norm() * T.row(1).norm());
+          const double prob = (M_PI - std::acos(std::clamp(cos_theta, -1.0, 1.0))) / (2 * M_PI);
+          expected += prob;
+          variance += prob * (1 - prob);
+        }
+      }
+      EXPECT_LE(std::abs(static_cast<double>(set.not_approaching.size()) - expected),
+                4 * std::sqrt(variance) + 1)
+          << set.not_approaching.size() << " not-approaching draws, " << expected << " expected";
+      if (std::getenv("IMPACTGEN_TEST_VERBOSE") != nullptr)
+        std::printf("  %-66s %zu, expected %.1f +- %.1f\n",
+                    label<Set>(family, "not-approaching draws").c_str(), set.not_approaching.size(),
+                    expected, std::sqrt(variance));
+    }
+    // v0 = 0 and, for the first states, -v0 when every contact approaches at v0
+    for (std::size_t i = 0; i < 16; ++i) {
+      const SetState<Set>& s = set.states[i];
+      expect_unchanged(s, std::array<double, n>{}, "v0 = 0");
+      if (family == Family::approaching) {
+        std::array<double, n> reversed{};
+        for (std::size_t t = 0; t < n; ++t) reversed[t] = -s.v0[t];
+        expect_unchanged(s, reversed, "-v0");
+      }
+      for_each_non_finite_input<Set>(
+          s.q, s.v0, s.params,
+          [&](const auto& q, const auto& v0, const auto& params, std::size_t j, double bad) {
+            Result r = sentinel();
+            EXPECT_EQ(Set::impact(q.data(), v0.data(), params, &r), ImpactStatus::non_finite_input)
+                << "input " << j << " = " << bad << " at " << describe(s, i);
+            EXPECT_TRUE(same(r, sentinel())) << "input " << j << " at " << describe(s, i);
+          });
+    }
+  }
+}
+
+// The generated routine equals the generic path: v+, u (the end of phase 1), the impulses of
+// both phases (unique: D is positive definite on these states) and the energies, within the sum
+// of both methods' bounds (file comment); gamma0 and T0 to their rounding.
+TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
+  using Set = TypeParam;
+  constexpr std::size_t n = Set::kN;
+  for (const Family family : kFamilies) {
+    Worst after(label<Set>(family, "|v+_gen - v+_generic|_M / |v0|_M"));
+    Worst inelastic(label<Set>(family, "|u_gen - u_generic|_M / |v0|_M"));
+    Worst impulses(label<Set>(family, "|lambda_k,gen - lambda_k,generic|"));
+    Worst before(label<Set>(family, "gamma0, T0: generated vs direct"));
+    Worst energy(label<Set>(family, "|T+_gen - T+_generic| / T0"));
+    Worst conditioning(label<Set>(family, "conditioning vs expected_conditioning"));
+    Counts counts(label<Set>(family, "ambiguous phases"));
+    for_each_outcome<Set>(
+        family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+          counts.add(b.ambiguous[0] || b.ambiguous[1] ? "ambiguous" : "clear");
+          const Eigen::VectorXd& m = s.data.masses;
+          after.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
+          inelastic.add(m_norm(m, o.u - o.generic.u) / b.v0_m, b.u_both, s, i);
+          const Eigen::VectorXd l1 = vec(o.out.lambda_phase1), l2 = vec(o.out.lambda_phase2);
+          impulses.add((l1 - o.generic.lambda_phase1).norm(), b.impulse(0, true), s, i);
+          impulses.add((l2 - o.generic.lambda_phase2).norm(), b.impulse(1, true), s, i);
+          // gamma0 = b_j . v0 (n products and sums) and T0 (n + 2 operations) to their rounding
+          for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+            const Eigen::Index ji = static_cast<Eigen::Index>(j);
+            before.add(std::abs(o.out.normal_velocity_before[j] - s.gamma0(ji)),
+                       n * kU * s.data.B.row(ji).norm() * vec(s.v0).norm(), s, i);
+          }
+          const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+          before.add(std::abs(o.out.kinetic_energy_before - t0), 2 * (n + 2) * kU * t0, s, i);
+          // |T(v) - T(v')| <= (|v|_M + |v'|_M) |v - v'|_M / 2 <= (1 + v_both) |v - v'|_M |v0|_M
+          energy.add(std::abs(o.out.kinetic_energy_after - o.generic.energy_after) / t0,
+                     2 * (2 + b.v_both) * b.v_both + 4 * (n + 2) * kU, s, i);
+          // the bilateral projection's conditioning (exactly 1 with at most one bilateral row)
+          const auto [expected, bound] = expected_conditioning(s);
+          conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+        });
+    EXPECT_LE(counts["ambiguous"], kMaxAmbiguous);
+    after.expect_ok(static_cast<int>(kStates));
+    inelastic.expect_ok(static_cast<int>(kStates));
+    impulses.expect_ok(2 * static_cast<int>(kStates));
+    before.expect_ok(static_cast<int>(kStates * (Set::kSetSize + 1)));
+    energy.expect_ok(static_cast<int>(kStates));
+    conditioning.expect_ok(static_cast<int>(kStates));
+  }
+}
+
+// Complementarity in both phases (theory.md section 3): lambda_k >= 0 exactly (the routine
+// clamps), the gap after each phase g1 = B u and g2 = B v+ (recomputed from the returned
+// velocities) >= -tol_g, and lambda_kj g_kj ~ 0. With the generated phase bounds (file comment):
+// tol_g = |E_j| eps |v0|_M + n u |b_j| |x| (x = u or v+), and since the exact lambda* g* = 0,
+// |lambda g| <= |lambda| tol_g + |g| dlambda + tol_g dlambda. The returned
+// normal_velocity_after (the phase-2 LCP's gap) is >= 0 exactly and within tol_g of B v+.
+TYPED_TEST(ImpactSetProperties, ComplementarityInBothPhases) {
+  using Set = TypeParam;
+  constexpr std::size_t p = Set::kSetSize;
+  for (const Family family : kFamilies) {
+    Worst signs(label<Set>(family, "lambda_k < 0 or reported gap < 0"));
+    Worst gaps(label<Set>(family, "-g_k = -B x_k (phase end)"));
+    Worst products(label<Set>(family, "|lambda_k g_k|"));
+    Worst reported(label<Set>(family, "|normal_velocity_after - B v+|"));
+    for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o,
+                                      const Bounds& b) {
+      const Eigen::VectorXd* ends[2] = {&o.u, &o.v};
+      const std::array<double, p>* lambdas[2] = {&o.out.lambda_phase1, &o.out.lambda_phase2};
+      for (int k = 0; k < 2; ++k) {
+        const double eps = k == 0 ? b.u_gen : b.v_gen;
+        const double dlambda = b.impulse(k, false);
+        for (std::size_t j = 0; j < p; ++j) {
+          const Eigen::Index ji = static_cast<Eigen::Index>(j);
+          const double lambda = (*lambdas[k])[j];
+          const double g = s.data.B.row(ji).dot(*ends[k]);
+          const double tol_g = s.geometry.E.row(ji).norm() * eps * b.v0_m +
+                               Set::kN * kU * s.data.B.row(ji).norm() * ends[k]->norm();
+          signs.add(lambda < 0 ? 1.0 : 0.0, 0.5, s, i);
+          gaps.add(-g, tol_g, s, i);
+          products.add(std::abs(lambda * g),
+                       std::abs(lambda) * tol_g + std::abs(g) * dlambda + tol_g * dlambda, s, i);
+          if (k == 1) {
+            signs.add(o.out.normal_velocity_after[j] < 0 ? 1.0 : 0.0, 0.5, s, i);
+            reported.add(std::abs(o.out.normal_velocity_after[j] - g), 2 * tol_g, s, i);
+          }
+        }
+      }
+    });
+    signs.expect_ok(static_cast<int>(3 * p * kStates));
+    gaps.expect_ok(static_cast<int>(2 * p * kStates));
+    products.expect_ok(static_cast<int>(2 * p * kStates));
+    reported.expect_ok(static_cast<int>(p * kStates));
+  }
+}
+
+// No contact penetrates after the impact: gamma+_j = b_j . v+ >= -(|E_j| eps_v+ |v0|_M + n u
+// |b_j| |v+|), also for the contacts that were separating before (mixed family).
+TYPED_TEST(ImpactSetProperties, NoPenetration) {
+  using Set = TypeParam;
+  for (const Family family : kFamilies) {
+    Worst penetration(label<Set>(family, "-gamma+_j"));
+    for_each_outcome<Set>(
+        family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+          for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+            const double gamma = Set::normal_velocity(Set::contact(j), s.q.data(),
+                                                      o.out.velocities_after.data(), s.params);
+            const Eigen::Index ji = static_cast<Eigen::Index>(j);
+            penetration.add(-gamma,
+                            s.geometry.E.row(ji).norm() * b.v_gen * b.v0_m +
+                                Set::kN * kU * s.data.B.row(ji).norm() * o.v.norm(),
+                            s, i);
+          }
+        });
+    penetration.expect_ok(static_cast<int>(Set::kSetSize * kStates));
+  }
+}
+
+// With e = 1 and fixed constraints the kinetic energy never increases: w = 2u - v0 has |w|_M =
+// |v0|_M (u is the M-projection of v0 onto the cone K, so u . (u - v0) = 0) and v+ is the
+// projection of w onto K. T(v+) <= (1 + eps_v)^2 T0 plus the rounding of the two energies
+// (2 (n + 2) u), for the returned kinetic_energy_after and for T(v+) recomputed. The mixed family
+// has separating contacts, where the energy may drop (counted: "lost").
+TYPED_TEST(ImpactSetProperties, KineticEnergyNeverIncreases) {
+  using Set = TypeParam;
+  constexpr std::size_t n = Set::kN;
+  for (const Family family : kFamilies) {
+    Worst gain(label<Set>(family, "(T+ - T0) / T0"));
+    Counts counts(label<Set>(family, "energy"));
+    for_each_outcome<Set>(
+        family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+          const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+          const double t = Set::kinetic_energy(o.out.velocities_after.data(), s.params);
+          const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU;
+          gain.add((t - t0) / t0, bound, s, i);
+          gain.add((o.out.kinetic_energy_after - o.out.kinetic_energy_before) / t0, bound, s, i);
+          counts.add((t0 - t) / t0 > bound ? "lost" : "kept");
+        });
+    gain.expect_ok(2 * static_cast<int>(kStates));
+    // without a separating contact the energy is conserved (next test), so nothing is lost
+    if (family == Family::approaching) {
+      EXPECT_EQ(counts["lost"], 0);
+    }
+  }
+}
+
+// When no closed contact was separating (the approaching family), theory.md section 3: the
+// energy is conserved, phase 2 does nothing and every contact that carried impulse has gamma+ =
+// -gamma0. In exact arithmetic q2 = B w = 2 g1 - gamma0 >= -gamma0 > 0, so the empty active set
+// passes first and lambda2 = 0 exactly wherever every -gamma0_j exceeds Delta (the error of q2,
+// see Bounds; the other states are counted), and v+ = w = 2u - v0.
+// Bounds: |T+ - T0| / T0 as in KineticEnergyNeverIncreases. v+ = u_free - 2 lambda1 R and u =
+// u_free - lambda1 R are formed from the same lambda1 and R_j (lambda_total = 2 lambda1 exactly),
+// so per coordinate v+ - (2u - v0) = (v0 - u_free) plus the rounding of those sums of P + 1
+// terms, (P + 1) u (3 |u_free_i| + 4 S_i) with S_i = sum_j |lambda1_j R_ji|, plus 2 u (|v+_i| +
+// 2 |u_i| + |v0_i|) for forming the difference here; v0 - u_free is the bilateral correction of
+// the rounding left in C v0 (computed here in double, counted twice for its own error). The
+// reversal: |gamma+_j + gamma0_j| <= |E_j| (eps_v + eps_u) |v0|_M + n u |b_j| (|v+| + |v0|) for
+// contacts with lambda1_j > 0 (g1_j = 0 there unless phase 1 is ambiguous).
+TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
+  using Set = TypeParam;
+  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+  Worst energy(label<Set>(Family::approaching, "|T+ - T0| / T0"));
+  Worst mayer(label<Set>(Family::approaching, "lambda2 != 0"));
+  Worst moreau(label<Set>(Family::approaching, "|v+_i - (2u - v0)_i|"));
+  Worst reversal(label<Set>(Family::approaching, "|gamma+_j + gamma0_j| (carried)"));
+  Counts counts(label<Set>(Family::approaching, "phase 2"));
+  int carried = 0;
+  for_each_outcome<Set>(Family::approaching, [&](const SetState<Set>& s, std::size_t i,
+                                                 const Outcome<Set>& o, const Bounds& b) {
+    const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+    const double t = Set::kinetic_energy(o.out.velocities_after.data(), s.params);
+    energy.add(std::abs(t - t0) / t0, 2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+    if ((-s.gamma0.array() > b.delta_q[1]).all()) {
+      counts.add("lambda2 = 0 expected");
+      for (std::size_t j = 0; j < p; ++j)
+        mayer.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
+    } else {
+      counts.add("gamma0 within Delta of 0");
+    }
+    // v0 - u_free and S_i (R_j = -M^-1/2 N T_j^T, lambda1 of the generated result)
+    const Eigen::VectorXd v0 = vec(s.v0), &m = s.data.masses;
+    Eigen::VectorXd correction = Eigen::VectorXd::Zero(v0.size());
+    if (s.data.C.rows() > 0) {
+      const Eigen::MatrixXd CMinv = s.data.C * m.cwiseInverse().asDiagonal();
+      correction = CMinv.transpose() *
+                   (CMinv * s.data.C.transpose()).ldlt().solve(Eigen::VectorXd(s.data.C * v0));
+    }
+    const Eigen::MatrixXd R = -(m.cwiseSqrt().cwiseInverse().asDiagonal() * s.geometry.N *
+                                s.geometry.T.transpose());  // n x P, column j = R_j
+    const Eigen::VectorXd S = R.cwiseAbs() * vec(o.out.lambda_phase1).cwiseAbs();
+    for (Eigen::Index t_i = 0; t_i < v0.size(); ++t_i) {
+      const double u_free = std::abs(v0(t_i)) + std::abs(correction(t_i));
+      const double bound =
+          (p + 1) * kU * (3 * u_free + 4 * S(t_i)) +
+          2 * kU * (std::abs(o.v(t_i)) + 2 * std::abs(o.u(t_i)) + std::abs(v0(t_i))) +
+          2 * std::abs(correction(t_i));
+      moreau.add(std::abs(o.v(t_i) - (2 * o.u(t_i) - v0(t_i))), bound, s, i);
+    }
+    for (std::size_t j = 0; j < p; ++j) {
+      if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
+      ++carried;
+      const Eigen::Index ji = static_cast<Eigen::Index>(j);
+      const double gamma = s.data.B.row(ji).dot(o.v);
+      reversal.add(std::abs(gamma + s.gamma0(ji)),
+                   s.geometry.E.row(ji).norm() * (b.v_gen + b.u_gen) * b.v0_m +
+                       n * kU * s.data.B.row(ji).norm() * (o.v.norm() + v0.norm()),
+                   s, i);
+    }
+  });
+  EXPECT_GE(counts["lambda2 = 0 expected"], static_cast<int>(kStates) - kMaxAmbiguous);
+  energy.expect_ok(static_cast<int>(kStates));
+  mayer.expect_ok(static_cast<int>(p) * (static_cast<int>(kStates) - kMaxAmbiguous));
+  moreau.expect_ok(static_cast<int>(n * kStates));
+  reversal.expect_ok(static_cast<int>(kStates));  // at least one carrying contact per state
+  EXPECT_GE(carried, static_cast<int>(kStates));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Restitution: the set models with one restitution parameter per contact (tests/models/scenes/
+// *_restitution.toml: the example model with restitution = "e_<contact>", defaults 1, last in
+// [parameters]), paired with the example model they copy.
+
+template <typename Param, typename Literal>
+struct RestitutionPair {
+  using WithParameters = Param;
+  using Original = Literal;
+  static constexpr const char* kName = Param::kName;
+};
+
+using RestitutionPairs = ::testing::Types<
+    RestitutionPair<newtons_cradle_restitution_cradle_set, newtons_cradle_cradle_set>,
+    RestitutionPair<rod_two_supports_restitution_flat_set, rod_two_supports_flat_set>,
+    RestitutionPair<ball_corner_restitution_corner_set, ball_corner_corner_set>,
+    RestitutionPair<cradle3_restitution_both_set, cradle3_both_set>>;
+
+template <typename Pair>
+class ImpactSetRestitution : public ::testing::Test {};
+
+TYPED_TEST_SUITE(ImpactSetRestitution, RestitutionPairs, SetName);
+
+// the parameters of the state with the restitution parameters set to e
+template <typename Set>
+typename Set::template Parameters<double> with_restitution(
+    const SetState<Set>& s, const std::array<double, Set::kSetSize>& e) {
+  auto params = s.params;
+  std::size_t j = 0;
+  for_each_parameter<Set::kP>(params, [&](double& x) {
+    const std::size_t index = j++;
+    if (index >= Set::kP - Set::kSetSize) x = e[index - (Set::kP - Set::kSetSize)];
+  });
+  return params;
+}
+
+// the same state in the original model (the first parameters)
+template <typename Original, typename Set>
+SetState<Original> original_state(const SetState<Set>& s) {
+  static_assert(Original::kP + Set::kSetSize == Set::kP && Original::kN == Set::kN);
+  SetState<Original> o;
+  o.family = s.family;
+  o.q = s.q;
+  o.v0 = s.v0;
+  const auto values = parameter_values<Set, double>(s.params);
+  std::size_t j = 0;
+  for_each_parameter<Original::kP>(o.params, [&](double& x) { x = values[j++]; });
+  o.data = set_data<Original>(o.q.data(), o.params);
+  o.geometry = s.geometry;
+  o.gamma0 = s.gamma0;
+  return o;
+}
+
+// The restitution parameters reach the set routine in set order, and with their defaults (1)
+// the scene equals the example model (two generated results: twice the generated bound).
+TYPED_TEST(ImpactSetRestitution, ParametersReachTheSetRoutine) {
+  using Set = typename TypeParam::WithParameters;
+  using Original = typename TypeParam::Original;
+  constexpr std::size_t p = Set::kSetSize;
+  static_assert(Original::kSetSize == p);
+  const auto& states = states_of<Set>(Family::mixed).states;
+  std::array<double, p> distinct{};
+  for (std::size_t j = 0; j < p; ++j) distinct[j] = static_cast<double>(j + 1) / (p + 1);
+  EXPECT_EQ(Set::restitutions(with_restitution(states[0], distinct)), distinct);
+  for (std::size_t j = 0; j < p; ++j) EXPECT_EQ(Set::contact(j), Original::contact(j));
+  std::array<double, p> ones{};
+  ones.fill(1.0);
+  Worst same(label<Set>(Family::mixed, "e = 1: |v+_scene - v+_example|_M / |v0|_M"));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const SetState<Set>& s = states[i];
+    EXPECT_EQ(Set::restitutions(s.params), ones);
+    const Outcome<Set> scene = run(s);
+    const SetState<Original> os = original_state<Original>(s);
+    const Outcome<Original> example = run(os);
+    ASSERT_EQ(scene.status, ImpactStatus::ok) << describe(s, i);
+    ASSERT_EQ(example.status, ImpactStatus::ok) << describe(s, i);
+    const Bounds b = bounds(s, scene);
+    same.add(m_norm(s.data.masses, scene.v - example.v) / b.v0_m, 2 * b.v_gen, s, i);
+  }
+  same.expect_ok(static_cast<int>(kStates));
+}
+
+// e = 0 gives the phase-1 (inelastic) result: q2 = g1 >= 0, so the empty active set passes,
+// lambda2 = 0 and lambda_total = lambda1 exactly, and v+ = u bit for bit; u equals the phase 1
+// of the example model (e = 1) at the same state (two generated results: 2 eps_u) and the
+// generic path with e = 0 (eps_u of both); the contacts that carried impulse stop:
+// |b_j . v+| <= |E_j| eps_u |v0|_M + n u |b_j| |v+|; the energy never increases (T(u) <= T0).
+TYPED_TEST(ImpactSetRestitution, ZeroRestitutionGivesPhaseOne) {
+  using Set = typename TypeParam::WithParameters;
+  using Original = typename TypeParam::Original;
+  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+  for (const Family family : kFamilies) {
+    Worst exact(label<Set>(family, "e = 0: v+ != u, lambda2 != 0, total != lambda1"));
+    Worst phase1(label<Set>(family, "e = 0: |u - u(e = 1, example)|_M / |v0|_M"));
+    Worst generic(label<Set>(family, "e = 0: |v+ - v+_generic(e = 0)|_M / |v0|_M"));
+    Worst stuck(label<Set>(family, "e = 0: |gamma+_j| of carried contacts"));
+    Worst gain(label<Set>(family, "e = 0: (T+ - T0) / T0"));
+    int carried = 0;
+    for_each_outcome<Set>(
+        family,
+        [&](const SetState<Set>& s) { return with_restitution(s, std::array<double, p>{}); },
+        [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+          exact.add(o.out.velocities_after != o.out.velocities_inelastic ? 1.0 : 0.0, 0.5, s, i);
+          for (std::size_t j = 0; j < p; ++j) {
+            exact.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
+            exact.add(o.out.lambda_total[j] != o.out.lambda_phase1[j] ? 1.0 : 0.0, 0.5, s, i);
+          }
+          const Outcome<Original> example = run(original_state<Original>(s));
+          ASSERT_EQ(example.status, ImpactStatus::ok) << describe(s, i);
+          const Eigen::VectorXd& m = s.data.masses;
+          phase1.add(m_norm(m, o.u - example.u) / b.v0_m, 2 * b.u_gen, s, i);
+          generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.u_both, s, i);
+          for (std::size_t j = 0; j < p; ++j) {
+            if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
+            ++carried;
+            const Eigen::Index ji = static_cast<Eigen::Index>(j);
+            stuck.add(std::abs(s.data.B.row(ji).dot(o.v)),
+                      s.geometry.E.row(ji).norm() * b.u_gen * b.v0_m +
+                          n * kU * s.data.B.row(ji).norm() * o.v.norm(),
+                      s, i);
+          }
+          const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+          gain.add((o.out.kinetic_energy_after - t0) / t0,
+                   2 * b.u_gen + b.u_gen * b.u_gen + 2 * (n + 2) * kU, s, i);
+        });
+    exact.expect_ok(static_cast<int>((2 * p + 1) * kStates));
+    phase1.expect_ok(static_cast<int>(kStates));
+    generic.expect_ok(static_cast<int>(kStates));
+    stuck.expect_ok(static_cast<int>(kStates));
+    gain.expect_ok(static_cast<int>(kStates));
+    EXPECT_GE(carried, static_cast<int>(kStates));
+  }
+}
+
+// Random restitutions, three per state: one e ~ U[0, 1] for all contacts, one e_j ~ U[0, 1] per
+// contact, and e_j drawn from {0, 1} per contact. Each matches the generic path with the same
+// e_j (the bound uses max e_j), and the energy never increases for any e_j in [0, 1] (fixed
+// constraints): with z = v+ = Pi_K(w), w = u + P B^T (e .* lambda1), |z|_M^2 = <z, w>_M =
+// <z, u> + sum_j e_j lambda1_j (b_j . z) <= <z, u> + sum_j lambda1_j (b_j . z) = <z, 2u - v0>
+// (b_j . z >= 0, lambda1 >= 0, e_j <= 1) <= |z| |2u - v0| = |z| |v0| (lambda1 . B u = 0). The
+// release alone can add energy when the e_j differ (w - u need not be shorter than u - v0 if D
+// has off-diagonal entries): counted from the generic path's T(w), phase 2 takes it back.
+TYPED_TEST(ImpactSetRestitution, RandomRestitutionMatchesGenericPath) {
+  using Set = typename TypeParam::WithParameters;
+  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+  const char* kinds[3] = {"uniform e", "per-contact e", "per-contact e in {0, 1}"};
+  for (const Family family : kFamilies) {
+    Random rng(seed_of(Set::kName, 3 + static_cast<std::uint64_t>(family)));
+    for (int kind = 0; kind < 3; ++kind) {
+      Worst generic(label<Set>(family, (std::string(kinds[kind]) + ": |v+ - v+_generic|_M / "
+                                                                   "|v0|_M")
+                                           .c_str()));
+      Worst gain(label<Set>(family, (std::string(kinds[kind]) + ": (T+ - T0) / T0").c_str()));
+      Counts counts(label<Set>(family, (std::string(kinds[kind]) + ": release T(w)").c_str()));
+      auto draw = [&](const SetState<Set>& s) {
+        std::array<double, p> e{};
+        e.fill(rng.uniform());
+        for (double& x : e) x = kind == 0 ? x : kind == 1 ? rng.uniform() : rng.uniform() < 0.5;
+        return with_restitution(s, e);
+      };
+      for_each_outcome<Set>(
+          family, draw,
+          [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+            generic.add(m_norm(s.data.masses, o.v - o.generic.velocities_after) / b.v0_m, b.v_both,
+                        s, i);
+            const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+            const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU;
+            gain.add((o.out.kinetic_energy_after - t0) / t0, bound, s, i);
+            counts.add((o.generic.energy_release - t0) / t0 > bound ? "gained" : "kept");
+          });
+      generic.expect_ok(static_cast<int>(kStates));
+      gain.expect_ok(static_cast<int>(kStates));
+    }
+  }
+}
+
+}  // namespace
