@@ -1,8 +1,8 @@
 // @file test_impact_set_properties.cpp: properties of the generated two-phase routines of every
 // [impacts] set (newtons_cradle/cradle, rod_two_supports/flat, ball_corner/corner and the scene
 // cradle3/both) over random admissible states with every contact of the set closed
-// (tests/support/impact_set_states.hpp), and their restitution. docs/theory.md "Several contacts"
-// states the law and the properties.
+// (tests/support/impact_set_states.hpp), their restitution, and a one-contact set against the
+// core one-contact routine. docs/theory.md "Several contacts" states the law and the properties.
 //
 // Error bounds. Per state (all in the kinetic metric w = M^1/2 v, relative to |v0|_M; u = unit
 // roundoff, n coordinates, P contacts, mr = max m / min m): J = C M^-1/2 with cond(a) =
@@ -64,11 +64,13 @@
 #include "ball_corner_restitution.hpp"
 #include "cradle3.hpp"
 #include "cradle3_restitution.hpp"
+#include "double_pendulum_single.hpp"
 #include "impact_set_states.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "model_adapter.hpp"
 #include "newtons_cradle.hpp"
 #include "newtons_cradle_restitution.hpp"
+#include "pendulum_single.hpp"
 #include "rod_two_supports.hpp"
 #include "rod_two_supports_restitution.hpp"
 #include "worst_ratio.hpp"
@@ -82,6 +84,8 @@ IMPACTGEN_TEST_MODEL_ADAPTER(newtons_cradle_restitution, 8.0)
 IMPACTGEN_TEST_MODEL_ADAPTER(rod_two_supports_restitution, 1.5)
 IMPACTGEN_TEST_MODEL_ADAPTER(ball_corner_restitution, 1.0)
 IMPACTGEN_TEST_MODEL_ADAPTER(cradle3_restitution, 4.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(double_pendulum_single, 3.0)
+IMPACTGEN_TEST_MODEL_ADAPTER(pendulum_single, 1.0)
 IMPACTGEN_TEST_SET_ADAPTER(newtons_cradle, cradle, 0, restitution_c01(p), restitution_c12(p),
                            restitution_c23(p), restitution_c34(p))
 IMPACTGEN_TEST_SET_ADAPTER(rod_two_supports, flat, 0, restitution_left(p), restitution_right(p))
@@ -94,6 +98,8 @@ IMPACTGEN_TEST_SET_ADAPTER(rod_two_supports_restitution, flat, 2, restitution_le
 IMPACTGEN_TEST_SET_ADAPTER(ball_corner_restitution, corner, 2, restitution_slope(p),
                            restitution_floor(p))
 IMPACTGEN_TEST_SET_ADAPTER(cradle3_restitution, both, 2, restitution_c01(p), restitution_c12(p))
+IMPACTGEN_TEST_SET_ADAPTER(double_pendulum_single, single, 0, restitution_wall(p))
+IMPACTGEN_TEST_SET_ADAPTER(pendulum_single, single, 0, restitution_wall(p))
 
 namespace {
 
@@ -916,6 +922,192 @@ TYPED_TEST(ImpactSetRestitution, RandomRestitutionMatchesGenericPath) {
       generic.expect_ok(static_cast<int>(kStates));
       gain.expect_ok(static_cast<int>(kStates));
     }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// One-contact sets (tests/models/scenes/double_pendulum_single.toml and pendulum_single.toml:
+// double_pendulum_wall, qr strategy, and pendulum_slanted_wall, cofactor strategy, each with
+// [impacts] single = ["wall"]) against the core one-contact routine impact_wall, over the
+// admissible states of admissible_states.hpp. For one contact the law is (1.3): lambda1 = nu =
+// -gamma0 / D with D = |P b|_M^2, lambda2 = 0 exactly (q2 = D lambda1 = -gamma0 > 0: the empty
+// set passes) and lambda_total = 2 lambda1 exactly; the paper's mu (M (v - v0) + G^T lambda +
+// mu b = 0) is -lambda_total. Bounds: the core routine's tol_gen = 16 n kappa u with kappa =
+// (cond(a) + 1) / sqrt(nr) (cofactor) or (cond(J) + 1) / sqrt(nr) (qr), as in
+// test_model_properties.cpp, plus the set routine's eps_v (file comment, P = 1: rho^2 = 1/nr,
+// cond(T) = 1); mu within tol_gen |mu| plus the set's impulse bound. The set routine reports the
+// bilateral projection's conditioning (expected_conditioning).
+
+template <typename SetT, typename CoreT>
+struct OneContactPair {
+  using Set = SetT;
+  using Core = CoreT;
+  static constexpr const char* kName = SetT::kName;
+};
+
+using OneContactPairs = ::testing::Types<
+    OneContactPair<double_pendulum_single_single_set, double_pendulum_single_model>,
+    OneContactPair<pendulum_single_single_set, pendulum_single_model>>;
+
+template <typename Pair>
+class OneContactSet : public ::testing::Test {};
+
+TYPED_TEST_SUITE(OneContactSet, OneContactPairs, SetName);
+
+// the admissible state as a state of the one-contact set
+template <typename Set, typename Core>
+SetState<Set> as_set_state(const AdmissibleState<Core>& a) {
+  SetState<Set> s;
+  s.family = Family::approaching;
+  s.q = a.q;
+  s.v0 = a.v0;
+  s.params = a.params;
+  s.data = set_data<Set>(s.q.data(), s.params);
+  s.geometry = set_geometry(s.data);
+  s.gamma0 = s.data.B * vec(s.v0);
+  s.mass_ratio = a.mass_ratio;
+  return s;
+}
+
+template <typename Pair>
+const StateSet<typename Pair::Core>& single_states() {
+  static const StateSet<typename Pair::Core> set =
+      admissible_states<typename Pair::Core>(0, kStates, seed_of(Pair::kName, 4));
+  return set;
+}
+
+TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
+  using Set = typename TypeParam::Set;
+  using Core = typename TypeParam::Core;
+  constexpr std::size_t n = Set::kN;
+  static_assert(Set::kSetSize == 1 && Core::kContacts == 1);
+  const StateSet<Core>& set = single_states<TypeParam>();
+  ASSERT_EQ(set.states.size(), kStates);
+  Worst velocity(std::string(Set::kName) + ": |v+_set - v_core|_M / |v0|_M");
+  Worst generic(std::string(Set::kName) + ": |v+_set - v+_generic|_M / |v0|_M");
+  Worst impulse(std::string(Set::kName) + ": |lambda_total + mu|");
+  Worst exact(std::string(Set::kName) + ": lambda2 != 0, total != 2 lambda1, not carried");
+  Worst normal(std::string(Set::kName) + ": normal velocities, set vs core");
+  Worst energy(std::string(Set::kName) + ": |T+_set - T0| / T0");
+  Worst conditioning(std::string(Set::kName) + ": conditioning, set vs 1 / h or 1 / sqrt(h)");
+  for (std::size_t i = 0; i < set.states.size(); ++i) {
+    const AdmissibleState<Core>& a = set.states[i];
+    const SetState<Set> s = as_set_state<Set>(a);
+    typename Core::template Result<double> core;
+    ASSERT_EQ(Core::impact(0, a.q.data(), a.v0.data(), a.params, &core), ImpactStatus::ok);
+    const Outcome<Set> o = run(s);
+    ASSERT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
+    ASSERT_EQ(o.generic.status, ImpactStatus::ok) << describe(s, i);
+    const Bounds b = bounds(s, o);
+    const double cond = Core::kQr ? a.cond.cond_j : a.cond.cond_j * a.cond.cond_j;
+    const double tol_gen = 16 * n * (cond + 1) / std::sqrt(a.cond.normal_ratio) * kU;
+    const Eigen::VectorXd& m = s.data.masses;
+    velocity.add(m_norm(m, o.v - vec(core.velocities_after)) / b.v0_m, tol_gen + b.v_gen, s, i);
+    generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
+    impulse.add(std::abs(o.out.lambda_total[0] + core.mu),
+                tol_gen * std::abs(core.mu) + 2 * b.impulse(0, false) + b.impulse(1, false), s, i);
+    exact.add(o.out.lambda_phase2[0] != 0 ? 1.0 : 0.0, 0.5, s, i);
+    exact.add(o.out.lambda_total[0] != 2 * o.out.lambda_phase1[0] ? 1.0 : 0.0, 0.5, s, i);
+    exact.add(o.out.carried_impulse[0] ? 0.0 : 1.0, 0.5, s, i);
+    const double e_norm = s.geometry.E.row(0).norm(), b_norm = s.data.B.row(0).norm();
+    normal.add(std::abs(o.out.normal_velocity_before[0] - core.normal_velocity_before),
+               2 * n * kU * b_norm * vec(a.v0).norm(), s, i);
+    normal.add(std::abs(o.out.normal_velocity_after[0] - core.normal_velocity_after),
+               e_norm * (tol_gen + b.v_gen) * b.v0_m + 2 * n * kU * b_norm * o.v.norm(), s, i);
+    const double t0 = Core::kinetic_energy(a.v0.data(), a.params);
+    energy.add(std::abs(o.out.kinetic_energy_after - t0) / t0,
+               2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+    const auto [expected, bound] = expected_conditioning(s);
+    conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+  }
+  velocity.expect_ok(static_cast<int>(kStates));
+  generic.expect_ok(static_cast<int>(kStates));
+  impulse.expect_ok(static_cast<int>(kStates));
+  exact.expect_ok(static_cast<int>(3 * kStates));
+  normal.expect_ok(static_cast<int>(2 * kStates));
+  energy.expect_ok(static_cast<int>(kStates));
+  conditioning.expect_ok(static_cast<int>(kStates));
+}
+
+// Statuses agree: approaching gives ok in both (above); -v0 and v0 = 0 (not approaching) give
+// not_approaching in both with the velocities unchanged and zero impulses; a NaN or an infinity
+// in any input gives non_finite_input in both.
+TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
+  using Set = typename TypeParam::Set;
+  using Core = typename TypeParam::Core;
+  constexpr std::size_t n = Set::kN;
+  const StateSet<Core>& set = single_states<TypeParam>();
+  for (std::size_t i = 0; i < 32; ++i) {
+    const AdmissibleState<Core>& a = set.states[i];
+    std::array<double, n> reversed{}, zero{};
+    for (std::size_t t = 0; t < n; ++t) reversed[t] = -a.v0[t];
+    for (const std::array<double, n>& v : {reversed, zero}) {
+      typename Core::template Result<double> core;
+      typename Set::template Result<double> multi;
+      EXPECT_EQ(Core::impact(0, a.q.data(), v.data(), a.params, &core),
+                ImpactStatus::not_approaching);
+      EXPECT_EQ(Set::impact(a.q.data(), v.data(), a.params, &multi), ImpactStatus::not_approaching);
+      EXPECT_EQ(core.velocities_after, v);
+      EXPECT_EQ(multi.velocities_after, v);
+      EXPECT_EQ(core.mu, 0.0);
+      EXPECT_EQ(multi.lambda_total[0], 0.0);
+      EXPECT_EQ(multi.normal_velocity_before[0], core.normal_velocity_before);
+    }
+    for_each_non_finite_input<Set>(
+        a.q, a.v0, a.params,
+        [&](const auto& q, const auto& v0, const auto& params, std::size_t j, double bad) {
+          typename Core::template Result<double> core;
+          typename Set::template Result<double> multi;
+          EXPECT_EQ(Core::impact(0, q.data(), v0.data(), params, &core),
+                    ImpactStatus::non_finite_input)
+              << "input " << j << " = " << bad;
+          EXPECT_EQ(Set::impact(q.data(), v0.data(), params, &multi),
+                    ImpactStatus::non_finite_input)
+              << "input " << j << " = " << bad;
+        });
+  }
+}
+
+// Known bug, reported (the set routine's emitter and small_lcp.hpp belong to another change): on
+// the cofactor strategy the set routine forms D = b . P b as a difference (absolute error ~ u
+// |E|^2, so a relative error ~ u / nr: rho^2 in this file's bound), while its conditioning only
+// covers the bilateral rows (1 here) and nothing else makes it degenerate (the LCP's pivot
+// threshold 64 P eps max|D| is relative to D itself). Near a configuration where the contact
+// normal lies in the span of the constraint normals (the pendulum's wall nearly perpendicular
+// to the bob's path, its normal at angle delta to the rod: nr = sin^2 delta), impact_wall stays
+// accurate (error ~ u / sqrt(nr), conditioning 1 / delta), but impact_single returns ok with
+// conditioning 1 and v+ off by 0.5 % at delta = 1e-7 (T+ = 1.01 T0) and by 30 % at 1e-8 (T+ =
+// 0.71 T0): far beyond its documented error n * conditioning * eps. A per-contact factor in the
+// set's conditioning (1 / nr_j for the cofactor form, from D_jj against b_j^T M^-1 b_j), with the
+// usual degenerate rule, would restore the contract. The qr strategy (double_pendulum_single)
+// forms D = r_j . r_l and stays accurate there.
+TEST(OneContactSetCofactor, DISABLED_NearlyUnstrikeableContactWithinTheReportedError) {
+  using Set = pendulum_single_single_set;
+  using Core = pendulum_single_model;
+  constexpr double n = Set::kN, eps = std::numeric_limits<double>::epsilon();
+  const double theta = 0.7;
+  for (const double delta : {1e-7, 1e-8}) {
+    // bob on the unit circle at angle theta; radial and tangent directions there
+    const double rx = std::sin(theta), ry = -std::cos(theta), tx = -ry, ty = rx;
+    Set::Parameters<double> params;
+    const std::array<double, 2> q = {rx, ry};
+    params.nx = -rx * std::cos(delta) + tx * std::sin(delta);
+    params.ny = -ry * std::cos(delta) + ty * std::sin(delta);
+    params.c = -(params.nx * q[0] + params.ny * q[1]);
+    const std::array<double, 2> v0 = {-tx, -ty};  // along the path, approaching the wall
+    ASSERT_LT(Core::normal_velocity(0, q.data(), v0.data(), params), 0.0);
+    Core::Result<double> core;
+    Set::Result<double> multi;
+    ASSERT_EQ(Core::impact(0, q.data(), v0.data(), params, &core), ImpactStatus::ok);
+    const ImpactStatus status = Set::impact(q.data(), v0.data(), params, &multi);
+    if (status != ImpactStatus::ok) continue;  // degenerate is a correct answer too
+    double err = 0;
+    for (std::size_t i = 0; i < 2; ++i)
+      err += std::pow(multi.velocities_after[i] - core.velocities_after[i], 2);
+    EXPECT_LE(std::sqrt(err) / std::hypot(v0[0], v0[1]),
+              n * (multi.conditioning + core.conditioning) * eps)
+        << "delta = " << delta << ": ok with conditioning " << multi.conditioning
+        << ", T+ / T0 = " << multi.kinetic_energy_after / multi.kinetic_energy_before;
   }
 }
 
