@@ -463,7 +463,8 @@ class Checker {
     }
   }
 
-  // bilateral gradients must be independent, and each contact must be strikeable
+  // bilateral rows (constraint gradients, velocity constraints) must be independent, and each
+  // contact must be strikeable
   void check_rank(const Model& model) {
     const RankReport report = generic_rank(model);
     if (report.first_dependent_constraint) {
@@ -485,11 +486,37 @@ class Checker {
                                 "identically singular)");
       }
     }
+    if (report.first_dependent_velocity_constraint) {
+      const std::size_t h = *report.first_dependent_velocity_constraint;
+      const VelocityConstraint& v = model.velocity_constraints[h];
+      if (report.vanishing_velocity_row) {
+        diags_.error(v.pos, "velocity constraint '" + v.name +
+                                "' is degenerate: its coefficients of dot(...) vanish wherever "
+                                "the constraints hold (the bilateral rows are identically "
+                                "dependent)");
+      } else {
+        std::vector<std::string> names;
+        for (const ConstraintExpr& c : model.constraints) names.push_back(c.name);
+        for (std::size_t b = 0; b < h; ++b) names.push_back(model.velocity_constraints[b].name);
+        std::string before;
+        for (std::size_t b = 0; b < names.size(); ++b)
+          before += (b == 0 ? "'" : b + 1 == names.size() ? "' and '" : "', '") + names[b];
+        diags_.error(v.pos, "velocity constraint '" + v.name +
+                                "' is redundant: its coefficients of dot(...) are a combination "
+                                "of the rows of " +
+                                before +
+                                "' wherever the constraints hold (the bilateral rows are "
+                                "identically dependent: C M^-1 C^T is singular)");
+      }
+    }
+    const std::string span = model.velocity_constraints.empty()
+                                 ? "constraint gradients"
+                                 : "constraint gradients and velocity constraints";
     for (std::size_t contact : report.unstrikeable_contacts) {
       const ConstraintExpr& c = model.contacts[contact];
       diags_.error(c.pos, "contact '" + c.name +
-                              "' can never be struck: its gradient lies in the span of the "
-                              "constraint gradients wherever the constraints hold");
+                              "' can never be struck: its gradient lies in the span of the " +
+                              span + " wherever the constraints hold");
     }
   }
 

@@ -1,4 +1,5 @@
-// @file rank_check.cpp: generic rank of the constraint gradients by high-precision sampling.
+// @file rank_check.cpp: generic rank of the bilateral rows (constraint gradients and velocity
+// constraints) by high-precision sampling.
 #include "rank_check.hpp"
 
 #include <random>
@@ -30,8 +31,9 @@ struct DigitsGuard {
   ~DigitsGuard() { GiNaC::Digits = saved; }
 };
 
-// The model's rows (constraint values, constraint and contact gradients) with the default
-// parameters substituted, evaluated numerically at given configurations.
+// The model's rows (constraint values, constraint and contact gradients, the coefficients of
+// dot(x) of the velocity constraints) with the default parameters substituted, evaluated
+// numerically at given configurations and at a given time t (for models that move).
 class Rows {
  public:
   explicit Rows(const Model& model) : model_(model) {
@@ -43,9 +45,17 @@ class Rows {
     }
     for (const ConstraintExpr& c : model.contacts)
       contact_gradients_.push_back(gradient(c.expr.subs(defaults)));
+    for (const VelocityConstraint& h : model.velocity_constraints) {
+      const ex expr = h.expr.subs(defaults);
+      std::vector<ex> row;
+      for (const Coordinate& c : model.coordinates) row.push_back(expr.diff(c.velocity));
+      velocity_rows_.push_back(std::move(row));
+    }
   }
 
   std::size_t n() const { return model_.coordinates.size(); }
+  // the time at which everything is evaluated
+  void set_time(const numeric& t) { time_ = t; }
 
   // f(x), or false when some value is not a finite real number there
   bool values(const Vector& x, Vector& out) const { return evaluate(values_, x, out); }
@@ -56,6 +66,10 @@ class Rows {
   // the contact gradients b(x), row by row
   bool contact_jacobian(const Vector& x, Matrix& out) const {
     return evaluate(contact_gradients_, x, out);
+  }
+  // the velocity constraints' coefficients of dot(x) at x, row by row (nonholonomic rows of C)
+  bool velocity_rows(const Vector& x, Matrix& out) const {
+    return evaluate(velocity_rows_, x, out);
   }
 
  private:
@@ -68,6 +82,7 @@ class Rows {
   GiNaC::exmap at(const Vector& x) const {
     GiNaC::exmap point;
     for (std::size_t i = 0; i < n(); ++i) point[model_.coordinates[i].position] = x[i];
+    point[model_.time] = time_;
     return point;
   }
 
@@ -104,6 +119,8 @@ class Rows {
   std::vector<ex> values_;
   std::vector<std::vector<ex>> constraint_gradients_;
   std::vector<std::vector<ex>> contact_gradients_;
+  std::vector<std::vector<ex>> velocity_rows_;
+  numeric time_ = 0;
 };
 
 numeric dot(const Vector& a, const Vector& b) {
@@ -197,9 +214,11 @@ bool project_onto_manifold(const Rows& rows, Vector& x) {
 // of it after removing its components along the earlier independent rows is at most
 // `tolerance` times its size; its size is the larger of its norm here and `scale` (its norm at
 // the unprojected configuration), so that a gradient vanishing here counts as dependent.
+// The bilateral rows are the constraint gradients followed by the velocity constraints' rows
+// (the rows C of C v + c = 0); a contact is unstrikeable when its gradient lies in their span.
 struct SampleVerdict {
-  std::vector<bool> dependent;     // per constraint
-  std::vector<bool> vanishing;     // per constraint: the gradient itself is ~0
+  std::vector<bool> dependent;     // per bilateral row
+  std::vector<bool> vanishing;     // per bilateral row: the row itself is ~0
   std::vector<bool> unstrikeable;  // per contact
 };
 
@@ -234,7 +253,8 @@ SampleVerdict classify(const Matrix& g, const Matrix& b, const Vector& g_scale,
   return verdict;
 }
 
-// counts, over the usable samples of one kind, how often each row was dependent
+// counts, over the usable samples of one kind, how often each row (bilateral rows: constraint
+// gradients, then velocity constraints) was dependent
 struct Tally {
   int samples = 0;
   std::vector<int> dependent, vanishing, unstrikeable;
@@ -256,33 +276,41 @@ struct Tally {
 
 RankReport generic_rank(const Model& model) {
   const DigitsGuard digits(kDigits);
-  const Rows rows(model);
+  Rows rows(model);
   const std::size_t k = model.constraints.size(), contacts = model.contacts.size();
+  const std::size_t rows_c = k + model.velocity_constraints.size();  // bilateral rows
   std::mt19937 rng(20261214);  // fixed seed: the check is deterministic
   std::uniform_int_distribution<int> numerator(-160, 160);
+  auto draw = [&] {
+    int n = numerator(rng);
+    return numeric(n == 0 ? 7 : n, 64);
+  };
+  // the bilateral rows C at x: constraint gradients, then the velocity constraints' rows
+  auto bilateral = [&](const Vector& x, Matrix& c) {
+    Matrix h;
+    if (!rows.constraint_jacobian(x, c) || !rows.velocity_rows(x, h)) return false;
+    c.insert(c.end(), h.begin(), h.end());
+    return true;
+  };
   // as drawn, the arithmetic is exact up to rounding; on the manifold, up to the projection
   const numeric tight = ten_to(-(kDigits - 15)), loose = ten_to(-10);
-  Tally everywhere(k, contacts), on_manifold(k, contacts);
+  Tally everywhere(rows_c, contacts), on_manifold(rows_c, contacts);
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
     if (everywhere.samples >= kSamples && (k == 0 || on_manifold.samples >= kSamples)) break;
     Vector x0(rows.n());
-    for (numeric& x : x0) {
-      int n = numerator(rng);
-      if (n == 0) n = 7;
-      x = numeric(n, 64);
-    }
+    for (numeric& x : x0) x = draw();
+    if (model.uses_time) rows.set_time(draw());  // a moving model: at a random instant too
     Matrix g0, b0;
-    if (!rows.constraint_jacobian(x0, g0) || !rows.contact_jacobian(x0, b0)) continue;
+    if (!bilateral(x0, g0) || !rows.contact_jacobian(x0, b0)) continue;
     Vector g_scale, b_scale;
     for (const Vector& r : g0) g_scale.push_back(norm(r));
     for (const Vector& r : b0) b_scale.push_back(norm(r));
     if (everywhere.samples < kSamples)
-      everywhere.add(classify(g0, b0, Vector(k, 0), Vector(contacts, 0), tight));
+      everywhere.add(classify(g0, b0, Vector(rows_c, 0), Vector(contacts, 0), tight));
     if (k == 0) continue;
     Vector x = x0;
     Matrix g, b;
-    if (project_onto_manifold(rows, x) && rows.constraint_jacobian(x, g) &&
-        rows.contact_jacobian(x, b))
+    if (project_onto_manifold(rows, x) && bilateral(x, g) && rows.contact_jacobian(x, b))
       on_manifold.add(classify(g, b, g_scale, b_scale, loose));
   }
 
@@ -290,18 +318,29 @@ RankReport generic_rank(const Model& model) {
   auto always = [](const Tally& t, const std::vector<int>& counts, std::size_t i, int minimum) {
     return t.samples >= minimum && counts[i] == t.samples;
   };
-  RankReport report;
-  for (std::size_t a = 0; a < k && !report.first_dependent_constraint; ++a) {
+  // the first bilateral row dependent on the rows before it, and whether it vanishes itself
+  std::optional<std::size_t> dependent;
+  bool vanishing = false;
+  for (std::size_t a = 0; a < rows_c && !dependent; ++a) {
     if (always(everywhere, everywhere.dependent, a, 1)) {
-      report.first_dependent_constraint = a;
-      report.vanishing_gradient = always(everywhere, everywhere.vanishing, a, 1);
+      dependent = a;
+      vanishing = always(everywhere, everywhere.vanishing, a, 1);
     } else if (always(on_manifold, on_manifold.dependent, a, kMinManifoldSamples)) {
-      report.first_dependent_constraint = a;
-      report.vanishing_gradient =
-          always(on_manifold, on_manifold.vanishing, a, kMinManifoldSamples);
+      dependent = a;
+      vanishing = always(on_manifold, on_manifold.vanishing, a, kMinManifoldSamples);
     }
   }
-  if (report.first_dependent_constraint) return report;
+  RankReport report;
+  if (dependent && *dependent < k) {
+    report.first_dependent_constraint = dependent;
+    report.vanishing_gradient = vanishing;
+    return report;
+  }
+  if (dependent) {
+    report.first_dependent_velocity_constraint = *dependent - k;
+    report.vanishing_velocity_row = vanishing;
+    return report;
+  }
   // Off the manifold the constraint gradients may span more than on it (f_b = (x + 2) f_a), so
   // the manifold samples decide whenever there are enough of them.
   const bool manifold_decides = on_manifold.samples >= kMinManifoldSamples;

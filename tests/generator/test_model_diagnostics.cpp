@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 
 #include "model_checker.hpp"
@@ -978,22 +979,28 @@ floor = "y"
             "constraints hold (the Gram matrix a is identically singular)\n");
 }
 
+// Expects no diagnostic for the model text head + expression + tail, for each expression.
+void expect_accepted(const std::string& head, std::initializer_list<const char*> expressions,
+                     const std::string& tail) {
+  for (const char* expression : expressions)
+    EXPECT_EQ(diagnose(head + expression + tail), "") << expression;
+}
+
 TEST(ModelDiagnostics, IndependentConstraintsAreAccepted) {
   // regular, non-polynomial constraints: no false alarm from the rank check
-  for (const char* constraint : {"y - sin(x)", "exp(x) - y", "sqrt(x^2 + y^2) - 1", "x*y - 1",
-                                 "atan2(y, x) - 1/2", "x^3 - y"}) {
-    const std::string text = std::string(R"m(name = "m"
+  expect_accepted(R"m(name = "m"
 [[point]]
 name = "p"
 mass = 1
 coordinates = ["x", "y"]
 [constraints]
-a = ")m") + constraint + R"m("
+a = ")m",
+                  {"y - sin(x)", "exp(x) - y", "sqrt(x^2 + y^2) - 1", "x*y - 1",
+                   "atan2(y, x) - 1/2", "x^3 - y"},
+                  R"m("
 [contacts]
 wall = "x + 10"
-)m";
-    EXPECT_EQ(diagnose(text), "") << constraint;
-  }
+)m");
 }
 
 TEST(ModelDiagnostics, ContactThatCanNeverBeStruck) {
@@ -1053,6 +1060,197 @@ floor = "y + 2"
 )m"),
             "m.toml:13:1: error: contact 'floor' can never be struck: its gradient lies in the "
             "span of the constraint gradients wherever the constraints hold\n");
+}
+
+// ---- velocity constraints in the rank check -------------------------------------------------
+
+TEST(ModelDiagnostics, VelocityConstraintThatIsADerivativeOfAConstraint) {
+  // x dot(x) + y dot(y) is half the time derivative of the circle: its row (x, y) is half the
+  // circle's gradient everywhere; reported at its key
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "p"
+mass = 1
+coordinates = ["x", "y"]
+
+[constraints]
+circle = "x^2 + y^2 - 1"
+
+[velocity_constraints]
+radial = "x*dot(x) + y*dot(y)"
+
+[contacts]
+floor = "y + 2"
+)m"),
+            "m.toml:12:1: error: velocity constraint 'radial' is redundant: its coefficients of "
+            "dot(...) are a combination of the rows of 'circle' wherever the constraints hold "
+            "(the bilateral rows are identically dependent: C M^-1 C^T is singular)\n");
+}
+
+TEST(ModelDiagnostics, VelocityConstraintRedundantOnlyOnTheManifold) {
+  // row (x + f, y), f = x^2 + y^2 - 1: independent of grad f = (2x, 2y) off the circle,
+  // parallel to it on the circle
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "p"
+mass = 1
+coordinates = ["x", "y"]
+
+[constraints]
+circle = "x^2 + y^2 - 1"
+
+[velocity_constraints]
+radial = "(x + x^2 + y^2 - 1)*dot(x) + y*dot(y)"
+
+[contacts]
+floor = "y + 2"
+)m"),
+            "m.toml:12:1: error: velocity constraint 'radial' is redundant: its coefficients of "
+            "dot(...) are a combination of the rows of 'circle' wherever the constraints hold "
+            "(the bilateral rows are identically dependent: C M^-1 C^T is singular)\n");
+}
+
+TEST(ModelDiagnostics, VelocityConstraintRedundantWithAnotherOne) {
+  // the skate of models/skate_wall.toml with its knife edge written twice
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "rear"
+mass = 1
+coordinates = ["x1", "y1"]
+
+[[point]]
+name = "front"
+mass = 1
+coordinates = ["x2", "y2"]
+
+[constraints]
+blade = "(x2 - x1)^2 + (y2 - y1)^2 - 1"
+
+[velocity_constraints]
+knife_edge = "-(y2 - y1)*dot(x1) + (x2 - x1)*dot(y1)"
+again = "2*(y2 - y1)*dot(x1) - 2*(x2 - x1)*dot(y1)"
+
+[contacts]
+wall = "2 - x2"
+)m"),
+            "m.toml:18:1: error: velocity constraint 'again' is redundant: its coefficients of "
+            "dot(...) are a combination of the rows of 'blade' and 'knife_edge' wherever the "
+            "constraints hold (the bilateral rows are identically dependent: C M^-1 C^T is "
+            "singular)\n");
+}
+
+TEST(ModelDiagnostics, VelocityConstraintsWithoutPositionConstraints) {
+  // no [constraints]: only the samples as drawn decide
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "p"
+mass = 1
+coordinates = ["x", "y", "z"]
+
+[velocity_constraints]
+a = "dot(x) - y*dot(z)"
+b = "dot(y)"
+c = "3*dot(x) + dot(y) - 3*y*dot(z)"
+
+[contacts]
+floor = "z"
+)m"),
+            "m.toml:11:1: error: velocity constraint 'c' is redundant: its coefficients of "
+            "dot(...) are a combination of the rows of 'a' and 'b' wherever the constraints hold "
+            "(the bilateral rows are identically dependent: C M^-1 C^T is singular)\n");
+}
+
+TEST(ModelDiagnostics, DegenerateVelocityConstraint) {
+  // (x^2 + y^2 - 1) dot(x): its coefficients vanish on the circle
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "p"
+mass = 1
+coordinates = ["x", "y"]
+
+[constraints]
+circle = "x^2 + y^2 - 1"
+
+[velocity_constraints]
+stuck = "(x^2 + y^2 - 1)*dot(x)"
+
+[contacts]
+floor = "y + 2"
+)m"),
+            "m.toml:12:1: error: velocity constraint 'stuck' is degenerate: its coefficients of "
+            "dot(...) vanish wherever the constraints hold (the bilateral rows are identically "
+            "dependent)\n");
+}
+
+TEST(ModelDiagnostics, IndependentVelocityConstraintsAreAccepted) {
+  // nonholonomic rows in general position: no false alarm (the skate, a rolling-like constraint,
+  // a moving one)
+  expect_accepted(R"m(name = "m"
+[[point]]
+name = "rear"
+mass = 1
+coordinates = ["x1", "y1"]
+[[point]]
+name = "front"
+mass = 2
+coordinates = ["x2", "y2"]
+[constraints]
+blade = "(x2 - x1)^2 + (y2 - y1)^2 - 1"
+[velocity_constraints]
+h = ")m",
+                  {"-(y2 - y1)*dot(x1) + (x2 - x1)*dot(y1)", "dot(x1) - y2*dot(x2)",
+                   "cos(x1)*dot(x2) - sin(x1)*dot(y2)", "dot(y1) - t*dot(x1)"},
+                  R"m("
+[contacts]
+wall = "2 - x2"
+)m");
+}
+
+TEST(ModelDiagnostics, ContactThatVelocityConstraintsKeepFromBeingStruck) {
+  // dot(y) = 0 holds the point at its height: the floor y >= 0 can never be struck
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "p"
+mass = 1
+coordinates = ["x", "y"]
+
+[velocity_constraints]
+level = "dot(y)"
+
+[contacts]
+floor = "y"
+wall = "x + 1"
+)m"),
+            "m.toml:12:1: error: contact 'floor' can never be struck: its gradient lies in the "
+            "span of the constraint gradients and velocity constraints wherever the constraints "
+            "hold\n");
+}
+
+TEST(ModelDiagnostics, RedundantMovingConstraint) {
+  // gradients that depend on the time t are sampled at a random instant too
+  EXPECT_EQ(diagnose(R"m(name = "m"
+
+[[point]]
+name = "p"
+mass = 1
+coordinates = ["x", "y"]
+
+[constraints]
+line = "x - t*y"
+twice = "2*x - 2*t*y"
+
+[contacts]
+floor = "y + 2"
+)m"),
+            "m.toml:10:1: error: constraint 'twice' is redundant: its gradient is a combination "
+            "of the gradients of 'line' wherever the constraints hold (the Gram matrix a is "
+            "identically singular)\n");
 }
 
 // ---- several errors in one run ------------------------------------------------------------
