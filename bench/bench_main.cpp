@@ -1,0 +1,124 @@
+// @file bench_main.cpp: main of impactgen_bench (see bench_common.hpp for what is timed): the
+// per-model benchmarks of bench_model_<stem>.cpp, the generation timings, and the context the
+// report prints (CPU model, compiler, build type, Eigen version).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "bench_common.hpp"
+#include "bilateral_projection.hpp"
+#include "header_emitter.hpp"
+#include "model_checker.hpp"
+#include "symbolic_impact.hpp"
+
+// the registration functions of bench_model_<stem>.cpp
+#define IMPACTGEN_BENCH_MODEL(stem) void impactgen_bench_register_##stem();
+#include "bench_models.inc"
+#undef IMPACTGEN_BENCH_MODEL
+
+namespace {
+
+// the number in the `// Total ops...: N` comment closest before `signature` in header; -1 if
+// there is none
+double ops_before(const std::string& header, const std::string& signature) {
+  const std::size_t at_signature = header.find(signature);
+  if (at_signature == std::string::npos) return -1;
+  const std::size_t comment = header.rfind("// Total ops", at_signature);
+  if (comment == std::string::npos) return -1;
+  const std::size_t colon = header.find(':', comment);
+  return std::stod(header.substr(colon + 1, header.find('\n', colon) - colon - 1));
+}
+
+// the sum of every `// Total ops` count in header
+double total_ops(const std::string& header) {
+  double sum = 0;
+  for (std::size_t pos = header.find("// Total ops"); pos != std::string::npos;
+       pos = header.find("// Total ops", pos + 1)) {
+    const std::size_t colon = header.find(':', pos);
+    sum += std::stod(header.substr(colon + 1, header.find('\n', colon) - colon - 1));
+  }
+  return sum;
+}
+
+void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyChoice choice) {
+  std::string header;
+  std::optional<impactgen::Model> model;
+  for (auto _ : st) {
+    impactgen::Diagnostics diags(path);
+    model = impactgen::load_model(path, diags);
+    if (!model) {
+      st.SkipWithError(diags.to_string().c_str());
+      return;
+    }
+    const impactgen::SymbolicModel symbolic = impactgen::build_symbolic_model(*model, choice);
+    header = impactgen::emit_header(*model, symbolic, {"", true});
+    benchmark::DoNotOptimize(header);
+  }
+  st.counters["ops_impact"] =
+      ops_before(header, "impact_" + model->contacts[0].name + "(const Scalar q[");
+  if (!model->impacts.empty()) {
+    st.counters["ops_set"] =
+        ops_before(header, "impact_" + model->impacts[0].name + "(const Scalar q[");
+  }
+  st.counters["ops_header"] = total_ops(header);
+  st.counters["header_bytes"] = static_cast<double>(header.size());
+  const std::size_t rows = model->constraints.size() + model->velocity_constraints.size();
+  st.counters["coordinates"] = static_cast<double>(model->coordinates.size());
+  st.counters["bilateral_rows"] = static_cast<double>(rows);
+  st.counters["default_is_qr"] = impactgen::resolve_strategy(impactgen::StrategyChoice::automatic,
+                                                             rows) == impactgen::Strategy::qr;
+}
+
+// registers the generation benchmarks of the model file stem
+void register_generation(const std::string& stem) {
+  // an example model (models/) or a hard-case model of the error sweep (models/hard/)
+  const std::string models = std::string(IMPACTGEN_SOURCE_DIR) + "/models/";
+  const std::string path = std::filesystem::exists(models + stem + ".toml")
+                               ? models + stem + ".toml"
+                               : models + "hard/" + stem + ".toml";
+  for (const auto& [name, choice] : {std::pair{"cofactor", impactgen::StrategyChoice::cofactor},
+                                     std::pair{"qr", impactgen::StrategyChoice::qr}}) {
+    benchmark::RegisterBenchmark(("generate/" + stem + "/" + name).c_str(), bench_generate, path,
+                                 choice)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+// the CPU model named by /proc/cpuinfo
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("cpu_model", cpu_model());
+  benchmark::AddCustomContext("compiler", IMPACTGEN_COMPILER);
+  benchmark::AddCustomContext("build_type", IMPACTGEN_BUILD_TYPE);
+  benchmark::AddCustomContext("eigen_version", std::to_string(EIGEN_WORLD_VERSION) + "." +
+                                                   std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                                   std::to_string(EIGEN_MINOR_VERSION));
+  benchmark::AddCustomContext("states_per_benchmark", std::to_string(impactgen_bench::kStates));
+#define IMPACTGEN_BENCH_MODEL(stem)  \
+  impactgen_bench_register_##stem(); \
+  register_generation(#stem);
+#include "bench_models.inc"
+#undef IMPACTGEN_BENCH_MODEL
+  std::string open;
+  for (const std::string& model : impactgen_bench::open_contact_models())
+    open += (open.empty() ? "" : " ") + model;
+  benchmark::AddCustomContext("open_contact_models", open);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

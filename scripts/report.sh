@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Regenerates docs/benchmarks.md, docs/benchmarks/<model>.svg and the README's headline table in
+# one go: a Release build with the benchmarks, the Google Benchmark run (median of repetitions),
+# the error sweep over the hard cases, and the report program that reads both.
+# Environment: IMPACTGEN_BENCH_BUILD_DIR (default build-bench), IMPACTGEN_JOBS (default 2),
+# IMPACTGEN_BENCH_REPETITIONS (default 5).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${IMPACTGEN_BENCH_BUILD_DIR:-"$root/build-bench"}
+jobs=${IMPACTGEN_JOBS:-2}
+repetitions=${IMPACTGEN_BENCH_REPETITIONS:-5}
+"$root/scripts/install_dependencies.sh" --benchmarks
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_BENCHMARKS=ON
+cmake --build "$build" -j"$jobs" --target impactgen_bench impactgen_error_sweep impactgen_report
+
+out="$build/bench/report"
+mkdir -p "$out"
+echo "== benchmark ($repetitions repetitions)"
+"$build/bench/impactgen_bench" --benchmark_repetitions="$repetitions" \
+  --benchmark_min_time=0.05 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json
+echo "== error sweep"
+"$build/bench/impactgen_error_sweep" --out "$out/error_sweep.csv"
+echo "== report"
+"$build/bench/impactgen_report" --bench "$out/benchmarks.json" --sweep "$out/error_sweep.csv" \
+  --markdown "$root/docs/benchmarks.md" --svg-dir "$root/docs/benchmarks" \
+  --readme "$root/README.md" --command "scripts/report.sh"
+echo "wrote docs/benchmarks.md, docs/benchmarks/*.svg and the README's headline table"
