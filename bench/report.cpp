@@ -5,6 +5,7 @@
 //
 //   impactgen_report --bench BENCH.json --sweep SWEEP.csv --markdown docs/benchmarks.md
 //                    --svg-dir docs/benchmarks [--readme README.md] [--command "..."]
+//                    [--revision REV] [--models-dir models]
 //
 // Timings are the median over the repetitions of the CPU time per iteration (one impact).
 // Errors are rel_error = |v - v_ref|_M / |v0|_M from the sweep, over the rows whose status is
@@ -305,6 +306,18 @@ struct Report {
   std::map<StatsKey, ErrorStats> family_stats;  // keyed by "model / family"
   std::map<std::string, ModelInfo> models;      // every model with one-contact timings
   std::string command;
+  std::string revision;    // of the sources measured
+  std::string models_dir;  // models/, to tell the hard-case models (models/hard/) apart
+
+  // the model's name, marked when it is a hard-case model (models/hard/<model>.toml)
+  std::string model_cell(const std::string& model) const {
+    if (models_dir.empty()) return model;
+    const std::filesystem::path dir(models_dir);
+    return std::filesystem::exists(dir / (model + ".toml")) ||
+                   !std::filesystem::exists(dir / "hard" / (model + ".toml"))
+               ? model
+               : model + " (hard/)";
+  }
 
   std::string impact_name(const std::string& model, const std::string& method,
                           const std::string& scalar) const {
@@ -392,6 +405,7 @@ std::string machine_section(const Report& r) {
                                               context_string(c, "library_build_type") +
                                               " (the library, not the timed code)"});
   out += row({"date", context_string(c, "date")});
+  if (!r.revision.empty()) out += row({"sources", "git " + r.revision});
   out += row(
       {"statistic", format("median of %d repetitions, CPU time per impact", r.bench.repetitions)});
   out += row({"states", context_string(c, "states_per_benchmark") +
@@ -430,14 +444,14 @@ std::string headline_table(const Report& r) {
       accuracy = format("%.2g", s->worst_ratio);
       if (s->bound_not_ok > 0) accuracy += format(" (%d not ok)", s->bound_not_ok);
     }
-    out += row({model, info.default_strategy,
+    out += row({r.model_cell(model), info.default_strategy,
                 fmt_ns(r.impact_ns(model, "generated_default", "double")),
                 fmt_ratio(r.speedup(model, "generated_default", "double")), accuracy});
   }
   out += "\n";
   out += format(
-      "double precision; the error column covers the hard cases with cond(J) <= %s "
-      "(target: <= %.0f).\n",
+      "Double precision; the error column covers the hard cases with cond(J) <= %s "
+      "(target: <= %.0f); (hard/) marks the hard-case models of models/hard/.\n",
       kCondLimitText, kErrorTarget);
   return out;
 }
@@ -525,8 +539,9 @@ std::string timing_section(const Report& r, const std::string& scalar) {
   if (scalar == "double") head.push_back("C, b, m");
   out += table_head(head);
   for (const auto& [model, info] : r.models) {
-    std::vector<std::string> cells = {model, info.contact, fmt_count(info.coordinates),
-                                      fmt_count(info.bilateral_rows), info.default_strategy};
+    std::vector<std::string> cells = {r.model_cell(model), info.contact,
+                                      fmt_count(info.coordinates), fmt_count(info.bilateral_rows),
+                                      info.default_strategy};
     for (const MethodInfo& m : methods()) {
       const double ns = r.impact_ns(model, m.key, scalar);
       std::string cell = fmt_ns(ns);
@@ -573,8 +588,8 @@ std::string accuracy_section(const Report& r, const std::string& scalar) {
     for (const std::string& method : sweep_methods(r)) {
       const ErrorStats* s = r.find_stats(model, method, scalar);
       if (s == nullptr) continue;
-      out += row({model, label_of(method), format("%d", s->cases), format("%d", s->not_ok),
-                  fmt_err(s->median()), fmt_err(s->worst()),
+      out += row({r.model_cell(model), label_of(method), format("%d", s->cases),
+                  format("%d", s->not_ok), fmt_err(s->median()), fmt_err(s->worst()),
                   std::isfinite(s->worst_ratio) ? format("%.3g", s->worst_ratio) : "–"});
     }
   return out + "\n";
@@ -644,7 +659,7 @@ std::string generation_section(const Report& r) {
       const std::string gen = "generate/" + model + "/" + strategy;
       const double ops = r.bench.counter(gen, "ops_impact");
       const double ns = r.impact_ns(model, std::string("generated_") + strategy, "double");
-      out += row({model,
+      out += row({r.model_cell(model),
                   strategy == info.default_strategy ? std::string(strategy) + " (default)"
                                                     : std::string(strategy),
                   fmt_count(ops), fmt_count(r.bench.counter(gen, "ops_set")),
@@ -890,7 +905,8 @@ int main(int argc, char** argv) {
   if (argc % 2 == 0 || !args.count("--bench") || !args.count("--sweep") ||
       !args.count("--markdown") || !args.count("--svg-dir")) {
     std::cerr << "usage: impactgen_report --bench BENCH.json --sweep SWEEP.csv --markdown "
-                 "OUT.md --svg-dir DIR [--readme README.md] [--command TEXT]\n";
+                 "OUT.md --svg-dir DIR [--readme README.md] [--command TEXT] [--revision REV] "
+                 "[--models-dir DIR]\n";
     return 2;
   }
   try {
@@ -900,6 +916,8 @@ int main(int argc, char** argv) {
     r.stats = error_stats(r.sweep, false);
     r.family_stats = error_stats(r.sweep, true);
     r.command = args.count("--command") ? args["--command"] : "";
+    r.revision = args.count("--revision") ? args["--revision"] : "";
+    r.models_dir = args.count("--models-dir") ? args["--models-dir"] : "";
     collect_models(r);
 
     const std::filesystem::path md_path(args["--markdown"]);

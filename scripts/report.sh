@@ -22,7 +22,13 @@ echo "== benchmark ($repetitions repetitions)"
 echo "== error sweep"
 "$build/bench/impactgen_error_sweep" --out "$out/error_sweep.csv"
 echo "== report"
+revision=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
+if [ -n "$(git -C "$root" status --porcelain --untracked-files=no -- generator runtime bench \
+           models cmake CMakeLists.txt 2>/dev/null)" ]; then
+  revision="$revision with uncommitted changes"
+fi
 "$build/bench/impactgen_report" --bench "$out/benchmarks.json" --sweep "$out/error_sweep.csv" \
   --markdown "$root/docs/benchmarks.md" --svg-dir "$root/docs/benchmarks" \
-  --readme "$root/README.md" --command "scripts/report.sh"
+  --readme "$root/README.md" --command "scripts/report.sh" --revision "$revision" \
+  --models-dir "$root/models"
 echo "wrote docs/benchmarks.md, docs/benchmarks/*.svg and the README's headline table"
