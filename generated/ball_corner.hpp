@@ -451,9 +451,10 @@ using MultiImpactResult_corner = impactgen::MultiImpactResult<Scalar, kNumCoordi
 // phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * 1 / d * epsilon >= 1;
-// or no active set solves the LCP) and non_finite_input leave *out untouched.
-// Total ops (before the LCP): 15
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod a_aa and
+// nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
+// non_finite_input leave *out untouched.
+// Total ops (before the LCP): 26
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_corner<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -481,22 +482,30 @@ inline impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], co
   const Scalar u_free_0 = v0[0];
   const Scalar u_free_1 = v0[1];
   const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar R_0_0 = -params.nx * _tmp1;
-  const Scalar R_0_1 = -params.ny * _tmp1;
+  const Scalar _tmp2 = -params.nx * _tmp1;
+  const Scalar R_0_0 = _tmp2;
+  const Scalar _tmp3 = -params.ny * _tmp1;
+  const Scalar R_0_1 = _tmp3;
   const Scalar R_1_0 = Scalar(0);
   const Scalar R_1_1 = -_tmp1;
-  const Scalar D_0_0 = params.ny * params.ny * _tmp1 + params.nx * params.nx * _tmp1;
-  const Scalar D_0_1 = params.ny * _tmp1;
-  const Scalar D_1_1 = _tmp1;
+  const Scalar _tmp4 = params.m * _tmp2 * _tmp2 + params.m * _tmp3 * _tmp3;
+  const Scalar D_0_0 = _tmp4;
+  const Scalar _tmp5 = _tmp1 * _tmp1;
+  const Scalar D_0_1 = params.m * _tmp5 * params.ny;
+  const Scalar D_1_1 = params.m * _tmp5;
   const Scalar q1_0 = _tmp0;
   const Scalar e_0 = Scalar(1);
   const Scalar q1_1 = v0[1];
   const Scalar e_1 = Scalar(1);
   const Scalar m_0 = params.m;
   const Scalar m_1 = params.m;
+  const Scalar nr_0 = _tmp4 / (params.ny * params.ny * _tmp1 + params.nx * params.nx * _tmp1);
+  const Scalar nr_1 = params.m * _tmp5 / _tmp1;
   const Scalar det_ratio = Scalar(1);
-  const Scalar conditioning = Scalar(1) / det_ratio;
-  if (!(det_ratio > Scalar(0)) ||
+  Scalar normal_ratio = nr_0;
+  if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
     return impactgen::ImpactStatus::degenerate;
   }

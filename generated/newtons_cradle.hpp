@@ -773,9 +773,10 @@ using MultiImpactResult_cradle = impactgen::MultiImpactResult<Scalar, kNumCoordi
 // phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
 // enumeration (2^4 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * 1 / d * epsilon >= 1;
-// or no active set solves the LCP) and non_finite_input leave *out untouched.
-// Total ops (before the LCP): 10
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod a_aa and
+// nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
+// non_finite_input leave *out untouched.
+// Total ops (before the LCP): 18
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_cradle<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -834,17 +835,19 @@ inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], co
   const Scalar R_3_2 = Scalar(0);
   const Scalar R_3_3 = _tmp4;
   const Scalar R_3_4 = _tmp5;
-  const Scalar _tmp6 = Scalar(2) * _tmp4;
-  const Scalar D_0_0 = _tmp6;
-  const Scalar D_0_1 = _tmp5;
+  const Scalar _tmp6 = _tmp4 * _tmp4;
+  const Scalar _tmp7 = Scalar(2) * params.m * _tmp6;
+  const Scalar D_0_0 = _tmp7;
+  const Scalar _tmp8 = -params.m * _tmp6;
+  const Scalar D_0_1 = _tmp8;
   const Scalar D_0_2 = Scalar(0);
   const Scalar D_0_3 = Scalar(0);
-  const Scalar D_1_1 = _tmp6;
-  const Scalar D_1_2 = _tmp5;
+  const Scalar D_1_1 = _tmp7;
+  const Scalar D_1_2 = _tmp8;
   const Scalar D_1_3 = Scalar(0);
-  const Scalar D_2_2 = _tmp6;
-  const Scalar D_2_3 = _tmp5;
-  const Scalar D_3_3 = _tmp6;
+  const Scalar D_2_2 = _tmp7;
+  const Scalar D_2_3 = _tmp8;
+  const Scalar D_3_3 = _tmp7;
   const Scalar q1_0 = _tmp0;
   const Scalar e_0 = Scalar(1);
   const Scalar q1_1 = _tmp1;
@@ -858,9 +861,18 @@ inline impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], co
   const Scalar m_2 = params.m;
   const Scalar m_3 = params.m;
   const Scalar m_4 = params.m;
+  const Scalar _tmp9 = Scalar(2) * params.m * _tmp6 / (Scalar(2) * _tmp4);
+  const Scalar nr_0 = _tmp9;
+  const Scalar nr_1 = _tmp9;
+  const Scalar nr_2 = _tmp9;
+  const Scalar nr_3 = _tmp9;
   const Scalar det_ratio = Scalar(1);
-  const Scalar conditioning = Scalar(1) / det_ratio;
-  if (!(det_ratio > Scalar(0)) ||
+  Scalar normal_ratio = nr_0;
+  if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
+  if (!(nr_2 >= normal_ratio)) normal_ratio = nr_2;  // NaN too
+  if (!(nr_3 >= normal_ratio)) normal_ratio = nr_3;  // NaN too
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
     return impactgen::ImpactStatus::degenerate;
   }

@@ -525,9 +525,10 @@ using MultiImpactResult_flat = impactgen::MultiImpactResult<Scalar, kNumCoordina
 // phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * 1 / d * epsilon >= 1;
-// or no active set solves the LCP) and non_finite_input leave *out untouched.
-// Total ops (before the LCP): 77
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod a_aa and
+// nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
+// non_finite_input leave *out untouched.
+// Total ops (before the LCP): 120
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_flat<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -565,21 +566,32 @@ inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], cons
   const Scalar u_free_2 = v0[2] - _tmp2 * _tmp7 * _tmp3 * _tmp1;
   const Scalar _tmp9 = _tmp2 * _tmp7 * _tmp3 * _tmp0 + v0[3];
   const Scalar u_free_3 = _tmp9;
-  const Scalar R_0_0 = -_tmp7 * _tmp5 * _tmp5 * _tmp0 * _tmp1;
-  const Scalar _tmp10 = _tmp7 * _tmp5 * _tmp4 - Scalar(1);
-  const Scalar R_0_1 = _tmp10 * _tmp5;
-  const Scalar _tmp11 = _tmp7 * _tmp3 * _tmp5 * _tmp0 * _tmp1;
-  const Scalar R_0_2 = _tmp11;
-  const Scalar _tmp12 = -_tmp7 * _tmp3 * _tmp5 * _tmp4;
-  const Scalar R_0_3 = _tmp12;
-  const Scalar R_1_0 = _tmp11;
-  const Scalar R_1_1 = _tmp12;
-  const Scalar R_1_2 = -_tmp3 * _tmp3 * _tmp7 * _tmp0 * _tmp1;
-  const Scalar _tmp13 = -_tmp7 * _tmp3 * _tmp4 + Scalar(1);
-  const Scalar R_1_3 = -_tmp13 * _tmp3;
-  const Scalar D_0_0 = -_tmp10 * _tmp5;
-  const Scalar D_0_1 = _tmp7 * _tmp3 * _tmp5 * _tmp4;
-  const Scalar D_1_1 = _tmp13 * _tmp3;
+  const Scalar _tmp10 = _tmp5 * _tmp5;
+  const Scalar _tmp11 = -_tmp7 * _tmp10 * _tmp0 * _tmp1;
+  const Scalar R_0_0 = _tmp11;
+  const Scalar _tmp12 = _tmp7 * _tmp5 * _tmp4 - Scalar(1);
+  const Scalar _tmp13 = _tmp12 * _tmp5;
+  const Scalar R_0_1 = _tmp13;
+  const Scalar _tmp14 = _tmp7 * _tmp3 * _tmp5 * _tmp0 * _tmp1;
+  const Scalar R_0_2 = _tmp14;
+  const Scalar _tmp15 = -_tmp7 * _tmp3 * _tmp5 * _tmp4;
+  const Scalar R_0_3 = _tmp15;
+  const Scalar R_1_0 = _tmp14;
+  const Scalar R_1_1 = _tmp15;
+  const Scalar _tmp16 = _tmp3 * _tmp3;
+  const Scalar _tmp17 = -_tmp16 * _tmp7 * _tmp0 * _tmp1;
+  const Scalar R_1_2 = _tmp17;
+  const Scalar _tmp18 = -_tmp7 * _tmp3 * _tmp4 + Scalar(1);
+  const Scalar _tmp19 = -_tmp18 * _tmp3;
+  const Scalar R_1_3 = _tmp19;
+  const Scalar _tmp20 = _tmp15 * _tmp15;
+  const Scalar _tmp21 = _tmp14 * _tmp14;
+  const Scalar _tmp22 = params.m2 * _tmp20 + params.m1 * _tmp13 * _tmp13 + _tmp11 * _tmp11 * params.m1 + _tmp21 * params.m2;
+  const Scalar D_0_0 = _tmp22;
+  const Scalar _tmp23 = _tmp7 * _tmp7;
+  const Scalar D_0_1 = -_tmp16 * _tmp3 * params.m2 * _tmp5 * _tmp6 * _tmp23 * _tmp4 - _tmp10 * _tmp3 * params.m1 * _tmp5 * _tmp6 * _tmp23 * _tmp4 + _tmp18 * _tmp16 * _tmp7 * params.m2 * _tmp5 * _tmp4 - _tmp12 * _tmp7 * _tmp10 * _tmp3 * params.m1 * _tmp4;
+  const Scalar _tmp24 = params.m1 * _tmp20 + _tmp17 * _tmp17 * params.m2 + _tmp21 * params.m1 + params.m2 * _tmp19 * _tmp19;
+  const Scalar D_1_1 = _tmp24;
   const Scalar q1_0 = _tmp8;
   const Scalar e_0 = Scalar(1);
   const Scalar q1_1 = _tmp9;
@@ -588,9 +600,13 @@ inline impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], cons
   const Scalar m_1 = params.m1;
   const Scalar m_2 = params.m2;
   const Scalar m_3 = params.m2;
+  const Scalar nr_0 = _tmp22 / _tmp5;
+  const Scalar nr_1 = _tmp24 / _tmp3;
   const Scalar det_ratio = Scalar(1);
-  const Scalar conditioning = Scalar(1) / det_ratio;
-  if (!(det_ratio > Scalar(0)) ||
+  Scalar normal_ratio = nr_0;
+  if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
+  const Scalar conditioning = Scalar(1) / (det_ratio * sqrt(normal_ratio));
+  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {
     return impactgen::ImpactStatus::degenerate;
   }

@@ -134,9 +134,11 @@ class CofactorProjection final : public BilateralProjection {
     return out;
   }
 
-  ex coupling(const std::vector<ex>& b_j, const ProjectedGradient&,
+  ex coupling(const std::vector<ex>&, const ProjectedGradient& j,
               const ProjectedGradient& l) override {
-    return -sum_over(n_, [&](std::size_t i) { return b_j[i] * l.R[i]; });
+    // b_j . P b_l = sum m R_j R_l: no cancellation on the diagonal (-b_j . R_l would lose
+    // u / nr relative near an unstrikeable contact; this keeps u / sqrt(nr), as sum m R^2)
+    return sum_over(n_, [&](std::size_t i) { return masses_[i] * j.R[i] * l.R[i]; });
   }
 
   ex det_ratio() const override { return det_ratio_; }

@@ -371,6 +371,8 @@ class HeaderWriter {
     }
     for (std::size_t i = 0; i < n_; ++i)
       after.push_back({"m_" + std::to_string(i), sym_.masses[i]});
+    for (std::size_t j = 0; j < p; ++j)
+      after.push_back({"nr_" + std::to_string(j), set.normal_ratios[j]});
     after.push_back({"det_ratio", set.det_ratio});
     const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
                                               sym_.definitions.by_symbol, sym_.definitions.grouped);
@@ -389,10 +391,10 @@ class HeaderWriter {
             "LCP, by active-set\n"
          << "// enumeration (2^" << p << " sets, bounded time); projection: " << strategy_text()
          << ".\n// Status: ok; not_approaching (no contact approaches: velocities unchanged); "
-            "degenerate\n// (redundant constraints: d = A / prod a_aa <= 0 or kNumCoordinates * "
-         << (sym_.strategy == Strategy::qr ? "1 / sqrt(d)" : "1 / d")
-         << " * epsilon >= 1;\n// or no active set solves the LCP) and "
-            "non_finite_input leave *out untouched.\n"
+            "degenerate\n// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = "
+         << conditioning_text()
+         << " with d = A / prod a_aa and\n// nr the least normal ratio of the set's contacts; "
+            "or no active set solves the LCP) and\n// non_finite_input leave *out untouched.\n"
          << "// Total ops (before the LCP): " << r.op_count << "\n"
          << "template <typename Scalar>\n"
          << "inline impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
@@ -420,8 +422,14 @@ class HeaderWriter {
             "params);\n"
          << "    return impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
-    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "") << ";\n"
-         << "  if (!(det_ratio > Scalar(0)) ||\n"
+    // the least strikeable contact bounds the accuracy of D (as nr does for one contact)
+    out_ << "  Scalar normal_ratio = nr_0;\n";
+    for (std::size_t j = 1; j < p; ++j)
+      out_ << "  if (!(nr_" << j << " >= normal_ratio)) normal_ratio = nr_" << j
+           << ";  // NaN too\n";
+    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "normal_ratio")
+         << ";\n"
+         << "  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
          << "      !(conditioning * Scalar(kNumCoordinates) * "
             "std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {\n"
             "    return impactgen::ImpactStatus::degenerate;\n  }\n";

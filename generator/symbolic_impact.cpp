@@ -175,6 +175,7 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
       s.normal_velocities_before.push_back(cj.impact.normal_velocity_before);
       s.R.push_back(cj.impact.R);
       s.restitution.push_back(cj.restitution);
+      s.normal_ratios.push_back(cj.impact.normal_ratio);
       s.q1.push_back(sum_over(n, [&](std::size_t i) { return cj.gradient[i] * u_free[i]; }) +
                      cj.time_derivative);
       for (std::size_t l = j; l < p; ++l) {

@@ -64,6 +64,7 @@ struct SymbolicImpactSet {
   std::vector<GiNaC::ex> u_free;                     // per coordinate
   std::vector<GiNaC::ex> q1;                         // per contact
   std::vector<GiNaC::ex> restitution;                // per contact
+  std::vector<GiNaC::ex> normal_ratios;              // per contact, as in ContactImpact
   GiNaC::ex det_ratio;                               // as in ContactImpact
 };
 

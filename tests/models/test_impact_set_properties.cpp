@@ -283,20 +283,36 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
   return b;
 }
 
-// The conditioning a set routine reports: its bilateral projection's, 1 / h (cofactor) or
-// 1 / sqrt(h) (qr) with h = A / prod a_aa (1 without bilateral rows and for one row), and the
-// bound on its relative error: each of the factors of h (one per row) carries a relative error
-// <= (n + 3) (cond(a) + 1) u, in the routine and in this evaluation (LU of a = J J^T).
+// The conditioning a set routine reports: 1 / (h sqrt(nr)) (cofactor) or 1 / sqrt(h nr) (qr)
+// with h = A / prod a_aa (1 without bilateral rows and for one row) and nr the least normal
+// ratio b_j^T P b_j / b_j^T M^-1 b_j of the set's contacts; and the bound on its relative error:
+// each factor of h (one per row) carries a relative error <= (n + 3) (cond(a) + 1) u, and nr one
+// <= (n + 3) (cond(a) + 1) u / sqrt(nr) (the tangent part of c = M^-1/2 b_j has that relative
+// error, squared in nr, square-rooted in the conditioning), in the routine and in this
+// evaluation (LU of a, Householder QR of J^T).
 template <typename Set>
 std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   const SetData& d = s.data;
-  if (d.C.rows() <= 1) return {1.0, 0.0};
-  const Eigen::MatrixXd J = d.C * d.masses.cwiseSqrt().cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd a = J * J.transpose();
-  const double h = a.determinant() / a.diagonal().prod();
+  const Eigen::VectorXd inv_sqrt_m = d.masses.cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd J = d.C * inv_sqrt_m.asDiagonal();
+  double h = 1;
+  if (d.C.rows() > 1) {
+    const Eigen::MatrixXd a = J * J.transpose();
+    h = a.determinant() / a.diagonal().prod();
+  }
+  double nr = 1;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J.transpose());
+  const Eigen::MatrixXd Q =
+      qr.householderQ() * Eigen::MatrixXd::Identity(J.cols(), std::max<Eigen::Index>(J.rows(), 0));
+  for (Eigen::Index j = 0; j < d.B.rows(); ++j) {
+    const Eigen::VectorXd c = inv_sqrt_m.asDiagonal() * d.B.row(j).transpose();
+    const Eigen::VectorXd t = c - Q * (Q.transpose() * c);
+    nr = std::min(nr, t.squaredNorm() / c.squaredNorm());
+  }
   const double cond_a = s.geometry.cond.cond_j * s.geometry.cond.cond_j;
-  return {Set::kQr ? 1 / std::sqrt(h) : 1 / h,
-          2 * static_cast<double>(d.C.rows()) * (Set::kN + 3) * (cond_a + 1) * kU};
+  const double per_factor = (Set::kN + 3) * (cond_a + 1) * kU;
+  return {Set::kQr ? 1 / std::sqrt(h * nr) : 1 / (h * std::sqrt(nr)),
+          2 * (static_cast<double>(d.C.rows()) * per_factor + per_factor / std::sqrt(nr))};
 }
 
 // counts of statuses (and of ambiguous states), printed with IMPACTGEN_TEST_VERBOSE
@@ -568,7 +584,7 @@ TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
           // |T(v) - T(v')| <= (|v|_M + |v'|_M) |v - v'|_M / 2 <= (1 + v_both) |v - v'|_M |v0|_M
           energy.add(std::abs(o.out.kinetic_energy_after - o.generic.energy_after) / t0,
                      2 * (2 + b.v_both) * b.v_both + 4 * (n + 2) * kU, s, i);
-          // the bilateral projection's conditioning (exactly 1 with at most one bilateral row)
+          // the projection's and the least strikeable contact's (see expected_conditioning)
           const auto [expected, bound] = expected_conditioning(s);
           conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
         });
@@ -936,7 +952,7 @@ TYPED_TEST(ImpactSetRestitution, RandomRestitutionMatchesGenericPath) {
 // (cond(a) + 1) / sqrt(nr) (cofactor) or (cond(J) + 1) / sqrt(nr) (qr), as in
 // test_model_properties.cpp, plus the set routine's eps_v (file comment, P = 1: rho^2 = 1/nr,
 // cond(T) = 1); mu within tol_gen |mu| plus the set's impulse bound. The set routine reports the
-// bilateral projection's conditioning (expected_conditioning).
+// conditioning of expected_conditioning (projection and normal ratio).
 
 template <typename SetT, typename CoreT>
 struct OneContactPair {
@@ -989,7 +1005,7 @@ TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
   Worst exact(std::string(Set::kName) + ": lambda2 != 0, total != 2 lambda1, not carried");
   Worst normal(std::string(Set::kName) + ": normal velocities, set vs core");
   Worst energy(std::string(Set::kName) + ": |T+_set - T0| / T0");
-  Worst conditioning(std::string(Set::kName) + ": conditioning, set vs 1 / h or 1 / sqrt(h)");
+  Worst conditioning(std::string(Set::kName) + ": conditioning, set vs expected_conditioning");
   for (std::size_t i = 0; i < set.states.size(); ++i) {
     const AdmissibleState<Core>& a = set.states[i];
     const SetState<Set> s = as_set_state<Set>(a);
@@ -1068,20 +1084,14 @@ TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
   }
 }
 
-// Known bug, reported (the set routine's emitter and small_lcp.hpp belong to another change): on
-// the cofactor strategy the set routine forms D = b . P b as a difference (absolute error ~ u
-// |E|^2, so a relative error ~ u / nr: rho^2 in this file's bound), while its conditioning only
-// covers the bilateral rows (1 here) and nothing else makes it degenerate (the LCP's pivot
-// threshold 64 P eps max|D| is relative to D itself). Near a configuration where the contact
-// normal lies in the span of the constraint normals (the pendulum's wall nearly perpendicular
-// to the bob's path, its normal at angle delta to the rod: nr = sin^2 delta), impact_wall stays
-// accurate (error ~ u / sqrt(nr), conditioning 1 / delta), but impact_single returns ok with
-// conditioning 1 and v+ off by 0.5 % at delta = 1e-7 (T+ = 1.01 T0) and by 30 % at 1e-8 (T+ =
-// 0.71 T0): far beyond its documented error n * conditioning * eps. A per-contact factor in the
-// set's conditioning (1 / nr_j for the cofactor form, from D_jj against b_j^T M^-1 b_j), with the
-// usual degenerate rule, would restore the contract. The qr strategy (double_pendulum_single)
-// forms D = r_j . r_l and stays accurate there.
-TEST(OneContactSetCofactor, DISABLED_NearlyUnstrikeableContactWithinTheReportedError) {
+// Near a configuration where the contact normal lies in the span of the constraint normals (the
+// pendulum's wall nearly perpendicular to the bob's path, its normal at angle delta to the rod:
+// nr = sin^2 delta), the cofactor set routine must stay within its reported error, like
+// impact_wall (error ~ u / sqrt(nr)). Regression: it once formed D = -b . R (relative error
+// u / nr) with a conditioning covering only the bilateral rows, and returned ok with v+ 30 %
+// off at delta = 1e-8. D is now sum m R_j R_l and the set's conditioning includes the least
+// normal ratio.
+TEST(OneContactSetCofactor, NearlyUnstrikeableContactWithinTheReportedError) {
   using Set = pendulum_single_single_set;
   using Core = pendulum_single_model;
   constexpr double n = Set::kN, eps = std::numeric_limits<double>::epsilon();

@@ -190,7 +190,9 @@ void contact_rows(std::size_t contact, const std::array<double, Model::kN>& q,
   jac.resize(k + 1, n);
   jac.topRows(k) = d.G;
   jac.row(k) = d.b.transpose();
-  F = Eigen::Map<const Eigen::VectorXd>(f.data(), k + 1);
+  // element-wise: a Map over a 1-element array draws a GCC -Warray-bounds false positive
+  F.resize(static_cast<Eigen::Index>(k + 1));
+  for (std::size_t a = 0; a <= k; ++a) F(static_cast<Eigen::Index>(a)) = f[a];
 }
 
 // projects q onto {f = 0, phi_c = 0}
