@@ -228,15 +228,15 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
   return _value;
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2):
-//   J = C M^-1/2 = L Q^T by MGS2, r = (I - Q Q^T) M^-1/2 b, R = -M^-1/2 r,
-//   mu = (1 + e) gamma0 / |r|^2, v = v0 + mu R, lambda = -mu L^-T Q^T M^-1/2 b.
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2, square-root free):
+//   C = U W by MGS2 in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon.
-// Total ops: 145
+// Total ops: 180
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -258,54 +258,47 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     return impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp0 = Scalar(1) / params.m;
-  const Scalar _tmp1 = sqrt(_tmp0);
-  const Scalar _tmp2 = Scalar(2) * _tmp1 * q[0];
-  const Scalar _tmp3 = Scalar(2) * _tmp1 * q[1];
-  const Scalar _tmp4 = Scalar(2) * _tmp1 * q[2];
-  const Scalar _tmp5 = _tmp2 * _tmp2 + _tmp3 * _tmp3 + _tmp4 * _tmp4;
-  const Scalar _tmp6 = Scalar(1) / sqrt(_tmp5);
-  const Scalar _tmp7 = _tmp6 * _tmp2;
-  const Scalar _tmp8 = _tmp7 * _tmp7;
-  const Scalar _tmp9 = -_tmp1;
-  const Scalar _tmp10 = _tmp8 * _tmp1 + _tmp9;
-  const Scalar _tmp11 = _tmp4 * _tmp6;
-  const Scalar _tmp12 = _tmp9 + _tmp1 * _tmp11 * _tmp11;
-  const Scalar _tmp13 = _tmp6 * _tmp3;
-  const Scalar _tmp14 = _tmp11 * _tmp12 + _tmp8 * _tmp1 * _tmp11 + _tmp13 * _tmp13 * _tmp1 * _tmp11;
-  const Scalar _tmp15 = -_tmp1 * _tmp11 * _tmp7;
-  const Scalar _tmp16 = _tmp7 * _tmp14 + _tmp15;
-  const Scalar _tmp17 = _tmp13 * _tmp1 * _tmp11 - _tmp13 * _tmp14;
-  const Scalar _tmp18 = _tmp11 * _tmp14 - _tmp12;
-  const Scalar _tmp19 = _tmp16 * _tmp16 + _tmp17 * _tmp17 + _tmp18 * _tmp18;
-  const Scalar _tmp20 = Scalar(1) / sqrt(_tmp19);
-  const Scalar _tmp21 = _tmp16 * _tmp20;
-  const Scalar _tmp22 = -_tmp20 * _tmp17;
-  const Scalar _tmp23 = _tmp20 * _tmp18;
-  const Scalar _tmp24 = _tmp13 * _tmp22 * _tmp1 * _tmp7 + _tmp21 * _tmp10 + _tmp1 * _tmp11 * _tmp7 * _tmp23;
-  const Scalar _tmp25 = -_tmp10 + _tmp21 * _tmp24;
-  const Scalar _tmp26 = -_tmp22 * _tmp24 + _tmp13 * _tmp1 * _tmp7;
-  const Scalar _tmp27 = _tmp23 * _tmp24 + _tmp15;
-  const Scalar _tmp28 = -_tmp13 * _tmp26 + _tmp11 * _tmp27 + _tmp25 * _tmp7;
-  const Scalar _tmp29 = _tmp25 - _tmp28 * _tmp7;
-  const Scalar _tmp30 = _tmp28 * _tmp11 - _tmp27;
-  const Scalar _tmp31 = _tmp26 + _tmp13 * _tmp28;
-  const Scalar _tmp32 = _tmp30 * _tmp23 - _tmp21 * _tmp29 + _tmp22 * _tmp31;
-  const Scalar _tmp33 = _tmp29 + _tmp21 * _tmp32;
-  const Scalar _tmp34 = -_tmp23 * _tmp32 + _tmp30;
-  const Scalar _tmp35 = -_tmp22 * _tmp32 + _tmp31;
-  const Scalar _tmp36 = _tmp33 * _tmp33 + _tmp34 * _tmp34 + _tmp35 * _tmp35;
-  const Scalar _tmp37 = Scalar(1) / _tmp36;
-  const Scalar _tmp38 = v0[0] - Scalar(2) * v0[0] * _tmp33 * _tmp37 * _tmp1;
-  const Scalar v_after_0 = _tmp38;
-  const Scalar v_after_1 = v0[1] + Scalar(2) * v0[0] * _tmp35 * _tmp37 * _tmp1;
-  const Scalar v_after_2 = v0[2] + Scalar(2) * v0[0] * _tmp37 * _tmp1 * _tmp34;
-  const Scalar _tmp39 = _tmp32 + _tmp24;
-  const Scalar lambda_0 = -Scalar(2) * v0[0] * _tmp6 * _tmp37 * (_tmp28 + (_tmp1 * _tmp11 - _tmp14) * _tmp20 * _tmp39 + _tmp1 * _tmp7);
-  const Scalar lambda_1 = Scalar(2) * v0[0] * _tmp37 * _tmp20 * _tmp39;
-  const Scalar mu = -Scalar(2) * v0[0] * _tmp37;
-  const Scalar gamma_after = -_tmp38;
-  const Scalar det_ratio = _tmp19 / (_tmp1 * _tmp1);
-  const Scalar normal_ratio = _tmp36 / _tmp0;
+  const Scalar _tmp1 = Scalar(2) * q[0] * _tmp0;
+  const Scalar _tmp2 = Scalar(2) * q[1] * _tmp0;
+  const Scalar _tmp3 = Scalar(2) * q[2] * _tmp0;
+  const Scalar _tmp4 = Scalar(1) / (Scalar(2) * q[0] * _tmp1 + Scalar(2) * _tmp2 * q[1] + Scalar(2) * q[2] * _tmp3);
+  const Scalar _tmp5 = -Scalar(2) * q[0] * _tmp4 * _tmp1 + Scalar(1);
+  const Scalar _tmp6 = Scalar(2) * q[2] * _tmp4 * _tmp3 - Scalar(1);
+  const Scalar _tmp7 = Scalar(2) * q[0] * _tmp4 * _tmp1 * _tmp3 + _tmp6 * _tmp3 + Scalar(2) * _tmp2 * q[1] * _tmp4 * _tmp3;
+  const Scalar _tmp8 = Scalar(2) * q[0] * _tmp4 * _tmp3 - Scalar(2) * q[0] * _tmp4 * _tmp7;
+  const Scalar _tmp9 = -_tmp8 * _tmp0;
+  const Scalar _tmp10 = _tmp6 - Scalar(2) * q[2] * _tmp4 * _tmp7;
+  const Scalar _tmp11 = -_tmp10 * _tmp0;
+  const Scalar _tmp12 = Scalar(2) * q[1] * _tmp4 * _tmp3 - Scalar(2) * q[1] * _tmp4 * _tmp7;
+  const Scalar _tmp13 = -_tmp12 * _tmp0;
+  const Scalar _tmp14 = -_tmp5 * _tmp9 + Scalar(2) * _tmp11 * q[2] * _tmp4 * _tmp1 + Scalar(2) * q[1] * _tmp4 * _tmp1 * _tmp13;
+  const Scalar _tmp15 = _tmp8 * _tmp9 + _tmp10 * _tmp11 + _tmp12 * _tmp13;
+  const Scalar _tmp16 = Scalar(1) / _tmp15;
+  const Scalar _tmp17 = _tmp14 * _tmp8 * _tmp16 + _tmp5;
+  const Scalar _tmp18 = Scalar(2) * q[1] * _tmp4 * _tmp1 - _tmp14 * _tmp12 * _tmp16;
+  const Scalar _tmp19 = Scalar(2) * q[2] * _tmp4 * _tmp1 - _tmp14 * _tmp10 * _tmp16;
+  const Scalar _tmp20 = -_tmp1 * _tmp17 + _tmp2 * _tmp18 + _tmp19 * _tmp3;
+  const Scalar _tmp21 = _tmp17 + Scalar(2) * q[0] * _tmp20 * _tmp4;
+  const Scalar _tmp22 = _tmp19 - Scalar(2) * q[2] * _tmp20 * _tmp4;
+  const Scalar _tmp23 = _tmp18 - Scalar(2) * q[1] * _tmp20 * _tmp4;
+  const Scalar _tmp24 = _tmp22 * _tmp11 - _tmp21 * _tmp9 + _tmp23 * _tmp13;
+  const Scalar _tmp25 = _tmp21 + _tmp8 * _tmp16 * _tmp24;
+  const Scalar _tmp26 = -_tmp23 + _tmp12 * _tmp16 * _tmp24;
+  const Scalar _tmp27 = _tmp10 * _tmp16 * _tmp24 - _tmp22;
+  const Scalar _tmp28 = _tmp26 * _tmp26 * _tmp0 + _tmp25 * _tmp25 * _tmp0 + _tmp27 * _tmp27 * _tmp0;
+  const Scalar _tmp29 = Scalar(1) / _tmp28;
+  const Scalar _tmp30 = v0[0] - Scalar(2) * _tmp25 * v0[0] * _tmp29 * _tmp0;
+  const Scalar v_after_0 = _tmp30;
+  const Scalar v_after_1 = -Scalar(2) * v0[0] * _tmp29 * _tmp26 * _tmp0 + v0[1];
+  const Scalar v_after_2 = v0[2] - Scalar(2) * _tmp27 * v0[0] * _tmp29 * _tmp0;
+  const Scalar _tmp31 = _tmp16 * _tmp24 + _tmp14 * _tmp16;
+  const Scalar lambda_0 = Scalar(2) * v0[0] * _tmp29 * (-_tmp4 * _tmp1 + _tmp20 * _tmp4 + (-_tmp4 * _tmp7 + _tmp4 * _tmp3) * _tmp31);
+  const Scalar lambda_1 = -Scalar(2) * v0[0] * _tmp29 * _tmp31;
+  const Scalar mu = -Scalar(2) * v0[0] * _tmp29;
+  const Scalar gamma_after = -_tmp30;
+  const Scalar _tmp32 = Scalar(1) / _tmp0;
+  const Scalar det_ratio = -_tmp32 * _tmp15;
+  const Scalar normal_ratio = _tmp32 * _tmp28;
   const Scalar conditioning = Scalar(1) / sqrt(det_ratio * normal_ratio);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||

@@ -250,15 +250,15 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
   return _value;
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2):
-//   J = C M^-1/2 = L Q^T by MGS2, r = (I - Q Q^T) M^-1/2 b, R = -M^-1/2 r,
-//   mu = (1 + e) gamma0 / |r|^2, v = v0 + mu R, lambda = -mu L^-T Q^T M^-1/2 b.
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2, square-root free):
+//   C = U W by MGS2 in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon.
-// Total ops: 155
+// Total ops: 169
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -279,59 +279,50 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     out->conditioning = Scalar(1);
     return impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m2;
-  const Scalar _tmp1 = sqrt(_tmp0);
+  const Scalar _tmp0 = Scalar(1) / params.m1;
+  const Scalar _tmp1 = Scalar(2) * _tmp0 * q[0];
   const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = _tmp1 * _tmp2;
-  const Scalar _tmp4 = _tmp3 * _tmp3;
-  const Scalar _tmp5 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp6 = -_tmp1 * _tmp5;
-  const Scalar _tmp7 = _tmp6 * _tmp6;
-  const Scalar _tmp8 = Scalar(1) / params.m1;
-  const Scalar _tmp9 = sqrt(_tmp8);
-  const Scalar _tmp10 = -_tmp9 * _tmp2;
-  const Scalar _tmp11 = Scalar(2) * q[0] * _tmp9;
-  const Scalar _tmp12 = Scalar(2) * q[1] * _tmp9;
-  const Scalar _tmp13 = _tmp11 * _tmp11 + _tmp12 * _tmp12;
-  const Scalar _tmp14 = Scalar(1) / sqrt(_tmp13);
-  const Scalar _tmp15 = _tmp11 * _tmp14;
-  const Scalar _tmp16 = _tmp12 * _tmp14;
-  const Scalar _tmp17 = _tmp5 * _tmp9;
-  const Scalar _tmp18 = _tmp10 * _tmp15 + _tmp16 * _tmp17;
-  const Scalar _tmp19 = -_tmp10 + _tmp18 * _tmp15;
-  const Scalar _tmp20 = -_tmp18 * _tmp16 + _tmp17;
-  const Scalar _tmp21 = _tmp19 * _tmp15 - _tmp20 * _tmp16;
-  const Scalar _tmp22 = -_tmp21 * _tmp15 + _tmp19;
-  const Scalar _tmp23 = _tmp20 + _tmp21 * _tmp16;
-  const Scalar _tmp24 = _tmp4 + _tmp7 + _tmp22 * _tmp22 + _tmp23 * _tmp23;
-  const Scalar _tmp25 = Scalar(1) / sqrt(_tmp24);
-  const Scalar _tmp26 = _tmp25 * _tmp23;
-  const Scalar _tmp27 = _tmp3 * _tmp25;
-  const Scalar _tmp28 = -_tmp22 * _tmp25;
-  const Scalar _tmp29 = _tmp1 * _tmp26 * _tmp16 * _tmp27 + _tmp1 * _tmp28 * _tmp27 * _tmp15;
-  const Scalar _tmp30 = _tmp29 * _tmp15 - _tmp1 * _tmp28 * _tmp27;
-  const Scalar _tmp31 = -_tmp1 + _tmp1 * _tmp27 * _tmp27;
-  const Scalar _tmp32 = _tmp25 * _tmp6;
-  const Scalar _tmp33 = _tmp1 * _tmp26 * _tmp27 - _tmp29 * _tmp16;
-  const Scalar _tmp34 = _tmp31 * _tmp27 + _tmp1 * _tmp32 * _tmp32 * _tmp27 - _tmp28 * _tmp30 + _tmp26 * _tmp33;
-  const Scalar _tmp35 = _tmp30 + _tmp34 * _tmp28;
-  const Scalar _tmp36 = -_tmp1 * _tmp32 * _tmp27 + _tmp34 * _tmp32;
-  const Scalar _tmp37 = _tmp34 * _tmp26 - _tmp33;
-  const Scalar _tmp38 = -_tmp31 + _tmp34 * _tmp27;
-  const Scalar _tmp39 = _tmp36 * _tmp36 + _tmp37 * _tmp37 + _tmp38 * _tmp38 + _tmp35 * _tmp35;
-  const Scalar _tmp40 = Scalar(1) / _tmp39;
-  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[2] * _tmp35 * _tmp9 * _tmp40;
-  const Scalar v_after_1 = -Scalar(2) * v0[2] * _tmp37 * _tmp9 * _tmp40 + v0[1];
-  const Scalar _tmp41 = Scalar(2) * _tmp1 * v0[2] * _tmp38 * _tmp40 - v0[2];
-  const Scalar v_after_2 = -_tmp41;
-  const Scalar v_after_3 = v0[3] - Scalar(2) * _tmp1 * v0[2] * _tmp36 * _tmp40;
-  const Scalar _tmp42 = -_tmp1 * _tmp27 + _tmp34;
-  const Scalar lambda_0 = Scalar(2) * v0[2] * _tmp14 * (_tmp29 + _tmp25 * _tmp42 * (_tmp21 - _tmp18)) * _tmp40;
-  const Scalar lambda_1 = Scalar(2) * v0[2] * _tmp25 * _tmp42 * _tmp40;
-  const Scalar mu = -Scalar(2) * v0[2] * _tmp40;
-  const Scalar gamma_after = _tmp41;
-  const Scalar det_ratio = _tmp24 / (_tmp4 + _tmp17 * _tmp17 + _tmp10 * _tmp10 + _tmp7);
-  const Scalar normal_ratio = _tmp39 / _tmp0;
+  const Scalar _tmp3 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp4 = Scalar(2) * _tmp0 * q[1];
+  const Scalar _tmp5 = _tmp1 * _tmp2 - _tmp3 * _tmp4;
+  const Scalar _tmp6 = Scalar(1) / (Scalar(2) * q[1] * _tmp4 + Scalar(2) * _tmp1 * q[0]);
+  const Scalar _tmp7 = Scalar(2) * _tmp5 * _tmp6 * q[0] - _tmp2;
+  const Scalar _tmp8 = Scalar(2) * _tmp5 * _tmp6 * q[1] + _tmp3;
+  const Scalar _tmp9 = _tmp7 * _tmp1 + _tmp8 * _tmp4;
+  const Scalar _tmp10 = -_tmp7 + Scalar(2) * _tmp6 * q[0] * _tmp9;
+  const Scalar _tmp11 = _tmp8 - Scalar(2) * _tmp6 * q[1] * _tmp9;
+  const Scalar _tmp12 = _tmp11 * _tmp0;
+  const Scalar _tmp13 = -_tmp10 * _tmp0;
+  const Scalar _tmp14 = Scalar(1) / params.m2;
+  const Scalar _tmp15 = _tmp14 * _tmp2;
+  const Scalar _tmp16 = -_tmp14 * _tmp3;
+  const Scalar _tmp17 = -_tmp11 * _tmp12 + _tmp10 * _tmp13 - _tmp15 * _tmp2 + _tmp16 * _tmp3;
+  const Scalar _tmp18 = Scalar(1) / _tmp17;
+  const Scalar _tmp19 = _tmp10 * _tmp18 * _tmp1 * _tmp15 - _tmp11 * _tmp18 * _tmp15 * _tmp4;
+  const Scalar _tmp20 = -_tmp10 * _tmp18 * _tmp15 + Scalar(2) * _tmp6 * q[0] * _tmp19;
+  const Scalar _tmp21 = _tmp11 * _tmp18 * _tmp15 + Scalar(2) * _tmp6 * q[1] * _tmp19;
+  const Scalar _tmp22 = _tmp18 * _tmp15 * _tmp2 + Scalar(1);
+  const Scalar _tmp23 = _tmp12 * _tmp21 - _tmp16 * _tmp18 * _tmp3 * _tmp15 + _tmp20 * _tmp13 + _tmp15 * _tmp22;
+  const Scalar _tmp24 = _tmp20 - _tmp10 * _tmp18 * _tmp23;
+  const Scalar _tmp25 = _tmp18 * _tmp23 * _tmp2 + _tmp22;
+  const Scalar _tmp26 = _tmp18 * _tmp3 * _tmp23 + _tmp18 * _tmp3 * _tmp15;
+  const Scalar _tmp27 = _tmp11 * _tmp18 * _tmp23 + _tmp21;
+  const Scalar _tmp28 = _tmp14 * _tmp25 * _tmp25 + _tmp0 * _tmp24 * _tmp24 + _tmp14 * _tmp26 * _tmp26 + _tmp0 * _tmp27 * _tmp27;
+  const Scalar _tmp29 = Scalar(1) / _tmp28;
+  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[2] * _tmp24 * _tmp0 * _tmp29;
+  const Scalar v_after_1 = v0[1] - Scalar(2) * v0[2] * _tmp27 * _tmp0 * _tmp29;
+  const Scalar _tmp30 = v0[2] - Scalar(2) * v0[2] * _tmp14 * _tmp29 * _tmp25;
+  const Scalar v_after_2 = _tmp30;
+  const Scalar v_after_3 = v0[3] + Scalar(2) * v0[2] * _tmp26 * _tmp14 * _tmp29;
+  const Scalar _tmp31 = _tmp18 * _tmp23 + _tmp18 * _tmp15;
+  const Scalar lambda_0 = -Scalar(2) * v0[2] * (-_tmp6 * _tmp19 + _tmp31 * (_tmp6 * _tmp9 - _tmp5 * _tmp6)) * _tmp29;
+  const Scalar lambda_1 = Scalar(2) * v0[2] * _tmp31 * _tmp29;
+  const Scalar mu = -Scalar(2) * v0[2] * _tmp29;
+  const Scalar gamma_after = -_tmp30;
+  const Scalar _tmp32 = _tmp3 * _tmp3;
+  const Scalar _tmp33 = _tmp2 * _tmp2;
+  const Scalar det_ratio = -_tmp17 / (_tmp14 * _tmp32 + _tmp0 * _tmp32 + _tmp14 * _tmp33 + _tmp0 * _tmp33);
+  const Scalar normal_ratio = _tmp28 / _tmp14;
   const Scalar conditioning = Scalar(1) / sqrt(det_ratio * normal_ratio);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||

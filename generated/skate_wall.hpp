@@ -238,15 +238,15 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
   return _value;
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2):
-//   J = C M^-1/2 = L Q^T by MGS2, r = (I - Q Q^T) M^-1/2 b, R = -M^-1/2 r,
-//   mu = (1 + e) gamma0 / |r|^2, v = v0 + mu R, lambda = -mu L^-T Q^T M^-1/2 b.
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2, square-root free):
+//   C = U W by MGS2 in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon.
-// Total ops: 203
+// Total ops: 204
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -267,69 +267,68 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     out->conditioning = Scalar(1);
     return impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m2;
-  const Scalar _tmp1 = sqrt(_tmp0);
-  const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = _tmp1 * _tmp2;
-  const Scalar _tmp4 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp5 = Scalar(1) / params.m1;
-  const Scalar _tmp6 = sqrt(_tmp5);
-  const Scalar _tmp7 = _tmp4 * _tmp6;
-  const Scalar _tmp8 = -_tmp6 * _tmp2;
-  const Scalar _tmp9 = -_tmp1 * _tmp4;
-  const Scalar _tmp10 = _tmp3 * _tmp3 + _tmp7 * _tmp7 + _tmp8 * _tmp8 + _tmp9 * _tmp9;
-  const Scalar _tmp11 = Scalar(1) / sqrt(_tmp10);
-  const Scalar _tmp12 = _tmp11 * _tmp7;
-  const Scalar _tmp13 = (q[2] - q[0]) * _tmp6;
-  const Scalar _tmp14 = _tmp11 * _tmp8;
-  const Scalar _tmp15 = -(-q[1] + q[3]) * _tmp6;
-  const Scalar _tmp16 = _tmp12 * _tmp13 + _tmp14 * _tmp15;
-  const Scalar _tmp17 = _tmp11 * _tmp3;
-  const Scalar _tmp18 = -_tmp15 + _tmp14 * _tmp16;
-  const Scalar _tmp19 = _tmp17 * _tmp17;
-  const Scalar _tmp20 = _tmp13 - _tmp12 * _tmp16;
-  const Scalar _tmp21 = _tmp11 * _tmp9;
-  const Scalar _tmp22 = _tmp18 * _tmp14 + _tmp19 * _tmp16 - _tmp12 * _tmp20 + _tmp16 * _tmp21 * _tmp21;
-  const Scalar _tmp23 = _tmp16 * _tmp17 - _tmp17 * _tmp22;
-  const Scalar _tmp24 = _tmp18 - _tmp14 * _tmp22;
-  const Scalar _tmp25 = _tmp12 * _tmp22 + _tmp20;
-  const Scalar _tmp26 = _tmp16 * _tmp21 - _tmp21 * _tmp22;
-  const Scalar _tmp27 = _tmp23 * _tmp23 + _tmp24 * _tmp24 + _tmp25 * _tmp25 + _tmp26 * _tmp26;
-  const Scalar _tmp28 = Scalar(1) / sqrt(_tmp27);
-  const Scalar _tmp29 = _tmp28 * _tmp25;
-  const Scalar _tmp30 = -_tmp28 * _tmp26;
-  const Scalar _tmp31 = -_tmp28 * _tmp23;
-  const Scalar _tmp32 = _tmp1 - _tmp1 * _tmp19;
-  const Scalar _tmp33 = -_tmp28 * _tmp24;
-  const Scalar _tmp34 = -_tmp31 * _tmp32 + _tmp1 * _tmp12 * _tmp29 * _tmp17 + _tmp1 * _tmp17 * _tmp30 * _tmp21 + _tmp1 * _tmp14 * _tmp17 * _tmp33;
-  const Scalar _tmp35 = _tmp1 * _tmp17 * _tmp21 - _tmp30 * _tmp34;
-  const Scalar _tmp36 = _tmp32 + _tmp31 * _tmp34;
-  const Scalar _tmp37 = -_tmp33 * _tmp34 + _tmp1 * _tmp14 * _tmp17;
-  const Scalar _tmp38 = -_tmp1 * _tmp12 * _tmp17 + _tmp29 * _tmp34;
-  const Scalar _tmp39 = -_tmp17 * _tmp36 + _tmp35 * _tmp21 + _tmp14 * _tmp37 - _tmp12 * _tmp38;
-  const Scalar _tmp40 = _tmp35 - _tmp39 * _tmp21;
-  const Scalar _tmp41 = _tmp38 + _tmp12 * _tmp39;
-  const Scalar _tmp42 = -_tmp37 + _tmp14 * _tmp39;
-  const Scalar _tmp43 = _tmp39 * _tmp17 + _tmp36;
-  const Scalar _tmp44 = -_tmp40 * _tmp30 + _tmp29 * _tmp41 + _tmp42 * _tmp33 + _tmp31 * _tmp43;
-  const Scalar _tmp45 = -_tmp29 * _tmp44 + _tmp41;
-  const Scalar _tmp46 = _tmp44 * _tmp30 + _tmp40;
-  const Scalar _tmp47 = -_tmp43 + _tmp31 * _tmp44;
-  const Scalar _tmp48 = -_tmp42 + _tmp44 * _tmp33;
-  const Scalar _tmp49 = _tmp45 * _tmp45 + _tmp46 * _tmp46 + _tmp47 * _tmp47 + _tmp48 * _tmp48;
-  const Scalar _tmp50 = Scalar(1) / _tmp49;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp50 * v0[2] * _tmp6 * _tmp48;
-  const Scalar v_after_1 = v0[1] - Scalar(2) * _tmp50 * v0[2] * _tmp45 * _tmp6;
-  const Scalar _tmp51 = v0[2] + Scalar(2) * _tmp1 * _tmp50 * v0[2] * _tmp47;
-  const Scalar v_after_2 = _tmp51;
-  const Scalar v_after_3 = v0[3] + Scalar(2) * _tmp1 * _tmp50 * _tmp46 * v0[2];
-  const Scalar _tmp52 = _tmp44 - _tmp34;
-  const Scalar lambda_0 = -Scalar(2) * _tmp50 * v0[2] * _tmp11 * (_tmp1 * _tmp17 + _tmp28 * (-_tmp16 + _tmp22) * _tmp52 - _tmp39);
-  const Scalar lambda_1 = -Scalar(2) * _tmp50 * _tmp28 * v0[2] * _tmp52;
-  const Scalar mu = -Scalar(2) * _tmp50 * v0[2];
-  const Scalar gamma_after = -_tmp51;
-  const Scalar det_ratio = _tmp27 / (_tmp15 * _tmp15 + _tmp13 * _tmp13);
-  const Scalar normal_ratio = _tmp49 / _tmp0;
+  const Scalar _tmp0 = Scalar(1) / params.m1;
+  const Scalar _tmp1 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _tmp2 = -_tmp0 * _tmp1;
+  const Scalar _tmp3 = -q[1] + q[3];
+  const Scalar _tmp4 = q[2] - q[0];
+  const Scalar _tmp5 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp6 = _tmp0 * _tmp5;
+  const Scalar _tmp7 = -_tmp3 * _tmp2 + _tmp4 * _tmp6;
+  const Scalar _tmp8 = Scalar(1) / params.m2;
+  const Scalar _tmp9 = -_tmp8 * _tmp5;
+  const Scalar _tmp10 = _tmp8 * _tmp1;
+  const Scalar _tmp11 = Scalar(1) / (_tmp5 * _tmp6 - _tmp2 * _tmp1 - _tmp9 * _tmp5 + _tmp10 * _tmp1);
+  const Scalar _tmp12 = _tmp7 * _tmp1 * _tmp11;
+  const Scalar _tmp13 = _tmp12 - _tmp3;
+  const Scalar _tmp14 = _tmp4 - _tmp7 * _tmp5 * _tmp11;
+  const Scalar _tmp15 = _tmp2 * _tmp13 + _tmp9 * _tmp7 * _tmp5 * _tmp11 + _tmp14 * _tmp6 - _tmp7 * _tmp10 * _tmp1 * _tmp11;
+  const Scalar _tmp16 = _tmp15 * _tmp1 * _tmp11;
+  const Scalar _tmp17 = _tmp16 + _tmp13;
+  const Scalar _tmp18 = _tmp15 * _tmp5 * _tmp11;
+  const Scalar _tmp19 = -_tmp14 + _tmp18;
+  const Scalar _tmp20 = -_tmp19 * _tmp0;
+  const Scalar _tmp21 = _tmp12 + _tmp16;
+  const Scalar _tmp22 = -_tmp21 * _tmp8;
+  const Scalar _tmp23 = _tmp18 + _tmp7 * _tmp5 * _tmp11;
+  const Scalar _tmp24 = _tmp8 * _tmp23;
+  const Scalar _tmp25 = _tmp17 * _tmp0;
+  const Scalar _tmp26 = -_tmp19 * _tmp20 - _tmp22 * _tmp21 + _tmp24 * _tmp23 + _tmp17 * _tmp25;
+  const Scalar _tmp27 = Scalar(1) / _tmp26;
+  const Scalar _tmp28 = -_tmp10 * _tmp1 * _tmp11;
+  const Scalar _tmp29 = _tmp28 + Scalar(1);
+  const Scalar _tmp30 = -_tmp5 * _tmp10 * _tmp11 * _tmp20 + _tmp5 * _tmp10 * _tmp24 * _tmp11 + _tmp22 * _tmp29 + _tmp10 * _tmp25 * _tmp1 * _tmp11;
+  const Scalar _tmp31 = _tmp17 * _tmp27 * _tmp30 + _tmp28;
+  const Scalar _tmp32 = -_tmp5 * _tmp10 * _tmp11;
+  const Scalar _tmp33 = _tmp27 * _tmp23 * _tmp30 + _tmp32;
+  const Scalar _tmp34 = _tmp29 + _tmp21 * _tmp27 * _tmp30;
+  const Scalar _tmp35 = _tmp32 + _tmp27 * _tmp19 * _tmp30;
+  const Scalar _tmp36 = _tmp33 * _tmp9 - _tmp34 * _tmp10 - _tmp35 * _tmp6 + _tmp31 * _tmp2;
+  const Scalar _tmp37 = _tmp36 * _tmp1 * _tmp11;
+  const Scalar _tmp38 = _tmp31 + _tmp37;
+  const Scalar _tmp39 = _tmp34 + _tmp37;
+  const Scalar _tmp40 = _tmp36 * _tmp5 * _tmp11;
+  const Scalar _tmp41 = _tmp40 + _tmp35;
+  const Scalar _tmp42 = _tmp33 + _tmp40;
+  const Scalar _tmp43 = _tmp22 * _tmp39 + _tmp41 * _tmp20 - _tmp38 * _tmp25 - _tmp42 * _tmp24;
+  const Scalar _tmp44 = _tmp38 + _tmp43 * _tmp17 * _tmp27;
+  const Scalar _tmp45 = _tmp41 + _tmp43 * _tmp27 * _tmp19;
+  const Scalar _tmp46 = _tmp39 + _tmp43 * _tmp21 * _tmp27;
+  const Scalar _tmp47 = _tmp43 * _tmp27 * _tmp23 + _tmp42;
+  const Scalar _tmp48 = _tmp0 * _tmp45 * _tmp45 + _tmp46 * _tmp46 * _tmp8 + _tmp8 * _tmp47 * _tmp47 + _tmp44 * _tmp44 * _tmp0;
+  const Scalar _tmp49 = Scalar(1) / _tmp48;
+  const Scalar v_after_0 = v0[0] + Scalar(2) * v0[2] * _tmp44 * _tmp0 * _tmp49;
+  const Scalar v_after_1 = -Scalar(2) * v0[2] * _tmp0 * _tmp49 * _tmp45 + v0[1];
+  const Scalar _tmp50 = Scalar(2) * v0[2] * _tmp8 * _tmp49 * _tmp46 - v0[2];
+  const Scalar v_after_2 = -_tmp50;
+  const Scalar v_after_3 = Scalar(2) * v0[2] * _tmp8 * _tmp47 * _tmp49 + v0[3];
+  const Scalar _tmp51 = _tmp43 * _tmp27 + _tmp27 * _tmp30;
+  const Scalar lambda_0 = Scalar(2) * (-_tmp10 * _tmp11 + _tmp36 * _tmp11 + _tmp51 * (_tmp15 * _tmp11 + _tmp7 * _tmp11)) * v0[2] * _tmp49;
+  const Scalar lambda_1 = -Scalar(2) * v0[2] * _tmp49 * _tmp51;
+  const Scalar mu = -Scalar(2) * v0[2] * _tmp49;
+  const Scalar gamma_after = _tmp50;
+  const Scalar det_ratio = _tmp26 / (_tmp0 * _tmp4 * _tmp4 + _tmp0 * _tmp3 * _tmp3);
+  const Scalar normal_ratio = _tmp48 / _tmp8;
   const Scalar conditioning = Scalar(1) / sqrt(det_ratio * normal_ratio);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||

@@ -315,15 +315,15 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
   return _value;
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2):
-//   J = C M^-1/2 = L Q^T by MGS2, r = (I - Q Q^T) M^-1/2 b, R = -M^-1/2 r,
-//   mu = (1 + e) gamma0 / |r|^2, v = v0 + mu R, lambda = -mu L^-T Q^T M^-1/2 b.
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS2 on J = C M^-1/2, square-root free):
+//   C = U W by MGS2 in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon.
-// Total ops: 293
+// Total ops: 326
 template <typename Scalar>
 inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
   using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
@@ -344,100 +344,86 @@ inline impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], cons
     out->conditioning = Scalar(1);
     return impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m3;
-  const Scalar _tmp1 = sqrt(_tmp0);
-  const Scalar _tmp2 = -Scalar(2) * q[5] + Scalar(2) * q[3];
-  const Scalar _tmp3 = -_tmp1 * _tmp2;
-  const Scalar _tmp4 = _tmp3 * _tmp3;
-  const Scalar _tmp5 = Scalar(1) / params.m1;
-  const Scalar _tmp6 = sqrt(_tmp5);
-  const Scalar _tmp7 = Scalar(2) * q[2];
-  const Scalar _tmp8 = _tmp7 - Scalar(2) * q[0];
-  const Scalar _tmp9 = -_tmp6 * _tmp8;
-  const Scalar _tmp10 = Scalar(2) * q[0] * _tmp6;
-  const Scalar _tmp11 = Scalar(2) * q[1] * _tmp6;
-  const Scalar _tmp12 = _tmp10 * _tmp10 + _tmp11 * _tmp11;
-  const Scalar _tmp13 = Scalar(1) / sqrt(_tmp12);
-  const Scalar _tmp14 = _tmp10 * _tmp13;
-  const Scalar _tmp15 = _tmp11 * _tmp13;
-  const Scalar _tmp16 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp17 = _tmp16 * _tmp6;
-  const Scalar _tmp18 = _tmp9 * _tmp14 + _tmp15 * _tmp17;
-  const Scalar _tmp19 = -_tmp9 + _tmp18 * _tmp14;
-  const Scalar _tmp20 = -_tmp18 * _tmp15 + _tmp17;
-  const Scalar _tmp21 = _tmp19 * _tmp14 - _tmp20 * _tmp15;
-  const Scalar _tmp22 = -_tmp21 * _tmp14 + _tmp19;
-  const Scalar _tmp23 = Scalar(1) / params.m2;
-  const Scalar _tmp24 = sqrt(_tmp23);
-  const Scalar _tmp25 = _tmp24 * _tmp8;
-  const Scalar _tmp26 = _tmp25 * _tmp25;
-  const Scalar _tmp27 = -_tmp24 * _tmp16;
-  const Scalar _tmp28 = _tmp27 * _tmp27;
-  const Scalar _tmp29 = _tmp20 + _tmp21 * _tmp15;
-  const Scalar _tmp30 = _tmp26 + _tmp28 + _tmp22 * _tmp22 + _tmp29 * _tmp29;
-  const Scalar _tmp31 = Scalar(1) / sqrt(_tmp30);
-  const Scalar _tmp32 = -_tmp22 * _tmp31;
-  const Scalar _tmp33 = -Scalar(2) * q[4] + _tmp7;
-  const Scalar _tmp34 = _tmp24 * _tmp33;
-  const Scalar _tmp35 = _tmp25 * _tmp31;
-  const Scalar _tmp36 = _tmp24 * _tmp2;
-  const Scalar _tmp37 = _tmp31 * _tmp27;
-  const Scalar _tmp38 = _tmp34 * _tmp35 + _tmp36 * _tmp37;
-  const Scalar _tmp39 = _tmp31 * _tmp29;
-  const Scalar _tmp40 = _tmp32 * _tmp38 * _tmp14 + _tmp38 * _tmp39 * _tmp15;
-  const Scalar _tmp41 = -_tmp40 * _tmp14 + _tmp32 * _tmp38;
-  const Scalar _tmp42 = _tmp38 * _tmp39 - _tmp15 * _tmp40;
-  const Scalar _tmp43 = -_tmp34 + _tmp38 * _tmp35;
-  const Scalar _tmp44 = -_tmp36 + _tmp38 * _tmp37;
-  const Scalar _tmp45 = _tmp32 * _tmp41 + _tmp42 * _tmp39 + _tmp35 * _tmp43 + _tmp37 * _tmp44;
-  const Scalar _tmp46 = _tmp41 - _tmp32 * _tmp45;
-  const Scalar _tmp47 = _tmp42 - _tmp39 * _tmp45;
-  const Scalar _tmp48 = _tmp37 * _tmp45 - _tmp44;
-  const Scalar _tmp49 = -_tmp1 * _tmp33;
-  const Scalar _tmp50 = _tmp49 * _tmp49;
-  const Scalar _tmp51 = _tmp43 - _tmp45 * _tmp35;
-  const Scalar _tmp52 = _tmp4 + _tmp46 * _tmp46 + _tmp47 * _tmp47 + _tmp48 * _tmp48 + _tmp50 + _tmp51 * _tmp51;
-  const Scalar _tmp53 = Scalar(1) / sqrt(_tmp52);
-  const Scalar _tmp54 = _tmp53 * _tmp49;
-  const Scalar _tmp55 = _tmp1 - _tmp1 * _tmp54 * _tmp54;
-  const Scalar _tmp56 = _tmp48 * _tmp53;
-  const Scalar _tmp57 = -_tmp53 * _tmp51;
-  const Scalar _tmp58 = -_tmp46 * _tmp53;
-  const Scalar _tmp59 = -_tmp47 * _tmp53;
-  const Scalar _tmp60 = _tmp59 * _tmp1 * _tmp15 * _tmp54 + _tmp1 * _tmp58 * _tmp54 * _tmp14;
-  const Scalar _tmp61 = _tmp1 * _tmp58 * _tmp54 - _tmp60 * _tmp14;
-  const Scalar _tmp62 = -_tmp59 * _tmp1 * _tmp54 + _tmp60 * _tmp15;
-  const Scalar _tmp63 = _tmp57 * _tmp1 * _tmp54 * _tmp35 + _tmp61 * _tmp32 + _tmp56 * _tmp1 * _tmp37 * _tmp54 - _tmp39 * _tmp62;
-  const Scalar _tmp64 = _tmp63 * _tmp37 - _tmp56 * _tmp1 * _tmp54;
-  const Scalar _tmp65 = -_tmp61 + _tmp32 * _tmp63;
-  const Scalar _tmp66 = _tmp63 * _tmp35 - _tmp57 * _tmp1 * _tmp54;
-  const Scalar _tmp67 = _tmp62 + _tmp63 * _tmp39;
-  const Scalar _tmp68 = _tmp3 * _tmp53;
-  const Scalar _tmp69 = _tmp55 * _tmp54 + _tmp56 * _tmp64 + _tmp65 * _tmp58 + _tmp57 * _tmp66 + _tmp59 * _tmp67 - _tmp68 * _tmp68 * _tmp1 * _tmp54;
-  const Scalar _tmp70 = _tmp69 * _tmp58 - _tmp65;
-  const Scalar _tmp71 = -_tmp55 + _tmp69 * _tmp54;
-  const Scalar _tmp72 = _tmp59 * _tmp69 - _tmp67;
-  const Scalar _tmp73 = _tmp66 - _tmp57 * _tmp69;
-  const Scalar _tmp74 = _tmp69 * _tmp68 + _tmp1 * _tmp68 * _tmp54;
-  const Scalar _tmp75 = _tmp64 - _tmp56 * _tmp69;
-  const Scalar _tmp76 = _tmp71 * _tmp71 + _tmp70 * _tmp70 + _tmp72 * _tmp72 + _tmp73 * _tmp73 + _tmp74 * _tmp74 + _tmp75 * _tmp75;
-  const Scalar _tmp77 = Scalar(1) / _tmp76;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * v0[4] * _tmp70 * _tmp6 * _tmp77;
-  const Scalar v_after_1 = Scalar(2) * _tmp72 * v0[4] * _tmp6 * _tmp77 + v0[1];
-  const Scalar v_after_2 = v0[2] - Scalar(2) * _tmp24 * v0[4] * _tmp73 * _tmp77;
-  const Scalar v_after_3 = v0[3] - Scalar(2) * _tmp24 * v0[4] * _tmp77 * _tmp75;
-  const Scalar _tmp78 = v0[4] + Scalar(2) * _tmp71 * v0[4] * _tmp1 * _tmp77;
-  const Scalar v_after_4 = _tmp78;
-  const Scalar v_after_5 = v0[5] + Scalar(2) * v0[4] * _tmp1 * _tmp74 * _tmp77;
-  const Scalar _tmp79 = _tmp1 * _tmp54 + _tmp69;
-  const Scalar _tmp80 = -_tmp63 + (_tmp45 - _tmp38) * _tmp53 * _tmp79;
-  const Scalar lambda_0 = -Scalar(2) * (_tmp31 * _tmp80 * (_tmp21 - _tmp18) - _tmp60 + _tmp53 * _tmp79 * _tmp40) * v0[4] * _tmp13 * _tmp77;
-  const Scalar lambda_1 = -Scalar(2) * v0[4] * _tmp31 * _tmp80 * _tmp77;
-  const Scalar lambda_2 = -Scalar(2) * v0[4] * _tmp53 * _tmp79 * _tmp77;
-  const Scalar mu = -Scalar(2) * v0[4] * _tmp77;
-  const Scalar gamma_after = -_tmp78;
-  const Scalar det_ratio = _tmp30 * _tmp52 / ((_tmp4 + _tmp34 * _tmp34 + _tmp36 * _tmp36 + _tmp50) * (_tmp26 + _tmp17 * _tmp17 + _tmp9 * _tmp9 + _tmp28));
-  const Scalar normal_ratio = _tmp76 / _tmp0;
+  const Scalar _tmp0 = Scalar(1) / params.m1;
+  const Scalar _tmp1 = Scalar(2) * _tmp0 * q[0];
+  const Scalar _tmp2 = Scalar(2) * q[2];
+  const Scalar _tmp3 = _tmp2 - Scalar(2) * q[0];
+  const Scalar _tmp4 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp5 = Scalar(2) * _tmp0 * q[1];
+  const Scalar _tmp6 = _tmp1 * _tmp3 - _tmp4 * _tmp5;
+  const Scalar _tmp7 = Scalar(1) / (Scalar(2) * q[1] * _tmp5 + Scalar(2) * _tmp1 * q[0]);
+  const Scalar _tmp8 = Scalar(2) * _tmp6 * _tmp7 * q[0] - _tmp3;
+  const Scalar _tmp9 = Scalar(2) * _tmp6 * _tmp7 * q[1] + _tmp4;
+  const Scalar _tmp10 = _tmp8 * _tmp1 + _tmp9 * _tmp5;
+  const Scalar _tmp11 = -_tmp8 + Scalar(2) * _tmp7 * q[0] * _tmp10;
+  const Scalar _tmp12 = _tmp9 - Scalar(2) * _tmp7 * q[1] * _tmp10;
+  const Scalar _tmp13 = _tmp12 * _tmp0;
+  const Scalar _tmp14 = -_tmp11 * _tmp0;
+  const Scalar _tmp15 = Scalar(1) / params.m2;
+  const Scalar _tmp16 = _tmp15 * _tmp3;
+  const Scalar _tmp17 = -_tmp15 * _tmp4;
+  const Scalar _tmp18 = -_tmp12 * _tmp13 + _tmp11 * _tmp14 - _tmp16 * _tmp3 + _tmp17 * _tmp4;
+  const Scalar _tmp19 = Scalar(1) / _tmp18;
+  const Scalar _tmp20 = -Scalar(2) * q[4] + _tmp2;
+  const Scalar _tmp21 = -Scalar(2) * q[5] + Scalar(2) * q[3];
+  const Scalar _tmp22 = _tmp20 * _tmp16 + _tmp17 * _tmp21;
+  const Scalar _tmp23 = _tmp11 * _tmp19 * _tmp1 * _tmp22 - _tmp12 * _tmp19 * _tmp5 * _tmp22;
+  const Scalar _tmp24 = -Scalar(2) * _tmp23 * _tmp7 * q[0] + _tmp11 * _tmp19 * _tmp22;
+  const Scalar _tmp25 = _tmp21 - _tmp19 * _tmp4 * _tmp22;
+  const Scalar _tmp26 = _tmp20 + _tmp19 * _tmp3 * _tmp22;
+  const Scalar _tmp27 = _tmp12 * _tmp19 * _tmp22 + Scalar(2) * _tmp23 * _tmp7 * q[1];
+  const Scalar _tmp28 = _tmp17 * _tmp25 + _tmp26 * _tmp16 + _tmp27 * _tmp13 - _tmp24 * _tmp14;
+  const Scalar _tmp29 = _tmp24 + _tmp11 * _tmp19 * _tmp28;
+  const Scalar _tmp30 = -_tmp25 + _tmp19 * _tmp4 * _tmp28;
+  const Scalar _tmp31 = -_tmp30 * _tmp15;
+  const Scalar _tmp32 = Scalar(1) / params.m3;
+  const Scalar _tmp33 = -_tmp20 * _tmp32;
+  const Scalar _tmp34 = -_tmp21 * _tmp32;
+  const Scalar _tmp35 = -_tmp29 * _tmp0;
+  const Scalar _tmp36 = _tmp27 + _tmp12 * _tmp19 * _tmp28;
+  const Scalar _tmp37 = _tmp0 * _tmp36;
+  const Scalar _tmp38 = _tmp26 + _tmp19 * _tmp28 * _tmp3;
+  const Scalar _tmp39 = _tmp38 * _tmp15;
+  const Scalar _tmp40 = _tmp30 * _tmp31 + _tmp20 * _tmp33 + _tmp34 * _tmp21 + _tmp29 * _tmp35 - _tmp37 * _tmp36 - _tmp38 * _tmp39;
+  const Scalar _tmp41 = Scalar(1) / _tmp40;
+  const Scalar _tmp42 = _tmp41 * _tmp33 * _tmp5 * _tmp36 - _tmp29 * _tmp1 * _tmp41 * _tmp33;
+  const Scalar _tmp43 = _tmp29 * _tmp41 * _tmp33 + Scalar(2) * _tmp42 * _tmp7 * q[0];
+  const Scalar _tmp44 = _tmp41 * _tmp33 * _tmp36 - Scalar(2) * _tmp42 * _tmp7 * q[1];
+  const Scalar _tmp45 = -_tmp43 * _tmp14 + _tmp44 * _tmp13 + _tmp38 * _tmp41 * _tmp16 * _tmp33 - _tmp17 * _tmp30 * _tmp41 * _tmp33;
+  const Scalar _tmp46 = _tmp19 * _tmp45 * _tmp4 + _tmp30 * _tmp41 * _tmp33;
+  const Scalar _tmp47 = Scalar(1) - _tmp20 * _tmp41 * _tmp33;
+  const Scalar _tmp48 = _tmp11 * _tmp19 * _tmp45 + _tmp43;
+  const Scalar _tmp49 = _tmp44 + _tmp12 * _tmp19 * _tmp45;
+  const Scalar _tmp50 = _tmp19 * _tmp45 * _tmp3 + _tmp38 * _tmp41 * _tmp33;
+  const Scalar _tmp51 = _tmp46 * _tmp31 - _tmp47 * _tmp33 + _tmp48 * _tmp35 - _tmp37 * _tmp49 - _tmp50 * _tmp39 + _tmp34 * _tmp41 * _tmp21 * _tmp33;
+  const Scalar _tmp52 = _tmp29 * _tmp51 * _tmp41 - _tmp48;
+  const Scalar _tmp53 = _tmp50 - _tmp38 * _tmp51 * _tmp41;
+  const Scalar _tmp54 = _tmp47 + _tmp51 * _tmp20 * _tmp41;
+  const Scalar _tmp55 = -_tmp46 + _tmp30 * _tmp51 * _tmp41;
+  const Scalar _tmp56 = -_tmp49 + _tmp51 * _tmp41 * _tmp36;
+  const Scalar _tmp57 = _tmp51 * _tmp41 * _tmp21 - _tmp41 * _tmp21 * _tmp33;
+  const Scalar _tmp58 = _tmp53 * _tmp53 * _tmp15 + _tmp54 * _tmp54 * _tmp32 + _tmp15 * _tmp55 * _tmp55 + _tmp0 * _tmp56 * _tmp56 + _tmp57 * _tmp57 * _tmp32 + _tmp0 * _tmp52 * _tmp52;
+  const Scalar _tmp59 = Scalar(1) / _tmp58;
+  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[4] * _tmp52 * _tmp0 * _tmp59;
+  const Scalar v_after_1 = v0[1] + Scalar(2) * v0[4] * _tmp56 * _tmp0 * _tmp59;
+  const Scalar v_after_2 = v0[2] - Scalar(2) * _tmp53 * v0[4] * _tmp15 * _tmp59;
+  const Scalar v_after_3 = -Scalar(2) * _tmp55 * v0[4] * _tmp15 * _tmp59 + v0[3];
+  const Scalar _tmp60 = -v0[4] + Scalar(2) * v0[4] * _tmp54 * _tmp59 * _tmp32;
+  const Scalar v_after_4 = -_tmp60;
+  const Scalar v_after_5 = v0[5] - Scalar(2) * v0[4] * _tmp57 * _tmp59 * _tmp32;
+  const Scalar _tmp61 = _tmp41 * _tmp33 - _tmp51 * _tmp41;
+  const Scalar _tmp62 = _tmp19 * _tmp45 + _tmp61 * (_tmp19 * _tmp22 + _tmp19 * _tmp28);
+  const Scalar lambda_0 = -Scalar(2) * (_tmp42 * _tmp7 - _tmp61 * _tmp23 * _tmp7 + _tmp62 * (_tmp7 * _tmp10 - _tmp6 * _tmp7)) * v0[4] * _tmp59;
+  const Scalar lambda_1 = Scalar(2) * _tmp62 * v0[4] * _tmp59;
+  const Scalar lambda_2 = Scalar(2) * v0[4] * _tmp61 * _tmp59;
+  const Scalar mu = -Scalar(2) * v0[4] * _tmp59;
+  const Scalar gamma_after = _tmp60;
+  const Scalar _tmp63 = _tmp4 * _tmp4;
+  const Scalar _tmp64 = _tmp3 * _tmp3;
+  const Scalar _tmp65 = _tmp20 * _tmp20;
+  const Scalar _tmp66 = _tmp21 * _tmp21;
+  const Scalar det_ratio = _tmp18 * _tmp40 / ((_tmp15 * _tmp63 + _tmp0 * _tmp63 + _tmp15 * _tmp64 + _tmp0 * _tmp64) * (_tmp15 * _tmp65 + _tmp15 * _tmp66 + _tmp66 * _tmp32 + _tmp65 * _tmp32));
+  const Scalar normal_ratio = _tmp58 / _tmp32;
   const Scalar conditioning = Scalar(1) / sqrt(det_ratio * normal_ratio);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !(conditioning * Scalar(kNumCoordinates) * std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||

@@ -153,8 +153,9 @@ class HeaderWriter {
 
   // the strategy in words, for comments
   std::string strategy_text() const {
-    return sym_.strategy == Strategy::qr ? "qr form: unrolled MGS2 on J = C M^-1/2"
-                                         : "cofactor form";
+    return sym_.strategy == Strategy::qr
+               ? "qr form: unrolled MGS2 on J = C M^-1/2, square-root free"
+               : "cofactor form";
   }
   // the error amplification of the strategy, from the Hadamard ratio d = A / prod a_aa and
   // the normal ratio nr (as the bounds kappa = cond(J) / sqrt(nr), cond(a) / sqrt(nr))
@@ -295,8 +296,10 @@ class HeaderWriter {
     out_ << "// Absolutely elastic impact on contact '" << contact.name
          << "' (Kirgetov (1.3)-(1.6), " << strategy_text() << "):\n";
     if (sym_.strategy == Strategy::qr)
-      out_ << "//   J = C M^-1/2 = L Q^T by MGS2, r = (I - Q Q^T) M^-1/2 b, R = -M^-1/2 r,\n"
-           << "//   mu = (1 + e) gamma0 / |r|^2, v = v0 + mu R, lambda = -mu L^-T Q^T M^-1/2 b.\n";
+      out_ << "//   C = U W by MGS2 in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a "
+              "(<W_a, t> / d_a) W_a,\n"
+           << "//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, "
+              "c_a = <W_a, b> / d_a.\n";
     else
       out_ << "//   a_ab = sum G_ai G_bi / m_i, a_b = sum G_bi b_i / m_i, A = det a, A_ab "
               "cofactors,\n"

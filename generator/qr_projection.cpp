@@ -1,10 +1,10 @@
 // @file qr_projection.cpp: the stable strategy. Unrolled modified Gram-Schmidt with one
-// reorthogonalisation (MGS2) of the rows of J = C M^-1/2, so J = L Q^T with orthonormal Q
-// and lower-triangular L; then r = (I - Q Q^T) M^-1/2 b, again with two passes, and
-// R = -M^-1/2 r. Backward stable: errors track cond(J) u, not cond(a) u = cond(J)^2 u
+// reorthogonalisation (MGS2) of the bilateral rows C in the inner product <x, y> = x M^-1 y,
+// which is MGS2 on the rows of J = C M^-1/2 without forming M^-1/2; and square-root free:
+// the rows W_a are left unnormalised (d_a = <W_a, W_a>), so C = U W with U unit lower
+// triangular. Then t = b - sum_a (<W_a, t> / d_a) W_a (two passes), P b = M^-1 t, R = -M^-1 t.
+// Backward stable like MGS on J: errors track cond(J) u, not cond(a) u = cond(J)^2 u
 // (theory.md section 4). Structural zeros of C propagate, so sparse rows stay cheap.
-#include <map>
-
 #include "bilateral_projection.hpp"
 #include "symbolic_impact.hpp"
 
@@ -18,117 +18,110 @@ constexpr int kPasses = 2;  // "twice is enough" (Kahan, Parlett): orthogonal to
 class QrProjection final : public BilateralProjection {
  public:
   QrProjection(const ProjectionInputs& in, Definitions& defs)
-      : C_(in.C),
+      : inv_m_(in.inv_m),
         names_(in.coordinate_names),
         defs_(defs),
         k_(in.C.size()),
         n_(in.inv_m.size()),
-        L_(k_, std::vector<ex>(k_, 0)),
-        Q_(k_) {
-    // one square root per point: its coordinates share the inverse mass
-    std::map<ex, ex, GiNaC::ex_is_less> root_of;
-    for (std::size_t i = 0; i < n_; ++i) {
-      auto it = root_of.find(in.inv_m[i]);
-      if (it == root_of.end())
-        it = root_of
-                 .emplace(in.inv_m[i], defs.define("sqrt_inv_m_" + std::to_string(root_of.size()),
-                                                   GiNaC::sqrt(in.inv_m[i])))
-                 .first;
-      s_.push_back(it->second);
-    }
+        U_(k_, std::vector<ex>(k_, 0)),
+        W_(k_),
+        inv_d_(k_) {
     det_ratio_ = 1;
     for (std::size_t a = 0; a < k_; ++a) {
-      std::vector<ex> w(n_);
-      for (std::size_t i = 0; i < n_; ++i)
-        w[i] = defs.define_grouped("J_" + std::to_string(a) + "_" + names_[i], C_[a][i] * s_[i]);
-      const ex row_norm2 =
-          defs.define("J_norm2_" + std::to_string(a),
-                      sum_over(n_, [&](std::size_t i) { return GiNaC::pow(w[i], 2); }));
+      std::vector<ex> w = in.C[a];
       for (int pass = 0; pass < kPasses; ++pass)
         for (std::size_t b = 0; b < a; ++b)
-          L_[a][b] += remove_component(
+          U_[a][b] += remove_component(
               w, b, "w" + std::to_string(pass) + "_" + std::to_string(a) + "_" + std::to_string(b));
-      const ex norm2 =
-          defs.define("L2_" + std::to_string(a),
-                      sum_over(n_, [&](std::size_t i) { return GiNaC::pow(w[i], 2); }));
-      L_[a][a] = defs.define("L_" + std::to_string(a), GiNaC::sqrt(norm2));
-      const ex inv_diag = defs.define("inv_L_" + std::to_string(a), 1 / L_[a][a]);
       for (std::size_t b = 0; b < a; ++b)
-        L_[a][b] = defs.define("L_" + std::to_string(a) + "_" + std::to_string(b), L_[a][b]);
-      Q_[a].resize(n_);
+        U_[a][b] = defs.define("U_" + std::to_string(a) + "_" + std::to_string(b), U_[a][b]);
+      W_[a] = w;
+      Wm_.emplace_back(n_);
       for (std::size_t i = 0; i < n_; ++i)
-        Q_[a][i] = defs.define_grouped("Q_" + std::to_string(a) + "_" + names_[i], w[i] * inv_diag);
-      // A / prod a_aa = prod L_aa^2 / |J_a|^2, each factor in (0, 1] without cancellation (the
+        Wm_[a][i] =
+            defs.define_grouped("Wm_" + std::to_string(a) + "_" + names_[i], w[i] * inv_m_[i]);
+      const ex d = defs.define("d_" + std::to_string(a), with_row(a, w));
+      inv_d_[a] = defs.define("inv_d_" + std::to_string(a), 1 / d);
+      // A / prod a_aa = prod d_a / <C_a, C_a>, each factor in (0, 1] without cancellation (the
       // first row has nothing to be projected against: its factor is 1)
-      if (a > 0) det_ratio_ *= norm2 / row_norm2;
+      if (a > 0)
+        det_ratio_ *= d / defs.define("C_norm2_" + std::to_string(a), inner(in.C[a], in.C[a]));
     }
   }
 
   ProjectedGradient project(const std::string& name, const std::vector<ex>& b) override {
     ProjectedGradient out;
-    std::vector<ex> r(n_);
-    for (std::size_t i = 0; i < n_; ++i) r[i] = b[i] * s_[i];
-    std::vector<ex> coefficient(k_, 0);  // c = Q^T M^-1/2 b
+    std::vector<ex> t = b;
+    std::vector<ex> coefficient(k_, 0);  // c_a = <W_a, b> / d_a
     for (int pass = 0; pass < kPasses; ++pass)
       for (std::size_t a = 0; a < k_; ++a)
         coefficient[a] += remove_component(
-            r, a, "r" + std::to_string(pass) + "_" + name + "_" + std::to_string(a));
-    for (std::size_t i = 0; i < n_; ++i) {
-      out.scaled.push_back(-r[i]);
-      out.R.push_back(defs_.define("R_" + name + "_" + names_[i], -s_[i] * r[i]));
-    }
-    out.sum_m_R2 = defs_.define("sum_m_R2_" + name,
-                                sum_over(n_, [&](std::size_t i) { return GiNaC::pow(r[i], 2); }));
-    // y = a^-1 C M^-1 b = L^-T c (back substitution)
+            t, a, "t" + std::to_string(pass) + "_" + name + "_" + std::to_string(a));
+    for (std::size_t i = 0; i < n_; ++i)
+      out.R.push_back(defs_.define("R_" + name + "_" + names_[i], -inv_m_[i] * t[i]));
+    out.scaled = t;
+    out.sum_m_R2 = defs_.define("sum_m_R2_" + name, inner(t, t));
+    // y = a^-1 C M^-1 b = U^-T c (back substitution, unit diagonal)
     std::vector<ex> y(k_);
     for (std::size_t a = k_; a-- > 0;) {
       ex rhs = coefficient[a];
-      for (std::size_t b = a + 1; b < k_; ++b) rhs -= L_[b][a] * y[b];
-      y[a] = defs_.define("y_" + name + "_" + std::to_string(a), rhs / L_[a][a]);
+      for (std::size_t b = a + 1; b < k_; ++b) rhs -= U_[b][a] * y[b];
+      y[a] = defs_.define("y_" + name + "_" + std::to_string(a), rhs);
     }
     out.multiplier_direction = y;
     return out;
   }
 
   std::vector<ex> correction(const std::vector<ex>& residual) override {
-    // M^-1 C^T a^-1 res = M^-1/2 Q L^-1 res (forward substitution)
+    // M^-1 C^T a^-1 res = M^-1 W^T D^-1 U^-1 res (forward substitution, unit diagonal)
     std::vector<ex> z(k_), out(n_);
     for (std::size_t a = 0; a < k_; ++a) {
       ex rhs = residual[a];
-      for (std::size_t b = 0; b < a; ++b) rhs -= L_[a][b] * z[b];
-      z[a] = defs_.define("z_" + std::to_string(a), rhs / L_[a][a]);
+      for (std::size_t b = 0; b < a; ++b) rhs -= U_[a][b] * z[b];
+      z[a] = defs_.define("z_" + std::to_string(a), rhs);
     }
     for (std::size_t i = 0; i < n_; ++i)
-      out[i] = s_[i] * sum_over(k_, [&](std::size_t a) { return Q_[a][i] * z[a]; });
+      out[i] = inv_m_[i] * sum_over(k_, [&](std::size_t a) { return W_[a][i] * z[a] * inv_d_[a]; });
     return out;
   }
 
   ex coupling(const std::vector<ex>&, const ProjectedGradient& j,
               const ProjectedGradient& l) override {
-    // b_j . P b_l = r_j . r_l: symmetric and positive semidefinite by construction
-    return sum_over(n_, [&](std::size_t i) { return j.scaled[i] * l.scaled[i]; });
+    // b_j . P b_l = <t_j, t_l>: symmetric and positive semidefinite by construction
+    return inner(j.scaled, l.scaled);
   }
 
   ex det_ratio() const override { return det_ratio_; }
 
  private:
-  // w -= (q_b . w) q_b over named intermediates; returns the removed coefficient q_b . w
+  // <x, y> = sum x_i y_i / m_i, skipping structural zeros
+  ex inner(const std::vector<ex>& x, const std::vector<ex>& y) const {
+    return sum_over(n_, [&](std::size_t i) { return x[i] * y[i] * inv_m_[i]; });
+  }
+
+  // <W_a, x>, with W_a M^-1 computed once
+  ex with_row(std::size_t a, const std::vector<ex>& x) const {
+    return sum_over(n_, [&](std::size_t i) { return Wm_[a][i] * x[i]; });
+  }
+
+  // w -= (<W_b, w> / d_b) W_b over named intermediates; returns the coefficient <W_b, w> / d_b
   ex remove_component(std::vector<ex>& w, std::size_t b, const std::string& name) {
-    const ex h = sum_over(n_, [&](std::size_t i) { return Q_[b][i] * w[i]; });
+    const ex h = with_row(b, w);
     if (h.is_zero()) return 0;  // disjoint supports: nothing to remove
-    const ex named = defs_.define("h_" + name, h);
+    const ex named = defs_.define("h_" + name, h * inv_d_[b]);
     for (std::size_t i = 0; i < n_; ++i)
-      if (!Q_[b][i].is_zero()) w[i] = defs_.define(name + "_" + names_[i], w[i] - named * Q_[b][i]);
+      if (!W_[b][i].is_zero()) w[i] = defs_.define(name + "_" + names_[i], w[i] - named * W_[b][i]);
     return named;
   }
 
-  const std::vector<std::vector<ex>>& C_;
+  const std::vector<ex>& inv_m_;
   const std::vector<std::string>& names_;
   Definitions& defs_;
   std::size_t k_, n_;
-  std::vector<ex> s_;               // m_i^-1/2
-  std::vector<std::vector<ex>> L_;  // J = L Q^T, lower triangular
-  std::vector<std::vector<ex>> Q_;  // orthonormal rows q_a (n entries each)
+  std::vector<std::vector<ex>> U_;   // C = U W, unit lower triangular (U_aa = 1 not stored)
+  std::vector<std::vector<ex>> W_;   // orthogonal (in M^-1) rows, unnormalised
+  std::vector<std::vector<ex>> Wm_;  // W_a M^-1 (named units: shared by every inner product)
+  std::vector<ex> inv_d_;            // 1 / <W_a, W_a>
   ex det_ratio_;
 };
 
