@@ -34,7 +34,7 @@ struct ProjectedGradient {
   std::vector<GiNaC::ex> R;                     // R_i = -(P b)_i, paper (1.5)
   GiNaC::ex sum_m_R2;                           // sum m_i R_i^2 = b . P b
   std::vector<GiNaC::ex> multiplier_direction;  // y = a^-1 C M^-1 b: lambda = -mu y
-  std::vector<GiNaC::ex> scaled;                // M^1/2 R (qr: -r; empty for cofactor)
+  std::vector<GiNaC::ex> scaled;                // qr: t = M (P b), for the Delassus entries
 };
 
 class BilateralProjection {

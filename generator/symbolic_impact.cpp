@@ -1,4 +1,4 @@
-// @file symbolic_impact.cpp: gradients, Gram matrix, memoised cofactors and the impact formulas.
+// @file symbolic_impact.cpp: gradients, the projection by strategy and the impact formulas.
 #include "symbolic_impact.hpp"
 
 #include <stdexcept>

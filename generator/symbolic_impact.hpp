@@ -1,6 +1,7 @@
-// @file symbolic_impact.hpp: the symbolic stage. Gradients, the Gram matrix a (1.6), its
-// determinant A and cofactors A_ab (memoised minors), R_i (1.5), mu (1.4), v (1.3) and the
-// bilateral multipliers (1.12), built structurally over named intermediate symbols.
+// @file symbolic_impact.hpp: the symbolic stage. Gradients, the projection of each contact
+// gradient (by the chosen strategy, bilateral_projection.hpp), R_i (1.5), mu (1.4), v (1.3),
+// the bilateral multipliers (1.12) and the impact sets' quantities, built structurally over
+// named intermediate symbols.
 #pragma once
 
 #include <ginac/ginac.h>

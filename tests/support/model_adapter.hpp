@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -83,7 +84,7 @@ void for_each_parameter(Params& params, F&& f) {
     static constexpr std::size_t kContacts = ::NS::kNumContacts;                              \
     static constexpr std::size_t kP = ::NS::kNumParameters;                                   \
     static constexpr double kLength = LENGTH;                                                 \
-    static constexpr bool kQr = ::NS::kStrategy[0] == 'q'; /* "qr", else "cofactor" */       \
+    static constexpr bool kQr = std::string_view(::NS::kStrategy) == "qr";                     \
     template <typename S>                                                                     \
     using Parameters = ::NS::Parameters<S>;                                                   \
     template <typename S>                                                                     \

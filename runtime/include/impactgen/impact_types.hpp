@@ -37,7 +37,7 @@ struct ImpactResult {
   Scalar mu{};                               // impulse multiplier (paper (1.4))
   Scalar normal_velocity_before{};           // gamma0 = b . v0
   Scalar normal_velocity_after{};            // gamma = b . v (= -gamma0 by (1.8))
-  Scalar conditioning{};                     // cheap estimate of cond(a); 1 when K = 0
+  Scalar conditioning{};                     // error amplification estimate (strategy's)
 };
 
 }  // namespace impactgen
