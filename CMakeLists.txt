@@ -1,40 +1,74 @@
 cmake_minimum_required(VERSION 3.25)
-project(impactgen VERSION 0.1.0 LANGUAGES CXX)
+project(impactgen VERSION 0.2.0 LANGUAGES CXX)
 
-# The generator and runtime are C++20; generated headers are checked to compile as C++17.
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Built on its own, impactgen builds everything; as a subproject (add_subdirectory or
+# FetchContent) it adds only the generator, the runtime and impactgen_generate(): no build type,
+# no demo or test targets, no global flags. Cross-compiling, it builds no generator and runs a
+# host one (IMPACTGEN_EXECUTABLE, or impactgen found on the host PATH).
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-add_compile_options(-Wall -Wextra)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  # GCC 12 false positive on std::string concatenation at -O2 (GCC bug 105651)
-  add_compile_options(-Wno-restrict)
+
+set(IMPACTGEN_EXECUTABLE "" CACHE FILEPATH
+    "A host impactgen for impactgen_generate(), instead of the one built here")
+set(impactgen_build_generator_default ON)
+if(CMAKE_CROSSCOMPILING OR IMPACTGEN_EXECUTABLE)
+  set(impactgen_build_generator_default OFF)
+endif()
+option(IMPACTGEN_BUILD_GENERATOR "Build the generator (needs GiNaC, CLN, toml11, nlohmann_json)"
+       ${impactgen_build_generator_default})
+set(impactgen_build_runtime_default ON)
+if(CMAKE_CROSSCOMPILING)
+  set(impactgen_build_runtime_default OFF)
+endif()
+option(IMPACTGEN_BUILD_RUNTIME "Build the generic Eigen runtime library impactgen::runtime"
+       ${impactgen_build_runtime_default})
+option(IMPACTGEN_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(IMPACTGEN_BUILD_EXAMPLES "Build the demo and the quick-start example" ${PROJECT_IS_TOP_LEVEL})
+option(IMPACTGEN_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(IMPACTGEN_INSTALL "Add install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
+if((IMPACTGEN_BUILD_TESTS OR IMPACTGEN_BUILD_EXAMPLES OR IMPACTGEN_BUILD_BENCHMARKS) AND
+   NOT (IMPACTGEN_BUILD_GENERATOR AND IMPACTGEN_BUILD_RUNTIME))
+  message(FATAL_ERROR "impactgen: tests, examples and benchmarks need IMPACTGEN_BUILD_GENERATOR "
+                      "and IMPACTGEN_BUILD_RUNTIME")
 endif()
 
-option(IMPACTGEN_BUILD_TESTS "Build the test suite" ON)
-option(IMPACTGEN_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
-
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
-pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
-find_package(toml11 REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
-
+include(cmake/ImpactgenWarnings.cmake)
 add_subdirectory(runtime)
-add_subdirectory(generator)
+if(IMPACTGEN_BUILD_GENERATOR)
+  # the generator's dependencies (the tests use them too)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+  pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
+  find_package(toml11 REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  add_subdirectory(generator)
+endif()
 include(cmake/ImpactgenGenerate.cmake)
-add_subdirectory(examples)
 
+if(IMPACTGEN_BUILD_EXAMPLES OR IMPACTGEN_BUILD_TESTS OR IMPACTGEN_BUILD_BENCHMARKS)
+  add_subdirectory(examples)
+endif()
 if(IMPACTGEN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
-
 if(IMPACTGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(IMPACTGEN_INSTALL)
+  include(cmake/ImpactgenInstall.cmake)
+endif()
+
+# one version everywhere: the project, the generator's banner and the runtime headers' check
+file(STRINGS "${PROJECT_SOURCE_DIR}/generator/version.hpp" impactgen_version_line
+     REGEX "#define IMPACTGEN_VERSION_STRING")
+file(STRINGS "${PROJECT_SOURCE_DIR}/runtime/include/impactgen/impact_types.hpp"
+     impactgen_runtime_line REGEX "#define IMPACTGEN_RUNTIME_VERSION")
+math(EXPR impactgen_runtime_number "${PROJECT_VERSION_MAJOR} * 10000 + ${PROJECT_VERSION_MINOR} * 100 + ${PROJECT_VERSION_PATCH}")
+if(NOT impactgen_version_line MATCHES "\"${PROJECT_VERSION}\"" OR
+   NOT impactgen_runtime_line MATCHES " ${impactgen_runtime_number} ")
+  message(FATAL_ERROR "impactgen ${PROJECT_VERSION}: generator/version.hpp or "
+                      "runtime/include/impactgen/impact_types.hpp carries another version")
 endif()

@@ -1,6 +1,11 @@
 # Benchmarks (IMPACTGEN_BUILD_BENCHMARKS=ON; needs Google Benchmark, Debian package
 # libbenchmark-dev). scripts/report.sh builds these in Release and writes docs/benchmarks.md.
 find_package(benchmark REQUIRED)
+# Only built when impactgen is the top-level project: the project's flags for every target here.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+link_libraries(impactgen_warnings)
 
 # The example models and the hard-case models of the accuracy sweep (models/hard/).
 file(GLOB bench_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml"

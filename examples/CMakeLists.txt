@@ -1,4 +1,9 @@
 # The example models compiled at build time, the README's quick-start program and the demo.
+# Only built when impactgen is the top-level project: the project's flags for every target here.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+link_libraries(impactgen_warnings)
 file(GLOB example_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml")
 impactgen_generate(impactgen_example_headers MODELS ${example_models}
                    OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_models")

@@ -1,9 +1,11 @@
-# The generator's stages as a library (tests link it) and the impactgen command line tool.
+# The generator's stages as a library (tests link it) and the impactgen command line tool
+# (exported as impactgen::impactgen).
 add_library(impactgen_core STATIC
   atomic_file.cpp
   expression_parser.cpp
   model_reader.cpp
   model_checker.cpp
+  scene_selection.cpp
   rank_check.cpp
   symbolic_impact.cpp
   bilateral_projection.cpp
@@ -14,9 +16,14 @@ add_library(impactgen_core STATIC
   reference_impact.cpp
   state_file.cpp
 )
+set_target_properties(impactgen_core PROPERTIES CXX_EXTENSIONS OFF)
+target_compile_features(impactgen_core PUBLIC cxx_std_20)
 target_include_directories(impactgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impactgen_core PUBLIC PkgConfig::GINAC PkgConfig::CLN toml11::toml11
-                                            nlohmann_json::nlohmann_json impactgen::runtime)
+                                            nlohmann_json::nlohmann_json impactgen::runtime
+                                     PRIVATE impactgen_warnings)
 
 add_executable(impactgen main.cpp)
-target_link_libraries(impactgen PRIVATE impactgen_core)
+add_executable(impactgen::impactgen ALIAS impactgen)
+set_target_properties(impactgen PROPERTIES CXX_EXTENSIONS OFF)
+target_link_libraries(impactgen PRIVATE impactgen_core impactgen_warnings)

@@ -67,7 +67,7 @@ class HeaderWriter {
          << (options_.strategy_requested ? std::string(" --strategy ") + to_string(sym_.strategy)
                                          : std::string())
          << (options_.suffix.empty() ? std::string() : " --suffix " + options_.suffix)
-         << "\n// Strategy: " << to_string(sym_.strategy)
+         << comment_text(options_.scene_flags) << "\n// Strategy: " << to_string(sym_.strategy)
          << (options_.strategy_requested     ? " (requested)"
              : sym_.strategy == Strategy::qr ? " (auto: several bilateral rows)"
                                              : " (auto: at most one bilateral row)")
@@ -101,6 +101,12 @@ class HeaderWriter {
         out_ << "\n";
       }
     }
+    if (!model_.frozen.empty()) {
+      out_ << "// Frozen parameters (exact constants in the code, not in Parameters):";
+      for (std::size_t i = 0; i < model_.frozen.size(); ++i)
+        out_ << (i ? ", " : " ") << model_.frozen[i].name << " = " << model_.frozen[i].value;
+      out_ << "\n";
+    }
     if (model_.uses_time) out_ << "// Moving constraints: routines take the impact instant t.\n";
     out_ << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n#include <limits>\n\n"
          << "#include \"impactgen/impact_types.hpp\"\n"
@@ -123,6 +129,9 @@ class HeaderWriter {
          << ";  // constraints, then velocity constraints\n"
          << "constexpr std::size_t kNumContacts = " << model_.contacts.size() << ";\n"
          << "constexpr std::size_t kNumParameters = " << model_.parameters.size() << ";\n"
+         << "// state_residuals: constraints, bilateral rows, contact gaps\n"
+         << "constexpr std::size_t kNumStateResiduals = kNumConstraints + kNumBilateralRows + "
+            "kNumContacts;\n"
          << "constexpr const char* kStrategy = \"" << to_string(sym_.strategy)
          << "\";  // how the projection is evaluated\n";
     out_ << "constexpr const char* kCoordinateNames[kNumCoordinates] = {";
@@ -141,7 +150,7 @@ class HeaderWriter {
       out_ << "  Scalar " << p.name << " = " << scalar_literal(p.default_value) << ";\n";
     out_ << "};\n\n"
          << "template <typename Scalar>\n"
-         << "using ImpactResult = impactgen::ImpactResult<Scalar, kNumCoordinates, "
+         << "using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, "
             "kNumBilateralRows>;\n\n"
          << "// true when every parameter is finite\n"
          << "template <typename Scalar>\n"
@@ -261,6 +270,19 @@ class HeaderWriter {
         "velocity-level bilateral offsets c: df/dt, then the velocity-free parts "
         "(c[kNumBilateralRows])",
         "bilateral_offsets", q_in + ", " + p_in, "c", sym_.bilateral_offsets);
+    std::vector<ex> residuals = sym_.constraint_residuals;
+    for (std::size_t a = 0; a < k_; ++a) {
+      ex row = sym_.bilateral_offsets[a];
+      for (std::size_t i = 0; i < n_; ++i)
+        row += sym_.bilateral_rows[a][i] * model_.coordinates[i].velocity;
+      residuals.push_back(row);
+    }
+    for (const SymbolicContact& contact : sym_.contacts) residuals.push_back(contact.phi);
+    array_routine(
+        "residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at "
+        "contact: the\n// constraints f_a(q), the velocity-level rows C v + c, then every "
+        "contact's gap phi_j(q)",
+        "state_residuals", q_in + ", " + v_in + ", " + p_in, "r", residuals);
   }
 
   void contact_routines(std::size_t c) {
@@ -313,26 +335,26 @@ class HeaderWriter {
             "conditioning * epsilon.\n"
          << "// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\n"
-         << "inline impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", " << v0_in
+         << "inline ::impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", " << v0_in
          << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n"
          << kUsings << "  using std::isfinite;\n"
          << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
          << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
-            "impactgen::ImpactStatus::non_finite_input;\n  }\n"
+            "::impactgen::ImpactStatus::non_finite_input;\n  }\n"
          << "  if (!parameters_are_finite(params)) return "
-            "impactgen::ImpactStatus::non_finite_input;\n"
+            "::impactgen::ImpactStatus::non_finite_input;\n"
          << (model_.uses_time
-                 ? "  if (!isfinite(t)) return impactgen::ImpactStatus::non_finite_input;\n"
+                 ? "  if (!isfinite(t)) return ::impactgen::ImpactStatus::non_finite_input;\n"
                  : "");
     body(r, 0);
     out_ << "  if (!(gamma0 < Scalar(0))) {\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = "
             "v0[i];\n"
-         << "    for (std::size_t a = 0; a < kNumConstraints; ++a) out->multipliers[a] = "
+         << "    for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = "
             "Scalar(0);\n"
          << "    out->mu = Scalar(0);\n    out->normal_velocity_before = gamma0;\n"
          << "    out->normal_velocity_after = gamma0;\n    out->conditioning = Scalar(1);\n"
-         << "    return impactgen::ImpactStatus::not_approaching;\n  }\n";
+         << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
     // a ratio rounded to <= 0 (cancellation in A) must not pass as a negative conditioning
     out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "normal_ratio")
@@ -343,7 +365,7 @@ class HeaderWriter {
             "      !isfinite(mu) || !isfinite(gamma_after)";
     for (std::size_t i = 0; i < n_; ++i) out_ << " ||\n      !isfinite(v_after_" << i << ")";
     for (std::size_t a = 0; a < k_; ++a) out_ << " ||\n      !isfinite(lambda_" << a << ")";
-    out_ << ") {\n    return impactgen::ImpactStatus::degenerate;\n  }\n";
+    out_ << ") {\n    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
     for (std::size_t i = 0; i < n_; ++i)
       out_ << "  out->velocities_after[" << i << "] = v_after_" << i << ";\n";
     for (std::size_t a = 0; a < k_; ++a)
@@ -351,7 +373,7 @@ class HeaderWriter {
     out_ << "  out->mu = mu;\n  out->normal_velocity_before = gamma0;\n"
          << "  out->normal_velocity_after = gamma_after;\n"
          << "  out->conditioning = conditioning;\n"
-         << "  return impactgen::ImpactStatus::ok;\n}\n\n";
+         << "  return ::impactgen::ImpactStatus::ok;\n}\n\n";
   }
 
   // the two-phase law on a declared set of contacts
@@ -387,7 +409,7 @@ class HeaderWriter {
     for (std::size_t j = 0; j < p; ++j) out_ << (j ? ", " : "") << set.contacts[j];
     out_ << "};  // contact indices\n\n"
          << "template <typename Scalar>\nusing MultiImpactResult_" << set.name
-         << " = impactgen::MultiImpactResult<Scalar, kNumCoordinates, " << p << ">;\n\n"
+         << " = ::impactgen::MultiImpactResult<Scalar, kNumCoordinates, " << p << ">;\n\n"
          << "// Two-phase impact law on the contacts of '" << set.name
          << "' closed at once (theory.md section 3):\n"
          << "// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer "
@@ -400,16 +422,16 @@ class HeaderWriter {
             "or no active set solves the LCP) and\n// non_finite_input leave *out untouched.\n"
          << "// Total ops (before the LCP): " << r.op_count << "\n"
          << "template <typename Scalar>\n"
-         << "inline impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
+         << "inline ::impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
          << ", " << p_in << ", MultiImpactResult_" << set.name << "<Scalar>* out) noexcept {\n"
          << kUsings << "  using std::isfinite;\n"
          << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
          << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
-            "impactgen::ImpactStatus::non_finite_input;\n  }\n"
+            "::impactgen::ImpactStatus::non_finite_input;\n  }\n"
          << "  if (!parameters_are_finite(params)) return "
-            "impactgen::ImpactStatus::non_finite_input;\n"
+            "::impactgen::ImpactStatus::non_finite_input;\n"
          << (model_.uses_time
-                 ? "  if (!isfinite(t)) return impactgen::ImpactStatus::non_finite_input;\n"
+                 ? "  if (!isfinite(t)) return ::impactgen::ImpactStatus::non_finite_input;\n"
                  : "");
     body(r, 0);
     out_ << "  if (true";
@@ -423,7 +445,7 @@ class HeaderWriter {
            << "] = gamma0_" << j << ";\n";
     out_ << "    out->kinetic_energy_before = out->kinetic_energy_after = kinetic_energy(v0, "
             "params);\n"
-         << "    return impactgen::ImpactStatus::not_approaching;\n  }\n";
+         << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
     // the least strikeable contact bounds the accuracy of D (as nr does for one contact)
     out_ << "  Scalar normal_ratio = nr_0;\n";
@@ -435,7 +457,7 @@ class HeaderWriter {
          << "  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
          << "      !(conditioning * Scalar(kNumCoordinates) * "
             "std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {\n"
-            "    return impactgen::ImpactStatus::degenerate;\n  }\n";
+            "    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
     auto list = [&](const std::string& prefix, std::size_t count) {
       std::string s;
       for (std::size_t i = 0; i < count; ++i) s += (i ? ", " : "") + prefix + std::to_string(i);
@@ -457,8 +479,27 @@ class HeaderWriter {
       out_ << "}";
     }
     out_ << "};\n"
-         << "  return impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, "
+         << "  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, "
             "conditioning);\n}\n\n";
+    impact_set_type(set);
+  }
+
+  // the set as a type with its sizes, contacts, result type and routine (in Model::ImpactSets)
+  void impact_set_type(const SymbolicImpactSet& set) {
+    const std::size_t p = set.contacts.size();
+    out_ << "// Impact set '" << set.name << "' as a type (listed in Model::ImpactSets).\n"
+         << "struct ImpactSet_" << set.name << " {\n"
+         << "  static constexpr const char* kName = \"" << set.name << "\";\n"
+         << "  static constexpr std::size_t kNumContacts = " << p << ";\n"
+         << "  static constexpr std::size_t kContacts[kNumContacts] = {";
+    for (std::size_t j = 0; j < p; ++j) out_ << (j ? ", " : "") << set.contacts[j];
+    out_ << "};  // contact indices\n"
+         << "  template <typename Scalar>\n  using Result = MultiImpactResult_" << set.name
+         << "<Scalar>;\n"
+         << "  template <typename Scalar>\n  static ::impactgen::ImpactStatus impact(" << q_in
+         << ", " << v0_in << ", " << p_in << ", Result<Scalar>* out) noexcept {\n"
+         << "    return impact_" << set.name << "(" << q_args << ", v0, params, out);\n  }\n"
+         << "};\n\n";
   }
 
   void dispatch_routines() {
@@ -492,10 +533,10 @@ class HeaderWriter {
          << "  switch (contact) {\n"
          << cases("restitution(params)") << "  }\n  return Scalar(1);\n}\n\n";
     out_ << "// impact on the given contact (see impact_<contact>)\ntemplate <typename Scalar>\n"
-         << "inline impactgen::ImpactStatus impact(Contact contact, " << q_in << ", " << v0_in
+         << "inline ::impactgen::ImpactStatus impact(Contact contact, " << q_in << ", " << v0_in
          << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n  switch (contact) {\n"
          << cases("impact(" + q_args + ", v0, params, out)") << "  }\n"
-         << "  return impactgen::ImpactStatus::degenerate;\n}\n\n";
+         << "  return ::impactgen::ImpactStatus::degenerate;\n}\n\n";
   }
 
   // the header's routines as static members of one type, so generic code (tests, benchmarks,
@@ -510,8 +551,14 @@ class HeaderWriter {
          << "  static constexpr bool kUsesTime = " << (model_.uses_time ? "true" : "false")
          << ";  // routines take t after q\n";
     for (const char* size : {"kNumCoordinates", "kNumConstraints", "kNumVelocityConstraints",
-                             "kNumBilateralRows", "kNumContacts", "kNumParameters"})
+                             "kNumBilateralRows", "kNumContacts", "kNumParameters",
+                             "kNumStateResiduals"})
       out_ << "  static constexpr std::size_t " << size << " = " << ns << size << ";\n";
+    out_ << "  static constexpr std::size_t kNumImpactSets = " << sym_.impact_sets.size()
+         << ";\n  using ImpactSets = ::impactgen::TypeList<";
+    for (std::size_t s = 0; s < sym_.impact_sets.size(); ++s)
+      out_ << (s ? ", " : "") << ns << "ImpactSet_" << sym_.impact_sets[s].name;
+    out_ << ">;  // ImpactSet_<set> types\n";
     out_ << "  using Contact = " << ns << "Contact;\n"
          << "  template <typename Scalar>\n  using Parameters = " << ns << "Parameters<Scalar>;\n"
          << "  template <typename Scalar>\n  using ImpactResult = " << ns
@@ -530,6 +577,8 @@ class HeaderWriter {
         {"void", "constraint_jacobian", q_in + ", " + p_in + ", Scalar* G", q_args + ", params, G"},
         {"void", "bilateral_rows", q_in + ", " + p_in + ", Scalar* C", q_args + ", params, C"},
         {"void", "bilateral_offsets", q_in + ", " + p_in + ", Scalar* c", q_args + ", params, c"},
+        {"void", "state_residuals", q_in + ", " + v_in + ", " + p_in + ", Scalar* r",
+         q_args + ", v, params, r"},
         {"Scalar", "phi", c_in + q_in + ", " + p_in, "contact, " + q_args + ", params"},
         {"void", "contact_jacobian", c_in + q_in + ", " + p_in + ", Scalar* b",
          "contact, " + q_args + ", params, b"},
@@ -537,7 +586,7 @@ class HeaderWriter {
         {"Scalar", "restitution", c_in + p_in, "contact, params"},
         {"Scalar", "normal_velocity", c_in + q_in + ", " + v0_in + ", " + p_in,
          "contact, " + q_args + ", v0, params"},
-        {"impactgen::ImpactStatus", "impact",
+        {"::impactgen::ImpactStatus", "impact",
          c_in + q_in + ", " + v0_in + ", " + p_in + ", ImpactResult<Scalar>* out",
          "contact, " + q_args + ", v0, params, out"},
     };

@@ -12,6 +12,7 @@ namespace impactgen {
 struct EmitOptions {
   std::string suffix;               // appended to the namespace (and, by the caller, the file)
   bool strategy_requested = false;  // --strategy given (else the automatic choice)
+  std::string scene_flags;          // --contact/--impact/--freeze as given, for the banner
 };
 
 // Writes the whole header text; deterministic bytes for the same model file and generator.

@@ -2,6 +2,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "model_checker.hpp"
+#include "scene_selection.hpp"
 #include "reference_impact.hpp"
 #include "state_file.hpp"
 #include "symbolic_impact.hpp"
@@ -23,8 +25,10 @@ namespace {
 
 constexpr const char* kUsage = R"(Usage:
   impactgen generate MODEL.toml... -o DIR [--strategy S] [--suffix X]
+                     [--contact NAME]... [--impact SET]... [--freeze PARAM[=VALUE]]...
                                              compile model files into DIR/<model file stem>X.hpp
   impactgen eval MODEL.toml (--contact NAME... | --impact SET) --state STATE.json [--digits N]
+                 [--state-tolerance TOL | --no-state-check]
                                              print the impact at STATE as JSON: the reference
                                              (exact or CLN, N digits, default 50) and the generic
                                              double-precision path; several contacts use the
@@ -39,8 +43,17 @@ Options:
                                  or qr (unrolled MGS2, error ~ cond(J) u)
   --suffix X                     appended to the file stem and the namespace (generate), to
                                  include several strategies of one model in one program
-  --contact NAME                 a contact struck (eval); repeat it for simultaneous contacts
-  --impact SET                   the contacts of an [impacts] set (eval)
+  --contact NAME                 generate: emit only this contact's routines (repeatable);
+                                 eval: a contact struck, repeat it for simultaneous contacts
+  --impact SET                   generate: emit only this [impacts] set's routine and its
+                                 contacts' (repeatable); eval: the contacts of that set
+  --freeze PARAM[=VALUE]         generate: fold the parameter into the code as an exact
+                                 constant, its default or VALUE (2, 0.1, 3/5); it leaves
+                                 Parameters and the code is simplified with it
+  --state-tolerance TOL          eval: the largest relative state residual accepted
+                                 (constraints, velocity constraints, struck contacts' gaps;
+                                 default 1e-9, see docs/generated-api.md)
+  --no-state-check               eval: report the residuals but accept any state
   --state FILE                   JSON: {"positions": {...}, "velocities": {...},
                                  "parameters": {...}, "t": ...} (parameters and t optional)
   --digits N                     significant digits of the reference (eval), 10..1000
@@ -58,19 +71,29 @@ int report(const impactgen::Diagnostics& diags) {
 struct GenerateOptions {
   impactgen::StrategyChoice strategy = impactgen::StrategyChoice::automatic;
   std::string suffix;
+  impactgen::SceneSelection scene;
+};
+
+// what `eval` was asked for beyond the model and the contacts
+struct EvalOptions {
+  std::string state_path;
+  int digits = 50;
+  double state_tolerance = 1e-9;
+  bool check_state = true;
 };
 
 // loads, checks and compiles one model to header text
 bool compile_model(const std::string& path, const GenerateOptions& options, std::string& header,
                    impactgen::Diagnostics& diags) {
-  auto model = impactgen::load_model(path, diags);
+  auto model = impactgen::load_model(path, diags, options.scene);
   if (!model) return false;
   try {
     const impactgen::SymbolicModel symbolic =
         impactgen::build_symbolic_model(*model, options.strategy);
     header = impactgen::emit_header(
         *model, symbolic,
-        {options.suffix, options.strategy != impactgen::StrategyChoice::automatic});
+        {options.suffix, options.strategy != impactgen::StrategyChoice::automatic,
+         options.scene.flags()});
   } catch (const std::exception& e) {
     diags.error({}, e.what());
     return false;
@@ -145,7 +168,9 @@ double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::n
 }
 
 int eval(const std::string& model_path, std::vector<std::string> contact_names,
-         const std::string& impact_name, const std::string& state_path, int digits) {
+         const std::string& impact_name, const EvalOptions& options) {
+  const std::string& state_path = options.state_path;
+  const int digits = options.digits;
   impactgen::Diagnostics diags(model_path);
   auto model = impactgen::load_model(model_path, diags);
   if (!model) return report(diags);
@@ -318,9 +343,9 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   std::vector<std::string> positional;
-  std::string out_dir, impact, state;
-  std::vector<std::string> contacts;
-  int digits = 50;
+  std::string out_dir;
+  std::vector<std::string> contacts, impacts;
+  EvalOptions eval_options;
   GenerateOptions generate_options;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -337,14 +362,34 @@ int main(int argc, char** argv) {
     } else if (a == "--contact" || a.rfind("--contact=", 0) == 0) {
       contacts.push_back(value("--contact"));
     } else if (a == "--impact" || a.rfind("--impact=", 0) == 0) {
-      impact = value("--impact");
+      impacts.push_back(value("--impact"));
+    } else if (a == "--freeze" || a.rfind("--freeze=", 0) == 0) {
+      impactgen::FrozenParameter frozen;
+      const std::string text = value("--freeze");
+      if (!impactgen::parse_frozen_parameter(text, frozen)) {
+        std::cerr << "impactgen: --freeze takes PARAM or PARAM=VALUE (got '" << text << "')\n";
+        return 2;
+      }
+      generate_options.scene.frozen.push_back(frozen);
+    } else if (a == "--state-tolerance" || a.rfind("--state-tolerance=", 0) == 0) {
+      const std::string text = value("--state-tolerance");
+      char* end = nullptr;
+      eval_options.state_tolerance = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(eval_options.state_tolerance > 0) ||
+          !std::isfinite(eval_options.state_tolerance)) {
+        std::cerr << "impactgen: --state-tolerance must be a positive number\n";
+        return 2;
+      }
+    } else if (a == "--no-state-check") {
+      eval_options.check_state = false;
     } else if (a == "--state" || a.rfind("--state=", 0) == 0) {
-      state = value("--state");
+      eval_options.state_path = value("--state");
     } else if (a == "--digits" || a.rfind("--digits=", 0) == 0) {
       const std::string text = value("--digits");
       char* end = nullptr;
-      digits = static_cast<int>(std::strtol(text.c_str(), &end, 10));
-      if (*end != '\0' || digits < 10 || digits > 1000) {
+      const long digits = std::strtol(text.c_str(), &end, 10);
+      eval_options.digits = static_cast<int>(std::clamp(digits, 0L, 100000L));
+      if (text.empty() || *end != '\0' || digits < 10 || digits > 1000) {
         std::cerr << "impactgen: --digits must be an integer in 10..1000\n";
         return 2;
       }
@@ -380,14 +425,20 @@ int main(int argc, char** argv) {
       positional.push_back(a);
     }
   }
-  if (command == "generate") return generate(positional, out_dir, generate_options);
+  if (command == "generate") {
+    generate_options.scene.contacts = contacts;
+    generate_options.scene.impacts = impacts;
+    return generate(positional, out_dir, generate_options);
+  }
   if (command == "eval") {
-    if (positional.size() != 1 || (contacts.empty() && impact.empty()) || state.empty()) {
-      std::cerr << "impactgen eval: need MODEL.toml, --contact NAME (repeatable) or --impact "
+    if (positional.size() != 1 || (contacts.empty() && impacts.empty()) ||
+        eval_options.state_path.empty() || impacts.size() > 1 ||
+        (!contacts.empty() && !impacts.empty())) {
+      std::cerr << "impactgen eval: need MODEL.toml, --contact NAME (repeatable) or one --impact "
                    "SET, and --state STATE.json\n";
       return 2;
     }
-    return eval(positional[0], contacts, impact, state, digits);
+    return eval(positional[0], contacts, impacts.empty() ? "" : impacts[0], eval_options);
   }
   std::cerr << "impactgen: unknown command '" << command << "'\n" << kUsage;
   return 2;

@@ -553,7 +553,8 @@ std::optional<Model> check_model(const ParsedModel& parsed, const std::string& s
   return Checker(parsed, diags).run(source_name, source_text);
 }
 
-std::optional<Model> load_model(const std::string& path, Diagnostics& diags) {
+std::optional<Model> load_model(const std::string& path, Diagnostics& diags,
+                                const SceneSelection& scene) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     diags.error({}, "cannot open the model file");
@@ -563,9 +564,12 @@ std::optional<Model> load_model(const std::string& path, Diagnostics& diags) {
   text << in.rdbuf();
   auto parsed = read_model(text.str(), diags);
   if (!parsed) return std::nullopt;
+  if (!apply_frozen_values(*parsed, scene, diags)) return std::nullopt;
   const std::size_t slash = path.find_last_of('/');
   const std::string source_name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return check_model(*parsed, source_name, text.str(), diags);
+  auto model = check_model(*parsed, source_name, text.str(), diags);
+  if (!model || !select_scene(*model, scene, diags)) return std::nullopt;
+  return model;
 }
 
 }  // namespace impactgen

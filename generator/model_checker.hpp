@@ -7,6 +7,7 @@
 #include "diagnostics.hpp"
 #include "model_ir.hpp"
 #include "model_reader.hpp"
+#include "scene_selection.hpp"
 
 namespace impactgen {
 
@@ -14,8 +15,10 @@ namespace impactgen {
 std::optional<Model> check_model(const ParsedModel& parsed, const std::string& source_name,
                                  const std::string& source_text, Diagnostics& diags);
 
-// reads and checks a model file in one go (reader + checker); diags carries the file name
-std::optional<Model> load_model(const std::string& path, Diagnostics& diags);
+// reads and checks a model file in one go (reader + checker), narrowed to `scene` (checked at
+// the frozen values); diags carries the file name
+std::optional<Model> load_model(const std::string& path, Diagnostics& diags,
+                                const SceneSelection& scene = {});
 
 // names that a user may not give to anything (C++ keywords, functions, constants, reserved)
 bool is_reserved_name(const std::string& name, std::string* why = nullptr);

@@ -60,6 +60,12 @@ struct ImpactSet {
   SourcePos pos;
 };
 
+// A parameter folded into the code as an exact constant (generate --freeze).
+struct FrozenValue {
+  std::string name;
+  GiNaC::numeric value;
+};
+
 struct Model {
   std::string name;         // C++ identifier: namespace of the generated code
   std::string description;
@@ -72,6 +78,7 @@ struct Model {
   std::vector<ConstraintExpr> contacts;     // unilateral
   std::vector<VelocityConstraint> velocity_constraints;  // nonholonomic (bilateral)
   std::vector<ImpactSet> impacts;                        // simultaneous contact sets
+  std::vector<FrozenValue> frozen;  // parameters substituted by constants (not in `parameters`)
   GiNaC::realsymbol time{"t"};                           // the impact instant, `t` in expressions
   bool uses_time = false;                                // some constraint or contact moves
 

@@ -1,11 +1,17 @@
 # The test suite: per-stage generator tests, runtime tests, per-model property and exact tests,
 # and the command-line checks (determinism, stale generated/, atomic failure).
 include(GoogleTest)
+# Only built when impactgen is the top-level project: the project's flags for every target here.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+link_libraries(impactgen_warnings)
 
 file(GLOB example_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml")
 
 add_subdirectory(runtime)
 add_subdirectory(runtime_multi)
+add_subdirectory(package)
 
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")

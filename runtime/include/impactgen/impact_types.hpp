@@ -6,7 +6,7 @@
 #include <cstddef>
 
 // The generator stamps this number into every header it writes; a mismatch fails the build.
-#define IMPACTGEN_RUNTIME_VERSION 100  // 0.1.0 -> 100
+#define IMPACTGEN_RUNTIME_VERSION 200  // 0.2.0 -> 200
 
 namespace impactgen {
 
@@ -38,6 +38,12 @@ struct ImpactResult {
   Scalar normal_velocity_before{};           // gamma0 = b . v0
   Scalar normal_velocity_after{};            // gamma = b . v (= -gamma0 by (1.8))
   Scalar conditioning{};                     // error amplification estimate (strategy's)
+};
+
+// A list of types, as generated headers list their impact sets (Model::ImpactSets).
+template <typename... Types>
+struct TypeList {
+  static constexpr std::size_t size = sizeof...(Types);
 };
 
 }  // namespace impactgen
