@@ -15,6 +15,7 @@ add_library(impactgen_core STATIC
   header_emitter.cpp
   reference_impact.cpp
   state_file.cpp
+  state_check.cpp
 )
 set_target_properties(impactgen_core PROPERTIES CXX_EXTENSIONS OFF)
 target_compile_features(impactgen_core PUBLIC cxx_std_20)

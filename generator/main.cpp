@@ -17,6 +17,7 @@
 #include "model_checker.hpp"
 #include "scene_selection.hpp"
 #include "reference_impact.hpp"
+#include "state_check.hpp"
 #include "state_file.hpp"
 #include "symbolic_impact.hpp"
 #include "version.hpp"
@@ -206,6 +207,21 @@ int eval(const std::string& model_path, std::vector<std::string> contact_names,
     std::cerr << state_path << ": error: " << error << "\n";
     return 1;
   }
+  // an inadmissible state (constraints, velocity rows, struck gaps) is refused before the impact
+  impactgen::StateResiduals residuals;
+  try {
+    residuals = impactgen::state_residuals(*model, contacts, *state, digits);
+  } catch (const std::exception& e) {
+    std::cerr << state_path << ": error: " << e.what() << "\n";
+    return 1;
+  }
+  if (options.check_state) {
+    const std::string violation = impactgen::state_check_error(residuals, options.state_tolerance);
+    if (!violation.empty()) {
+      std::cerr << state_path << ": error: " << violation << "\n";
+      return 1;
+    }
+  }
   auto text = [&](const GiNaC::numeric& x) { return impactgen::decimal_string(x, digits); };
   auto by_coordinate = [&](const std::vector<GiNaC::numeric>& values) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
@@ -325,6 +341,9 @@ int eval(const std::string& model_path, std::vector<std::string> contact_names,
     std::cerr << state_path << ": error: " << e.what() << "\n";
     return 1;
   }
+  out["state_residuals"] = impactgen::residuals_json(residuals, digits);
+  out["state_residuals"]["checked"] = options.check_state;
+  out["state_residuals"]["tolerance"] = options.state_tolerance;
   std::cout << out.dump(2) << "\n";
   return 0;
 }

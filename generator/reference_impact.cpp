@@ -14,18 +14,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-// value of e at the substitution: exact when rational, else evaluated at the current Digits
-numeric evaluate(const ex& e, const GiNaC::exmap& at, bool& exact) {
-  ex value = e.subs(at);
-  if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational())
-    return GiNaC::ex_to<numeric>(value);
-  exact = false;
-  value = value.evalf();
-  if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real())
-    throw std::runtime_error("the model does not evaluate to a real number at this state");
-  return GiNaC::ex_to<numeric>(value);
-}
-
 // solves A x = r by Gaussian elimination with partial pivoting; false when singular
 // (an exact zero pivot, or one below `tiny` times the largest entry when inexact)
 bool solve(std::vector<std::vector<numeric>> A, std::vector<numeric> r, bool exact, int digits,
@@ -75,38 +63,35 @@ NumericSystem evaluate_system(const Model& model, const std::vector<std::size_t>
                               const ExactState& state) {
   NumericSystem sys;
   const std::size_t n = model.coordinates.size();
-  GiNaC::exmap at;
-  for (std::size_t i = 0; i < n; ++i) at[model.coordinates[i].position] = state.positions[i];
-  for (std::size_t p = 0; p < model.parameters.size(); ++p)
-    at[model.parameters[p].symbol] = state.parameters[p];
-  at[model.time] = state.time;
+  const GiNaC::exmap at = state_substitution(model, state);
   bool& exact = sys.exact;
-  for (std::size_t i = 0; i < n; ++i) sys.masses.push_back(evaluate(model.mass_of(i), at, exact));
+  for (std::size_t i = 0; i < n; ++i)
+    sys.masses.push_back(evaluate_at(model.mass_of(i), at, exact));
   auto gradient = [&](const ex& e) {
     std::vector<numeric> row;
     for (std::size_t i = 0; i < n; ++i)
-      row.push_back(evaluate(e.diff(model.coordinates[i].position), at, exact));
+      row.push_back(evaluate_at(e.diff(model.coordinates[i].position), at, exact));
     return row;
   };
   for (const ConstraintExpr& f : model.constraints) {
     sys.G.push_back(gradient(f.expr));
     sys.C.push_back(sys.G.back());
-    sys.c.push_back(evaluate(f.expr.diff(model.time), at, exact));
+    sys.c.push_back(evaluate_at(f.expr.diff(model.time), at, exact));
   }
   GiNaC::exmap at_rest = at;
   for (const Coordinate& c : model.coordinates) at_rest[c.velocity] = 0;
   for (const VelocityConstraint& h : model.velocity_constraints) {
     std::vector<numeric> row;
     for (std::size_t i = 0; i < n; ++i)
-      row.push_back(evaluate(h.expr.diff(model.coordinates[i].velocity), at, exact));
+      row.push_back(evaluate_at(h.expr.diff(model.coordinates[i].velocity), at, exact));
     sys.C.push_back(row);
-    sys.c.push_back(evaluate(h.expr, at_rest, exact));
+    sys.c.push_back(evaluate_at(h.expr, at_rest, exact));
   }
   for (std::size_t j : contacts) {
     const ConstraintExpr& phi = model.contacts.at(j);
     sys.B.push_back(gradient(phi.expr));
-    sys.b0.push_back(evaluate(phi.expr.diff(model.time), at, exact));
-    sys.restitution.push_back(evaluate(phi.restitution, at, exact));
+    sys.b0.push_back(evaluate_at(phi.expr.diff(model.time), at, exact));
+    sys.restitution.push_back(evaluate_at(phi.restitution, at, exact));
   }
   return sys;
 }
@@ -188,6 +173,27 @@ bool contact_projection(const NumericSystem& sys, const std::vector<numeric>& ta
 }
 
 }  // namespace
+
+numeric evaluate_at(const ex& e, const GiNaC::exmap& at, bool& exact) {
+  ex value = e.subs(at);
+  if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational())
+    return GiNaC::ex_to<numeric>(value);
+  exact = false;
+  value = value.evalf();
+  if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real())
+    throw std::runtime_error("the model does not evaluate to a real number at this state");
+  return GiNaC::ex_to<numeric>(value);
+}
+
+GiNaC::exmap state_substitution(const Model& model, const ExactState& state) {
+  GiNaC::exmap at;
+  for (std::size_t i = 0; i < model.coordinates.size(); ++i)
+    at[model.coordinates[i].position] = state.positions[i];
+  for (std::size_t p = 0; p < model.parameters.size(); ++p)
+    at[model.parameters[p].symbol] = state.parameters[p];
+  at[model.time] = state.time;
+  return at;
+}
 
 ReferenceImpact reference_impact(const Model& model, std::size_t contact, const ExactState& state,
                                  int digits) {

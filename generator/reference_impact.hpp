@@ -52,6 +52,13 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
                                             const std::vector<std::size_t>& contacts,
                                             const ExactState& state, int digits = 50);
 
+// the value of e at the substitution `at`: exact when it is rational, else evaluated at the
+// current GiNaC::Digits (exact is then cleared); throws when it is not a real number
+GiNaC::numeric evaluate_at(const GiNaC::ex& e, const GiNaC::exmap& at, bool& exact);
+
+// the substitution of a state's positions, parameters and time t (velocities are left symbolic)
+GiNaC::exmap state_substitution(const Model& model, const ExactState& state);
+
 // decimal text of a value with `digits` significant digits ("-0.9726027397260273972602...")
 std::string decimal_string(const GiNaC::numeric& value, int digits);
 
