@@ -12,6 +12,7 @@ file(GLOB example_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.toml"
 add_subdirectory(runtime)
 add_subdirectory(runtime_multi)
 add_subdirectory(package)
+add_subdirectory(embedded)
 
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
