@@ -1,12 +1,21 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages impactgen needs, only those missing (no other downloads).
 # --benchmarks also installs Google Benchmark (libbenchmark-dev), which only bench/ needs.
+# --embedded also installs the Cortex-M cross toolchain (GCC, newlib and its C++ library) and
+# QEMU, which the embedded_cortex_m4 test and scripts/embedded_report.sh need.
+# The flags combine: install_dependencies.sh --benchmarks --embedded.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libtoml11-dev
           nlohmann-json3-dev libgtest-dev)
-if [ "${1:-}" = "--benchmarks" ]; then
-  packages+=(libbenchmark-dev)
-fi
+for flag in "$@"; do
+  case "$flag" in
+    --benchmarks) packages+=(libbenchmark-dev) ;;
+    --embedded)
+      packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+                 qemu-system-arm) ;;
+    *) echo "install_dependencies.sh: unknown option $flag (--benchmarks, --embedded)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
