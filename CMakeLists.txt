@@ -34,6 +34,9 @@ if((IMPACTGEN_BUILD_TESTS OR IMPACTGEN_BUILD_EXAMPLES OR IMPACTGEN_BUILD_BENCHMA
 endif()
 
 include(cmake/ImpactgenWarnings.cmake)
+if(IMPACTGEN_BUILD_RUNTIME)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # the runtime's, and the tests'
+endif()
 add_subdirectory(runtime)
 if(IMPACTGEN_BUILD_GENERATOR)
   # the generator's dependencies (the tests use them too)

@@ -8,41 +8,18 @@
 #include <set>
 #include <sstream>
 
+#include "cxx_names.hpp"
 #include "expression_parser.hpp"
 #include "rank_check.hpp"
 
 namespace impactgen {
 namespace {
 
-// clang-format off
-const std::set<std::string>& cxx_keywords() {
-  static const std::set<std::string> words = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
-      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
-      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
-      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
-      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
-      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
-      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq", "final", "override",
-      "import", "module"};
+// names the expression language uses itself (besides its functions and constants)
+const std::set<std::string>& expression_words() {
+  static const std::set<std::string> words = {"t", "dot"};
   return words;
 }
-// clang-format on
-
-// names the generated code or the expression language uses itself
-// clang-format off
-const std::set<std::string>& reserved_words() {
-  static const std::set<std::string> words = {
-      "t",       "dot",   "I",      "Pi",     "Euler",   "Catalan", "std",  "impactgen",
-      "Scalar",  "q",     "v0",     "params", "out",     "status",  "NULL", "assert",
-      "errno",   "main",  "inf",    "nan",    "INFINITY", "NAN"};
-  return words;
-}
-// clang-format on
 
 // checks a C++ identifier made of [A-Za-z_][A-Za-z0-9_]*
 bool is_identifier(const std::string& name) {
@@ -141,7 +118,10 @@ class Checker {
       return false;
     }
     std::string why;
-    if (is_reserved_name(name.text, &why)) {
+    const NameScope scope = what == "model name" ? NameScope::model_namespace
+                            : what == "parameter" ? NameScope::parameter_member
+                                                  : NameScope::other;
+    if (is_reserved_name(name.text, &why, scope)) {
       diags_.error(name.pos, what + " '" + name.text + "' " + why);
       return false;
     }
@@ -530,21 +510,37 @@ class Checker {
 
 }  // namespace
 
-bool is_reserved_name(const std::string& name, std::string* why) {
+bool is_reserved_name(const std::string& name, std::string* why, NameScope scope) {
   auto say = [&](const std::string& reason) {
     if (why) *why = reason;
     return true;
   };
-  if (cxx_keywords().count(name)) return say("is a C++ keyword");
+  if (is_cxx_keyword(name)) return say("is a C++ keyword");
   const auto& functions = builtin_function_names();
   if (std::find(functions.begin(), functions.end(), name) != functions.end())
     return say("is the name of a built-in function");
   const auto& constants = builtin_constant_names();
   if (std::find(constants.begin(), constants.end(), name) != constants.end())
     return say("is the name of a built-in constant");
-  if (reserved_words().count(name)) return say("is reserved by impactgen");
+  if (expression_words().count(name))
+    return say("is a word of the expression language ('t' is the time, 'dot' a velocity)");
   if (name.empty() || name[0] == '_' || name.find("__") != std::string::npos)
     return say("is reserved (names starting with '_' or containing '__' belong to C++)");
+  if (is_header_macro(name))
+    return say("is a macro of the C/C++ headers generated code is compiled with (it would be "
+               "replaced in the header)");
+  if (scope == NameScope::model_namespace) {
+    if (name == "std" || name == "impactgen" || name == "main")
+      return say("would clash, as the generated namespace, with '" + name + "' (" +
+                 (name == "main" ? "the program's main function)" : "a namespace of the same name)"));
+    if (is_global_c_name(name))
+      return say("would clash, as the generated namespace, with the C library's global '" + name +
+                 "'");
+  }
+  if (scope == NameScope::parameter_member && (name == "Scalar" || name == "Parameters"))
+    return say(std::string("would be a member of the generated struct Parameters<Scalar>, which "
+                           "C++ forbids for ") +
+               (name == "Scalar" ? "the name of its template parameter" : "the name of its class"));
   return false;
 }
 

@@ -20,7 +20,13 @@ std::optional<Model> check_model(const ParsedModel& parsed, const std::string& s
 std::optional<Model> load_model(const std::string& path, Diagnostics& diags,
                                 const SceneSelection& scene = {});
 
-// names that a user may not give to anything (C++ keywords, functions, constants, reserved)
-bool is_reserved_name(const std::string& name, std::string* why = nullptr);
+// where a name ends up in generated code: the namespace (global scope), a member of
+// Parameters<Scalar>, or scoped elsewhere (enumerators, suffixes of routine names, strings)
+enum class NameScope { model_namespace, parameter_member, other };
+
+// names that a user may not give to a thing of `scope`: C++ keywords and reserved forms, the
+// expression language's words, macros of common headers; global C names for the namespace
+bool is_reserved_name(const std::string& name, std::string* why = nullptr,
+                      NameScope scope = NameScope::other);
 
 }  // namespace impactgen

@@ -9,7 +9,6 @@ target_compile_features(impactgen_runtime_headers INTERFACE cxx_std_17)
 
 # The generic Eigen path and the checks of the theorem: impactgen::runtime.
 if(IMPACTGEN_BUILD_RUNTIME)
-  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   add_library(impactgen_runtime STATIC
     src/generic_impact.cpp
     src/impact_checks.cpp

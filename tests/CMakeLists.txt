@@ -13,12 +13,14 @@ add_subdirectory(runtime)
 add_subdirectory(runtime_multi)
 add_subdirectory(package)
 add_subdirectory(embedded)
+add_subdirectory(names)
 
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
 add_executable(test_generator ${generator_tests})
 target_link_libraries(test_generator PRIVATE impactgen_core GTest::gtest_main)
 target_compile_definitions(test_generator PRIVATE
+  IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
 add_dependencies(test_generator impactgen)

@@ -553,8 +553,10 @@ floor = "y"
 )m"),
             "m.toml:4:1: error: parameter 'sin' is the name of a built-in function\n"
             "m.toml:5:1: error: parameter 'pi' is the name of a built-in constant\n"
-            "m.toml:6:1: error: parameter 't' is reserved by impactgen\n"
-            "m.toml:7:1: error: parameter 'Scalar' is reserved by impactgen\n"
+            "m.toml:6:1: error: parameter 't' is a word of the expression language ('t' is the "
+            "time, 'dot' a velocity)\n"
+            "m.toml:7:1: error: parameter 'Scalar' would be a member of the generated struct "
+            "Parameters<Scalar>, which C++ forbids for the name of its template parameter\n"
             "m.toml:8:1: error: parameter '_a' is reserved (names starting with '_' or "
             "containing '__' belong to C++)\n"
             "m.toml:9:1: error: parameter 'b__c' is reserved (names starting with '_' or "
@@ -567,15 +569,18 @@ TEST(ModelDiagnostics, ReservedCoordinateNames) {
 [[point]]
 name = "p"
 mass = 1
-coordinates = ["sqrt", "q", "I"]
+coordinates = ["sqrt", "M_PI", "linux"]
 
 [contacts]
-floor = "I"
+floor = "linux"
 )m"),
-            "m.toml:1:9: error: model name 'std' is reserved by impactgen\n"
+            "m.toml:1:9: error: model name 'std' would clash, as the generated namespace, with "
+            "'std' (a namespace of the same name)\n"
             "m.toml:6:17: error: coordinate 'sqrt' is the name of a built-in function\n"
-            "m.toml:6:25: error: coordinate 'q' is reserved by impactgen\n"
-            "m.toml:6:30: error: coordinate 'I' is reserved by impactgen\n");
+            "m.toml:6:25: error: coordinate 'M_PI' is a macro of the C/C++ headers generated code "
+            "is compiled with (it would be replaced in the header)\n"
+            "m.toml:6:33: error: coordinate 'linux' is a macro of the C/C++ headers generated "
+            "code is compiled with (it would be replaced in the header)\n");
 }
 
 // ---- expressions --------------------------------------------------------------------------
