@@ -15,37 +15,17 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "version.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// A finished run of a command: exit code (-1 when it did not exit normally), stdout, stderr.
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_bytes(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-// quotes a word for /bin/sh
-std::string quoted(const std::string& word) {
-  std::string out = "'";
-  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using impactgen_test::quoted;
+using impactgen_test::read_bytes;
+using impactgen_test::RunResult;
+using impactgen_test::write_bytes;
 
 // the names of the entries of a directory (empty when it does not exist)
 std::set<std::string> listing(const fs::path& dir) {
@@ -86,40 +66,14 @@ coordinates = ["x", "y"]
 floor = "y + z"
 )";
 
-class Cli : public ::testing::Test {
+class Cli : public impactgen_test::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "impactgen_cli_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
   // Runs `impactgen <args>` through /bin/sh in `cwd` (default: the temporary directory), with
   // `env` (e.g. "A=1 B=2") added to the environment.
   RunResult impactgen(const std::string& args, const fs::path& cwd = {},
                       const std::string& env = {}, const std::string& prefix = {}) {
-    static int counter = 0;
-    const fs::path out = dir_ / (".out" + std::to_string(counter));
-    const fs::path err = dir_ / (".err" + std::to_string(counter++));
-    const std::string command = "cd " + quoted((cwd.empty() ? dir_ : cwd).string()) + " && " +
-                                (env.empty() ? "" : "env " + env + " ") + prefix +
-                                quoted(IMPACTGEN_BINARY) + " " + args + " >" +
-                                quoted(out.string()) + " 2>" + quoted(err.string());
-    const int status = std::system(command.c_str());
-    RunResult run;
-    if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-    run.out = read_bytes(out);
-    run.err = read_bytes(err);
-    fs::remove(out);
-    fs::remove(err);
-    return run;
+    return impactgen_test::run_impactgen(args, cwd.empty() ? dir_ : cwd, dir_, env, prefix);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, HelpAndVersion) {
