@@ -6,7 +6,7 @@
 # The flags combine: install_dependencies.sh --benchmarks --embedded.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libtoml11-dev
-          nlohmann-json3-dev libgtest-dev)
+          nlohmann-json3-dev libgtest-dev ccache)
 for flag in "$@"; do
   case "$flag" in
     --benchmarks) packages+=(libbenchmark-dev) ;;
