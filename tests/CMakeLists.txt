@@ -14,6 +14,7 @@ add_subdirectory(runtime_multi)
 add_subdirectory(package)
 add_subdirectory(embedded)
 add_subdirectory(names)
+add_subdirectory(scene)
 
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")

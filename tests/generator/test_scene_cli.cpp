@@ -1,0 +1,100 @@
+// @file test_scene_cli.cpp: `generate --contact/--impact/--freeze` from the command line: what
+// the header keeps, the banner, and the errors naming the option.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using impactgen_test::read_bytes;
+using impactgen_test::RunResult;
+
+// Runs impactgen on the repository's models in a temporary directory.
+class SceneCli : public impactgen_test::TempDirTest {
+ protected:
+  // `impactgen <args>` with the models folder as the working directory
+  RunResult impactgen(const std::string& args) {
+    return impactgen_test::run_impactgen(args, fs::path(IMPACTGEN_SOURCE_DIR) / "models", dir_);
+  }
+  // the header generated from `model` with `options` (empty when the run failed)
+  std::string header(const std::string& model, const std::string& options) {
+    const RunResult run = impactgen("generate " + model + ".toml -o " +
+                                    impactgen_test::quoted((dir_ / "out").string()) + " " + options);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return read_bytes(dir_ / "out" / (model + ".hpp"));
+  }
+};
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(SceneCli, ContactSelectionKeepsOnlyThatContact) {
+  const std::string full = header("rod_two_supports", "");
+  EXPECT_TRUE(has(full, "impact_right(") && has(full, "impact_flat("));
+  const std::string left = header("rod_two_supports", "--contact left");
+  EXPECT_TRUE(has(left, "inline ::impactgen::ImpactStatus impact_left("));
+  EXPECT_FALSE(has(left, "impact_right("));
+  EXPECT_FALSE(has(left, "impact_flat("));  // sets only with --impact
+  EXPECT_TRUE(has(left, "constexpr std::size_t kNumContacts = 1;"));
+  EXPECT_TRUE(has(left, "static constexpr std::size_t kNumImpactSets = 0;"));
+  EXPECT_TRUE(has(left, "// Regenerate: impactgen generate rod_two_supports.toml -o <dir> --contact left\n"));
+}
+
+TEST_F(SceneCli, ImpactSelectionKeepsTheSetAndItsContacts) {
+  const std::string set = header("ball_corner", "--impact corner");
+  EXPECT_TRUE(has(set, "inline ::impactgen::ImpactStatus impact_corner("));
+  EXPECT_TRUE(has(set, "struct ImpactSet_corner {"));
+  EXPECT_TRUE(has(set, "constexpr std::size_t kNumContacts = 2;"));
+}
+
+TEST_F(SceneCli, FreezingFoldsTheParameter) {
+  const std::string frozen =
+      header("double_pendulum_wall", "--freeze m1 --freeze l2=5/2 --freeze=m2=3");
+  EXPECT_TRUE(has(frozen, "constexpr std::size_t kNumParameters = 2;"));  // l1 and d remain
+  EXPECT_FALSE(has(frozen, "params.m1"));
+  EXPECT_FALSE(has(frozen, "params.l2"));
+  EXPECT_TRUE(has(frozen, "params.l1"));
+  EXPECT_TRUE(has(frozen, "  Scalar d = "));
+  EXPECT_TRUE(has(frozen, "// Frozen parameters (exact constants in the code, not in "
+                          "Parameters): m1 = 1, m2 = 3, l2 = 5/2\n"));
+  // deterministic, like every header
+  EXPECT_EQ(frozen, header("double_pendulum_wall", "--freeze m1 --freeze l2=5/2 --freeze=m2=3"));
+}
+
+TEST_F(SceneCli, FrozenValuesAreChecked) {
+  // a mass frozen at 0 is refused by the checker, as a default of 0 would be
+  const RunResult zero_mass = impactgen("generate double_pendulum_wall.toml -o " +
+                                        (dir_ / "out").string() + " --freeze m1=0");
+  EXPECT_EQ(zero_mass.exit_code, 1);
+  EXPECT_TRUE(has(zero_mass.err, "error:")) << zero_mass.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(SceneCli, ErrorsNameTheOption) {
+  const std::string out = " -o " + (dir_ / "out").string();
+  RunResult run = impactgen("generate double_pendulum_wall.toml" + out + " --contact floor");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --contact floor: the model has no contact "
+                     "'floor' (contacts: wall)\n");
+  run = impactgen("generate double_pendulum_wall.toml" + out + " --impact both");
+  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --impact both: the model has no impact "
+                     "set 'both' (impact sets: none)\n");
+  run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze mass");
+  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --freeze mass: the model has no "
+                     "parameter 'mass' (parameters: m1, m2, l1, l2, d)\n");
+  run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze m1=heavy");
+  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --freeze m1=heavy: the value must be an "
+                     "exact number (e.g. 2, 0.1, 3/5)\n");
+  run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze m1 --freeze m1=2");
+  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --freeze m1: the parameter is frozen twice\n");
+  run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze =2");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+}  // namespace
