@@ -335,8 +335,8 @@ class HeaderWriter {
             "conditioning * epsilon.\n"
          << "// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\n"
-         << "inline ::impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", " << v0_in
-         << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n"
+         << "inline ::impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", "
+         << v0_in << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n"
          << kUsings << "  using std::isfinite;\n"
          << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
          << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
@@ -550,9 +550,9 @@ class HeaderWriter {
          << "  static constexpr const char* kStrategy = " << ns << "kStrategy;\n"
          << "  static constexpr bool kUsesTime = " << (model_.uses_time ? "true" : "false")
          << ";  // routines take t after q\n";
-    for (const char* size : {"kNumCoordinates", "kNumConstraints", "kNumVelocityConstraints",
-                             "kNumBilateralRows", "kNumContacts", "kNumParameters",
-                             "kNumStateResiduals"})
+    for (const char* size :
+         {"kNumCoordinates", "kNumConstraints", "kNumVelocityConstraints", "kNumBilateralRows",
+          "kNumContacts", "kNumParameters", "kNumStateResiduals"})
       out_ << "  static constexpr std::size_t " << size << " = " << ns << size << ";\n";
     out_ << "  static constexpr std::size_t kNumImpactSets = " << sym_.impact_sets.size()
          << ";\n  using ImpactSets = ::impactgen::TypeList<";

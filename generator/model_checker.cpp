@@ -118,7 +118,7 @@ class Checker {
       return false;
     }
     std::string why;
-    const NameScope scope = what == "model name" ? NameScope::model_namespace
+    const NameScope scope = what == "model name"  ? NameScope::model_namespace
                             : what == "parameter" ? NameScope::parameter_member
                                                   : NameScope::other;
     if (is_reserved_name(name.text, &why, scope)) {
@@ -346,10 +346,9 @@ class Checker {
     for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
     GiNaC::ex value = e->subs(defaults);
     if (!GiNaC::is_a<GiNaC::numeric>(value)) value = value.evalf();
-    const bool ok = GiNaC::is_a<GiNaC::numeric>(value) &&
-                    GiNaC::ex_to<GiNaC::numeric>(value).is_real() &&
-                    GiNaC::ex_to<GiNaC::numeric>(value) >= 0 &&
-                    GiNaC::ex_to<GiNaC::numeric>(value) <= 1;
+    const bool ok =
+        GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_real() &&
+        GiNaC::ex_to<GiNaC::numeric>(value) >= 0 && GiNaC::ex_to<GiNaC::numeric>(value) <= 1;
     if (!ok) {
       diags_.error(text.pos, "restitution of contact '" + contact +
                                  "' must lie in [0, 1]; with the default parameters it is " +
@@ -420,8 +419,8 @@ class Checker {
           ok = false;
         } else if (std::find(out.contacts.begin(), out.contacts.end(), index) !=
                    out.contacts.end()) {
-          diags_.error(name.pos, "impact set '" + set.name.text + "' lists contact '" +
-                                     name.text + "' twice");
+          diags_.error(name.pos, "impact set '" + set.name.text + "' lists contact '" + name.text +
+                                     "' twice");
           ok = false;
         } else {
           out.contacts.push_back(index);
@@ -527,12 +526,14 @@ bool is_reserved_name(const std::string& name, std::string* why, NameScope scope
   if (name.empty() || name[0] == '_' || name.find("__") != std::string::npos)
     return say("is reserved (names starting with '_' or containing '__' belong to C++)");
   if (is_header_macro(name))
-    return say("is a macro of the C/C++ headers generated code is compiled with (it would be "
-               "replaced in the header)");
+    return say(
+        "is a macro of the C/C++ headers generated code is compiled with (it would be "
+        "replaced in the header)");
   if (scope == NameScope::model_namespace) {
     if (name == "std" || name == "impactgen" || name == "main")
-      return say("would clash, as the generated namespace, with '" + name + "' (" +
-                 (name == "main" ? "the program's main function)" : "a namespace of the same name)"));
+      return say(
+          "would clash, as the generated namespace, with '" + name + "' (" +
+          (name == "main" ? "the program's main function)" : "a namespace of the same name)"));
     if (is_global_c_name(name))
       return say("would clash, as the generated namespace, with the C library's global '" + name +
                  "'");

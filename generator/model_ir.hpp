@@ -78,7 +78,7 @@ struct Model {
   std::vector<ConstraintExpr> contacts;     // unilateral
   std::vector<VelocityConstraint> velocity_constraints;  // nonholonomic (bilateral)
   std::vector<ImpactSet> impacts;                        // simultaneous contact sets
-  std::vector<FrozenValue> frozen;  // parameters substituted by constants (not in `parameters`)
+  std::vector<FrozenValue> frozen;                       // folded into the code (--freeze)
   GiNaC::realsymbol time{"t"};                           // the impact instant, `t` in expressions
   bool uses_time = false;                                // some constraint or contact moves
 

@@ -33,7 +33,8 @@ std::string SceneSelection::flags() const {
   std::string text;
   for (const std::string& c : contacts) text += " --contact " + c;
   for (const std::string& s : impacts) text += " --impact " + s;
-  for (const FrozenParameter& p : frozen) text += " --freeze " + p.name + (p.value ? "=" + *p.value : "");
+  for (const FrozenParameter& p : frozen)
+    text += " --freeze " + p.name + (p.value ? "=" + *p.value : "");
   return text;
 }
 
@@ -58,7 +59,8 @@ bool apply_frozen_values(ParsedModel& parsed, const SceneSelection& scene, Diagn
                               [&](const ParsedEntry& e) { return e.key.text == frozen.name; });
     if (entry == parsed.parameters.end()) {
       std::string known;
-      for (const ParsedEntry& e : parsed.parameters) known += (known.empty() ? "" : ", ") + e.key.text;
+      for (const ParsedEntry& e : parsed.parameters)
+        known += (known.empty() ? "" : ", ") + e.key.text;
       diags.error({}, "--freeze " + frozen.name + ": the model has no parameter '" + frozen.name +
                           "' (parameters: " + (known.empty() ? "none" : known) + ")");
       ok = false;
@@ -80,7 +82,8 @@ bool apply_frozen_values(ParsedModel& parsed, const SceneSelection& scene, Diagn
 bool select_scene(Model& model, const SceneSelection& scene, Diagnostics& diags) {
   bool ok = true;
   // contacts: the named ones and those of the named sets, in model order
-  std::vector<bool> keep_contact(model.contacts.size(), scene.contacts.empty() && scene.impacts.empty());
+  std::vector<bool> keep_contact(model.contacts.size(),
+                                 scene.contacts.empty() && scene.impacts.empty());
   std::vector<bool> keep_set(model.impacts.size(), scene.contacts.empty() && scene.impacts.empty());
   for (const std::string& name : scene.contacts) {
     auto it = std::find_if(model.contacts.begin(), model.contacts.end(),

@@ -44,8 +44,8 @@ void expect_macros_refused(const std::string& compiler, const std::string& flags
   if (macros.empty()) GTEST_SKIP() << compiler << " is not installed here";
   for (const std::string& name : macros) {
     std::string why;
-    EXPECT_TRUE(impactgen::is_reserved_name(name, &why)) << name << " (" << compiler << " "
-                                                         << flags << ") is not refused";
+    EXPECT_TRUE(impactgen::is_reserved_name(name, &why))
+        << name << " (" << compiler << " " << flags << ") is not refused";
   }
 }
 
@@ -64,11 +64,32 @@ TEST(Names, CortexM4MacrosAreRefused) {
 
 TEST(Names, GeneratedCodesOwnWordsAreFree) {
   using impactgen::NameScope;
-  for (const char* name : {"q", "v0", "params", "out", "status", "mu", "m", "Model", "Contact",
-                           "masses", "gamma0", "conditioning", "impact", "phi", "I", "Pi", "r",
-                           "v", "e", "R", "D", "kNumCoordinates", "ImpactResult", "inf"})
-    for (NameScope scope : {NameScope::model_namespace, NameScope::parameter_member,
-                            NameScope::other})
+  for (const char* name : {"q",
+                           "v0",
+                           "params",
+                           "out",
+                           "status",
+                           "mu",
+                           "m",
+                           "Model",
+                           "Contact",
+                           "masses",
+                           "gamma0",
+                           "conditioning",
+                           "impact",
+                           "phi",
+                           "I",
+                           "Pi",
+                           "r",
+                           "v",
+                           "e",
+                           "R",
+                           "D",
+                           "kNumCoordinates",
+                           "ImpactResult",
+                           "inf"})
+    for (NameScope scope :
+         {NameScope::model_namespace, NameScope::parameter_member, NameScope::other})
       EXPECT_FALSE(impactgen::is_reserved_name(name, nullptr, scope)) << name;
 }
 
@@ -79,8 +100,9 @@ TEST(Names, ClashesAreNamed) {
   EXPECT_EQ(why, "would clash, as the generated namespace, with the C library's global 'floor'");
   EXPECT_FALSE(impactgen::is_reserved_name("floor", nullptr, NameScope::parameter_member));
   EXPECT_TRUE(impactgen::is_reserved_name("M_PI", &why));
-  EXPECT_EQ(why, "is a macro of the C/C++ headers generated code is compiled with (it would be "
-                 "replaced in the header)");
+  EXPECT_EQ(why,
+            "is a macro of the C/C++ headers generated code is compiled with (it would be "
+            "replaced in the header)");
   EXPECT_TRUE(impactgen::is_reserved_name("linux", &why));
   EXPECT_TRUE(impactgen::is_reserved_name("y0", &why, NameScope::model_namespace));
   EXPECT_TRUE(impactgen::is_reserved_name("std", &why, NameScope::model_namespace));

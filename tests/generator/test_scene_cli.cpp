@@ -22,8 +22,9 @@ class SceneCli : public impactgen_test::TempDirTest {
   }
   // the header generated from `model` with `options` (empty when the run failed)
   std::string header(const std::string& model, const std::string& options) {
-    const RunResult run = impactgen("generate " + model + ".toml -o " +
-                                    impactgen_test::quoted((dir_ / "out").string()) + " " + options);
+    const RunResult run =
+        impactgen("generate " + model + ".toml -o " +
+                  impactgen_test::quoted((dir_ / "out").string()) + " " + options);
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return read_bytes(dir_ / "out" / (model + ".hpp"));
   }
@@ -42,7 +43,8 @@ TEST_F(SceneCli, ContactSelectionKeepsOnlyThatContact) {
   EXPECT_FALSE(has(left, "impact_flat("));  // sets only with --impact
   EXPECT_TRUE(has(left, "constexpr std::size_t kNumContacts = 1;"));
   EXPECT_TRUE(has(left, "static constexpr std::size_t kNumImpactSets = 0;"));
-  EXPECT_TRUE(has(left, "// Regenerate: impactgen generate rod_two_supports.toml -o <dir> --contact left\n"));
+  EXPECT_TRUE(has(
+      left, "// Regenerate: impactgen generate rod_two_supports.toml -o <dir> --contact left\n"));
 }
 
 TEST_F(SceneCli, ImpactSelectionKeepsTheSetAndItsContacts) {
@@ -60,8 +62,9 @@ TEST_F(SceneCli, FreezingFoldsTheParameter) {
   EXPECT_FALSE(has(frozen, "params.l2"));
   EXPECT_TRUE(has(frozen, "params.l1"));
   EXPECT_TRUE(has(frozen, "  Scalar d = "));
-  EXPECT_TRUE(has(frozen, "// Frozen parameters (exact constants in the code, not in "
-                          "Parameters): m1 = 1, m2 = 3, l2 = 5/2\n"));
+  EXPECT_TRUE(has(frozen,
+                  "// Frozen parameters (exact constants in the code, not in "
+                  "Parameters): m1 = 1, m2 = 3, l2 = 5/2\n"));
   // deterministic, like every header
   EXPECT_EQ(frozen, header("double_pendulum_wall", "--freeze m1 --freeze l2=5/2 --freeze=m2=3"));
 }
@@ -79,19 +82,24 @@ TEST_F(SceneCli, ErrorsNameTheOption) {
   const std::string out = " -o " + (dir_ / "out").string();
   RunResult run = impactgen("generate double_pendulum_wall.toml" + out + " --contact floor");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --contact floor: the model has no contact "
-                     "'floor' (contacts: wall)\n");
+  EXPECT_EQ(run.err,
+            "double_pendulum_wall.toml: error: --contact floor: the model has no contact "
+            "'floor' (contacts: wall)\n");
   run = impactgen("generate double_pendulum_wall.toml" + out + " --impact both");
-  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --impact both: the model has no impact "
-                     "set 'both' (impact sets: none)\n");
+  EXPECT_EQ(run.err,
+            "double_pendulum_wall.toml: error: --impact both: the model has no impact "
+            "set 'both' (impact sets: none)\n");
   run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze mass");
-  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --freeze mass: the model has no "
-                     "parameter 'mass' (parameters: m1, m2, l1, l2, d)\n");
+  EXPECT_EQ(run.err,
+            "double_pendulum_wall.toml: error: --freeze mass: the model has no "
+            "parameter 'mass' (parameters: m1, m2, l1, l2, d)\n");
   run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze m1=heavy");
-  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --freeze m1=heavy: the value must be an "
-                     "exact number (e.g. 2, 0.1, 3/5)\n");
+  EXPECT_EQ(run.err,
+            "double_pendulum_wall.toml: error: --freeze m1=heavy: the value must be an "
+            "exact number (e.g. 2, 0.1, 3/5)\n");
   run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze m1 --freeze m1=2");
-  EXPECT_EQ(run.err, "double_pendulum_wall.toml: error: --freeze m1: the parameter is frozen twice\n");
+  EXPECT_EQ(run.err,
+            "double_pendulum_wall.toml: error: --freeze m1: the parameter is frozen twice\n");
   run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze =2");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "out"));

@@ -23,7 +23,9 @@ int main() {
   double r[M::kNumStateResiduals];
   M::state_residuals(q, v0, params, r);
   Model::ImpactSet_status::Result<double> set_out;
-  const impactgen::ImpactStatus set_status = Model::ImpactSet_status::impact(q, v0, params, &set_out);
-  std::printf("Model: %s, set: %s\n", impactgen::to_string(status), impactgen::to_string(set_status));
+  const impactgen::ImpactStatus set_status =
+      Model::ImpactSet_status::impact(q, v0, params, &set_out);
+  std::printf("Model: %s, set: %s\n", impactgen::to_string(status),
+              impactgen::to_string(set_status));
   return 0;
 }
