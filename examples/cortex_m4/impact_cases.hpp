@@ -36,7 +36,7 @@ struct Values {
   Group group[kMaxRecorded] = {};
   Scalar conditioning = Scalar(1);  // the routine's own estimate (also among the values)
 
-  // appends x (silently dropped beyond kMaxRecorded: the host then sees a short count)
+  // appends x (beyond kMaxRecorded only counted: the host check then fails on the count)
   void add(Scalar x, Group g) {
     if (count < kMaxRecorded) {
       value[count] = x;

@@ -7,6 +7,8 @@
 
 namespace cortex_m4 {
 
+static_assert(kMaxValues >= kMaxRecorded, "Outcome must hold every value a routine records");
+
 // the number of routines in impact_cases.hpp
 std::size_t num_routines() noexcept { return kNumRoutines; }
 
