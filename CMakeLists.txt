@@ -33,6 +33,7 @@ if((IMPACTGEN_BUILD_TESTS OR IMPACTGEN_BUILD_EXAMPLES OR IMPACTGEN_BUILD_BENCHMA
                       "and IMPACTGEN_BUILD_RUNTIME")
 endif()
 
+include(GNUInstallDirs)  # before any target names an install directory
 include(cmake/ImpactgenWarnings.cmake)
 if(IMPACTGEN_BUILD_RUNTIME)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # the runtime's, and the tests'
