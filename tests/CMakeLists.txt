@@ -33,9 +33,14 @@ impactgen_generate(impactgen_test_scene_headers MODELS ${scene_models}
                    OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_scenes")
 # The hard-case families (test_hard_cases.cpp; also used by bench/error_sweep.cpp).
 include("${CMAKE_CURRENT_SOURCE_DIR}/support/hard_cases.cmake")
+# The typed suites' model lists, from the folders: model_lists.hpp (support/model_lists.cmake).
+include("${CMAKE_CURRENT_SOURCE_DIR}/support/model_lists.cmake")
+impactgen_test_model_lists("${CMAKE_CURRENT_BINARY_DIR}/model_lists/model_lists.hpp"
+                           EXAMPLES ${example_models} SCENES ${scene_models})
 file(GLOB model_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp")
 add_executable(test_models ${model_tests})
-target_include_directories(test_models PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_include_directories(test_models PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support"
+                                               "${CMAKE_CURRENT_BINARY_DIR}/model_lists")
 target_link_libraries(test_models PRIVATE impactgen_example_headers impactgen_test_scene_headers
                                           impactgen::runtime impactgen_hard_cases
                                           impactgen_core GTest::gtest_main)

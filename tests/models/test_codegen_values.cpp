@@ -1,27 +1,34 @@
-// @file test_codegen_values.cpp: CSE and printing preserve values. Every generated routine
-// that is not the impact map (masses, energy, residuals, Jacobians, phi, normal velocity) is
-// compared with GiNaC's own evaluation of the model's unstructured expressions, at 30 digits,
-// at random points. The bound: each output is a short expression, so its double evaluation is
-// accurate to a few ulps of the sum of the magnitudes of its terms (we use 64 u times the
-// magnitude of the largest input-derived term, bounded below by 1).
+// @file test_codegen_values.cpp: CSE and printing preserve values. Every generated routine that
+// is not an impact map (masses, kinetic energy, constraint residuals and Jacobian, bilateral rows
+// and offsets, state residuals, phi, contact gradient and offset, restitution, normal velocity)
+// of every model of models/ (ExampleModels, model_lists.hpp) is compared with GiNaC's own
+// evaluation of the model's unstructured expressions at random points (t included for a model
+// with moving constraints). The bound is derived per output: the routine instantiated with
+// Bounded (running_error.hpp) returns the double result (checked bit for bit against the double
+// instantiation) and a bound on its rounding error at those inputs; GiNaC evaluates the model's
+// expression at the same double inputs (exactly for rational expressions, to 30 digits
+// otherwise: 1e-25 relative covers that) and the reference is rounded to double (u |ref|).
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
-#include "ball_floor.hpp"
-#include "circle_point_plane.hpp"
-#include "double_pendulum_wall.hpp"
-#include "dumbbell_floor.hpp"
+#include "model_adapter.hpp"
 #include "model_checker.hpp"
-#include "pendulum_slanted_wall.hpp"
-#include "sphere_point_plane.hpp"
+#include "model_lists.hpp"
+#include "running_error.hpp"
 #include "state_file.hpp"
-#include "triple_pendulum_wall.hpp"
+#include "type_lists.hpp"
 
 namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+using impactgen_test::Bounded;
 
 // GiNaC's value of e at the point, as a double (30 digits, then rounded)
 double reference_value(const ex& e, const GiNaC::exmap& at) {
@@ -32,102 +39,142 @@ double reference_value(const ex& e, const GiNaC::exmap& at) {
   return GiNaC::ex_to<numeric>(value).to_double();
 }
 
-// compares one generated model's plain routines with GiNaC at random points
-template <typename Params, typename Routines>
-void compare_plain_routines(const char* name, Routines routines) {
-  impactgen::Diagnostics diags(name);
-  const auto model = impactgen::load_model(
-      std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name + ".toml", diags);
+template <typename Generated>
+class GeneratedValues : public ::testing::Test {};
+
+TYPED_TEST_SUITE(GeneratedValues, impactgen_test::ExampleModels, impactgen_test::TypeName);
+
+// Compares one generated model's plain routines with GiNaC at random points.
+TYPED_TEST(GeneratedValues, PlainRoutinesMatchTheModelExpressions) {
+  using Model = impactgen_test::TestModel<TypeParam>;
+  constexpr std::size_t n = Model::kN, k = Model::kK, r = Model::kR, contacts = Model::kContacts;
+  constexpr std::size_t rows = TypeParam::kNumStateResiduals;
+  impactgen::Diagnostics diags(Model::name());
+  const auto model = impactgen::load_model(Model::file(), diags);
   ASSERT_TRUE(model) << diags.to_string();
-  const std::size_t n = model->coordinates.size(), k = model->constraints.size();
+  ASSERT_EQ(model->coordinates.size(), n);
+  ASSERT_EQ(model->constraints.size(), k);
+  ASSERT_EQ(model->velocity_constraints.size(), r - k);
+  ASSERT_EQ(model->contacts.size(), contacts);
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> coordinate(-3, 3);
-  const Params params;
-  const double tolerance = 64 * std::numeric_limits<double>::epsilon();
+  const typename Model::template Parameters<double> params{};
+  const auto bounded_params = impactgen_test::convert_parameters<Model, Bounded, double>(params);
+  const auto values = impactgen_test::parameter_values<Model, double>(params);
+  const double u = std::numeric_limits<double>::epsilon() / 2;
   for (int trial = 0; trial < 50; ++trial) {
-    std::vector<double> q(n), v(n);
-    GiNaC::exmap at;
+    std::array<double, n> q{}, v{};
+    GiNaC::exmap at, at_rest;  // the point; the point with every velocity 0
     for (std::size_t i = 0; i < n; ++i) {
       q[i] = coordinate(rng);
       v[i] = coordinate(rng);
       at[model->coordinates[i].position] = impactgen::exact_value_of(q[i]);
       at[model->coordinates[i].velocity] = impactgen::exact_value_of(v[i]);
+      at_rest[model->coordinates[i].position] = impactgen::exact_value_of(q[i]);
+      at_rest[model->coordinates[i].velocity] = 0;
     }
-    for (const auto& p : model->parameters) at[p.symbol] = p.default_value;
-    double scale = 1;
-    for (std::size_t i = 0; i < n; ++i) scale = std::max({scale, std::abs(q[i]), std::abs(v[i])});
-    scale *= scale;  // outputs are at most quadratic in the inputs for these models
+    // the parameters as the routines see them: the defaults rounded to double
+    for (std::size_t j = 0; j < Model::kP; ++j) {
+      at[model->parameters[j].symbol] = impactgen::exact_value_of(values[j]);
+      at_rest[model->parameters[j].symbol] = impactgen::exact_value_of(values[j]);
+    }
+    const double t = Model::kUsesTime ? coordinate(rng) : 0.0;
+    at[model->time] = impactgen::exact_value_of(t);
+    at_rest[model->time] = impactgen::exact_value_of(t);
+    const auto qb = impactgen_test::convert<Bounded>(q), vb = impactgen_test::convert<Bounded>(v);
+    const Bounded tb(t);
+    // the Bounded output x equals the double output d bit for bit, and the reference of e within
+    // x's error bound
+    auto check = [&](const char* what, std::size_t index, const Bounded& x, double d, const ex& e,
+                     const GiNaC::exmap& point) {
+      const double ref = reference_value(e, point);
+      EXPECT_EQ(x.value(), d) << what << index << ": Bounded does not reproduce double";
+      EXPECT_LE(std::abs(d - ref), x.error() + u * std::abs(ref) + 1e-25 * std::abs(ref))
+          << what << index << " = " << d << ", reference " << ref << ", trial " << trial;
+    };
 
-    std::vector<double> m(n), f(k + 1), G(k * n + 1), b(n);
-    routines.masses(params, m.data());
-    routines.constraint_residuals(q.data(), params, f.data());
-    routines.constraint_jacobian(q.data(), params, G.data());
+    std::array<double, n> m{}, b{};
+    std::array<Bounded, n> mb{}, bb{};
+    Model::masses(params, m.data());
+    Model::masses(bounded_params, mb.data());
     ex energy = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      EXPECT_NEAR(m[i], reference_value(model->mass_of(i), at), tolerance * m[i]);
+      check("m", i, mb[i], m[i], model->mass_of(i), at);
       energy += model->mass_of(i) * GiNaC::pow(model->coordinates[i].velocity, 2) / 2;
     }
-    EXPECT_NEAR(routines.kinetic_energy(v.data(), params), reference_value(energy, at),
-                tolerance * scale * 10);
-    for (std::size_t a = 0; a < k; ++a) {
-      const ex& fa = model->constraints[a].expr;
-      EXPECT_NEAR(f[a], reference_value(fa, at), tolerance * scale) << "f" << a;
-      for (std::size_t i = 0; i < n; ++i)
-        EXPECT_NEAR(G[a * n + i], reference_value(fa.diff(model->coordinates[i].position), at),
-                    tolerance * scale)
-            << "G" << a << i;
+    check("T", 0, Model::kinetic_energy(vb.data(), bounded_params),
+          Model::kinetic_energy(v.data(), params), energy, at);
+
+    // constraints, their Jacobian, the bilateral rows and offsets, the state residuals
+    std::array<double, k + 1> f{};
+    std::array<double, k * n + 1> G{};
+    std::array<double, r * n + 1> C{};
+    std::array<double, r + 1> c{};
+    std::array<double, rows> res{};
+    std::array<Bounded, k + 1> fb{};
+    std::array<Bounded, k * n + 1> Gb{};
+    std::array<Bounded, r * n + 1> Cb{};
+    std::array<Bounded, r + 1> cb{};
+    std::array<Bounded, rows> resb{};
+    Model::constraint_residuals(q.data(), t, params, f.data());
+    Model::constraint_jacobian(q.data(), t, params, G.data());
+    Model::bilateral_rows(q.data(), t, params, C.data());
+    Model::bilateral_offsets(q.data(), t, params, c.data());
+    Model::state_residuals(q.data(), t, v.data(), params, res.data());
+    Model::constraint_residuals(qb.data(), tb, bounded_params, fb.data());
+    Model::constraint_jacobian(qb.data(), tb, bounded_params, Gb.data());
+    Model::bilateral_rows(qb.data(), tb, bounded_params, Cb.data());
+    Model::bilateral_offsets(qb.data(), tb, bounded_params, cb.data());
+    Model::state_residuals(qb.data(), tb, vb.data(), bounded_params, resb.data());
+    for (std::size_t a = 0; a < r; ++a) {
+      // holonomic rows: f, its gradient and df/dt; velocity rows: the coefficients of dot(q)
+      // and the velocity-free part; either way the state residual is C_a v + c_a
+      ex row_at_v;
+      if (a < k) {
+        const ex& fa = model->constraints[a].expr;
+        check("f", a, fb[a], f[a], fa, at);
+        check("c", a, cb[a], c[a], fa.diff(model->time), at);
+        row_at_v = fa.diff(model->time);
+        for (std::size_t i = 0; i < n; ++i) {
+          const ex gai = fa.diff(model->coordinates[i].position);
+          check("G", a * n + i, Gb[a * n + i], G[a * n + i], gai, at);
+          check("C", a * n + i, Cb[a * n + i], C[a * n + i], gai, at);
+          row_at_v += gai * model->coordinates[i].velocity;
+        }
+        check("r", a, resb[a], res[a], fa, at);
+      } else {
+        const ex& va = model->velocity_constraints[a - k].expr;
+        check("c", a, cb[a], c[a], va, at_rest);
+        for (std::size_t i = 0; i < n; ++i)
+          check("C", a * n + i, Cb[a * n + i], C[a * n + i],
+                va.diff(model->coordinates[i].velocity), at);
+        row_at_v = va;
+      }
+      check("r", k + a, resb[k + a], res[k + a], row_at_v, at);
     }
-    for (std::size_t c = 0; c < model->contacts.size(); ++c) {
-      const ex& phi = model->contacts[c].expr;
-      EXPECT_NEAR(routines.phi(c, q.data(), params), reference_value(phi, at), tolerance * scale);
-      routines.contact_jacobian(c, q.data(), params, b.data());
-      ex gamma = 0;
+
+    // contacts
+    for (std::size_t j = 0; j < contacts; ++j) {
+      const ex& phi = model->contacts[j].expr;
+      check("phi", j, Model::phi(j, qb.data(), tb, bounded_params),
+            Model::phi(j, q.data(), t, params), phi, at);
+      check("r", k + r + j, resb[k + r + j], res[k + r + j], phi, at);
+      check("b0", j, Model::contact_offset(j, qb.data(), tb, bounded_params),
+            Model::contact_offset(j, q.data(), t, params), phi.diff(model->time), at);
+      check("e", j, Model::restitution(j, bounded_params), Model::restitution(j, params),
+            model->contacts[j].restitution, at);
+      Model::contact_jacobian(j, q.data(), t, params, b.data());
+      Model::contact_jacobian(j, qb.data(), tb, bounded_params, bb.data());
+      ex gamma = phi.diff(model->time);
       for (std::size_t i = 0; i < n; ++i) {
         const ex bi = phi.diff(model->coordinates[i].position);
-        EXPECT_NEAR(b[i], reference_value(bi, at), tolerance * scale);
+        check("b", i, bb[i], b[i], bi, at);
         gamma += bi * model->coordinates[i].velocity;
       }
-      EXPECT_NEAR(routines.normal_velocity(c, q.data(), v.data(), params),
-                  reference_value(gamma, at), tolerance * scale * 10);
+      check("gamma", j, Model::normal_velocity(j, qb.data(), tb, vb.data(), bounded_params),
+            Model::normal_velocity(j, q.data(), t, v.data(), params), gamma, at);
     }
   }
 }
-
-// adapts a generated namespace to compare_plain_routines
-#define PLAIN_ROUTINES_TEST(ns)                                                                \
-  TEST(GeneratedValues, ns) {                                                                  \
-    using P = ns::Parameters<double>;                                                          \
-    struct Routines {                                                                          \
-      void masses(const P& p, double* m) const { ns::masses(p, m); }                           \
-      double kinetic_energy(const double* v, const P& p) const {                               \
-        return ns::kinetic_energy(v, p);                                                       \
-      }                                                                                        \
-      void constraint_residuals(const double* q, const P& p, double* f) const {                \
-        ns::constraint_residuals(q, p, f);                                                     \
-      }                                                                                        \
-      void constraint_jacobian(const double* q, const P& p, double* G) const {                 \
-        ns::constraint_jacobian(q, p, G);                                                      \
-      }                                                                                        \
-      double phi(std::size_t c, const double* q, const P& p) const {                           \
-        return ns::phi(static_cast<ns::Contact>(c), q, p);                                     \
-      }                                                                                        \
-      void contact_jacobian(std::size_t c, const double* q, const P& p, double* b) const {     \
-        ns::contact_jacobian(static_cast<ns::Contact>(c), q, p, b);                            \
-      }                                                                                        \
-      double normal_velocity(std::size_t c, const double* q, const double* v,                  \
-                             const P& p) const {                                               \
-        return ns::normal_velocity(static_cast<ns::Contact>(c), q, v, p);                      \
-      }                                                                                        \
-    };                                                                                         \
-    compare_plain_routines<P>(#ns, Routines{});                                                \
-  }
-
-PLAIN_ROUTINES_TEST(ball_floor)
-PLAIN_ROUTINES_TEST(pendulum_slanted_wall)
-PLAIN_ROUTINES_TEST(double_pendulum_wall)
-PLAIN_ROUTINES_TEST(dumbbell_floor)
-PLAIN_ROUTINES_TEST(sphere_point_plane)
-PLAIN_ROUTINES_TEST(circle_point_plane)
-PLAIN_ROUTINES_TEST(triple_pendulum_wall)
 
 }  // namespace

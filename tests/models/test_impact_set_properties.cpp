@@ -1,25 +1,30 @@
 // @file test_impact_set_properties.cpp: properties of the generated two-phase routines of every
-// [impacts] set (newtons_cradle/cradle, rod_two_supports/flat, ball_corner/corner and the scene
-// cradle3/both) over random admissible states with every contact of the set closed
-// (tests/support/impact_set_states.hpp), their restitution, and a one-contact set against the
-// core one-contact routine. docs/theory.md "Several contacts" states the law and the properties.
+// [impacts] set of every model of models/ and tests/models/scenes/ (SetsOf<SetModels>: the
+// Model::ImpactSets of the configure-time list model_lists.hpp) over random admissible states
+// with every contact of the set closed (tests/support/impact_set_states.hpp), their restitution
+// (sets whose restitutions are parameters, and each scene <base>_restitution against its <base>),
+// and every one-contact set against the core one-contact routine. docs/theory.md "Several
+// contacts" states the law and the properties.
 //
-// Error bounds. Per state (all in the kinetic metric w = M^1/2 v, relative to |v0|_M; u = unit
-// roundoff, n coordinates, P contacts, mr = max m / min m): J = C M^-1/2 with cond(a) =
-// cond(J)^2, E = B M^-1/2, N an orthonormal basis of null J, T = E N (the normals in the tangent
-// space), D = T T^T the Delassus matrix (cond(D) = cond(T)^2, |D^-1|_2 = 1 / sigma_min(T)^2), and
-// rho = |E|_2 / sigma_min(T) >= 1 (1 / sqrt(normal ratio) for P = 1).
-//   Data. Each method forms the tangent normals T_j (as R_j = -P b_j), D and q1 = B u_free. As
-//     for one contact (test_model_properties.cpp) the tangent part of a normal carries an error
-//     <= delta |E_j|, delta_gen = (n + 3) (cond(a) + 1) u for the cofactor strategy, (n + 3)
+// Error bounds. Per state (all in the kinetic metric w = M^1/2 v, relative to the velocity scale
+// V = max(|v0|_M, |v0 - v*|_M), v* the M-smallest velocity with C v* + c = 0 and B v* + b0 = 0,
+// so V = |v0|_M without offsets; u = unit roundoff, n coordinates, P contacts, mr = max m /
+// min m): J = C M^-1/2 with cond(a) = cond(J)^2, E = B M^-1/2, N an orthonormal basis of null J,
+// T = E N (the normals in the tangent space), D = T T^T the Delassus matrix (cond(D) =
+// cond(T)^2, |D^-1|_2 = 1 / sigma_min(T)^2), and rho = |E|_2 / sigma_min(T) >= 1 (1 / sqrt(normal
+// ratio) for P = 1). In w - v* the law is the scleronomic one (theory.md), so the bounds below,
+// derived for c = b0 = 0, hold relative to V.
+//   Data. Each method forms the tangent normals T_j (as R_j = -P b_j), D and q1 = B u_free + b0.
+//     As for one contact (test_model_properties.cpp) the tangent part of a normal carries an
+//     error <= delta |E_j|, delta_gen = (n + 3) (cond(a) + 1) u for the cofactor strategy, (n + 3)
 //     (cond(J) + 1) u for the qr strategy (MGS2 of J) and delta_generic = (n + 3) (cond(J) + 1) u
 //     for the generic path's orthogonal decomposition of J^T. So |dT|_2
 //     <= sqrt(P) delta |E|_2, |dD|_2 <= 2 sqrt(P) delta |E|_2^2, and |dq_j| <= n u |b_j| |v0| <=
-//     n u sqrt(mr) |E_j| |v0|_M.
+//     n u sqrt(mr) |E_j| V.
 //   One phase on a fixed active set S: v - v_free = T_S^T lambda_S with lambda_S = -D_SS^-1 q_S
 //     and |T_S^T D_SS^-1| = 1 / sigma_min(T_S) <= 1 / sigma_min(T) (interlacing), |lambda| <=
 //     |v_free|_M / sigma_min. A data error moves the velocity by <= (|dD| |lambda| + |dq|) /
-//     sigma_min + |dT| |lambda| <= (3 sqrt(P) delta rho^2 + n u sqrt(mr) rho) |v0|_M. Gaussian
+//     sigma_min + |dT| |lambda| <= (3 sqrt(P) delta rho^2 + n u sqrt(mr) rho) V. Gaussian
 //     elimination with partial pivoting on D_SS (growth <= 2^(P-1), backward error <= 3 P
 //     2^(P-1) u |D|) adds 3 P 2^(P-1) cond(D) u, and forming v = v_free - sum_j lambda_j R_j (P + 1
 //     terms) adds (P + 1) (1 + sqrt(P) rho) u. So each phase has, relative to its input's size,
@@ -40,9 +45,10 @@
 // A comparison of two methods uses the sum of their bounds. Derived checks (normal velocities,
 // complementarity, energy) propagate these through the quantity checked (|b_j . dv| <= |E_j|
 // |dv|_M; impulses |dlambda| <= (|dv|_M + sqrt(P) delta |E| |lambda|) / sigma_min) and add the
-// rounding of the check itself (n u |b_j| |v| for b_j . v; 2 (n + 2) u for two kinetic
-// energies); each test states its own. These are worst-case bounds: the observed errors stay
-// below 1/50 of them (IMPACTGEN_TEST_VERBOSE=1 prints the worst observed/bound of each check).
+// rounding of the check itself (n u (|b_j| |v| + |b0_j|) for b_j . v + b0_j; 2 (n + 2) u for two
+// kinetic energies); each test states its own. These are worst-case bounds: the observed errors
+// stay below 1/50 of them (IMPACTGEN_TEST_VERBOSE=1 prints the worst observed/bound of each
+// check).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -54,52 +60,19 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "admissible_states.hpp"
-#include "ball_corner.hpp"
-#include "ball_corner_restitution.hpp"
-#include "cradle3.hpp"
-#include "cradle3_restitution.hpp"
-#include "double_pendulum_single.hpp"
 #include "impact_set_states.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "model_adapter.hpp"
-#include "newtons_cradle.hpp"
-#include "newtons_cradle_restitution.hpp"
-#include "pendulum_single.hpp"
-#include "rod_two_supports.hpp"
-#include "rod_two_supports_restitution.hpp"
+#include "model_lists.hpp"
+#include "type_lists.hpp"
 #include "worst_ratio.hpp"
-
-// characteristic lengths: the spread of the points in the default model
-IMPACTGEN_TEST_MODEL_ADAPTER(newtons_cradle, 8.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(rod_two_supports, 1.5)
-IMPACTGEN_TEST_MODEL_ADAPTER(ball_corner, 1.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(cradle3, 4.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(newtons_cradle_restitution, 8.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(rod_two_supports_restitution, 1.5)
-IMPACTGEN_TEST_MODEL_ADAPTER(ball_corner_restitution, 1.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(cradle3_restitution, 4.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(double_pendulum_single, 3.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(pendulum_single, 1.0)
-IMPACTGEN_TEST_SET_ADAPTER(newtons_cradle, cradle, 0, restitution_c01(p), restitution_c12(p),
-                           restitution_c23(p), restitution_c34(p))
-IMPACTGEN_TEST_SET_ADAPTER(rod_two_supports, flat, 0, restitution_left(p), restitution_right(p))
-IMPACTGEN_TEST_SET_ADAPTER(ball_corner, corner, 0, restitution_slope(p), restitution_floor(p))
-IMPACTGEN_TEST_SET_ADAPTER(cradle3, both, 0, restitution_c01(p), restitution_c12(p))
-IMPACTGEN_TEST_SET_ADAPTER(newtons_cradle_restitution, cradle, 4, restitution_c01(p),
-                           restitution_c12(p), restitution_c23(p), restitution_c34(p))
-IMPACTGEN_TEST_SET_ADAPTER(rod_two_supports_restitution, flat, 2, restitution_left(p),
-                           restitution_right(p))
-IMPACTGEN_TEST_SET_ADAPTER(ball_corner_restitution, corner, 2, restitution_slope(p),
-                           restitution_floor(p))
-IMPACTGEN_TEST_SET_ADAPTER(cradle3_restitution, both, 2, restitution_c01(p), restitution_c12(p))
-IMPACTGEN_TEST_SET_ADAPTER(double_pendulum_single, single, 0, restitution_wall(p))
-IMPACTGEN_TEST_SET_ADAPTER(pendulum_single, single, 0, restitution_wall(p))
 
 namespace {
 
@@ -110,19 +83,19 @@ constexpr std::size_t kStates = 256;  // per set and family
 constexpr double kU = std::numeric_limits<double>::epsilon() / 2;
 
 // a fixed seed per set and family (FNV-1a of the set's name)
-std::uint64_t seed_of(const char* name, std::uint64_t salt) {
+std::uint64_t seed_of(const std::string& name, std::uint64_t salt) {
   std::uint64_t h = 1469598103934665603ull;
-  for (const char* p = name; *p != 0; ++p)
-    h = (h ^ static_cast<unsigned char>(*p)) * 1099511628211ull;
+  for (const char ch : name) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
   return h ^ (0x9e3779b97f4a7c15ull * (salt + 1));
 }
 
+// the states of the set's family, generated once
 template <typename Set>
 const SetStateSet<Set>& states_of(Family family) {
   static const SetStateSet<Set> mixed =
-      set_states<Set>(Family::mixed, kStates, seed_of(Set::kName, 1));
+      set_states<Set>(Family::mixed, kStates, seed_of(Set::name(), 1));
   static const SetStateSet<Set> approaching =
-      set_states<Set>(Family::approaching, kStates, seed_of(Set::kName, 2));
+      set_states<Set>(Family::approaching, kStates, seed_of(Set::name(), 2));
   return family == Family::mixed ? mixed : approaching;
 }
 
@@ -131,6 +104,7 @@ constexpr Family kFamilies[] = {Family::mixed, Family::approaching};
 // ---------------------------------------------------------------------------------------------
 // Small helpers.
 
+// an Eigen copy of an array
 template <std::size_t N>
 Eigen::VectorXd vec(const std::array<double, N>& a) {
   return Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Eigen::Index>(N));
@@ -141,12 +115,31 @@ double m_norm(const Eigen::VectorXd& masses, const Eigen::VectorXd& w) {
   return std::sqrt((masses.array() * w.array().square()).sum());
 }
 
+// E(x) = 1/2 |x - v*|_M^2 with the generated kinetic energy: T(x) itself without offsets
+// (v* = 0); in w = x - v* the set's law is the scleronomic one (impact_set_states.hpp)
+template <typename Set>
+double energy(const SetState<Set>& s, const Eigen::VectorXd& x) {
+  std::array<double, Set::kN> w{};
+  for (std::size_t i = 0; i < Set::kN; ++i)
+    w[i] = x(static_cast<Eigen::Index>(i)) - s.v_star(static_cast<Eigen::Index>(i));
+  return Set::kinetic_energy(w.data(), s.params);
+}
+
+// the rounding of two energies E: n + 2 operations each, and with offsets the differences
+// x - v* (u relative each, 2 u in E)
+template <typename Set>
+double energy_rounding(const SetState<Set>& s) {
+  return 2 * (Set::kN + 2) * kU + (s.fixed ? 0.0 : 4 * kU);
+}
+
 // text of a state, for failure messages
 template <typename Set>
 std::string describe(const SetState<Set>& s, std::size_t index) {
   std::ostringstream out;
   out.precision(17);
-  out << Set::kName << " " << to_string(s.family) << " state " << index << ": q = (";
+  out << Set::name() << " " << to_string(s.family) << " state " << index;
+  if (Set::kUsesTime) out << ": t = " << s.t << ",";
+  out << " q = (";
   for (std::size_t i = 0; i < Set::kN; ++i) out << (i ? ", " : "") << s.q[i];
   out << "), v0 = (";
   for (std::size_t i = 0; i < Set::kN; ++i) out << (i ? ", " : "") << s.v0[i];
@@ -168,9 +161,10 @@ class Worst : public WorstRatio {
   }
 };
 
+// "<model>_<set> <family>: what"
 template <typename Set>
-std::string label(Family family, const char* what) {
-  return std::string(Set::kName) + " " + to_string(family) + ": " + what;
+std::string label(Family family, const std::string& what) {
+  return Set::name() + " " + to_string(family) + ": " + what;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -185,17 +179,22 @@ struct Outcome {
   Eigen::VectorXd v, u;  // generated v+ and u
 };
 
+// the generic path at state s with velocity v and restitutions e
+template <typename Set>
+impactgen::MultiContactImpact generic_at(const SetState<Set>& s, const Eigen::VectorXd& v,
+                                         const Eigen::VectorXd& e) {
+  return impactgen::multi_contact_impact(s.data.C, s.data.c, s.data.B, s.data.b0, s.data.masses, v,
+                                         e);
+}
+
 // the generated routine and the generic path at state s, with parameters `params` (default:
 // those of the state)
 template <typename Set>
 Outcome<Set> run(const SetState<Set>& s, const typename Set::template Parameters<double>& params) {
   Outcome<Set> o;
-  o.status = Set::impact(s.q.data(), s.v0.data(), params, &o.out);
+  o.status = Set::impact(s.q.data(), s.t, s.v0.data(), params, &o.out);
   o.e = Set::restitutions(params);
-  const Eigen::VectorXd e = vec(o.e);
-  o.generic = impactgen::multi_contact_impact(s.data.C, s.data.c, s.data.B,
-                                              Eigen::VectorXd::Zero(s.data.B.rows()), s.data.masses,
-                                              vec(s.v0), e);
+  o.generic = generic_at(s, vec(s.v0), vec(o.e));
   o.v = vec(o.out.velocities_after);
   o.u = vec(o.out.velocities_inelastic);
   return o;
@@ -206,9 +205,9 @@ Outcome<Set> run(const SetState<Set>& s) {
   return run(s, s.params);
 }
 
-// Bounds of one state (file comment); velocities relative to |v0|_M.
+// Bounds of one state (file comment); velocities relative to V (v0_m).
 struct Bounds {
-  double v0_m = 0;
+  double v0_m = 0;                          // V = max(|v0|_M, |v0 - v*|_M)
   double e_norm = 0;                        // |E|_2
   double inv_sigma = 0;                     // 1 / sigma_min(T)
   double delta_gen = 0, delta_generic = 0;  // tangent-normal errors, relative to |E_j|
@@ -239,7 +238,7 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
   const double rho = c.rho(), cond_d = c.cond_t() * c.cond_t(), sqrt_mr = std::sqrt(s.mass_ratio);
   Bounds b;
   b.sqrt_p = std::sqrt(P);
-  b.v0_m = m_norm(m, vec(s.v0));
+  b.v0_m = std::max(m_norm(m, vec(s.v0)), m_norm(m, vec(s.v0) - s.v_star));
   b.e_norm = c.e_norm;
   b.inv_sigma = 1 / c.sigma_min;
   b.delta_gen = (n + 3) * ((Set::kQr ? c.cond_j : c.cond_j * c.cond_j) + 1) * kU;
@@ -251,11 +250,12 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
   const double e_max = *std::max_element(o.e.begin(), o.e.end());
   const Eigen::MatrixXd D = s.geometry.T * s.geometry.T.transpose();
   const double d_max = D.cwiseAbs().maxCoeff(), d_2 = c.sigma_max * c.sigma_max;
-  // phase inputs q, impulses lambda, gaps g and input sizes V of the generic solution
-  const Eigen::VectorXd q[2] = {s.data.B * vec(s.v0), s.data.B * g.w};
+  // phase inputs q, impulses lambda, gaps g and input sizes of the generic solution
+  const Eigen::VectorXd q[2] = {s.data.B * vec(s.v0) + s.data.b0, s.data.B * g.w + s.data.b0};
   const Eigen::VectorXd lambda[2] = {g.lambda_phase1, g.lambda_phase2};
-  const Eigen::VectorXd gap[2] = {s.data.B * g.u, s.data.B * g.velocities_after};
-  const double size[2] = {b.v0_m, std::max(b.v0_m, m_norm(m, g.w))};
+  const Eigen::VectorXd gap[2] = {s.data.B * g.u + s.data.b0,
+                                  s.data.B * g.velocities_after + s.data.b0};
+  const double size[2] = {b.v0_m, std::max(b.v0_m, m_norm(m, g.w - s.v_star))};
   double phase_gen[2], phase_both[2];
   for (int k = 0; k < 2; ++k) {
     b.lambda_norm[k] = lambda[k].norm();
@@ -266,7 +266,7 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
     double delta_q =
         shift + 2 * n * kU * sqrt_mr * c.e_norm * size[k] +
         2 * b.sqrt_p * (b.delta_gen + b.delta_generic) * c.e_norm * c.e_norm * b.lambda_norm[k];
-    // phase 2: q2 = B w also carries the phase-1 velocity errors
+    // phase 2: q2 = B w + b0 also carries the phase-1 velocity errors
     if (k == 1) delta_q += c.e_norm * (1 + e_max) * (b.data_gen + b.data_generic) * b.v0_m;
     b.delta_q[k] = delta_q;
     for (Eigen::Index j = 0; j < lambda[k].size(); ++j)
@@ -362,38 +362,84 @@ void for_each_outcome(Family family, const F& f) {
 // at most this many ambiguous states (file comment) per set and family: 1 in 64
 constexpr int kMaxAmbiguous = static_cast<int>(kStates / 64);
 
+// true when every restitution of the set is 1 at the default parameters: the e = 1 statements
+// (energy conserved, phase 2 idle) apply
+template <typename Set>
+bool elastic() {
+  for (double e : Set::restitutions(typename Set::template Parameters<double>{}))
+    if (e != 1) return false;
+  return true;
+}
+
+// The parameter of each set contact's restitution, in set order, when every set contact has its
+// own (setting that parameter to x makes exactly that contact's restitution x); else nullopt.
+template <typename Set>
+std::optional<std::array<std::size_t, Set::kSetSize>> restitution_parameter_indices() {
+  constexpr std::size_t p = Set::kSetSize;
+  std::array<std::size_t, p> index{};
+  for (std::size_t j = 0; j < p; ++j) {
+    bool found = false;
+    for (std::size_t k = 0; k < Set::kP && !found; ++k) {
+      typename Set::template Parameters<double> params{};
+      std::size_t i = 0;
+      for_each_parameter<Set::kP>(params, [&](double& x) {
+        if (i++ == k) x = 0.375;
+      });
+      const auto e = Set::restitutions(params), e_default = Set::restitutions(decltype(params){});
+      bool only_j = e[j] == 0.375;
+      for (std::size_t l = 0; l < p; ++l) only_j = only_j && (l == j || e[l] == e_default[l]);
+      if (only_j) {
+        index[j] = k;
+        found = true;
+      }
+    }
+    if (!found) return std::nullopt;
+  }
+  return index;
+}
+
+// the parameters of the state with the set's restitution parameters set to e (set order)
+template <typename Set>
+typename Set::template Parameters<double> with_restitution(
+    const SetState<Set>& s, const std::array<double, Set::kSetSize>& e) {
+  const auto index = restitution_parameter_indices<Set>();
+  auto params = s.params;
+  std::size_t k = 0;
+  for_each_parameter<Set::kP>(params, [&](double& x) {
+    for (std::size_t j = 0; j < Set::kSetSize; ++j)
+      if ((*index)[j] == k) x = e[j];
+    ++k;
+  });
+  return params;
+}
+
 // ---------------------------------------------------------------------------------------------
-// The typed suite over every impact set of the example models (e = 1).
+// The typed suite over every impact set of every model.
+
+using AllSets = typename SetsOf<SetModels>::type;
 
 template <typename Set>
 class ImpactSetProperties : public ::testing::Test {};
 
-using AllSets = ::testing::Types<newtons_cradle_cradle_set, rod_two_supports_flat_set,
-                                 ball_corner_corner_set, cradle3_both_set>;
-
-struct SetName {
-  template <typename T>
-  static std::string GetName(int) {
-    return T::kName;
-  }
-};
-
-TYPED_TEST_SUITE(ImpactSetProperties, AllSets, SetName);
+TYPED_TEST_SUITE(ImpactSetProperties, typename GtestTypes<AllSets>::type, TypeName);
 
 // The states are what impact_set_states.hpp promises, with bounded rejects.
 TYPED_TEST(ImpactSetProperties, StatesAreAdmissible) {
   using Set = TypeParam;
+  const double length = length_of<Set>();
   for (const Family family : kFamilies) {
     const SetStateSet<Set>& set = states_of<Set>(family);
     const SetGenerationStats& st = set.stats;
     SCOPED_TRACE(label<Set>(family, "state generation"));
     ASSERT_EQ(set.states.size(), kStates);
-    // rejects other than the not-approaching draws: at most a quarter of all attempts
+    // rejects other than the not-approaching draws: at most a quarter of all attempts; the
+    // velocities always meet their construction bound
     EXPECT_LE(st.projection_failures + st.penetrating + st.ill_conditioned + st.sign_failures,
               st.attempts / 4)
         << "projection failures " << st.projection_failures << ", penetrating " << st.penetrating
         << ", ill-conditioned " << st.ill_conditioned << ", sign failures " << st.sign_failures
         << " of " << st.attempts;
+    EXPECT_EQ(st.velocity_failures, 0);
     EXPECT_LE(st.max_manifold_residual, kManifoldTolerance);
     if (family == Family::approaching) {
       EXPECT_EQ(st.not_approaching, 0);
@@ -405,17 +451,22 @@ TYPED_TEST(ImpactSetProperties, StatesAreAdmissible) {
       const Eigen::VectorXd v0 = vec(s.v0);
       // every contact of the set closed: phi_j = 0 to the projection's tolerance
       for (std::size_t j = 0; j < Set::kSetSize; ++j) {
-        const double phi = Set::phi(Set::contact(j), s.q.data(), s.params);
-        const double scale = s.data.B.row(static_cast<Eigen::Index>(j)).norm() *
-                             std::max(vec(s.q).norm(), Set::kLength);
+        const double phi = Set::phi(Set::contact(j), s.q.data(), s.t, s.params);
+        const double scale =
+            s.data.B.row(static_cast<Eigen::Index>(j)).norm() * std::max(vec(s.q).norm(), length);
         EXPECT_LE(std::abs(phi), kManifoldTolerance * scale) << describe(s, i);
       }
-      // tangent: C v0 = 0 up to the rounding of its construction (M^-1/2 times an SVD null
-      // vector: <= n u sqrt(max m / min m) |C_a| |v0|, with a factor 4)
-      for (Eigen::Index a = 0; a < s.data.C.rows(); ++a)
-        EXPECT_LE(std::abs(s.data.C.row(a).dot(v0)),
-                  4 * Set::kN * kU * std::sqrt(s.mass_ratio) * s.data.C.row(a).norm() * v0.norm())
-            << describe(s, i);
+      // the other contacts open
+      for (std::size_t c = 0; c < Set::kContacts; ++c) {
+        bool in_set = false;
+        for (std::size_t j = 0; j < Set::kSetSize; ++j) in_set |= Set::contact(j) == c;
+        if (!in_set) {
+          EXPECT_GE(Set::phi(c, s.q.data(), s.t, s.params), 0.0) << describe(s, i);
+        }
+      }
+      // admissible: C v0 + c = 0 up to the rounding of its construction (velocity_tolerance)
+      EXPECT_LE(velocity_residual_ratio(s.data.C, s.data.c, v0, s.mass_ratio), 1.0)
+          << describe(s, i);
       if (family == Family::approaching) {
         EXPECT_TRUE((s.gamma0.array() < 0).all()) << describe(s, i);
       } else {
@@ -430,9 +481,10 @@ TYPED_TEST(ImpactSetProperties, StatesAreAdmissible) {
 
 // Statuses. Every admissible state with an approaching contact gives ok in both methods; every
 // draw with no approaching contact gives not_approaching in both, with v+ = u = v0 bit for bit,
-// zero impulses and equal energies; v0 = 0 likewise; a NaN or an infinity in any input gives
-// non_finite_input and leaves *out untouched. No other status occurs (counted), and how often a
-// mixed draw approaches nowhere agrees with the geometry (below).
+// zero impulses and equal energies; v0 = 0 and -v0 likewise where no contact approaches at them
+// (always without offsets); a NaN or an infinity in any input gives non_finite_input and leaves
+// *out untouched. No other status occurs (counted), and how often a mixed draw approaches nowhere
+// agrees with the geometry (below).
 TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
   using Set = TypeParam;
   using Result = typename Set::template Result<double>;
@@ -461,11 +513,18 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
            a.kinetic_energy_before == b.kinetic_energy_before &&
            a.kinetic_energy_after == b.kinetic_energy_after;
   };
+  // true when no contact of the set approaches at v
+  auto nowhere_approaching = [](const SetState<Set>& s, const std::array<double, n>& v) {
+    for (std::size_t j = 0; j < p; ++j)
+      if (Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params) < 0)
+        return false;
+    return true;
+  };
   // the not-approaching result of v (no contact approaches at v)
   auto expect_unchanged = [&](const SetState<Set>& s, const std::array<double, n>& v,
                               const char* what) {
     Result r = sentinel();
-    EXPECT_EQ(Set::impact(s.q.data(), v.data(), s.params, &r), ImpactStatus::not_approaching)
+    EXPECT_EQ(Set::impact(s.q.data(), s.t, v.data(), s.params, &r), ImpactStatus::not_approaching)
         << what;
     EXPECT_EQ(r.velocities_after, v) << what;
     EXPECT_EQ(r.velocities_inelastic, v) << what;
@@ -475,14 +534,12 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
       EXPECT_EQ(r.lambda_total[j], 0.0);
       EXPECT_FALSE(r.carried_impulse[j]);
       EXPECT_EQ(r.normal_velocity_before[j],
-                Set::normal_velocity(Set::contact(j), s.q.data(), v.data(), s.params));
+                Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params));
       EXPECT_EQ(r.normal_velocity_after[j], r.normal_velocity_before[j]);
     }
     EXPECT_EQ(r.kinetic_energy_before, Set::kinetic_energy(v.data(), s.params));
     EXPECT_EQ(r.kinetic_energy_after, r.kinetic_energy_before);
-    const auto generic =
-        impactgen::multi_contact_impact(s.data.C, s.data.c, s.data.B, Eigen::VectorXd::Zero(p),
-                                        s.data.masses, vec(v), vec(Set::restitutions(s.params)));
+    const auto generic = generic_at(s, vec(v), vec(Set::restitutions(s.params)));
     EXPECT_EQ(generic.status, ImpactStatus::not_approaching) << what;
   };
   for (const Family family : kFamilies) {
@@ -508,15 +565,19 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
     }
     // How many mixed draws approach nowhere is explained by the geometry: for P = 2 the isotropic
     // z of a draw has T z >= 0 with probability (pi - theta) / (2 pi), theta the angle between the
-    // tangent normals T_1 and T_2 (a wedge of the plane they span). The count of the seeded draws
-    // must lie within 4 standard deviations of the sum of those probabilities.
-    if (family == Family::mixed && p == 2) {
+    // tangent normals T_1 and T_2 (a wedge of the plane they span); for P = 1, 1/2. The count of
+    // the seeded draws must lie within 4 standard deviations of the sum of those probabilities.
+    // (Without offsets only: with them the wedge is shifted by B v_p + b0.)
+    if (family == Family::mixed && p <= 2 && set.states.front().fixed) {
       double expected = 0, variance = 0;
       for (const auto* list : {&set.states, &set.not_approaching}) {
         for (const SetState<Set>& s : *list) {
           const Eigen::MatrixXd& T = s.geometry.T;
-          const double cos_theta = T.row(0).dot(T.row(1)) / (T.row(0).norm() * T.row(1).norm());
-          const double prob = (M_PI - std::acos(std::clamp(cos_theta, -1.0, 1.0))) / (2 * M_PI);
+          double prob = 0.5;
+          if (p == 2) {
+            const double cos_theta = T.row(0).dot(T.row(1)) / (T.row(0).norm() * T.row(1).norm());
+            prob = (M_PI - std::acos(std::clamp(cos_theta, -1.0, 1.0))) / (2 * M_PI);
+          }
           expected += prob;
           variance += prob * (1 - prob);
         }
@@ -529,20 +590,21 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
                     label<Set>(family, "not-approaching draws").c_str(), set.not_approaching.size(),
                     expected, std::sqrt(variance));
     }
-    // v0 = 0 and, for the first states, -v0 when every contact approaches at v0
+    // v0 = 0 and -v0, for the first states, where no contact approaches at them
     for (std::size_t i = 0; i < 16; ++i) {
       const SetState<Set>& s = set.states[i];
-      expect_unchanged(s, std::array<double, n>{}, "v0 = 0");
-      if (family == Family::approaching) {
-        std::array<double, n> reversed{};
-        for (std::size_t t = 0; t < n; ++t) reversed[t] = -s.v0[t];
-        expect_unchanged(s, reversed, "-v0");
-      }
+      const std::array<double, n> zero{};
+      if (nowhere_approaching(s, zero)) expect_unchanged(s, zero, "v0 = 0");
+      std::array<double, n> reversed{};
+      for (std::size_t t = 0; t < n; ++t) reversed[t] = -s.v0[t];
+      if (nowhere_approaching(s, reversed)) expect_unchanged(s, reversed, "-v0");
       for_each_non_finite_input<Set>(
-          s.q, s.v0, s.params,
-          [&](const auto& q, const auto& v0, const auto& params, std::size_t j, double bad) {
+          s.q, s.t, s.v0, s.params,
+          [&](const auto& q, double t, const auto& v0, const auto& params, std::size_t j,
+              double bad) {
             Result r = sentinel();
-            EXPECT_EQ(Set::impact(q.data(), v0.data(), params, &r), ImpactStatus::non_finite_input)
+            EXPECT_EQ(Set::impact(q.data(), t, v0.data(), params, &r),
+                      ImpactStatus::non_finite_input)
                 << "input " << j << " = " << bad << " at " << describe(s, i);
             EXPECT_TRUE(same(r, sentinel())) << "input " << j << " at " << describe(s, i);
           });
@@ -552,66 +614,74 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
 
 // The generated routine equals the generic path: v+, u (the end of phase 1), the impulses of
 // both phases (unique: D is positive definite on these states) and the energies, within the sum
-// of both methods' bounds (file comment); gamma0 and T0 to their rounding.
+// of both methods' bounds (file comment); gamma0 and T0 to their rounding. The reported energies
+// are the lab frame's T: |T(v) - T(v')| <= (|v|_M + |v'|_M) |v - v'|_M / 2, plus their rounding.
 TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
   using Set = TypeParam;
   constexpr std::size_t n = Set::kN;
   for (const Family family : kFamilies) {
-    Worst after(label<Set>(family, "|v+_gen - v+_generic|_M / |v0|_M"));
-    Worst inelastic(label<Set>(family, "|u_gen - u_generic|_M / |v0|_M"));
+    Worst after(label<Set>(family, "|v+_gen - v+_generic|_M / V"));
+    Worst inelastic(label<Set>(family, "|u_gen - u_generic|_M / V"));
     Worst impulses(label<Set>(family, "|lambda_k,gen - lambda_k,generic|"));
     Worst before(label<Set>(family, "gamma0, T0: generated vs direct"));
-    Worst energy(label<Set>(family, "|T+_gen - T+_generic| / T0"));
+    Worst energy_after(label<Set>(family, "|T+_gen - T+_generic| / (V^2 / 2)"));
     Worst conditioning(label<Set>(family, "conditioning vs expected_conditioning"));
     Counts counts(label<Set>(family, "ambiguous phases"));
-    for_each_outcome<Set>(
-        family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-          counts.add(b.ambiguous[0] || b.ambiguous[1] ? "ambiguous" : "clear");
-          const Eigen::VectorXd& m = s.data.masses;
-          after.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
-          inelastic.add(m_norm(m, o.u - o.generic.u) / b.v0_m, b.u_both, s, i);
-          const Eigen::VectorXd l1 = vec(o.out.lambda_phase1), l2 = vec(o.out.lambda_phase2);
-          impulses.add((l1 - o.generic.lambda_phase1).norm(), b.impulse(0, true), s, i);
-          impulses.add((l2 - o.generic.lambda_phase2).norm(), b.impulse(1, true), s, i);
-          // gamma0 = b_j . v0 (n products and sums) and T0 (n + 2 operations) to their rounding
-          for (std::size_t j = 0; j < Set::kSetSize; ++j) {
-            const Eigen::Index ji = static_cast<Eigen::Index>(j);
-            before.add(std::abs(o.out.normal_velocity_before[j] - s.gamma0(ji)),
-                       n * kU * s.data.B.row(ji).norm() * vec(s.v0).norm(), s, i);
-          }
-          const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-          before.add(std::abs(o.out.kinetic_energy_before - t0), 2 * (n + 2) * kU * t0, s, i);
-          // |T(v) - T(v')| <= (|v|_M + |v'|_M) |v - v'|_M / 2 <= (1 + v_both) |v - v'|_M |v0|_M
-          energy.add(std::abs(o.out.kinetic_energy_after - o.generic.energy_after) / t0,
-                     2 * (2 + b.v_both) * b.v_both + 4 * (n + 2) * kU, s, i);
-          // the projection's and the least strikeable contact's (see expected_conditioning)
-          const auto [expected, bound] = expected_conditioning(s);
-          conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
-        });
+    for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o,
+                                      const Bounds& b) {
+      counts.add(b.ambiguous[0] || b.ambiguous[1] ? "ambiguous" : "clear");
+      const Eigen::VectorXd& m = s.data.masses;
+      after.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
+      inelastic.add(m_norm(m, o.u - o.generic.u) / b.v0_m, b.u_both, s, i);
+      const Eigen::VectorXd l1 = vec(o.out.lambda_phase1), l2 = vec(o.out.lambda_phase2);
+      impulses.add((l1 - o.generic.lambda_phase1).norm(), b.impulse(0, true), s, i);
+      impulses.add((l2 - o.generic.lambda_phase2).norm(), b.impulse(1, true), s, i);
+      // gamma0 = b_j . v0 + b0_j (n products and sums) and T0 (n + 2 operations) to their
+      // rounding
+      for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+        const Eigen::Index ji = static_cast<Eigen::Index>(j);
+        before.add(std::abs(o.out.normal_velocity_before[j] - s.gamma0(ji)),
+                   n * kU * (s.data.B.row(ji).norm() * vec(s.v0).norm() + std::abs(s.data.b0(ji))),
+                   s, i);
+      }
+      const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+      before.add(std::abs(o.out.kinetic_energy_before - t0), 2 * (n + 2) * kU * t0, s, i);
+      const double t_gen = o.out.kinetic_energy_after, t_generic = o.generic.energy_after;
+      const double half_v2 = b.v0_m * b.v0_m / 2;
+      energy_after.add(
+          std::abs(t_gen - t_generic) / half_v2,
+          ((m_norm(m, o.v) + m_norm(m, o.generic.velocities_after)) / 2 * b.v_both * b.v0_m +
+           2 * (n + 2) * kU * (t_gen + t_generic)) /
+              half_v2,
+          s, i);
+      // the projection's and the least strikeable contact's (see expected_conditioning)
+      const auto [expected, bound] = expected_conditioning(s);
+      conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+    });
     EXPECT_LE(counts["ambiguous"], kMaxAmbiguous);
     after.expect_ok(static_cast<int>(kStates));
     inelastic.expect_ok(static_cast<int>(kStates));
     impulses.expect_ok(2 * static_cast<int>(kStates));
     before.expect_ok(static_cast<int>(kStates * (Set::kSetSize + 1)));
-    energy.expect_ok(static_cast<int>(kStates));
+    energy_after.expect_ok(static_cast<int>(kStates));
     conditioning.expect_ok(static_cast<int>(kStates));
   }
 }
 
 // Complementarity in both phases (theory.md section 3): lambda_k >= 0 exactly (the routine
-// clamps), the gap after each phase g1 = B u and g2 = B v+ (recomputed from the returned
-// velocities) >= -tol_g, and lambda_kj g_kj ~ 0. With the generated phase bounds (file comment):
-// tol_g = |E_j| eps |v0|_M + n u |b_j| |x| (x = u or v+), and since the exact lambda* g* = 0,
-// |lambda g| <= |lambda| tol_g + |g| dlambda + tol_g dlambda. The returned
-// normal_velocity_after (the phase-2 LCP's gap) is >= 0 exactly and within tol_g of B v+.
+// clamps), the gap after each phase g1 = B u + b0 and g2 = B v+ + b0 (recomputed from the
+// returned velocities) >= -tol_g, and lambda_kj g_kj ~ 0. With the generated phase bounds (file
+// comment): tol_g = |E_j| eps V + n u (|b_j| |x| + |b0_j|) (x = u or v+), and since the exact
+// lambda* g* = 0, |lambda g| <= |lambda| tol_g + |g| dlambda + tol_g dlambda. The returned
+// normal_velocity_after (the phase-2 LCP's gap) is >= 0 exactly and within tol_g of B v+ + b0.
 TYPED_TEST(ImpactSetProperties, ComplementarityInBothPhases) {
   using Set = TypeParam;
   constexpr std::size_t p = Set::kSetSize;
   for (const Family family : kFamilies) {
     Worst signs(label<Set>(family, "lambda_k < 0 or reported gap < 0"));
-    Worst gaps(label<Set>(family, "-g_k = -B x_k (phase end)"));
+    Worst gaps(label<Set>(family, "-g_k = -(B x_k + b0) (phase end)"));
     Worst products(label<Set>(family, "|lambda_k g_k|"));
-    Worst reported(label<Set>(family, "|normal_velocity_after - B v+|"));
+    Worst reported(label<Set>(family, "|normal_velocity_after - (B v+ + b0)|"));
     for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o,
                                       const Bounds& b) {
       const Eigen::VectorXd* ends[2] = {&o.u, &o.v};
@@ -622,9 +692,10 @@ TYPED_TEST(ImpactSetProperties, ComplementarityInBothPhases) {
         for (std::size_t j = 0; j < p; ++j) {
           const Eigen::Index ji = static_cast<Eigen::Index>(j);
           const double lambda = (*lambdas[k])[j];
-          const double g = s.data.B.row(ji).dot(*ends[k]);
-          const double tol_g = s.geometry.E.row(ji).norm() * eps * b.v0_m +
-                               Set::kN * kU * s.data.B.row(ji).norm() * ends[k]->norm();
+          const double g = s.data.B.row(ji).dot(*ends[k]) + s.data.b0(ji);
+          const double tol_g =
+              s.geometry.E.row(ji).norm() * eps * b.v0_m +
+              Set::kN * kU * (s.data.B.row(ji).norm() * ends[k]->norm() + std::abs(s.data.b0(ji)));
           signs.add(lambda < 0 ? 1.0 : 0.0, 0.5, s, i);
           gaps.add(-g, tol_g, s, i);
           products.add(std::abs(lambda * g),
@@ -643,8 +714,8 @@ TYPED_TEST(ImpactSetProperties, ComplementarityInBothPhases) {
   }
 }
 
-// No contact penetrates after the impact: gamma+_j = b_j . v+ >= -(|E_j| eps_v+ |v0|_M + n u
-// |b_j| |v+|), also for the contacts that were separating before (mixed family).
+// No contact penetrates after the impact: gamma+_j = b_j . v+ + b0_j >= -(|E_j| eps_v+ V +
+// n u (|b_j| |v+| + |b0_j|)), also for the contacts that were separating before (mixed family).
 TYPED_TEST(ImpactSetProperties, NoPenetration) {
   using Set = TypeParam;
   for (const Family family : kFamilies) {
@@ -652,64 +723,71 @@ TYPED_TEST(ImpactSetProperties, NoPenetration) {
     for_each_outcome<Set>(
         family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
           for (std::size_t j = 0; j < Set::kSetSize; ++j) {
-            const double gamma = Set::normal_velocity(Set::contact(j), s.q.data(),
+            const double gamma = Set::normal_velocity(Set::contact(j), s.q.data(), s.t,
                                                       o.out.velocities_after.data(), s.params);
             const Eigen::Index ji = static_cast<Eigen::Index>(j);
-            penetration.add(-gamma,
-                            s.geometry.E.row(ji).norm() * b.v_gen * b.v0_m +
-                                Set::kN * kU * s.data.B.row(ji).norm() * o.v.norm(),
-                            s, i);
+            penetration.add(
+                -gamma,
+                s.geometry.E.row(ji).norm() * b.v_gen * b.v0_m +
+                    Set::kN * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji))),
+                s, i);
           }
         });
     penetration.expect_ok(static_cast<int>(Set::kSetSize * kStates));
   }
 }
 
-// With e = 1 and fixed constraints the kinetic energy never increases: w = 2u - v0 has |w|_M =
-// |v0|_M (u is the M-projection of v0 onto the cone K, so u . (u - v0) = 0) and v+ is the
-// projection of w onto K. T(v+) <= (1 + eps_v)^2 T0 plus the rounding of the two energies
-// (2 (n + 2) u), for the returned kinetic_energy_after and for T(v+) recomputed. The mixed family
-// has separating contacts, where the energy may drop (counted: "lost").
+// The kinetic energy E (relative to v*; T itself with fixed constraints) never increases, for
+// any restitutions in [0, 1] (theory.md): for e = 1, w = 2u - v0 has |w - v*|_M = |v0 - v*|_M (u
+// is the M-projection of v0 onto the cone K, so u . (u - v0) = 0 in the relative frame) and v+
+// is the projection of w onto K. E(v+) <= (1 + eps_v)^2 E0 plus the rounding of the two
+// energies, for E(v+) recomputed and (with fixed constraints) for the returned
+// kinetic_energy_after. The mixed family has separating contacts, where the energy may drop
+// (counted: "lost"); so has every state of a set with a restitution below 1.
 TYPED_TEST(ImpactSetProperties, KineticEnergyNeverIncreases) {
   using Set = TypeParam;
-  constexpr std::size_t n = Set::kN;
   for (const Family family : kFamilies) {
-    Worst gain(label<Set>(family, "(T+ - T0) / T0"));
+    Worst gain(label<Set>(family, "(E+ - E0) / E0"));
     Counts counts(label<Set>(family, "energy"));
+    int checks = 0;
     for_each_outcome<Set>(
         family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-          const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-          const double t = Set::kinetic_energy(o.out.velocities_after.data(), s.params);
-          const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU;
-          gain.add((t - t0) / t0, bound, s, i);
-          gain.add((o.out.kinetic_energy_after - o.out.kinetic_energy_before) / t0, bound, s, i);
-          counts.add((t0 - t) / t0 > bound ? "lost" : "kept");
+          const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
+          const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
+          gain.add((e - e0) / e0, bound, s, i);
+          ++checks;
+          if (s.fixed) {
+            gain.add((o.out.kinetic_energy_after - o.out.kinetic_energy_before) / e0, bound, s, i);
+            ++checks;
+          }
+          counts.add((e0 - e) / e0 > bound ? "lost" : "kept");
         });
-    gain.expect_ok(2 * static_cast<int>(kStates));
+    gain.expect_ok(checks);
     // without a separating contact the energy is conserved (next test), so nothing is lost
-    if (family == Family::approaching) {
+    if (family == Family::approaching && elastic<Set>()) {
       EXPECT_EQ(counts["lost"], 0);
     }
   }
 }
 
-// When no closed contact was separating (the approaching family), theory.md section 3: the
-// energy is conserved, phase 2 does nothing and every contact that carried impulse has gamma+ =
-// -gamma0. In exact arithmetic q2 = B w = 2 g1 - gamma0 >= -gamma0 > 0, so the empty active set
-// passes first and lambda2 = 0 exactly wherever every -gamma0_j exceeds Delta (the error of q2,
-// see Bounds; the other states are counted), and v+ = w = 2u - v0.
-// Bounds: |T+ - T0| / T0 as in KineticEnergyNeverIncreases. v+ = u_free - 2 lambda1 R and u =
+// When no closed contact was separating (the approaching family) and every e = 1, theory.md
+// section 3: the energy is conserved, phase 2 does nothing and every contact that carried impulse
+// has gamma+ = -gamma0. In exact arithmetic q2 = B w + b0 = 2 g1 - gamma0 >= -gamma0 > 0, so the
+// empty active set passes first and lambda2 = 0 exactly wherever every -gamma0_j exceeds Delta
+// (the error of q2, see Bounds; the other states are counted), and v+ = w = 2u - v0.
+// Bounds: |E+ - E0| / E0 as in KineticEnergyNeverIncreases. v+ = u_free - 2 lambda1 R and u =
 // u_free - lambda1 R are formed from the same lambda1 and R_j (lambda_total = 2 lambda1 exactly),
 // so per coordinate v+ - (2u - v0) = (v0 - u_free) plus the rounding of those sums of P + 1
 // terms, (P + 1) u (3 |u_free_i| + 4 S_i) with S_i = sum_j |lambda1_j R_ji|, plus 2 u (|v+_i| +
 // 2 |u_i| + |v0_i|) for forming the difference here; v0 - u_free is the bilateral correction of
-// the rounding left in C v0 (computed here in double, counted twice for its own error). The
-// reversal: |gamma+_j + gamma0_j| <= |E_j| (eps_v + eps_u) |v0|_M + n u |b_j| (|v+| + |v0|) for
-// contacts with lambda1_j > 0 (g1_j = 0 there unless phase 1 is ambiguous).
+// the rounding left in C v0 + c (computed here in double, counted twice for its own error). The
+// reversal: |gamma+_j + gamma0_j| <= |E_j| (eps_v + eps_u) V + n u (|b_j| (|v+| + |v0|) +
+// 2 |b0_j|) for contacts with lambda1_j > 0 (g1_j = 0 there unless phase 1 is ambiguous).
 TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
   using Set = TypeParam;
   constexpr std::size_t n = Set::kN, p = Set::kSetSize;
-  Worst energy(label<Set>(Family::approaching, "|T+ - T0| / T0"));
+  if (!elastic<Set>()) GTEST_SKIP() << "a restitution of the set is below 1";
+  Worst conserved(label<Set>(Family::approaching, "|E+ - E0| / E0"));
   Worst mayer(label<Set>(Family::approaching, "lambda2 != 0"));
   Worst moreau(label<Set>(Family::approaching, "|v+_i - (2u - v0)_i|"));
   Worst reversal(label<Set>(Family::approaching, "|gamma+_j + gamma0_j| (carried)"));
@@ -717,9 +795,9 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
   int carried = 0;
   for_each_outcome<Set>(Family::approaching, [&](const SetState<Set>& s, std::size_t i,
                                                  const Outcome<Set>& o, const Bounds& b) {
-    const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-    const double t = Set::kinetic_energy(o.out.velocities_after.data(), s.params);
-    energy.add(std::abs(t - t0) / t0, 2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+    const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
+    conserved.add(std::abs(e - e0) / e0, 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s), s,
+                  i);
     if ((-s.gamma0.array() > b.delta_q[1]).all()) {
       counts.add("lambda2 = 0 expected");
       for (std::size_t j = 0; j < p; ++j)
@@ -732,8 +810,9 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
     Eigen::VectorXd correction = Eigen::VectorXd::Zero(v0.size());
     if (s.data.C.rows() > 0) {
       const Eigen::MatrixXd CMinv = s.data.C * m.cwiseInverse().asDiagonal();
-      correction = CMinv.transpose() *
-                   (CMinv * s.data.C.transpose()).ldlt().solve(Eigen::VectorXd(s.data.C * v0));
+      correction =
+          CMinv.transpose() *
+          (CMinv * s.data.C.transpose()).ldlt().solve(Eigen::VectorXd(s.data.C * v0 + s.data.c));
     }
     const Eigen::MatrixXd R = -(m.cwiseSqrt().cwiseInverse().asDiagonal() * s.geometry.N *
                                 s.geometry.T.transpose());  // n x P, column j = R_j
@@ -750,15 +829,17 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
       if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
       ++carried;
       const Eigen::Index ji = static_cast<Eigen::Index>(j);
-      const double gamma = s.data.B.row(ji).dot(o.v);
+      const double gamma = s.data.B.row(ji).dot(o.v) + s.data.b0(ji);
       reversal.add(std::abs(gamma + s.gamma0(ji)),
                    s.geometry.E.row(ji).norm() * (b.v_gen + b.u_gen) * b.v0_m +
-                       n * kU * s.data.B.row(ji).norm() * (o.v.norm() + v0.norm()),
+                       n * kU *
+                           (s.data.B.row(ji).norm() * (o.v.norm() + v0.norm()) +
+                            2 * std::abs(s.data.b0(ji))),
                    s, i);
     }
   });
   EXPECT_GE(counts["lambda2 = 0 expected"], static_cast<int>(kStates) - kMaxAmbiguous);
-  energy.expect_ok(static_cast<int>(kStates));
+  conserved.expect_ok(static_cast<int>(kStates));
   mayer.expect_ok(static_cast<int>(p) * (static_cast<int>(kStates) - kMaxAmbiguous));
   moreau.expect_ok(static_cast<int>(n * kStates));
   reversal.expect_ok(static_cast<int>(kStates));  // at least one carrying contact per state
@@ -766,102 +847,28 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Restitution: the set models with one restitution parameter per contact (tests/models/scenes/
-// *_restitution.toml: the example model with restitution = "e_<contact>", defaults 1, last in
-// [parameters]), paired with the example model they copy.
-
-template <typename Param, typename Literal>
-struct RestitutionPair {
-  using WithParameters = Param;
-  using Original = Literal;
-  static constexpr const char* kName = Param::kName;
-};
-
-using RestitutionPairs = ::testing::Types<
-    RestitutionPair<newtons_cradle_restitution_cradle_set, newtons_cradle_cradle_set>,
-    RestitutionPair<rod_two_supports_restitution_flat_set, rod_two_supports_flat_set>,
-    RestitutionPair<ball_corner_restitution_corner_set, ball_corner_corner_set>,
-    RestitutionPair<cradle3_restitution_both_set, cradle3_both_set>>;
-
-template <typename Pair>
-class ImpactSetRestitution : public ::testing::Test {};
-
-TYPED_TEST_SUITE(ImpactSetRestitution, RestitutionPairs, SetName);
-
-// the parameters of the state with the restitution parameters set to e
-template <typename Set>
-typename Set::template Parameters<double> with_restitution(
-    const SetState<Set>& s, const std::array<double, Set::kSetSize>& e) {
-  auto params = s.params;
-  std::size_t j = 0;
-  for_each_parameter<Set::kP>(params, [&](double& x) {
-    const std::size_t index = j++;
-    if (index >= Set::kP - Set::kSetSize) x = e[index - (Set::kP - Set::kSetSize)];
-  });
-  return params;
-}
-
-// the same state in the original model (the first parameters)
-template <typename Original, typename Set>
-SetState<Original> original_state(const SetState<Set>& s) {
-  static_assert(Original::kP + Set::kSetSize == Set::kP && Original::kN == Set::kN);
-  SetState<Original> o;
-  o.family = s.family;
-  o.q = s.q;
-  o.v0 = s.v0;
-  const auto values = parameter_values<Set, double>(s.params);
-  std::size_t j = 0;
-  for_each_parameter<Original::kP>(o.params, [&](double& x) { x = values[j++]; });
-  o.data = set_data<Original>(o.q.data(), o.params);
-  o.geometry = s.geometry;
-  o.gamma0 = s.gamma0;
-  return o;
-}
-
-// The restitution parameters reach the set routine in set order, and with their defaults (1)
-// the scene equals the example model (two generated results: twice the generated bound).
-TYPED_TEST(ImpactSetRestitution, ParametersReachTheSetRoutine) {
-  using Set = typename TypeParam::WithParameters;
-  using Original = typename TypeParam::Original;
-  constexpr std::size_t p = Set::kSetSize;
-  static_assert(Original::kSetSize == p);
-  const auto& states = states_of<Set>(Family::mixed).states;
-  std::array<double, p> distinct{};
-  for (std::size_t j = 0; j < p; ++j) distinct[j] = static_cast<double>(j + 1) / (p + 1);
-  EXPECT_EQ(Set::restitutions(with_restitution(states[0], distinct)), distinct);
-  for (std::size_t j = 0; j < p; ++j) EXPECT_EQ(Set::contact(j), Original::contact(j));
-  std::array<double, p> ones{};
-  ones.fill(1.0);
-  Worst same(label<Set>(Family::mixed, "e = 1: |v+_scene - v+_example|_M / |v0|_M"));
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    const SetState<Set>& s = states[i];
-    EXPECT_EQ(Set::restitutions(s.params), ones);
-    const Outcome<Set> scene = run(s);
-    const SetState<Original> os = original_state<Original>(s);
-    const Outcome<Original> example = run(os);
-    ASSERT_EQ(scene.status, ImpactStatus::ok) << describe(s, i);
-    ASSERT_EQ(example.status, ImpactStatus::ok) << describe(s, i);
-    const Bounds b = bounds(s, scene);
-    same.add(m_norm(s.data.masses, scene.v - example.v) / b.v0_m, 2 * b.v_gen, s, i);
-  }
-  same.expect_ok(static_cast<int>(kStates));
-}
+// Restitution, over the same sets: those whose every contact has its own restitution parameter
+// (restitution_parameter_indices; e.g. tests/models/scenes/*_restitution.toml) are run with
+// restitutions set through those parameters; the others are skipped.
 
 // e = 0 gives the phase-1 (inelastic) result: q2 = g1 >= 0, so the empty active set passes,
 // lambda2 = 0 and lambda_total = lambda1 exactly, and v+ = u bit for bit; u equals the phase 1
-// of the example model (e = 1) at the same state (two generated results: 2 eps_u) and the
-// generic path with e = 0 (eps_u of both); the contacts that carried impulse stop:
-// |b_j . v+| <= |E_j| eps_u |v0|_M + n u |b_j| |v+|; the energy never increases (T(u) <= T0).
-TYPED_TEST(ImpactSetRestitution, ZeroRestitutionGivesPhaseOne) {
-  using Set = typename TypeParam::WithParameters;
-  using Original = typename TypeParam::Original;
+// of the same set with e = 1 at the same state (two generated results: 2 eps_u) and the generic
+// path with e = 0 (eps_u of both); the contacts that carried impulse stop:
+// |b_j . v+ + b0_j| <= |E_j| eps_u V + n u (|b_j| |v+| + |b0_j|); the energy never increases
+// (E(u) <= E0).
+TYPED_TEST(ImpactSetProperties, ZeroRestitutionGivesPhaseOne) {
+  using Set = TypeParam;
   constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+  if (!restitution_parameter_indices<Set>()) GTEST_SKIP() << "restitutions are not parameters";
+  std::array<double, p> ones{};
+  ones.fill(1.0);
   for (const Family family : kFamilies) {
     Worst exact(label<Set>(family, "e = 0: v+ != u, lambda2 != 0, total != lambda1"));
-    Worst phase1(label<Set>(family, "e = 0: |u - u(e = 1, example)|_M / |v0|_M"));
-    Worst generic(label<Set>(family, "e = 0: |v+ - v+_generic(e = 0)|_M / |v0|_M"));
+    Worst phase1(label<Set>(family, "e = 0: |u - u(e = 1)|_M / V"));
+    Worst generic(label<Set>(family, "e = 0: |v+ - v+_generic(e = 0)|_M / V"));
     Worst stuck(label<Set>(family, "e = 0: |gamma+_j| of carried contacts"));
-    Worst gain(label<Set>(family, "e = 0: (T+ - T0) / T0"));
+    Worst gain(label<Set>(family, "e = 0: (E+ - E0) / E0"));
     int carried = 0;
     for_each_outcome<Set>(
         family,
@@ -872,23 +879,23 @@ TYPED_TEST(ImpactSetRestitution, ZeroRestitutionGivesPhaseOne) {
             exact.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
             exact.add(o.out.lambda_total[j] != o.out.lambda_phase1[j] ? 1.0 : 0.0, 0.5, s, i);
           }
-          const Outcome<Original> example = run(original_state<Original>(s));
-          ASSERT_EQ(example.status, ImpactStatus::ok) << describe(s, i);
+          const Outcome<Set> elastic_run = run(s, with_restitution(s, ones));
+          ASSERT_EQ(elastic_run.status, ImpactStatus::ok) << describe(s, i);
           const Eigen::VectorXd& m = s.data.masses;
-          phase1.add(m_norm(m, o.u - example.u) / b.v0_m, 2 * b.u_gen, s, i);
+          phase1.add(m_norm(m, o.u - elastic_run.u) / b.v0_m, 2 * b.u_gen, s, i);
           generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.u_both, s, i);
           for (std::size_t j = 0; j < p; ++j) {
             if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
             ++carried;
             const Eigen::Index ji = static_cast<Eigen::Index>(j);
-            stuck.add(std::abs(s.data.B.row(ji).dot(o.v)),
+            stuck.add(std::abs(s.data.B.row(ji).dot(o.v) + s.data.b0(ji)),
                       s.geometry.E.row(ji).norm() * b.u_gen * b.v0_m +
-                          n * kU * s.data.B.row(ji).norm() * o.v.norm(),
+                          n * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji))),
                       s, i);
           }
-          const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-          gain.add((o.out.kinetic_energy_after - t0) / t0,
-                   2 * b.u_gen + b.u_gen * b.u_gen + 2 * (n + 2) * kU, s, i);
+          const double e0 = energy(s, vec(s.v0));
+          gain.add((energy(s, o.v) - e0) / e0, 2 * b.u_gen + b.u_gen * b.u_gen + energy_rounding(s),
+                   s, i);
         });
     exact.expect_ok(static_cast<int>((2 * p + 1) * kStates));
     phase1.expect_ok(static_cast<int>(kStates));
@@ -901,24 +908,23 @@ TYPED_TEST(ImpactSetRestitution, ZeroRestitutionGivesPhaseOne) {
 
 // Random restitutions, three per state: one e ~ U[0, 1] for all contacts, one e_j ~ U[0, 1] per
 // contact, and e_j drawn from {0, 1} per contact. Each matches the generic path with the same
-// e_j (the bound uses max e_j), and the energy never increases for any e_j in [0, 1] (fixed
-// constraints): with z = v+ = Pi_K(w), w = u + P B^T (e .* lambda1), |z|_M^2 = <z, w>_M =
+// e_j (the bound uses max e_j), and the energy E never increases for any e_j in [0, 1]: with
+// z = v+ = Pi_K(w), w = u + P B^T (e .* lambda1) (relative to v*), |z|_M^2 = <z, w>_M =
 // <z, u> + sum_j e_j lambda1_j (b_j . z) <= <z, u> + sum_j lambda1_j (b_j . z) = <z, 2u - v0>
 // (b_j . z >= 0, lambda1 >= 0, e_j <= 1) <= |z| |2u - v0| = |z| |v0| (lambda1 . B u = 0). The
 // release alone can add energy when the e_j differ (w - u need not be shorter than u - v0 if D
-// has off-diagonal entries): counted from the generic path's T(w), phase 2 takes it back.
-TYPED_TEST(ImpactSetRestitution, RandomRestitutionMatchesGenericPath) {
-  using Set = typename TypeParam::WithParameters;
-  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+// has off-diagonal entries): counted from the generic path's w, phase 2 takes it back.
+TYPED_TEST(ImpactSetProperties, RandomRestitutionMatchesGenericPath) {
+  using Set = TypeParam;
+  constexpr std::size_t p = Set::kSetSize;
+  if (!restitution_parameter_indices<Set>()) GTEST_SKIP() << "restitutions are not parameters";
   const char* kinds[3] = {"uniform e", "per-contact e", "per-contact e in {0, 1}"};
   for (const Family family : kFamilies) {
-    Random rng(seed_of(Set::kName, 3 + static_cast<std::uint64_t>(family)));
+    Random rng(seed_of(Set::name(), 3 + static_cast<std::uint64_t>(family)));
     for (int kind = 0; kind < 3; ++kind) {
-      Worst generic(label<Set>(family, (std::string(kinds[kind]) + ": |v+ - v+_generic|_M / "
-                                                                   "|v0|_M")
-                                           .c_str()));
-      Worst gain(label<Set>(family, (std::string(kinds[kind]) + ": (T+ - T0) / T0").c_str()));
-      Counts counts(label<Set>(family, (std::string(kinds[kind]) + ": release T(w)").c_str()));
+      Worst generic(label<Set>(family, std::string(kinds[kind]) + ": |v+ - v+_generic|_M / V"));
+      Worst gain(label<Set>(family, std::string(kinds[kind]) + ": (E+ - E0) / E0"));
+      Counts counts(label<Set>(family, std::string(kinds[kind]) + ": release E(w)"));
       auto draw = [&](const SetState<Set>& s) {
         std::array<double, p> e{};
         e.fill(rng.uniform());
@@ -930,10 +936,10 @@ TYPED_TEST(ImpactSetRestitution, RandomRestitutionMatchesGenericPath) {
           [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
             generic.add(m_norm(s.data.masses, o.v - o.generic.velocities_after) / b.v0_m, b.v_both,
                         s, i);
-            const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-            const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU;
-            gain.add((o.out.kinetic_energy_after - t0) / t0, bound, s, i);
-            counts.add((o.generic.energy_release - t0) / t0 > bound ? "gained" : "kept");
+            const double e0 = energy(s, vec(s.v0));
+            const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
+            gain.add((energy(s, o.v) - e0) / e0, bound, s, i);
+            counts.add((energy(s, o.generic.w) - e0) / e0 > bound ? "gained" : "kept");
           });
       generic.expect_ok(static_cast<int>(kStates));
       gain.expect_ok(static_cast<int>(kStates));
@@ -942,97 +948,211 @@ TYPED_TEST(ImpactSetRestitution, RandomRestitutionMatchesGenericPath) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// One-contact sets (tests/models/scenes/double_pendulum_single.toml and pendulum_single.toml:
-// double_pendulum_wall, qr strategy, and pendulum_slanted_wall, cofactor strategy, each with
-// [impacts] single = ["wall"]) against the core one-contact routine impact_wall, over the
-// admissible states of admissible_states.hpp. For one contact the law is (1.3): lambda1 = nu =
-// -gamma0 / D with D = |P b|_M^2, lambda2 = 0 exactly (q2 = D lambda1 = -gamma0 > 0: the empty
-// set passes) and lambda_total = 2 lambda1 exactly; the paper's mu (M (v - v0) + G^T lambda +
-// mu b = 0) is -lambda_total. Bounds: the core routine's tol_gen = 16 n kappa u with kappa =
+// Every scene tests/models/scenes/<base>_restitution.toml (the <base> model with restitution =
+// "e_<contact>" parameters, defaults 1, after the base's parameters) against its <base>: each
+// scene set with the base's set of the same name (RestitutionScenes, from the file names).
+
+// the scene's set S with the base's set of the same name (void if none)
+template <typename Pair, typename S>
+struct SceneSetPair {
+  using Scene = TestSet<typename Pair::Scene, S>;
+  using BaseSet = typename FindByName<S, typename Pair::Base::ImpactSets>::type;
+  using Base = std::conditional_t<
+      std::is_void_v<BaseSet>, void,
+      TestSet<typename Pair::Base, std::conditional_t<std::is_void_v<BaseSet>, S, BaseSet>>>;
+  // the test names: the scene set's
+  static std::string name() { return Scene::name(); }
+};
+
+// keeps the pairs whose base has the set
+template <typename P>
+struct HasBase : std::bool_constant<!std::is_void_v<typename P::Base>> {};
+
+template <typename Pairs>
+struct AllSceneSetPairs;
+template <typename... Pair>
+struct AllSceneSetPairs<impactgen::TypeList<Pair...>> {
+  using type = typename Filter<
+      HasBase, typename Concat<typename Bind<
+                   SceneSetPair, Pair, typename Pair::Scene::ImpactSets>::type...>::type>::type;
+};
+
+template <typename Pair>
+class RestitutionScene : public ::testing::Test {};
+
+TYPED_TEST_SUITE(RestitutionScene,
+                 typename GtestTypes<typename AllSceneSetPairs<RestitutionScenes>::type>::type,
+                 TypeName);
+
+// the base model's parameters of scene parameters: the scene's without its restitution
+// parameters, in order
+template <typename Base, typename Scene>
+typename Base::template Parameters<double> base_parameters(
+    const typename Scene::template Parameters<double>& scene) {
+  const std::array<bool, Scene::kP> restitution = restitution_parameters<Scene>();
+  const auto values = parameter_values<Scene, double>(scene);
+  typename Base::template Parameters<double> out{};
+  std::size_t j = 0;
+  for_each_parameter<Base::kP>(out, [&](double& x) {
+    while (restitution[j]) ++j;
+    x = values[j++];
+  });
+  return out;
+}
+
+// the same state in the base model
+template <typename Base, typename Scene>
+SetState<Base> base_state(const SetState<Scene>& s) {
+  SetState<Base> o;
+  o.family = s.family;
+  o.t = s.t;
+  o.q = s.q;
+  o.v0 = s.v0;
+  o.params = base_parameters<Base, Scene>(s.params);
+  complete_set_state(o);
+  return o;
+}
+
+// The restitution parameters reach the set routine in set order (each is the restitution of its
+// own contact), the scene's other parameters are the base's (same defaults, same order), and with
+// the restitution defaults (1) the scene equals the base (two generated results: twice the
+// generated bound).
+TYPED_TEST(RestitutionScene, EqualsItsBaseModelAtDefaultRestitutions) {
+  using Scene = typename TypeParam::Scene;
+  using Base = typename TypeParam::Base;
+  constexpr std::size_t p = Scene::kSetSize;
+  static_assert(Base::kSetSize == p && Base::kN == Scene::kN);
+  ASSERT_TRUE(restitution_parameter_indices<Scene>()) << "restitutions are not parameters";
+  const std::array<bool, Scene::kP> restitution = restitution_parameters<Scene>();
+  ASSERT_EQ(
+      static_cast<std::size_t>(std::count(restitution.begin(), restitution.end(), true)) + Base::kP,
+      Scene::kP);
+  for (std::size_t j = 0; j < p; ++j) EXPECT_EQ(Scene::contact(j), Base::contact(j));
+  const auto& states = states_of<Scene>(Family::mixed).states;
+  std::array<double, p> distinct{};
+  for (std::size_t j = 0; j < p; ++j) distinct[j] = static_cast<double>(j + 1) / (p + 1);
+  EXPECT_EQ(Scene::restitutions(with_restitution(states[0], distinct)), distinct);
+  EXPECT_EQ((parameter_values<Base, double>(
+                base_parameters<Base, Scene>(typename Scene::template Parameters<double>{}))),
+            (parameter_values<Base, double>(typename Base::template Parameters<double>{})));
+  std::array<double, p> ones{};
+  ones.fill(1.0);
+  Worst same(label<Scene>(Family::mixed, "e = 1: |v+_scene - v+_base|_M / V"));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const SetState<Scene>& s = states[i];
+    EXPECT_EQ(Scene::restitutions(s.params), ones);
+    const Outcome<Scene> scene = run(s);
+    const Outcome<Base> base = run(base_state<Base>(s));
+    ASSERT_EQ(scene.status, ImpactStatus::ok) << describe(s, i);
+    ASSERT_EQ(base.status, ImpactStatus::ok) << describe(s, i);
+    const Bounds b = bounds(s, scene);
+    same.add(m_norm(s.data.masses, scene.v - base.v) / b.v0_m, 2 * b.v_gen, s, i);
+  }
+  same.expect_ok(static_cast<int>(kStates));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every one-contact set (e.g. tests/models/scenes/double_pendulum_single.toml and
+// pendulum_single.toml: [impacts] single = ["wall"], qr and cofactor strategy) against the core
+// one-contact routine of its contact, over the admissible states of admissible_states.hpp. For
+// one contact the law is (1.3): lambda1 = nu = -gamma0 / D with D = |P b|_M^2, lambda2 = 0
+// exactly (q2 = D e lambda1 = -e gamma0 >= 0: the empty set passes) and lambda_total =
+// (1 + e) lambda1 (exactly 2 lambda1 for e = 1); the paper's mu (M (v - v0) + C^T lambda + mu b
+// = 0) is -lambda_total. Bounds: the core routine's tol_gen = 16 n kappa u with kappa =
 // (cond(a) + 1) / sqrt(nr) (cofactor) or (cond(J) + 1) / sqrt(nr) (qr), as in
 // test_model_properties.cpp, plus the set routine's eps_v (file comment, P = 1: rho^2 = 1/nr,
 // cond(T) = 1); mu within tol_gen |mu| plus the set's impulse bound. The set routine reports the
 // conditioning of expected_conditioning (projection and normal ratio).
 
-template <typename SetT, typename CoreT>
-struct OneContactPair {
-  using Set = SetT;
-  using Core = CoreT;
-  static constexpr const char* kName = SetT::kName;
-};
+template <typename Set>
+struct OneContact : std::bool_constant<Set::kSetSize == 1> {};
 
-using OneContactPairs = ::testing::Types<
-    OneContactPair<double_pendulum_single_single_set, double_pendulum_single_model>,
-    OneContactPair<pendulum_single_single_set, pendulum_single_model>>;
+using OneContactSets = typename Filter<OneContact, AllSets>::type;
 
-template <typename Pair>
+template <typename Set>
 class OneContactSet : public ::testing::Test {};
 
-TYPED_TEST_SUITE(OneContactSet, OneContactPairs, SetName);
+TYPED_TEST_SUITE(OneContactSet, typename GtestTypes<OneContactSets>::type, TypeName);
 
 // the admissible state as a state of the one-contact set
 template <typename Set, typename Core>
 SetState<Set> as_set_state(const AdmissibleState<Core>& a) {
   SetState<Set> s;
   s.family = Family::approaching;
+  s.t = a.t;
   s.q = a.q;
   s.v0 = a.v0;
   s.params = a.params;
-  s.data = set_data<Set>(s.q.data(), s.params);
-  s.geometry = set_geometry(s.data);
-  s.gamma0 = s.data.B * vec(s.v0);
-  s.mass_ratio = a.mass_ratio;
+  complete_set_state(s);
   return s;
 }
 
-template <typename Pair>
-const StateSet<typename Pair::Core>& single_states() {
-  static const StateSet<typename Pair::Core> set =
-      admissible_states<typename Pair::Core>(0, kStates, seed_of(Pair::kName, 4));
+// the one-contact states of the set's contact, generated once
+template <typename Set>
+const StateSet<TestModel<typename Set::Generated>>& single_states() {
+  using Core = TestModel<typename Set::Generated>;
+  static const StateSet<Core> set =
+      admissible_states<Core>(Set::contact(0), kStates, seed_of(Set::name(), 4));
   return set;
 }
 
 TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
-  using Set = typename TypeParam::Set;
-  using Core = typename TypeParam::Core;
+  using Set = TypeParam;
+  using Core = TestModel<typename Set::Generated>;
   constexpr std::size_t n = Set::kN;
-  static_assert(Set::kSetSize == 1 && Core::kContacts == 1);
-  const StateSet<Core>& set = single_states<TypeParam>();
+  const std::size_t contact = Set::contact(0);
+  const StateSet<Core>& set = single_states<Set>();
   ASSERT_EQ(set.states.size(), kStates);
-  Worst velocity(std::string(Set::kName) + ": |v+_set - v_core|_M / |v0|_M");
-  Worst generic(std::string(Set::kName) + ": |v+_set - v+_generic|_M / |v0|_M");
-  Worst impulse(std::string(Set::kName) + ": |lambda_total + mu|");
-  Worst exact(std::string(Set::kName) + ": lambda2 != 0, total != 2 lambda1, not carried");
-  Worst normal(std::string(Set::kName) + ": normal velocities, set vs core");
-  Worst energy(std::string(Set::kName) + ": |T+_set - T0| / T0");
-  Worst conditioning(std::string(Set::kName) + ": conditioning, set vs expected_conditioning");
+  Worst velocity(Set::name() + ": |v+_set - v_core|_M / V");
+  Worst generic(Set::name() + ": |v+_set - v+_generic|_M / V");
+  Worst impulse(Set::name() + ": |lambda_total + mu|");
+  Worst exact(Set::name() + ": lambda2 != 0, total != (1 + e) lambda1, not carried");
+  Worst normal(Set::name() + ": normal velocities, set vs core");
+  Worst energy_check(Set::name() + ": T+_set, conserved (e = 1, fixed) or vs T(v+)");
+  Worst conditioning(Set::name() + ": conditioning, set vs expected_conditioning");
   for (std::size_t i = 0; i < set.states.size(); ++i) {
     const AdmissibleState<Core>& a = set.states[i];
     const SetState<Set> s = as_set_state<Set>(a);
     typename Core::template Result<double> core;
-    ASSERT_EQ(Core::impact(0, a.q.data(), a.v0.data(), a.params, &core), ImpactStatus::ok);
+    ASSERT_EQ(Core::impact(contact, a.q.data(), a.t, a.v0.data(), a.params, &core),
+              ImpactStatus::ok);
     const Outcome<Set> o = run(s);
     ASSERT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
     ASSERT_EQ(o.generic.status, ImpactStatus::ok) << describe(s, i);
     const Bounds b = bounds(s, o);
     const double cond = Core::kQr ? a.cond.cond_j : a.cond.cond_j * a.cond.cond_j;
     const double tol_gen = 16 * n * (cond + 1) / std::sqrt(a.cond.normal_ratio) * kU;
+    const double e = o.e[0];
     const Eigen::VectorXd& m = s.data.masses;
-    velocity.add(m_norm(m, o.v - vec(core.velocities_after)) / b.v0_m, tol_gen + b.v_gen, s, i);
+    velocity.add(m_norm(m, o.v - vec(core.velocities_after)) / b.v0_m,
+                 tol_gen * a.scale / b.v0_m + b.v_gen, s, i);
     generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
     impulse.add(std::abs(o.out.lambda_total[0] + core.mu),
-                tol_gen * std::abs(core.mu) + 2 * b.impulse(0, false) + b.impulse(1, false), s, i);
+                tol_gen * std::abs(core.mu) + (1 + e) * b.impulse(0, false) + b.impulse(1, false),
+                s, i);
     exact.add(o.out.lambda_phase2[0] != 0 ? 1.0 : 0.0, 0.5, s, i);
-    exact.add(o.out.lambda_total[0] != 2 * o.out.lambda_phase1[0] ? 1.0 : 0.0, 0.5, s, i);
+    // (1 + e) lambda1 + 0: exact for e = 1 (doubling), else one rounding of each of 1 + e and
+    // the product
+    const double total = (1 + e) * o.out.lambda_phase1[0];
+    exact.add(std::abs(o.out.lambda_total[0] - total), e == 1 ? 0.0 : 4 * kU * std::abs(total), s,
+              i);
     exact.add(o.out.carried_impulse[0] ? 0.0 : 1.0, 0.5, s, i);
     const double e_norm = s.geometry.E.row(0).norm(), b_norm = s.data.B.row(0).norm();
+    const double b0 = std::abs(s.data.b0(0));
     normal.add(std::abs(o.out.normal_velocity_before[0] - core.normal_velocity_before),
-               2 * n * kU * b_norm * vec(a.v0).norm(), s, i);
-    normal.add(std::abs(o.out.normal_velocity_after[0] - core.normal_velocity_after),
-               e_norm * (tol_gen + b.v_gen) * b.v0_m + 2 * n * kU * b_norm * o.v.norm(), s, i);
+               2 * n * kU * (b_norm * vec(a.v0).norm() + b0), s, i);
+    normal.add(
+        std::abs(o.out.normal_velocity_after[0] - core.normal_velocity_after),
+        e_norm * (tol_gen * a.scale + b.v_gen * b.v0_m) + 2 * n * kU * (b_norm * o.v.norm() + b0),
+        s, i);
     const double t0 = Core::kinetic_energy(a.v0.data(), a.params);
-    energy.add(std::abs(o.out.kinetic_energy_after - t0) / t0,
-               2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+    if (e == 1 && s.fixed) {
+      energy_check.add(std::abs(o.out.kinetic_energy_after - t0) / t0,
+                       2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+    } else {  // the reported energy is T(v+), to the rounding of two energies
+      const double t = Core::kinetic_energy(o.out.velocities_after.data(), a.params);
+      energy_check.add(std::abs(o.out.kinetic_energy_after - t), 2 * (n + 2) * kU * t, s, i);
+    }
     const auto [expected, bound] = expected_conditioning(s);
     conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
   }
@@ -1041,28 +1161,36 @@ TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
   impulse.expect_ok(static_cast<int>(kStates));
   exact.expect_ok(static_cast<int>(3 * kStates));
   normal.expect_ok(static_cast<int>(2 * kStates));
-  energy.expect_ok(static_cast<int>(kStates));
+  energy_check.expect_ok(static_cast<int>(kStates));
   conditioning.expect_ok(static_cast<int>(kStates));
 }
 
-// Statuses agree: approaching gives ok in both (above); -v0 and v0 = 0 (not approaching) give
-// not_approaching in both with the velocities unchanged and zero impulses; a NaN or an infinity
-// in any input gives non_finite_input in both.
+// Statuses agree: approaching gives ok in both (above); -v0, v0 = 0 and v0 reflected in the
+// contact (where not approaching) give not_approaching in both with the velocities unchanged and
+// zero impulses; a NaN or an infinity in any input gives non_finite_input in both.
 TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
-  using Set = typename TypeParam::Set;
-  using Core = typename TypeParam::Core;
+  using Set = TypeParam;
+  using Core = TestModel<typename Set::Generated>;
   constexpr std::size_t n = Set::kN;
-  const StateSet<Core>& set = single_states<TypeParam>();
+  const std::size_t contact = Set::contact(0);
+  const StateSet<Core>& set = single_states<Set>();
   for (std::size_t i = 0; i < 32; ++i) {
     const AdmissibleState<Core>& a = set.states[i];
-    std::array<double, n> reversed{}, zero{};
-    for (std::size_t t = 0; t < n; ++t) reversed[t] = -a.v0[t];
-    for (const std::array<double, n>& v : {reversed, zero}) {
+    const Eigen::VectorXd v0 = vec(a.v0), m_inv_b = a.data.b.cwiseQuotient(a.data.masses);
+    const Eigen::VectorXd reflected = v0 - 2 * a.gamma0 / a.data.b.dot(m_inv_b) * m_inv_b;
+    std::array<double, n> reversed{}, zero{}, mirrored{};
+    for (std::size_t t = 0; t < n; ++t) {
+      reversed[t] = -a.v0[t];
+      mirrored[t] = reflected(static_cast<Eigen::Index>(t));
+    }
+    for (const std::array<double, n>& v : {reversed, zero, mirrored}) {
+      if (Core::normal_velocity(contact, a.q.data(), a.t, v.data(), a.params) < 0) continue;
       typename Core::template Result<double> core;
       typename Set::template Result<double> multi;
-      EXPECT_EQ(Core::impact(0, a.q.data(), v.data(), a.params, &core),
+      EXPECT_EQ(Core::impact(contact, a.q.data(), a.t, v.data(), a.params, &core),
                 ImpactStatus::not_approaching);
-      EXPECT_EQ(Set::impact(a.q.data(), v.data(), a.params, &multi), ImpactStatus::not_approaching);
+      EXPECT_EQ(Set::impact(a.q.data(), a.t, v.data(), a.params, &multi),
+                ImpactStatus::not_approaching);
       EXPECT_EQ(core.velocities_after, v);
       EXPECT_EQ(multi.velocities_after, v);
       EXPECT_EQ(core.mu, 0.0);
@@ -1070,14 +1198,14 @@ TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
       EXPECT_EQ(multi.normal_velocity_before[0], core.normal_velocity_before);
     }
     for_each_non_finite_input<Set>(
-        a.q, a.v0, a.params,
-        [&](const auto& q, const auto& v0, const auto& params, std::size_t j, double bad) {
+        a.q, a.t, a.v0, a.params,
+        [&](const auto& q, double t, const auto& v, const auto& params, std::size_t j, double bad) {
           typename Core::template Result<double> core;
           typename Set::template Result<double> multi;
-          EXPECT_EQ(Core::impact(0, q.data(), v0.data(), params, &core),
+          EXPECT_EQ(Core::impact(contact, q.data(), t, v.data(), params, &core),
                     ImpactStatus::non_finite_input)
               << "input " << j << " = " << bad;
-          EXPECT_EQ(Set::impact(q.data(), v0.data(), params, &multi),
+          EXPECT_EQ(Set::impact(q.data(), t, v.data(), params, &multi),
                     ImpactStatus::non_finite_input)
               << "input " << j << " = " << bad;
         });
@@ -1090,10 +1218,10 @@ TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
 // impact_wall (error ~ u / sqrt(nr)). Regression: it once formed D = -b . R (relative error
 // u / nr) with a conditioning covering only the bilateral rows, and returned ok with v+ 30 %
 // off at delta = 1e-8. D is now sum m R_j R_l and the set's conditioning includes the least
-// normal ratio.
+// normal ratio. (A regression at one geometry of tests/models/scenes/pendulum_single.toml.)
 TEST(OneContactSetCofactor, NearlyUnstrikeableContactWithinTheReportedError) {
-  using Set = pendulum_single_single_set;
-  using Core = pendulum_single_model;
+  using Set = TestSet<pendulum_single::Model, pendulum_single::ImpactSet_single>;
+  using Core = TestModel<pendulum_single::Model>;
   constexpr double n = Set::kN, eps = std::numeric_limits<double>::epsilon();
   const double theta = 0.7;
   for (const double delta : {1e-7, 1e-8}) {
@@ -1105,11 +1233,11 @@ TEST(OneContactSetCofactor, NearlyUnstrikeableContactWithinTheReportedError) {
     params.ny = -ry * std::cos(delta) + ty * std::sin(delta);
     params.c = -(params.nx * q[0] + params.ny * q[1]);
     const std::array<double, 2> v0 = {-tx, -ty};  // along the path, approaching the wall
-    ASSERT_LT(Core::normal_velocity(0, q.data(), v0.data(), params), 0.0);
+    ASSERT_LT(Core::normal_velocity(0, q.data(), 0.0, v0.data(), params), 0.0);
     Core::Result<double> core;
     Set::Result<double> multi;
-    ASSERT_EQ(Core::impact(0, q.data(), v0.data(), params, &core), ImpactStatus::ok);
-    const ImpactStatus status = Set::impact(q.data(), v0.data(), params, &multi);
+    ASSERT_EQ(Core::impact(0, q.data(), 0.0, v0.data(), params, &core), ImpactStatus::ok);
+    const ImpactStatus status = Set::impact(q.data(), 0.0, v0.data(), params, &multi);
     if (status != ImpactStatus::ok) continue;  // degenerate is a correct answer too
     double err = 0;
     for (std::size_t i = 0; i < 2; ++i)

@@ -1,23 +1,30 @@
-// @file test_model_properties.cpp: properties of every generated example model's impact routines
-// over many random admissible states (tests/support/admissible_states.hpp), typed over all
-// models and run over every contact of each.
+// @file test_model_properties.cpp: properties of every generated model's one-contact impact
+// routines over many random admissible states (tests/support/admissible_states.hpp), typed over
+// every model of models/ (ExampleModels: model_lists.hpp, written at configure time from the
+// folder) and run over every contact of each. Moving constraints (the states draw a t), velocity
+// constraints (v0 satisfies C v + c = 0 for every bilateral row) and restitutions other than 1
+// are part of the law checked.
 //
-// Error bounds. With J = G M^-1/2, a = J J^T (cond(a) = cond(J)^2, both from Eigen's JacobiSVD
-// per state), c = M^-1/2 b and the normal ratio nr = |P b|_M^2 / |c|^2 (sin^2 of the angle
-// between c and the row space of J), errors are measured in the kinetic metric relative to the
-// incoming velocity, err(v) = |v - v_exact|_M / |v0|_M, and bounded by tol = C n kappa u
-// (u = epsilon / 2 of the scalar, n coordinates) with kappa depending on the method:
+// Error bounds. With C every velocity-level bilateral row (the constraint gradients G, then the
+// velocity constraints), J = C M^-1/2, a = J J^T (cond(a) = cond(J)^2, both from Eigen's
+// JacobiSVD per state), c = M^-1/2 b and the normal ratio nr = |P b|_M^2 / |c|^2 (sin^2 of the
+// angle between c and the row space of J), errors are measured in the kinetic metric relative to
+// the state's velocity scale V = max(|v0|_M, |gamma0| / (|c| sqrt(nr))) (admissible_states.hpp;
+// V = |v0|_M without offsets, and the impact's change of velocity has |dv|_M <= 2 V):
+// err(v) = |v - v_exact|_M / V, bounded by tol = C n kappa u (u = epsilon / 2 of the scalar, n
+// coordinates) with kappa depending on the method:
 //
 //   cofactor form (generated):   kappa_cof = (cond(a) + 1) / sqrt(nr)
-//     Rounding G, b, 1/m (<= 3 operations per entry) and forming the Gram sums a, a_b (n terms)
+//     Rounding C, b, 1/m (<= 3 operations per entry) and forming the Gram sums a, a_b (n terms)
 //     perturbs the data by <= (n + 3) u relative. The tangent part t = c - J^T a^-1 J c of c
 //     absorbs an error |J^T a^-1 da a^-1 J c| <= cond(a) |da| / |a| |c| from a perturbation da of
-//     a (the cofactor solve is forward stable for these k <= 3: each cofactor and A is a sum of
-//     <= 6 products of Gram entries bounded by sqrt(a_aa a_bb)), i.e. a relative error
-//     (cond(a) + 1) (n + 3) u / sqrt(nr) since |t| = sqrt(nr) |c|. v - v0 = 2 (t^.w0) t^ with
-//     t^ = t / |t|, w0 = M^1/2 v0, |v - v0|_M <= 2 |v0|_M: the direction error enters twice and
-//     the size of the release doubles it again, so err <= 4 (n + 3) u kappa_cof <= 16 n u
-//     kappa_cof.
+//     a (the cofactor solve is forward stable for these small k: each cofactor and A is a sum of
+//     few products of Gram entries bounded by sqrt(a_aa a_bb)), i.e. a relative error
+//     (cond(a) + 1) (n + 3) u / sqrt(nr) since |t| = sqrt(nr) |c|. dv = -(1 + e) (gamma0 / |t|)
+//     t^ with t^ = t / |t| (in w = M^1/2 v), |dv|_M <= 2 V: the direction error enters twice
+//     (t^ and gamma0 / |t|), the size of the change doubles it again, so err <= 4 (n + 3) u
+//     kappa_cof <= 16 n u kappa_cof; gamma0 = b.v0 + b0 adds n u (|b| |v0| + |b0|) / |t|, below
+//     that for these states.
 //   generic QR (generic_impact) and the generated qr strategy (MGS2 of J, backward stable):
 //                                 kappa_qr = (cond(J) + 1) / sqrt(nr)
 //     the same argument for a backward-stable projection (Householder QR of J^T) where the
@@ -32,12 +39,15 @@
 // ~1.6 (cofactor; ~1.7 in float), ~2.4 (QR) and ~3.6 (KKT): C leaves a margin of 4..10, while
 // mutations of a generated header (one velocity or mu off by 1e-12 relative, one multiplier by
 // 1e-10, one long double intermediate rounded through double) each fail several properties.
-// A comparison of two methods uses the sum of their bounds. The float (u = 2^-24) and long double
-// (u = 2^-64) instantiations use the same bounds with their u: the inputs rounded to float perturb
-// q, v0, params by u relative, within the (n + 3) u data term. The high-precision reference
+// A comparison of two methods uses the sum of their bounds. The generic paths have no
+// restitution: they give the e = 1 impact, rescaled here to e (dv times (1 + e) / 2, which adds
+// a few u, within the constant). The float (u = 2^-24) and long double (u = 2^-64)
+// instantiations use the same bounds with their u: the inputs rounded to float perturb q, t, v0,
+// params by u relative, within the (n + 3) u data term. The high-precision reference
 // (generator/reference_impact.hpp) is exact for these rational models.
 // Derived checks (normal velocity, energy, bilateral constraints, minimum property, KKT
-// residual) propagate err <= tol through the quantity checked; each states its bound.
+// residual, state residuals) propagate err <= tol through the quantity checked; each states its
+// bound.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -57,8 +67,11 @@
 #include "impactgen/impact_checks.hpp"
 #include "model_adapter.hpp"
 #include "model_checker.hpp"
+#include "model_lists.hpp"
 #include "reference_impact.hpp"
+#include "running_error.hpp"
 #include "state_file.hpp"
+#include "type_lists.hpp"
 #include "worst_ratio.hpp"
 
 namespace {
@@ -75,11 +88,13 @@ constexpr std::size_t kReferenceStates = 6;     // states compared with the exac
 constexpr int kCompetitorsPerState = 8;
 constexpr double kC = 16;  // see the file comment
 
+// epsilon / 2 of S
 template <typename S>
 constexpr double unit_roundoff() {
   return static_cast<double>(std::numeric_limits<S>::epsilon()) / 2;
 }
 
+// the bounds' conditioning factors (file comment)
 double kappa_cof(const Conditioning& c) {
   return (c.cond_j * c.cond_j + 1) / std::sqrt(c.normal_ratio);
 }
@@ -100,19 +115,19 @@ double tol(double kappa, std::size_t n, double u) {
 // States, cached per model.
 
 // a fixed seed per model and contact (FNV-1a of the model name)
-std::uint64_t seed_of(const char* name, std::size_t contact) {
+std::uint64_t seed_of(const std::string& name, std::size_t contact) {
   std::uint64_t h = 1469598103934665603ull;
-  for (const char* p = name; *p != 0; ++p)
-    h = (h ^ static_cast<unsigned char>(*p)) * 1099511628211ull;
+  for (const char ch : name) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
   return h ^ (0x9e3779b97f4a7c15ull * (contact + 1));
 }
 
+// the states of every contact of the model
 template <typename Model>
 const std::vector<StateSet<Model>>& state_sets() {
   static const std::vector<StateSet<Model>> sets = [] {
     std::vector<StateSet<Model>> out;
     for (std::size_t c = 0; c < Model::kContacts; ++c)
-      out.push_back(admissible_states<Model>(c, kStatesPerContact, seed_of(Model::kName, c)));
+      out.push_back(admissible_states<Model>(c, kStatesPerContact, seed_of(Model::name(), c)));
     return out;
   }();
   return sets;
@@ -124,7 +139,7 @@ const std::vector<StateSet<Model>>& stress_sets() {
   static const std::vector<StateSet<Model>> sets = [] {
     std::vector<StateSet<Model>> out;
     for (std::size_t c = 0; c < Model::kContacts; ++c)
-      out.push_back(admissible_states<Model>(c, kStressStates, seed_of(Model::kName, c) + 1000,
+      out.push_back(admissible_states<Model>(c, kStressStates, seed_of(Model::name(), c) + 1000,
                                              kStressMassFactor));
     return out;
   }();
@@ -134,22 +149,17 @@ const std::vector<StateSet<Model>>& stress_sets() {
 // ---------------------------------------------------------------------------------------------
 // Small numeric helpers.
 
+// an Eigen copy of an array
 template <typename S, std::size_t N>
 Eigen::VectorX<S> vec(const std::array<S, N>& a) {
   return Eigen::Map<const Eigen::VectorX<S>>(a.data(), static_cast<Eigen::Index>(N));
 }
 
+// an array copy of an Eigen vector of size N
 template <typename S, std::size_t N>
 std::array<S, N> arr(const Eigen::VectorX<S>& v) {
   std::array<S, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = v(static_cast<Eigen::Index>(i));
-  return out;
-}
-
-template <typename To, typename From, std::size_t N>
-std::array<To, N> convert(const std::array<From, N>& a) {
-  std::array<To, N> out{};
-  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<To>(a[i]);
   return out;
 }
 
@@ -179,7 +189,7 @@ template <typename Model, typename S>
 struct Generated {
   ImpactStatus status = ImpactStatus::degenerate;
   typename Model::template Result<S> result{};
-  Eigen::VectorX<S> v, lambda;  // velocities_after, multipliers
+  Eigen::VectorX<S> v, lambda;  // velocities_after, multipliers (every bilateral row)
 };
 
 template <typename Model, typename S>
@@ -187,39 +197,67 @@ Generated<Model, S> generated(const AdmissibleState<Model>& s) {
   Generated<Model, S> g;
   const auto q = convert<S>(s.q), v0 = convert<S>(s.v0);
   const auto params = convert_parameters<Model, S, double>(s.params);
-  g.status = Model::impact(s.contact, q.data(), v0.data(), params, &g.result);
+  g.status = Model::impact(s.contact, q.data(), static_cast<S>(s.t), v0.data(), params, &g.result);
   g.v = vec(g.result.velocities_after);
-  g.lambda.resize(static_cast<Eigen::Index>(Model::kK));
-  for (std::size_t a = 0; a < Model::kK; ++a)
+  g.lambda.resize(static_cast<Eigen::Index>(Model::kR));
+  for (std::size_t a = 0; a < Model::kR; ++a)
     g.lambda(static_cast<Eigen::Index>(a)) = g.result.multipliers[a];
   return g;
+}
+
+// The generic path's result with restitution e: the generic routines give the e = 1 impact, and
+// the impact is linear in (1 + e) (dv, lambda and mu all scale by (1 + e) / 2).
+template <typename S>
+struct GenericResult {
+  ImpactStatus status = ImpactStatus::degenerate;
+  Eigen::VectorX<S> v, lambda;
+  S mu = 0;
+};
+
+template <typename S>
+GenericResult<S> with_restitution(const impactgen::GenericImpact<S>& r, const Eigen::VectorX<S>& v0,
+                                  S e) {
+  GenericResult<S> out;
+  out.status = r.status;
+  const S f = (1 + e) / 2;
+  out.v = v0 + f * (r.velocities_after - v0);
+  out.lambda = f * r.multipliers;
+  out.mu = f * r.mu;
+  return out;
+}
+
+// generic_impact (Householder QR) at the state, in double
+template <typename Model>
+GenericResult<double> generic(const AdmissibleState<Model>& s) {
+  const Eigen::VectorXd v0 = vec(s.v0);
+  return with_restitution<double>(
+      impactgen::generic_impact(s.data.C, s.data.b, s.data.masses, v0, s.data.b0), v0, s.data.e);
 }
 
 // the generic QR path in long double on data evaluated in long double: an accurate reference
 // (error <= tol(kappa_qr, n, 2^-64), ~2000 times below the double bounds)
 template <typename Model>
-impactgen::GenericImpact<LD> accurate(const AdmissibleState<Model>& s) {
+GenericResult<LD> accurate(const AdmissibleState<Model>& s) {
   const auto q = convert<LD>(s.q);
   const auto params = convert_parameters<Model, LD, double>(s.params);
-  const ModelData<Model, LD> d = model_data<Model, LD>(s.contact, q.data(), params);
-  return impactgen::generic_impact(d.G, d.b, d.masses, vec(convert<LD>(s.v0)));
+  const ModelData<LD> d = model_data<Model, LD>(s.contact, q.data(), static_cast<LD>(s.t), params);
+  const Eigen::VectorX<LD> v0 = vec(convert<LD>(s.v0));
+  return with_restitution<LD>(impactgen::generic_impact(d.C, d.b, d.masses, v0, d.b0), v0, d.e);
 }
 
-// A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 if k = 0), in double
+// A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 without rows)
 template <typename Model>
 double hadamard_ratio(const AdmissibleState<Model>& s) {
-  if (Model::kK == 0) return 1;
-  const Eigen::MatrixXd J = s.data.G * s.data.masses.cwiseSqrt().cwiseInverse().asDiagonal();
+  if (Model::kR == 0) return 1;
+  const Eigen::MatrixXd J = s.data.C * s.data.masses.cwiseSqrt().cwiseInverse().asDiagonal();
   const Eigen::MatrixXd a = J * J.transpose();
   return a.determinant() / a.diagonal().prod();
 }
 
-// bound on |G_a v0| left by the construction of v0 (M^-1/2 times an SVD null vector of J, whose
-// rounding is <= n u |J_a| |v0|_M <= n u sqrt(max m / min m) |G_a| |v0|), with a factor 4
+// bound on |C_a v0 + c_a| at the state: the tolerance it was accepted with (admissible_states)
 template <typename Model>
 double tangent_rounding(const AdmissibleState<Model>& s, Eigen::Index a) {
-  return 4 * Model::kN * unit_roundoff<double>() * std::sqrt(s.mass_ratio) *
-         s.data.G.row(a).norm() * Eigen::Map<const Eigen::VectorXd>(s.v0.data(), Model::kN).norm();
+  return velocity_tolerance(s.data.C, s.data.c, a, vec(s.v0), s.mass_ratio);
 }
 
 // text of a state, for failure messages
@@ -227,15 +265,17 @@ template <typename Model>
 std::string describe(const AdmissibleState<Model>& s, std::size_t index) {
   std::ostringstream out;
   out.precision(17);
-  out << Model::kName << "/" << Model::contact_name(s.contact) << " state " << index << ": q = (";
+  out << Model::name() << "/" << Model::contact_name(s.contact) << " state " << index;
+  if (Model::kUsesTime) out << ": t = " << s.t << ",";
+  out << " q = (";
   for (std::size_t i = 0; i < Model::kN; ++i) out << (i ? ", " : "") << s.q[i];
   out << "), v0 = (";
   for (std::size_t i = 0; i < Model::kN; ++i) out << (i ? ", " : "") << s.v0[i];
   out << "), parameters = (";
   const auto p = parameter_values<Model, double>(s.params);
   for (std::size_t j = 0; j < Model::kP; ++j) out << (j ? ", " : "") << p[j];
-  out << "), cond(J) = " << s.cond.cond_j << ", normal ratio = " << s.cond.normal_ratio
-      << ", approach ratio = " << s.approach_ratio;
+  out << "), e = " << s.data.e << ", cond(J) = " << s.cond.cond_j
+      << ", normal ratio = " << s.cond.normal_ratio << ", approach ratio = " << s.approach_ratio;
   return out.str();
 }
 
@@ -249,102 +289,178 @@ class Worst : public WorstRatio {
   }
 };
 
+// "<model>/<contact>: what"
 template <typename Model>
 std::string label(std::size_t contact, const char* what) {
-  return std::string(Model::kName) + "/" + Model::contact_name(contact) + ": " + what;
+  return Model::name() + "/" + Model::contact_name(contact) + ": " + what;
 }
 
 // ---------------------------------------------------------------------------------------------
-// The typed suite.
+// The typed suite: TypeParam is a generated `struct Model`.
 
-template <typename Model>
+template <typename Generated>
 class ModelProperties : public ::testing::Test {};
 
-using AllModels =
-    ::testing::Types<ball_floor_model, pendulum_slanted_wall_model, double_pendulum_wall_model,
-                     dumbbell_floor_model, sphere_point_plane_model, circle_point_plane_model,
-                     triple_pendulum_wall_model>;
-
-struct ModelName {
-  template <typename T>
-  static std::string GetName(int) {
-    return T::kName;
-  }
-};
-
-TYPED_TEST_SUITE(ModelProperties, AllModels, ModelName);
+TYPED_TEST_SUITE(ModelProperties, ExampleModels, TypeName);
 
 // The generator of the states delivers what it promises, with bounded rejects.
 TYPED_TEST(ModelProperties, AdmissibleStatesAreAdmissible) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
+  const double length = length_of<Model>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
     const StateSet<Model>& set = state_sets<Model>()[c];
     const GenerationStats& st = set.stats;
     SCOPED_TRACE(label<Model>(c, "state generation"));
     ASSERT_EQ(set.states.size(), kStatesPerContact);
-    // Degenerate draws (no convergence, ill-conditioned, grazing) are rare for these models:
-    // at most a quarter of all attempts; penetrating draws depend on the geometry (about half
-    // for the dumbbell) and at most three quarters.
-    EXPECT_LE(st.projection_failures + st.ill_conditioned + st.grazing, st.attempts / 4)
+    // Degenerate draws (no convergence, ill-conditioned, not approaching, grazing) are rare for
+    // these models: at most a quarter of all attempts; penetrating draws that the repair could
+    // not fix at most three quarters. The velocities always meet their construction bound.
+    EXPECT_LE(st.projection_failures + st.ill_conditioned + st.not_approaching + st.grazing,
+              st.attempts / 4)
         << "projection failures " << st.projection_failures << ", ill-conditioned "
-        << st.ill_conditioned << ", grazing " << st.grazing << " of " << st.attempts;
+        << st.ill_conditioned << ", not approaching " << st.not_approaching << ", grazing "
+        << st.grazing << " of " << st.attempts;
     EXPECT_LE(st.penetrating, 3 * st.attempts / 4);
+    EXPECT_EQ(st.velocity_failures, 0);
     EXPECT_LE(st.max_manifold_residual, kManifoldTolerance);
     int perturbed = 0;
     for (std::size_t i = 0; i < set.states.size(); ++i) {
       const AdmissibleState<Model>& s = set.states[i];
       perturbed += s.perturbed;
       EXPECT_TRUE((s.data.masses.array() > 0).all());
+      EXPECT_LE(std::abs(s.t), Model::kUsesTime ? length : 0.0);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const double gamma0 = s.data.b.dot(v0);
+      const double gamma0 = Model::normal_velocity(c, s.q.data(), s.t, s.v0.data(), s.params);
       EXPECT_LT(gamma0, 0) << describe(s, i);
-      EXPECT_GE(-gamma0, kMinApproachRatio * s.data.b.norm() * v0.norm() * (1 - 1e-12));
-      // tangent: G v0 = 0 up to the rounding of its construction
-      for (Eigen::Index a = 0; a < s.data.G.rows(); ++a)
-        EXPECT_LE(std::abs(s.data.G.row(a).dot(v0)), tangent_rounding(s, a)) << describe(s, i);
+      EXPECT_GE(-s.gamma0, kMinApproachRatio * (s.data.b.norm() * v0.norm() + std::abs(s.data.b0)) *
+                               (1 - 1e-12));
+      // admissible: C v0 + c = 0 up to the rounding of its construction
+      EXPECT_LE(velocity_residual_ratio(s.data.C, s.data.c, v0, s.mass_ratio), 1.0)
+          << describe(s, i);
+      for (std::size_t j = 0; j < Model::kContacts; ++j) {
+        if (j != c) {
+          EXPECT_GE(Model::phi(j, s.q.data(), s.t, s.params), 0.0) << describe(s, i);
+        }
+      }
       EXPECT_LE(s.cond.cond_j, kMaxCondJ);
       EXPECT_GE(s.cond.normal_ratio, kMinNormalRatio);
+      EXPECT_GE(s.data.e, 0.0);
+      EXPECT_LE(s.data.e, 1.0);
     }
     EXPECT_EQ(perturbed, static_cast<int>(kStatesPerContact / 2));
+    if (std::getenv("IMPACTGEN_TEST_VERBOSE") != nullptr)
+      std::printf("  %-66s L = %.3g, %d attempts, %d repaired\n",
+                  label<Model>(c, "state generation").c_str(), length, st.attempts, st.repaired);
+  }
+}
+
+// (0) state_residuals (r: f(q, t), then C v + c for every bilateral row, then every contact's
+// phi) at every admissible state, evaluated with Bounded (running_error.hpp): r.value is the
+// double routine's result and r.error bounds |r.value - r at the stored state, exactly| (the
+// unit roundoff times the magnitudes of the routine's terms, propagated through its operations:
+// the conditioning of the evaluation). The same quantities from the separate routines
+// (constraint_residuals; bilateral_rows and bilateral_offsets applied to v0; phi), also in
+// Bounded, must agree with each row within the sum of both error bounds. The rows that vanish at
+// the state (f, C v0 + c, phi_c) are zero within r.error plus the state's exact residual, which
+// is at most the tolerance it was accepted with plus the error of that evaluation
+// (kManifoldTolerance |grad F_a| max(|q|, L) for f_a and phi_c, velocity_tolerance for
+// C_a v0 + c_a); the other contacts' rows are >= 0 (open) within their error.
+TYPED_TEST(ModelProperties, StateResidualsVanishAtAdmissibleStates) {
+  using Model = TestModel<TypeParam>;
+  constexpr std::size_t n = Model::kN, k = Model::kK, r = Model::kR;
+  constexpr std::size_t rows = TypeParam::kNumStateResiduals;
+  static_assert(rows == k + r + Model::kContacts);
+  const double length = length_of<Model>();
+  for (std::size_t c = 0; c < Model::kContacts; ++c) {
+    Worst same(label<Model>(c, "|state_residuals - separate routines|"));
+    Worst zero(label<Model>(c, "|state_residuals| of f, C v0 + c, phi_c"));
+    Worst open(label<Model>(c, "-state_residuals of the other contacts"));
+    const auto& states = state_sets<Model>()[c].states;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const AdmissibleState<Model>& s = states[i];
+      const auto q = convert<Bounded>(s.q), v0 = convert<Bounded>(s.v0);
+      const Bounded t(s.t);
+      const auto params = convert_parameters<Model, Bounded, double>(s.params);
+      std::array<Bounded, rows> res{};
+      Model::state_residuals(q.data(), t, v0.data(), params, res.data());
+      // the same rows from the separate routines
+      std::array<Bounded, rows> sep{};
+      std::array<Bounded, k + 1> f{};
+      std::array<Bounded, r * n + 1> C{};
+      std::array<Bounded, r + 1> offsets{};
+      Model::constraint_residuals(q.data(), t, params, f.data());
+      Model::bilateral_rows(q.data(), t, params, C.data());
+      Model::bilateral_offsets(q.data(), t, params, offsets.data());
+      for (std::size_t a = 0; a < k; ++a) sep[a] = f[a];
+      for (std::size_t a = 0; a < r; ++a) {
+        Bounded sum = offsets[a];
+        for (std::size_t j = 0; j < n; ++j) sum = sum + C[a * n + j] * v0[j];
+        sep[k + a] = sum;
+      }
+      for (std::size_t j = 0; j < Model::kContacts; ++j)
+        sep[k + r + j] = Model::phi(j, q.data(), t, params);
+      // the state's accepted residuals: positions (relative to |grad| max(|q|, L)), velocities
+      const double q_scale = std::max(vec(s.q).norm(), length);
+      for (std::size_t a = 0; a < rows; ++a) {
+        const Bounded& x = res[a];
+        same.add(std::abs(x.value() - sep[a].value()), x.error() + sep[a].error(), s, i);
+        double accepted = -1;  // < 0: a row that need not vanish
+        if (a < k) {
+          accepted =
+              kManifoldTolerance * s.data.C.row(static_cast<Eigen::Index>(a)).norm() * q_scale;
+        } else if (a < k + r) {
+          accepted = tangent_rounding(s, static_cast<Eigen::Index>(a - k));
+        } else if (a - k - r == c) {
+          accepted = kManifoldTolerance * s.data.b.norm() * q_scale;
+        }
+        if (accepted >= 0) {
+          zero.add(std::abs(x.value()), x.error() + accepted + sep[a].error(), s, i);
+        } else {
+          open.add(-x.value(), x.error() + sep[a].error(), s, i);
+        }
+      }
+    }
+    same.expect_ok(static_cast<int>(kStatesPerContact * rows));
+    zero.expect_ok(static_cast<int>(kStatesPerContact * (k + r + 1)));
+    if (Model::kContacts > 1) open.expect_ok(static_cast<int>(kStatesPerContact));
   }
 }
 
 // (1) the generated impact (double) equals generic_impact, and mu with it; the conditioning
 // estimate of the result is 1 / min(A / prod a_aa, nr).
 TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
-    Worst velocity(label<Model>(c, "|v_gen - v_generic|_M / |v0|_M"));
+    Worst velocity(label<Model>(c, "|v_gen - v_generic|_M / V"));
     Worst mu(label<Model>(c, "|mu_gen - mu_generic| / |mu|"));
     Worst conditioning(label<Model>(c, "conditioning estimate"));
-    Worst accuracy(label<Model>(c, "|v_gen - v_accurate|_M / |v0|_M"));
+    Worst accuracy(label<Model>(c, "|v_gen - v_accurate|_M / V"));
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < states.size(); ++i) {
       const AdmissibleState<Model>& s = states[i];
       const Generated<Model, double> g = generated<Model, double>(s);
-      const Eigen::VectorXd v0 = vec(s.v0);
-      const auto generic = impactgen::generic_impact(s.data.G, s.data.b, s.data.masses, v0);
+      const GenericResult<double> gen = generic(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
-      ASSERT_EQ(generic.status, ImpactStatus::ok) << describe(s, i);
-      const double v0_norm = static_cast<double>(m_norm(s.data.masses, v0));
+      ASSERT_EQ(gen.status, ImpactStatus::ok) << describe(s, i);
       // both sides within their bounds of the exact impact
       const double bound = tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u);
-      velocity.add(m_dist(s.data.masses, g.v, generic.velocities_after) / v0_norm, bound, s, i);
-      // mu = 2 gamma0 / |t|^2: relative error 2 |dt| / |t|, half the velocity bound
-      mu.add(std::abs(g.result.mu - generic.mu) / std::abs(generic.mu), bound, s, i);
+      velocity.add(m_dist(s.data.masses, g.v, gen.v) / s.scale, bound, s, i);
+      // mu = (1 + e) gamma0 / |t|^2: relative error 2 |dt| / |t|, half the velocity bound
+      mu.add(std::abs(g.result.mu - gen.mu) / std::abs(gen.mu), bound, s, i);
       // each factor of the estimate carries a relative error <= the cofactor bound
       const double d = hadamard_ratio(s), nr = s.cond.normal_ratio;
       const double expected = Model::kQr ? 1 / std::sqrt(d * nr) : 1 / (d * std::sqrt(nr));
       conditioning.add(std::abs(g.result.conditioning - expected) / expected,
                        tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u), s, i);
       // against the long double generic path: the cofactor bound alone (+ the reference's own)
-      const auto ref = accurate(s);
+      const GenericResult<LD> ref = accurate(s);
       ASSERT_EQ(ref.status, ImpactStatus::ok);
-      accuracy.add(m_dist(s.data.masses, g.v, ref.velocities_after) / v0_norm,
-                   tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, unit_roundoff<LD>()), s,
-                   i);
+      accuracy.add(
+          m_dist(s.data.masses, g.v, ref.v) / s.scale,
+          tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, unit_roundoff<LD>()), s,
+          i);
     }
     velocity.expect_ok(static_cast<int>(kStatesPerContact));
     mu.expect_ok(static_cast<int>(kStatesPerContact));
@@ -357,7 +473,7 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
 // within its own bound of the accurate long double path: the cofactor form's error grows like
 // cond(a) = cond(J)^2, the QR path's like cond(J), the KKT form's like cond(a) + 1 / nr.
 TYPED_TEST(ModelProperties, EachMethodWithinItsBoundOnWideMassRatios) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>(), u_ld = unit_roundoff<LD>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
@@ -366,26 +482,27 @@ TYPED_TEST(ModelProperties, EachMethodWithinItsBoundOnWideMassRatios) {
     Worst kkt(label<Model>(c, "wide masses: two_phase_impact vs accurate"));
     const StateSet<Model>& set = stress_sets<Model>()[c];
     ASSERT_EQ(set.states.size(), kStressStates);
-    EXPECT_LE(set.stats.projection_failures + set.stats.ill_conditioned + set.stats.grazing,
+    EXPECT_LE(set.stats.projection_failures + set.stats.ill_conditioned +
+                  set.stats.not_approaching + set.stats.grazing,
               set.stats.attempts / 4);
     for (std::size_t i = 0; i < set.states.size(); ++i) {
       const AdmissibleState<Model>& s = set.states[i];
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const auto generic = impactgen::generic_impact(s.data.G, s.data.b, s.data.masses, v0);
-      const auto two = impactgen::two_phase_impact(s.data.G, s.data.b, s.data.masses, v0);
-      const auto ref = accurate(s);
-      ASSERT_EQ(generic.status, ImpactStatus::ok) << describe(s, i);
+      const GenericResult<double> gen = generic(s);
+      const auto two =
+          impactgen::two_phase_impact(s.data.C, s.data.b, s.data.masses, v0, s.data.e, s.data.b0);
+      const GenericResult<LD> ref = accurate(s);
+      ASSERT_EQ(gen.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(two.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(ref.status, ImpactStatus::ok) << describe(s, i);
-      const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
       const double ref_tol = tol(kappa_qr(s.cond), n, u_ld);
-      cof.add(m_dist(s.data.masses, g.v, ref.velocities_after) / v0_m,
+      cof.add(m_dist(s.data.masses, g.v, ref.v) / s.scale,
               tol(kappa_gen<Model>(s.cond), n, u) + ref_tol, s, i);
-      qr.add(m_dist(s.data.masses, generic.velocities_after, ref.velocities_after) / v0_m,
-             tol(kappa_qr(s.cond), n, u) + ref_tol, s, i);
-      kkt.add(m_dist(s.data.masses, two.velocities_after, ref.velocities_after) / v0_m,
+      qr.add(m_dist(s.data.masses, gen.v, ref.v) / s.scale, tol(kappa_qr(s.cond), n, u) + ref_tol,
+             s, i);
+      kkt.add(m_dist(s.data.masses, two.velocities_after, ref.v) / s.scale,
               tol(kappa_kkt(s.cond), n, u) + ref_tol, s, i);
     }
     cof.expect_ok(static_cast<int>(kStressStates));
@@ -394,115 +511,195 @@ TYPED_TEST(ModelProperties, EachMethodWithinItsBoundOnWideMassRatios) {
   }
 }
 
-// (2) paper (1.8): the normal velocity is reversed, b.v = -b.v0; the reported normal velocities
-// match. |b.(v - v_exact)| <= |c| |v - v_exact|_M <= |c| tol |v0|_M; evaluating b.v in double
-// adds <= n u |b| |v| (so relative to |gamma0| the error grows like 1 / approach ratio, the
-// grazing loss of theory.md section 4).
+// (2) paper (1.8) with restitution: the normal velocity is reversed and scaled by e,
+// gamma(v) = b.v + b0 = -e gamma0; the reported normal velocities match.
+// |b.(v - v_exact)| <= |c| |v - v_exact|_M <= |c| tol V; evaluating b.v + b0 and gamma0 in
+// double adds <= n u (|b| (|v0| + |v|) + 2 |b0|) (so relative to |gamma0| the error grows like
+// 1 / approach ratio, the grazing loss of theory.md section 4).
 TYPED_TEST(ModelProperties, NormalVelocityIsReversed) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
-    Worst reversed(label<Model>(c, "|gamma(v) + gamma0|"));
-    Worst reported_after(label<Model>(c, "|normal_velocity_after + gamma0|"));
+    Worst reversed(label<Model>(c, "|gamma(v) + e gamma0|"));
+    Worst reported_after(label<Model>(c, "|normal_velocity_after + e gamma0|"));
     Worst reported_before(label<Model>(c, "|normal_velocity_before - gamma0|"));
     const auto& states = state_sets<Model>()[c].states;
+    int library = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
       const AdmissibleState<Model>& s = states[i];
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const double gamma0 = Model::normal_velocity(c, s.q.data(), s.v0.data(), s.params);
+      const double e = s.data.e, b0 = s.data.b0;
+      const double gamma0 = Model::normal_velocity(c, s.q.data(), s.t, s.v0.data(), s.params);
       const double gamma =
-          Model::normal_velocity(c, s.q.data(), g.result.velocities_after.data(), s.params);
+          Model::normal_velocity(c, s.q.data(), s.t, g.result.velocities_after.data(), s.params);
       const double b_norm = s.data.b.norm();
-      const double rounding = n * u * b_norm * (v0.norm() + g.v.norm());
-      const double bound = tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) *
-                               static_cast<double>(m_norm(s.data.masses, v0)) +
-                           rounding;
-      reversed.add(std::abs(gamma + gamma0), bound, s, i);
-      reported_after.add(std::abs(g.result.normal_velocity_after + gamma0), bound, s, i);
+      const double rounding = n * u * (b_norm * (v0.norm() + g.v.norm()) + 2 * std::abs(b0));
+      const double bound =
+          tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) * s.scale +
+          rounding;
+      reversed.add(std::abs(gamma + e * gamma0), bound, s, i);
+      reported_after.add(std::abs(g.result.normal_velocity_after + e * gamma0), bound, s, i);
       reported_before.add(std::abs(g.result.normal_velocity_before - gamma0), rounding, s, i);
-      // the library's check, scaled by |b| (|v0| + |v|): within the same bound
-      reversed.add(impactgen::normal_reversal_residual<double>(s.data.b, v0, g.v),
-                   bound / (b_norm * (v0.norm() + g.v.norm())), s, i);
+      // the library's check (for e = 1), scaled by |b| (|v0| + |v|) + 2 |b0|: the same bound
+      if (e == 1) {
+        ++library;
+        reversed.add(impactgen::normal_reversal_residual<double>(s.data.b, v0, g.v, b0),
+                     bound / (b_norm * (v0.norm() + g.v.norm()) + 2 * std::abs(b0)), s, i);
+      }
     }
-    reversed.expect_ok(2 * static_cast<int>(kStatesPerContact));
+    reversed.expect_ok(static_cast<int>(kStatesPerContact) + library);
     reported_after.expect_ok(static_cast<int>(kStatesPerContact));
     reported_before.expect_ok(static_cast<int>(kStatesPerContact));
   }
 }
 
-// (3) kinetic energy is conserved. T(v) - T(v_exact) = v_exact^T M dv + |dv|_M^2 / 2 with
-// |v_exact|_M = |v0|_M, so |T - T0| / T0 <= 2 tol + tol^2, plus the rounding of the two
-// generated kinetic energies (n + 2 operations each: 2 (n + 2) u).
+// The kinetic energy relative to an admissible velocity of the closed contact: E(x) = 1/2
+// |x - v*|_M^2 with v* the M-smallest velocity with C v* + c = 0 and b.v* + b0 = 0 (0 without
+// offsets, and then E = T), in long double. w = v - v* lives in the scleronomic problem (C w = 0,
+// b.w = gamma), where the impact reflects the normal part of w and scales it by e:
+// E(v) = E(v0) - (1 - e^2) gamma0^2 / (2 |t|^2) = E(v0) - (1 - e^2) |dv_1|_M^2 / 8 with dv_1 the
+// e = 1 change of velocity.
+template <typename Model>
+struct RelativeEnergy {
+  Eigen::VectorX<LD> v_star, masses;
+  // E(x), in long double
+  LD operator()(const Eigen::VectorXd& x) const {
+    LD sum = 0;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      const LD d = static_cast<LD>(x(i)) - v_star(i);
+      sum += masses(i) * d * d;
+    }
+    return sum / 2;
+  }
+};
+
+template <typename Model>
+RelativeEnergy<Model> relative_energy(const AdmissibleState<Model>& s) {
+  constexpr std::size_t n = Model::kN, r = Model::kR;
+  const auto q = convert<LD>(s.q);
+  const auto params = convert_parameters<Model, LD, double>(s.params);
+  const ModelData<LD> d = model_data<Model, LD>(s.contact, q.data(), static_cast<LD>(s.t), params);
+  RelativeEnergy<Model> e;
+  e.masses = d.masses;
+  const Eigen::VectorX<LD> inv_sqrt_m = d.masses.cwiseSqrt().cwiseInverse();
+  Eigen::MatrixX<LD> rows(static_cast<Eigen::Index>(r + 1), static_cast<Eigen::Index>(n));
+  Eigen::VectorX<LD> rhs(static_cast<Eigen::Index>(r + 1));
+  rows.topRows(static_cast<Eigen::Index>(r)) = d.C * inv_sqrt_m.asDiagonal();
+  rows.row(static_cast<Eigen::Index>(r)) = d.b.cwiseProduct(inv_sqrt_m).transpose();
+  rhs.head(static_cast<Eigen::Index>(r)) = -d.c;
+  rhs(static_cast<Eigen::Index>(r)) = -d.b0;
+  e.v_star = inv_sqrt_m.cwiseProduct(rows.completeOrthogonalDecomposition().solve(rhs));
+  return e;
+}
+
+// (3) the kinetic energy: E(v) = E(v0) - (1 - e^2) |dv_1|_M^2 / 8 (RelativeEnergy; with fixed
+// constraints and e = 1: T conserved). E(v) - E(v_exact) = (v_exact - v*)^T M dv + |dv|_M^2 / 2
+// with |dv|_M <= tol V, so |E(v) - E_expected| <= sqrt(2 E_expected) tol V + (tol V)^2 / 2, plus
+// the reference's share (dv_1 and v* from the long double path, tol(kappa_qr, 2^-64) relative to
+// V^2), plus the work of the constraint impulse on the state's own residual: v0 is admissible only
+// to delta_a = tangent_rounding (C v0 + c = delta), and M (v - v0) = -C^T lambda - mu b adds
+// -lambda . delta to E(v) - E(v0), at most sum |lambda_a| delta_a (this term is all that is left
+// when E_expected is ~0: a plastic impact that the constraints absorb, as the compass gait's heel
+// strike). Reported relative to V^2 / 2 (= T0 without offsets: then the bound is 2 tol + tol^2
+// plus that term).
+// The generated kinetic_energy equals impactgen::kinetic_energy to the rounding of two energies
+// (n + 2 operations each: 2 (n + 2) u).
 TYPED_TEST(ModelProperties, KineticEnergyIsConserved) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
-    Worst energy(label<Model>(c, "|T - T0| / T0"));
+    Worst energy(label<Model>(c, "|E - E0 + (1 - e^2) |dv_1|^2 / 8| / (V^2 / 2)"));
     Worst library(label<Model>(c, "generated T vs impactgen::kinetic_energy"));
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < states.size(); ++i) {
       const AdmissibleState<Model>& s = states[i];
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
-      const double t0 = Model::kinetic_energy(s.v0.data(), s.params);
-      const double t = Model::kinetic_energy(g.result.velocities_after.data(), s.params);
-      const double e = tol(kappa_gen<Model>(s.cond), n, u);
-      energy.add(std::abs(t - t0) / t0, 2 * e + e * e + 2 * (n + 2) * u, s, i);
+      const RelativeEnergy<Model> E = relative_energy(s);
+      const GenericResult<LD> ref = accurate(s);
+      ASSERT_EQ(ref.status, ImpactStatus::ok);
+      const Eigen::VectorX<LD> v0 = vec(convert<LD>(s.v0));
+      const LD e = static_cast<LD>(s.data.e);
+      // dv_1 = 2 (v_e - v0) / (1 + e)
+      const LD dv1 = 2 * m_norm(s.data.masses, Eigen::VectorX<LD>(ref.v - v0)) / (1 + e);
+      const LD expected = E(vec(s.v0)) - (1 - e * e) * dv1 * dv1 / 8;
+      const double half_v2 = s.scale * s.scale / 2;
+      const double t = tol(kappa_gen<Model>(s.cond), n, u) * s.scale;
+      double work = 0;  // sum |lambda_a| delta_a
+      for (Eigen::Index a = 0; a < g.lambda.size(); ++a)
+        work += std::abs(g.lambda(a)) * tangent_rounding(s, a);
+      const double bound = std::sqrt(2 * std::max(0.0, static_cast<double>(expected))) * t +
+                           t * t / 2 + 2 * tol(kappa_qr(s.cond), n, unit_roundoff<LD>()) * half_v2 +
+                           work;
+      energy.add(static_cast<double>(std::abs(E(g.v) - expected)) / half_v2, bound / half_v2, s, i);
+      const double t_gen = Model::kinetic_energy(g.result.velocities_after.data(), s.params);
       const double t_lib = impactgen::kinetic_energy<double>(s.data.masses, g.v);
-      library.add(std::abs(t - t_lib) / t_lib, 2 * (n + 2) * u, s, i);
+      library.add(std::abs(t_gen - t_lib) / t_lib, 2 * (n + 2) * u, s, i);
     }
     energy.expect_ok(static_cast<int>(kStatesPerContact));
     library.expect_ok(static_cast<int>(kStatesPerContact));
   }
 }
 
-// (4) the bilateral velocity constraints hold after the impact: G v = 0. |G_a (v - v_exact)|
-// <= |J_a| tol |v0|_M; G v0 = 0 only to the rounding of the state (tangent_rounding, checked by
-// AdmissibleStatesAreAdmissible) and evaluating G_a v adds n u |G_a| |v|.
+// (4) the bilateral velocity constraints hold after the impact: C v + c = 0 for every row (the
+// constraint gradients and the velocity constraints). |C_a (v - v_exact)| <= |J_a| tol V;
+// C v_exact + c = C v0 + c, which is 0 only to the rounding of the state (tangent_rounding,
+// checked by AdmissibleStatesAreAdmissible), and evaluating C_a v + c_a adds
+// n u (|C_a| |v| + |c_a|).
 TYPED_TEST(ModelProperties, BilateralVelocityConstraintsHold) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
-  if (Model::kK == 0) GTEST_SKIP() << "no bilateral constraints";
+  if (Model::kR == 0) GTEST_SKIP() << "no bilateral rows";
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
-    Worst held(label<Model>(c, "|G_a v|"));
+    Worst held(label<Model>(c, "|C_a v + c_a|"));
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < states.size(); ++i) {
       const AdmissibleState<Model>& s = states[i];
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
-      const Eigen::VectorXd v0 = vec(s.v0);
-      const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
-      for (Eigen::Index a = 0; a < s.data.G.rows(); ++a) {
-        const Eigen::VectorXd ga = s.data.G.row(a).transpose();
-        const double bound = tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, ga) * v0_m +
-                             tangent_rounding(s, a) + n * u * ga.norm() * g.v.norm();
-        held.add(std::abs(ga.dot(g.v)), bound, s, i);
+      for (Eigen::Index a = 0; a < s.data.C.rows(); ++a) {
+        const Eigen::VectorXd ca = s.data.C.row(a).transpose();
+        const double bound =
+            tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, ca) * s.scale +
+            tangent_rounding(s, a) + n * u * (ca.norm() * g.v.norm() + std::abs(s.data.c(a)));
+        held.add(std::abs(ca.dot(g.v) + s.data.c(a)), bound, s, i);
       }
     }
-    held.expect_ok(static_cast<int>(kStatesPerContact * Model::kK));
+    held.expect_ok(static_cast<int>(kStatesPerContact * Model::kR));
   }
 }
 
-// (5) the minimum property (1.8): D(w) = sum m/2 (w - v0)^2 over admissible w (G w = 0,
-// b.w = -b.v0) is smallest at the generated v. Competitors: the generic result, the M-minimum-
-// norm admissible point, and random admissible points around both at scales 1e-6..10 |v - v0|_M
-// (null space of [J; c] from JacobiSVD). With r(w) = |w - v0|_M, D = r^2 / 2 and Pythagoras in
-// the M metric, r(w) >= r(v_exact) - d(w) and r(v) <= r(v_exact) + d(v) where d is the distance
-// from the admissible set: d(v) <= tol_cof |v0|_M, d(w) <= tol_qr max(|w|_M, |v0|_M) (built by
-// backward-stable SVD solves). So (D(w) - D(v)) / D(v) >= -(d(v) + d(w)) (r(w) + r(v)) / r(v)^2.
+// |(b.w + b0) + e gamma0| / (|b| (|v0| + |w|) + 2 |b0|): how far w is from the normal velocity
+// the impact prescribes (the library's normal_reversal_residual for e = 1)
+template <typename Model>
+double normal_target_residual(const AdmissibleState<Model>& s, const Eigen::VectorXd& w) {
+  const Eigen::VectorXd v0 = vec(s.v0);
+  const double gamma0 = s.data.b.dot(v0) + s.data.b0;
+  return std::abs(s.data.b.dot(w) + s.data.b0 + s.data.e * gamma0) /
+         (s.data.b.norm() * (v0.norm() + w.norm()) + 2 * std::abs(s.data.b0));
+}
+
+// (5) the minimum property (1.8): D(w) = sum m/2 (w - v0)^2 over admissible w (C w = C v0,
+// b.w + b0 = -e gamma0) is smallest at the generated v. Competitors: the generic result, the
+// M-minimum-norm admissible point, and random admissible points around both at scales
+// 1e-6..10 |v - v0|_M (null space of [J; c] from JacobiSVD). With r(w) = |w - v0|_M, D = r^2 / 2
+// and Pythagoras in the M metric, r(w) >= r(v_exact) - d(w) and r(v) <= r(v_exact) + d(v) where d
+// is the distance from the admissible set: d(v) <= tol_gen V, d(w) <= tol_qr max(|w|_M, V)
+// (built by backward-stable SVD solves). So (D(w) - D(v)) / D(v) >= -(d(v) + d(w)) (r(w) +
+// r(v)) / r(v)^2.
 TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
     Worst gap(label<Model>(c, "-(D(w) - D(v)) / D(v)"));
     Worst violation(label<Model>(c, "competitor admissibility"));
-    Random rng(seed_of(Model::kName, c) + 77);
+    Random rng(seed_of(Model::name(), c) + 77);
     const auto& states = state_sets<Model>()[c].states;
     int competitors = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
@@ -512,45 +709,46 @@ TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
       const Eigen::VectorXd v0 = vec(s.v0);
       const Eigen::VectorXd& m = s.data.masses;
       const Eigen::VectorXd inv_sqrt_m = m.cwiseSqrt().cwiseInverse();
-      const Eigen::Index k = s.data.G.rows();
+      const Eigen::Index k = s.data.C.rows();
       Eigen::MatrixXd B(k + 1, static_cast<Eigen::Index>(n));  // [J; c]
-      B.topRows(k) = s.data.G * inv_sqrt_m.asDiagonal();
+      B.topRows(k) = s.data.C * inv_sqrt_m.asDiagonal();
       B.row(k) = s.data.b.cwiseProduct(inv_sqrt_m).transpose();
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::VectorXd target = Eigen::VectorXd::Zero(k + 1);
-      target(k) = -s.data.b.dot(v0);
+      Eigen::VectorXd target(k + 1);
+      target.head(k) = s.data.C * v0;
+      target(k) = -s.data.e * (s.data.b.dot(v0) + s.data.b0) - s.data.b0;
       const Eigen::VectorXd min_norm = inv_sqrt_m.cwiseProduct(svd.solve(target));
       const Eigen::MatrixXd null_basis =
           svd.matrixV().rightCols(static_cast<Eigen::Index>(n) - k - 1);
-      const auto generic = impactgen::generic_impact(s.data.G, s.data.b, m, v0);
-      ASSERT_EQ(generic.status, ImpactStatus::ok);
-      const double v0_m = static_cast<double>(m_norm(m, v0));
+      const GenericResult<double> gen = generic(s);
+      ASSERT_EQ(gen.status, ImpactStatus::ok);
       const double r_v = static_cast<double>(m_norm(m, Eigen::VectorXd(g.v - v0)));
-      const double d_v = tol(kappa_gen<Model>(s.cond), n, u) * v0_m;
+      const double d_v = tol(kappa_gen<Model>(s.cond), n, u) * s.scale;
       auto check = [&](const Eigen::VectorXd& w) {
         ++competitors;
         const double r_w = static_cast<double>(m_norm(m, Eigen::VectorXd(w - v0)));
-        const double d_w =
-            tol(kappa_qr(s.cond), n, u) * std::max(static_cast<double>(m_norm(m, w)), v0_m);
+        const double w_scale = std::max(static_cast<double>(m_norm(m, w)), s.scale);
+        const double d_w = tol(kappa_qr(s.cond), n, u) * w_scale;
         double viol = 0;
-        const double g_rel =
-            impactgen::minimum_property_gap<double>(s.data.G, s.data.b, m, v0, g.v, w, 0.0, &viol);
+        const double g_rel = impactgen::minimum_property_gap<double>(
+            s.data.C, s.data.b, m, v0, g.v, w, s.data.b0, s.data.e == 1 ? &viol : nullptr);
+        if (s.data.e != 1) {  // the library's violation measure assumes e = 1
+          viol = std::max(impactgen::bilateral_velocity_residual<double>(s.data.C, m, v0, w),
+                          normal_target_residual(s, w));
+        }
         gap.add(-g_rel, (d_v + d_w) * (r_w + r_v) / (r_v * r_v), s, i);
         // the competitor is admissible to its own bound, in the library's relative measure
-        violation.add(viol,
-                      d_w / std::max(static_cast<double>(m_norm(m, w)), v0_m) *
-                              std::sqrt(m.maxCoeff() / m.minCoeff()) +
-                          4 * n * u,
-                      s, i);
+        violation.add(viol, d_w / w_scale * std::sqrt(m.maxCoeff() / m.minCoeff()) + 4 * n * u, s,
+                      i);
       };
-      check(generic.velocities_after);
+      check(gen.v);
       check(min_norm);
       for (int j = 0; j < kCompetitorsPerState && null_basis.cols() > 0; ++j) {
         Eigen::VectorXd z(null_basis.cols());
         for (Eigen::Index t = 0; t < z.size(); ++t) z(t) = rng.normal();
         const double scale = std::pow(10.0, rng.uniform(-6, 1)) * r_v / z.norm();
         const Eigen::VectorXd dw = inv_sqrt_m.cwiseProduct(null_basis * z) * scale;
-        check(Eigen::VectorXd((j % 2 == 0 ? generic.velocities_after : min_norm) + dw));
+        check(Eigen::VectorXd((j % 2 == 0 ? gen.v : min_norm) + dw));
       }
     }
     gap.expect_ok(2 * static_cast<int>(kStatesPerContact));
@@ -558,36 +756,40 @@ TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
   }
 }
 
-// (6) the two-phase computation of Section 2 (two_phase_impact, e = 1) equals the generated
-// (1.3): v the same; the inelastic phase u = (v0 + v) / 2 with b.u = 0; mu = 2 nu. Bounds:
-// tol_kkt + tol_cof for v (half of it for u); b.u within |c| (tol_kkt |v0|_M) + n u |b| |u|.
+// (6) the two-phase computation of Section 2 (two_phase_impact with the contact's e) equals the
+// generated (1.3): v the same; the inelastic phase u = v0 + (v - v0) / (1 + e) with b.u + b0 = 0;
+// mu = (1 + e) nu. Bounds: tol_kkt + tol_gen for v (divided by 1 + e for u); b.u + b0 within
+// |c| tol_kkt V + n u (|b| |u| + |b0|).
 TYPED_TEST(ModelProperties, TwoPhaseEqualsGenerated) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
-    Worst after(label<Model>(c, "|v_two_phase - v_gen|_M / |v0|_M"));
-    Worst inelastic(label<Model>(c, "|u - (v0 + v_gen) / 2|_M / |v0|_M"));
-    Worst stuck(label<Model>(c, "|b.u|"));
-    Worst mu(label<Model>(c, "mu = 2 nu, vs generated"));
+    Worst after(label<Model>(c, "|v_two_phase - v_gen|_M / V"));
+    Worst inelastic(label<Model>(c, "|u - (v0 + (v_gen - v0) / (1 + e))|_M / V"));
+    Worst stuck(label<Model>(c, "|b.u + b0|"));
+    Worst mu(label<Model>(c, "mu = (1 + e) nu, vs generated"));
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < states.size(); ++i) {
       const AdmissibleState<Model>& s = states[i];
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const auto two = impactgen::two_phase_impact(s.data.G, s.data.b, s.data.masses, v0);
+      const double e = s.data.e;
+      const auto two =
+          impactgen::two_phase_impact(s.data.C, s.data.b, s.data.masses, v0, e, s.data.b0);
       ASSERT_EQ(two.status, ImpactStatus::ok) << describe(s, i);
-      const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
       const double bound = tol(kappa_kkt(s.cond), n, u) + tol(kappa_gen<Model>(s.cond), n, u);
-      after.add(m_dist(s.data.masses, two.velocities_after, g.v) / v0_m, bound, s, i);
-      const Eigen::VectorXd mid = (v0 + g.v) / 2;
-      inelastic.add(m_dist(s.data.masses, two.velocities_inelastic, mid) / v0_m, bound / 2, s, i);
-      stuck.add(std::abs(two.normal_velocity_inelastic),
-                tol(kappa_kkt(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) * v0_m +
-                    n * u * s.data.b.norm() * two.velocities_inelastic.norm(),
-                s, i);
-      mu.add(std::abs(two.mu - 2 * two.phase1_mu) + std::abs(two.mu - g.result.mu),
+      after.add(m_dist(s.data.masses, two.velocities_after, g.v) / s.scale, bound, s, i);
+      const Eigen::VectorXd mid = v0 + (g.v - v0) / (1 + e);
+      inelastic.add(m_dist(s.data.masses, two.velocities_inelastic, mid) / s.scale, bound / (1 + e),
+                    s, i);
+      stuck.add(
+          std::abs(two.normal_velocity_inelastic),
+          tol(kappa_kkt(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) * s.scale +
+              n * u * (s.data.b.norm() * two.velocities_inelastic.norm() + std::abs(s.data.b0)),
+          s, i);
+      mu.add(std::abs(two.mu - (1 + e) * two.phase1_mu) + std::abs(two.mu - g.result.mu),
              bound * std::abs(g.result.mu), s, i);
     }
     after.expect_ok(static_cast<int>(kStatesPerContact));
@@ -597,12 +799,12 @@ TYPED_TEST(ModelProperties, TwoPhaseEqualsGenerated) {
   }
 }
 
-// (7) the multipliers: M (v - v0) + G^T lambda + mu b = 0 with the generated lambda and mu
-// (paper's signs). impactgen::kkt_residual divides |.|_{M^-1} by |v0|_M + |v|_M +
-// sum |lambda_a| |G_a|_{M^-1} + |mu| |b|_{M^-1}; each term of the residual carries the relative
-// error of its factor (<= tol_cof), and forming it adds (n + k + 2) u.
+// (7) the multipliers: M (v - v0) + C^T lambda + mu b = 0 with the generated lambda (every
+// bilateral row) and mu (paper's signs). impactgen::kkt_residual divides |.|_{M^-1} by |v0|_M +
+// |v|_M + sum |lambda_a| |C_a|_{M^-1} + |mu| |b|_{M^-1} (>= V); each term of the residual carries
+// the relative error of its factor (<= tol_gen), and forming it adds (n + R + 2) u.
 TYPED_TEST(ModelProperties, MultipliersSatisfyKkt) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
@@ -614,10 +816,10 @@ TYPED_TEST(ModelProperties, MultipliersSatisfyKkt) {
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const double r = impactgen::kkt_residual<double>(s.data.G, s.data.b, s.data.masses, v0, g.v,
+      const double r = impactgen::kkt_residual<double>(s.data.C, s.data.b, s.data.masses, v0, g.v,
                                                        g.lambda, g.result.mu);
-      kkt.add(r, tol(kappa_gen<Model>(s.cond), n, u) + (n + Model::kK + 2) * u, s, i);
-      // mu = 2 gamma0 / sum m R^2 < 0 for an approaching contact
+      kkt.add(r, tol(kappa_gen<Model>(s.cond), n, u) + (n + Model::kR + 2) * u, s, i);
+      // mu = (1 + e) gamma0 / sum m R^2 < 0 for an approaching contact
       sign.add(g.result.mu < 0 ? 0.0 : 1.0, 0.5, s, i);
     }
     kkt.expect_ok(static_cast<int>(kStatesPerContact));
@@ -625,18 +827,18 @@ TYPED_TEST(ModelProperties, MultipliersSatisfyKkt) {
   }
 }
 
-// (8) float and long double instantiations. float: within tol_cof(2^-24) of the double result
+// (8) float and long double instantiations. float: within tol_gen(2^-24) of the double result
 // (plus the double bound) whenever the state is well inside float's degeneracy threshold
 // (min(A / prod a_aa, nr) > 8 n eps_float; else degenerate is also accepted). long double:
-// within tol_cof(2^-64) + tol_qr(2^-64) of the accurate long double generic path, and on average
+// within tol_gen(2^-64) + tol_qr(2^-64) of the accurate long double generic path, and on average
 // closer to it than the double result by far (the ratio of unit roundoffs is 2^-11; at most
 // 1/16 is required).
 TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
-    Worst single(label<Model>(c, "float: |v_f - v_d|_M / |v0|_M"));
-    Worst extended(label<Model>(c, "long double: |v_ld - v_accurate|_M / |v0|_M"));
+    Worst single(label<Model>(c, "float: |v_f - v_d|_M / V"));
+    Worst extended(label<Model>(c, "long double: |v_ld - v_accurate|_M / V"));
     const auto& states = state_sets<Model>()[c].states;
     double sum_ld = 0, sum_d = 0;
     int float_checked = 0;
@@ -647,8 +849,6 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
       const Generated<Model, LD> gl = generated<Model, LD>(s);
       ASSERT_EQ(gd.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(gl.status, ImpactStatus::ok) << describe(s, i);
-      const Eigen::VectorXd v0 = vec(s.v0);
-      const double v0_m = static_cast<double>(m_norm(s.data.masses, v0));
       const bool float_expected_ok =
           std::min(hadamard_ratio(s), s.cond.normal_ratio) >
           8 * n * static_cast<double>(std::numeric_limits<float>::epsilon());
@@ -659,15 +859,15 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
       }
       if (gf.status == ImpactStatus::ok) {
         ++float_checked;
-        single.add(m_dist(s.data.masses, gf.v, gd.v) / v0_m,
+        single.add(m_dist(s.data.masses, gf.v, gd.v) / s.scale,
                    tol(kappa_gen<Model>(s.cond), n, unit_roundoff<float>()) +
                        tol(kappa_gen<Model>(s.cond), n, unit_roundoff<double>()),
                    s, i);
       }
-      const auto ref = accurate(s);
+      const GenericResult<LD> ref = accurate(s);
       ASSERT_EQ(ref.status, ImpactStatus::ok);
-      const double e_ld = m_dist(s.data.masses, gl.v, ref.velocities_after) / v0_m;
-      const double e_d = m_dist(s.data.masses, gd.v, ref.velocities_after) / v0_m;
+      const double e_ld = m_dist(s.data.masses, gl.v, ref.v) / s.scale;
+      const double e_d = m_dist(s.data.masses, gd.v, ref.v) / s.scale;
       extended.add(e_ld,
                    tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()) +
                        tol(kappa_qr(s.cond), n, unit_roundoff<LD>()),
@@ -684,11 +884,43 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
   }
 }
 
-// (9) status: b.v0 > 0 (the state's v0 reversed) and v0 = 0 give not_approaching with the
-// velocities unchanged and zero impulses; a NaN or an infinity in any position, velocity or
-// parameter gives non_finite_input and leaves *out untouched (bit for bit).
+// (9) ok writes every output: with the result prefilled with NaN, an ok impact leaves no NaN in
+// velocities_after, in any of the kNumBilateralRows multipliers (the velocity constraints'
+// included), mu, the normal velocities or the conditioning.
+TYPED_TEST(ModelProperties, OkWritesEveryOutput) {
+  using Model = TestModel<TypeParam>;
+  using Result = typename Model::template Result<double>;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t c = 0; c < Model::kContacts; ++c) {
+    Worst unwritten(label<Model>(c, "ok: NaN outputs (unwritten)"));
+    const auto& states = state_sets<Model>()[c].states;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const AdmissibleState<Model>& s = states[i];
+      Result r;
+      r.velocities_after.fill(nan);
+      r.multipliers.fill(nan);
+      r.mu = r.normal_velocity_before = r.normal_velocity_after = r.conditioning = nan;
+      ASSERT_EQ(Model::impact(c, s.q.data(), s.t, s.v0.data(), s.params, &r), ImpactStatus::ok)
+          << describe(s, i);
+      int nans = std::isnan(r.mu) + std::isnan(r.normal_velocity_before) +
+                 std::isnan(r.normal_velocity_after) + std::isnan(r.conditioning);
+      for (double x : r.velocities_after) nans += std::isnan(x);
+      for (double x : r.multipliers) nans += std::isnan(x);
+      unwritten.add(nans, 0.5, s, i);
+    }
+    unwritten.expect_ok(static_cast<int>(kStatesPerContact));
+  }
+}
+
+// (10) status: a velocity with b.v + b0 >= 0 gives not_approaching with the velocities unchanged
+// and every output written: the multipliers of all kNumBilateralRows rows and mu zero, the
+// normal velocities the computed gamma (>= 0), the conditioning >= 1 (the result is prefilled
+// with values no routine produces). The velocities tried: -v0 and 0 when they do not approach
+// (always without offsets), and v0 reflected in the contact (b.v + b0 = -gamma0 > 0). A NaN or an
+// infinity in any position, the time, any velocity or parameter gives non_finite_input and
+// leaves *out untouched (bit for bit).
 TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   using Result = typename Model::template Result<double>;
   constexpr std::size_t n = Model::kN;
   // every field set to a value no routine produces
@@ -712,27 +944,38 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < kStatusStates; ++i) {
       const AdmissibleState<Model>& s = states[i];
-      // not approaching: -v0, and the zero velocity
-      std::array<double, n> zero{};
-      for (const std::array<double, n>& v : {arr<double, n>(-vec(s.v0)), zero}) {
+      const Eigen::VectorXd v0 = vec(s.v0), m_inv_b = s.data.b.cwiseQuotient(s.data.masses);
+      const Eigen::VectorXd reflected = v0 - 2 * s.gamma0 / s.data.b.dot(m_inv_b) * m_inv_b;
+      std::vector<std::array<double, n>> tried;
+      for (const Eigen::VectorXd& v :
+           {Eigen::VectorXd(-v0), Eigen::VectorXd(Eigen::VectorXd::Zero(n)), reflected}) {
+        const std::array<double, n> x = arr<double, n>(v);
+        if (Model::normal_velocity(c, s.q.data(), s.t, x.data(), s.params) >= 0) tried.push_back(x);
+      }
+      EXPECT_GE(tried.size(), Model::kUsesTime ? 1u : 3u) << describe(s, i);
+      for (const std::array<double, n>& v : tried) {
         Result r = sentinel();
-        const ImpactStatus st = Model::impact(c, s.q.data(), v.data(), s.params, &r);
+        const ImpactStatus st = Model::impact(c, s.q.data(), s.t, v.data(), s.params, &r);
         EXPECT_EQ(st, ImpactStatus::not_approaching) << describe(s, i);
         EXPECT_EQ(r.velocities_after, v) << describe(s, i);
-        for (double x : r.multipliers) EXPECT_EQ(x, 0.0);
+        for (std::size_t a = 0; a < Model::kR; ++a)
+          EXPECT_EQ(r.multipliers[a], 0.0) << "multiplier " << a << " at " << describe(s, i);
         EXPECT_EQ(r.mu, 0.0);
-        const double gamma0 = Model::normal_velocity(c, s.q.data(), v.data(), s.params);
+        const double gamma = Model::normal_velocity(c, s.q.data(), s.t, v.data(), s.params);
         EXPECT_GE(r.normal_velocity_before, 0.0);
-        EXPECT_NEAR(r.normal_velocity_before, gamma0,
-                    n * unit_roundoff<double>() * s.data.b.norm() * vec(v).norm());
+        EXPECT_NEAR(r.normal_velocity_before, gamma,
+                    n * unit_roundoff<double>() *
+                        (s.data.b.norm() * vec(v).norm() + 2 * std::abs(s.data.b0)));
         EXPECT_EQ(r.normal_velocity_after, r.normal_velocity_before);
+        EXPECT_GE(r.conditioning, 1.0);
       }
       // non-finite input, one value at a time
       for_each_non_finite_input<Model>(
-          s.q, s.v0, s.params,
-          [&](const auto& q, const auto& v0, const auto& params, std::size_t j, double bad) {
+          s.q, s.t, s.v0, s.params,
+          [&](const auto& q, double t, const auto& v, const auto& params, std::size_t j,
+              double bad) {
             Result r = sentinel();
-            const ImpactStatus st = Model::impact(c, q.data(), v0.data(), params, &r);
+            const ImpactStatus st = Model::impact(c, q.data(), t, v.data(), params, &r);
             EXPECT_EQ(st, ImpactStatus::non_finite_input)
                 << "input " << j << " = " << bad << " at " << describe(s, i);
             EXPECT_TRUE(same(r, sentinel()))
@@ -742,23 +985,40 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
   }
 }
 
-// (10) the generated double and long double results against the exact reference
-// (reference_impact on the exact rational values of the double inputs): v within tol_cof of
-// each precision, mu relative within tol_cof, the impulse G^T lambda within tol_cof in the
-// kkt_residual scale; the reference's data (masses, G, b) equals the generated data to a few
-// roundings (this also checks that Parameters<> is in model-file order).
+// true when every expression of the model is a rational function (the reference is then exact)
+bool rational_model(const impactgen::Model& model) {
+  auto rational = [](const GiNaC::ex& e) { return e.info(GiNaC::info_flags::rational_function); };
+  for (const auto& x : model.constraints)
+    if (!rational(x.expr)) return false;
+  for (const auto& x : model.contacts)
+    if (!rational(x.expr) || !rational(x.restitution)) return false;
+  for (const auto& x : model.velocity_constraints)
+    if (!rational(x.expr)) return false;
+  for (const auto& x : model.points)
+    if (!rational(x.mass)) return false;
+  return true;
+}
+
+// (11) the generated double and long double results against the exact reference
+// (reference_impact on the exact rational values of the double inputs, t included): v within
+// tol_gen of each precision, mu relative within tol_gen, the impulse C^T lambda within tol_gen in
+// the kkt_residual scale; the reference's data (masses, C, c, b, b0, e) equals the generated
+// data within the running error bound of its evaluation (running_error.hpp) plus the rounding of
+// the reference to double (this also checks that Parameters<> is in model-file order).
 TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
-  using Model = TypeParam;
+  using Model = TestModel<TypeParam>;
   using GiNaC::numeric;
-  constexpr std::size_t n = Model::kN, k = Model::kK;
+  constexpr std::size_t n = Model::kN, r = Model::kR;
   impactgen::Diagnostics diags;
-  const auto model = impactgen::load_model(
-      std::string(IMPACTGEN_SOURCE_DIR "/models/") + Model::kName + ".toml", diags);
-  ASSERT_TRUE(model.has_value());
+  const auto model = impactgen::load_model(Model::file(), diags);
+  ASSERT_TRUE(model.has_value()) << diags.to_string();
   ASSERT_EQ(model->coordinates.size(), n);
-  ASSERT_EQ(model->constraints.size(), k);
+  ASSERT_EQ(model->constraints.size(), Model::kK);
+  ASSERT_EQ(model->constraints.size() + model->velocity_constraints.size(), r);
   ASSERT_EQ(model->contacts.size(), Model::kContacts);
   ASSERT_EQ(model->parameters.size(), Model::kP);
+  ASSERT_EQ(model->uses_time, Model::kUsesTime);
+  const bool rational = rational_model(*model);
   // defaults in the same order as the model file
   const auto defaults =
       parameter_values<Model, double>(typename Model::template Parameters<double>{});
@@ -778,10 +1038,11 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
         numeric(static_cast<long>(hi)) * numeric(4294967296L) + numeric(static_cast<long>(lo));
     return value * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(2), e - 64));
   };
+  const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
     Worst data(label<Model>(c, "reference data vs generated data"));
-    Worst vd(label<Model>(c, "double: |v - v_ref|_M / |v0|_M"));
-    Worst vl(label<Model>(c, "long double: |v - v_ref|_M / |v0|_M"));
+    Worst vd(label<Model>(c, "double: |v - v_ref|_M / V"));
+    Worst vl(label<Model>(c, "long double: |v - v_ref|_M / V"));
     Worst mu(label<Model>(c, "double: |mu - mu_ref| / |mu_ref|"));
     Worst impulse(label<Model>(c, "double: bilateral impulse vs reference"));
     const auto& states = state_sets<Model>()[c].states;
@@ -794,57 +1055,78 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
       }
       for (double p : parameter_values<Model, double>(s.params))
         exact.parameters.push_back(impactgen::exact_value_of(p));
+      exact.time = impactgen::exact_value_of(s.t);
       const impactgen::ReferenceImpact ref = impactgen::reference_impact(*model, c, exact, 50);
       ASSERT_EQ(ref.status, ImpactStatus::ok) << describe(s, i);
-      EXPECT_TRUE(ref.exact);
+      EXPECT_EQ(ref.exact, rational);
       const Generated<Model, double> gd = generated<Model, double>(s);
       const Generated<Model, LD> gl = generated<Model, LD>(s);
       ASSERT_EQ(gd.status, ImpactStatus::ok);
       ASSERT_EQ(gl.status, ImpactStatus::ok);
-      const double u = unit_roundoff<double>();
-      // data: masses exact, G and b entries within 4 u of the largest of their row
-      for (std::size_t t = 0; t < n; ++t) {
-        data.add(std::abs(ref.masses[t].to_double() - s.data.masses(static_cast<Eigen::Index>(t))),
-                 4 * u * s.data.masses(static_cast<Eigen::Index>(t)), s, i);
-        const Eigen::Index ti = static_cast<Eigen::Index>(t);
-        data.add(std::abs(ref.contact_gradient[t].to_double() - s.data.b(ti)),
-                 4 * u * s.data.b.cwiseAbs().maxCoeff(), s, i);
-        for (std::size_t a = 0; a < k; ++a) {
-          const Eigen::Index ai = static_cast<Eigen::Index>(a);
-          data.add(std::abs(ref.constraint_jacobian[a][t].to_double() - s.data.G(ai, ti)),
-                   4 * u * s.data.G.row(ai).cwiseAbs().maxCoeff(), s, i);
+      // data: the generated routines in Bounded arithmetic, each entry within its running error
+      // bound of the exact value (and the reference rounded to double within u of it)
+      {
+        const auto q = convert<Bounded>(s.q);
+        const auto params = convert_parameters<Model, Bounded, double>(s.params);
+        const Bounded t(s.t);
+        std::array<Bounded, n> masses{}, b{};
+        std::array<Bounded, r * n + 1> C{};
+        std::array<Bounded, r + 1> offsets{};
+        Model::masses(params, masses.data());
+        Model::contact_jacobian(c, q.data(), t, params, b.data());
+        Model::bilateral_rows(q.data(), t, params, C.data());
+        Model::bilateral_offsets(q.data(), t, params, offsets.data());
+        auto check = [&](const numeric& exact_value, const Bounded& x) {
+          const double value = exact_value.to_double();
+          data.add(std::abs(value - x.value()), x.error() + u * std::abs(value), s, i);
+        };
+        ASSERT_EQ(ref.masses.size(), n);
+        ASSERT_EQ(ref.constraint_jacobian.size(), r);
+        ASSERT_EQ(ref.bilateral_offsets.size(), r);
+        for (std::size_t t_i = 0; t_i < n; ++t_i) {
+          check(ref.masses[t_i], masses[t_i]);
+          check(ref.contact_gradient[t_i], b[t_i]);
+          for (std::size_t a = 0; a < r; ++a)
+            check(ref.constraint_jacobian[a][t_i], C[a * n + t_i]);
         }
+        for (std::size_t a = 0; a < r; ++a) check(ref.bilateral_offsets[a], offsets[a]);
+        check(ref.contact_offset, Model::contact_offset(c, q.data(), t, params));
+        check(ref.restitution, Model::restitution(c, params));
       }
       // velocities, differences exact
-      numeric v0_m2 = 0, err_d2 = 0, err_l2 = 0;
+      numeric err_d2 = 0, err_l2 = 0;
       for (std::size_t t = 0; t < n; ++t) {
         const numeric& m = ref.masses[t];
         const numeric dd =
             impactgen::exact_value_of(gd.result.velocities_after[t]) - ref.velocities_after[t];
         const numeric dl = exact_ld(gl.result.velocities_after[t]) - ref.velocities_after[t];
-        v0_m2 += m * exact.velocities[t] * exact.velocities[t];
         err_d2 += m * dd * dd;
         err_l2 += m * dl * dl;
       }
-      const double v0_m = std::sqrt(v0_m2.to_double());
-      vd.add(std::sqrt(err_d2.to_double()) / v0_m, tol(kappa_gen<Model>(s.cond), n, u), s, i);
-      vl.add(std::sqrt(err_l2.to_double()) / v0_m, tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()),
-             s, i);
+      vd.add(std::sqrt(err_d2.to_double()) / s.scale, tol(kappa_gen<Model>(s.cond), n, u), s, i);
+      vl.add(std::sqrt(err_l2.to_double()) / s.scale,
+             tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()), s, i);
       const double mu_ref = ref.mu.to_double();
       mu.add(std::abs((impactgen::exact_value_of(gd.result.mu) - ref.mu).to_double()) /
                  std::abs(mu_ref),
              tol(kappa_gen<Model>(s.cond), n, u), s, i);
-      // |G^T (lambda - lambda_ref)|_{M^-1} against the kkt_residual scale
-      Eigen::VectorXd lam_diff(static_cast<Eigen::Index>(k));
-      double scale = 2 * v0_m + std::abs(mu_ref) * inv_m_norm(s.data.masses, s.data.b);
-      for (std::size_t a = 0; a < k; ++a) {
+      // |C^T (lambda - lambda_ref)|_{M^-1} against the kkt_residual scale
+      ASSERT_EQ(ref.multipliers.size(), r);
+      Eigen::VectorXd lam_diff(static_cast<Eigen::Index>(r));
+      Eigen::VectorXd v_ref(static_cast<Eigen::Index>(n));
+      for (std::size_t t = 0; t < n; ++t)
+        v_ref(static_cast<Eigen::Index>(t)) = ref.velocities_after[t].to_double();
+      double scale = s.v0_m + static_cast<double>(m_norm(s.data.masses, v_ref)) +
+                     std::abs(mu_ref) * inv_m_norm(s.data.masses, s.data.b);
+      for (std::size_t a = 0; a < r; ++a) {
         lam_diff(static_cast<Eigen::Index>(a)) =
             (impactgen::exact_value_of(gd.result.multipliers[a]) - ref.multipliers[a]).to_double();
         scale += std::abs(ref.multipliers[a].to_double()) *
-                 inv_m_norm(s.data.masses, s.data.G.row(static_cast<Eigen::Index>(a)).transpose());
+                 inv_m_norm(s.data.masses, s.data.C.row(static_cast<Eigen::Index>(a)).transpose());
       }
-      const Eigen::VectorXd imp = s.data.G.transpose() * lam_diff;
-      impulse.add(inv_m_norm(s.data.masses, imp) / scale, tol(kappa_gen<Model>(s.cond), n, u), s, i);
+      const Eigen::VectorXd imp = s.data.C.transpose() * lam_diff;
+      impulse.add(inv_m_norm(s.data.masses, imp) / scale, tol(kappa_gen<Model>(s.cond), n, u), s,
+                  i);
     }
     data.expect_ok();
     vd.expect_ok(static_cast<int>(kReferenceStates));

@@ -12,8 +12,8 @@
 #include "diagnostics.hpp"
 #include "hard_cases.hpp"
 #include "impactgen/generic_impact.hpp"
-#include "model_adapter.hpp"  // for_each_parameter
 #include "model_checker.hpp"
+#include "parameters.hpp"  // for_each_parameter
 #include "reference_impact.hpp"
 #include "state_file.hpp"
 

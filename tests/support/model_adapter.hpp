@@ -1,17 +1,14 @@
-// @file model_adapter.hpp: one uniform face over every generated example model, so that a test
-// can be written once and run typed over all of them (and over every contact of each).
+// @file model_adapter.hpp: one uniform face over every generated model, so that a test is written
+// once and runs typed over all of them (and over every contact and impact set of each).
 //
-// A generated header declares, in namespace <model>, the sizes kNumCoordinates, kNumConstraints,
-// kNumContacts, kNumParameters, the aggregate Parameters<Scalar>, ImpactResult<Scalar> and free
-// function templates (masses, kinetic_energy, constraint_residuals, constraint_jacobian, and per
-// contact phi / contact_jacobian / normal_velocity / impact dispatched by the `Contact` enum).
-// IMPACTGEN_TEST_MODEL_ADAPTER(model, length) wraps them in a struct `model_model` with static
-// members of the same names taking the contact as a plain index. `length` is a characteristic
-// length of the model (where random starting positions are drawn).
+// TestModel<M> wraps a generated `struct Model` M (generated/<model>.hpp: sizes, Parameters,
+// ImpactResult and every routine as a static member, contacts by the `Contact` enum). Its
+// routines take the contact as a plain index and always take the time t after q: for a model
+// without moving constraints (M::kUsesTime false) t is ignored. Names and the model file come from
+// ModelInfo<M> (model_info.hpp, specialised per model at configure time).
 //
-// Parameters are reached without knowing their names: Parameters<Scalar> is an aggregate of
-// kNumParameters scalars in model-file order, visited with structured bindings
-// (for_each_parameter). Which parameters are masses is found numerically from masses().
+// Parameters are reached without knowing their names (parameters.hpp); which of them are masses
+// or restitutions is found numerically, by perturbing each in turn.
 #pragma once
 
 #include <array>
@@ -20,123 +17,164 @@
 #include <limits>
 #include <string>
 #include <string_view>
-#include <type_traits>
-#include <utility>
 
-#include "ball_floor.hpp"
-#include "circle_point_plane.hpp"
-#include "double_pendulum_wall.hpp"
-#include "dumbbell_floor.hpp"
 #include "impactgen/impact_types.hpp"
-#include "pendulum_slanted_wall.hpp"
-#include "sphere_point_plane.hpp"
-#include "triple_pendulum_wall.hpp"
+#include "model_info.hpp"
+#include "parameters.hpp"
 
 namespace impactgen_test {
 
-// calls f(value) for every member of the aggregate `params` (kNumParameters of them, <= 10),
-// in declaration order
-template <std::size_t P, typename Params, typename F>
-void for_each_parameter(Params& params, F&& f) {
-  static_assert(P >= 1 && P <= 10, "for_each_parameter: extend the structured bindings");
-  if constexpr (P == 1) {
-    auto& [p0] = params;
-    f(p0);
-  } else if constexpr (P == 2) {
-    auto& [p0, p1] = params;
-    f(p0), f(p1);
-  } else if constexpr (P == 3) {
-    auto& [p0, p1, p2] = params;
-    f(p0), f(p1), f(p2);
-  } else if constexpr (P == 4) {
-    auto& [p0, p1, p2, p3] = params;
-    f(p0), f(p1), f(p2), f(p3);
-  } else if constexpr (P == 5) {
-    auto& [p0, p1, p2, p3, p4] = params;
-    f(p0), f(p1), f(p2), f(p3), f(p4);
-  } else if constexpr (P == 6) {
-    auto& [p0, p1, p2, p3, p4, p5] = params;
-    f(p0), f(p1), f(p2), f(p3), f(p4), f(p5);
-  } else if constexpr (P == 7) {
-    auto& [p0, p1, p2, p3, p4, p5, p6] = params;
-    f(p0), f(p1), f(p2), f(p3), f(p4), f(p5), f(p6);
-  } else if constexpr (P == 8) {
-    auto& [p0, p1, p2, p3, p4, p5, p6, p7] = params;
-    f(p0), f(p1), f(p2), f(p3), f(p4), f(p5), f(p6), f(p7);
-  } else if constexpr (P == 9) {
-    auto& [p0, p1, p2, p3, p4, p5, p6, p7, p8] = params;
-    f(p0), f(p1), f(p2), f(p3), f(p4), f(p5), f(p6), f(p7), f(p8);
-  } else {
-    auto& [p0, p1, p2, p3, p4, p5, p6, p7, p8, p9] = params;
-    f(p0), f(p1), f(p2), f(p3), f(p4), f(p5), f(p6), f(p7), f(p8), f(p9);
+template <typename M>
+struct TestModel {
+  using Generated = M;
+  static constexpr std::size_t kN = M::kNumCoordinates;
+  static constexpr std::size_t kK = M::kNumConstraints;    // holonomic rows f_a(q, t) = 0
+  static constexpr std::size_t kR = M::kNumBilateralRows;  // velocity-level rows C (kK first)
+  static constexpr std::size_t kContacts = M::kNumContacts;
+  static constexpr std::size_t kP = M::kNumParameters;
+  static constexpr bool kUsesTime = M::kUsesTime;
+  static constexpr bool kQr = std::string_view(M::kStrategy) == "qr";
+  template <typename S>
+  using Parameters = typename M::template Parameters<S>;
+  template <typename S>
+  using Result = typename M::template ImpactResult<S>;
+
+  // the model's name (its namespace)
+  static std::string name() { return M::kName; }
+  // the model file, for the reference (which reads the model itself)
+  static const char* file() { return ModelInfo<M>::kFile; }
+  static std::string contact_name(std::size_t c) { return ModelInfo<M>::kContactNames[c]; }
+  static std::string coordinate_name(std::size_t i) { return ModelInfo<M>::kCoordinateNames[i]; }
+
+  // masses m_i (m[kN])
+  template <typename S>
+  static void masses(const Parameters<S>& p, S* m) {
+    M::masses(p, m);
   }
+  // T = 1/2 sum m v^2
+  template <typename S>
+  static S kinetic_energy(const S* v, const Parameters<S>& p) {
+    return M::kinetic_energy(v, p);
+  }
+  // f_a(q, t) (f[kK])
+  template <typename S>
+  static void constraint_residuals(const S* q, S t, const Parameters<S>& p, S* f) {
+    if constexpr (kUsesTime) {
+      M::constraint_residuals(q, t, p, f);
+    } else {
+      (void)t;
+      M::constraint_residuals(q, p, f);
+    }
+  }
+  // G = df/dq, row-major (G[kK * kN])
+  template <typename S>
+  static void constraint_jacobian(const S* q, S t, const Parameters<S>& p, S* G) {
+    if constexpr (kUsesTime) {
+      M::constraint_jacobian(q, t, p, G);
+    } else {
+      (void)t;
+      M::constraint_jacobian(q, p, G);
+    }
+  }
+  // C: G, then the velocity constraints' coefficients, row-major (C[kR * kN])
+  template <typename S>
+  static void bilateral_rows(const S* q, S t, const Parameters<S>& p, S* C) {
+    if constexpr (kUsesTime) {
+      M::bilateral_rows(q, t, p, C);
+    } else {
+      (void)t;
+      M::bilateral_rows(q, p, C);
+    }
+  }
+  // c: admissible velocities satisfy C v + c = 0 (c[kR])
+  template <typename S>
+  static void bilateral_offsets(const S* q, S t, const Parameters<S>& p, S* c) {
+    if constexpr (kUsesTime) {
+      M::bilateral_offsets(q, t, p, c);
+    } else {
+      (void)t;
+      M::bilateral_offsets(q, p, c);
+    }
+  }
+  // r: f(q, t), then C v + c, then every contact's phi (r[kNumStateResiduals])
+  template <typename S>
+  static void state_residuals(const S* q, S t, const S* v, const Parameters<S>& p, S* r) {
+    if constexpr (kUsesTime) {
+      M::state_residuals(q, t, v, p, r);
+    } else {
+      (void)t;
+      M::state_residuals(q, v, p, r);
+    }
+  }
+  // phi of contact c
+  template <typename S>
+  static S phi(std::size_t c, const S* q, S t, const Parameters<S>& p) {
+    if constexpr (kUsesTime) {
+      return M::phi(contact(c), q, t, p);
+    } else {
+      (void)t;
+      return M::phi(contact(c), q, p);
+    }
+  }
+  // b = dphi/dq of contact c (b[kN])
+  template <typename S>
+  static void contact_jacobian(std::size_t c, const S* q, S t, const Parameters<S>& p, S* b) {
+    if constexpr (kUsesTime) {
+      M::contact_jacobian(contact(c), q, t, p, b);
+    } else {
+      (void)t;
+      M::contact_jacobian(contact(c), q, p, b);
+    }
+  }
+  // b0 = dphi/dt of contact c
+  template <typename S>
+  static S contact_offset(std::size_t c, const S* q, S t, const Parameters<S>& p) {
+    if constexpr (kUsesTime) {
+      return M::contact_offset(contact(c), q, t, p);
+    } else {
+      (void)t;
+      return M::contact_offset(contact(c), q, p);
+    }
+  }
+  // e of contact c
+  template <typename S>
+  static S restitution(std::size_t c, const Parameters<S>& p) {
+    return M::restitution(contact(c), p);
+  }
+  // gamma = b.v + b0 of contact c
+  template <typename S>
+  static S normal_velocity(std::size_t c, const S* q, S t, const S* v, const Parameters<S>& p) {
+    if constexpr (kUsesTime) {
+      return M::normal_velocity(contact(c), q, t, v, p);
+    } else {
+      (void)t;
+      return M::normal_velocity(contact(c), q, v, p);
+    }
+  }
+  // the one-contact impact on contact c
+  template <typename S>
+  static impactgen::ImpactStatus impact(std::size_t c, const S* q, S t, const S* v0,
+                                        const Parameters<S>& p, Result<S>* out) {
+    if constexpr (kUsesTime) {
+      return M::impact(contact(c), q, t, v0, p, out);
+    } else {
+      (void)t;
+      return M::impact(contact(c), q, v0, p, out);
+    }
+  }
+
+ private:
+  // the generated enum of contact index c
+  static typename M::Contact contact(std::size_t c) { return static_cast<typename M::Contact>(c); }
+};
+
+// the array converted element-wise to To
+template <typename To, typename From, std::size_t N>
+std::array<To, N> convert(const std::array<From, N>& a) {
+  std::array<To, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<To>(a[i]);
+  return out;
 }
-
-}  // namespace impactgen_test
-
-// Defines impactgen_test::NS##_model, the adapter of generated namespace NS.
-#define IMPACTGEN_TEST_MODEL_ADAPTER(NS, LENGTH)                                              \
-  namespace impactgen_test {                                                                  \
-  struct NS##_model {                                                                         \
-    static constexpr const char* kName = #NS;                                                 \
-    static constexpr std::size_t kN = ::NS::kNumCoordinates;                                  \
-    static constexpr std::size_t kK = ::NS::kNumConstraints;                                  \
-    static constexpr std::size_t kContacts = ::NS::kNumContacts;                              \
-    static constexpr std::size_t kP = ::NS::kNumParameters;                                   \
-    static constexpr double kLength = LENGTH;                                                 \
-    static constexpr bool kQr = std::string_view(::NS::kStrategy) == "qr";                     \
-    template <typename S>                                                                     \
-    using Parameters = ::NS::Parameters<S>;                                                   \
-    template <typename S>                                                                     \
-    using Result = ::NS::ImpactResult<S>;                                                     \
-    static std::string contact_name(std::size_t c) { return ::NS::kContactNames[c]; }         \
-    static std::string coordinate_name(std::size_t i) { return ::NS::kCoordinateNames[i]; }   \
-    template <typename S>                                                                     \
-    static void masses(const Parameters<S>& p, S* m) {                                        \
-      ::NS::masses(p, m);                                                                     \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static S kinetic_energy(const S* v, const Parameters<S>& p) {                             \
-      return ::NS::kinetic_energy(v, p);                                                      \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static void constraint_residuals(const S* q, const Parameters<S>& p, S* f) {              \
-      ::NS::constraint_residuals(q, p, f);                                                    \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static void constraint_jacobian(const S* q, const Parameters<S>& p, S* G) {               \
-      ::NS::constraint_jacobian(q, p, G);                                                     \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static S phi(std::size_t c, const S* q, const Parameters<S>& p) {                         \
-      return ::NS::phi(static_cast<::NS::Contact>(c), q, p);                                  \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static void contact_jacobian(std::size_t c, const S* q, const Parameters<S>& p, S* b) {   \
-      ::NS::contact_jacobian(static_cast<::NS::Contact>(c), q, p, b);                         \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static S normal_velocity(std::size_t c, const S* q, const S* v, const Parameters<S>& p) { \
-      return ::NS::normal_velocity(static_cast<::NS::Contact>(c), q, v, p);                   \
-    }                                                                                         \
-    template <typename S>                                                                     \
-    static impactgen::ImpactStatus impact(std::size_t c, const S* q, const S* v0,             \
-                                          const Parameters<S>& p, Result<S>* out) {           \
-      return ::NS::impact(static_cast<::NS::Contact>(c), q, v0, p, out);                      \
-    }                                                                                         \
-  };                                                                                          \
-  }
-
-// characteristic lengths: the largest distance of a point from the origin in the default model
-IMPACTGEN_TEST_MODEL_ADAPTER(ball_floor, 1.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(pendulum_slanted_wall, 1.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(double_pendulum_wall, 3.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(dumbbell_floor, 1.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(sphere_point_plane, 5.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(circle_point_plane, 2.0)
-IMPACTGEN_TEST_MODEL_ADAPTER(triple_pendulum_wall, 2.4)
-
-namespace impactgen_test {
 
 // parameter values of p as an array, in declaration (= model file) order
 template <typename Model, typename S>
@@ -159,50 +197,74 @@ typename Model::template Parameters<To> convert_parameters(
   return to;
 }
 
+// the default parameters with parameter j changed (scaled by 1.25 and shifted by 0.5: never the
+// default, whatever its value)
+template <typename Model>
+typename Model::template Parameters<double> perturbed_default(std::size_t j) {
+  typename Model::template Parameters<double> p{};
+  std::size_t i = 0;
+  for_each_parameter<Model::kP>(p, [&](double& x) {
+    if (i++ == j) x = 1.25 * x + 0.5;
+  });
+  return p;
+}
+
 // true for the parameters that the masses depend on (found by perturbing each in turn)
 template <typename Model>
 std::array<bool, Model::kP> mass_parameters() {
-  using P = typename Model::template Parameters<double>;
   std::array<double, Model::kN> base{}, perturbed{};
-  Model::masses(P{}, base.data());
+  Model::masses(typename Model::template Parameters<double>{}, base.data());
   std::array<bool, Model::kP> out{};
   for (std::size_t j = 0; j < Model::kP; ++j) {
-    P p{};
-    std::size_t i = 0;
-    for_each_parameter<Model::kP>(p, [&](double& x) {
-      if (i++ == j) x = 1.25 * x + 0.5;
-    });
-    Model::masses(p, perturbed.data());
+    Model::masses(perturbed_default<Model>(j), perturbed.data());
     out[j] = perturbed != base;
   }
   return out;
 }
 
-// calls f(q, v0, params, j, bad) with input j of an impact routine (the positions, then the
-// velocities, then the parameters) replaced by bad, for each of NaN, +inf and -inf and every j
+// true for the parameters that some contact's restitution depends on: they must stay in [0, 1],
+// so the random parameters of the states leave them at their defaults
+template <typename Model>
+std::array<bool, Model::kP> restitution_parameters() {
+  const typename Model::template Parameters<double> defaults{};
+  std::array<bool, Model::kP> out{};
+  for (std::size_t j = 0; j < Model::kP; ++j) {
+    const auto p = perturbed_default<Model>(j);
+    for (std::size_t c = 0; c < Model::kContacts; ++c)
+      out[j] = out[j] || Model::restitution(c, p) != Model::restitution(c, defaults);
+  }
+  return out;
+}
+
+// calls f(q, t, v0, params, j, bad) with input j of an impact routine (the positions, the time if
+// the model uses it, the velocities, then the parameters) replaced by bad, for each of NaN, +inf
+// and -inf and every j
 template <typename Model, typename F>
-void for_each_non_finite_input(const std::array<double, Model::kN>& q,
+void for_each_non_finite_input(const std::array<double, Model::kN>& q, double t,
                                const std::array<double, Model::kN>& v0,
                                const typename Model::template Parameters<double>& params, F&& f) {
-  constexpr std::size_t n = Model::kN;
+  constexpr std::size_t n = Model::kN, times = Model::kUsesTime ? 1 : 0;
   for (const double bad :
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
         -std::numeric_limits<double>::infinity()}) {
-    for (std::size_t j = 0; j < 2 * n + Model::kP; ++j) {
+    for (std::size_t j = 0; j < 2 * n + times + Model::kP; ++j) {
       auto q_bad = q;
+      double t_bad = t;
       auto v0_bad = v0;
       auto params_bad = params;
       if (j < n) {
         q_bad[j] = bad;
-      } else if (j < 2 * n) {
-        v0_bad[j - n] = bad;
+      } else if (j < n + times) {
+        t_bad = bad;
+      } else if (j < 2 * n + times) {
+        v0_bad[j - n - times] = bad;
       } else {
         std::size_t p = 0;
         for_each_parameter<Model::kP>(params_bad, [&](double& x) {
-          if (p++ == j - 2 * n) x = bad;
+          if (p++ == j - 2 * n - times) x = bad;
         });
       }
-      f(q_bad, v0_bad, params_bad, j, bad);
+      f(q_bad, t_bad, v0_bad, params_bad, j, bad);
     }
   }
 }
