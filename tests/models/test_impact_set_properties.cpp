@@ -425,57 +425,61 @@ TYPED_TEST_SUITE(ImpactSetProperties, typename GtestTypes<AllSets>::type, TypeNa
 
 // The states are what impact_set_states.hpp promises, with bounded rejects.
 TYPED_TEST(ImpactSetProperties, StatesAreAdmissible) {
-  using Set = TypeParam;
-  const double length = length_of<Set>();
-  for (const Family family : kFamilies) {
-    const SetStateSet<Set>& set = states_of<Set>(family);
-    const SetGenerationStats& st = set.stats;
-    SCOPED_TRACE(label<Set>(family, "state generation"));
-    ASSERT_EQ(set.states.size(), kStates);
-    // rejects other than the not-approaching draws: at most a quarter of all attempts; the
-    // velocities always meet their construction bound
-    EXPECT_LE(st.projection_failures + st.penetrating + st.ill_conditioned + st.sign_failures,
-              st.attempts / 4)
-        << "projection failures " << st.projection_failures << ", penetrating " << st.penetrating
-        << ", ill-conditioned " << st.ill_conditioned << ", sign failures " << st.sign_failures
-        << " of " << st.attempts;
-    EXPECT_EQ(st.velocity_failures, 0);
-    EXPECT_LE(st.max_manifold_residual, kManifoldTolerance);
-    if (family == Family::approaching) {
-      EXPECT_EQ(st.not_approaching, 0);
-    }
-    int perturbed = 0;
-    for (std::size_t i = 0; i < set.states.size(); ++i) {
-      const SetState<Set>& s = set.states[i];
-      perturbed += s.perturbed;
-      const Eigen::VectorXd v0 = vec(s.v0);
-      // every contact of the set closed: phi_j = 0 to the projection's tolerance
-      for (std::size_t j = 0; j < Set::kSetSize; ++j) {
-        const double phi = Set::phi(Set::contact(j), s.q.data(), s.t, s.params);
-        const double scale =
-            s.data.B.row(static_cast<Eigen::Index>(j)).norm() * std::max(vec(s.q).norm(), length);
-        EXPECT_LE(std::abs(phi), kManifoldTolerance * scale) << describe(s, i);
-      }
-      // the other contacts open
-      for (std::size_t c = 0; c < Set::kContacts; ++c) {
-        bool in_set = false;
-        for (std::size_t j = 0; j < Set::kSetSize; ++j) in_set |= Set::contact(j) == c;
-        if (!in_set) {
-          EXPECT_GE(Set::phi(c, s.q.data(), s.t, s.params), 0.0) << describe(s, i);
-        }
-      }
-      // admissible: C v0 + c = 0 up to the rounding of its construction (velocity_tolerance)
-      EXPECT_LE(velocity_residual_ratio(s.data.C, s.data.c, v0, s.mass_ratio), 1.0)
-          << describe(s, i);
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    const double length = length_of<Set>();
+    for (const Family family : kFamilies) {
+      const SetStateSet<Set>& set = states_of<Set>(family);
+      const SetGenerationStats& st = set.stats;
+      SCOPED_TRACE(label<Set>(family, "state generation"));
+      ASSERT_EQ(set.states.size(), kStates);
+      // rejects other than the not-approaching draws: at most a quarter of all attempts; the
+      // velocities always meet their construction bound
+      EXPECT_LE(st.projection_failures + st.penetrating + st.ill_conditioned + st.sign_failures,
+                st.attempts / 4)
+          << "projection failures " << st.projection_failures << ", penetrating " << st.penetrating
+          << ", ill-conditioned " << st.ill_conditioned << ", sign failures " << st.sign_failures
+          << " of " << st.attempts;
+      EXPECT_EQ(st.velocity_failures, 0);
+      EXPECT_LE(st.max_manifold_residual, kManifoldTolerance);
       if (family == Family::approaching) {
-        EXPECT_TRUE((s.gamma0.array() < 0).all()) << describe(s, i);
-      } else {
-        EXPECT_TRUE((s.gamma0.array() < 0).any()) << describe(s, i);
+        EXPECT_EQ(st.not_approaching, 0);
       }
-      EXPECT_LE(s.geometry.cond.cond_j, kMaxCondJ);
-      EXPECT_LE(s.geometry.cond.rho() * s.geometry.cond.rho(), 1 / kMinNormalRatio);
+      int perturbed = 0;
+      for (std::size_t i = 0; i < set.states.size(); ++i) {
+        const SetState<Set>& s = set.states[i];
+        perturbed += s.perturbed;
+        const Eigen::VectorXd v0 = vec(s.v0);
+        // every contact of the set closed: phi_j = 0 to the projection's tolerance
+        for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+          const double phi = Set::phi(Set::contact(j), s.q.data(), s.t, s.params);
+          const double scale =
+              s.data.B.row(static_cast<Eigen::Index>(j)).norm() * std::max(vec(s.q).norm(), length);
+          EXPECT_LE(std::abs(phi), kManifoldTolerance * scale) << describe(s, i);
+        }
+        // the other contacts open
+        for (std::size_t c = 0; c < Set::kContacts; ++c) {
+          bool in_set = false;
+          for (std::size_t j = 0; j < Set::kSetSize; ++j) in_set |= Set::contact(j) == c;
+          if (!in_set) {
+            EXPECT_GE(Set::phi(c, s.q.data(), s.t, s.params), 0.0) << describe(s, i);
+          }
+        }
+        // admissible: C v0 + c = 0 up to the rounding of its construction (velocity_tolerance)
+        EXPECT_LE(velocity_residual_ratio(s.data.C, s.data.c, v0, s.mass_ratio), 1.0)
+            << describe(s, i);
+        if (family == Family::approaching) {
+          EXPECT_TRUE((s.gamma0.array() < 0).all()) << describe(s, i);
+        } else {
+          EXPECT_TRUE((s.gamma0.array() < 0).any()) << describe(s, i);
+        }
+        EXPECT_LE(s.geometry.cond.cond_j, kMaxCondJ);
+        EXPECT_LE(s.geometry.cond.rho() * s.geometry.cond.rho(), 1 / kMinNormalRatio);
+      }
+      EXPECT_EQ(perturbed, static_cast<int>(kStates / 2));
     }
-    EXPECT_EQ(perturbed, static_cast<int>(kStates / 2));
   }
 }
 
@@ -486,128 +490,132 @@ TYPED_TEST(ImpactSetProperties, StatesAreAdmissible) {
 // *out untouched. No other status occurs (counted), and how often a mixed draw approaches nowhere
 // agrees with the geometry (below).
 TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
-  using Set = TypeParam;
-  using Result = typename Set::template Result<double>;
-  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
-  auto sentinel = [] {
-    Result r;
-    r.velocities_after.fill(-12345.6789);
-    r.velocities_inelastic.fill(2468.1357);
-    r.lambda_phase1.fill(98765.4321);
-    r.lambda_phase2.fill(-4242.4242);
-    r.lambda_total.fill(3131.3131);
-    r.carried_impulse.fill(true);
-    r.normal_velocity_before.fill(-2727.2727);
-    r.normal_velocity_after.fill(1717.1717);
-    r.kinetic_energy_before = -1.5;
-    r.kinetic_energy_after = -2.5;
-    return r;
-  };
-  auto same = [](const Result& a, const Result& b) {
-    return a.velocities_after == b.velocities_after &&
-           a.velocities_inelastic == b.velocities_inelastic && a.lambda_phase1 == b.lambda_phase1 &&
-           a.lambda_phase2 == b.lambda_phase2 && a.lambda_total == b.lambda_total &&
-           a.carried_impulse == b.carried_impulse &&
-           a.normal_velocity_before == b.normal_velocity_before &&
-           a.normal_velocity_after == b.normal_velocity_after &&
-           a.kinetic_energy_before == b.kinetic_energy_before &&
-           a.kinetic_energy_after == b.kinetic_energy_after;
-  };
-  // true when no contact of the set approaches at v
-  auto nowhere_approaching = [](const SetState<Set>& s, const std::array<double, n>& v) {
-    for (std::size_t j = 0; j < p; ++j)
-      if (Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params) < 0)
-        return false;
-    return true;
-  };
-  // the not-approaching result of v (no contact approaches at v)
-  auto expect_unchanged = [&](const SetState<Set>& s, const std::array<double, n>& v,
-                              const char* what) {
-    Result r = sentinel();
-    EXPECT_EQ(Set::impact(s.q.data(), s.t, v.data(), s.params, &r), ImpactStatus::not_approaching)
-        << what;
-    EXPECT_EQ(r.velocities_after, v) << what;
-    EXPECT_EQ(r.velocities_inelastic, v) << what;
-    for (std::size_t j = 0; j < p; ++j) {
-      EXPECT_EQ(r.lambda_phase1[j], 0.0);
-      EXPECT_EQ(r.lambda_phase2[j], 0.0);
-      EXPECT_EQ(r.lambda_total[j], 0.0);
-      EXPECT_FALSE(r.carried_impulse[j]);
-      EXPECT_EQ(r.normal_velocity_before[j],
-                Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params));
-      EXPECT_EQ(r.normal_velocity_after[j], r.normal_velocity_before[j]);
-    }
-    EXPECT_EQ(r.kinetic_energy_before, Set::kinetic_energy(v.data(), s.params));
-    EXPECT_EQ(r.kinetic_energy_after, r.kinetic_energy_before);
-    const auto generic = generic_at(s, vec(v), vec(Set::restitutions(s.params)));
-    EXPECT_EQ(generic.status, ImpactStatus::not_approaching) << what;
-  };
-  for (const Family family : kFamilies) {
-    const SetStateSet<Set>& set = states_of<Set>(family);
-    Counts counts(label<Set>(family, "statuses (generated/generic)"));
-    for (std::size_t i = 0; i < set.states.size(); ++i) {
-      const SetState<Set>& s = set.states[i];
-      const Outcome<Set> o = run(s);
-      counts.add(std::string(impactgen::to_string(o.status)) + "/" +
-                 impactgen::to_string(o.generic.status));
-      EXPECT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
-      EXPECT_EQ(o.generic.status, ImpactStatus::ok)
-          << impactgen::to_string(o.generic.detail) << " " << o.generic.message << " at "
-          << describe(s, i);
-      // the generic path never needed its relaxed retry on these well-conditioned states
-      EXPECT_FALSE(o.generic.relaxed_phase1 || o.generic.relaxed_phase2) << describe(s, i);
-    }
-    EXPECT_EQ(counts["ok/ok"], static_cast<int>(kStates));
-    for (std::size_t i = 0; i < set.not_approaching.size(); ++i) {
-      const SetState<Set>& s = set.not_approaching[i];
-      counts.add("not_approaching draw");
-      expect_unchanged(s, s.v0, describe(s, i).c_str());
-    }
-    // How many mixed draws approach nowhere is explained by the geometry: for P = 2 the isotropic
-    // z of a draw has T z >= 0 with probability (pi - theta) / (2 pi), theta the angle between the
-    // tangent normals T_1 and T_2 (a wedge of the plane they span); for P = 1, 1/2. The count of
-    // the seeded draws must lie within 4 standard deviations of the sum of those probabilities.
-    // (Without offsets only: with them the wedge is shifted by B v_p + b0.)
-    if (family == Family::mixed && p <= 2 && set.states.front().fixed) {
-      double expected = 0, variance = 0;
-      for (const auto* list : {&set.states, &set.not_approaching}) {
-        for (const SetState<Set>& s : *list) {
-          const Eigen::MatrixXd& T = s.geometry.T;
-          double prob = 0.5;
-          if (p == 2) {
-            const double cos_theta = T.row(0).dot(T.row(1)) / (T.row(0).norm() * T.row(1).norm());
-            prob = (M_PI - std::acos(std::clamp(cos_theta, -1.0, 1.0))) / (2 * M_PI);
-          }
-          expected += prob;
-          variance += prob * (1 - prob);
-        }
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    using Result = typename Set::template Result<double>;
+    constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+    auto sentinel = [] {
+      Result r;
+      r.velocities_after.fill(-12345.6789);
+      r.velocities_inelastic.fill(2468.1357);
+      r.lambda_phase1.fill(98765.4321);
+      r.lambda_phase2.fill(-4242.4242);
+      r.lambda_total.fill(3131.3131);
+      r.carried_impulse.fill(true);
+      r.normal_velocity_before.fill(-2727.2727);
+      r.normal_velocity_after.fill(1717.1717);
+      r.kinetic_energy_before = -1.5;
+      r.kinetic_energy_after = -2.5;
+      return r;
+    };
+    auto same = [](const Result& a, const Result& b) {
+      return a.velocities_after == b.velocities_after &&
+             a.velocities_inelastic == b.velocities_inelastic &&
+             a.lambda_phase1 == b.lambda_phase1 && a.lambda_phase2 == b.lambda_phase2 &&
+             a.lambda_total == b.lambda_total && a.carried_impulse == b.carried_impulse &&
+             a.normal_velocity_before == b.normal_velocity_before &&
+             a.normal_velocity_after == b.normal_velocity_after &&
+             a.kinetic_energy_before == b.kinetic_energy_before &&
+             a.kinetic_energy_after == b.kinetic_energy_after;
+    };
+    // true when no contact of the set approaches at v
+    auto nowhere_approaching = [](const SetState<Set>& s, const std::array<double, n>& v) {
+      for (std::size_t j = 0; j < p; ++j)
+        if (Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params) < 0)
+          return false;
+      return true;
+    };
+    // the not-approaching result of v (no contact approaches at v)
+    auto expect_unchanged = [&](const SetState<Set>& s, const std::array<double, n>& v,
+                                const char* what) {
+      Result r = sentinel();
+      EXPECT_EQ(Set::impact(s.q.data(), s.t, v.data(), s.params, &r), ImpactStatus::not_approaching)
+          << what;
+      EXPECT_EQ(r.velocities_after, v) << what;
+      EXPECT_EQ(r.velocities_inelastic, v) << what;
+      for (std::size_t j = 0; j < p; ++j) {
+        EXPECT_EQ(r.lambda_phase1[j], 0.0);
+        EXPECT_EQ(r.lambda_phase2[j], 0.0);
+        EXPECT_EQ(r.lambda_total[j], 0.0);
+        EXPECT_FALSE(r.carried_impulse[j]);
+        EXPECT_EQ(r.normal_velocity_before[j],
+                  Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params));
+        EXPECT_EQ(r.normal_velocity_after[j], r.normal_velocity_before[j]);
       }
-      EXPECT_LE(std::abs(static_cast<double>(set.not_approaching.size()) - expected),
-                4 * std::sqrt(variance) + 1)
-          << set.not_approaching.size() << " not-approaching draws, " << expected << " expected";
-      if (std::getenv("IMPACTGEN_TEST_VERBOSE") != nullptr)
-        std::printf("  %-66s %zu, expected %.1f +- %.1f\n",
-                    label<Set>(family, "not-approaching draws").c_str(), set.not_approaching.size(),
-                    expected, std::sqrt(variance));
-    }
-    // v0 = 0 and -v0, for the first states, where no contact approaches at them
-    for (std::size_t i = 0; i < 16; ++i) {
-      const SetState<Set>& s = set.states[i];
-      const std::array<double, n> zero{};
-      if (nowhere_approaching(s, zero)) expect_unchanged(s, zero, "v0 = 0");
-      std::array<double, n> reversed{};
-      for (std::size_t t = 0; t < n; ++t) reversed[t] = -s.v0[t];
-      if (nowhere_approaching(s, reversed)) expect_unchanged(s, reversed, "-v0");
-      for_each_non_finite_input<Set>(
-          s.q, s.t, s.v0, s.params,
-          [&](const auto& q, double t, const auto& v0, const auto& params, std::size_t j,
-              double bad) {
-            Result r = sentinel();
-            EXPECT_EQ(Set::impact(q.data(), t, v0.data(), params, &r),
-                      ImpactStatus::non_finite_input)
-                << "input " << j << " = " << bad << " at " << describe(s, i);
-            EXPECT_TRUE(same(r, sentinel())) << "input " << j << " at " << describe(s, i);
-          });
+      EXPECT_EQ(r.kinetic_energy_before, Set::kinetic_energy(v.data(), s.params));
+      EXPECT_EQ(r.kinetic_energy_after, r.kinetic_energy_before);
+      const auto generic = generic_at(s, vec(v), vec(Set::restitutions(s.params)));
+      EXPECT_EQ(generic.status, ImpactStatus::not_approaching) << what;
+    };
+    for (const Family family : kFamilies) {
+      const SetStateSet<Set>& set = states_of<Set>(family);
+      Counts counts(label<Set>(family, "statuses (generated/generic)"));
+      for (std::size_t i = 0; i < set.states.size(); ++i) {
+        const SetState<Set>& s = set.states[i];
+        const Outcome<Set> o = run(s);
+        counts.add(std::string(impactgen::to_string(o.status)) + "/" +
+                   impactgen::to_string(o.generic.status));
+        EXPECT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
+        EXPECT_EQ(o.generic.status, ImpactStatus::ok)
+            << impactgen::to_string(o.generic.detail) << " " << o.generic.message << " at "
+            << describe(s, i);
+        // the generic path never needed its relaxed retry on these well-conditioned states
+        EXPECT_FALSE(o.generic.relaxed_phase1 || o.generic.relaxed_phase2) << describe(s, i);
+      }
+      EXPECT_EQ(counts["ok/ok"], static_cast<int>(kStates));
+      for (std::size_t i = 0; i < set.not_approaching.size(); ++i) {
+        const SetState<Set>& s = set.not_approaching[i];
+        counts.add("not_approaching draw");
+        expect_unchanged(s, s.v0, describe(s, i).c_str());
+      }
+      // How many mixed draws approach nowhere is explained by the geometry: for P = 2 the isotropic
+      // z of a draw has T z >= 0 with probability (pi - theta) / (2 pi), theta the angle between
+      // the tangent normals T_1 and T_2 (a wedge of the plane they span); for P = 1, 1/2. The count
+      // of the seeded draws must lie within 4 standard deviations of the sum of those
+      // probabilities. (Without offsets only: with them the wedge is shifted by B v_p + b0.)
+      if (family == Family::mixed && p <= 2 && set.states.front().fixed) {
+        double expected = 0, variance = 0;
+        for (const auto* list : {&set.states, &set.not_approaching}) {
+          for (const SetState<Set>& s : *list) {
+            const Eigen::MatrixXd& T = s.geometry.T;
+            double prob = 0.5;
+            if (p == 2) {
+              const double cos_theta = T.row(0).dot(T.row(1)) / (T.row(0).norm() * T.row(1).norm());
+              prob = (M_PI - std::acos(std::clamp(cos_theta, -1.0, 1.0))) / (2 * M_PI);
+            }
+            expected += prob;
+            variance += prob * (1 - prob);
+          }
+        }
+        EXPECT_LE(std::abs(static_cast<double>(set.not_approaching.size()) - expected),
+                  4 * std::sqrt(variance) + 1)
+            << set.not_approaching.size() << " not-approaching draws, " << expected << " expected";
+        if (std::getenv("IMPACTGEN_TEST_VERBOSE") != nullptr)
+          std::printf("  %-66s %zu, expected %.1f +- %.1f\n",
+                      label<Set>(family, "not-approaching draws").c_str(),
+                      set.not_approaching.size(), expected, std::sqrt(variance));
+      }
+      // v0 = 0 and -v0, for the first states, where no contact approaches at them
+      for (std::size_t i = 0; i < 16; ++i) {
+        const SetState<Set>& s = set.states[i];
+        const std::array<double, n> zero{};
+        if (nowhere_approaching(s, zero)) expect_unchanged(s, zero, "v0 = 0");
+        std::array<double, n> reversed{};
+        for (std::size_t t = 0; t < n; ++t) reversed[t] = -s.v0[t];
+        if (nowhere_approaching(s, reversed)) expect_unchanged(s, reversed, "-v0");
+        for_each_non_finite_input<Set>(
+            s.q, s.t, s.v0, s.params,
+            [&](const auto& q, double t, const auto& v0, const auto& params, std::size_t j,
+                double bad) {
+              Result r = sentinel();
+              EXPECT_EQ(Set::impact(q.data(), t, v0.data(), params, &r),
+                        ImpactStatus::non_finite_input)
+                  << "input " << j << " = " << bad << " at " << describe(s, i);
+              EXPECT_TRUE(same(r, sentinel())) << "input " << j << " at " << describe(s, i);
+            });
+      }
     }
   }
 }
@@ -617,54 +625,59 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
 // of both methods' bounds (file comment); gamma0 and T0 to their rounding. The reported energies
 // are the lab frame's T: |T(v) - T(v')| <= (|v|_M + |v'|_M) |v - v'|_M / 2, plus their rounding.
 TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
-  using Set = TypeParam;
-  constexpr std::size_t n = Set::kN;
-  for (const Family family : kFamilies) {
-    Worst after(label<Set>(family, "|v+_gen - v+_generic|_M / V"));
-    Worst inelastic(label<Set>(family, "|u_gen - u_generic|_M / V"));
-    Worst impulses(label<Set>(family, "|lambda_k,gen - lambda_k,generic|"));
-    Worst before(label<Set>(family, "gamma0, T0: generated vs direct"));
-    Worst energy_after(label<Set>(family, "|T+_gen - T+_generic| / (V^2 / 2)"));
-    Worst conditioning(label<Set>(family, "conditioning vs expected_conditioning"));
-    Counts counts(label<Set>(family, "ambiguous phases"));
-    for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o,
-                                      const Bounds& b) {
-      counts.add(b.ambiguous[0] || b.ambiguous[1] ? "ambiguous" : "clear");
-      const Eigen::VectorXd& m = s.data.masses;
-      after.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
-      inelastic.add(m_norm(m, o.u - o.generic.u) / b.v0_m, b.u_both, s, i);
-      const Eigen::VectorXd l1 = vec(o.out.lambda_phase1), l2 = vec(o.out.lambda_phase2);
-      impulses.add((l1 - o.generic.lambda_phase1).norm(), b.impulse(0, true), s, i);
-      impulses.add((l2 - o.generic.lambda_phase2).norm(), b.impulse(1, true), s, i);
-      // gamma0 = b_j . v0 + b0_j (n products and sums) and T0 (n + 2 operations) to their
-      // rounding
-      for (std::size_t j = 0; j < Set::kSetSize; ++j) {
-        const Eigen::Index ji = static_cast<Eigen::Index>(j);
-        before.add(std::abs(o.out.normal_velocity_before[j] - s.gamma0(ji)),
-                   n * kU * (s.data.B.row(ji).norm() * vec(s.v0).norm() + std::abs(s.data.b0(ji))),
-                   s, i);
-      }
-      const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-      before.add(std::abs(o.out.kinetic_energy_before - t0), 2 * (n + 2) * kU * t0, s, i);
-      const double t_gen = o.out.kinetic_energy_after, t_generic = o.generic.energy_after;
-      const double half_v2 = b.v0_m * b.v0_m / 2;
-      energy_after.add(
-          std::abs(t_gen - t_generic) / half_v2,
-          ((m_norm(m, o.v) + m_norm(m, o.generic.velocities_after)) / 2 * b.v_both * b.v0_m +
-           2 * (n + 2) * kU * (t_gen + t_generic)) /
-              half_v2,
-          s, i);
-      // the projection's and the least strikeable contact's (see expected_conditioning)
-      const auto [expected, bound] = expected_conditioning(s);
-      conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
-    });
-    EXPECT_LE(counts["ambiguous"], kMaxAmbiguous);
-    after.expect_ok(static_cast<int>(kStates));
-    inelastic.expect_ok(static_cast<int>(kStates));
-    impulses.expect_ok(2 * static_cast<int>(kStates));
-    before.expect_ok(static_cast<int>(kStates * (Set::kSetSize + 1)));
-    energy_after.expect_ok(static_cast<int>(kStates));
-    conditioning.expect_ok(static_cast<int>(kStates));
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    constexpr std::size_t n = Set::kN;
+    for (const Family family : kFamilies) {
+      Worst after(label<Set>(family, "|v+_gen - v+_generic|_M / V"));
+      Worst inelastic(label<Set>(family, "|u_gen - u_generic|_M / V"));
+      Worst impulses(label<Set>(family, "|lambda_k,gen - lambda_k,generic|"));
+      Worst before(label<Set>(family, "gamma0, T0: generated vs direct"));
+      Worst energy_after(label<Set>(family, "|T+_gen - T+_generic| / (V^2 / 2)"));
+      Worst conditioning(label<Set>(family, "conditioning vs expected_conditioning"));
+      Counts counts(label<Set>(family, "ambiguous phases"));
+      for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i,
+                                        const Outcome<Set>& o, const Bounds& b) {
+        counts.add(b.ambiguous[0] || b.ambiguous[1] ? "ambiguous" : "clear");
+        const Eigen::VectorXd& m = s.data.masses;
+        after.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
+        inelastic.add(m_norm(m, o.u - o.generic.u) / b.v0_m, b.u_both, s, i);
+        const Eigen::VectorXd l1 = vec(o.out.lambda_phase1), l2 = vec(o.out.lambda_phase2);
+        impulses.add((l1 - o.generic.lambda_phase1).norm(), b.impulse(0, true), s, i);
+        impulses.add((l2 - o.generic.lambda_phase2).norm(), b.impulse(1, true), s, i);
+        // gamma0 = b_j . v0 + b0_j (n products and sums) and T0 (n + 2 operations) to their
+        // rounding
+        for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+          const Eigen::Index ji = static_cast<Eigen::Index>(j);
+          before.add(
+              std::abs(o.out.normal_velocity_before[j] - s.gamma0(ji)),
+              n * kU * (s.data.B.row(ji).norm() * vec(s.v0).norm() + std::abs(s.data.b0(ji))), s,
+              i);
+        }
+        const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
+        before.add(std::abs(o.out.kinetic_energy_before - t0), 2 * (n + 2) * kU * t0, s, i);
+        const double t_gen = o.out.kinetic_energy_after, t_generic = o.generic.energy_after;
+        const double half_v2 = b.v0_m * b.v0_m / 2;
+        energy_after.add(
+            std::abs(t_gen - t_generic) / half_v2,
+            ((m_norm(m, o.v) + m_norm(m, o.generic.velocities_after)) / 2 * b.v_both * b.v0_m +
+             2 * (n + 2) * kU * (t_gen + t_generic)) /
+                half_v2,
+            s, i);
+        // the projection's and the least strikeable contact's (see expected_conditioning)
+        const auto [expected, bound] = expected_conditioning(s);
+        conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+      });
+      EXPECT_LE(counts["ambiguous"], kMaxAmbiguous);
+      after.expect_ok(static_cast<int>(kStates));
+      inelastic.expect_ok(static_cast<int>(kStates));
+      impulses.expect_ok(2 * static_cast<int>(kStates));
+      before.expect_ok(static_cast<int>(kStates * (Set::kSetSize + 1)));
+      energy_after.expect_ok(static_cast<int>(kStates));
+      conditioning.expect_ok(static_cast<int>(kStates));
+    }
   }
 }
 
@@ -675,65 +688,74 @@ TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
 // lambda* g* = 0, |lambda g| <= |lambda| tol_g + |g| dlambda + tol_g dlambda. The returned
 // normal_velocity_after (the phase-2 LCP's gap) is >= 0 exactly and within tol_g of B v+ + b0.
 TYPED_TEST(ImpactSetProperties, ComplementarityInBothPhases) {
-  using Set = TypeParam;
-  constexpr std::size_t p = Set::kSetSize;
-  for (const Family family : kFamilies) {
-    Worst signs(label<Set>(family, "lambda_k < 0 or reported gap < 0"));
-    Worst gaps(label<Set>(family, "-g_k = -(B x_k + b0) (phase end)"));
-    Worst products(label<Set>(family, "|lambda_k g_k|"));
-    Worst reported(label<Set>(family, "|normal_velocity_after - (B v+ + b0)|"));
-    for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o,
-                                      const Bounds& b) {
-      const Eigen::VectorXd* ends[2] = {&o.u, &o.v};
-      const std::array<double, p>* lambdas[2] = {&o.out.lambda_phase1, &o.out.lambda_phase2};
-      for (int k = 0; k < 2; ++k) {
-        const double eps = k == 0 ? b.u_gen : b.v_gen;
-        const double dlambda = b.impulse(k, false);
-        for (std::size_t j = 0; j < p; ++j) {
-          const Eigen::Index ji = static_cast<Eigen::Index>(j);
-          const double lambda = (*lambdas[k])[j];
-          const double g = s.data.B.row(ji).dot(*ends[k]) + s.data.b0(ji);
-          const double tol_g =
-              s.geometry.E.row(ji).norm() * eps * b.v0_m +
-              Set::kN * kU * (s.data.B.row(ji).norm() * ends[k]->norm() + std::abs(s.data.b0(ji)));
-          signs.add(lambda < 0 ? 1.0 : 0.0, 0.5, s, i);
-          gaps.add(-g, tol_g, s, i);
-          products.add(std::abs(lambda * g),
-                       std::abs(lambda) * tol_g + std::abs(g) * dlambda + tol_g * dlambda, s, i);
-          if (k == 1) {
-            signs.add(o.out.normal_velocity_after[j] < 0 ? 1.0 : 0.0, 0.5, s, i);
-            reported.add(std::abs(o.out.normal_velocity_after[j] - g), 2 * tol_g, s, i);
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    constexpr std::size_t p = Set::kSetSize;
+    for (const Family family : kFamilies) {
+      Worst signs(label<Set>(family, "lambda_k < 0 or reported gap < 0"));
+      Worst gaps(label<Set>(family, "-g_k = -(B x_k + b0) (phase end)"));
+      Worst products(label<Set>(family, "|lambda_k g_k|"));
+      Worst reported(label<Set>(family, "|normal_velocity_after - (B v+ + b0)|"));
+      for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i,
+                                        const Outcome<Set>& o, const Bounds& b) {
+        const Eigen::VectorXd* ends[2] = {&o.u, &o.v};
+        const std::array<double, p>* lambdas[2] = {&o.out.lambda_phase1, &o.out.lambda_phase2};
+        for (int k = 0; k < 2; ++k) {
+          const double eps = k == 0 ? b.u_gen : b.v_gen;
+          const double dlambda = b.impulse(k, false);
+          for (std::size_t j = 0; j < p; ++j) {
+            const Eigen::Index ji = static_cast<Eigen::Index>(j);
+            const double lambda = (*lambdas[k])[j];
+            const double g = s.data.B.row(ji).dot(*ends[k]) + s.data.b0(ji);
+            const double tol_g =
+                s.geometry.E.row(ji).norm() * eps * b.v0_m +
+                Set::kN * kU *
+                    (s.data.B.row(ji).norm() * ends[k]->norm() + std::abs(s.data.b0(ji)));
+            signs.add(lambda < 0 ? 1.0 : 0.0, 0.5, s, i);
+            gaps.add(-g, tol_g, s, i);
+            products.add(std::abs(lambda * g),
+                         std::abs(lambda) * tol_g + std::abs(g) * dlambda + tol_g * dlambda, s, i);
+            if (k == 1) {
+              signs.add(o.out.normal_velocity_after[j] < 0 ? 1.0 : 0.0, 0.5, s, i);
+              reported.add(std::abs(o.out.normal_velocity_after[j] - g), 2 * tol_g, s, i);
+            }
           }
         }
-      }
-    });
-    signs.expect_ok(static_cast<int>(3 * p * kStates));
-    gaps.expect_ok(static_cast<int>(2 * p * kStates));
-    products.expect_ok(static_cast<int>(2 * p * kStates));
-    reported.expect_ok(static_cast<int>(p * kStates));
+      });
+      signs.expect_ok(static_cast<int>(3 * p * kStates));
+      gaps.expect_ok(static_cast<int>(2 * p * kStates));
+      products.expect_ok(static_cast<int>(2 * p * kStates));
+      reported.expect_ok(static_cast<int>(p * kStates));
+    }
   }
 }
 
 // No contact penetrates after the impact: gamma+_j = b_j . v+ + b0_j >= -(|E_j| eps_v+ V +
 // n u (|b_j| |v+| + |b0_j|)), also for the contacts that were separating before (mixed family).
 TYPED_TEST(ImpactSetProperties, NoPenetration) {
-  using Set = TypeParam;
-  for (const Family family : kFamilies) {
-    Worst penetration(label<Set>(family, "-gamma+_j"));
-    for_each_outcome<Set>(
-        family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-          for (std::size_t j = 0; j < Set::kSetSize; ++j) {
-            const double gamma = Set::normal_velocity(Set::contact(j), s.q.data(), s.t,
-                                                      o.out.velocities_after.data(), s.params);
-            const Eigen::Index ji = static_cast<Eigen::Index>(j);
-            penetration.add(
-                -gamma,
-                s.geometry.E.row(ji).norm() * b.v_gen * b.v0_m +
-                    Set::kN * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji))),
-                s, i);
-          }
-        });
-    penetration.expect_ok(static_cast<int>(Set::kSetSize * kStates));
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    for (const Family family : kFamilies) {
+      Worst penetration(label<Set>(family, "-gamma+_j"));
+      for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i,
+                                        const Outcome<Set>& o, const Bounds& b) {
+        for (std::size_t j = 0; j < Set::kSetSize; ++j) {
+          const double gamma = Set::normal_velocity(Set::contact(j), s.q.data(), s.t,
+                                                    o.out.velocities_after.data(), s.params);
+          const Eigen::Index ji = static_cast<Eigen::Index>(j);
+          penetration.add(
+              -gamma,
+              s.geometry.E.row(ji).norm() * b.v_gen * b.v0_m +
+                  Set::kN * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji))),
+              s, i);
+        }
+      });
+      penetration.expect_ok(static_cast<int>(Set::kSetSize * kStates));
+    }
   }
 }
 
@@ -745,27 +767,31 @@ TYPED_TEST(ImpactSetProperties, NoPenetration) {
 // kinetic_energy_after. The mixed family has separating contacts, where the energy may drop
 // (counted: "lost"); so has every state of a set with a restitution below 1.
 TYPED_TEST(ImpactSetProperties, KineticEnergyNeverIncreases) {
-  using Set = TypeParam;
-  for (const Family family : kFamilies) {
-    Worst gain(label<Set>(family, "(E+ - E0) / E0"));
-    Counts counts(label<Set>(family, "energy"));
-    int checks = 0;
-    for_each_outcome<Set>(
-        family, [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-          const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
-          const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
-          gain.add((e - e0) / e0, bound, s, i);
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    for (const Family family : kFamilies) {
+      Worst gain(label<Set>(family, "(E+ - E0) / E0"));
+      Counts counts(label<Set>(family, "energy"));
+      int checks = 0;
+      for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i,
+                                        const Outcome<Set>& o, const Bounds& b) {
+        const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
+        const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
+        gain.add((e - e0) / e0, bound, s, i);
+        ++checks;
+        if (s.fixed) {
+          gain.add((o.out.kinetic_energy_after - o.out.kinetic_energy_before) / e0, bound, s, i);
           ++checks;
-          if (s.fixed) {
-            gain.add((o.out.kinetic_energy_after - o.out.kinetic_energy_before) / e0, bound, s, i);
-            ++checks;
-          }
-          counts.add((e0 - e) / e0 > bound ? "lost" : "kept");
-        });
-    gain.expect_ok(checks);
-    // without a separating contact the energy is conserved (next test), so nothing is lost
-    if (family == Family::approaching && elastic<Set>()) {
-      EXPECT_EQ(counts["lost"], 0);
+        }
+        counts.add((e0 - e) / e0 > bound ? "lost" : "kept");
+      });
+      gain.expect_ok(checks);
+      // without a separating contact the energy is conserved (next test), so nothing is lost
+      if (family == Family::approaching && elastic<Set>()) {
+        EXPECT_EQ(counts["lost"], 0);
+      }
     }
   }
 }
@@ -784,66 +810,70 @@ TYPED_TEST(ImpactSetProperties, KineticEnergyNeverIncreases) {
 // reversal: |gamma+_j + gamma0_j| <= |E_j| (eps_v + eps_u) V + n u (|b_j| (|v+| + |v0|) +
 // 2 |b0_j|) for contacts with lambda1_j > 0 (g1_j = 0 there unless phase 1 is ambiguous).
 TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
-  using Set = TypeParam;
-  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
-  if (!elastic<Set>()) GTEST_SKIP() << "a restitution of the set is below 1";
-  Worst conserved(label<Set>(Family::approaching, "|E+ - E0| / E0"));
-  Worst mayer(label<Set>(Family::approaching, "lambda2 != 0"));
-  Worst moreau(label<Set>(Family::approaching, "|v+_i - (2u - v0)_i|"));
-  Worst reversal(label<Set>(Family::approaching, "|gamma+_j + gamma0_j| (carried)"));
-  Counts counts(label<Set>(Family::approaching, "phase 2"));
-  int carried = 0;
-  for_each_outcome<Set>(Family::approaching, [&](const SetState<Set>& s, std::size_t i,
-                                                 const Outcome<Set>& o, const Bounds& b) {
-    const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
-    conserved.add(std::abs(e - e0) / e0, 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s), s,
-                  i);
-    if ((-s.gamma0.array() > b.delta_q[1]).all()) {
-      counts.add("lambda2 = 0 expected");
-      for (std::size_t j = 0; j < p; ++j)
-        mayer.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
-    } else {
-      counts.add("gamma0 within Delta of 0");
-    }
-    // v0 - u_free and S_i (R_j = -M^-1/2 N T_j^T, lambda1 of the generated result)
-    const Eigen::VectorXd v0 = vec(s.v0), &m = s.data.masses;
-    Eigen::VectorXd correction = Eigen::VectorXd::Zero(v0.size());
-    if (s.data.C.rows() > 0) {
-      const Eigen::MatrixXd CMinv = s.data.C * m.cwiseInverse().asDiagonal();
-      correction =
-          CMinv.transpose() *
-          (CMinv * s.data.C.transpose()).ldlt().solve(Eigen::VectorXd(s.data.C * v0 + s.data.c));
-    }
-    const Eigen::MatrixXd R = -(m.cwiseSqrt().cwiseInverse().asDiagonal() * s.geometry.N *
-                                s.geometry.T.transpose());  // n x P, column j = R_j
-    const Eigen::VectorXd S = R.cwiseAbs() * vec(o.out.lambda_phase1).cwiseAbs();
-    for (Eigen::Index t_i = 0; t_i < v0.size(); ++t_i) {
-      const double u_free = std::abs(v0(t_i)) + std::abs(correction(t_i));
-      const double bound =
-          (p + 1) * kU * (3 * u_free + 4 * S(t_i)) +
-          2 * kU * (std::abs(o.v(t_i)) + 2 * std::abs(o.u(t_i)) + std::abs(v0(t_i))) +
-          2 * std::abs(correction(t_i));
-      moreau.add(std::abs(o.v(t_i) - (2 * o.u(t_i) - v0(t_i))), bound, s, i);
-    }
-    for (std::size_t j = 0; j < p; ++j) {
-      if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
-      ++carried;
-      const Eigen::Index ji = static_cast<Eigen::Index>(j);
-      const double gamma = s.data.B.row(ji).dot(o.v) + s.data.b0(ji);
-      reversal.add(std::abs(gamma + s.gamma0(ji)),
-                   s.geometry.E.row(ji).norm() * (b.v_gen + b.u_gen) * b.v0_m +
-                       n * kU *
-                           (s.data.B.row(ji).norm() * (o.v.norm() + v0.norm()) +
-                            2 * std::abs(s.data.b0(ji))),
-                   s, i);
-    }
-  });
-  EXPECT_GE(counts["lambda2 = 0 expected"], static_cast<int>(kStates) - kMaxAmbiguous);
-  conserved.expect_ok(static_cast<int>(kStates));
-  mayer.expect_ok(static_cast<int>(p) * (static_cast<int>(kStates) - kMaxAmbiguous));
-  moreau.expect_ok(static_cast<int>(n * kStates));
-  reversal.expect_ok(static_cast<int>(kStates));  // at least one carrying contact per state
-  EXPECT_GE(carried, static_cast<int>(kStates));
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+    if (!elastic<Set>()) GTEST_SKIP() << "a restitution of the set is below 1";
+    Worst conserved(label<Set>(Family::approaching, "|E+ - E0| / E0"));
+    Worst mayer(label<Set>(Family::approaching, "lambda2 != 0"));
+    Worst moreau(label<Set>(Family::approaching, "|v+_i - (2u - v0)_i|"));
+    Worst reversal(label<Set>(Family::approaching, "|gamma+_j + gamma0_j| (carried)"));
+    Counts counts(label<Set>(Family::approaching, "phase 2"));
+    int carried = 0;
+    for_each_outcome<Set>(Family::approaching, [&](const SetState<Set>& s, std::size_t i,
+                                                   const Outcome<Set>& o, const Bounds& b) {
+      const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
+      conserved.add(std::abs(e - e0) / e0, 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s), s,
+                    i);
+      if ((-s.gamma0.array() > b.delta_q[1]).all()) {
+        counts.add("lambda2 = 0 expected");
+        for (std::size_t j = 0; j < p; ++j)
+          mayer.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
+      } else {
+        counts.add("gamma0 within Delta of 0");
+      }
+      // v0 - u_free and S_i (R_j = -M^-1/2 N T_j^T, lambda1 of the generated result)
+      const Eigen::VectorXd v0 = vec(s.v0), &m = s.data.masses;
+      Eigen::VectorXd correction = Eigen::VectorXd::Zero(v0.size());
+      if (s.data.C.rows() > 0) {
+        const Eigen::MatrixXd CMinv = s.data.C * m.cwiseInverse().asDiagonal();
+        correction =
+            CMinv.transpose() *
+            (CMinv * s.data.C.transpose()).ldlt().solve(Eigen::VectorXd(s.data.C * v0 + s.data.c));
+      }
+      const Eigen::MatrixXd R = -(m.cwiseSqrt().cwiseInverse().asDiagonal() * s.geometry.N *
+                                  s.geometry.T.transpose());  // n x P, column j = R_j
+      const Eigen::VectorXd S = R.cwiseAbs() * vec(o.out.lambda_phase1).cwiseAbs();
+      for (Eigen::Index t_i = 0; t_i < v0.size(); ++t_i) {
+        const double u_free = std::abs(v0(t_i)) + std::abs(correction(t_i));
+        const double bound =
+            (p + 1) * kU * (3 * u_free + 4 * S(t_i)) +
+            2 * kU * (std::abs(o.v(t_i)) + 2 * std::abs(o.u(t_i)) + std::abs(v0(t_i))) +
+            2 * std::abs(correction(t_i));
+        moreau.add(std::abs(o.v(t_i) - (2 * o.u(t_i) - v0(t_i))), bound, s, i);
+      }
+      for (std::size_t j = 0; j < p; ++j) {
+        if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
+        ++carried;
+        const Eigen::Index ji = static_cast<Eigen::Index>(j);
+        const double gamma = s.data.B.row(ji).dot(o.v) + s.data.b0(ji);
+        reversal.add(std::abs(gamma + s.gamma0(ji)),
+                     s.geometry.E.row(ji).norm() * (b.v_gen + b.u_gen) * b.v0_m +
+                         n * kU *
+                             (s.data.B.row(ji).norm() * (o.v.norm() + v0.norm()) +
+                              2 * std::abs(s.data.b0(ji))),
+                     s, i);
+      }
+    });
+    EXPECT_GE(counts["lambda2 = 0 expected"], static_cast<int>(kStates) - kMaxAmbiguous);
+    conserved.expect_ok(static_cast<int>(kStates));
+    mayer.expect_ok(static_cast<int>(p) * (static_cast<int>(kStates) - kMaxAmbiguous));
+    moreau.expect_ok(static_cast<int>(n * kStates));
+    reversal.expect_ok(static_cast<int>(kStates));  // at least one carrying contact per state
+    EXPECT_GE(carried, static_cast<int>(kStates));
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -858,51 +888,56 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
 // |b_j . v+ + b0_j| <= |E_j| eps_u V + n u (|b_j| |v+| + |b0_j|); the energy never increases
 // (E(u) <= E0).
 TYPED_TEST(ImpactSetProperties, ZeroRestitutionGivesPhaseOne) {
-  using Set = TypeParam;
-  constexpr std::size_t n = Set::kN, p = Set::kSetSize;
-  if (!restitution_parameter_indices<Set>()) GTEST_SKIP() << "restitutions are not parameters";
-  std::array<double, p> ones{};
-  ones.fill(1.0);
-  for (const Family family : kFamilies) {
-    Worst exact(label<Set>(family, "e = 0: v+ != u, lambda2 != 0, total != lambda1"));
-    Worst phase1(label<Set>(family, "e = 0: |u - u(e = 1)|_M / V"));
-    Worst generic(label<Set>(family, "e = 0: |v+ - v+_generic(e = 0)|_M / V"));
-    Worst stuck(label<Set>(family, "e = 0: |gamma+_j| of carried contacts"));
-    Worst gain(label<Set>(family, "e = 0: (E+ - E0) / E0"));
-    int carried = 0;
-    for_each_outcome<Set>(
-        family,
-        [&](const SetState<Set>& s) { return with_restitution(s, std::array<double, p>{}); },
-        [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-          exact.add(o.out.velocities_after != o.out.velocities_inelastic ? 1.0 : 0.0, 0.5, s, i);
-          for (std::size_t j = 0; j < p; ++j) {
-            exact.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
-            exact.add(o.out.lambda_total[j] != o.out.lambda_phase1[j] ? 1.0 : 0.0, 0.5, s, i);
-          }
-          const Outcome<Set> elastic_run = run(s, with_restitution(s, ones));
-          ASSERT_EQ(elastic_run.status, ImpactStatus::ok) << describe(s, i);
-          const Eigen::VectorXd& m = s.data.masses;
-          phase1.add(m_norm(m, o.u - elastic_run.u) / b.v0_m, 2 * b.u_gen, s, i);
-          generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.u_both, s, i);
-          for (std::size_t j = 0; j < p; ++j) {
-            if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
-            ++carried;
-            const Eigen::Index ji = static_cast<Eigen::Index>(j);
-            stuck.add(std::abs(s.data.B.row(ji).dot(o.v) + s.data.b0(ji)),
-                      s.geometry.E.row(ji).norm() * b.u_gen * b.v0_m +
-                          n * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji))),
-                      s, i);
-          }
-          const double e0 = energy(s, vec(s.v0));
-          gain.add((energy(s, o.v) - e0) / e0, 2 * b.u_gen + b.u_gen * b.u_gen + energy_rounding(s),
-                   s, i);
-        });
-    exact.expect_ok(static_cast<int>((2 * p + 1) * kStates));
-    phase1.expect_ok(static_cast<int>(kStates));
-    generic.expect_ok(static_cast<int>(kStates));
-    stuck.expect_ok(static_cast<int>(kStates));
-    gain.expect_ok(static_cast<int>(kStates));
-    EXPECT_GE(carried, static_cast<int>(kStates));
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+    if (!restitution_parameter_indices<Set>()) GTEST_SKIP() << "restitutions are not parameters";
+    std::array<double, p> ones{};
+    ones.fill(1.0);
+    for (const Family family : kFamilies) {
+      Worst exact(label<Set>(family, "e = 0: v+ != u, lambda2 != 0, total != lambda1"));
+      Worst phase1(label<Set>(family, "e = 0: |u - u(e = 1)|_M / V"));
+      Worst generic(label<Set>(family, "e = 0: |v+ - v+_generic(e = 0)|_M / V"));
+      Worst stuck(label<Set>(family, "e = 0: |gamma+_j| of carried contacts"));
+      Worst gain(label<Set>(family, "e = 0: (E+ - E0) / E0"));
+      int carried = 0;
+      for_each_outcome<Set>(
+          family,
+          [&](const SetState<Set>& s) { return with_restitution(s, std::array<double, p>{}); },
+          [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+            exact.add(o.out.velocities_after != o.out.velocities_inelastic ? 1.0 : 0.0, 0.5, s, i);
+            for (std::size_t j = 0; j < p; ++j) {
+              exact.add(o.out.lambda_phase2[j] != 0 ? 1.0 : 0.0, 0.5, s, i);
+              exact.add(o.out.lambda_total[j] != o.out.lambda_phase1[j] ? 1.0 : 0.0, 0.5, s, i);
+            }
+            const Outcome<Set> elastic_run = run(s, with_restitution(s, ones));
+            ASSERT_EQ(elastic_run.status, ImpactStatus::ok) << describe(s, i);
+            const Eigen::VectorXd& m = s.data.masses;
+            phase1.add(m_norm(m, o.u - elastic_run.u) / b.v0_m, 2 * b.u_gen, s, i);
+            generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.u_both, s, i);
+            for (std::size_t j = 0; j < p; ++j) {
+              if (!(o.out.lambda_phase1[j] > 0) || b.ambiguous[0]) continue;
+              ++carried;
+              const Eigen::Index ji = static_cast<Eigen::Index>(j);
+              stuck.add(
+                  std::abs(s.data.B.row(ji).dot(o.v) + s.data.b0(ji)),
+                  s.geometry.E.row(ji).norm() * b.u_gen * b.v0_m +
+                      n * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji))),
+                  s, i);
+            }
+            const double e0 = energy(s, vec(s.v0));
+            gain.add((energy(s, o.v) - e0) / e0,
+                     2 * b.u_gen + b.u_gen * b.u_gen + energy_rounding(s), s, i);
+          });
+      exact.expect_ok(static_cast<int>((2 * p + 1) * kStates));
+      phase1.expect_ok(static_cast<int>(kStates));
+      generic.expect_ok(static_cast<int>(kStates));
+      stuck.expect_ok(static_cast<int>(kStates));
+      gain.expect_ok(static_cast<int>(kStates));
+      EXPECT_GE(carried, static_cast<int>(kStates));
+    }
   }
 }
 
@@ -915,34 +950,38 @@ TYPED_TEST(ImpactSetProperties, ZeroRestitutionGivesPhaseOne) {
 // release alone can add energy when the e_j differ (w - u need not be shorter than u - v0 if D
 // has off-diagonal entries): counted from the generic path's w, phase 2 takes it back.
 TYPED_TEST(ImpactSetProperties, RandomRestitutionMatchesGenericPath) {
-  using Set = TypeParam;
-  constexpr std::size_t p = Set::kSetSize;
-  if (!restitution_parameter_indices<Set>()) GTEST_SKIP() << "restitutions are not parameters";
-  const char* kinds[3] = {"uniform e", "per-contact e", "per-contact e in {0, 1}"};
-  for (const Family family : kFamilies) {
-    Random rng(seed_of(Set::name(), 3 + static_cast<std::uint64_t>(family)));
-    for (int kind = 0; kind < 3; ++kind) {
-      Worst generic(label<Set>(family, std::string(kinds[kind]) + ": |v+ - v+_generic|_M / V"));
-      Worst gain(label<Set>(family, std::string(kinds[kind]) + ": (E+ - E0) / E0"));
-      Counts counts(label<Set>(family, std::string(kinds[kind]) + ": release E(w)"));
-      auto draw = [&](const SetState<Set>& s) {
-        std::array<double, p> e{};
-        e.fill(rng.uniform());
-        for (double& x : e) x = kind == 0 ? x : kind == 1 ? rng.uniform() : rng.uniform() < 0.5;
-        return with_restitution(s, e);
-      };
-      for_each_outcome<Set>(
-          family, draw,
-          [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-            generic.add(m_norm(s.data.masses, o.v - o.generic.velocities_after) / b.v0_m, b.v_both,
-                        s, i);
-            const double e0 = energy(s, vec(s.v0));
-            const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
-            gain.add((energy(s, o.v) - e0) / e0, bound, s, i);
-            counts.add((energy(s, o.generic.w) - e0) / e0 > bound ? "gained" : "kept");
-          });
-      generic.expect_ok(static_cast<int>(kStates));
-      gain.expect_ok(static_cast<int>(kStates));
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    constexpr std::size_t p = Set::kSetSize;
+    if (!restitution_parameter_indices<Set>()) GTEST_SKIP() << "restitutions are not parameters";
+    const char* kinds[3] = {"uniform e", "per-contact e", "per-contact e in {0, 1}"};
+    for (const Family family : kFamilies) {
+      Random rng(seed_of(Set::name(), 3 + static_cast<std::uint64_t>(family)));
+      for (int kind = 0; kind < 3; ++kind) {
+        Worst generic(label<Set>(family, std::string(kinds[kind]) + ": |v+ - v+_generic|_M / V"));
+        Worst gain(label<Set>(family, std::string(kinds[kind]) + ": (E+ - E0) / E0"));
+        Counts counts(label<Set>(family, std::string(kinds[kind]) + ": release E(w)"));
+        auto draw = [&](const SetState<Set>& s) {
+          std::array<double, p> e{};
+          e.fill(rng.uniform());
+          for (double& x : e) x = kind == 0 ? x : kind == 1 ? rng.uniform() : rng.uniform() < 0.5;
+          return with_restitution(s, e);
+        };
+        for_each_outcome<Set>(
+            family, draw,
+            [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
+              generic.add(m_norm(s.data.masses, o.v - o.generic.velocities_after) / b.v0_m,
+                          b.v_both, s, i);
+              const double e0 = energy(s, vec(s.v0));
+              const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
+              gain.add((energy(s, o.v) - e0) / e0, bound, s, i);
+              counts.add((energy(s, o.generic.w) - e0) / e0 > bound ? "gained" : "kept");
+            });
+        generic.expect_ok(static_cast<int>(kStates));
+        gain.expect_ok(static_cast<int>(kStates));
+      }
     }
   }
 }
@@ -1018,37 +1057,41 @@ SetState<Base> base_state(const SetState<Scene>& s) {
 // the restitution defaults (1) the scene equals the base (two generated results: twice the
 // generated bound).
 TYPED_TEST(RestitutionScene, EqualsItsBaseModelAtDefaultRestitutions) {
-  using Scene = typename TypeParam::Scene;
-  using Base = typename TypeParam::Base;
-  constexpr std::size_t p = Scene::kSetSize;
-  static_assert(Base::kSetSize == p && Base::kN == Scene::kN);
-  ASSERT_TRUE(restitution_parameter_indices<Scene>()) << "restitutions are not parameters";
-  const std::array<bool, Scene::kP> restitution = restitution_parameters<Scene>();
-  ASSERT_EQ(
-      static_cast<std::size_t>(std::count(restitution.begin(), restitution.end(), true)) + Base::kP,
-      Scene::kP);
-  for (std::size_t j = 0; j < p; ++j) EXPECT_EQ(Scene::contact(j), Base::contact(j));
-  const auto& states = states_of<Scene>(Family::mixed).states;
-  std::array<double, p> distinct{};
-  for (std::size_t j = 0; j < p; ++j) distinct[j] = static_cast<double>(j + 1) / (p + 1);
-  EXPECT_EQ(Scene::restitutions(with_restitution(states[0], distinct)), distinct);
-  EXPECT_EQ((parameter_values<Base, double>(
-                base_parameters<Base, Scene>(typename Scene::template Parameters<double>{}))),
-            (parameter_values<Base, double>(typename Base::template Parameters<double>{})));
-  std::array<double, p> ones{};
-  ones.fill(1.0);
-  Worst same(label<Scene>(Family::mixed, "e = 1: |v+_scene - v+_base|_M / V"));
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    const SetState<Scene>& s = states[i];
-    EXPECT_EQ(Scene::restitutions(s.params), ones);
-    const Outcome<Scene> scene = run(s);
-    const Outcome<Base> base = run(base_state<Base>(s));
-    ASSERT_EQ(scene.status, ImpactStatus::ok) << describe(s, i);
-    ASSERT_EQ(base.status, ImpactStatus::ok) << describe(s, i);
-    const Bounds b = bounds(s, scene);
-    same.add(m_norm(s.data.masses, scene.v - base.v) / b.v0_m, 2 * b.v_gen, s, i);
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no scene <base>_restitution.toml with its base model";
+  } else {
+    using Scene = typename TypeParam::Scene;
+    using Base = typename TypeParam::Base;
+    constexpr std::size_t p = Scene::kSetSize;
+    static_assert(Base::kSetSize == p && Base::kN == Scene::kN);
+    ASSERT_TRUE(restitution_parameter_indices<Scene>()) << "restitutions are not parameters";
+    const std::array<bool, Scene::kP> restitution = restitution_parameters<Scene>();
+    ASSERT_EQ(static_cast<std::size_t>(std::count(restitution.begin(), restitution.end(), true)) +
+                  Base::kP,
+              Scene::kP);
+    for (std::size_t j = 0; j < p; ++j) EXPECT_EQ(Scene::contact(j), Base::contact(j));
+    const auto& states = states_of<Scene>(Family::mixed).states;
+    std::array<double, p> distinct{};
+    for (std::size_t j = 0; j < p; ++j) distinct[j] = static_cast<double>(j + 1) / (p + 1);
+    EXPECT_EQ(Scene::restitutions(with_restitution(states[0], distinct)), distinct);
+    EXPECT_EQ((parameter_values<Base, double>(
+                  base_parameters<Base, Scene>(typename Scene::template Parameters<double>{}))),
+              (parameter_values<Base, double>(typename Base::template Parameters<double>{})));
+    std::array<double, p> ones{};
+    ones.fill(1.0);
+    Worst same(label<Scene>(Family::mixed, "e = 1: |v+_scene - v+_base|_M / V"));
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const SetState<Scene>& s = states[i];
+      EXPECT_EQ(Scene::restitutions(s.params), ones);
+      const Outcome<Scene> scene = run(s);
+      const Outcome<Base> base = run(base_state<Base>(s));
+      ASSERT_EQ(scene.status, ImpactStatus::ok) << describe(s, i);
+      ASSERT_EQ(base.status, ImpactStatus::ok) << describe(s, i);
+      const Bounds b = bounds(s, scene);
+      same.add(m_norm(s.data.masses, scene.v - base.v) / b.v0_m, 2 * b.v_gen, s, i);
+    }
+    same.expect_ok(static_cast<int>(kStates));
   }
-  same.expect_ok(static_cast<int>(kStates));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1097,118 +1140,127 @@ const StateSet<TestModel<typename Set::Generated>>& single_states() {
 }
 
 TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
-  using Set = TypeParam;
-  using Core = TestModel<typename Set::Generated>;
-  constexpr std::size_t n = Set::kN;
-  const std::size_t contact = Set::contact(0);
-  const StateSet<Core>& set = single_states<Set>();
-  ASSERT_EQ(set.states.size(), kStates);
-  Worst velocity(Set::name() + ": |v+_set - v_core|_M / V");
-  Worst generic(Set::name() + ": |v+_set - v+_generic|_M / V");
-  Worst impulse(Set::name() + ": |lambda_total + mu|");
-  Worst exact(Set::name() + ": lambda2 != 0, total != (1 + e) lambda1, not carried");
-  Worst normal(Set::name() + ": normal velocities, set vs core");
-  Worst energy_check(Set::name() + ": T+_set, conserved (e = 1, fixed) or vs T(v+)");
-  Worst conditioning(Set::name() + ": conditioning, set vs expected_conditioning");
-  for (std::size_t i = 0; i < set.states.size(); ++i) {
-    const AdmissibleState<Core>& a = set.states[i];
-    const SetState<Set> s = as_set_state<Set>(a);
-    typename Core::template Result<double> core;
-    ASSERT_EQ(Core::impact(contact, a.q.data(), a.t, a.v0.data(), a.params, &core),
-              ImpactStatus::ok);
-    const Outcome<Set> o = run(s);
-    ASSERT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
-    ASSERT_EQ(o.generic.status, ImpactStatus::ok) << describe(s, i);
-    const Bounds b = bounds(s, o);
-    const double cond = Core::kQr ? a.cond.cond_j : a.cond.cond_j * a.cond.cond_j;
-    const double tol_gen = 16 * n * (cond + 1) / std::sqrt(a.cond.normal_ratio) * kU;
-    const double e = o.e[0];
-    const Eigen::VectorXd& m = s.data.masses;
-    velocity.add(m_norm(m, o.v - vec(core.velocities_after)) / b.v0_m,
-                 tol_gen * a.scale / b.v0_m + b.v_gen, s, i);
-    generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
-    impulse.add(std::abs(o.out.lambda_total[0] + core.mu),
-                tol_gen * std::abs(core.mu) + (1 + e) * b.impulse(0, false) + b.impulse(1, false),
-                s, i);
-    exact.add(o.out.lambda_phase2[0] != 0 ? 1.0 : 0.0, 0.5, s, i);
-    // (1 + e) lambda1 + 0: exact for e = 1 (doubling), else one rounding of each of 1 + e and
-    // the product
-    const double total = (1 + e) * o.out.lambda_phase1[0];
-    exact.add(std::abs(o.out.lambda_total[0] - total), e == 1 ? 0.0 : 4 * kU * std::abs(total), s,
-              i);
-    exact.add(o.out.carried_impulse[0] ? 0.0 : 1.0, 0.5, s, i);
-    const double e_norm = s.geometry.E.row(0).norm(), b_norm = s.data.B.row(0).norm();
-    const double b0 = std::abs(s.data.b0(0));
-    normal.add(std::abs(o.out.normal_velocity_before[0] - core.normal_velocity_before),
-               2 * n * kU * (b_norm * vec(a.v0).norm() + b0), s, i);
-    normal.add(
-        std::abs(o.out.normal_velocity_after[0] - core.normal_velocity_after),
-        e_norm * (tol_gen * a.scale + b.v_gen * b.v0_m) + 2 * n * kU * (b_norm * o.v.norm() + b0),
-        s, i);
-    const double t0 = Core::kinetic_energy(a.v0.data(), a.params);
-    if (e == 1 && s.fixed) {
-      energy_check.add(std::abs(o.out.kinetic_energy_after - t0) / t0,
-                       2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
-    } else {  // the reported energy is T(v+), to the rounding of two energies
-      const double t = Core::kinetic_energy(o.out.velocities_after.data(), a.params);
-      energy_check.add(std::abs(o.out.kinetic_energy_after - t), 2 * (n + 2) * kU * t, s, i);
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no one-contact [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    using Core = TestModel<typename Set::Generated>;
+    constexpr std::size_t n = Set::kN;
+    const std::size_t contact = Set::contact(0);
+    const StateSet<Core>& set = single_states<Set>();
+    ASSERT_EQ(set.states.size(), kStates);
+    Worst velocity(Set::name() + ": |v+_set - v_core|_M / V");
+    Worst generic(Set::name() + ": |v+_set - v+_generic|_M / V");
+    Worst impulse(Set::name() + ": |lambda_total + mu|");
+    Worst exact(Set::name() + ": lambda2 != 0, total != (1 + e) lambda1, not carried");
+    Worst normal(Set::name() + ": normal velocities, set vs core");
+    Worst energy_check(Set::name() + ": T+_set, conserved (e = 1, fixed) or vs T(v+)");
+    Worst conditioning(Set::name() + ": conditioning, set vs expected_conditioning");
+    for (std::size_t i = 0; i < set.states.size(); ++i) {
+      const AdmissibleState<Core>& a = set.states[i];
+      const SetState<Set> s = as_set_state<Set>(a);
+      typename Core::template Result<double> core;
+      ASSERT_EQ(Core::impact(contact, a.q.data(), a.t, a.v0.data(), a.params, &core),
+                ImpactStatus::ok);
+      const Outcome<Set> o = run(s);
+      ASSERT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
+      ASSERT_EQ(o.generic.status, ImpactStatus::ok) << describe(s, i);
+      const Bounds b = bounds(s, o);
+      const double cond = Core::kQr ? a.cond.cond_j : a.cond.cond_j * a.cond.cond_j;
+      const double tol_gen = 16 * n * (cond + 1) / std::sqrt(a.cond.normal_ratio) * kU;
+      const double e = o.e[0];
+      const Eigen::VectorXd& m = s.data.masses;
+      velocity.add(m_norm(m, o.v - vec(core.velocities_after)) / b.v0_m,
+                   tol_gen * a.scale / b.v0_m + b.v_gen, s, i);
+      generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
+      impulse.add(std::abs(o.out.lambda_total[0] + core.mu),
+                  tol_gen * std::abs(core.mu) + (1 + e) * b.impulse(0, false) + b.impulse(1, false),
+                  s, i);
+      exact.add(o.out.lambda_phase2[0] != 0 ? 1.0 : 0.0, 0.5, s, i);
+      // (1 + e) lambda1 + 0: exact for e = 1 (doubling), else one rounding of each of 1 + e and
+      // the product
+      const double total = (1 + e) * o.out.lambda_phase1[0];
+      exact.add(std::abs(o.out.lambda_total[0] - total), e == 1 ? 0.0 : 4 * kU * std::abs(total), s,
+                i);
+      exact.add(o.out.carried_impulse[0] ? 0.0 : 1.0, 0.5, s, i);
+      const double e_norm = s.geometry.E.row(0).norm(), b_norm = s.data.B.row(0).norm();
+      const double b0 = std::abs(s.data.b0(0));
+      normal.add(std::abs(o.out.normal_velocity_before[0] - core.normal_velocity_before),
+                 2 * n * kU * (b_norm * vec(a.v0).norm() + b0), s, i);
+      normal.add(
+          std::abs(o.out.normal_velocity_after[0] - core.normal_velocity_after),
+          e_norm * (tol_gen * a.scale + b.v_gen * b.v0_m) + 2 * n * kU * (b_norm * o.v.norm() + b0),
+          s, i);
+      const double t0 = Core::kinetic_energy(a.v0.data(), a.params);
+      if (e == 1 && s.fixed) {
+        energy_check.add(std::abs(o.out.kinetic_energy_after - t0) / t0,
+                         2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+      } else {  // the reported energy is T(v+), to the rounding of two energies
+        const double t = Core::kinetic_energy(o.out.velocities_after.data(), a.params);
+        energy_check.add(std::abs(o.out.kinetic_energy_after - t), 2 * (n + 2) * kU * t, s, i);
+      }
+      const auto [expected, bound] = expected_conditioning(s);
+      conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
     }
-    const auto [expected, bound] = expected_conditioning(s);
-    conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+    velocity.expect_ok(static_cast<int>(kStates));
+    generic.expect_ok(static_cast<int>(kStates));
+    impulse.expect_ok(static_cast<int>(kStates));
+    exact.expect_ok(static_cast<int>(3 * kStates));
+    normal.expect_ok(static_cast<int>(2 * kStates));
+    energy_check.expect_ok(static_cast<int>(kStates));
+    conditioning.expect_ok(static_cast<int>(kStates));
   }
-  velocity.expect_ok(static_cast<int>(kStates));
-  generic.expect_ok(static_cast<int>(kStates));
-  impulse.expect_ok(static_cast<int>(kStates));
-  exact.expect_ok(static_cast<int>(3 * kStates));
-  normal.expect_ok(static_cast<int>(2 * kStates));
-  energy_check.expect_ok(static_cast<int>(kStates));
-  conditioning.expect_ok(static_cast<int>(kStates));
 }
 
 // Statuses agree: approaching gives ok in both (above); -v0, v0 = 0 and v0 reflected in the
 // contact (where not approaching) give not_approaching in both with the velocities unchanged and
 // zero impulses; a NaN or an infinity in any input gives non_finite_input in both.
 TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
-  using Set = TypeParam;
-  using Core = TestModel<typename Set::Generated>;
-  constexpr std::size_t n = Set::kN;
-  const std::size_t contact = Set::contact(0);
-  const StateSet<Core>& set = single_states<Set>();
-  for (std::size_t i = 0; i < 32; ++i) {
-    const AdmissibleState<Core>& a = set.states[i];
-    const Eigen::VectorXd v0 = vec(a.v0), m_inv_b = a.data.b.cwiseQuotient(a.data.masses);
-    const Eigen::VectorXd reflected = v0 - 2 * a.gamma0 / a.data.b.dot(m_inv_b) * m_inv_b;
-    std::array<double, n> reversed{}, zero{}, mirrored{};
-    for (std::size_t t = 0; t < n; ++t) {
-      reversed[t] = -a.v0[t];
-      mirrored[t] = reflected(static_cast<Eigen::Index>(t));
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no one-contact [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    using Core = TestModel<typename Set::Generated>;
+    constexpr std::size_t n = Set::kN;
+    const std::size_t contact = Set::contact(0);
+    const StateSet<Core>& set = single_states<Set>();
+    for (std::size_t i = 0; i < 32; ++i) {
+      const AdmissibleState<Core>& a = set.states[i];
+      const Eigen::VectorXd v0 = vec(a.v0), m_inv_b = a.data.b.cwiseQuotient(a.data.masses);
+      const Eigen::VectorXd reflected = v0 - 2 * a.gamma0 / a.data.b.dot(m_inv_b) * m_inv_b;
+      std::array<double, n> reversed{}, zero{}, mirrored{};
+      for (std::size_t t = 0; t < n; ++t) {
+        reversed[t] = -a.v0[t];
+        mirrored[t] = reflected(static_cast<Eigen::Index>(t));
+      }
+      for (const std::array<double, n>& v : {reversed, zero, mirrored}) {
+        if (Core::normal_velocity(contact, a.q.data(), a.t, v.data(), a.params) < 0) continue;
+        typename Core::template Result<double> core;
+        typename Set::template Result<double> multi;
+        EXPECT_EQ(Core::impact(contact, a.q.data(), a.t, v.data(), a.params, &core),
+                  ImpactStatus::not_approaching);
+        EXPECT_EQ(Set::impact(a.q.data(), a.t, v.data(), a.params, &multi),
+                  ImpactStatus::not_approaching);
+        EXPECT_EQ(core.velocities_after, v);
+        EXPECT_EQ(multi.velocities_after, v);
+        EXPECT_EQ(core.mu, 0.0);
+        EXPECT_EQ(multi.lambda_total[0], 0.0);
+        EXPECT_EQ(multi.normal_velocity_before[0], core.normal_velocity_before);
+      }
+      for_each_non_finite_input<Set>(
+          a.q, a.t, a.v0, a.params,
+          [&](const auto& q, double t, const auto& v, const auto& params, std::size_t j,
+              double bad) {
+            typename Core::template Result<double> core;
+            typename Set::template Result<double> multi;
+            EXPECT_EQ(Core::impact(contact, q.data(), t, v.data(), params, &core),
+                      ImpactStatus::non_finite_input)
+                << "input " << j << " = " << bad;
+            EXPECT_EQ(Set::impact(q.data(), t, v.data(), params, &multi),
+                      ImpactStatus::non_finite_input)
+                << "input " << j << " = " << bad;
+          });
     }
-    for (const std::array<double, n>& v : {reversed, zero, mirrored}) {
-      if (Core::normal_velocity(contact, a.q.data(), a.t, v.data(), a.params) < 0) continue;
-      typename Core::template Result<double> core;
-      typename Set::template Result<double> multi;
-      EXPECT_EQ(Core::impact(contact, a.q.data(), a.t, v.data(), a.params, &core),
-                ImpactStatus::not_approaching);
-      EXPECT_EQ(Set::impact(a.q.data(), a.t, v.data(), a.params, &multi),
-                ImpactStatus::not_approaching);
-      EXPECT_EQ(core.velocities_after, v);
-      EXPECT_EQ(multi.velocities_after, v);
-      EXPECT_EQ(core.mu, 0.0);
-      EXPECT_EQ(multi.lambda_total[0], 0.0);
-      EXPECT_EQ(multi.normal_velocity_before[0], core.normal_velocity_before);
-    }
-    for_each_non_finite_input<Set>(
-        a.q, a.t, a.v0, a.params,
-        [&](const auto& q, double t, const auto& v, const auto& params, std::size_t j, double bad) {
-          typename Core::template Result<double> core;
-          typename Set::template Result<double> multi;
-          EXPECT_EQ(Core::impact(contact, q.data(), t, v.data(), params, &core),
-                    ImpactStatus::non_finite_input)
-              << "input " << j << " = " << bad;
-          EXPECT_EQ(Set::impact(q.data(), t, v.data(), params, &multi),
-                    ImpactStatus::non_finite_input)
-              << "input " << j << " = " << bad;
-        });
   }
 }
 

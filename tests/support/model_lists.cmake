@@ -35,6 +35,10 @@ endfunction()
 
 function(impactgen_test_model_lists header)
   cmake_parse_arguments(ARG "" "" "EXAMPLES;SCENES" ${ARGN})
+  if(NOT ARG_EXAMPLES)
+    message(FATAL_ERROR "impactgen_test_model_lists: no model in models/: the one-contact suites "
+                        "need at least one")
+  endif()
   set(includes "")
   set(infos "")
   set(examples "")

@@ -61,12 +61,24 @@ struct Bind<F, A, impactgen::TypeList<T...>> {
   using type = impactgen::TypeList<F<A, T>...>;
 };
 
-// GtestTypes<TypeList<T...>>::type = ::testing::Types<T...>
+// The one type of a typed suite over an empty list (gtest cannot instantiate a suite over no
+// types; a folder without, say, a one-contact impact set must still compile): the suites skip it.
+struct NoTypes {
+  static std::string name() { return "none"; }
+};
+template <typename T>
+inline constexpr bool kNoTypes = std::is_same_v<T, NoTypes>;
+
+// GtestTypes<TypeList<T...>>::type = ::testing::Types<T...> (::testing::Types<NoTypes> if empty)
 template <typename List>
 struct GtestTypes;
 template <typename... T>
 struct GtestTypes<impactgen::TypeList<T...>> {
   using type = ::testing::Types<T...>;
+};
+template <>
+struct GtestTypes<impactgen::TypeList<>> {
+  using type = ::testing::Types<NoTypes>;
 };
 
 // The typed tests' names: T::name() (the test types of model_adapter.hpp and
