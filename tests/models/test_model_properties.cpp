@@ -51,11 +51,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -983,6 +985,60 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
           });
     }
   }
+}
+
+// (10b) degenerate: a mass parameter set to 0, where that makes some coordinate's mass 0, gives
+// degenerate (1/m overflows; the routine's finiteness checks report it) and leaves *out untouched
+// bit for bit (prefilled with NaN and a sentinel: compared through their bits).
+TYPED_TEST(ModelProperties, ZeroMassIsDegenerateAndLeavesOutputUntouched) {
+  using Model = TestModel<TypeParam>;
+  using Result = typename Model::template Result<double>;
+  constexpr std::size_t n = Model::kN;
+  const std::array<bool, Model::kP> is_mass = mass_parameters<Model>();
+  // every field set to a value no routine produces (NaN in the multipliers)
+  auto sentinel = [] {
+    Result r;
+    r.velocities_after.fill(-12345.6789);
+    r.multipliers.fill(std::numeric_limits<double>::quiet_NaN());
+    r.mu = r.normal_velocity_before = r.normal_velocity_after = 4242.4242;
+    r.conditioning = -1.5;
+    return r;
+  };
+  auto bits = [](const Result& r) {
+    std::vector<unsigned char> out(sizeof(double) * (2 * n + Model::kR + 4));
+    std::size_t at = 0;
+    auto put = [&](double x) { std::memcpy(out.data() + (at++) * sizeof x, &x, sizeof x); };
+    for (double x : r.velocities_after) put(x);
+    for (double x : r.multipliers) put(x);
+    put(r.mu), put(r.normal_velocity_before), put(r.normal_velocity_after), put(r.conditioning);
+    return out;
+  };
+  int checked = 0;
+  for (std::size_t c = 0; c < Model::kContacts; ++c) {
+    const auto& states = state_sets<Model>()[c].states;
+    for (std::size_t i = 0; i < kStatusStates; ++i) {
+      const AdmissibleState<Model>& s = states[i];
+      for (std::size_t j = 0; j < Model::kP; ++j) {
+        if (!is_mass[j]) continue;
+        auto params = s.params;
+        std::size_t index = 0;
+        for_each_parameter<Model::kP>(params, [&](double& x) {
+          if (index++ == j) x = 0;
+        });
+        std::array<double, n> m{};
+        Model::masses(params, m.data());
+        if (std::find(m.begin(), m.end(), 0.0) == m.end()) continue;
+        ++checked;
+        Result r = sentinel();
+        EXPECT_EQ(Model::impact(c, s.q.data(), s.t, s.v0.data(), params, &r),
+                  ImpactStatus::degenerate)
+            << "mass parameter " << j << " = 0 at " << describe(s, i);
+        EXPECT_EQ(bits(r), bits(sentinel()))
+            << "output changed, mass parameter " << j << " = 0 at " << describe(s, i);
+      }
+    }
+  }
+  if (checked == 0) GTEST_SKIP() << "no parameter makes a mass 0";
 }
 
 // true when every expression of the model is a rational function (the reference is then exact)
