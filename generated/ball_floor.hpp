@@ -80,7 +80,7 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
   using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
   using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
-  const Scalar _value = params.m * v[1] * v[1] / Scalar(2) + params.m * v[0] * v[0] / Scalar(2);
+  const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
   return _value;
 }
 

@@ -100,7 +100,7 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
   using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
   using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
-  const Scalar _value = params.m1 * v[1] * v[1] / Scalar(2) + params.m2 * v[2] * v[2] / Scalar(2) + params.m3 * v[5] * v[5] / Scalar(2) + v[0] * v[0] * params.m1 / Scalar(2) + v[4] * v[4] * params.m3 / Scalar(2) + v[3] * v[3] * params.m2 / Scalar(2);
+  const Scalar _value = (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m3 * v[5] * v[5] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m3 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
   return _value;
 }
 

@@ -408,10 +408,12 @@ class Printer {
     }
     if (negate) coefficient = -coefficient;
     const bool negative = coefficient.is_negative();
+    // a rational coefficient is one constant factor, (Scalar(p) / Scalar(q)): the compiler folds
+    // that division of exact integers into the correctly rounded constant, where a trailing
+    // `/ Scalar(q)` would divide at run time
     const numeric magnitude = GiNaC::abs(coefficient);
-    if (magnitude.numer() != 1 || (numerator.empty()))
-      numerator.insert(numerator.begin(), scalar_literal(magnitude.numer()));
-    if (magnitude.denom() != 1) denominator.push_back(scalar_literal(magnitude.denom()));
+    if (magnitude != 1 || numerator.empty())
+      numerator.insert(numerator.begin(), scalar_literal(magnitude));
     std::string out;
     for (std::size_t i = 0; i < numerator.size(); ++i) {
       if (i) {

@@ -50,11 +50,15 @@ TEST(ExpressionDag, HalfPowersAreSqrtAndNegativePowersDivide) {
   EXPECT_EQ(code.find("pow("), std::string::npos) << code;
 }
 
-TEST(ExpressionDag, RationalCoefficientsDivideOnce) {
+TEST(ExpressionDag, RationalCoefficientsAreOneFoldedConstant) {
   Fixture f;
-  // x/10 must be one correctly rounded division, not a multiplication by a rounded 0.1
-  EXPECT_EQ(f.text(f.x / 10), "r = q[0] / Scalar(10);\n");
+  // x/10 multiplies by the constant (Scalar(1) / Scalar(10)), which the compiler folds into
+  // 1/10 correctly rounded in Scalar: one multiplication instead of a run-time division, for at
+  // most one more rounding (u) in the product
+  EXPECT_EQ(f.text(f.x / 10), "r = (Scalar(1) / Scalar(10)) * q[0];\n");
+  EXPECT_EQ(f.text(f.x * f.y * 6 / 5), "r = (Scalar(6) / Scalar(5)) * q[0] * q[1];\n");
   EXPECT_EQ(f.text(-f.x), "r = -q[0];\n");
+  EXPECT_EQ(f.text(-f.x / 2), "r = -(Scalar(1) / Scalar(2)) * q[0];\n");
 }
 
 TEST(ExpressionDag, CommonSubexpressionsGetOneTemporary) {
