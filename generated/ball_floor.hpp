@@ -55,16 +55,13 @@ template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
   (void)params;
-  return true && isfinite(params.m);
+  return isfinite(params.m);
 }
 
 // masses m_i, one per coordinate (m[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _out0 = params.m;
   const Scalar _out1 = params.m;
@@ -76,9 +73,6 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // Total ops: 7
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
   const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
   return _value;
@@ -88,9 +82,6 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
 // Total ops: 0
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)f;
 }
@@ -99,9 +90,6 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)G;
 }
@@ -111,9 +99,6 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)C;
 }
@@ -122,9 +107,6 @@ inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Sca
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)c;
 }
@@ -134,9 +116,6 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 0
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v; (void)params; 
   const Scalar _out0 = q[1];
   r[0] = _out0;
@@ -148,9 +127,6 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 0
 template <typename Scalar>
 inline Scalar phi_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = q[1];
   return _value;
@@ -160,9 +136,6 @@ inline Scalar phi_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(1);
@@ -174,9 +147,6 @@ inline void contact_jacobian_floor(const Scalar q[kNumCoordinates], const Parame
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -186,9 +156,6 @@ inline Scalar contact_offset_floor(const Scalar q[kNumCoordinates], const Parame
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_floor(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -198,9 +165,6 @@ inline Scalar restitution_floor(const Parameters<Scalar>& params) noexcept {
 // Total ops: 0
 template <typename Scalar>
 inline Scalar normal_velocity_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = v0[1];
   return _value;
@@ -218,10 +182,7 @@ inline Scalar normal_velocity_floor(const Scalar q[kNumCoordinates], const Scala
 // Total ops: 12
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }

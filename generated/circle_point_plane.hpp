@@ -60,16 +60,13 @@ template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
   (void)params;
-  return true && isfinite(params.m) && isfinite(params.r) && isfinite(params.h) && isfinite(params.d);
+  return isfinite(params.m) && isfinite(params.r) && isfinite(params.h) && isfinite(params.d);
 }
 
 // masses m_i, one per coordinate (m[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _out0 = params.m;
   const Scalar _out1 = params.m;
@@ -83,9 +80,6 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // Total ops: 11
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
   const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
   return _value;
@@ -95,9 +89,6 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
 // Total ops: 9
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
   const Scalar _out1 = -params.h + q[2];
@@ -109,9 +100,6 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 3
 template <typename Scalar>
 inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(2) * q[0];
   const Scalar _out1 = Scalar(2) * q[1];
@@ -132,9 +120,6 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
 // Total ops: 3
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(2) * q[0];
   const Scalar _out1 = Scalar(2) * q[1];
@@ -154,9 +139,6 @@ inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Sca
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(0);
@@ -169,9 +151,6 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 18
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v; (void)params; 
   const Scalar _out0 = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
   const Scalar _out1 = -params.h + q[2];
@@ -191,9 +170,6 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 1
 template <typename Scalar>
 inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = params.d - q[0];
   return _value;
@@ -203,9 +179,6 @@ inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(-1);
   const Scalar _out1 = Scalar(0);
@@ -219,9 +192,6 @@ inline void contact_jacobian_wall(const Scalar q[kNumCoordinates], const Paramet
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -231,9 +201,6 @@ inline Scalar contact_offset_wall(const Scalar q[kNumCoordinates], const Paramet
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_wall(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -243,9 +210,6 @@ inline Scalar restitution_wall(const Parameters<Scalar>& params) noexcept {
 // Total ops: 1
 template <typename Scalar>
 inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = -v0[0];
   return _value;
@@ -262,10 +226,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // Total ops: 180
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }

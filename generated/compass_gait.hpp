@@ -65,16 +65,13 @@ template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
   (void)params;
-  return true && isfinite(params.mh) && isfinite(params.m) && isfinite(params.l) && isfinite(params.a);
+  return isfinite(params.mh) && isfinite(params.m) && isfinite(params.l) && isfinite(params.a);
 }
 
 // masses m_i, one per coordinate (m[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _out0 = params.mh;
   const Scalar _out1 = params.mh;
@@ -94,9 +91,6 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // Total ops: 23
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
   const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3] + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.mh * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[5] * v[5] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.mh;
   return _value;
@@ -106,9 +100,6 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
 // Total ops: 22
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   const Scalar _out1 = -params.a * q[0] + params.l * q[2];
@@ -127,9 +118,6 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 12
 template <typename Scalar>
 inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(2) * q[0];
   const Scalar _tmp0 = Scalar(2) * q[1];
@@ -189,9 +177,6 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
 // Total ops: 12
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(2) * q[0];
   const Scalar _tmp0 = Scalar(2) * q[1];
@@ -250,9 +235,6 @@ inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Sca
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(0);
@@ -269,9 +251,6 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 52
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v; (void)params; 
   const Scalar _out0 = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   const Scalar _out1 = -params.a * q[0] + params.l * q[2];
@@ -304,9 +283,6 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 5
 template <typename Scalar>
 inline Scalar phi_heel(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = q[1] + params.l * (q[1] - q[5]) / (params.a - params.l);
   return _value;
@@ -316,9 +292,6 @@ inline Scalar phi_heel(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // Total ops: 6
 template <typename Scalar>
 inline void contact_jacobian_heel(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _tmp0 = Scalar(1) / (params.a - params.l);
@@ -339,9 +312,6 @@ inline void contact_jacobian_heel(const Scalar q[kNumCoordinates], const Paramet
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_heel(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -351,9 +321,6 @@ inline Scalar contact_offset_heel(const Scalar q[kNumCoordinates], const Paramet
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_heel(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -363,9 +330,6 @@ inline Scalar restitution_heel(const Parameters<Scalar>& params) noexcept {
 // Total ops: 8
 template <typename Scalar>
 inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _tmp0 = Scalar(1) / (params.a - params.l);
   const Scalar _value = v0[1] * (params.l * _tmp0 + Scalar(1)) - params.l * v0[5] * _tmp0;
@@ -383,10 +347,7 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates], const Scalar
 // Total ops: 534
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }

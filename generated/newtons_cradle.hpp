@@ -65,16 +65,13 @@ template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
   (void)params;
-  return true && isfinite(params.m) && isfinite(params.r);
+  return isfinite(params.m) && isfinite(params.r);
 }
 
 // masses m_i, one per coordinate (m[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _out0 = params.m;
   const Scalar _out1 = params.m;
@@ -92,9 +89,6 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // Total ops: 19
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
   const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3] + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
   return _value;
@@ -104,9 +98,6 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
 // Total ops: 0
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)f;
 }
@@ -115,9 +106,6 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)G;
 }
@@ -127,9 +115,6 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)C;
 }
@@ -138,9 +123,6 @@ inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Sca
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   (void)c;
 }
@@ -150,9 +132,6 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 12
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v; (void)params; 
   const Scalar _tmp0 = Scalar(2) * params.r;
   const Scalar _out0 = q[1] - _tmp0 - q[0];
@@ -171,9 +150,6 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 3
 template <typename Scalar>
 inline Scalar phi_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = q[1] - Scalar(2) * params.r - q[0];
   return _value;
@@ -183,9 +159,6 @@ inline Scalar phi_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(-1);
   const Scalar _out1 = Scalar(1);
@@ -203,9 +176,6 @@ inline void contact_jacobian_c01(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -215,9 +185,6 @@ inline Scalar contact_offset_c01(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_c01(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -227,9 +194,6 @@ inline Scalar restitution_c01(const Parameters<Scalar>& params) noexcept {
 // Total ops: 2
 template <typename Scalar>
 inline Scalar normal_velocity_c01(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = -v0[0] + v0[1];
   return _value;
@@ -247,10 +211,7 @@ inline Scalar normal_velocity_c01(const Scalar q[kNumCoordinates], const Scalar 
 // Total ops: 28
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }
@@ -307,9 +268,6 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = -Scalar(2) * params.r - q[1] + q[2];
   return _value;
@@ -319,9 +277,6 @@ inline Scalar phi_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(-1);
@@ -339,9 +294,6 @@ inline void contact_jacobian_c12(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -351,9 +303,6 @@ inline Scalar contact_offset_c12(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_c12(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -363,9 +312,6 @@ inline Scalar restitution_c12(const Parameters<Scalar>& params) noexcept {
 // Total ops: 2
 template <typename Scalar>
 inline Scalar normal_velocity_c12(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = -v0[1] + v0[2];
   return _value;
@@ -383,10 +329,7 @@ inline Scalar normal_velocity_c12(const Scalar q[kNumCoordinates], const Scalar 
 // Total ops: 24
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }
@@ -444,9 +387,6 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = -Scalar(2) * params.r - q[2] + q[3];
   return _value;
@@ -456,9 +396,6 @@ inline Scalar phi_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(0);
@@ -476,9 +413,6 @@ inline void contact_jacobian_c23(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -488,9 +422,6 @@ inline Scalar contact_offset_c23(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_c23(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -500,9 +431,6 @@ inline Scalar restitution_c23(const Parameters<Scalar>& params) noexcept {
 // Total ops: 2
 template <typename Scalar>
 inline Scalar normal_velocity_c23(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = -v0[2] + v0[3];
   return _value;
@@ -520,10 +448,7 @@ inline Scalar normal_velocity_c23(const Scalar q[kNumCoordinates], const Scalar 
 // Total ops: 27
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }
@@ -580,9 +505,6 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = -Scalar(2) * params.r - q[3] + q[4];
   return _value;
@@ -592,9 +514,6 @@ inline Scalar phi_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(0);
@@ -612,9 +531,6 @@ inline void contact_jacobian_c34(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -624,9 +540,6 @@ inline Scalar contact_offset_c34(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_c34(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -636,9 +549,6 @@ inline Scalar restitution_c34(const Parameters<Scalar>& params) noexcept {
 // Total ops: 1
 template <typename Scalar>
 inline Scalar normal_velocity_c34(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = v0[4] - v0[3];
   return _value;
@@ -656,10 +566,7 @@ inline Scalar normal_velocity_c34(const Scalar q[kNumCoordinates], const Scalar 
 // Total ops: 24
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }
@@ -801,10 +708,7 @@ using MultiImpactResult_cradle = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // Total ops (before the LCP): 18
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_cradle<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }

@@ -58,16 +58,13 @@ template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
   (void)params;
-  return true && isfinite(params.m) && isfinite(params.h0) && isfinite(params.w);
+  return isfinite(params.m) && isfinite(params.h0) && isfinite(params.w);
 }
 
 // masses m_i, one per coordinate (m[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _out0 = params.m;
   const Scalar _out1 = params.m;
@@ -79,9 +76,6 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // Total ops: 7
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
   const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
   return _value;
@@ -91,9 +85,6 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
 // Total ops: 0
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* f) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   (void)f;
 }
@@ -102,9 +93,6 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar t
 // Total ops: 0
 template <typename Scalar>
 inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* G) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   (void)G;
 }
@@ -114,9 +102,6 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar t,
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* C) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   (void)C;
 }
@@ -125,9 +110,6 @@ inline void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t, cons
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* c) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   (void)c;
 }
@@ -137,9 +119,6 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar t, c
 // Total ops: 4
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar t, const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)v; (void)params; 
   const Scalar _out0 = -params.w * t + q[1] - params.h0;
   r[0] = _out0;
@@ -151,9 +130,6 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar t, con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   const Scalar _value = -params.w * t + q[1] - params.h0;
   return _value;
@@ -163,9 +139,6 @@ inline Scalar phi_paddle(const Scalar q[kNumCoordinates], const Scalar t, const 
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   const Scalar _out0 = Scalar(0);
   const Scalar _out1 = Scalar(1);
@@ -177,9 +150,6 @@ inline void contact_jacobian_paddle(const Scalar q[kNumCoordinates], const Scala
 // Total ops: 1
 template <typename Scalar>
 inline Scalar contact_offset_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)params; 
   const Scalar _value = -params.w;
   return _value;
@@ -189,9 +159,6 @@ inline Scalar contact_offset_paddle(const Scalar q[kNumCoordinates], const Scala
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_paddle(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -201,9 +168,6 @@ inline Scalar restitution_paddle(const Parameters<Scalar>& params) noexcept {
 // Total ops: 2
 template <typename Scalar>
 inline Scalar normal_velocity_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)t; (void)v0; (void)params; 
   const Scalar _value = -params.w + v0[1];
   return _value;
@@ -221,10 +185,7 @@ inline Scalar normal_velocity_paddle(const Scalar q[kNumCoordinates], const Scal
 // Total ops: 17
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }

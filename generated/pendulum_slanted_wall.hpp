@@ -59,16 +59,13 @@ template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
   (void)params;
-  return true && isfinite(params.m) && isfinite(params.l) && isfinite(params.nx) && isfinite(params.ny) && isfinite(params.c);
+  return isfinite(params.m) && isfinite(params.l) && isfinite(params.nx) && isfinite(params.ny) && isfinite(params.c);
 }
 
 // masses m_i, one per coordinate (m[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _out0 = params.m;
   const Scalar _out1 = params.m;
@@ -80,9 +77,6 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // Total ops: 7
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)v; (void)params; 
   const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
   return _value;
@@ -92,9 +86,6 @@ inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<S
 // Total ops: 6
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   f[0] = _out0;
@@ -104,9 +95,6 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // Total ops: 2
 template <typename Scalar>
 inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(2) * q[0];
   const Scalar _out1 = Scalar(2) * q[1];
@@ -119,9 +107,6 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
 // Total ops: 2
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(2) * q[0];
   const Scalar _out1 = Scalar(2) * q[1];
@@ -133,9 +118,6 @@ inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Sca
 // Total ops: 0
 template <typename Scalar>
 inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = Scalar(0);
   c[0] = _out0;
@@ -146,9 +128,6 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 15
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v; (void)params; 
   const Scalar _out0 = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   const Scalar _out1 = Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
@@ -164,9 +143,6 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = params.c + params.nx * q[0] + params.ny * q[1];
   return _value;
@@ -176,9 +152,6 @@ inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // Total ops: 0
 template <typename Scalar>
 inline void contact_jacobian_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _out0 = params.nx;
   const Scalar _out1 = params.ny;
@@ -190,9 +163,6 @@ inline void contact_jacobian_wall(const Scalar q[kNumCoordinates], const Paramet
 // Total ops: 0
 template <typename Scalar>
 inline Scalar contact_offset_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)params; 
   const Scalar _value = Scalar(0);
   return _value;
@@ -202,9 +172,6 @@ inline Scalar contact_offset_wall(const Scalar q[kNumCoordinates], const Paramet
 // Total ops: 0
 template <typename Scalar>
 inline Scalar restitution_wall(const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)params; 
   const Scalar _value = Scalar(1);
   return _value;
@@ -214,9 +181,6 @@ inline Scalar restitution_wall(const Parameters<Scalar>& params) noexcept {
 // Total ops: 3
 template <typename Scalar>
 inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
   (void)q; (void)v0; (void)params; 
   const Scalar _value = v0[1] * params.ny + v0[0] * params.nx;
   return _value;
@@ -234,10 +198,7 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates], const Scalar
 // Total ops: 63
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
-  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;
-  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;
-  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;
-  using std::isfinite;
+  using std::sqrt; using std::isfinite;
   for (std::size_t i = 0; i < kNumCoordinates; ++i) {
     if (!isfinite(q[i]) || !isfinite(v0[i])) return ::impactgen::ImpactStatus::non_finite_input;
   }

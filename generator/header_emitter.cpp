@@ -1,6 +1,8 @@
 // @file header_emitter.cpp: prints the generated header (banner, sizes, parameters, routines).
 #include "header_emitter.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -52,7 +54,39 @@ class HeaderWriter {
     for (const SymbolicImpactSet& set : sym_.impact_sets) impact_set_routine(set);
     model_type();
     out_ << "}  // namespace " << model_.name << options_.suffix << "\n";
-    return out_.str();
+    return only_used_functions(out_.str());
+  }
+
+  // Replaces each routine's block of `using std::f;` lines (kUsings, then `using
+  // std::isfinite;` where present) by one line naming only the functions its body calls.
+  static std::string only_used_functions(const std::string& text) {
+    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan", "atan2", "cos",
+                                             "cosh", "exp",  "log",  "pow",  "sin",   "sinh",
+                                             "sqrt", "tan",  "tanh", "isfinite"};
+    const std::string block = kUsings, finite = "  using std::isfinite;\n";
+    std::string out;
+    std::size_t at = 0;
+    for (std::size_t found = text.find(block); found != std::string::npos;
+         found = text.find(block, at)) {
+      out += text.substr(at, found - at);
+      at = found + block.size();
+      if (text.compare(at, finite.size(), finite) == 0) at += finite.size();
+      const std::size_t end = std::min(text.find("\n}\n", at), text.size());
+      const std::string body = text.substr(at, end - at);
+      std::string usings;
+      for (const char* f : kFunctions) {
+        const std::string call = std::string(f) + "(";
+        for (std::size_t c = body.find(call); c != std::string::npos; c = body.find(call, c + 1)) {
+          const char before = c == 0 ? ' ' : body[c - 1];
+          if (std::isalnum(static_cast<unsigned char>(before)) || before == '_' || before == ':')
+            continue;
+          usings += std::string(usings.empty() ? "  " : " ") + "using std::" + f + ";";
+          break;
+        }
+      }
+      if (!usings.empty()) out += usings + "\n";
+    }
+    return out + text.substr(at);
   }
 
  private:
@@ -155,9 +189,10 @@ class HeaderWriter {
          << "// true when every parameter is finite\n"
          << "template <typename Scalar>\n"
          << "inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {\n"
-         << "  using std::isfinite;\n  (void)params;\n  return true";
-    for (const Parameter& p : model_.parameters) out_ << " && isfinite(params." << p.name << ")";
-    out_ << ";\n}\n\n";
+         << "  using std::isfinite;\n  (void)params;\n  return ";
+    for (std::size_t i = 0; i < model_.parameters.size(); ++i)
+      out_ << (i ? " && " : "") << "isfinite(params." << model_.parameters[i].name << ")";
+    out_ << (model_.parameters.empty() ? "true" : "") << ";\n}\n\n";
   }
 
   // the strategy in words, for comments
