@@ -60,8 +60,8 @@ class HeaderWriter {
   // Replaces each routine's block of `using std::f;` lines (kUsings, then `using
   // std::isfinite;` where present) by one line naming only the functions its body calls.
   static std::string only_used_functions(const std::string& text) {
-    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan", "atan2", "cos",
-                                             "cosh", "exp",  "log",  "pow",  "sin",   "sinh",
+    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan",    "atan2", "cos",
+                                             "cosh", "exp",  "log",  "pow",     "sin",   "sinh",
                                              "sqrt", "tan",  "tanh", "isfinite"};
     const std::string block = kUsings, finite = "  using std::isfinite;\n";
     std::string out;
