@@ -18,6 +18,41 @@ impactgen_generate(impactgen_bench_cofactor MODELS ${bench_models} OUTPUT_DIR "$
 impactgen_generate(impactgen_bench_qr MODELS ${bench_models} OUTPUT_DIR "${bench_generated}"
                    STRATEGY qr SUFFIX _qr)
 
+# The sympy peer: sympy/<stem>_sympy.hpp, the paper's closed form of the model's first contact
+# as a sympy user writes it (sympy_closed_form.py), and sympy/<stem>_sympy.json, its generation
+# time for the report; regenerated when the model or the script changes. A model that sympy
+# cannot build within 60 s CPU gets a header defining IMPACTGEN_SYMPY_UNAVAILABLE.
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(FATAL_ERROR "bench: no python3 for the sympy peer; run "
+                      "scripts/install_dependencies.sh --benchmarks")
+endif()
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sympy; print(sympy.__version__)"
+                RESULT_VARIABLE sympy_missing OUTPUT_VARIABLE sympy_version ERROR_QUIET
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(sympy_missing)
+  message(FATAL_ERROR "bench: ${Python3_EXECUTABLE} cannot import sympy (the benchmarks' peer); "
+                      "run scripts/install_dependencies.sh --benchmarks (Debian python3-sympy)")
+endif()
+message(STATUS "bench: sympy ${sympy_version} (${Python3_EXECUTABLE})")
+set(sympy_dir "${CMAKE_CURRENT_BINARY_DIR}/sympy")
+file(MAKE_DIRECTORY "${sympy_dir}")
+set(sympy_outputs "")
+foreach(model IN LISTS bench_models)
+  get_filename_component(stem "${model}" NAME_WE)
+  add_custom_command(
+    OUTPUT "${sympy_dir}/${stem}_sympy.hpp" "${sympy_dir}/${stem}_sympy.json"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/sympy_closed_form.py" "${model}"
+            -o "${sympy_dir}/${stem}_sympy.hpp" --json "${sympy_dir}/${stem}_sympy.json"
+            --time-limit 60
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sympy_closed_form.py" "${model}"
+    COMMENT "sympy closed form of ${stem}" VERBATIM)
+  list(APPEND sympy_outputs "${sympy_dir}/${stem}_sympy.hpp")
+endforeach()
+# one target owns the commands (impactgen_bench and impactgen_error_sweep both depend on it, so
+# that parallel builds do not run a command twice)
+add_custom_target(impactgen_sympy_headers DEPENDS ${sympy_outputs})
+
 # One translation unit per model, bench_model_<stem>.cpp from bench_model.cpp.in: its first
 # contact, and an IMPACTGEN_BENCH_SET_TYPE + register_set per entry of its [impacts] table (the
 # file stem is the model name in every example). bench_models.inc lists the models for
@@ -50,7 +85,9 @@ file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/bench_models.inc"
 
 add_executable(impactgen_bench ${bench_sources})
 target_include_directories(impactgen_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-                                                   "${CMAKE_CURRENT_BINARY_DIR}")
+                                                   "${CMAKE_CURRENT_BINARY_DIR}" "${sympy_dir}"
+                                                   "${PROJECT_SOURCE_DIR}/tests/support")
+add_dependencies(impactgen_bench impactgen_sympy_headers)
 target_link_libraries(impactgen_bench PRIVATE impactgen_bench_cofactor impactgen_bench_qr
                                               impactgen_core benchmark::benchmark)
 target_compile_definitions(impactgen_bench PRIVATE

@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -107,15 +109,24 @@ int main(int argc, char** argv) {
                                                    std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                                    std::to_string(EIGEN_MINOR_VERSION));
   benchmark::AddCustomContext("states_per_benchmark", std::to_string(impactgen_bench::kStates));
+  // a model without admissible states or with a wrong sympy peer stops the run: say which
+  try {
 #define IMPACTGEN_BENCH_MODEL(stem)  \
   impactgen_bench_register_##stem(); \
   register_generation(#stem);
 #include "bench_models.inc"
 #undef IMPACTGEN_BENCH_MODEL
-  std::string open;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "impactgen_bench: %s\n", e.what());
+    return 1;
+  }
+  std::string open, unavailable;
   for (const std::string& model : impactgen_bench::open_contact_models())
     open += (open.empty() ? "" : " ") + model;
+  for (const std::string& model : impactgen_bench::sympy_unavailable_models())
+    unavailable += (unavailable.empty() ? "" : "; ") + model;
   benchmark::AddCustomContext("open_contact_models", open);
+  benchmark::AddCustomContext("sympy_unavailable_models", unavailable);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

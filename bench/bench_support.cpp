@@ -1,6 +1,7 @@
 // @file bench_support.cpp: the dynamic-size numerics of impactgen_bench (bench_common.hpp),
 // compiled once instead of in every model's translation unit.
 #include "bench_common.hpp"
+#include "bilateral_projection.hpp"
 
 namespace impactgen_bench {
 
@@ -78,6 +79,16 @@ LemkeLaw lemke_law(const double* D_data, const double* R_data, const double* q1,
 std::vector<std::string>& open_contact_models() {
   static std::vector<std::string> models;
   return models;
+}
+
+std::vector<std::string>& sympy_unavailable_models() {
+  static std::vector<std::string> models;
+  return models;
+}
+
+bool default_is_qr(std::size_t bilateral_rows) {
+  return impactgen::resolve_strategy(impactgen::StrategyChoice::automatic, bilateral_rows) ==
+         impactgen::Strategy::qr;
 }
 
 }  // namespace impactgen_bench

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages impactgen needs, only those missing (no other downloads).
-# --benchmarks also installs Google Benchmark (libbenchmark-dev), which only bench/ needs.
+# --benchmarks also installs Google Benchmark (libbenchmark-dev) and sympy (python3-sympy, the
+# benchmarks' peer, bench/sympy_closed_form.py), which only bench/ needs.
 # --embedded also installs the Cortex-M cross toolchain (GCC, newlib and its C++ library) and
 # QEMU, which the embedded_cortex_m4 test and scripts/embedded_report.sh need.
 # The flags combine: install_dependencies.sh --benchmarks --embedded.
@@ -9,7 +10,7 @@ packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libtom
           nlohmann-json3-dev libgtest-dev ccache)
 for flag in "$@"; do
   case "$flag" in
-    --benchmarks) packages+=(libbenchmark-dev) ;;
+    --benchmarks) packages+=(libbenchmark-dev python3 python3-sympy) ;;
     --embedded)
       packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
                  qemu-system-arm) ;;
