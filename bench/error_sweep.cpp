@@ -12,24 +12,130 @@
 // or the reference returned degenerate) and status the method's ImpactStatus. The methods are
 // generated_cofactor, generated_qr, generic_qr_dynamic, generic_qr_fixed and dense_kkt_lu (the
 // default generated routine is one of the first two: cofactor for at most one bilateral row,
-// else qr). A summary, max rel_error / (cond_j u) per family, method and scalar over the ok
-// results with cond_j <= 1e6, goes to stdout.
+// else qr), and sympy, the sympy peer (bench/sympy_closed_form.py) where the family's model has
+// one for the family's contact: it has no status, so its status is ok when its velocities are
+// finite and non_finite otherwise, measured against the same reference (recomputed here: the
+// evaluation of hard_cases.hpp does not return it). A summary, max rel_error / (cond_j u) per
+// family, method and scalar over the ok results with cond_j <= 1e6, goes to stdout.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "diagnostics.hpp"
 #include "hard_cases.hpp"
+#include "model_checker.hpp"
+#include "reference_impact.hpp"
+#include "state_file.hpp"
+#include "sympy_runner.hpp"
+
+// the peers of every model (sympy_runner_<stem>.cpp)
+#define IMPACTGEN_SYMPY_RUNNER(stem) impactgen_bench::SympyRunner impactgen_sympy_runner_##stem();
+#include "sympy_runners.inc"
+#undef IMPACTGEN_SYMPY_RUNNER
 
 namespace {
 
+using GiNaC::numeric;
 using impactgen_hard::Method;
+
+// the peers by model stem
+const std::map<std::string, impactgen_bench::SympyRunner>& sympy_runners() {
+  static const std::map<std::string, impactgen_bench::SympyRunner> runners = [] {
+    std::map<std::string, impactgen_bench::SympyRunner> map;
+#define IMPACTGEN_SYMPY_RUNNER(stem) map.emplace(#stem, impactgen_sympy_runner_##stem());
+#include "sympy_runners.inc"
+#undef IMPACTGEN_SYMPY_RUNNER
+    return map;
+  }();
+  return runners;
+}
+
+// the model IR of a stem, loaded once (for the reference)
+const impactgen::Model& model_ir(const std::string& stem) {
+  static std::map<std::string, std::unique_ptr<impactgen::Model>> cache;
+  auto it = cache.find(stem);
+  if (it == cache.end()) {
+    impactgen::Diagnostics diags;
+    auto model = impactgen::load_model(impactgen_hard::model_path(stem), diags);
+    if (!model) throw std::runtime_error("error sweep: cannot load model " + stem);
+    it = cache.emplace(stem, std::make_unique<impactgen::Model>(std::move(*model))).first;
+  }
+  return *it->second;
+}
+
+// The peer on one evaluated case: status "ok" (finite velocities) or "non_finite", and
+// rel_error = |v - v_ref|_M / |v0|_M as evaluate() measures it (NaN when not comparable).
+struct PeerRun {
+  std::string status;
+  double rel_error;
+};
+
+// runs the peer on the case's inputs as evaluate() used them (q, v0 and every parameter rounded
+// to the case's precision) and measures it against the exact reference
+PeerRun run_peer(const impactgen_bench::SympyRunner& peer,
+                 const impactgen_hard::CaseEvaluation& e) {
+  const std::size_t n = peer.n;
+  const bool single = e.input.precision == impactgen_hard::Precision::float_;
+  // a value as the case used it: rounded to float in the float cases
+  auto used = [&](double x) { return single ? static_cast<double>(static_cast<float>(x)) : x; };
+  std::vector<double> values = peer.defaults;
+  for (const auto& [name, value] : e.input.parameters) {
+    const auto at = std::find(peer.parameter_names.begin(), peer.parameter_names.end(), name);
+    if (at == peer.parameter_names.end())
+      throw std::runtime_error("error sweep: the sympy peer of " + peer.model +
+                               " has no parameter " + name);
+    values[static_cast<std::size_t>(at - peer.parameter_names.begin())] = value;
+  }
+  for (double& x : values) x = used(x);
+  values.push_back(0);  // never a zero-size array
+  std::vector<double> v(n);
+  if (single) {
+    std::vector<float> q(n), v0(n), p(values.size()), out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      q[i] = static_cast<float>(e.input.q[i]);
+      v0[i] = static_cast<float>(e.input.v0[i]);
+    }
+    for (std::size_t j = 0; j < values.size(); ++j) p[j] = static_cast<float>(values[j]);
+    peer.run_float(q.data(), 0.0f, v0.data(), p.data(), out.data());  // no family moves
+    for (std::size_t i = 0; i < n; ++i) v[i] = out[i];
+  } else {
+    peer.run_double(e.input.q.data(), 0.0, e.input.v0.data(), values.data(), v.data());
+  }
+  values.pop_back();
+  PeerRun run{"ok", std::nan("")};
+  for (double x : v)
+    if (!std::isfinite(x)) run.status = "non_finite";
+  const impactgen::Model& ir = model_ir(peer.model);
+  std::size_t contact = 0;
+  while (contact < ir.contacts.size() && ir.contacts[contact].name != e.input.contact) ++contact;
+  impactgen::ExactState exact;
+  for (std::size_t i = 0; i < n; ++i) {
+    exact.positions.push_back(impactgen::exact_value_of(e.input.q[i]));
+    exact.velocities.push_back(impactgen::exact_value_of(e.input.v0[i]));
+  }
+  for (double x : values) exact.parameters.push_back(impactgen::exact_value_of(x));
+  const impactgen::ReferenceImpact ref = impactgen::reference_impact(ir, contact, exact, 50);
+  if (run.status != "ok" || (ref.status != impactgen::ImpactStatus::ok &&
+                             ref.status != impactgen::ImpactStatus::not_approaching))
+    return run;
+  numeric diff2 = 0, v0_2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const numeric d = impactgen::exact_value_of(v[i]) - ref.velocities_after[i];
+    diff2 += ref.masses[i] * d * d;
+    v0_2 += ref.masses[i] * exact.velocities[i] * exact.velocities[i];
+  }
+  run.rel_error = diff2.is_zero() ? 0.0 : std::sqrt((diff2 / v0_2).to_double());
+  return run;
+}
 
 // %.6e, or inf / nan
 std::string number(double x) {
@@ -72,6 +178,7 @@ int main(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   // (model/family, method, scalar) -> max rel_error / (cond_j u) over ok results, cond_j <= 1e6
   std::map<std::tuple<std::string, std::string, std::string>, double> worst;
+  std::set<std::string> no_peer;  // "model/family: why" for the families without a sympy row
   std::size_t rows = 0;
   for (const impactgen_hard::HardFamily& family : impactgen_hard::hard_families()) {
     if (!only.empty() && only.count(family.family) == 0 &&
@@ -83,20 +190,35 @@ int main(int argc, char** argv) {
       for (const double parameter : family.sweep) {
         const impactgen_hard::CaseEvaluation e =
             impactgen_hard::evaluate(family.make(parameter, precision));
+        // one CSV row (and the summary) per method run
+        auto record = [&](const char* method, const std::string& status, double rel_error) {
+          std::fprintf(out, "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", family.model.c_str(),
+                       family.family.c_str(), number(parameter).c_str(), method,
+                       impactgen_hard::to_string(precision), number(e.cond_j).c_str(),
+                       number(e.cond_a).c_str(), number(rel_error).c_str(), status.c_str());
+          ++rows;
+          if (status == "ok" && e.cond_j <= 1e6) {
+            double& w = worst[{family.model + "/" + family.family, method,
+                               impactgen_hard::to_string(precision)}];
+            w = std::max(w, rel_error / (e.cond_j * u));
+          }
+        };
         for (const impactgen_hard::MethodRun& run : e.runs) {
           if (run.method == Method::generated_default) continue;  // = cofactor or qr
-          std::fprintf(out, "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", family.model.c_str(),
-                       family.family.c_str(), number(parameter).c_str(),
-                       impactgen_hard::to_string(run.method), impactgen_hard::to_string(precision),
-                       number(e.cond_j).c_str(), number(e.cond_a).c_str(),
-                       number(run.rel_error).c_str(), impactgen::to_string(run.status));
-          ++rows;
-          if (run.status == impactgen::ImpactStatus::ok && e.cond_j <= 1e6) {
-            double& w =
-                worst[{family.model + "/" + family.family, impactgen_hard::to_string(run.method),
-                       impactgen_hard::to_string(precision)}];
-            w = std::max(w, run.rel_error / (e.cond_j * u));
-          }
+          record(impactgen_hard::to_string(run.method), impactgen::to_string(run.status),
+                 run.rel_error);
+        }
+        const auto peer = sympy_runners().find(family.model);
+        const std::string where = family.model + "/" + family.family + ": ";
+        if (peer == sympy_runners().end()) {
+          no_peer.insert(where + "no sympy header");
+        } else if (!peer->second.unavailable.empty()) {
+          no_peer.insert(where + peer->second.unavailable);
+        } else if (peer->second.contact != e.input.contact) {
+          no_peer.insert(where + "the sympy header is for contact " + peer->second.contact);
+        } else {
+          const PeerRun run = run_peer(peer->second, e);
+          record("sympy", run.status, run.rel_error);
         }
       }
     }
@@ -111,6 +233,7 @@ int main(int argc, char** argv) {
       std::printf("%-44s %-20s %-7s %.3g\n", std::get<0>(key).c_str(), std::get<1>(key).c_str(),
                   std::get<2>(key).c_str(), value);
   }
+  for (const std::string& line : no_peer) std::printf("no sympy rows for %s\n", line.c_str());
   std::printf("%zu rows written to %s in %.1f s\n", rows, out_path.c_str(), seconds);
   return 0;
 }
