@@ -1,11 +1,12 @@
 // @file report.cpp: impactgen_report, the benchmark report. Reads the Google Benchmark JSON of
-// impactgen_bench and the CSV of impactgen_error_sweep, writes docs/benchmarks.md (tables), one
+// impactgen_bench, the CSV of impactgen_error_sweep and the generation records of the sympy peer
+// (<stem>_sympy.json of bench/sympy_closed_form.py), writes docs/benchmarks.md (tables), one
 // SVG per model (time per impact against error over the hard cases) and the README's headline
 // table between its markers. scripts/report.sh runs the whole chain.
 //
 //   impactgen_report --bench BENCH.json --sweep SWEEP.csv --markdown docs/benchmarks.md
 //                    --svg-dir docs/benchmarks [--readme README.md] [--command "..."]
-//                    [--revision REV] [--models-dir models]
+//                    [--revision REV] [--models-dir models] [--sympy-dir DIR]
 //
 // Timings are the median over the repetitions of the CPU time per iteration (one impact).
 // Errors are rel_error = |v - v_ref|_M / |v0|_M from the sweep, over the rows whose status is
@@ -34,6 +35,7 @@ constexpr const char* kCondLimitText = "1e6";
 constexpr double kErrorTarget = 10;  // ... and asks for rel_error <= 10 cond(J) u
 constexpr double kSpeedTarget = 10;  // default generated >= 10x the dynamic generic path
 constexpr const char* kSpeedModel = "double_pendulum_wall";
+constexpr double kEigenTarget = 20;  // issue 9: default >= 20x Eigen with dynamic sizes
 constexpr const char* kBeginMarker = "<!-- benchmarks:headline:begin -->";
 constexpr const char* kEndMarker = "<!-- benchmarks:headline:end -->";
 
@@ -190,6 +192,39 @@ std::vector<SweepRow> read_sweep(const std::string& path) {
   return rows;
 }
 
+// The generation record of one model's sympy peer (<stem>_sympy.json).
+struct SympyRecord {
+  bool available = false;
+  std::string reason;         // why not, when unavailable
+  double ops = kNaN;          // `// Total ops` of impact_sympy
+  double cpu_seconds = kNaN;  // parsing to printing, without starting Python and importing sympy
+  double import_seconds = kNaN;
+  std::string version;
+};
+
+// every <stem>_sympy.json of dir, by stem
+std::map<std::string, SympyRecord> read_sympy_records(const std::string& dir) {
+  std::map<std::string, SympyRecord> records;
+  const std::string suffix = "_sympy.json";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= suffix.size() ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    std::ifstream in(entry.path());
+    const nlohmann::json json = nlohmann::json::parse(in);
+    SympyRecord r;
+    r.available = json.at("available").get<bool>();
+    r.reason = json.value("reason", "");
+    if (json.at("ops").is_number()) r.ops = json.at("ops").get<double>();
+    r.cpu_seconds = json.at("generation_cpu_seconds").get<double>();
+    r.import_seconds = json.value("import_cpu_seconds", kNaN);
+    r.version = json.value("sympy_version", "");
+    records[name.substr(0, name.size() - suffix.size())] = r;
+  }
+  return records;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Error statistics over the hard cases of one (model, method, scalar).
 
@@ -254,6 +289,7 @@ const std::vector<MethodInfo>& methods() {
       {"generic_qr_dynamic", "generic QR, dynamic sizes"},
       {"dense_kkt_lu", "dense KKT, FullPivLU"},
       {"dense_kkt_partial_lu", "dense KKT, PartialPivLU"},
+      {"sympy", "sympy closed form"},
   };
   return list;
 }
@@ -308,6 +344,7 @@ struct Report {
   std::string command;
   std::string revision;    // of the sources measured
   std::string models_dir;  // models/, to tell the hard-case models (models/hard/) apart
+  std::map<std::string, SympyRecord> sympy;  // the peer's generation records, by model
 
   // the model's name, marked when it is a hard-case model (models/hard/<model>.toml)
   std::string model_cell(const std::string& model) const {
@@ -432,27 +469,163 @@ std::string machine_section(const Report& r) {
 }
 
 // the headline table (README and benchmarks.md): the models with hard cases
+// worst rel_error / (cond(J) u) over the cases with cond(J) <= kCondLimit, with the count of
+// those not ok; "–" without statistics
+std::string worst_cell(const ErrorStats* s) {
+  if (s == nullptr || s->bound_cases == 0) return "–";
+  std::string cell = std::isfinite(s->worst_ratio) ? format("%.2g", s->worst_ratio) : "–";
+  if (s->bound_not_ok > 0) cell += format(" (%d not ok)", s->bound_not_ok);
+  return cell;
+}
+
+// the time ratio default / sympy as a cell (below 1: the default is faster)
+std::string fmt_time_ratio(double r) { return std::isfinite(r) ? format("%.2f", r) : "–"; }
+
 std::string headline_table(const Report& r) {
   std::string out =
       table_head({"model", "default strategy", "time per impact", "speed-up vs dynamic generic",
-                  "worst error / (cond(J) u), hard cases"});
+                  "sympy closed form", "default / sympy", "worst error / (cond(J) u), hard cases",
+                  "sympy: worst error / (cond(J) u)"});
   for (const auto& [model, info] : r.models) {
     if (!r.has_hard_cases(model) && model != kSpeedModel) continue;
-    const ErrorStats* s = r.default_stats(model, "double");
-    std::string accuracy = "–";
-    if (s != nullptr) {
-      accuracy = format("%.2g", s->worst_ratio);
-      if (s->bound_not_ok > 0) accuracy += format(" (%d not ok)", s->bound_not_ok);
-    }
-    out += row({r.model_cell(model), info.default_strategy,
-                fmt_ns(r.impact_ns(model, "generated_default", "double")),
-                fmt_ratio(r.speedup(model, "generated_default", "double")), accuracy});
+    const double def = r.impact_ns(model, "generated_default", "double");
+    const double sympy = r.impact_ns(model, "sympy", "double");
+    out += row({r.model_cell(model), info.default_strategy, fmt_ns(def),
+                fmt_ratio(r.speedup(model, "generated_default", "double")), fmt_ns(sympy),
+                fmt_time_ratio(def / sympy), worst_cell(r.default_stats(model, "double")),
+                worst_cell(r.find_stats(model, "sympy", "double"))});
   }
   out += "\n";
   out += format(
-      "Double precision; the error column covers the hard cases with cond(J) <= %s "
-      "(target: <= %.0f); (hard/) marks the hard-case models of models/hard/.\n",
+      "Double precision; the error columns cover the hard cases with cond(J) <= %s "
+      "(target: <= %.0f); (hard/) marks the hard-case models of models/hard/. The sympy closed "
+      "form is the paper's formula as a sympy user writes it (`bench/sympy_closed_form.py`): "
+      "velocities only, no status, no conditioning; default / sympy below 1 means the "
+      "default routine is faster.\n",
       kCondLimitText, kErrorTarget);
+  return out;
+}
+
+// The issue-9 targets against the peers: the default no slower than the sympy closed form, and
+// at least kEigenTarget times faster than Eigen with dynamic sizes, on every model.
+struct PeerTargets {
+  int sympy_models = 0, sympy_met = 0, eigen_models = 0, eigen_met = 0;
+  std::string sympy_misses, eigen_misses;  // "model (ratio)" lists
+};
+
+PeerTargets peer_targets(const Report& r) {
+  PeerTargets t;
+  for (const auto& [model, info] : r.models) {
+    const double def = r.impact_ns(model, "generated_default", "double");
+    const double sympy = r.impact_ns(model, "sympy", "double");
+    const double speedup = r.speedup(model, "generated_default", "double");
+    if (std::isfinite(def / sympy)) {
+      ++t.sympy_models;
+      if (def <= sympy)
+        ++t.sympy_met;
+      else
+        t.sympy_misses +=
+            format("%s%s (%.2f)", t.sympy_misses.empty() ? "" : ", ", model.c_str(), def / sympy);
+    }
+    if (std::isfinite(speedup)) {
+      ++t.eigen_models;
+      if (speedup >= kEigenTarget)
+        ++t.eigen_met;
+      else
+        t.eigen_misses +=
+            format("%s%s (%.1fx)", t.eigen_misses.empty() ? "" : ", ", model.c_str(), speedup);
+    }
+  }
+  return t;
+}
+
+// "met" when every one of `total` is, else "not met"
+const char* verdict(int met, int total) {
+  return total == 0 ? "not measured" : (met == total ? "met" : "not met");
+}
+
+// The peer table: the generated routines against the sympy closed form and Eigen, per model.
+std::string peer_section(const Report& r) {
+  std::string out = "## Peers: the sympy closed form and Eigen\n\n";
+  out +=
+      "What a user would otherwise write: the paper's closed form in sympy "
+      "(`bench/sympy_closed_form.py`: C = jacobian of the constraints and velocity-constraint "
+      "rows, b = grad phi, a = C M^-1 C^T, `a.adjugate()` and `a.det()`, R = -M^-1 (b - C^T "
+      "adj(a) C M^-1 b / det(a)), mu = (1 + e) gamma0 / sum m R^2, v = v0 + mu R, `sympy.cse`, "
+      "sympy's C++ printer with constants in Scalar and integer powers as products; velocities "
+      "only, no status, no conditioning), or Eigen with dynamic sizes (`generic_impact` on "
+      "`Eigen::MatrixX`: Householder QR, with C, b and the masses from the generated routines). "
+      "All timed in the same run on the same states (double). Before timing, every state's "
+      "sympy velocities were checked against the default routine's: within the running-error "
+      "bound of the sympy evaluation plus 16 n conditioning eps of the default "
+      "(bench/bench_common.hpp); `check` is the worst difference over that tolerance. Ops are "
+      "the `// Total ops` counts, counted alike (`+ - * /` and calls of the printed code, "
+      "literals excluded). Generation: impactgen's is load + build + emit of the default "
+      "strategy in process; sympy's is the CPU time of the script from reading the model to "
+      "printing the header, without starting Python and importing sympy";
+  double import_seconds = kNaN;
+  std::string version;
+  for (const auto& [model, rec] : r.sympy) {
+    if (std::isfinite(rec.import_seconds)) import_seconds = rec.import_seconds;
+    if (!rec.version.empty()) version = rec.version;
+  }
+  if (std::isfinite(import_seconds)) out += format(" (%.1f s more)", import_seconds);
+  if (!version.empty()) out += "; sympy " + version;
+  out += format(
+      ". The errors are the worst rel_error / (cond(J) u) over the hard cases with cond(J) <= "
+      "%s (the accuracy tables below give median and worst errors).\n\n",
+      kCondLimitText);
+  out += table_head({"model (n, k)", "default", "cofactor", "qr", "sympy", "Eigen dynamic",
+                     "default / sympy", "Eigen / default", "ops: default", "ops: sympy",
+                     "generation: impactgen", "generation: sympy", "error: default", "error: sympy",
+                     "check"});
+  std::string unavailable;
+  for (const auto& [model, info] : r.models) {
+    const double def = r.impact_ns(model, "generated_default", "double");
+    const double sympy = r.impact_ns(model, "sympy", "double");
+    const std::string sympy_bench = r.impact_name(model, "sympy", "double");
+    const auto rec = r.sympy.find(model);
+    std::string sympy_generation = "–";
+    if (rec != r.sympy.end()) {
+      sympy_generation = format("%.2f s", rec->second.cpu_seconds);
+      if (!rec->second.available) {
+        sympy_generation += " (" + rec->second.reason + ")";
+        unavailable += "- " + model + ": " + rec->second.reason + "\n";
+      }
+    }
+    const std::string gen = "generate/" + model + "/" + info.default_strategy;
+    out += row({r.model_cell(model) + " (" + fmt_count(info.coordinates) + ", " +
+                    fmt_count(info.bilateral_rows) + ")",
+                info.default_strategy + " " + fmt_ns(def),
+                fmt_ns(r.impact_ns(model, "generated_cofactor", "double")),
+                fmt_ns(r.impact_ns(model, "generated_qr", "double")), fmt_ns(sympy),
+                fmt_ns(r.impact_ns(model, "generic_qr_dynamic", "double")),
+                fmt_time_ratio(def / sympy),
+                fmt_ratio(r.speedup(model, "generated_default", "double")),
+                fmt_count(r.bench.counter(gen, "ops_impact")),
+                fmt_count(r.bench.counter(sympy_bench, "ops")),
+                std::isfinite(r.bench.ns(gen)) ? format("%.1f ms", r.bench.ns(gen) / 1e6) : "–",
+                sympy_generation, worst_cell(r.default_stats(model, "double")),
+                worst_cell(r.find_stats(model, "sympy", "double")),
+                std::isfinite(r.bench.counter(sympy_bench, "check_ratio"))
+                    ? format("%.2g", r.bench.counter(sympy_bench, "check_ratio"))
+                    : "–"});
+  }
+  out += "\n";
+  if (!unavailable.empty()) out += "No sympy peer for:\n\n" + unavailable + "\n";
+  const PeerTargets t = peer_targets(r);
+  out += format("- The default routine is no slower than the sympy closed form on %d of %d models",
+                t.sympy_met, t.sympy_models);
+  out += t.sympy_misses.empty() ? ".\n" : "; slower (default / sympy) on " + t.sympy_misses + ".\n";
+  out += format("- It is at least %.0fx faster than Eigen with dynamic sizes on %d of %d models",
+                kEigenTarget, t.eigen_met, t.eigen_models);
+  out += t.eigen_misses.empty() ? ".\n" : "; below (Eigen / default) on " + t.eigen_misses + ".\n";
+  out +=
+      "- The peer computes the velocities only; the default routine also checks its inputs and "
+      "returns a status, its conditioning, the multipliers, mu and the normal velocities "
+      "before and after, and (qr) projects by MGS2 of J. The error columns show what the "
+      "closed form costs in accuracy on the hard cases: adj(a) / det(a) grows like cond(J)^2, "
+      "and sympy's expanded polynomials cancel far from the origin (offset_pendulum).\n\n";
   return out;
 }
 
@@ -495,6 +668,14 @@ std::string targets_section(const Report& r) {
       kErrorTarget, kCondLimitText, met, total,
       total > 0 && met == total ? "met" : (total == 0 ? "not measured" : "not met"));
   out += misses;
+  const PeerTargets peers = peer_targets(r);
+  out += format(
+      "- **Peers** (issue 9): the default routine is no slower than the sympy closed form on "
+      "every model: **%s** (%d of %d); at least %.0fx faster than Eigen with dynamic sizes on "
+      "every model: **%s** (%d of %d). See the peer table.\n",
+      verdict(peers.sympy_met, peers.sympy_models), peers.sympy_met, peers.sympy_models,
+      kEigenTarget, verdict(peers.eigen_met, peers.eigen_models), peers.eigen_met,
+      peers.eigen_models);
   out += format(
       "\nBy family (double): the default generated routine and, for comparison, the "
       "dynamic-size generic QR path (backward stable), over the cases with cond(J) <= %s. "
@@ -725,10 +906,13 @@ struct PlotPoint {
 };
 
 std::string svg_plot(const Report& r, const std::string& model) {
-  static const std::map<std::string, std::string> colors = {
-      {"generated_cofactor", "#1b9e77"}, {"generated_qr", "#d95f02"},
-      {"generic_qr_fixed", "#7570b3"},   {"generic_qr_dynamic", "#e7298a"},
-      {"dense_kkt_lu", "#66a61e"},       {"dense_kkt_partial_lu", "#a6761d"}};
+  static const std::map<std::string, std::string> colors = {{"generated_cofactor", "#1b9e77"},
+                                                            {"generated_qr", "#d95f02"},
+                                                            {"generic_qr_fixed", "#7570b3"},
+                                                            {"generic_qr_dynamic", "#e7298a"},
+                                                            {"dense_kkt_lu", "#66a61e"},
+                                                            {"dense_kkt_partial_lu", "#a6761d"},
+                                                            {"sympy", "#e6ab02"}};
   std::vector<PlotPoint> points;
   for (const char* scalar : {"double", "float"})
     for (const MethodInfo& m : methods()) {
@@ -906,7 +1090,7 @@ int main(int argc, char** argv) {
       !args.count("--markdown") || !args.count("--svg-dir")) {
     std::cerr << "usage: impactgen_report --bench BENCH.json --sweep SWEEP.csv --markdown "
                  "OUT.md --svg-dir DIR [--readme README.md] [--command TEXT] [--revision REV] "
-                 "[--models-dir DIR]\n";
+                 "[--models-dir DIR] [--sympy-dir DIR]\n";
     return 2;
   }
   try {
@@ -918,6 +1102,7 @@ int main(int argc, char** argv) {
     r.command = args.count("--command") ? args["--command"] : "";
     r.revision = args.count("--revision") ? args["--revision"] : "";
     r.models_dir = args.count("--models-dir") ? args["--models-dir"] : "";
+    if (args.count("--sympy-dir")) r.sympy = read_sympy_records(args["--sympy-dir"]);
     collect_models(r);
 
     const std::filesystem::path md_path(args["--markdown"]);
@@ -944,10 +1129,12 @@ int main(int argc, char** argv) {
     md +=
         "Speed and accuracy of every way impactgen computes an impact: the generated routines "
         "(both strategies), the generic Eigen path with dynamic and fixed sizes, and a dense "
-        "KKT solve; the two-phase law of impact sets by enumeration and by Lemke's method; "
+        "KKT solve, next to the peer a user would otherwise write (the paper's closed form "
+        "from sympy); the two-phase law of impact sets by enumeration and by Lemke's method; "
         "generation time and op counts.\n\n";
     md += "## Headline\n\n" + headline + "\n";
     md += targets_section(r);
+    md += peer_section(r);
     md += machine_section(r);
     md += timing_section(r, "double");
     md += timing_section(r, "float");

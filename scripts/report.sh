@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # Regenerates docs/benchmarks.md, docs/benchmarks/<model>.svg and the README's headline table in
-# one go: a Release build with the benchmarks, the Google Benchmark run (median of repetitions),
-# the error sweep over the hard cases, and the report program that reads both.
+# one go: a Release build with the benchmarks (which generates the sympy peer of every model,
+# bench/sympy_closed_form.py), the Google Benchmark run (median of repetitions), the error sweep
+# over the hard cases, and the report program that reads them and the peer's generation times.
 # Environment: IMPACTGEN_BENCH_BUILD_DIR (default build-bench), IMPACTGEN_JOBS (default 2),
-# IMPACTGEN_BENCH_REPETITIONS (default 5).
+# IMPACTGEN_BENCH_REPETITIONS (default 5), IMPACTGEN_PYTHON (default /usr/bin/python3, the
+# interpreter of Debian's python3-sympy, when it exists; else CMake's find_package(Python3)).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${IMPACTGEN_BENCH_BUILD_DIR:-"$root/build-bench"}
 jobs=${IMPACTGEN_JOBS:-2}
 repetitions=${IMPACTGEN_BENCH_REPETITIONS:-5}
 "$root/scripts/install_dependencies.sh" --benchmarks
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_BENCHMARKS=ON
+python=${IMPACTGEN_PYTHON:-/usr/bin/python3}
+python_flag=()
+[ -x "$python" ] && python_flag=(-DPython3_EXECUTABLE="$python")
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_BENCHMARKS=ON \
+  "${python_flag[@]}"
 cmake --build "$build" -j"$jobs" --target impactgen_bench impactgen_error_sweep impactgen_report
 
 out="$build/bench/report"
@@ -30,5 +36,5 @@ fi
 "$build/bench/impactgen_report" --bench "$out/benchmarks.json" --sweep "$out/error_sweep.csv" \
   --markdown "$root/docs/benchmarks.md" --svg-dir "$root/docs/benchmarks" \
   --readme "$root/README.md" --command "scripts/report.sh" --revision "$revision" \
-  --models-dir "$root/models"
+  --models-dir "$root/models" --sympy-dir "$build/bench/sympy"
 echo "wrote docs/benchmarks.md, docs/benchmarks/*.svg and the README's headline table"
