@@ -1,5 +1,6 @@
-# Benchmarks (IMPACTGEN_BUILD_BENCHMARKS=ON; needs Google Benchmark, Debian package
-# libbenchmark-dev). scripts/report.sh builds these in Release and writes docs/benchmarks.md.
+# Benchmarks (IMPACTGEN_BUILD_BENCHMARKS=ON; needs Google Benchmark and sympy, Debian packages
+# libbenchmark-dev and python3-sympy). scripts/report.sh builds these in Release and writes
+# docs/benchmarks.md.
 find_package(benchmark REQUIRED)
 # Only built when impactgen is the top-level project: the project's flags for every target here.
 set(CMAKE_CXX_STANDARD 20)
