@@ -561,8 +561,9 @@ std::string peer_section(const Report& r) {
       "(bench/bench_common.hpp); `check` is the worst difference over that tolerance. Ops are "
       "the `// Total ops` counts, counted alike (`+ - * /` and calls of the printed code, "
       "literals excluded). Generation: impactgen's is load + build + emit of the default "
-      "strategy in process; sympy's is the CPU time of the script from reading the model to "
-      "printing the header, without starting Python and importing sympy";
+      "strategy in process; sympy's is the CPU time of the script (scripts/report.sh runs it "
+      "one model at a time after the benchmarks) from reading the model to printing the "
+      "header, without starting Python and importing sympy";
   double import_seconds = kNaN;
   std::string version;
   for (const auto& [model, rec] : r.sympy) {

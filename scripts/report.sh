@@ -27,6 +27,18 @@ echo "== benchmark ($repetitions repetitions)"
   --benchmark_out="$out/benchmarks.json" --benchmark_out_format=json
 echo "== error sweep"
 "$build/bench/impactgen_error_sweep" --out "$out/error_sweep.csv"
+echo "== sympy generation times (one model at a time, on the machine the benchmarks left idle)"
+# The build generated the peer's headers already, but in parallel with compiling: time them
+# again one by one, and check that the script wrote the same bytes (it is deterministic).
+python_used=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+mkdir -p "$out/sympy"
+for model in "$root"/models/*.toml "$root"/models/hard/*.toml; do
+  stem=$(basename "$model" .toml)
+  "$python_used" "$root/bench/sympy_closed_form.py" "$model" -o "$out/sympy/${stem}_sympy.hpp" \
+    --json "$out/sympy/${stem}_sympy.json" --time-limit 60
+  cmp -s "$out/sympy/${stem}_sympy.hpp" "$build/bench/sympy/${stem}_sympy.hpp" ||
+    echo "warning: $stem: the sympy header differs from the build's (a time limit reached?)" >&2
+done
 echo "== report"
 revision=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
 if [ -n "$(git -C "$root" status --porcelain --untracked-files=no -- generator runtime bench \
@@ -36,5 +48,5 @@ fi
 "$build/bench/impactgen_report" --bench "$out/benchmarks.json" --sweep "$out/error_sweep.csv" \
   --markdown "$root/docs/benchmarks.md" --svg-dir "$root/docs/benchmarks" \
   --readme "$root/README.md" --command "scripts/report.sh" --revision "$revision" \
-  --models-dir "$root/models" --sympy-dir "$build/bench/sympy"
+  --models-dir "$root/models" --sympy-dir "$out/sympy"
 echo "wrote docs/benchmarks.md, docs/benchmarks/*.svg and the README's headline table"
