@@ -516,6 +516,7 @@ PeerCheck check_peer(const std::string& stem,
   return check;
 }
 
+// times the peer alone on the states, with the check's findings as counters
 template <class M, class Peer, class S>
 void bench_sympy(benchmark::State& st, std::vector<StateAs<S, M::kNumCoordinates>> states,
                  PeerCheck check) {

@@ -513,6 +513,7 @@ struct PeerTargets {
   std::string sympy_misses, eigen_misses;  // "model (ratio)" lists
 };
 
+// counts the models meeting each peer target and lists those that miss it
 PeerTargets peer_targets(const Report& r) {
   PeerTargets t;
   for (const auto& [model, info] : r.models) {
