@@ -78,7 +78,8 @@ class Checker {
     Model model;
     model.source_name = source_name;
     model.source_text = source_text;
-    if (parsed_.name && check_name(*parsed_.name, "model name")) model.name = parsed_.name->text;
+    if (parsed_.name && check_name(*parsed_.name, "model name", NameScope::model_namespace))
+      model.name = parsed_.name->text;
     if (parsed_.description) model.description = parsed_.description->text;
     read_parameters(model);
     read_points(model);
@@ -110,7 +111,8 @@ class Checker {
 
  private:
   // reports invalid or reserved names; returns true when the name is usable
-  bool check_name(const LocatedText& name, const std::string& what) {
+  bool check_name(const LocatedText& name, const std::string& what,
+                  NameScope scope = NameScope::other) {
     if (!is_identifier(name.text)) {
       diags_.error(name.pos, what + " '" + name.text +
                                  "' is not a valid identifier (letters, digits and '_', not "
@@ -118,9 +120,6 @@ class Checker {
       return false;
     }
     std::string why;
-    const NameScope scope = what == "model name"  ? NameScope::model_namespace
-                            : what == "parameter" ? NameScope::parameter_member
-                                                  : NameScope::other;
     if (is_reserved_name(name.text, &why, scope)) {
       diags_.error(name.pos, what + " '" + name.text + "' " + why);
       return false;
@@ -178,7 +177,7 @@ class Checker {
   void read_parameters(Model& model) {
     const SymbolMap no_symbols;
     for (const ParsedEntry& entry : parsed_.parameters) {
-      bool name_ok = check_name(entry.key, "parameter");
+      bool name_ok = check_name(entry.key, "parameter", NameScope::parameter_member);
       if (name_ok && !claim(entry.key, "parameter", "symbol", kSymbolRule)) {
         poison(entry.key.text);  // which of the two the expressions mean is unknown
         name_ok = false;
