@@ -9,9 +9,11 @@ add_library(impactgen_core STATIC
   scene_selection.cpp
   rank_check.cpp
   symbolic_impact.cpp
+  symbolic_functions.cpp
   bilateral_projection.cpp
   cofactor_projection.cpp
   qr_projection.cpp
+  householder_projection.cpp
   expression_dag.cpp
   header_emitter.cpp
   reference_impact.cpp

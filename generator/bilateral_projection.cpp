@@ -3,7 +3,17 @@
 
 namespace impactgen {
 
-const char* to_string(Strategy strategy) { return strategy == Strategy::qr ? "qr" : "cofactor"; }
+const char* to_string(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::cofactor:
+      return "cofactor";
+    case Strategy::qr:
+      return "qr";
+    case Strategy::householder:
+      return "householder";
+  }
+  return "cofactor";
+}
 
 Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows) {
   switch (choice) {
@@ -11,16 +21,25 @@ Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows) {
       return Strategy::cofactor;
     case StrategyChoice::qr:
       return Strategy::qr;
+    case StrategyChoice::householder:
+      return Strategy::householder;
     case StrategyChoice::automatic:
       break;
   }
-  return bilateral_rows <= 1 ? Strategy::cofactor : Strategy::qr;
+  return bilateral_rows <= 1 ? Strategy::cofactor : Strategy::householder;
 }
 
 std::unique_ptr<BilateralProjection> make_projection(Strategy strategy, const ProjectionInputs& in,
                                                      Definitions& defs) {
-  return strategy == Strategy::qr ? make_qr_projection(in, defs)
-                                  : make_cofactor_projection(in, defs);
+  switch (strategy) {
+    case Strategy::qr:
+      return make_qr_projection(in, defs);
+    case Strategy::householder:
+      return make_householder_projection(in, defs);
+    case Strategy::cofactor:
+      break;
+  }
+  return make_cofactor_projection(in, defs);
 }
 
 }  // namespace impactgen

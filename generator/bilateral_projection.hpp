@@ -15,18 +15,20 @@ struct Definitions;
 
 // How the generated routines evaluate the projection.
 enum class Strategy {
-  cofactor,  // the paper's closed form: Gram matrix a, its cofactors (error ~ cond(J)^2 u)
-  qr,        // unrolled MGS2 on J = C M^-1/2 (error ~ cond(J) u)
+  cofactor,     // the paper's closed form: Gram matrix a, its cofactors (error ~ cond(J)^2 u)
+  qr,           // unrolled MGS2 on J = C M^-1/2 (error ~ cond(J) u)
+  householder,  // Householder QR of J^T following the sparsity of C (error ~ cond(J) u)
 };
 
 // The strategy requested on the command line; `automatic` resolves per model.
-enum class StrategyChoice { automatic, cofactor, qr };
+enum class StrategyChoice { automatic, cofactor, qr, householder };
 
-// "cofactor" or "qr"
+// "cofactor", "qr" or "householder"
 const char* to_string(Strategy strategy);
 
 // auto: cofactor for at most one bilateral row (both forms coincide up to rounding and the
-// closed form is cheaper), qr otherwise (see docs/benchmarks.md for the measurements)
+// closed form is cheaper), householder otherwise: as stable as qr and, keeping the sparsity
+// of C, about as fast as cofactor (see docs/benchmarks.md for the measurements)
 Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows);
 
 // A contact gradient b after projection: R = -P b and what the impact formulas need of it.
@@ -66,6 +68,11 @@ std::unique_ptr<BilateralProjection> make_cofactor_projection(const ProjectionIn
                                                               Definitions& defs);
 std::unique_ptr<BilateralProjection> make_qr_projection(const ProjectionInputs& in,
                                                         Definitions& defs);
+std::unique_ptr<BilateralProjection> make_householder_projection(const ProjectionInputs& in,
+                                                                 Definitions& defs);
+
+// true for the orthogonal strategies (qr, householder): errors ~ cond(J) u, not cond(J)^2 u
+inline bool is_orthogonal(Strategy strategy) { return strategy != Strategy::cofactor; }
 
 // sum over i < n of term(i), skipping structural zeros
 template <typename Term>
@@ -77,5 +84,28 @@ GiNaC::ex sum_over(std::size_t n, Term term) {
   }
   return sum;
 }
+
+// What the orthogonal strategies (qr, householder) share: the inner product <x, y> = x M^-1 y,
+// the Delassus entries <t_j, t_l> of the scaled residuals and the stored det ratio.
+class OrthogonalProjection : public BilateralProjection {
+ public:
+  // b_j . P b_l = <t_j, t_l>: symmetric and positive semidefinite by construction
+  GiNaC::ex coupling(const std::vector<GiNaC::ex>&, const ProjectedGradient& j,
+                     const ProjectedGradient& l) final {
+    return inner(j.scaled, l.scaled);
+  }
+  GiNaC::ex det_ratio() const final { return det_ratio_; }
+
+ protected:
+  explicit OrthogonalProjection(const std::vector<GiNaC::ex>& inv_m) : inv_m_(inv_m) {}
+
+  // <x, y> = sum x_i y_i / m_i, skipping structural zeros
+  GiNaC::ex inner(const std::vector<GiNaC::ex>& x, const std::vector<GiNaC::ex>& y) const {
+    return sum_over(inv_m_.size(), [&](std::size_t i) { return x[i] * y[i] * inv_m_[i]; });
+  }
+
+  const std::vector<GiNaC::ex>& inv_m_;
+  GiNaC::ex det_ratio_ = 1;  // A / prod a_aa, built by the strategy
+};
 
 }  // namespace impactgen

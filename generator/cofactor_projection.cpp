@@ -110,14 +110,17 @@ class CofactorProjection final : public BilateralProjection {
     for (std::size_t a = 0; a < k_; ++a)
       y[a] = defs_.define("y_" + name + "_" + std::to_string(a),
                           sum_over(k_, [&](std::size_t j) { return adj_[a][j] * a_vec[j]; }));
+    // t = M (P b) = b - C^T a^-1 a_b, R = -M^-1 t, sum m R^2 = sum t^2 / m (one product less
+    // per term than m R^2, and no m (1/m)^2 left for the compiler to multiply out)
     out.R.resize(n_);
+    std::vector<ex> t(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       const ex along_constraints = sum_over(k_, [&](std::size_t a) { return C_[a][i] * y[a]; });
-      out.R[i] = defs_.define("R_" + name + "_" + names_[i],
-                              inv_m_[i] * (along_constraints * inv_A_ - b[i]));
+      t[i] = defs_.define("t_" + name + "_" + names_[i], b[i] - along_constraints * inv_A_);
+      out.R[i] = defs_.define("R_" + name + "_" + names_[i], -inv_m_[i] * t[i]);
     }
     out.sum_m_R2 = defs_.define("sum_m_R2_" + name, sum_over(n_, [&](std::size_t i) {
-                                  return masses_[i] * GiNaC::pow(out.R[i], 2);
+                                  return GiNaC::pow(t[i], 2) * inv_m_[i];
                                 }));
     for (std::size_t a = 0; a < k_; ++a) out.multiplier_direction.push_back(y[a] * inv_A_);
     return out;

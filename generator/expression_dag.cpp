@@ -34,9 +34,10 @@ std::string rational_text(const numeric& value) {
 // functions the printer knows, with their C++ spelling
 const std::map<std::string, std::string>& function_spellings() {
   static const std::map<std::string, std::string> names = {
-      {"sin", "sin"},   {"cos", "cos"},   {"tan", "tan"},    {"asin", "asin"}, {"acos", "acos"},
-      {"atan", "atan"}, {"sinh", "sinh"}, {"cosh", "cosh"},  {"tanh", "tanh"}, {"exp", "exp"},
-      {"log", "log"},   {"abs", "abs"},   {"atan2", "atan2"}};
+      {"sin", "sin"},     {"cos", "cos"},          {"tan", "tan"},   {"asin", "asin"},
+      {"acos", "acos"},   {"atan", "atan"},        {"sinh", "sinh"}, {"cosh", "cosh"},
+      {"tanh", "tanh"},   {"exp", "exp"},          {"log", "log"},   {"abs", "abs"},
+      {"atan2", "atan2"}, {"copysign", "copysign"}};
   return names;
 }
 
@@ -344,7 +345,8 @@ class Printer {
   std::string wrap(NodeId id, int needed) {
     int p;
     std::string s = print(id, false, p);
-    return p < needed ? "(" + s + ")" : s;
+    // a negated factor is parenthesised: "a * (-b)", never "--b" when the product is negated
+    return p < needed || (p == kUnary && needed >= kProduct) ? "(" + s + ")" : s;
   }
 
   // true for a negative number or a product with a negative coefficient (printed as "- x")

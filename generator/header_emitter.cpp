@@ -60,9 +60,9 @@ class HeaderWriter {
   // Replaces each routine's block of `using std::f;` lines (kUsings, then `using
   // std::isfinite;` where present) by one line naming only the functions its body calls.
   static std::string only_used_functions(const std::string& text) {
-    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan",    "atan2", "cos",
-                                             "cosh", "exp",  "log",  "pow",     "sin",   "sinh",
-                                             "sqrt", "tan",  "tanh", "isfinite"};
+    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan",     "atan2",   "cos",
+                                             "cosh", "exp",  "log",  "pow",      "sin",     "sinh",
+                                             "sqrt", "tan",  "tanh", "copysign", "isfinite"};
     const std::string block = kUsings, finite = "  using std::isfinite;\n";
     std::string out;
     std::size_t at = 0;
@@ -102,9 +102,9 @@ class HeaderWriter {
                                          : std::string())
          << (options_.suffix.empty() ? std::string() : " --suffix " + options_.suffix)
          << comment_text(options_.scene_flags) << "\n// Strategy: " << to_string(sym_.strategy)
-         << (options_.strategy_requested     ? " (requested)"
-             : sym_.strategy == Strategy::qr ? " (auto: several bilateral rows)"
-                                             : " (auto: at most one bilateral row)")
+         << (options_.strategy_requested    ? " (requested)"
+             : is_orthogonal(sym_.strategy) ? " (auto: several bilateral rows)"
+                                            : " (auto: at most one bilateral row)")
          << "\n//\n";
     if (!model_.description.empty()) out_ << "// " << comment_text(model_.description) << "\n//\n";
     out_ << "// Coordinates (index: name, point):\n";
@@ -193,24 +193,54 @@ class HeaderWriter {
     for (std::size_t i = 0; i < model_.parameters.size(); ++i)
       out_ << (i ? " && " : "") << "isfinite(params." << model_.parameters[i].name << ")";
     out_ << (model_.parameters.empty() ? "true" : "") << ";\n}\n\n";
+    inputs_are_finite();
+  }
+
+  // one comparison for all inputs of a routine: x * 0 is 0 for a finite x and NaN otherwise
+  void inputs_are_finite() {
+    out_
+        << "// true when q" << (model_.uses_time ? ", t" : "")
+        << ", v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:\n"
+        << "// one comparison tests them all)\n"
+        << "template <typename Scalar>\n"
+        << "inline bool inputs_are_finite(" << q_in
+        << ", const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {\n"
+        << "  Scalar probe = " << (model_.uses_time ? "t * Scalar(0)" : "Scalar(0)") << ";\n"
+        << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * "
+           "Scalar(0);\n";
+    if (model_.parameters.empty()) out_ << "  (void)params;\n";
+    for (const Parameter& p : model_.parameters)
+      out_ << "  probe += params." << p.name << " * Scalar(0);\n";
+    out_ << "  return probe == Scalar(0);\n}\n\n";
   }
 
   // the strategy in words, for comments
   std::string strategy_text() const {
-    return sym_.strategy == Strategy::qr
-               ? "qr form: unrolled MGS2 on J = C M^-1/2, square-root free"
-               : "cofactor form";
+    switch (sym_.strategy) {
+      case Strategy::qr:
+        return "qr form: unrolled MGS2 on J = C M^-1/2, square-root free";
+      case Strategy::householder:
+        return "householder form: QR of J^T = M^-1/2 C^T following the sparsity of C";
+      case Strategy::cofactor:
+        break;
+    }
+    return "cofactor form";
   }
   // the error amplification of the strategy, from the Hadamard ratio d = A / prod a_aa and
   // the normal ratio nr (as the bounds kappa = cond(J) / sqrt(nr), cond(a) / sqrt(nr))
   std::string conditioning_text() const {
-    return sym_.strategy == Strategy::qr ? "1 / sqrt(d nr)" : "1 / (d sqrt(nr))";
+    return is_orthogonal(sym_.strategy) ? "1 / sqrt(d nr)" : "1 / (d sqrt(nr))";
   }
-  std::string conditioning_of(const std::string& d, const std::string& nr) const {
-    if (nr.empty())
-      return sym_.strategy == Strategy::qr ? "Scalar(1) / sqrt(" + d + ")" : "Scalar(1) / " + d;
-    return sym_.strategy == Strategy::qr ? "Scalar(1) / sqrt(" + d + " * " + nr + ")"
-                                         : "Scalar(1) / (" + d + " * sqrt(" + nr + "))";
+  // 1 / conditioning^2 from d and nr: no square root, no division
+  std::string inverse_conditioning_squared_of(const std::string& d, const std::string& nr) const {
+    return is_orthogonal(sym_.strategy) ? d + " * " + nr : d + " * " + d + " * " + nr;
+  }
+  // the degenerate test of an impact routine: ratios rounded to <= 0 (cancellation in A) or a
+  // conditioning beyond the precision
+  static std::string degenerate_test() {
+    return "!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
+           "      !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(\n"
+           "          inverse_conditioning_squared)";
   }
 
   // prints a routine's header comment, signature and the compiled body up to the outputs
@@ -222,7 +252,8 @@ class HeaderWriter {
   static constexpr const char* kUsings =
       "  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;\n"
       "  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;\n"
-      "  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;\n";
+      "  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;\n"
+      "  using std::copysign;\n";
 
   // a routine writing `count` outputs out[0..count) from expressions
   void array_routine(const std::string& comment, const std::string& name, const std::string& inputs,
@@ -357,6 +388,13 @@ class HeaderWriter {
               "(<W_a, t> / d_a) W_a,\n"
            << "//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, "
               "c_a = <W_a, b> / d_a.\n";
+    else if (sym_.strategy == Strategy::householder)
+      out_
+          << "//   H_c = I - beta_c v_c (M^-1 v_c)^T on the rows where column c of C^T is nonzero, "
+             "C^T -> Rt\n"
+          << "//   (Rt_cc = alpha_c), y = Rt^-1 (H b)_pivots, t = b - C^T y, R = -M^-1 t, "
+             "mu = (1 + e) gamma0 / <t, t>,\n"
+          << "//   v = v0 + mu R, lambda = -mu y.\n";
     else
       out_ << "//   a_ab = sum G_ai G_bi / m_i, a_b = sum G_bi b_i / m_i, A = det a, A_ab "
               "cofactors,\n"
@@ -367,20 +405,14 @@ class HeaderWriter {
          << "// non_finite_input leave *out untouched. conditioning = " << conditioning_text()
          << " with\n// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] "
             "(degenerate unless > 0);\n// the relative error of v is about kNumCoordinates * "
-            "conditioning * epsilon.\n"
+            "conditioning * epsilon. The result holds\n// 1 / conditioning^2 (no square root "
+            "here); out->conditioning() takes the root.\n"
          << "// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", "
          << v0_in << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n"
-         << kUsings << "  using std::isfinite;\n"
-         << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
-         << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
-            "::impactgen::ImpactStatus::non_finite_input;\n  }\n"
-         << "  if (!parameters_are_finite(params)) return "
-            "::impactgen::ImpactStatus::non_finite_input;\n"
-         << (model_.uses_time
-                 ? "  if (!isfinite(t)) return ::impactgen::ImpactStatus::non_finite_input;\n"
-                 : "");
+         << kUsings << "  if (!inputs_are_finite(" << q_args
+         << ", v0, params)) return ::impactgen::ImpactStatus::non_finite_input;\n";
     body(r, 0);
     out_ << "  if (!(gamma0 < Scalar(0))) {\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = "
@@ -388,26 +420,25 @@ class HeaderWriter {
          << "    for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = "
             "Scalar(0);\n"
          << "    out->mu = Scalar(0);\n    out->normal_velocity_before = gamma0;\n"
-         << "    out->normal_velocity_after = gamma0;\n    out->conditioning = Scalar(1);\n"
+         << "    out->normal_velocity_after = gamma0;\n    out->inverse_conditioning_squared = "
+            "Scalar(1);\n"
          << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
-    // a ratio rounded to <= 0 (cancellation in A) must not pass as a negative conditioning
-    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "normal_ratio")
-         << ";\n"
-         << "  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
-         << "      !(conditioning * Scalar(kNumCoordinates) * "
-            "std::numeric_limits<Scalar>::epsilon() < Scalar(1)) ||\n"
-            "      !isfinite(mu) || !isfinite(gamma_after)";
-    for (std::size_t i = 0; i < n_; ++i) out_ << " ||\n      !isfinite(v_after_" << i << ")";
-    for (std::size_t a = 0; a < k_; ++a) out_ << " ||\n      !isfinite(lambda_" << a << ")";
-    out_ << ") {\n    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
+    out_ << "  const Scalar inverse_conditioning_squared = "
+         << inverse_conditioning_squared_of("det_ratio", "normal_ratio") << ";\n"
+         << "  // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)\n"
+         << "  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0)";
+    for (std::size_t i = 0; i < n_; ++i) out_ << " + v_after_" << i << " * Scalar(0)";
+    for (std::size_t a = 0; a < k_; ++a) out_ << " + lambda_" << a << " * Scalar(0)";
+    out_ << ";\n  if (" << degenerate_test() << " ||\n      !(overflow_probe == Scalar(0))) {\n"
+         << "    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
     for (std::size_t i = 0; i < n_; ++i)
       out_ << "  out->velocities_after[" << i << "] = v_after_" << i << ";\n";
     for (std::size_t a = 0; a < k_; ++a)
       out_ << "  out->multipliers[" << a << "] = lambda_" << a << ";\n";
     out_ << "  out->mu = mu;\n  out->normal_velocity_before = gamma0;\n"
          << "  out->normal_velocity_after = gamma_after;\n"
-         << "  out->conditioning = conditioning;\n"
+         << "  out->inverse_conditioning_squared = inverse_conditioning_squared;\n"
          << "  return ::impactgen::ImpactStatus::ok;\n}\n\n";
   }
 
@@ -459,18 +490,12 @@ class HeaderWriter {
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
          << ", " << p_in << ", MultiImpactResult_" << set.name << "<Scalar>* out) noexcept {\n"
-         << kUsings << "  using std::isfinite;\n"
-         << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
-         << "    if (!isfinite(q[i]) || !isfinite(v0[i])) return "
-            "::impactgen::ImpactStatus::non_finite_input;\n  }\n"
-         << "  if (!parameters_are_finite(params)) return "
-            "::impactgen::ImpactStatus::non_finite_input;\n"
-         << (model_.uses_time
-                 ? "  if (!isfinite(t)) return ::impactgen::ImpactStatus::non_finite_input;\n"
-                 : "");
+         << kUsings << "  if (!inputs_are_finite(" << q_args
+         << ", v0, params)) return ::impactgen::ImpactStatus::non_finite_input;\n";
     body(r, 0);
-    out_ << "  if (true";
-    for (std::size_t j = 0; j < p; ++j) out_ << " && !(gamma0_" << j << " < Scalar(0))";
+    out_ << "  if (";
+    for (std::size_t j = 0; j < p; ++j)
+      out_ << (j ? " && " : "") << "!(gamma0_" << j << " < Scalar(0))";
     out_ << ") {\n    *out = MultiImpactResult_" << set.name << "<Scalar>{};\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
          << "      out->velocities_after[i] = v0[i];\n      out->velocities_inelastic[i] = v0[i];\n"
@@ -487,12 +512,10 @@ class HeaderWriter {
     for (std::size_t j = 1; j < p; ++j)
       out_ << "  if (!(nr_" << j << " >= normal_ratio)) normal_ratio = nr_" << j
            << ";  // NaN too\n";
-    out_ << "  const Scalar conditioning = " << conditioning_of("det_ratio", "normal_ratio")
-         << ";\n"
-         << "  if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
-         << "      !(conditioning * Scalar(kNumCoordinates) * "
-            "std::numeric_limits<Scalar>::epsilon() < Scalar(1))) {\n"
-            "    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
+    out_ << "  const Scalar inverse_conditioning_squared = "
+         << inverse_conditioning_squared_of("det_ratio", "normal_ratio") << ";\n"
+         << "  if (" << degenerate_test() << ") {\n"
+         << "    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
     auto list = [&](const std::string& prefix, std::size_t count) {
       std::string s;
       for (std::size_t i = 0; i < count; ++i) s += (i ? ", " : "") + prefix + std::to_string(i);
@@ -515,7 +538,7 @@ class HeaderWriter {
     }
     out_ << "};\n"
          << "  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, "
-            "conditioning);\n}\n\n";
+            "inverse_conditioning_squared);\n}\n\n";
     impact_set_type(set);
   }
 

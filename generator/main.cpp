@@ -40,8 +40,9 @@ Options:
   -o DIR, --out DIR, --out=DIR   output directory (generate); created if missing
   --strategy S                   how generated routines evaluate the projection (generate):
                                  auto (default: cofactor for at most one bilateral row, else
-                                 qr), cofactor (the paper's closed form, error ~ cond(J)^2 u)
-                                 or qr (unrolled MGS2, error ~ cond(J) u)
+                                 householder), cofactor (the paper's closed form, error ~ cond(J)^2 u),
+                                 qr (unrolled MGS2, error ~ cond(J) u) or householder
+                                 (Householder QR following the sparsity, error ~ cond(J) u)
   --suffix X                     appended to the file stem and the namespace (generate), to
                                  include several strategies of one model in one program
   --contact NAME                 generate: emit only this contact's routines (repeatable);
@@ -420,8 +421,11 @@ int main(int argc, char** argv) {
         generate_options.strategy = impactgen::StrategyChoice::cofactor;
       else if (text == "qr")
         generate_options.strategy = impactgen::StrategyChoice::qr;
+      else if (text == "householder")
+        generate_options.strategy = impactgen::StrategyChoice::householder;
       else {
-        std::cerr << "impactgen: --strategy must be auto, cofactor or qr (got '" << text << "')\n";
+        std::cerr << "impactgen: --strategy must be auto, cofactor, qr or householder (got '"
+                  << text << "')\n";
         return 2;
       }
     } else if (a == "--suffix" || a.rfind("--suffix=", 0) == 0) {

@@ -15,10 +15,10 @@ using GiNaC::ex;
 
 constexpr int kPasses = 2;  // "twice is enough" (Kahan, Parlett): orthogonal to working precision
 
-class QrProjection final : public BilateralProjection {
+class QrProjection final : public OrthogonalProjection {
  public:
   QrProjection(const ProjectionInputs& in, Definitions& defs)
-      : inv_m_(in.inv_m),
+      : OrthogonalProjection(in.inv_m),
         names_(in.coordinate_names),
         defs_(defs),
         k_(in.C.size()),
@@ -26,7 +26,6 @@ class QrProjection final : public BilateralProjection {
         U_(k_, std::vector<ex>(k_, 0)),
         W_(k_),
         inv_d_(k_) {
-    det_ratio_ = 1;
     for (std::size_t a = 0; a < k_; ++a) {
       std::vector<ex> w = in.C[a];
       for (int pass = 0; pass < kPasses; ++pass)
@@ -85,20 +84,7 @@ class QrProjection final : public BilateralProjection {
     return out;
   }
 
-  ex coupling(const std::vector<ex>&, const ProjectedGradient& j,
-              const ProjectedGradient& l) override {
-    // b_j . P b_l = <t_j, t_l>: symmetric and positive semidefinite by construction
-    return inner(j.scaled, l.scaled);
-  }
-
-  ex det_ratio() const override { return det_ratio_; }
-
  private:
-  // <x, y> = sum x_i y_i / m_i, skipping structural zeros
-  ex inner(const std::vector<ex>& x, const std::vector<ex>& y) const {
-    return sum_over(n_, [&](std::size_t i) { return x[i] * y[i] * inv_m_[i]; });
-  }
-
   // <W_a, x>, with W_a M^-1 computed once
   ex with_row(std::size_t a, const std::vector<ex>& x) const {
     return sum_over(n_, [&](std::size_t i) { return Wm_[a][i] * x[i]; });
@@ -114,7 +100,6 @@ class QrProjection final : public BilateralProjection {
     return named;
   }
 
-  const std::vector<ex>& inv_m_;
   const std::vector<std::string>& names_;
   Definitions& defs_;
   std::size_t k_, n_;
@@ -122,7 +107,6 @@ class QrProjection final : public BilateralProjection {
   std::vector<std::vector<ex>> W_;   // orthogonal (in M^-1) rows, unnormalised
   std::vector<std::vector<ex>> Wm_;  // W_a M^-1 (named units: shared by every inner product)
   std::vector<ex> inv_d_;            // 1 / <W_a, W_a>
-  ex det_ratio_;
 };
 
 }  // namespace

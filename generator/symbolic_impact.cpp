@@ -143,8 +143,11 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
         sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; }) +
         contact.time_derivative;
     imp.det_ratio = det_ratio;
+    // without bilateral rows P = M^-1 and sum m R^2 = b M^-1 b: the ratio is 1 exactly
     imp.normal_ratio =
-        imp.sum_m_R2 / sum_over(n, [&](std::size_t i) { return GiNaC::pow(b[i], 2) * inv_m[i]; });
+        rows == 0 ? ex(1)
+                  : imp.sum_m_R2 /
+                        sum_over(n, [&](std::size_t i) { return GiNaC::pow(b[i], 2) * inv_m[i]; });
     out.contacts.push_back(std::move(contact));
   }
 

@@ -81,8 +81,8 @@ void record(const impactgen::ImpactResult<Scalar, N, K>& r, Values<Scalar>* out)
   out->add(r.mu, Group::impulse);
   out->add(r.normal_velocity_before, Group::normal_velocity);
   out->add(r.normal_velocity_after, Group::normal_velocity);
-  out->add(r.conditioning, Group::conditioning);
-  out->conditioning = r.conditioning;
+  out->add(r.conditioning(), Group::conditioning);
+  out->conditioning = r.conditioning();
 }
 
 // flattens an impact-set result: both velocity vectors, the three impulse vectors, which
@@ -99,8 +99,8 @@ void record(const impactgen::MultiImpactResult<Scalar, N, P>& r, Values<Scalar>*
   for (const Scalar x : r.normal_velocity_after) out->add(x, Group::normal_velocity);
   out->add(r.kinetic_energy_before, Group::energy);
   out->add(r.kinetic_energy_after, Group::energy);
-  out->add(r.conditioning, Group::conditioning);
-  out->conditioning = r.conditioning;
+  out->add(r.conditioning(), Group::conditioning);
+  out->conditioning = r.conditioning();
 }
 
 // runs `impact(inputs, &result)`, one generated impact routine on state `s` converted to

@@ -159,8 +159,9 @@ TEST_F(Cli, StrategyAndSuffix) {
   const std::string two_rows = read_bytes(dir_ / "auto" / "two_rods.hpp");
   EXPECT_NE(one_row.find("// Strategy: cofactor (auto: at most one bilateral row)"),
             std::string::npos);
-  EXPECT_NE(two_rows.find("// Strategy: qr (auto: several bilateral rows)"), std::string::npos);
-  EXPECT_NE(two_rows.find("constexpr const char* kStrategy = \"qr\";"), std::string::npos);
+  EXPECT_NE(two_rows.find("// Strategy: householder (auto: several bilateral rows)"),
+            std::string::npos);
+  EXPECT_NE(two_rows.find("constexpr const char* kStrategy = \"householder\";"), std::string::npos);
 
   const RunResult qr = impactgen("generate two_rods.toml -o out --strategy qr --suffix _qr");
   ASSERT_EQ(qr.exit_code, 0) << qr.err;
@@ -177,10 +178,15 @@ TEST_F(Cli, StrategyAndSuffix) {
   EXPECT_NE(cofactor.find("constexpr const char* kStrategy = \"cofactor\";"), std::string::npos);
   EXPECT_NE(cofactor.find("cofactor form"), std::string::npos);
   EXPECT_NE(cofactor, two_rows);
+  ASSERT_EQ(impactgen("generate two_rods.toml -o hh --strategy householder").exit_code, 0);
+  const std::string householder = read_bytes(dir_ / "hh" / "two_rods.hpp");
+  EXPECT_NE(householder.find("// Strategy: householder (requested)"), std::string::npos);
+  EXPECT_NE(householder.find("using std::copysign;"), std::string::npos);
 
   const RunResult bad = impactgen("generate m.toml -o bad --strategy lu");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("--strategy must be auto, cofactor or qr (got 'lu')"), std::string::npos)
+  EXPECT_NE(bad.err.find("--strategy must be auto, cofactor, qr or householder (got 'lu')"),
+            std::string::npos)
       << bad.err;
   EXPECT_EQ(impactgen("generate m.toml -o bad --suffix 'a-b'").exit_code, 2);
   EXPECT_EQ(impactgen("generate m.toml -o bad --strategy").exit_code, 2);

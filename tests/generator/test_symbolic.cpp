@@ -28,9 +28,16 @@ impactgen::Model load(const std::string& name) {
   return *model;
 }
 
-// exact values of every input and every intermediate symbol at a random rational point
+// The householder form takes square roots: its values at a rational point are radicals, which
+// GiNaC does not prove equal, so they are evaluated with kDigits digits and compared within
+// kTolerance (the other strategies stay exact).
+constexpr int kDigits = 60;
+const numeric kTolerance("1e-45");
+
+// values of every input and every intermediate symbol at a random rational point: exact, or
+// with kDigits digits where `approximate`
 GiNaC::exmap random_exact_point(const impactgen::Model& model, const impactgen::SymbolicModel& sym,
-                                std::mt19937& rng) {
+                                std::mt19937& rng, bool approximate = false) {
   std::uniform_int_distribution<int> numerator(-97, 97);
   GiNaC::exmap at;
   for (const auto& c : model.coordinates) {
@@ -38,9 +45,18 @@ GiNaC::exmap random_exact_point(const impactgen::Model& model, const impactgen::
     at[c.velocity] = numeric(numerator(rng), 17);
   }
   for (const auto& p : model.parameters) at[p.symbol] = p.default_value;
-  for (const auto& [symbol, definition] : sym.definitions.items)
-    at[symbol] = definition.subs(at);  // definitions come in dependency order
+  for (const auto& [symbol, definition] : sym.definitions.items)  // in dependency order
+    at[symbol] = approximate ? definition.subs(at).evalf() : definition.subs(at);
   return at;
+}
+
+// e == 0: exactly, or within kTolerance relative to `scale` where approximate
+bool vanishes(const ex& e, bool approximate, const ex& scale = 1) {
+  if (!approximate) return e.is_zero();
+  const ex value = e.evalf(), size = scale.evalf();
+  if (!GiNaC::is_a<numeric>(value) || !GiNaC::is_a<numeric>(size)) return false;
+  return GiNaC::abs(GiNaC::ex_to<numeric>(value)) <=
+         kTolerance * (1 + GiNaC::abs(GiNaC::ex_to<numeric>(size)));
 }
 
 // every strategy must produce the same impact map: the tests run over (model, strategy)
@@ -51,6 +67,18 @@ class SymbolicIdentities
   impactgen::SymbolicModel build(const impactgen::Model& model) const {
     return impactgen::build_symbolic_model(model, std::get<1>(GetParam()));
   }
+  // true for a strategy with square roots (compared with kDigits digits)
+  bool approximate() const {
+    return std::get<1>(GetParam()) == impactgen::StrategyChoice::householder;
+  }
+  void SetUp() override {
+    saved_digits_ = GiNaC::Digits;
+    GiNaC::Digits = kDigits;
+  }
+  void TearDown() override { GiNaC::Digits = saved_digits_; }
+
+ private:
+  long saved_digits_ = 0;
 };
 
 // (1.7): sum_i G_ai R_i = 0 and b.R = -sum m_i R_i^2, exactly, at random rational points
@@ -62,7 +90,7 @@ TEST_P(SymbolicIdentities, HoldExactlyAtRandomRationalPoints) {
   for (int trial = 0; trial < 10; ++trial) {
     GiNaC::exmap at;
     try {
-      at = random_exact_point(model, sym, rng);
+      at = random_exact_point(model, sym, rng, approximate());
     } catch (const GiNaC::pole_error&) {
       continue;  // a singular configuration (A = 0) drawn by chance
     }
@@ -71,18 +99,21 @@ TEST_P(SymbolicIdentities, HoldExactlyAtRandomRationalPoints) {
       for (const auto& row : sym.constraint_jacobian) {
         ex GR = 0;
         for (std::size_t i = 0; i < R.size(); ++i) GR += row[i].subs(at) * R[i].subs(at);
-        EXPECT_TRUE(GR.is_zero()) << contact.name << ": G R = " << GR;
+        EXPECT_TRUE(vanishes(GR, approximate())) << contact.name << ": G R = " << GR;
       }
       ex bR = 0, mR2 = 0;
       for (std::size_t i = 0; i < R.size(); ++i) {
         bR += contact.gradient[i].subs(at) * R[i].subs(at);
         mR2 += sym.masses[i].subs(at) * GiNaC::pow(R[i].subs(at), 2);
       }
-      EXPECT_TRUE((bR + mR2).is_zero()) << contact.name << ": b.R + sum m R^2 = " << bR + mR2;
+      EXPECT_TRUE(vanishes(bR + mR2, approximate(), mR2))
+          << contact.name << ": b.R + sum m R^2 = " << bR + mR2;
       // (1.8): b.v = -b.v0 exactly
       const ex gamma_sum =
           (contact.impact.normal_velocity_after + contact.impact.normal_velocity_before).subs(at);
-      EXPECT_TRUE(gamma_sum.is_zero()) << contact.name;
+      EXPECT_TRUE(
+          vanishes(gamma_sum, approximate(), contact.impact.normal_velocity_before.subs(at)))
+          << contact.name;
       ++checked;
     }
   }
@@ -98,7 +129,7 @@ TEST_P(SymbolicIdentities, FormulaEqualsExactKktSolution) {
   for (int trial = 0; trial < 6; ++trial) {
     GiNaC::exmap at;
     try {
-      at = random_exact_point(model, sym, rng);
+      at = random_exact_point(model, sym, rng, approximate());
     } catch (const GiNaC::pole_error&) {
       continue;
     }
@@ -114,10 +145,12 @@ TEST_P(SymbolicIdentities, FormulaEqualsExactKktSolution) {
       ASSERT_TRUE(ref.exact);
       const auto& imp = sym.contacts[c].impact;
       for (std::size_t i = 0; i < model.coordinates.size(); ++i)
-        EXPECT_TRUE((imp.velocities_after[i].subs(at) - ref.velocities_after[i]).is_zero());
+        EXPECT_TRUE(vanishes(imp.velocities_after[i].subs(at) - ref.velocities_after[i],
+                             approximate(), ref.velocities_after[i]));
       for (std::size_t a = 0; a < model.constraints.size(); ++a)
-        EXPECT_TRUE((imp.multipliers[a].subs(at) - ref.multipliers[a]).is_zero());
-      EXPECT_TRUE((imp.mu.subs(at) - ref.mu).is_zero());
+        EXPECT_TRUE(vanishes(imp.multipliers[a].subs(at) - ref.multipliers[a], approximate(),
+                             ref.multipliers[a]));
+      EXPECT_TRUE(vanishes(imp.mu.subs(at) - ref.mu, approximate(), ref.mu));
       ++compared;
     }
   }
@@ -136,12 +169,14 @@ TEST_P(SymbolicIdentities, HeaderIsDeterministicWithinAProcess) {
 INSTANTIATE_TEST_SUITE_P(ExampleModels, SymbolicIdentities,
                          testing::Combine(testing::ValuesIn(kModels),
                                           testing::Values(impactgen::StrategyChoice::cofactor,
-                                                          impactgen::StrategyChoice::qr)),
+                                                          impactgen::StrategyChoice::qr,
+                                                          impactgen::StrategyChoice::householder)),
                          [](const testing::TestParamInfo<SymbolicIdentities::ParamType>& info) {
+                           const impactgen::StrategyChoice s = std::get<1>(info.param);
                            return std::string(std::get<0>(info.param)) +
-                                  (std::get<1>(info.param) == impactgen::StrategyChoice::qr
-                                       ? "_qr"
-                                       : "_cofactor");
+                                  (s == impactgen::StrategyChoice::qr            ? "_qr"
+                                   : s == impactgen::StrategyChoice::householder ? "_householder"
+                                                                                 : "_cofactor");
                          });
 
 // the fully expanded identity G R = 0 holds as a rational function (small models)

@@ -74,7 +74,7 @@ bool uses_cofactor(const CaseEvaluation& e, Method m) {
 
 bool is_generated(Method m) {
   return m == Method::generated_cofactor || m == Method::generated_qr ||
-         m == Method::generated_default;
+         m == Method::generated_householder || m == Method::generated_default;
 }
 
 // the method's stated bound tol = kC n kappa u

@@ -668,7 +668,7 @@ TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
             s, i);
         // the projection's and the least strikeable contact's (see expected_conditioning)
         const auto [expected, bound] = expected_conditioning(s);
-        conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+        conditioning.add(std::abs(o.out.conditioning() - expected) / expected, bound, s, i);
       });
       EXPECT_LE(counts["ambiguous"], kMaxAmbiguous);
       after.expect_ok(static_cast<int>(kStates));
@@ -1200,7 +1200,7 @@ TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
         energy_check.add(std::abs(o.out.kinetic_energy_after - t), 2 * (n + 2) * kU * t, s, i);
       }
       const auto [expected, bound] = expected_conditioning(s);
-      conditioning.add(std::abs(o.out.conditioning - expected) / expected, bound, s, i);
+      conditioning.add(std::abs(o.out.conditioning() - expected) / expected, bound, s, i);
     }
     velocity.expect_ok(static_cast<int>(kStates));
     generic.expect_ok(static_cast<int>(kStates));
@@ -1295,8 +1295,8 @@ TEST(OneContactSetCofactor, NearlyUnstrikeableContactWithinTheReportedError) {
     for (std::size_t i = 0; i < 2; ++i)
       err += std::pow(multi.velocities_after[i] - core.velocities_after[i], 2);
     EXPECT_LE(std::sqrt(err) / std::hypot(v0[0], v0[1]),
-              n * (multi.conditioning + core.conditioning) * eps)
-        << "delta = " << delta << ": ok with conditioning " << multi.conditioning
+              n * (multi.conditioning() + core.conditioning()) * eps)
+        << "delta = " << delta << ": ok with conditioning " << multi.conditioning()
         << ", T+ / T0 = " << multi.kinetic_energy_after / multi.kinetic_energy_before;
   }
 }

@@ -76,7 +76,7 @@ TEST(ImpactSets, CradleOfThreeReproducesExactCase) {
                 kTol);
   }
   EXPECT_NEAR(out.kinetic_energy_after, number(c["two_phase_lcp"]["T_plus"]), kTol);
-  EXPECT_EQ(out.conditioning, 1.0);  // no bilateral rows: nothing to project against
+  EXPECT_EQ(out.conditioning(), 1.0);  // no bilateral rows: nothing to project against
 }
 
 TEST(ImpactSets, ObtuseCornerReproducesExactCase) {

@@ -454,7 +454,7 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
       // each factor of the estimate carries a relative error <= the cofactor bound
       const double d = hadamard_ratio(s), nr = s.cond.normal_ratio;
       const double expected = Model::kQr ? 1 / std::sqrt(d * nr) : 1 / (d * std::sqrt(nr));
-      conditioning.add(std::abs(g.result.conditioning - expected) / expected,
+      conditioning.add(std::abs(g.result.conditioning() - expected) / expected,
                        tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u), s, i);
       // against the long double generic path: the cofactor bound alone (+ the reference's own)
       const GenericResult<LD> ref = accurate(s);
@@ -901,11 +901,11 @@ TYPED_TEST(ModelProperties, OkWritesEveryOutput) {
       Result r;
       r.velocities_after.fill(nan);
       r.multipliers.fill(nan);
-      r.mu = r.normal_velocity_before = r.normal_velocity_after = r.conditioning = nan;
+      r.mu = r.normal_velocity_before = r.normal_velocity_after = r.inverse_conditioning_squared = nan;
       ASSERT_EQ(Model::impact(c, s.q.data(), s.t, s.v0.data(), s.params, &r), ImpactStatus::ok)
           << describe(s, i);
       int nans = std::isnan(r.mu) + std::isnan(r.normal_velocity_before) +
-                 std::isnan(r.normal_velocity_after) + std::isnan(r.conditioning);
+                 std::isnan(r.normal_velocity_after) + std::isnan(r.inverse_conditioning_squared);
       for (double x : r.velocities_after) nans += std::isnan(x);
       for (double x : r.multipliers) nans += std::isnan(x);
       unwritten.add(nans, 0.5, s, i);
@@ -933,13 +933,13 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
     r.mu = 4242.4242;
     r.normal_velocity_before = -3131.3131;
     r.normal_velocity_after = 2727.2727;
-    r.conditioning = -1.5;
+    r.inverse_conditioning_squared = -1.5;
     return r;
   };
   auto same = [](const Result& a, const Result& b) {
     return a.velocities_after == b.velocities_after && a.multipliers == b.multipliers &&
            a.mu == b.mu && a.normal_velocity_before == b.normal_velocity_before &&
-           a.normal_velocity_after == b.normal_velocity_after && a.conditioning == b.conditioning;
+           a.normal_velocity_after == b.normal_velocity_after && a.inverse_conditioning_squared == b.inverse_conditioning_squared;
   };
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
     SCOPED_TRACE(label<Model>(c, "status"));
@@ -969,7 +969,7 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
                     n * unit_roundoff<double>() *
                         (s.data.b.norm() * vec(v).norm() + 2 * std::abs(s.data.b0)));
         EXPECT_EQ(r.normal_velocity_after, r.normal_velocity_before);
-        EXPECT_GE(r.conditioning, 1.0);
+        EXPECT_GE(r.conditioning(), 1.0);
       }
       // non-finite input, one value at a time
       for_each_non_finite_input<Model>(
@@ -1001,7 +1001,7 @@ TYPED_TEST(ModelProperties, ZeroMassIsDegenerateAndLeavesOutputUntouched) {
     r.velocities_after.fill(-12345.6789);
     r.multipliers.fill(std::numeric_limits<double>::quiet_NaN());
     r.mu = r.normal_velocity_before = r.normal_velocity_after = 4242.4242;
-    r.conditioning = -1.5;
+    r.inverse_conditioning_squared = -1.5;
     return r;
   };
   auto bits = [](const Result& r) {
@@ -1010,7 +1010,7 @@ TYPED_TEST(ModelProperties, ZeroMassIsDegenerateAndLeavesOutputUntouched) {
     auto put = [&](double x) { std::memcpy(out.data() + (at++) * sizeof x, &x, sizeof x); };
     for (double x : r.velocities_after) put(x);
     for (double x : r.multipliers) put(x);
-    put(r.mu), put(r.normal_velocity_before), put(r.normal_velocity_after), put(r.conditioning);
+    put(r.mu), put(r.normal_velocity_before), put(r.normal_velocity_after), put(r.inverse_conditioning_squared);
     return out;
   };
   int checked = 0;

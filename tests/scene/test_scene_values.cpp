@@ -54,7 +54,7 @@ TEST(SceneValues, FrozenDoublePendulumEqualsTheFullOne) {
     double scale = 0;
     for (double x : v0) scale = std::max(scale, std::abs(x));
     // each routine's error is about n * conditioning * eps (docs/generated-api.md); 4x margin
-    const double bound = 4 * 4 * (a.conditioning + b.conditioning) * kEps * scale;
+    const double bound = 4 * 4 * (a.conditioning() + b.conditioning()) * kEps * scale;
     for (int i = 0; i < 4; ++i)
       EXPECT_NEAR(a.velocities_after[i], b.velocities_after[i], bound) << trial << " " << i;
   }
@@ -77,7 +77,7 @@ TEST(SceneValues, FrozenCradleSetEqualsTheFullOne) {
     ASSERT_EQ(status_a, status_b) << trial;
     if (status_a != impactgen::ImpactStatus::ok) continue;
     // the two-phase law on the same data: errors of a few eps times the velocities' size
-    const double bound = 64 * 5 * (a.conditioning + b.conditioning) * kEps;
+    const double bound = 64 * 5 * (a.conditioning() + b.conditioning()) * kEps;
     for (int i = 0; i < 5; ++i)
       EXPECT_NEAR(a.velocities_after[i], b.velocities_after[i], bound) << trial << " " << i;
   }

@@ -17,29 +17,37 @@
 #include "reference_impact.hpp"
 #include "state_file.hpp"
 
-// The models of the families, each in three strategies: auto (no suffix), cofactor, qr. The auto
+// The models of the families, each in four strategies: auto (no suffix), cofactor, qr,
+// householder. The auto
 // headers of models/*.toml come from the example headers, those of models/hard/*.toml and the
 // suffixed ones from tests/support/hard_cases.cmake.
 #include "double_pendulum_wall.hpp"
 #include "double_pendulum_wall_cofactor.hpp"
+#include "double_pendulum_wall_householder.hpp"
 #include "double_pendulum_wall_qr.hpp"
 #include "offset_pendulum.hpp"
 #include "offset_pendulum_cofactor.hpp"
+#include "offset_pendulum_householder.hpp"
 #include "offset_pendulum_qr.hpp"
 #include "pendulum_slanted_wall.hpp"
 #include "pendulum_slanted_wall_cofactor.hpp"
+#include "pendulum_slanted_wall_householder.hpp"
 #include "pendulum_slanted_wall_qr.hpp"
 #include "point_two_spheres.hpp"
 #include "point_two_spheres_cofactor.hpp"
+#include "point_two_spheres_householder.hpp"
 #include "point_two_spheres_qr.hpp"
 #include "rigid_triangle.hpp"
 #include "rigid_triangle_cofactor.hpp"
+#include "rigid_triangle_householder.hpp"
 #include "rigid_triangle_qr.hpp"
 #include "sphere_point_plane.hpp"
 #include "sphere_point_plane_cofactor.hpp"
+#include "sphere_point_plane_householder.hpp"
 #include "sphere_point_plane_qr.hpp"
 #include "triple_pendulum_wall.hpp"
 #include "triple_pendulum_wall_cofactor.hpp"
+#include "triple_pendulum_wall_householder.hpp"
 #include "triple_pendulum_wall_qr.hpp"
 
 namespace impactgen_hard {
@@ -161,7 +169,7 @@ void conditioning(const impactgen::ReferenceImpact& ref, CaseEvaluation& e) {
 
 bool is_generated(Method m) {
   return m == Method::generated_cofactor || m == Method::generated_qr ||
-         m == Method::generated_default;
+         m == Method::generated_householder || m == Method::generated_default;
 }
 
 // What a method returned, in double (exact: float -> double is exact).
@@ -207,7 +215,7 @@ Outcome run_generated(std::size_t contact, const std::vector<double>& q,
   o.lambda.assign(r.multipliers.begin(), r.multipliers.end());
   o.mu = r.mu;
   o.gamma_after = r.normal_velocity_after;
-  if (o.status == ImpactStatus::ok) o.conditioning = r.conditioning;
+  if (o.status == ImpactStatus::ok) o.conditioning = r.conditioning();
   return o;
 }
 
@@ -262,7 +270,7 @@ Outcome run_generic(Method method, std::size_t contact, const std::vector<double
 }
 
 // every method in scalar S
-template <typename Cofactor, typename Qr, typename Default, typename S>
+template <typename Cofactor, typename Qr, typename Householder, typename Default, typename S>
 std::vector<Outcome> run_all(std::size_t contact, const std::vector<double>& q,
                              const std::vector<double>& v0, const std::vector<double>& values) {
   std::vector<Outcome> out;
@@ -273,6 +281,9 @@ std::vector<Outcome> run_all(std::size_t contact, const std::vector<double>& q,
         break;
       case Method::generated_qr:
         out.push_back(run_generated<Qr, S>(contact, q, v0, values));
+        break;
+      case Method::generated_householder:
+        out.push_back(run_generated<Householder, S>(contact, q, v0, values));
         break;
       case Method::generated_default:
         out.push_back(run_generated<Default, S>(contact, q, v0, values));
@@ -327,7 +338,7 @@ double manifold_residual(std::size_t contact, const std::vector<double>& q,
   return worst;
 }
 
-template <typename Cofactor, typename Qr, typename Default>
+template <typename Cofactor, typename Qr, typename Householder, typename Default>
 ModelRunner make_runner() {
   ModelRunner r;
   r.n = Default::kNumCoordinates;
@@ -336,14 +347,17 @@ ModelRunner make_runner() {
   typename Default::template Parameters<double> p{};
   impactgen_test::for_each_parameter<Default::kNumParameters>(
       p, [&](double& x) { r.defaults.push_back(x); });
-  r.run_double = &run_all<Cofactor, Qr, Default, double>;
-  r.run_float = &run_all<Cofactor, Qr, Default, float>;
+  r.run_double = &run_all<Cofactor, Qr, Householder, Default, double>;
+  r.run_float = &run_all<Cofactor, Qr, Householder, Default, float>;
   r.manifold_residual = &manifold_residual<Default>;
   return r;
 }
 
-#define IMPACTGEN_HARD_MODEL(stem) \
-  { #stem, make_runner < stem##_cofactor::Model, stem##_qr::Model, stem::Model>() }
+#define IMPACTGEN_HARD_MODEL(stem)                                                            \
+  {                                                                                           \
+#stem, make_runner < stem##_cofactor::Model, stem##_qr::Model, stem##_householder::Model, \
+        stem::Model>()                                                                        \
+  }
 
 const std::map<std::string, ModelRunner>& runners() {
   static const std::map<std::string, ModelRunner> map = {

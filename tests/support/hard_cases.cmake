@@ -6,6 +6,7 @@
 #                                       example headers)
 #   generated_hard/<stem>_cofactor.hpp  --strategy cofactor, every model of the families
 #   generated_hard/<stem>_qr.hpp        --strategy qr, every model of the families
+#   generated_hard/<stem>_householder.hpp  --strategy householder, every model of the families
 if(TARGET impactgen_hard_cases)
   return()
 endif()
@@ -24,6 +25,8 @@ impactgen_generate(impactgen_hard_headers_cofactor MODELS ${hard_case_all_models
                    OUTPUT_DIR "${hard_case_dir}" STRATEGY cofactor SUFFIX _cofactor)
 impactgen_generate(impactgen_hard_headers_qr MODELS ${hard_case_all_models}
                    OUTPUT_DIR "${hard_case_dir}" STRATEGY qr SUFFIX _qr)
+impactgen_generate(impactgen_hard_headers_householder MODELS ${hard_case_all_models}
+                   OUTPUT_DIR "${hard_case_dir}" STRATEGY householder SUFFIX _householder)
 
 add_library(impactgen_hard_cases STATIC "${CMAKE_CURRENT_LIST_DIR}/hard_cases.cpp"
                                         "${CMAKE_CURRENT_LIST_DIR}/hard_case_eval.cpp")
@@ -31,6 +34,7 @@ target_include_directories(impactgen_hard_cases PUBLIC "${CMAKE_CURRENT_LIST_DIR
 target_link_libraries(impactgen_hard_cases
                       PUBLIC impactgen_core impactgen::runtime
                       PRIVATE impactgen_hard_headers_auto impactgen_hard_headers_cofactor
-                              impactgen_hard_headers_qr impactgen_example_headers)
+                              impactgen_hard_headers_qr impactgen_hard_headers_householder
+                              impactgen_example_headers)
 target_compile_definitions(impactgen_hard_cases PRIVATE
                            IMPACTGEN_SOURCE_DIR="${impactgen_SOURCE_DIR}")

@@ -322,6 +322,8 @@ const char* to_string(Method method) {
       return "generated_cofactor";
     case Method::generated_qr:
       return "generated_qr";
+    case Method::generated_householder:
+      return "generated_householder";
     case Method::generated_default:
       return "generated_default";
     case Method::generic_qr_dynamic:

@@ -75,16 +75,19 @@ std::string model_path(const std::string& stem);
 
 // The methods measured.
 enum class Method {
-  generated_cofactor,  // impactgen generate --strategy cofactor
-  generated_qr,        // impactgen generate --strategy qr
-  generated_default,   // impactgen generate (auto: cofactor for <= 1 bilateral row, else qr)
-  generic_qr_dynamic,  // impactgen::generic_impact on dynamic-size Eigen objects
-  generic_qr_fixed,    // impactgen::generic_impact on fixed-size Eigen objects
-  dense_kkt_lu,        // impactgen::kkt_impact (equilibrated dense KKT, FullPivLU)
+  generated_cofactor,     // impactgen generate --strategy cofactor
+  generated_qr,           // impactgen generate --strategy qr
+  generated_householder,  // impactgen generate --strategy householder
+  generated_default,      // impactgen generate (auto: cofactor for <= 1 bilateral row, else
+                          // householder)
+  generic_qr_dynamic,     // impactgen::generic_impact on dynamic-size Eigen objects
+  generic_qr_fixed,       // impactgen::generic_impact on fixed-size Eigen objects
+  dense_kkt_lu,           // impactgen::kkt_impact (equilibrated dense KKT, FullPivLU)
 };
-inline constexpr Method kMethods[] = {Method::generated_cofactor, Method::generated_qr,
-                                      Method::generated_default,  Method::generic_qr_dynamic,
-                                      Method::generic_qr_fixed,   Method::dense_kkt_lu};
+inline constexpr Method kMethods[] = {Method::generated_cofactor,    Method::generated_qr,
+                                      Method::generated_householder, Method::generated_default,
+                                      Method::generic_qr_dynamic,    Method::generic_qr_fixed,
+                                      Method::dense_kkt_lu};
 
 const char* to_string(Method method);
 

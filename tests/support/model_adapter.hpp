@@ -33,7 +33,7 @@ struct TestModel {
   static constexpr std::size_t kContacts = M::kNumContacts;
   static constexpr std::size_t kP = M::kNumParameters;
   static constexpr bool kUsesTime = M::kUsesTime;
-  static constexpr bool kQr = std::string_view(M::kStrategy) == "qr";
+  static constexpr bool kQr = std::string_view(M::kStrategy) != "cofactor";  // orthogonal
   template <typename S>
   using Parameters = typename M::template Parameters<S>;
   template <typename S>

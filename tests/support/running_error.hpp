@@ -79,6 +79,12 @@ inline Bounded sqrt(const Bounded& x) {
   return Bounded::with_error(v, propagated + Bounded::ur() * v);
 }
 
+// |x| with the sign of s, exactly; the sign is taken as computed: where it differs from the exact
+// sign, both choices are valid (a Householder reflector's sign) and the outputs agree
+inline Bounded copysign(const Bounded& x, const Bounded& s) {
+  return Bounded::with_error(std::copysign(x.value(), s.value()), x.error());
+}
+
 // sin and cos are 1-Lipschitz; the library result is within 1 ulp (2 u relative)
 inline Bounded sin(const Bounded& x) {
   const double v = std::sin(x.value());

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 
 // The generator stamps this number into every header it writes; a mismatch fails the build.
-#define IMPACTGEN_RUNTIME_VERSION 200  // 0.2.0 -> 200
+#define IMPACTGEN_RUNTIME_VERSION 300  // 0.3.0 -> 300
 
 namespace impactgen {
 
@@ -21,10 +23,14 @@ enum class ImpactStatus : int {
 // returns a short lowercase name of the status ("ok", "not_approaching", ...)
 constexpr const char* to_string(ImpactStatus status) noexcept {
   switch (status) {
-    case ImpactStatus::ok: return "ok";
-    case ImpactStatus::not_approaching: return "not_approaching";
-    case ImpactStatus::degenerate: return "degenerate";
-    case ImpactStatus::non_finite_input: return "non_finite_input";
+    case ImpactStatus::ok:
+      return "ok";
+    case ImpactStatus::not_approaching:
+      return "not_approaching";
+    case ImpactStatus::degenerate:
+      return "degenerate";
+    case ImpactStatus::non_finite_input:
+      return "non_finite_input";
   }
   return "unknown";
 }
@@ -37,8 +43,25 @@ struct ImpactResult {
   Scalar mu{};                               // impulse multiplier (paper (1.4))
   Scalar normal_velocity_before{};           // gamma0 = b . v0
   Scalar normal_velocity_after{};            // gamma = b . v (= -gamma0 by (1.8))
-  Scalar conditioning{};                     // error amplification estimate (strategy's)
+  // 1 / conditioning^2, kept squared so that the routine takes no square root: the caller who
+  // wants the conditioning asks conditioning()
+  Scalar inverse_conditioning_squared{};
+
+  // the strategy's error amplification estimate: the relative error of v is about
+  // N * conditioning() * epsilon
+  Scalar conditioning() const noexcept {
+    using std::sqrt;
+    return Scalar(1) / sqrt(inverse_conditioning_squared);
+  }
 };
+
+// true when the error bound N * conditioning * epsilon of a routine's result stays below 1,
+// without a square root: inverse_conditioning_squared > (N epsilon)^2
+template <typename Scalar, std::size_t N>
+inline bool conditioning_within_precision(const Scalar& inverse_conditioning_squared) noexcept {
+  const Scalar tolerance = Scalar(N) * std::numeric_limits<Scalar>::epsilon();
+  return inverse_conditioning_squared > tolerance * tolerance;
+}
 
 // A list of types, as generated headers list their impact sets (Model::ImpactSets).
 template <typename... Types>

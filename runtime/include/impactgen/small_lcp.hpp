@@ -24,7 +24,13 @@ struct MultiImpactResult {
   std::array<Scalar, P> normal_velocity_after{};
   Scalar kinetic_energy_before{};
   Scalar kinetic_energy_after{};
-  Scalar conditioning{1};  // the projection's error amplification (as in ImpactResult)
+  Scalar inverse_conditioning_squared{1};  // 1 / conditioning^2 (as in ImpactResult)
+
+  // the projection's error amplification estimate (as in ImpactResult)
+  Scalar conditioning() const noexcept {
+    using std::sqrt;
+    return Scalar(1) / sqrt(inverse_conditioning_squared);
+  }
 };
 
 namespace detail {
@@ -126,14 +132,14 @@ bool solve_small_lcp(const Scalar (&D)[P][P], const Scalar (&q)[P], Scalar (&z)[
 
 // The two-phase law from the generated quantities: R[j] = -P b_j (per contact), the Delassus
 // matrix D = B P B^T, q1 = B u_free + b0 and the restitutions e. Writes *out only on ok;
-// `conditioning` (the generated projection's estimate) is passed through to the result.
+// `inverse_conditioning_squared` (the generated projection's estimate) is passed through.
 template <typename Scalar, std::size_t N, std::size_t P>
 ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
                            const Scalar (&D)[P][P], const Scalar (&q1)[P],
                            const Scalar (&restitution)[P], const Scalar (&masses)[N],
                            const Scalar (&gamma0)[P], const Scalar* v0,
                            MultiImpactResult<Scalar, N, P>* out,
-                           Scalar conditioning = Scalar(1)) noexcept {
+                           Scalar inverse_conditioning_squared = Scalar(1)) noexcept {
   using std::isfinite;
   Scalar lambda1[P], g1[P], lambda2[P], g2[P], q2[P];
   if (!solve_small_lcp(D, q1, lambda1, g1)) return ImpactStatus::degenerate;
@@ -173,7 +179,7 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
   }
   out->kinetic_energy_before = energy0 / Scalar(2);
   out->kinetic_energy_after = energy / Scalar(2);
-  out->conditioning = conditioning;
+  out->inverse_conditioning_squared = inverse_conditioning_squared;
   return ImpactStatus::ok;
 }
 

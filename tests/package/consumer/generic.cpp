@@ -34,7 +34,7 @@ int main() {
     scale = std::fmax(scale, std::fabs(v0[i]));
   }
   const double bound =
-      10 * n * (generic.cond_j + out.conditioning) * std::numeric_limits<double>::epsilon() * scale;
+      10 * n * (generic.cond_j + out.conditioning()) * std::numeric_limits<double>::epsilon() * scale;
   std::printf("generic: status %s, |generic - generated| = %.3g (bound %.3g)\n",
               impactgen::to_string(generic.status), worst, bound);
   return generic.status == impactgen::ImpactStatus::ok && worst <= bound ? 0 : 1;
