@@ -2,23 +2,26 @@
 // impactgen computes an impact (one translation unit per model, bench_model.cpp.in; main and the
 // generation timings in bench_main.cpp).
 //
-// For every example model (models/*.toml; CMake writes one bench_model_<stem>.cpp each):
+// For every example model (models/*.toml and models/hard/*.toml; CMake writes one
+// bench_model_<stem>.cpp each) and, in impactgen_bench_scaling, every size of the scaling
+// families (bench/scaling.cmake; double only, Scope::scaling):
 //   impact/<model>/<first contact>/<method>/<scalar>   one-contact impact, time per impact
-//     generated_cofactor, generated_qr   the generated routine of each strategy
+//     generated_<strategy>               the generated routine of each strategy of
+//                                         bench_strategies (bench/CMakeLists.txt)
 //     generic_qr_dynamic, generic_qr_fixed   impactgen::generic_impact on Eigen objects of
 //                                         dynamic / fixed sizes
 //     dense_kkt_lu                        impactgen::kkt_impact (equilibrated FullPivLU)
 //     dense_kkt_partial_lu                the plain (n + k + 1) KKT matrix, PartialPivLU
 //     model_data                          only the evaluation of C, b, masses into Eigen objects
 //                                         (part of every generic_* and dense_* time)
-//   set/<model>/<set>/<method>/<scalar>   impact sets ([impacts]), the two-phase law
-//     generated_cofactor, generated_qr    the generated set routine (enumeration)
-//     generic_lemke                       impactgen::multi_contact_impact (Lemke)
-//     law_enumeration, law_lemke          the law alone on the same data (D, q1, R, u_free):
-//                                         impactgen::two_phase_law vs two solve_lcp calls
 //     sympy                               the peer: the paper's closed form from sympy (cse,
 //                                         ccode; bench/sympy_closed_form.py), velocities only,
 //                                         checked once against the default routine first
+//   set/<model>/<set>/<method>/<scalar>   impact sets ([impacts]), the two-phase law
+//     generated_<strategy>               the generated set routine (enumeration)
+//     generic_lemke                       impactgen::multi_contact_impact (Lemke)
+//     law_enumeration, law_lemke          the law alone on the same data (D, q1, R, u_free):
+//                                         impactgen::two_phase_law vs two solve_lcp calls
 //   generate/<model>/<strategy>           load_model + build_symbolic_model + emit_header, with
 //                                         the op counts of the header as counters
 // The generic and dense paths are timed from the same inputs as the generated routine (q, t,
@@ -42,7 +45,9 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "impactgen/generic_impact.hpp"
@@ -181,10 +186,6 @@ std::vector<std::string>& open_contact_models();
 
 // "model: reason" of every model whose sympy peer is unavailable (its header says why)
 std::vector<std::string>& sympy_unavailable_models();
-
-// true when impactgen's default strategy (auto) is qr for this many bilateral rows
-// (impactgen::resolve_strategy, so that the bench follows the generator's rule)
-bool default_is_qr(std::size_t bilateral_rows);
 
 template <class M>
 Geometry geometry(const std::vector<std::size_t>& contacts, const double* q, double t) {
@@ -374,50 +375,101 @@ void bench_generic(benchmark::State& st, std::vector<StateAs<S, M::kNumCoordinat
 inline std::string scalar_name(float) { return "float"; }
 inline std::string scalar_name(double) { return "double"; }
 
-// registers every one-contact benchmark of a model in scalar S
-template <class Cof, class Qr, class S>
+// What a translation unit registers: everything (the example models) or, for the scaling
+// families (bench/scaling.cmake), double only and the dynamic-size Eigen path as the baseline,
+// so that the large chains do not instantiate fixed-size Eigen code nobody reads.
+enum class Scope { full, scaling };
+
+// the first of the strategies' Models: the model's data (C, b, masses), the same in every one
+template <class... T>
+struct First;
+template <class Head, class... Tail>
+struct First<Head, Tail...> {
+  using type = Head;
+};
+template <class... T>
+using FirstOf = typename First<T...>::type;
+
+// registers every one-contact benchmark of a model in scalar S: each strategy's routine
+// (generated_<kStrategy>) and the generic paths
+template <Scope scope, class S, class... Models>
 void register_contact(const std::string& prefix,
-                      const std::vector<State<Cof::kNumCoordinates>>& states) {
-  constexpr int n = static_cast<int>(Cof::kNumCoordinates);
-  constexpr int k = static_cast<int>(Cof::kNumBilateralRows);
+                      const std::vector<State<FirstOf<Models...>::kNumCoordinates>>& states) {
+  using Base = FirstOf<Models...>;
   const auto as = convert<S>(states);
   const std::string suffix = "/" + scalar_name(S{});
-  benchmark::RegisterBenchmark((prefix + "generated_cofactor" + suffix).c_str(),
-                               bench_generated<Cof, S>, as);
-  benchmark::RegisterBenchmark((prefix + "generated_qr" + suffix).c_str(), bench_generated<Qr, S>,
-                               as);
+  (benchmark::RegisterBenchmark((prefix + "generated_" + Models::kStrategy + suffix).c_str(),
+                                bench_generated<Models, S>, as),
+   ...);
   benchmark::RegisterBenchmark((prefix + "generic_qr_dynamic" + suffix).c_str(),
-                               bench_generic<Cof, Dynamic, Dynamic, Generic::qr, S>, as);
-  benchmark::RegisterBenchmark((prefix + "generic_qr_fixed" + suffix).c_str(),
-                               bench_generic<Cof, n, k, Generic::qr, S>, as);
-  benchmark::RegisterBenchmark((prefix + "dense_kkt_lu" + suffix).c_str(),
-                               bench_generic<Cof, Dynamic, Dynamic, Generic::kkt, S>, as);
-  benchmark::RegisterBenchmark((prefix + "dense_kkt_partial_lu" + suffix).c_str(),
-                               bench_generic<Cof, Dynamic, Dynamic, Generic::partial_lu, S>, as);
+                               bench_generic<Base, Dynamic, Dynamic, Generic::qr, S>, as);
+  if constexpr (scope == Scope::full) {
+    constexpr int n = static_cast<int>(Base::kNumCoordinates);
+    constexpr int k = static_cast<int>(Base::kNumBilateralRows);
+    benchmark::RegisterBenchmark((prefix + "generic_qr_fixed" + suffix).c_str(),
+                                 bench_generic<Base, n, k, Generic::qr, S>, as);
+    benchmark::RegisterBenchmark((prefix + "dense_kkt_lu" + suffix).c_str(),
+                                 bench_generic<Base, Dynamic, Dynamic, Generic::kkt, S>, as);
+    benchmark::RegisterBenchmark((prefix + "dense_kkt_partial_lu" + suffix).c_str(),
+                                 bench_generic<Base, Dynamic, Dynamic, Generic::partial_lu, S>, as);
+  }
   if constexpr (std::is_same_v<S, double>) {
     benchmark::RegisterBenchmark((prefix + "model_data" + suffix).c_str(),
-                                 bench_generic<Cof, Dynamic, Dynamic, Generic::data_only, S>, as);
+                                 bench_generic<Base, Dynamic, Dynamic, Generic::data_only, S>, as);
   }
 }
 
+// The outputs of a generated one-contact routine the peer check compares.
+template <std::size_t N>
+struct GeneratedImpact {
+  impactgen::ImpactStatus status = impactgen::ImpactStatus::degenerate;
+  std::array<double, N> velocities{};
+  double conditioning = 0;  // the routine's estimate: its relative error ~ N conditioning eps
+};
+
+// contact 0 of model M at state s, in double at the default parameters
+template <class M>
+GeneratedImpact<M::kNumCoordinates> generated_impact(const StateAs<double, M::kNumCoordinates>& s) {
+  const auto c = static_cast<typename M::Contact>(0);
+  typename M::template ImpactResult<double> out;
+  GeneratedImpact<M::kNumCoordinates> r;
+  r.status = at<M>([c](auto... x) { return M::impact(c, x...); }, s.q.data(), s.t, s.v0.data(),
+                   typename M::template Parameters<double>{}, &out);
+  r.velocities = out.velocities_after;
+  r.conditioning = out.conditioning();
+  return r;
+}
+
 // true when every method computes the impact of contact 0 at s (status ok)
-template <class Cof, class Qr>
-bool computable(const State<Cof::kNumCoordinates>& s) {
-  const auto as = convert<double>(std::vector<State<Cof::kNumCoordinates>>{s})[0];
-  const auto c = static_cast<typename Cof::Contact>(0);
-  const auto cq = static_cast<typename Qr::Contact>(0);
-  typename Cof::template ImpactResult<double> out_c;
-  typename Qr::template ImpactResult<double> out_q;
-  const auto status_c = at<Cof>([c](auto... x) { return Cof::impact(c, x...); }, as.q.data(), as.t,
-                                as.v0.data(), typename Cof::template Parameters<double>{}, &out_c);
-  const auto status_q = at<Qr>([cq](auto... x) { return Qr::impact(cq, x...); }, as.q.data(), as.t,
-                               as.v0.data(), typename Qr::template Parameters<double>{}, &out_q);
-  const auto d = model_data<Cof, Dynamic, Dynamic>(0, as, {});
+template <class... Models>
+bool computable(const State<FirstOf<Models...>::kNumCoordinates>& s) {
+  using Base = FirstOf<Models...>;
+  const auto as = convert<double>(std::vector<State<Base::kNumCoordinates>>{s})[0];
+  using impactgen::ImpactStatus;
+  const bool generated_ok = ((generated_impact<Models>(as).status == ImpactStatus::ok) && ...);
+  const auto d = model_data<Base, Dynamic, Dynamic>(0, as, {});
   const auto generic = impactgen::generic_impact<double>(d.G, d.b, d.masses, d.v0, d.offset);
   const auto kkt = impactgen::kkt_impact<double>(d.G, d.b, d.masses, d.v0, d.offset);
-  using impactgen::ImpactStatus;
-  return status_c == ImpactStatus::ok && status_q == ImpactStatus::ok &&
-         generic.status == ImpactStatus::ok && kkt.status == ImpactStatus::ok;
+  return generated_ok && generic.status == ImpactStatus::ok && kkt.status == ImpactStatus::ok;
+}
+
+// the name of impactgen's default strategy (auto) for this many bilateral rows
+// (impactgen::resolve_strategy, so that the bench follows the generator's rule)
+std::string default_strategy(std::size_t bilateral_rows);
+
+// the result of the model's default strategy (one of Models, by kStrategy) at state s
+template <class... Models>
+GeneratedImpact<FirstOf<Models...>::kNumCoordinates> default_impact(
+    const StateAs<double, FirstOf<Models...>::kNumCoordinates>& s) {
+  const std::string name = default_strategy(FirstOf<Models...>::kNumBilateralRows);
+  GeneratedImpact<FirstOf<Models...>::kNumCoordinates> r;
+  const bool found =
+      ((name == Models::kStrategy ? (r = generated_impact<Models>(s), true) : false) || ...);
+  if (!found)
+    throw std::runtime_error("the default strategy " + name +
+                             " is not among the benchmarked ones (bench_strategies of "
+                             "bench/CMakeLists.txt)");
+  return r;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -451,32 +503,25 @@ struct PeerCheck {
 // and that bound follows them). The two sides are each within their bound of the exact impact,
 // so a correct peer passes; a wrong one (a sign, a parameter out of order, a missing row) is off
 // by O(1). Throws with the state and both results otherwise.
-template <class Cof, class Qr, class Peer>
+template <class Peer, class... Models>
 PeerCheck check_peer(const std::string& stem,
-                     const std::vector<State<Cof::kNumCoordinates>>& states) {
+                     const std::vector<State<FirstOf<Models...>::kNumCoordinates>>& states) {
   using impactgen_test::Bounded;
-  constexpr std::size_t n = Cof::kNumCoordinates, p = Peer::kNumParameters;
-  const bool qr = default_is_qr(Cof::kNumBilateralRows);
+  using Base = FirstOf<Models...>;
+  constexpr std::size_t n = Base::kNumCoordinates, p = Peer::kNumParameters;
   const double eps = std::numeric_limits<double>::epsilon();
   std::array<double, p + 1> params{};
   Peer::default_parameters(params.data());
   std::array<Bounded, p + 1> bounded_params{};
   for (std::size_t j = 0; j < p; ++j) bounded_params[j] = Bounded(params[j]);
   std::array<double, n> m{};
-  Cof::masses(typename Cof::template Parameters<double>{}, m.data());
+  Base::masses(typename Base::template Parameters<double>{}, m.data());
   PeerCheck check;
   for (std::size_t s = 0; s < states.size(); ++s) {
     const auto as = convert<double>(std::vector<State<n>>{states[s]})[0];
-    typename Cof::template ImpactResult<double> cof;
-    typename Qr::template ImpactResult<double> q;
-    const auto c = static_cast<typename Cof::Contact>(0);
-    const auto cq = static_cast<typename Qr::Contact>(0);
-    at<Cof>([c](auto... x) { return Cof::impact(c, x...); }, as.q.data(), as.t, as.v0.data(),
-            typename Cof::template Parameters<double>{}, &cof);
-    at<Qr>([cq](auto... x) { return Qr::impact(cq, x...); }, as.q.data(), as.t, as.v0.data(),
-           typename Qr::template Parameters<double>{}, &q);
-    const std::array<double, n>& v_default = qr ? q.velocities_after : cof.velocities_after;
-    const double cond_default = qr ? q.conditioning : cof.conditioning;
+    const GeneratedImpact<n> def = default_impact<Models...>(as);
+    const std::array<double, n>& v_default = def.velocities;
+    const double cond_default = def.conditioning;
     std::array<double, n> v{}, diff{}, bound{};
     Peer::impact(as.q.data(), as.t, as.v0.data(), params.data(), v.data());
     std::array<Bounded, n> bq{}, bv0{}, bv{};
@@ -534,10 +579,11 @@ void bench_sympy(benchmark::State& st, std::vector<StateAs<S, M::kNumCoordinates
 }
 
 // checks the peer, then registers its benchmarks next to the generated ones (same states)
-template <class Cof, class Qr, class Peer>
+template <Scope scope, class Peer, class... Models>
 void register_peer(const std::string& stem, const std::string& prefix,
                    const std::string& first_contact,
-                   const std::vector<State<Cof::kNumCoordinates>>& states) {
+                   const std::vector<State<FirstOf<Models...>::kNumCoordinates>>& states) {
+  using Base = FirstOf<Models...>;
   if constexpr (!Peer::kAvailable) {
     sympy_unavailable_models().push_back(stem + ": " + Peer::kUnavailable);
   } else if constexpr (!Peer::kElementaryCalls) {
@@ -548,22 +594,14 @@ void register_peer(const std::string& stem, const std::string& prefix,
     if (first_contact != Peer::kContact)
       throw std::runtime_error(stem + ": the sympy header is for contact " + Peer::kContact +
                                ", the benchmark for " + first_contact);
-    const PeerCheck check = check_peer<Cof, Qr, Peer>(stem, states);
-    benchmark::RegisterBenchmark((prefix + "sympy/double").c_str(), bench_sympy<Cof, Peer, double>,
+    const PeerCheck check = check_peer<Peer, Models...>(stem, states);
+    benchmark::RegisterBenchmark((prefix + "sympy/double").c_str(), bench_sympy<Base, Peer, double>,
                                  convert<double>(states), check);
-    benchmark::RegisterBenchmark((prefix + "sympy/float").c_str(), bench_sympy<Cof, Peer, float>,
-                                 convert<float>(states), check);
+    if constexpr (scope == Scope::full) {
+      benchmark::RegisterBenchmark((prefix + "sympy/float").c_str(), bench_sympy<Base, Peer, float>,
+                                   convert<float>(states), check);
+    }
   }
-}
-
-template <class Cof, class Qr, class Peer>
-void register_model(const std::string& stem, const std::string& first_contact) {
-  const auto states =
-      draw_states<Cof>(stem, {0}, std::hash<std::string>{}(stem) ^ 1u, computable<Cof, Qr>);
-  const std::string prefix = "impact/" + stem + "/" + first_contact + "/";
-  register_contact<Cof, Qr, double>(prefix, states);
-  register_contact<Cof, Qr, float>(prefix, states);
-  register_peer<Cof, Qr, Peer>(stem, prefix, first_contact, states);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -603,30 +641,54 @@ LemkeLaw lemke_law(const LawData<N, P>& d) {
   return lemke_law(&d.D[0][0], &d.R[0][0], d.q1, d.e, d.u_free, N, P);
 }
 
-template <class Set, class S>
-void bench_set_generated(benchmark::State& st, bool qr,
-                         std::vector<StateAs<S, Set::Cof::kNumCoordinates>> states) {
-  typename Set::template Result<S> out;
+// TypeAt<I, TypeList<T...>>::type: the I-th of the T
+template <std::size_t I, class List>
+struct TypeAt;
+template <std::size_t I, class... T>
+struct TypeAt<I, impactgen::TypeList<T...>> {
+  using type = std::tuple_element_t<I, std::tuple<T...>>;
+};
+
+// impact set I of model M: its ImpactSet_<set> type (kName, kContacts, Result, impact)
+template <class M, std::size_t I>
+using SetOf = typename TypeAt<I, typename M::ImpactSets>::type;
+
+// the routine of impact set I of model M at the default parameters
+template <class M, std::size_t I, class S>
+impactgen::ImpactStatus set_impact(const S* q, S t, const S* v0,
+                                   typename SetOf<M, I>::template Result<S>* out) {
+  return at<M>([](auto... x) { return SetOf<M, I>::impact(x...); }, q, t, v0,
+               typename M::template Parameters<S>{}, out);
+}
+
+// the contacts of impact set I of model M
+template <class M, std::size_t I>
+std::vector<std::size_t> set_contacts() {
+  using Set = SetOf<M, I>;
+  return std::vector<std::size_t>(Set::kContacts, Set::kContacts + Set::kNumContacts);
+}
+
+template <class M, std::size_t I, class S>
+void bench_set_generated(benchmark::State& st, std::vector<StateAs<S, M::kNumCoordinates>> states) {
+  typename SetOf<M, I>::template Result<S> out;
   cycle(st, states.size(), [&](std::size_t i) {
     const auto& s = states[i];
-    const impactgen::ImpactStatus status =
-        qr ? Set::template qr<S>(s.q.data(), s.t, s.v0.data(), &out)
-           : Set::template cofactor<S>(s.q.data(), s.t, s.v0.data(), &out);
+    const impactgen::ImpactStatus status = set_impact<M, I>(s.q.data(), s.t, s.v0.data(), &out);
     benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(out);
   });
 }
 
-template <class Set>
-void bench_set_generic(benchmark::State& st, std::vector<State<Set::Cof::kNumCoordinates>> states) {
-  const std::vector<std::size_t> contacts(Set::contacts(), Set::contacts() + Set::kP);
+template <class M, std::size_t I>
+void bench_set_generic(benchmark::State& st, std::vector<State<M::kNumCoordinates>> states) {
+  const std::vector<std::size_t> contacts = set_contacts<M, I>();
   double iterations = 0;
   cycle(st, states.size(), [&](std::size_t i) {
     const auto& s = states[i];
-    const Geometry g = geometry<typename Set::Cof>(contacts, s.q.data(), s.t);
+    const Geometry g = geometry<M>(contacts, s.q.data(), s.t);
     const auto r = impactgen::multi_contact_impact(
         g.C, g.c, g.B, g.b0, g.masses,
-        Eigen::Map<const Eigen::VectorXd>(s.v0.data(), Set::Cof::kNumCoordinates), g.e);
+        Eigen::Map<const Eigen::VectorXd>(s.v0.data(), M::kNumCoordinates), g.e);
     iterations += r.iterations;
     benchmark::DoNotOptimize(r);
   });
@@ -654,75 +716,79 @@ void bench_law(benchmark::State& st, bool lemke, std::vector<LawData<N, P>> data
   st.counters["contacts"] = static_cast<double>(P);
 }
 
-template <class Set>
-void register_set() {
-  using Cof = typename Set::Cof;
-  constexpr std::size_t n = Cof::kNumCoordinates, p = Set::kP;
-  const std::vector<std::size_t> contacts(Set::contacts(), Set::contacts() + p);
-  // every method computes the impact, and enumeration and Lemke agree on the velocities
+// the velocities after impact set I of model M at state s, empty unless its status is ok
+template <class M, std::size_t I>
+Eigen::VectorXd set_velocities(const State<M::kNumCoordinates>& s) {
+  typename SetOf<M, I>::template Result<double> out;
+  if (set_impact<M, I>(s.q.data(), s.t, s.v0.data(), &out) != impactgen::ImpactStatus::ok)
+    return {};
+  return Eigen::Map<const Eigen::VectorXd>(out.velocities_after.data(), M::kNumCoordinates);
+}
+
+// Registers the benchmarks of impact set I of the model: each strategy's set routine, the
+// generic path (Lemke) and the law alone by enumeration and by Lemke on the same data.
+template <Scope scope, std::size_t I, class... Models>
+void register_set(const std::string& stem) {
+  using Base = FirstOf<Models...>;
+  constexpr std::size_t n = Base::kNumCoordinates, p = SetOf<Base, I>::kNumContacts;
+  const std::vector<std::size_t> contacts = set_contacts<Base, I>();
+  const std::string name = stem + "/" + SetOf<Base, I>::kName;
+  // every method computes the impact, and the strategies, enumeration and Lemke agree on the
+  // velocities
   auto accept = [&](const State<n>& s) {
-    typename Set::template Result<double> out_c, out_q;
-    if (Set::template cofactor<double>(s.q.data(), s.t, s.v0.data(), &out_c) !=
-            impactgen::ImpactStatus::ok ||
-        Set::template qr<double>(s.q.data(), s.t, s.v0.data(), &out_q) !=
-            impactgen::ImpactStatus::ok)
-      return false;
-    const Geometry g = geometry<Cof>(contacts, s.q.data(), s.t);
+    const Geometry g = geometry<Base>(contacts, s.q.data(), s.t);
     const auto generic = impactgen::multi_contact_impact(
         g.C, g.c, g.B, g.b0, g.masses, Eigen::Map<const Eigen::VectorXd>(s.v0.data(), n), g.e);
     const LemkeLaw lemke = lemke_law(law_data<n, p>(g, s.v0.data()));
     if (generic.status != impactgen::ImpactStatus::ok || lemke.v.size() == 0) return false;
-    const Eigen::Map<const Eigen::VectorXd> v(out_c.velocities_after.data(), n);
-    const double scale = 1e-9 * (1 + v.norm());
-    return (generic.velocities_after - v).norm() <= scale && (lemke.v - v).norm() <= scale;
+    const double scale = 1e-9 * (1 + lemke.v.norm());
+    const auto agrees = [&](const Eigen::VectorXd& v) {
+      return v.size() == lemke.v.size() && (v - lemke.v).norm() <= scale;
+    };
+    return agrees(generic.velocities_after) && (agrees(set_velocities<Models, I>(s)) && ...);
   };
-  const auto states =
-      draw_states<Cof>(std::string(Set::kModel) + "/" + Set::kSet, contacts,
-                       std::hash<std::string>{}(std::string(Set::kModel) + Set::kSet), accept);
+  const auto states = draw_states<Base>(
+      name, contacts, std::hash<std::string>{}(stem + SetOf<Base, I>::kName), accept);
   std::vector<LawData<n, p>> data;
   for (const auto& s : states)
-    data.push_back(law_data<n, p>(geometry<Cof>(contacts, s.q.data(), s.t), s.v0.data()));
-  const std::string prefix = std::string("set/") + Set::kModel + "/" + Set::kSet + "/";
+    data.push_back(law_data<n, p>(geometry<Base>(contacts, s.q.data(), s.t), s.v0.data()));
+  const std::string prefix = "set/" + name + "/";
   const auto as_double = convert<double>(states);
-  const auto as_float = convert<float>(states);
-  benchmark::RegisterBenchmark((prefix + "generated_cofactor/double").c_str(),
-                               bench_set_generated<Set, double>, false, as_double);
-  benchmark::RegisterBenchmark((prefix + "generated_qr/double").c_str(),
-                               bench_set_generated<Set, double>, true, as_double);
-  benchmark::RegisterBenchmark((prefix + "generated_cofactor/float").c_str(),
-                               bench_set_generated<Set, float>, false, as_float);
-  benchmark::RegisterBenchmark((prefix + "generated_qr/float").c_str(),
-                               bench_set_generated<Set, float>, true, as_float);
-  benchmark::RegisterBenchmark((prefix + "generic_lemke/double").c_str(), bench_set_generic<Set>,
-                               states);
+  (benchmark::RegisterBenchmark((prefix + "generated_" + Models::kStrategy + "/double").c_str(),
+                                bench_set_generated<Models, I, double>, as_double),
+   ...);
+  if constexpr (scope == Scope::full) {
+    const auto as_float = convert<float>(states);
+    (benchmark::RegisterBenchmark((prefix + "generated_" + Models::kStrategy + "/float").c_str(),
+                                  bench_set_generated<Models, I, float>, as_float),
+     ...);
+  }
+  benchmark::RegisterBenchmark((prefix + "generic_lemke/double").c_str(),
+                               bench_set_generic<Base, I>, states);
   benchmark::RegisterBenchmark((prefix + "law_enumeration/double").c_str(), bench_law<n, p>, false,
                                data);
   benchmark::RegisterBenchmark((prefix + "law_lemke/double").c_str(), bench_law<n, p>, true, data);
 }
 
-}  // namespace impactgen_bench
+// registers every impact set of the model (indices I...)
+template <Scope scope, class... Models, std::size_t... I>
+void register_sets(const std::string& stem, std::index_sequence<I...>) {
+  (register_set<scope, I, Models...>(stem), ...);
+}
 
-// An impact set of model `stem` as a type for register_set: Cof / Qr (the two strategies' Model),
-// kP, the contacts and the set routine of each strategy.
-#define IMPACTGEN_BENCH_SET_TYPE(stem, set)                                                        \
-  struct stem##_##set##_set {                                                                      \
-    using Cof = stem##_cofactor::Model;                                                            \
-    using Qr = stem##_qr::Model;                                                                   \
-    static constexpr const char* kModel = #stem;                                                   \
-    static constexpr const char* kSet = #set;                                                      \
-    static constexpr std::size_t kP = std::size(stem##_cofactor::kImpactSet_##set);                \
-    static const std::size_t* contacts() { return stem##_cofactor::kImpactSet_##set; }             \
-    template <class S>                                                                             \
-    using Result = stem##_cofactor::MultiImpactResult_##set<S>;                                    \
-    template <class S>                                                                             \
-    static impactgen::ImpactStatus cofactor(const S* q, S t, const S* v0, Result<S>* out) {        \
-      return ::impactgen_bench::at<Cof>(                                                           \
-          [](auto... x) { return stem##_cofactor::impact_##set(x...); }, q, t, v0,                 \
-          stem##_cofactor::Parameters<S>{}, out);                                                  \
-    }                                                                                              \
-    template <class S>                                                                             \
-    static impactgen::ImpactStatus qr(const S* q, S t, const S* v0, Result<S>* out) {              \
-      return ::impactgen_bench::at<Qr>([](auto... x) { return stem##_qr::impact_##set(x...); }, q, \
-                                       t, v0, stem##_qr::Parameters<S>{}, out);                    \
-    }                                                                                              \
-  };
+// Registers every benchmark of one model file: its first contact (each strategy's routine, the
+// generic paths and the sympy peer) and its impact sets. Models are the generated Model types of
+// the strategies of bench/CMakeLists.txt, in its order; the first one provides the model data.
+template <Scope scope, class Peer, class... Models>
+void register_model(const std::string& stem, const std::string& first_contact) {
+  using Base = FirstOf<Models...>;
+  const auto states =
+      draw_states<Base>(stem, {0}, std::hash<std::string>{}(stem) ^ 1u, computable<Models...>);
+  const std::string prefix = "impact/" + stem + "/" + first_contact + "/";
+  register_contact<scope, double, Models...>(prefix, states);
+  if constexpr (scope == Scope::full) register_contact<scope, float, Models...>(prefix, states);
+  register_peer<scope, Peer, Models...>(stem, prefix, first_contact, states);
+  register_sets<scope, Models...>(stem, std::make_index_sequence<Base::kNumImpactSets>{});
+}
+
+}  // namespace impactgen_bench

@@ -1,15 +1,18 @@
-// @file bench_main.cpp: main of impactgen_bench (see bench_common.hpp for what is timed): the
-// per-model benchmarks of bench_model_<stem>.cpp, the generation timings, and the context the
-// report prints (CPU model, compiler, build type, Eigen version).
+// @file bench_main.cpp: main of impactgen_bench and impactgen_bench_scaling (see
+// bench_common.hpp for what is timed): the per-model benchmarks of bench_model_<stem>.cpp, the
+// generation timings of every strategy of IMPACTGEN_BENCH_STRATEGIES, and the context the report
+// prints (CPU model, compiler, build type, Eigen version, the strategies).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "bench_common.hpp"
 #include "bilateral_projection.hpp"
@@ -18,7 +21,7 @@
 #include "symbolic_impact.hpp"
 
 // the registration functions of bench_model_<stem>.cpp
-#define IMPACTGEN_BENCH_MODEL(stem) void impactgen_bench_register_##stem();
+#define IMPACTGEN_BENCH_MODEL(stem, path) void impactgen_bench_register_##stem();
 #include "bench_models.inc"
 #undef IMPACTGEN_BENCH_MODEL
 
@@ -57,7 +60,9 @@ void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyC
       return;
     }
     const impactgen::SymbolicModel symbolic = impactgen::build_symbolic_model(*model, choice);
-    header = impactgen::emit_header(*model, symbolic, {"", true});
+    impactgen::EmitOptions options;
+    options.strategy_requested = true;  // as `impactgen generate --strategy NAME` writes it
+    header = impactgen::emit_header(*model, symbolic, options);
     benchmark::DoNotOptimize(header);
   }
   st.counters["ops_impact"] =
@@ -71,21 +76,39 @@ void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyC
   const std::size_t rows = model->constraints.size() + model->velocity_constraints.size();
   st.counters["coordinates"] = static_cast<double>(model->coordinates.size());
   st.counters["bilateral_rows"] = static_cast<double>(rows);
-  st.counters["default_is_qr"] = impactgen::resolve_strategy(impactgen::StrategyChoice::automatic,
-                                                             rows) == impactgen::Strategy::qr;
+  st.counters["is_default"] =
+      impactgen::resolve_strategy(impactgen::StrategyChoice::automatic, rows) ==
+      impactgen::resolve_strategy(choice, rows);
 }
 
-// registers the generation benchmarks of the model file stem
-void register_generation(const std::string& stem) {
-  // an example model (models/) or a hard-case model of the error sweep (models/hard/)
-  const std::string models = std::string(IMPACTGEN_SOURCE_DIR) + "/models/";
-  const std::string path = std::filesystem::exists(models + stem + ".toml")
-                               ? models + stem + ".toml"
-                               : models + "hard/" + stem + ".toml";
-  for (const auto& [name, choice] : {std::pair{"cofactor", impactgen::StrategyChoice::cofactor},
-                                     std::pair{"qr", impactgen::StrategyChoice::qr}}) {
+// The generator's choice of a strategy name (as `generate --strategy NAME` reads it). The
+// generator library has no parser of these names, so the choices are tried in turn: the
+// explicit ones resolve to themselves whatever the row count, and to_string names them.
+impactgen::StrategyChoice strategy_choice(const std::string& name) {
+  constexpr int kMostChoices = 16;  // far more than the generator has
+  for (int value = 0; value < kMostChoices; ++value) {
+    const auto choice = static_cast<impactgen::StrategyChoice>(value);
+    if (choice != impactgen::StrategyChoice::automatic &&
+        name == impactgen::to_string(impactgen::resolve_strategy(choice, 0)))
+      return choice;
+  }
+  throw std::runtime_error("no generator strategy named " + name +
+                           " (bench_strategies of bench/CMakeLists.txt)");
+}
+
+// the strategies of bench_strategies (bench/CMakeLists.txt), in its order
+std::vector<std::string> strategies() {
+  std::vector<std::string> names;
+  std::istringstream in(IMPACTGEN_BENCH_STRATEGIES);
+  for (std::string name; in >> name;) names.push_back(name);
+  return names;
+}
+
+// registers the generation benchmarks of the model file `path`, one per strategy
+void register_generation(const std::string& stem, const std::string& path) {
+  for (const std::string& name : strategies()) {
     benchmark::RegisterBenchmark(("generate/" + stem + "/" + name).c_str(), bench_generate, path,
-                                 choice)
+                                 strategy_choice(name))
         ->Unit(benchmark::kMillisecond);
   }
 }
@@ -109,11 +132,12 @@ int main(int argc, char** argv) {
                                                    std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                                    std::to_string(EIGEN_MINOR_VERSION));
   benchmark::AddCustomContext("states_per_benchmark", std::to_string(impactgen_bench::kStates));
+  benchmark::AddCustomContext("strategies", IMPACTGEN_BENCH_STRATEGIES);
   // a model without admissible states or with a wrong sympy peer stops the run: say which
   try {
-#define IMPACTGEN_BENCH_MODEL(stem)  \
-  impactgen_bench_register_##stem(); \
-  register_generation(#stem);
+#define IMPACTGEN_BENCH_MODEL(stem, path) \
+  impactgen_bench_register_##stem();      \
+  register_generation(#stem, path);
 #include "bench_models.inc"
 #undef IMPACTGEN_BENCH_MODEL
   } catch (const std::exception& e) {

@@ -86,9 +86,9 @@ std::vector<std::string>& sympy_unavailable_models() {
   return models;
 }
 
-bool default_is_qr(std::size_t bilateral_rows) {
-  return impactgen::resolve_strategy(impactgen::StrategyChoice::automatic, bilateral_rows) ==
-         impactgen::Strategy::qr;
+std::string default_strategy(std::size_t bilateral_rows) {
+  return impactgen::to_string(
+      impactgen::resolve_strategy(impactgen::StrategyChoice::automatic, bilateral_rows));
 }
 
 }  // namespace impactgen_bench

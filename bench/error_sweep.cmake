@@ -1,5 +1,5 @@
 # impactgen_error_sweep: the error sweep over the hard-case families (error_sweep.cpp), included
-# by bench/CMakeLists.txt. Run it as `impactgen_error_sweep --out FILE.csv`. The families and
+# by bench/CMakeLists.txt. Run it as `impactgen_error_sweep --out FILE.json`. The families and
 # the evaluation live in the library impactgen_hard_cases (tests/support/hard_cases.cmake),
 # shared with the accuracy tests. The sympy peer of every model (sympy/<stem>_sympy.hpp of
 # bench/CMakeLists.txt) is one more method where a family's model has one: one
@@ -22,5 +22,6 @@ file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/sympy_runners.inc"
 add_executable(impactgen_error_sweep ${sweep_sources})
 target_include_directories(impactgen_error_sweep PRIVATE "${CMAKE_CURRENT_LIST_DIR}"
                                                          "${CMAKE_CURRENT_BINARY_DIR}" "${sympy_dir}")
-target_link_libraries(impactgen_error_sweep PRIVATE impactgen_hard_cases)
+target_link_libraries(impactgen_error_sweep PRIVATE impactgen_hard_cases
+                                                    nlohmann_json::nlohmann_json)
 add_dependencies(impactgen_error_sweep impactgen_sympy_headers)

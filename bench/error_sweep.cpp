@@ -3,27 +3,35 @@
 // through each method and measured against the CLN reference (50 digits, fed with the exact
 // value of each input actually used: the float-rounded ones for float).
 //
-//   impactgen_error_sweep --out FILE.csv [--family NAME]... [--quiet]
+//   impactgen_error_sweep --out FILE.json [--family NAME]... [--quiet]
 //
-// writes one CSV row per case, method and scalar:
-//   model,family,parameter,method,scalar,cond_j,cond_a,rel_error,status
-// with cond_j = cond2(C M^-1/2) and cond_a = cond2(C M^-1 C^T) from the reference's exact data,
-// rel_error = |v - v_ref|_M / |v0|_M (v = v0 for a not_approaching result; nan when the method
-// or the reference returned degenerate) and status the method's ImpactStatus. The methods are
-// generated_cofactor, generated_qr, generic_qr_dynamic, generic_qr_fixed and dense_kkt_lu (the
-// default generated routine is one of the first two: cofactor for at most one bilateral row,
-// else qr), and sympy, the sympy peer (bench/sympy_closed_form.py) where the family's model has
-// one for the family's contact: it has no status, so its status is ok when its velocities are
-// finite and non_finite otherwise, measured against the same reference (recomputed here: the
-// evaluation of hard_cases.hpp does not return it). A summary, max rel_error / (cond_j u) per
-// family, method and scalar over the ok results with cond_j <= 1e6, goes to stdout.
+// writes JSON, {"rows": [...]} with one object per case, method and scalar:
+//   {"model", "family", "parameter", "method", "scalar", "cond_j", "cond_a", "normal_ratio",
+//    "det_ratio", "rel_error", "status"}
+// (a number that is not finite is the string "nan", "inf" or "-inf": JSON has no literal for
+// it) with cond_j = cond2(C M^-1/2), cond_a = cond2(C M^-1 C^T), normal_ratio = |P b|_M^2 /
+// (b^T M^-1 b) and det_ratio = det(a) / prod a_aa from the reference's exact data, rel_error = |v -
+// v_ref|_M / |v0|_M (v = v0 for a not_approaching result; nan when the method or the reference
+// returned degenerate) and status the method's ImpactStatus. The methods are generated_cofactor,
+// generated_qr, generic_qr_dynamic, generic_qr_fixed and dense_kkt_lu (the default generated
+// routine is one of the first two: cofactor for at most one bilateral row, else qr; its rows are
+// written as generated_default only when its strategy has no method of its own), and sympy, the
+// sympy peer (bench/sympy_closed_form.py) where the family's model has one for the family's
+// contact: it has no status, so its status is ok when its velocities are finite and non_finite
+// otherwise, measured against the same reference (recomputed here: the evaluation of hard_cases.hpp
+// does not return it). A summary, max rel_error / (kappa u) per family, method and scalar over the
+// ok results with kappa <= 1e6, goes to stdout, where kappa = cond_j / sqrt(normal_ratio) is the
+// amplification of the generated routines' documented error bound (the relative error of v is about
+// n conditioning eps).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -137,19 +145,96 @@ PeerRun run_peer(const impactgen_bench::SympyRunner& peer,
   return run;
 }
 
-// %.6e, or inf / nan
-std::string number(double x) {
+// a number for the JSON output: itself, or "nan", "inf", "-inf" (JSON has no literal for them)
+nlohmann::json number(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6e", x);
-  return text;
+  return x;
+}
+
+// true when the case's default strategy has a method of its own among the runs (then the
+// generated_default rows repeat that method's and are not written)
+bool default_has_own_method(const impactgen_hard::CaseEvaluation& e) {
+  const std::string own = "generated_" + e.default_strategy;
+  for (const impactgen_hard::MethodRun& run : e.runs)
+    if (run.method != Method::generated_default && own == impactgen_hard::to_string(run.method))
+      return true;
+  return false;
 }
 
 int usage(const char* program) {
-  std::fprintf(stderr, "usage: %s --out FILE.csv [--family NAME]... [--quiet]\n", program);
+  std::fprintf(stderr, "usage: %s --out FILE.json [--family NAME]... [--quiet]\n", program);
   return 2;
 }
+
+// What the sweep has found so far: the rows of the output and the summary.
+struct Sweep {
+  nlohmann::json rows = nlohmann::json::array();
+  // (model/family, method, scalar) -> max rel_error / (kappa u) over ok results, kappa <= 1e6
+  std::map<std::tuple<std::string, std::string, std::string>, double> worst;
+  std::set<std::string> no_peer;  // "model/family: why" for the families without a sympy row
+
+  // one row (and the summary) for one method run on case e
+  void record(const impactgen_hard::HardFamily& family, double parameter,
+              const impactgen_hard::CaseEvaluation& e, const char* method,
+              const std::string& status, double rel_error) {
+    const impactgen_hard::Precision precision = e.input.precision;
+    rows.push_back({{"model", family.model},
+                    {"family", family.family},
+                    {"parameter", number(parameter)},
+                    {"method", method},
+                    {"scalar", impactgen_hard::to_string(precision)},
+                    {"cond_j", number(e.cond_j)},
+                    {"cond_a", number(e.cond_a)},
+                    {"normal_ratio", number(e.normal_ratio)},
+                    {"det_ratio", number(e.det_ratio)},
+                    {"rel_error", number(rel_error)},
+                    {"status", status}});
+    const double kappa = e.cond_j / std::sqrt(e.normal_ratio);
+    if (status == "ok" && kappa <= 1e6) {
+      double& w =
+          worst[{family.model + "/" + family.family, method, impactgen_hard::to_string(precision)}];
+      w = std::max(w, rel_error / (kappa * impactgen_hard::unit_roundoff(precision)));
+    }
+  }
+
+  // every method and the sympy peer on one case of the family
+  void run_case(const impactgen_hard::HardFamily& family, double parameter,
+                impactgen_hard::Precision precision) {
+    const impactgen_hard::CaseEvaluation e =
+        impactgen_hard::evaluate(family.make(parameter, precision));
+    const bool skip_default = default_has_own_method(e);
+    for (const impactgen_hard::MethodRun& run : e.runs) {
+      if (run.method == Method::generated_default && skip_default) continue;
+      record(family, parameter, e, impactgen_hard::to_string(run.method),
+             impactgen::to_string(run.status), run.rel_error);
+    }
+    const auto peer = sympy_runners().find(family.model);
+    const std::string where = family.model + "/" + family.family + ": ";
+    if (peer == sympy_runners().end()) {
+      no_peer.insert(where + "no sympy header");
+    } else if (!peer->second.unavailable.empty()) {
+      no_peer.insert(where + peer->second.unavailable);
+    } else if (peer->second.contact != e.input.contact) {
+      no_peer.insert(where + "the sympy header is for contact " + peer->second.contact);
+    } else {
+      const PeerRun run = run_peer(peer->second, e);
+      record(family, parameter, e, "sympy", run.status, run.rel_error);
+    }
+  }
+
+  // the summary on stdout (without the table when quiet)
+  void print_summary(bool quiet) const {
+    if (!quiet) {
+      std::printf("%-44s %-20s %-7s %s\n", "model/family", "method", "scalar",
+                  "max rel_error/(kappa u), ok and kappa = cond_j/sqrt(normal_ratio) <= 1e6");
+      for (const auto& [key, value] : worst)
+        std::printf("%-44s %-20s %-7s %.3g\n", std::get<0>(key).c_str(), std::get<1>(key).c_str(),
+                    std::get<2>(key).c_str(), value);
+    }
+    for (const std::string& line : no_peer) std::printf("no sympy rows for %s\n", line.c_str());
+  }
+};
 
 }  // namespace
 
@@ -169,71 +254,29 @@ int main(int argc, char** argv) {
     }
   }
   if (out_path.empty()) return usage(argv[0]);
-  std::FILE* out = std::fopen(out_path.c_str(), "w");
-  if (out == nullptr) {
+  std::ofstream out(out_path, std::ios::binary);
+  if (!out) {
     std::perror(out_path.c_str());
     return 1;
   }
-  std::fprintf(out, "model,family,parameter,method,scalar,cond_j,cond_a,rel_error,status\n");
   const auto started = std::chrono::steady_clock::now();
-  // (model/family, method, scalar) -> max rel_error / (cond_j u) over ok results, cond_j <= 1e6
-  std::map<std::tuple<std::string, std::string, std::string>, double> worst;
-  std::set<std::string> no_peer;  // "model/family: why" for the families without a sympy row
-  std::size_t rows = 0;
+  Sweep sweep;
   for (const impactgen_hard::HardFamily& family : impactgen_hard::hard_families()) {
     if (!only.empty() && only.count(family.family) == 0 &&
         only.count(family.model + "/" + family.family) == 0)
       continue;
     for (const impactgen_hard::Precision precision :
-         {impactgen_hard::Precision::double_, impactgen_hard::Precision::float_}) {
-      const double u = impactgen_hard::unit_roundoff(precision);
-      for (const double parameter : family.sweep) {
-        const impactgen_hard::CaseEvaluation e =
-            impactgen_hard::evaluate(family.make(parameter, precision));
-        // one CSV row (and the summary) per method run
-        auto record = [&](const char* method, const std::string& status, double rel_error) {
-          std::fprintf(out, "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", family.model.c_str(),
-                       family.family.c_str(), number(parameter).c_str(), method,
-                       impactgen_hard::to_string(precision), number(e.cond_j).c_str(),
-                       number(e.cond_a).c_str(), number(rel_error).c_str(), status.c_str());
-          ++rows;
-          if (status == "ok" && e.cond_j <= 1e6) {
-            double& w = worst[{family.model + "/" + family.family, method,
-                               impactgen_hard::to_string(precision)}];
-            w = std::max(w, rel_error / (e.cond_j * u));
-          }
-        };
-        for (const impactgen_hard::MethodRun& run : e.runs) {
-          if (run.method == Method::generated_default) continue;  // = cofactor or qr
-          record(impactgen_hard::to_string(run.method), impactgen::to_string(run.status),
-                 run.rel_error);
-        }
-        const auto peer = sympy_runners().find(family.model);
-        const std::string where = family.model + "/" + family.family + ": ";
-        if (peer == sympy_runners().end()) {
-          no_peer.insert(where + "no sympy header");
-        } else if (!peer->second.unavailable.empty()) {
-          no_peer.insert(where + peer->second.unavailable);
-        } else if (peer->second.contact != e.input.contact) {
-          no_peer.insert(where + "the sympy header is for contact " + peer->second.contact);
-        } else {
-          const PeerRun run = run_peer(peer->second, e);
-          record("sympy", run.status, run.rel_error);
-        }
-      }
-    }
+         {impactgen_hard::Precision::double_, impactgen_hard::Precision::float_})
+      for (const double parameter : family.sweep) sweep.run_case(family, parameter, precision);
   }
-  std::fclose(out);
+  out << nlohmann::json{{"rows", sweep.rows}}.dump(1) << "\n";
+  if (!out) {
+    std::perror(out_path.c_str());
+    return 1;
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (!quiet) {
-    std::printf("%-44s %-20s %-7s %s\n", "model/family", "method", "scalar",
-                "max rel_error/(cond_j u), ok and cond_j <= 1e6");
-    for (const auto& [key, value] : worst)
-      std::printf("%-44s %-20s %-7s %.3g\n", std::get<0>(key).c_str(), std::get<1>(key).c_str(),
-                  std::get<2>(key).c_str(), value);
-  }
-  for (const std::string& line : no_peer) std::printf("no sympy rows for %s\n", line.c_str());
-  std::printf("%zu rows written to %s in %.1f s\n", rows, out_path.c_str(), seconds);
+  sweep.print_summary(quiet);
+  std::printf("%zu rows written to %s in %.1f s\n", sweep.rows.size(), out_path.c_str(), seconds);
   return 0;
 }
