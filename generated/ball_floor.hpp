@@ -54,7 +54,6 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  (void)params;
   return isfinite(params.m);
 }
 
@@ -72,63 +71,48 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  (void)params; 
-  const Scalar _out0 = params.m;
-  const Scalar _out1 = params.m;
-  m[0] = _out0;
-  m[1] = _out1;
+  m[0] = params.m;
+  m[1] = params.m;
 }
 
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 7
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)v; (void)params; 
-  const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
-  return _value;
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  (void)q; (void)params; 
-  (void)f;
+inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  (void)q; (void)params; 
-  (void)G;
+inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
 }
 
-// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
-// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
-// Total ops: 0
+// velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
+// constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  (void)q; (void)params; 
-  (void)C;
+  constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  (void)q; (void)params; 
-  (void)c;
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 0
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  (void)q; (void)v; (void)params; 
-  const Scalar _out0 = q[1];
-  r[0] = _out0;
+inline void state_residuals(const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar v[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* r) noexcept {
+  r[0] = q[1];
 }
 
 // ---- contact 'floor': phi = y >= 0 ----
@@ -136,48 +120,37 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // phi of contact 'floor' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = q[1];
-  return _value;
+inline Scalar phi_floor(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return q[1];
 }
 
 // gradient b_i = dphi/dq_i of contact 'floor' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  const Scalar _out1 = Scalar(1);
-  b[0] = _out0;
-  b[1] = _out1;
+inline void contact_jacobian_floor([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(0);
+  b[1] = Scalar(1);
 }
 
 // dphi/dt of contact 'floor' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_floor(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_floor([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'floor' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_floor(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_floor([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'floor' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = v0[1];
-  return _value;
+inline Scalar normal_velocity_floor([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return v0[1];
 }
 
 // Absolutely elastic impact on contact 'floor' (Kirgetov (1.3)-(1.6), cofactor form):

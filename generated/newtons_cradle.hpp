@@ -64,7 +64,6 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  (void)params;
   return isfinite(params.m) && isfinite(params.r);
 }
 
@@ -83,76 +82,55 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  (void)params; 
-  const Scalar _out0 = params.m;
-  const Scalar _out1 = params.m;
-  const Scalar _out2 = params.m;
-  const Scalar _out3 = params.m;
-  const Scalar _out4 = params.m;
-  m[0] = _out0;
-  m[1] = _out1;
-  m[2] = _out2;
-  m[3] = _out3;
-  m[4] = _out4;
+  m[0] = params.m;
+  m[1] = params.m;
+  m[2] = params.m;
+  m[3] = params.m;
+  m[4] = params.m;
 }
 
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 19
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)v; (void)params; 
-  const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3] + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
-  return _value;
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3] + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  (void)q; (void)params; 
-  (void)f;
+inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  (void)q; (void)params; 
-  (void)G;
+inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
 }
 
-// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
-// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
-// Total ops: 0
+// velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
+// constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  (void)q; (void)params; 
-  (void)C;
+  constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  (void)q; (void)params; 
-  (void)c;
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 12
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  (void)q; (void)v; (void)params; 
+inline void state_residuals(const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
   const Scalar _tmp0 = Scalar(2) * params.r;
-  const Scalar _out0 = q[1] - _tmp0 - q[0];
-  const Scalar _out1 = -_tmp0 - q[1] + q[2];
-  const Scalar _out2 = -_tmp0 - q[2] + q[3];
-  const Scalar _out3 = -_tmp0 - q[3] + q[4];
-  r[0] = _out0;
-  r[1] = _out1;
-  r[2] = _out2;
-  r[3] = _out3;
+  r[0] = q[1] - _tmp0 - q[0];
+  r[1] = -_tmp0 - q[1] + q[2];
+  r[2] = -_tmp0 - q[2] + q[3];
+  r[3] = -_tmp0 - q[3] + q[4];
 }
 
 // ---- contact 'c01': phi = x1 - x0 - 2*r >= 0 ----
@@ -161,53 +139,39 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 3
 template <typename Scalar>
 inline Scalar phi_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = q[1] - Scalar(2) * params.r - q[0];
-  return _value;
+  return q[1] - Scalar(2) * params.r - q[0];
 }
 
 // gradient b_i = dphi/dq_i of contact 'c01' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(-1);
-  const Scalar _out1 = Scalar(1);
-  const Scalar _out2 = Scalar(0);
-  const Scalar _out3 = Scalar(0);
-  const Scalar _out4 = Scalar(0);
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
-  b[3] = _out3;
-  b[4] = _out4;
+inline void contact_jacobian_c01([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(-1);
+  b[1] = Scalar(1);
+  b[2] = Scalar(0);
+  b[3] = Scalar(0);
+  b[4] = Scalar(0);
 }
 
 // dphi/dt of contact 'c01' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_c01([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'c01' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_c01(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_c01([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'c01' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_c01(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = -v0[0] + v0[1];
-  return _value;
+inline Scalar normal_velocity_c01([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return -v0[0] + v0[1];
 }
 
 // Absolutely elastic impact on contact 'c01' (Kirgetov (1.3)-(1.6), cofactor form):
@@ -274,53 +238,39 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = -Scalar(2) * params.r - q[1] + q[2];
-  return _value;
+  return -Scalar(2) * params.r - q[1] + q[2];
 }
 
 // gradient b_i = dphi/dq_i of contact 'c12' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  const Scalar _out1 = Scalar(-1);
-  const Scalar _out2 = Scalar(1);
-  const Scalar _out3 = Scalar(0);
-  const Scalar _out4 = Scalar(0);
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
-  b[3] = _out3;
-  b[4] = _out4;
+inline void contact_jacobian_c12([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(0);
+  b[1] = Scalar(-1);
+  b[2] = Scalar(1);
+  b[3] = Scalar(0);
+  b[4] = Scalar(0);
 }
 
 // dphi/dt of contact 'c12' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_c12([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'c12' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_c12(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_c12([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'c12' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_c12(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = -v0[1] + v0[2];
-  return _value;
+inline Scalar normal_velocity_c12([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return -v0[1] + v0[2];
 }
 
 // Absolutely elastic impact on contact 'c12' (Kirgetov (1.3)-(1.6), cofactor form):
@@ -386,53 +336,39 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = -Scalar(2) * params.r - q[2] + q[3];
-  return _value;
+  return -Scalar(2) * params.r - q[2] + q[3];
 }
 
 // gradient b_i = dphi/dq_i of contact 'c23' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  const Scalar _out1 = Scalar(0);
-  const Scalar _out2 = Scalar(-1);
-  const Scalar _out3 = Scalar(1);
-  const Scalar _out4 = Scalar(0);
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
-  b[3] = _out3;
-  b[4] = _out4;
+inline void contact_jacobian_c23([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(0);
+  b[1] = Scalar(0);
+  b[2] = Scalar(-1);
+  b[3] = Scalar(1);
+  b[4] = Scalar(0);
 }
 
 // dphi/dt of contact 'c23' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_c23([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'c23' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_c23(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_c23([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'c23' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_c23(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = -v0[2] + v0[3];
-  return _value;
+inline Scalar normal_velocity_c23([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return -v0[2] + v0[3];
 }
 
 // Absolutely elastic impact on contact 'c23' (Kirgetov (1.3)-(1.6), cofactor form):
@@ -499,53 +435,39 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], con
 // Total ops: 4
 template <typename Scalar>
 inline Scalar phi_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = -Scalar(2) * params.r - q[3] + q[4];
-  return _value;
+  return -Scalar(2) * params.r - q[3] + q[4];
 }
 
 // gradient b_i = dphi/dq_i of contact 'c34' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  const Scalar _out1 = Scalar(0);
-  const Scalar _out2 = Scalar(0);
-  const Scalar _out3 = Scalar(-1);
-  const Scalar _out4 = Scalar(1);
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
-  b[3] = _out3;
-  b[4] = _out4;
+inline void contact_jacobian_c34([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(0);
+  b[1] = Scalar(0);
+  b[2] = Scalar(0);
+  b[3] = Scalar(-1);
+  b[4] = Scalar(1);
 }
 
 // dphi/dt of contact 'c34' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_c34([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'c34' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_c34(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_c34([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'c34' (< 0 when approaching)
 // Total ops: 1
 template <typename Scalar>
-inline Scalar normal_velocity_c34(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = v0[4] - v0[3];
-  return _value;
+inline Scalar normal_velocity_c34([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return v0[4] - v0[3];
 }
 
 // Absolutely elastic impact on contact 'c34' (Kirgetov (1.3)-(1.6), cofactor form):

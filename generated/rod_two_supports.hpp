@@ -62,7 +62,6 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  (void)params;
   return isfinite(params.m1) && isfinite(params.m2) && isfinite(params.l);
 }
 
@@ -82,79 +81,52 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  (void)params; 
-  const Scalar _out0 = params.m1;
-  const Scalar _out1 = params.m1;
-  const Scalar _out2 = params.m2;
-  const Scalar _out3 = params.m2;
-  m[0] = _out0;
-  m[1] = _out1;
-  m[2] = _out2;
-  m[3] = _out3;
+  m[0] = params.m1;
+  m[1] = params.m1;
+  m[2] = params.m2;
+  m[3] = params.m2;
 }
 
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 15
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)v; (void)params; 
-  const Scalar _value = (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
-  return _value;
+  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 9
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  (void)q; (void)params; 
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
-  const Scalar _out0 = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
-  f[0] = _out0;
+  f[0] = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 9
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  (void)q; (void)params; 
+inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
   const Scalar _tmp0 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _out0 = -_tmp0;
+  G[0] = -_tmp0;
   const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _out1 = _tmp1;
-  const Scalar _out2 = _tmp0;
-  const Scalar _out3 = -_tmp1;
-  G[0] = _out0;
-  G[1] = _out1;
-  G[2] = _out2;
-  G[3] = _out3;
+  G[1] = _tmp1;
+  G[2] = _tmp0;
+  G[3] = -_tmp1;
 }
 
-// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
-// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
-// Total ops: 9
+// velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
+// constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  (void)q; (void)params; 
-  const Scalar _tmp0 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _out0 = -_tmp0;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _out1 = _tmp1;
-  const Scalar _out2 = _tmp0;
-  const Scalar _out3 = -_tmp1;
-  C[0] = _out0;
-  C[1] = _out1;
-  C[2] = _out2;
-  C[3] = _out3;
+  constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  c[0] = _out0;
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+  c[0] = Scalar(0);
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
@@ -162,19 +134,14 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 24
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  (void)q; (void)v; (void)params; 
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
-  const Scalar _out0 = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
+  r[0] = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
   const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
   const Scalar _tmp3 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _out1 = -v[0] * _tmp2 + v[1] * _tmp3 + v[2] * _tmp2 - v[3] * _tmp3;
-  const Scalar _out2 = q[1];
-  const Scalar _out3 = q[3];
-  r[0] = _out0;
-  r[1] = _out1;
-  r[2] = _out2;
-  r[3] = _out3;
+  r[1] = -v[0] * _tmp2 + v[1] * _tmp3 + v[2] * _tmp2 - v[3] * _tmp3;
+  r[2] = q[1];
+  r[3] = q[3];
 }
 
 // ---- contact 'left': phi = y1 >= 0 ----
@@ -182,52 +149,39 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // phi of contact 'left' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_left(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = q[1];
-  return _value;
+inline Scalar phi_left(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return q[1];
 }
 
 // gradient b_i = dphi/dq_i of contact 'left' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_left(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  const Scalar _out1 = Scalar(1);
-  const Scalar _out2 = Scalar(0);
-  const Scalar _out3 = Scalar(0);
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
-  b[3] = _out3;
+inline void contact_jacobian_left([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(0);
+  b[1] = Scalar(1);
+  b[2] = Scalar(0);
+  b[3] = Scalar(0);
 }
 
 // dphi/dt of contact 'left' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_left(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_left([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'left' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_left(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_left([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'left' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_left(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = v0[1];
-  return _value;
+inline Scalar normal_velocity_left([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return v0[1];
 }
 
 // Absolutely elastic impact on contact 'left' (Kirgetov (1.3)-(1.6), cofactor form):
@@ -303,52 +257,39 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates], co
 // phi of contact 'right' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_right(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = q[3];
-  return _value;
+inline Scalar phi_right(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return q[3];
 }
 
 // gradient b_i = dphi/dq_i of contact 'right' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_right(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  const Scalar _out1 = Scalar(0);
-  const Scalar _out2 = Scalar(0);
-  const Scalar _out3 = Scalar(1);
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
-  b[3] = _out3;
+inline void contact_jacobian_right([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = Scalar(0);
+  b[1] = Scalar(0);
+  b[2] = Scalar(0);
+  b[3] = Scalar(1);
 }
 
 // dphi/dt of contact 'right' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_right(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_right([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'right' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_right(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_right([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'right' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_right(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = v0[3];
-  return _value;
+inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return v0[3];
 }
 
 // Absolutely elastic impact on contact 'right' (Kirgetov (1.3)-(1.6), cofactor form):

@@ -60,7 +60,6 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  (void)params;
   return isfinite(params.m) && isfinite(params.r) && isfinite(params.nx) && isfinite(params.ny) && isfinite(params.nz) && isfinite(params.h);
 }
 
@@ -83,67 +82,46 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 // Total ops: 0
 template <typename Scalar>
 inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
-  (void)params; 
-  const Scalar _out0 = params.m;
-  const Scalar _out1 = params.m;
-  const Scalar _out2 = params.m;
-  m[0] = _out0;
-  m[1] = _out1;
-  m[2] = _out2;
+  m[0] = params.m;
+  m[1] = params.m;
+  m[2] = params.m;
 }
 
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 11
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)v; (void)params; 
-  const Scalar _value = (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
-  return _value;
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 7
 template <typename Scalar>
 inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
-  f[0] = _out0;
+  f[0] = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 3
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(2) * q[0];
-  const Scalar _out1 = Scalar(2) * q[1];
-  const Scalar _out2 = Scalar(2) * q[2];
-  G[0] = _out0;
-  G[1] = _out1;
-  G[2] = _out2;
+inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+  G[0] = Scalar(2) * q[0];
+  G[1] = Scalar(2) * q[1];
+  G[2] = Scalar(2) * q[2];
 }
 
-// velocity-level bilateral rows C (admissible: C v + c = 0): the constraint Jacobian, then the
-// velocity constraints' coefficients, row-major (C[kNumBilateralRows * kNumCoordinates])
-// Total ops: 3
+// velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
+// constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
 inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(2) * q[0];
-  const Scalar _out1 = Scalar(2) * q[1];
-  const Scalar _out2 = Scalar(2) * q[2];
-  C[0] = _out0;
-  C[1] = _out1;
-  C[2] = _out2;
+  constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = Scalar(0);
-  c[0] = _out0;
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+  c[0] = Scalar(0);
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
@@ -151,13 +129,9 @@ inline void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<
 // Total ops: 22
 template <typename Scalar>
 inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
-  (void)q; (void)v; (void)params; 
-  const Scalar _out0 = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
-  const Scalar _out1 = Scalar(2) * v[2] * q[2] + Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
-  const Scalar _out2 = -params.h + params.nx * q[0] + params.ny * q[1] + params.nz * q[2];
-  r[0] = _out0;
-  r[1] = _out1;
-  r[2] = _out2;
+  r[0] = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
+  r[1] = Scalar(2) * v[2] * q[2] + Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
+  r[2] = -params.h + params.nx * q[0] + params.ny * q[1] + params.nz * q[2];
 }
 
 // ---- contact 'plane': phi = nx*x + ny*y + nz*z - h >= 0 ----
@@ -166,49 +140,37 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // Total ops: 7
 template <typename Scalar>
 inline Scalar phi_plane(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = -params.h + params.nx * q[0] + params.ny * q[1] + params.nz * q[2];
-  return _value;
+  return -params.h + params.nx * q[0] + params.ny * q[1] + params.nz * q[2];
 }
 
 // gradient b_i = dphi/dq_i of contact 'plane' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_plane(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
-  (void)q; (void)params; 
-  const Scalar _out0 = params.nx;
-  const Scalar _out1 = params.ny;
-  const Scalar _out2 = params.nz;
-  b[0] = _out0;
-  b[1] = _out1;
-  b[2] = _out2;
+inline void contact_jacobian_plane([[maybe_unused]] const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  b[0] = params.nx;
+  b[1] = params.ny;
+  b[2] = params.nz;
 }
 
 // dphi/dt of contact 'plane' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_plane(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)params; 
-  const Scalar _value = Scalar(0);
-  return _value;
+inline Scalar contact_offset_plane([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(0);
 }
 
 // restitution e of contact 'plane' (1: absolutely elastic)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar restitution_plane(const Parameters<Scalar>& params) noexcept {
-  (void)params; 
-  const Scalar _value = Scalar(1);
-  return _value;
+inline Scalar restitution_plane([[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+  return Scalar(1);
 }
 
 // normal velocity gamma = b . v + dphi/dt of contact 'plane' (< 0 when approaching)
 // Total ops: 5
 template <typename Scalar>
-inline Scalar normal_velocity_plane(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  (void)q; (void)v0; (void)params; 
-  const Scalar _value = v0[1] * params.ny + v0[2] * params.nz + v0[0] * params.nx;
-  return _value;
+inline Scalar normal_velocity_plane([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  return v0[1] * params.ny + v0[2] * params.nz + v0[0] * params.nx;
 }
 
 // Absolutely elastic impact on contact 'plane' (Kirgetov (1.3)-(1.6), cofactor form):

@@ -10,6 +10,7 @@ add_library(impactgen_core STATIC
   rank_check.cpp
   symbolic_impact.cpp
   symbolic_functions.cpp
+  strategy_choice.cpp
   bilateral_projection.cpp
   cofactor_projection.cpp
   qr_projection.cpp

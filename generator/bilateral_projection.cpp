@@ -26,7 +26,9 @@ Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows) {
     case StrategyChoice::automatic:
       break;
   }
-  return bilateral_rows <= 1 ? Strategy::cofactor : Strategy::householder;
+  // several rows: build_symbolic_model (strategy_choice.cpp) picks qr or householder by
+  // estimated cost before it gets here; qr is the square-root free fallback
+  return bilateral_rows <= 1 ? Strategy::cofactor : Strategy::qr;
 }
 
 std::unique_ptr<BilateralProjection> make_projection(Strategy strategy, const ProjectionInputs& in,

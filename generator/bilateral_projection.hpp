@@ -16,7 +16,7 @@ struct Definitions;
 // How the generated routines evaluate the projection.
 enum class Strategy {
   cofactor,     // the paper's closed form: Gram matrix a, its cofactors (error ~ cond(J)^2 u)
-  qr,           // unrolled MGS2 on J = C M^-1/2 (error ~ cond(J) u)
+  qr,           // unrolled MGS on J = C M^-1/2 (error ~ cond(J) u)
   householder,  // Householder QR of J^T following the sparsity of C (error ~ cond(J) u)
 };
 
@@ -27,8 +27,8 @@ enum class StrategyChoice { automatic, cofactor, qr, householder };
 const char* to_string(Strategy strategy);
 
 // auto: cofactor for at most one bilateral row (both forms coincide up to rounding and the
-// closed form is cheaper), householder otherwise: as stable as qr and, keeping the sparsity
-// of C, about as fast as cofactor (see docs/benchmarks.md for the measurements)
+// closed form is cheaper); for more, build_symbolic_model picks qr or householder by the
+// estimated cost of the impact routines (strategy_choice.hpp), qr here
 Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows);
 
 // A contact gradient b after projection: R = -P b and what the impact formulas need of it.

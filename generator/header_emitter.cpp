@@ -103,7 +103,7 @@ class HeaderWriter {
          << (options_.suffix.empty() ? std::string() : " --suffix " + options_.suffix)
          << comment_text(options_.scene_flags) << "\n// Strategy: " << to_string(sym_.strategy)
          << (options_.strategy_requested    ? " (requested)"
-             : is_orthogonal(sym_.strategy) ? " (auto: several bilateral rows)"
+             : is_orthogonal(sym_.strategy) ? " (auto: the cheaper of qr and householder)"
                                             : " (auto: at most one bilateral row)")
          << "\n//\n";
     if (!model_.description.empty()) out_ << "// " << comment_text(model_.description) << "\n//\n";
@@ -188,8 +188,10 @@ class HeaderWriter {
             "kNumBilateralRows>;\n\n"
          << "// true when every parameter is finite\n"
          << "template <typename Scalar>\n"
-         << "inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {\n"
-         << "  using std::isfinite;\n  (void)params;\n  return ";
+         << "inline bool parameters_are_finite("
+         << (model_.parameters.empty() ? "[[maybe_unused]] " : "")
+         << "const Parameters<Scalar>& params) noexcept {\n"
+         << "  using std::isfinite;\n  return ";
     for (std::size_t i = 0; i < model_.parameters.size(); ++i)
       out_ << (i ? " && " : "") << "isfinite(params." << model_.parameters[i].name << ")";
     out_ << (model_.parameters.empty() ? "true" : "") << ";\n}\n\n";
@@ -203,12 +205,12 @@ class HeaderWriter {
         << ", v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:\n"
         << "// one comparison tests them all)\n"
         << "template <typename Scalar>\n"
-        << "inline bool inputs_are_finite(" << q_in
-        << ", const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {\n"
+        << "inline bool inputs_are_finite(" << q_in << ", const Scalar v[kNumCoordinates], "
+        << (model_.parameters.empty() ? "[[maybe_unused]] " : "")
+        << "const Parameters<Scalar>& params) noexcept {\n"
         << "  Scalar probe = " << (model_.uses_time ? "t * Scalar(0)" : "Scalar(0)") << ";\n"
         << "  for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * "
            "Scalar(0);\n";
-    if (model_.parameters.empty()) out_ << "  (void)params;\n";
     for (const Parameter& p : model_.parameters)
       out_ << "  probe += params." << p.name << " * Scalar(0);\n";
     out_ << "  return probe == Scalar(0);\n}\n\n";
@@ -218,7 +220,7 @@ class HeaderWriter {
   std::string strategy_text() const {
     switch (sym_.strategy) {
       case Strategy::qr:
-        return "qr form: unrolled MGS2 on J = C M^-1/2, square-root free";
+        return "qr form: unrolled MGS on J = C M^-1/2, square-root free";
       case Strategy::householder:
         return "householder form: QR of J^T = M^-1/2 C^T following the sparsity of C";
       case Strategy::cofactor:
@@ -264,15 +266,29 @@ class HeaderWriter {
       outs.push_back({"_out" + std::to_string(i), values[i]});
     const CompiledRoutine r = compile_routine({outs}, input_names(model_, velocity_array),
                                               sym_.definitions.by_symbol, sym_.definitions.grouped);
+    // outputs are stored in place, in order (the arrays must not alias the inputs, as
+    // docs/generated-api.md says); one that later statements read is kept as a local too
+    const std::vector<Statement>& statements = r.phases[0];
+    std::string text;
+    for (std::size_t s = 0; s < statements.size(); ++s) {
+      const Statement& st = statements[s];
+      const bool is_output = st.lhs.rfind("_out", 0) == 0;
+      const std::string element = is_output ? output + "[" + st.lhs.substr(4) + "]" : "";
+      bool read_later = false;
+      for (std::size_t later = s + 1; later < statements.size() && !read_later; ++later)
+        read_later = uses_name(statements[later].rhs, st.lhs);
+      if (is_output && !read_later) {
+        text += "  " + element + " = " + st.rhs + ";\n";
+      } else {
+        text += "  const Scalar " + st.lhs + " = " + st.rhs + ";\n";
+        if (is_output) text += "  " + element + " = " + st.lhs + ";\n";
+      }
+    }
     out_ << "// " << comment << "\n// Total ops: " << r.op_count << "\n"
-         << "template <typename Scalar>\ninline void " << name << "(" << inputs << ", Scalar* "
-         << output << ") noexcept {\n"
-         << kUsings << unused_guard(inputs);
-    body(r, 0);
-    for (std::size_t i = 0; i < values.size(); ++i)
-      out_ << "  " << output << "[" << i << "] = _out" << i << ";\n";
-    if (values.empty()) out_ << "  (void)" << output << ";\n";
-    out_ << "}\n\n";
+         << "template <typename Scalar>\ninline void " << name << "(" << mark_unused(inputs, text)
+         << ", " << (values.empty() ? "[[maybe_unused]] " : "") << "Scalar* " << output
+         << ") noexcept {\n"
+         << kUsings << text << "}\n\n";
   }
 
   // a routine returning one Scalar
@@ -282,29 +298,50 @@ class HeaderWriter {
     const CompiledRoutine r =
         compile_routine({{{"_value", value}}}, input_names(model_, velocity_array),
                         sym_.definitions.by_symbol, sym_.definitions.grouped);
+    std::string text;
+    for (const Statement& st : r.phases[0])
+      text += st.lhs == "_value" ? "  return " + st.rhs + ";\n"
+                                 : "  const Scalar " + st.lhs + " = " + st.rhs + ";\n";
     out_ << "// " << comment << "\n// Total ops: " << r.op_count << "\n"
-         << "template <typename Scalar>\ninline Scalar " << name << "(" << inputs
+         << "template <typename Scalar>\ninline Scalar " << name << "(" << mark_unused(inputs, text)
          << ") noexcept {\n"
-         << kUsings << unused_guard(inputs);
-    body(r, 0);
-    out_ << "  return _value;\n}\n\n";
+         << kUsings << text << "}\n\n";
   }
 
-  // (void) casts for every named input so unused ones do not warn
-  static std::string unused_guard(const std::string& inputs) {
-    std::string guard = "  ";
-    for (const char* name : {"q", "t", "v0", "v", "params"}) {
-      const std::string needle = std::string(" ") + name;
-      for (std::size_t at = inputs.find(needle); at != std::string::npos;
-           at = inputs.find(needle, at + 1)) {
-        const std::size_t end = at + needle.size();
-        if (end == inputs.size() || inputs[end] == '[' || inputs[end] == ',') {
-          guard += "(void)" + std::string(name) + "; ";
-          break;
-        }
-      }
+  // true when `text` holds the identifier `name`
+  static bool uses_name(const std::string& text, const std::string& name) {
+    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+      const auto part_of_word = [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      };
+      const bool starts = at == 0 || !part_of_word(text[at - 1]);
+      const std::size_t end = at + name.size();
+      if (starts && (end == text.size() || !part_of_word(text[end]))) return true;
     }
-    return guard + "\n";
+    return false;
+  }
+  // the parameter list with [[maybe_unused]] before every input the body does not read
+  static std::string mark_unused(const std::string& inputs, const std::string& body) {
+    std::string out;
+    std::size_t start = 0;
+    while (start <= inputs.size()) {
+      std::size_t end = inputs.find(", ", start);
+      if (end == std::string::npos) end = inputs.size();
+      const std::string parameter = inputs.substr(start, end - start);
+      // the declared name: the last identifier before '[' or the end
+      std::size_t name_end = parameter.find('[');
+      if (name_end == std::string::npos) name_end = parameter.size();
+      std::size_t name_start = name_end;
+      while (name_start > 0 &&
+             (std::isalnum(static_cast<unsigned char>(parameter[name_start - 1])) ||
+              parameter[name_start - 1] == '_'))
+        --name_start;
+      const std::string name = parameter.substr(name_start, name_end - name_start);
+      out += (out.empty() ? "" : ", ") +
+             (uses_name(body, name) ? parameter : "[[maybe_unused]] " + parameter);
+      start = end + 2;
+    }
+    return out;
   }
 
   const std::string v_in = "const Scalar v[kNumCoordinates]";
@@ -327,11 +364,19 @@ class HeaderWriter {
         "constraint_jacobian", q_in + ", " + p_in, "G", jacobian);
     std::vector<ex> rows;
     for (const auto& row : sym_.bilateral_rows) rows.insert(rows.end(), row.begin(), row.end());
-    array_routine(
-        "velocity-level bilateral rows C (admissible: C v + c = 0): the constraint "
-        "Jacobian, then the\n// velocity constraints' coefficients, row-major "
-        "(C[kNumBilateralRows * kNumCoordinates])",
-        "bilateral_rows", q_in + ", " + p_in, "C", rows);
+    if (model_.velocity_constraints.empty()) {  // C = G: one body, the other forwards to it
+      out_ << "// velocity-level bilateral rows C (admissible: C v + c = 0): without velocity "
+              "constraints, the\n// constraint Jacobian G (C[kNumBilateralRows * "
+              "kNumCoordinates])\n"
+           << "template <typename Scalar>\ninline void bilateral_rows(" << q_in << ", " << p_in
+           << ", Scalar* C) noexcept {\n  constraint_jacobian(" << q_args << ", params, C);\n}\n\n";
+    } else {
+      array_routine(
+          "velocity-level bilateral rows C (admissible: C v + c = 0): the constraint "
+          "Jacobian, then the\n// velocity constraints' coefficients, row-major "
+          "(C[kNumBilateralRows * kNumCoordinates])",
+          "bilateral_rows", q_in + ", " + p_in, "C", rows);
+    }
     array_routine(
         "velocity-level bilateral offsets c: df/dt, then the velocity-free parts "
         "(c[kNumBilateralRows])",
@@ -384,7 +429,7 @@ class HeaderWriter {
     out_ << "// Absolutely elastic impact on contact '" << contact.name
          << "' (Kirgetov (1.3)-(1.6), " << strategy_text() << "):\n";
     if (sym_.strategy == Strategy::qr)
-      out_ << "//   C = U W by MGS2 in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a "
+      out_ << "//   C = U W by MGS in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a "
               "(<W_a, t> / d_a) W_a,\n"
            << "//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, "
               "c_a = <W_a, b> / d_a.\n";

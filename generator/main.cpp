@@ -40,8 +40,8 @@ Options:
   -o DIR, --out DIR, --out=DIR   output directory (generate); created if missing
   --strategy S                   how generated routines evaluate the projection (generate):
                                  auto (default: cofactor for at most one bilateral row, else
-                                 householder), cofactor (the paper's closed form, error ~ cond(J)^2 u),
-                                 qr (unrolled MGS2, error ~ cond(J) u) or householder
+                                 the cheaper of qr and householder), cofactor (the paper's closed form, error ~ cond(J)^2 u),
+                                 qr (unrolled MGS, error ~ cond(J) u) or householder
                                  (Householder QR following the sparsity, error ~ cond(J) u)
   --suffix X                     appended to the file stem and the namespace (generate), to
                                  include several strategies of one model in one program

@@ -1,10 +1,12 @@
-// @file qr_projection.cpp: the stable strategy. Unrolled modified Gram-Schmidt with one
-// reorthogonalisation (MGS2) of the bilateral rows C in the inner product <x, y> = x M^-1 y,
-// which is MGS2 on the rows of J = C M^-1/2 without forming M^-1/2; and square-root free:
-// the rows W_a are left unnormalised (d_a = <W_a, W_a>), so C = U W with U unit lower
-// triangular. Then t = b - sum_a (<W_a, t> / d_a) W_a (two passes), P b = M^-1 t, R = -M^-1 t.
-// Backward stable like MGS on J: errors track cond(J) u, not cond(a) u = cond(J)^2 u
-// (theory.md section 4). Structural zeros of C propagate, so sparse rows stay cheap.
+// @file qr_projection.cpp: a stable strategy. Unrolled modified Gram-Schmidt of the bilateral
+// rows C in the inner product <x, y> = x M^-1 y, which is MGS on the rows of J = C M^-1/2
+// without forming M^-1/2; and square-root free: the rows W_a are left unnormalised
+// (d_a = <W_a, W_a>), so C = U W with U unit lower triangular. Then
+// t = b - sum_a (<W_a, t> / d_a) W_a, P b = M^-1 t, R = -M^-1 t. This is MGS on [J^T, b]: its
+// residual t and coefficients are backward stable (Bjorck 1967; Bjorck and Paige 1992), so
+// errors track cond(J) u, not cond(a) u = cond(J)^2 u (theory.md section 4); a second pass
+// would only make W orthogonal to working precision, which nothing here needs. Structural
+// zeros of C propagate, but W_a fills in (a chain: W_N is dense), see householder_projection.
 #include "bilateral_projection.hpp"
 #include "symbolic_impact.hpp"
 
@@ -13,7 +15,8 @@ namespace {
 
 using GiNaC::ex;
 
-constexpr int kPasses = 2;  // "twice is enough" (Kahan, Parlett): orthogonal to working precision
+constexpr int kPasses =
+    1;  // MGS on [C; b]: backward stable for the least-squares residual (Bjorck)
 
 class QrProjection final : public OrthogonalProjection {
  public:

@@ -1,6 +1,8 @@
 // @file symbolic_impact.cpp: gradients, the projection by strategy and the impact formulas.
 #include "symbolic_impact.hpp"
 
+#include "strategy_choice.hpp"
+
 #include <stdexcept>
 
 #include "bilateral_projection.hpp"
@@ -50,6 +52,9 @@ ex Definitions::expand_definitions(const ex& e) const {
 }
 
 SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
+  if (choice == StrategyChoice::automatic &&
+      model.constraints.size() + model.velocity_constraints.size() >= 2)
+    return build_automatic_symbolic_model(model);  // builds both orthogonal forms, keeps one
   SymbolicModel out;
   Definitions& defs = out.definitions;
   const std::size_t n = model.coordinates.size();

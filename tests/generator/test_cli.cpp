@@ -159,9 +159,9 @@ TEST_F(Cli, StrategyAndSuffix) {
   const std::string two_rows = read_bytes(dir_ / "auto" / "two_rods.hpp");
   EXPECT_NE(one_row.find("// Strategy: cofactor (auto: at most one bilateral row)"),
             std::string::npos);
-  EXPECT_NE(two_rows.find("// Strategy: householder (auto: several bilateral rows)"),
+  EXPECT_NE(two_rows.find("// Strategy: qr (auto: the cheaper of qr and householder)"),
             std::string::npos);
-  EXPECT_NE(two_rows.find("constexpr const char* kStrategy = \"householder\";"), std::string::npos);
+  EXPECT_NE(two_rows.find("constexpr const char* kStrategy = \"qr\";"), std::string::npos);
 
   const RunResult qr = impactgen("generate two_rods.toml -o out --strategy qr --suffix _qr");
   ASSERT_EQ(qr.exit_code, 0) << qr.err;

@@ -17,7 +17,7 @@
 //   Data. Each method forms the tangent normals T_j (as R_j = -P b_j), D and q1 = B u_free + b0.
 //     As for one contact (test_model_properties.cpp) the tangent part of a normal carries an
 //     error <= delta |E_j|, delta_gen = (n + 3) (cond(a) + 1) u for the cofactor strategy, (n + 3)
-//     (cond(J) + 1) u for the qr strategy (MGS2 of J) and delta_generic = (n + 3) (cond(J) + 1) u
+//     (cond(J) + 1) u for the orthogonal strategies (MGS or Householder QR of J) and delta_generic = (n + 3) (cond(J) + 1) u
 //     for the generic path's orthogonal decomposition of J^T. So |dT|_2
 //     <= sqrt(P) delta |E|_2, |dD|_2 <= 2 sqrt(P) delta |E|_2^2, and |dq_j| <= n u |b_j| |v0| <=
 //     n u sqrt(mr) |E_j| V.

@@ -25,8 +25,8 @@
 //     (t^ and gamma0 / |t|), the size of the change doubles it again, so err <= 4 (n + 3) u
 //     kappa_cof <= 16 n u kappa_cof; gamma0 = b.v0 + b0 adds n u (|b| |v0| + |b0|) / |t|, below
 //     that for these states.
-//   generic QR (generic_impact) and the generated qr strategy (MGS2 of J, backward stable):
-//                                 kappa_qr = (cond(J) + 1) / sqrt(nr)
+//   generic QR (generic_impact) and the generated orthogonal strategies (MGS or Householder
+//   QR of J, backward stable):    kappa_qr = (cond(J) + 1) / sqrt(nr)
 //     the same argument for a backward-stable projection (Householder QR of J^T) where the
 //     error of t is cond(J) u |c| instead of cond(a) u |c|.
 //   A generated routine is held to its own strategy's bound, kappa_gen.
