@@ -453,15 +453,10 @@ bool computable(const State<FirstOf<Models...>::kNumCoordinates>& s) {
   return generated_ok && generic.status == ImpactStatus::ok && kkt.status == ImpactStatus::ok;
 }
 
-// the name of impactgen's default strategy (auto) for this many bilateral rows
-// (impactgen::resolve_strategy, so that the bench follows the generator's rule)
-std::string default_strategy(std::size_t bilateral_rows);
-
-// the result of the model's default strategy (one of Models, by kStrategy) at state s
+// the result of the model's default strategy `name` (one of Models, by kStrategy) at state s
 template <class... Models>
 GeneratedImpact<FirstOf<Models...>::kNumCoordinates> default_impact(
-    const StateAs<double, FirstOf<Models...>::kNumCoordinates>& s) {
-  const std::string name = default_strategy(FirstOf<Models...>::kNumBilateralRows);
+    const std::string& name, const StateAs<double, FirstOf<Models...>::kNumCoordinates>& s) {
   GeneratedImpact<FirstOf<Models...>::kNumCoordinates> r;
   const bool found =
       ((name == Models::kStrategy ? (r = generated_impact<Models>(s), true) : false) || ...);
@@ -504,7 +499,7 @@ struct PeerCheck {
 // so a correct peer passes; a wrong one (a sign, a parameter out of order, a missing row) is off
 // by O(1). Throws with the state and both results otherwise.
 template <class Peer, class... Models>
-PeerCheck check_peer(const std::string& stem,
+PeerCheck check_peer(const std::string& stem, const std::string& default_strategy,
                      const std::vector<State<FirstOf<Models...>::kNumCoordinates>>& states) {
   using impactgen_test::Bounded;
   using Base = FirstOf<Models...>;
@@ -519,7 +514,7 @@ PeerCheck check_peer(const std::string& stem,
   PeerCheck check;
   for (std::size_t s = 0; s < states.size(); ++s) {
     const auto as = convert<double>(std::vector<State<n>>{states[s]})[0];
-    const GeneratedImpact<n> def = default_impact<Models...>(as);
+    const GeneratedImpact<n> def = default_impact<Models...>(default_strategy, as);
     const std::array<double, n>& v_default = def.velocities;
     const double cond_default = def.conditioning;
     std::array<double, n> v{}, diff{}, bound{};
@@ -581,7 +576,7 @@ void bench_sympy(benchmark::State& st, std::vector<StateAs<S, M::kNumCoordinates
 // checks the peer, then registers its benchmarks next to the generated ones (same states)
 template <Scope scope, class Peer, class... Models>
 void register_peer(const std::string& stem, const std::string& prefix,
-                   const std::string& first_contact,
+                   const std::string& first_contact, const std::string& default_strategy,
                    const std::vector<State<FirstOf<Models...>::kNumCoordinates>>& states) {
   using Base = FirstOf<Models...>;
   if constexpr (!Peer::kAvailable) {
@@ -594,7 +589,7 @@ void register_peer(const std::string& stem, const std::string& prefix,
     if (first_contact != Peer::kContact)
       throw std::runtime_error(stem + ": the sympy header is for contact " + Peer::kContact +
                                ", the benchmark for " + first_contact);
-    const PeerCheck check = check_peer<Peer, Models...>(stem, states);
+    const PeerCheck check = check_peer<Peer, Models...>(stem, default_strategy, states);
     benchmark::RegisterBenchmark((prefix + "sympy/double").c_str(), bench_sympy<Base, Peer, double>,
                                  convert<double>(states), check);
     if constexpr (scope == Scope::full) {
@@ -779,15 +774,17 @@ void register_sets(const std::string& stem, std::index_sequence<I...>) {
 // Registers every benchmark of one model file: its first contact (each strategy's routine, the
 // generic paths and the sympy peer) and its impact sets. Models are the generated Model types of
 // the strategies of bench/CMakeLists.txt, in its order; the first one provides the model data.
+// default_strategy is the one `impactgen generate` picks for the model (the peer check's side).
 template <Scope scope, class Peer, class... Models>
-void register_model(const std::string& stem, const std::string& first_contact) {
+void register_model(const std::string& stem, const std::string& first_contact,
+                    const std::string& default_strategy) {
   using Base = FirstOf<Models...>;
   const auto states =
       draw_states<Base>(stem, {0}, std::hash<std::string>{}(stem) ^ 1u, computable<Models...>);
   const std::string prefix = "impact/" + stem + "/" + first_contact + "/";
   register_contact<scope, double, Models...>(prefix, states);
   if constexpr (scope == Scope::full) register_contact<scope, float, Models...>(prefix, states);
-  register_peer<scope, Peer, Models...>(stem, prefix, first_contact, states);
+  register_peer<scope, Peer, Models...>(stem, prefix, first_contact, default_strategy, states);
   register_sets<scope, Models...>(stem, std::make_index_sequence<Base::kNumImpactSets>{});
 }
 

@@ -21,7 +21,8 @@
 #include "symbolic_impact.hpp"
 
 // the registration functions of bench_model_<stem>.cpp
-#define IMPACTGEN_BENCH_MODEL(stem, path) void impactgen_bench_register_##stem();
+#define IMPACTGEN_BENCH_MODEL(stem, path) \
+  void impactgen_bench_register_##stem(const std::string& default_strategy);
 #include "bench_models.inc"
 #undef IMPACTGEN_BENCH_MODEL
 
@@ -49,7 +50,8 @@ double total_ops(const std::string& header) {
   return sum;
 }
 
-void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyChoice choice) {
+void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyChoice choice,
+                    bool is_default) {
   std::string header;
   std::optional<impactgen::Model> model;
   for (auto _ : st) {
@@ -76,9 +78,17 @@ void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyC
   const std::size_t rows = model->constraints.size() + model->velocity_constraints.size();
   st.counters["coordinates"] = static_cast<double>(model->coordinates.size());
   st.counters["bilateral_rows"] = static_cast<double>(rows);
-  st.counters["is_default"] =
-      impactgen::resolve_strategy(impactgen::StrategyChoice::automatic, rows) ==
-      impactgen::resolve_strategy(choice, rows);
+  st.counters["is_default"] = is_default;
+}
+
+// the strategy `impactgen generate` picks for the model file: auto decides per model (by the
+// estimated cost of the compiled routines), so ask build_symbolic_model
+std::string automatic_strategy(const std::string& path) {
+  impactgen::Diagnostics diags(path);
+  const std::optional<impactgen::Model> model = impactgen::load_model(path, diags);
+  if (!model) throw std::runtime_error(diags.to_string());
+  return impactgen::to_string(
+      impactgen::build_symbolic_model(*model, impactgen::StrategyChoice::automatic).strategy);
 }
 
 // The generator's choice of a strategy name (as `generate --strategy NAME` reads it). The
@@ -104,11 +114,13 @@ std::vector<std::string> strategies() {
   return names;
 }
 
-// registers the generation benchmarks of the model file `path`, one per strategy
-void register_generation(const std::string& stem, const std::string& path) {
+// registers the generation benchmarks of the model file `path`, one per strategy, marking the
+// default one (counter is_default)
+void register_generation(const std::string& stem, const std::string& path,
+                         const std::string& default_strategy) {
   for (const std::string& name : strategies()) {
     benchmark::RegisterBenchmark(("generate/" + stem + "/" + name).c_str(), bench_generate, path,
-                                 strategy_choice(name))
+                                 strategy_choice(name), name == default_strategy)
         ->Unit(benchmark::kMillisecond);
   }
 }
@@ -135,9 +147,12 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("strategies", IMPACTGEN_BENCH_STRATEGIES);
   // a model without admissible states or with a wrong sympy peer stops the run: say which
   try {
-#define IMPACTGEN_BENCH_MODEL(stem, path) \
-  impactgen_bench_register_##stem();      \
-  register_generation(#stem, path);
+#define IMPACTGEN_BENCH_MODEL(stem, path)                          \
+  {                                                                \
+    const std::string default_strategy = automatic_strategy(path); \
+    impactgen_bench_register_##stem(default_strategy);             \
+    register_generation(#stem, path, default_strategy);            \
+  }
 #include "bench_models.inc"
 #undef IMPACTGEN_BENCH_MODEL
   } catch (const std::exception& e) {

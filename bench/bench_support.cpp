@@ -1,7 +1,6 @@
 // @file bench_support.cpp: the dynamic-size numerics of impactgen_bench (bench_common.hpp),
 // compiled once instead of in every model's translation unit.
 #include "bench_common.hpp"
-#include "bilateral_projection.hpp"
 
 namespace impactgen_bench {
 
@@ -84,11 +83,6 @@ std::vector<std::string>& open_contact_models() {
 std::vector<std::string>& sympy_unavailable_models() {
   static std::vector<std::string> models;
   return models;
-}
-
-std::string default_strategy(std::size_t bilateral_rows) {
-  return impactgen::to_string(
-      impactgen::resolve_strategy(impactgen::StrategyChoice::automatic, bilateral_rows));
 }
 
 }  // namespace impactgen_bench
