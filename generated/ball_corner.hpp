@@ -66,7 +66,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m * Scalar(0);
@@ -86,40 +87,48 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 7
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
+inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
+inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 3
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* r) noexcept {
   r[0] = params.nx * q[0] + params.ny * q[1];
   r[1] = q[1];
 }
@@ -129,14 +138,16 @@ inline void state_residuals(const Scalar q[kNumCoordinates], [[maybe_unused]] co
 // phi of contact 'slope' (>= 0 when not penetrating)
 // Total ops: 3
 template <typename Scalar>
-inline Scalar phi_slope(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_slope(const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   return params.nx * q[0] + params.ny * q[1];
 }
 
 // gradient b_i = dphi/dq_i of contact 'slope' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_slope([[maybe_unused]] const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_slope([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = params.nx;
   b[1] = params.ny;
 }
@@ -144,7 +155,8 @@ inline void contact_jacobian_slope([[maybe_unused]] const Scalar q[kNumCoordinat
 // dphi/dt of contact 'slope' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_slope([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_slope([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -158,7 +170,8 @@ inline Scalar restitution_slope([[maybe_unused]] const Parameters<Scalar>& param
 // normal velocity gamma = b . v + dphi/dt of contact 'slope' (< 0 when approaching)
 // Total ops: 3
 template <typename Scalar>
-inline Scalar normal_velocity_slope([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_slope([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
   return v0[1] * params.ny + v0[0] * params.nx;
 }
 
@@ -174,10 +187,12 @@ inline Scalar normal_velocity_slope([[maybe_unused]] const Scalar q[kNumCoordina
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 28
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_slope(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_slope(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = v0[1] * params.ny + v0[0] * params.nx;
-  const Scalar gamma0 = _tmp0;
+  const Scalar gamma0_slope = v0[1] * params.ny + v0[0] * params.nx;
+  const Scalar gamma0 = gamma0_slope;
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
@@ -187,19 +202,21 @@ inline ::impactgen::ImpactStatus impact_slope(const Scalar q[kNumCoordinates], c
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(1) / (params.ny * params.ny * _tmp1 + params.nx * params.nx * _tmp1);
-  const Scalar _tmp3 = -Scalar(2) * _tmp2 * params.nx * _tmp0 * _tmp1 + v0[0];
-  const Scalar v_after_0 = _tmp3;
-  const Scalar _tmp4 = Scalar(2) * _tmp2 * params.ny * _tmp0 * _tmp1 - v0[1];
-  const Scalar v_after_1 = -_tmp4;
-  const Scalar mu = Scalar(2) * _tmp2 * _tmp0;
-  const Scalar gamma_after = -params.ny * _tmp4 + params.nx * _tmp3;
+  const Scalar inv_m_ball = Scalar(1) / params.m;
+  const Scalar _tmp0 = Scalar(1) / (params.ny * params.ny * inv_m_ball
+      + params.nx * params.nx * inv_m_ball);
+  const Scalar _tmp1 = -Scalar(2) * _tmp0 * params.nx * gamma0_slope * inv_m_ball + v0[0];
+  const Scalar v_after_0 = _tmp1;
+  const Scalar _tmp2 = Scalar(2) * _tmp0 * params.ny * gamma0_slope * inv_m_ball - v0[1];
+  const Scalar v_after_1 = -_tmp2;
+  const Scalar mu = Scalar(2) * _tmp0 * gamma0_slope;
+  const Scalar gamma_after = -params.ny * _tmp2 + params.nx * _tmp1;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -220,14 +237,16 @@ inline ::impactgen::ImpactStatus impact_slope(const Scalar q[kNumCoordinates], c
 // phi of contact 'floor' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_floor(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_floor(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return q[1];
 }
 
 // gradient b_i = dphi/dq_i of contact 'floor' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_floor([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_floor([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(1);
 }
@@ -235,7 +254,8 @@ inline void contact_jacobian_floor([[maybe_unused]] const Scalar q[kNumCoordinat
 // dphi/dt of contact 'floor' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_floor([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_floor([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -249,7 +269,8 @@ inline Scalar restitution_floor([[maybe_unused]] const Parameters<Scalar>& param
 // normal velocity gamma = b . v + dphi/dt of contact 'floor' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_floor([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_floor([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return v0[1];
 }
 
@@ -265,7 +286,9 @@ inline Scalar normal_velocity_floor([[maybe_unused]] const Scalar q[kNumCoordina
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 8
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[1];
   if (!(gamma0 < Scalar(0))) {
@@ -278,17 +301,18 @@ inline ::impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], c
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar v_after_0 = v0[0];
-  const Scalar _tmp0 = Scalar(1) / params.m;
-  const Scalar _tmp1 = Scalar(1) / _tmp0;
-  const Scalar _tmp2 = v0[1] - Scalar(2) * v0[1] * _tmp1 * _tmp0;
-  const Scalar v_after_1 = _tmp2;
-  const Scalar mu = Scalar(2) * v0[1] * _tmp1;
-  const Scalar gamma_after = _tmp2;
+  const Scalar inv_m_ball = Scalar(1) / params.m;
+  const Scalar _tmp0 = Scalar(1) / inv_m_ball;
+  const Scalar _tmp1 = v0[1] - Scalar(2) * v0[1] * _tmp0 * inv_m_ball;
+  const Scalar v_after_1 = _tmp1;
+  const Scalar mu = Scalar(2) * v0[1] * _tmp0;
+  const Scalar gamma_after = _tmp1;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -308,7 +332,8 @@ inline ::impactgen::ImpactStatus impact_floor(const Scalar q[kNumCoordinates], c
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::slope: return phi_slope(q, params);
     case Contact::floor: return phi_floor(q, params);
@@ -318,26 +343,18 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::slope: return contact_jacobian_slope(q, params, b);
     case Contact::floor: return contact_jacobian_floor(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::slope: return normal_velocity_slope(q, v0, params);
-    case Contact::floor: return normal_velocity_floor(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::slope: return contact_offset_slope(q, params);
     case Contact::floor: return contact_offset_floor(q, params);
@@ -355,9 +372,22 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::slope: return normal_velocity_slope(q, v0, params);
+    case Contact::floor: return normal_velocity_floor(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::slope: return impact_slope(q, v0, params, out);
     case Contact::floor: return impact_floor(q, v0, params, out);
@@ -373,18 +403,22 @@ template <typename Scalar>
 using MultiImpactResult_corner = ::impactgen::MultiImpactResult<Scalar, kNumCoordinates, 2>;
 
 // Two-phase impact law on the contacts of 'corner' closed at once (theory.md section 3):
-// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
+// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by
+//   active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod a_aa and
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod
+//   a_aa and
 // nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 18
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_corner<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    MultiImpactResult_corner<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = v0[1] * params.ny + v0[0] * params.nx;
-  const Scalar gamma0_0 = _tmp0;
+  const Scalar gamma0_slope = v0[1] * params.ny + v0[0] * params.nx;
+  const Scalar gamma0_0 = gamma0_slope;
   const Scalar gamma0_1 = v0[1];
   if (!(gamma0_0 < Scalar(0)) && !(gamma0_1 < Scalar(0))) {
     *out = MultiImpactResult_corner<Scalar>{};
@@ -399,18 +433,18 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], 
   }
   const Scalar u_free_0 = v0[0];
   const Scalar u_free_1 = v0[1];
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = -params.nx * _tmp1;
-  const Scalar R_0_0 = _tmp2;
-  const Scalar _tmp3 = -params.ny * _tmp1;
-  const Scalar R_0_1 = _tmp3;
+  const Scalar inv_m_ball = Scalar(1) / params.m;
+  const Scalar R_slope_x = -params.nx * inv_m_ball;
+  const Scalar R_0_0 = R_slope_x;
+  const Scalar R_slope_y = -params.ny * inv_m_ball;
+  const Scalar R_0_1 = R_slope_y;
   const Scalar R_1_0 = Scalar(0);
-  const Scalar R_1_1 = -_tmp1;
-  const Scalar D_0_0 = params.m * _tmp2 * _tmp2 + params.m * _tmp3 * _tmp3;
-  const Scalar _tmp4 = _tmp1 * _tmp1;
-  const Scalar D_0_1 = params.m * _tmp4 * params.ny;
-  const Scalar D_1_1 = params.m * _tmp4;
-  const Scalar q1_0 = _tmp0;
+  const Scalar R_1_1 = -inv_m_ball;
+  const Scalar D_0_0 = params.m * R_slope_x * R_slope_x + params.m * R_slope_y * R_slope_y;
+  const Scalar _tmp0 = inv_m_ball * inv_m_ball;
+  const Scalar D_0_1 = params.m * _tmp0 * params.ny;
+  const Scalar D_1_1 = params.m * _tmp0;
+  const Scalar q1_0 = gamma0_slope;
   const Scalar e_0 = Scalar(1);
   const Scalar q1_1 = v0[1];
   const Scalar e_1 = Scalar(1);
@@ -434,7 +468,8 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates], 
   const Scalar e[2] = {e_0, e_1};
   const Scalar R[2][kNumCoordinates] = {{R_0_0, R_0_1}, {R_1_0, R_1_1}};
   const Scalar D[2][2] = {{D_0_0, D_0_1}, {D_0_1, D_1_1}};
-  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, inverse_conditioning_squared);
+  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out,
+      inverse_conditioning_squared);
 }
 
 // Impact set 'corner' as a type (listed in Model::ImpactSets).
@@ -445,7 +480,9 @@ struct ImpactSet_corner {
   template <typename Scalar>
   using Result = MultiImpactResult_corner<Scalar>;
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, Result<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      Result<Scalar>* out) noexcept {
     return impact_corner(q, v0, params, out);
   }
 };
@@ -465,7 +502,8 @@ struct Model {
   static constexpr std::size_t kNumParameters = ::ball_corner::kNumParameters;
   static constexpr std::size_t kNumStateResiduals = ::ball_corner::kNumStateResiduals;
   static constexpr std::size_t kNumImpactSets = 1;
-  using ImpactSets = ::impactgen::TypeList<::ball_corner::ImpactSet_corner>;  // ImpactSet_<set> types
+  using ImpactSets
+      = ::impactgen::TypeList<::ball_corner::ImpactSet_corner>;  // ImpactSet_<set> types
   using Contact = ::ball_corner::Contact;
   template <typename Scalar>
   using Parameters = ::ball_corner::Parameters<Scalar>;
@@ -476,39 +514,48 @@ struct Model {
     return ::ball_corner::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::ball_corner::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::ball_corner::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::ball_corner::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::ball_corner::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::ball_corner::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::ball_corner::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -516,11 +563,14 @@ struct Model {
     return ::ball_corner::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::ball_corner::impact(contact, q, v0, params, out);
   }
 };

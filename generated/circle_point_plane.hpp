@@ -3,7 +3,8 @@
 // Regenerate: impactgen generate circle_point_plane.toml -o <dir>
 // Strategy: qr (auto: the cheaper of qr and householder)
 //
-// A point on a circle made by two constraints (sphere |x| = r and the plane z = h) strikes the wall x <= d.
+// A point on a circle made by two constraints (sphere |x| = r and the plane z = h) strikes the wall
+//   x <= d.
 //
 // Coordinates (index: name, point):
 //   0: x (bead)
@@ -65,7 +66,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m * Scalar(0);
@@ -87,14 +89,18 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 11
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 9
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   f[0] = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
   f[1] = -params.h + q[2];
 }
@@ -102,7 +108,8 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 3
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
   G[0] = Scalar(2) * q[0];
   G[1] = Scalar(2) * q[1];
   G[2] = Scalar(2) * q[2];
@@ -114,14 +121,16 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
   c[1] = Scalar(0);
 }
@@ -130,7 +139,8 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 18
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   r[0] = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
   r[1] = -params.h + q[2];
   r[2] = Scalar(2) * v[2] * q[2] + Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
@@ -150,7 +160,8 @@ inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // gradient b_i = dphi/dq_i of contact 'wall' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(-1);
   b[1] = Scalar(0);
   b[2] = Scalar(0);
@@ -159,7 +170,8 @@ inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinate
 // dphi/dt of contact 'wall' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -173,13 +185,16 @@ inline Scalar restitution_wall([[maybe_unused]] const Parameters<Scalar>& params
 // normal velocity gamma = b . v + dphi/dt of contact 'wall' (< 0 when approaching)
 // Total ops: 1
 template <typename Scalar>
-inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return -v0[0];
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C M^-1/2, square-root free):
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C
+//   M^-1/2, square-root free):
 //   C = U W by MGS in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
-//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
+//   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
@@ -188,7 +203,9 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 132
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = -v0[0];
   if (!(gamma0 < Scalar(0))) {
@@ -200,37 +217,44 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m;
-  const Scalar _tmp1 = Scalar(2) * q[0] * _tmp0;
-  const Scalar _tmp2 = Scalar(2) * q[2] * _tmp0;
-  const Scalar _tmp3 = Scalar(1) / (Scalar(2) * q[0] * _tmp1 + Scalar(2) * Scalar(2) * q[1] * _tmp0 * q[1] + Scalar(2) * q[2] * _tmp2);
-  const Scalar _tmp4 = Scalar(2) * q[2] * _tmp3 * _tmp2 - Scalar(1);
-  const Scalar _tmp5 = -_tmp4 * _tmp0;
-  const Scalar _tmp6 = -Scalar(2) * q[1] * _tmp0 * _tmp3 * _tmp2;
-  const Scalar _tmp7 = -Scalar(2) * q[0] * _tmp3 * _tmp1 + Scalar(1);
-  const Scalar _tmp8 = -Scalar(2) * q[0] * _tmp0 * _tmp3 * _tmp2;
-  const Scalar _tmp9 = Scalar(2) * q[2] * _tmp3 * _tmp1 * _tmp5 + Scalar(2) * q[1] * _tmp6 * _tmp3 * _tmp1 - _tmp7 * _tmp8;
-  const Scalar _tmp10 = Scalar(2) * q[1] * _tmp6 * _tmp3 * _tmp2 + Scalar(2) * _tmp8 * q[0] * _tmp3 * _tmp2 + _tmp4 * _tmp5;
-  const Scalar _tmp11 = Scalar(1) / _tmp10;
-  const Scalar _tmp12 = -_tmp4 * _tmp9 * _tmp11 + Scalar(2) * q[2] * _tmp3 * _tmp1;
-  const Scalar _tmp13 = -Scalar(2) * q[1] * _tmp3 * _tmp1 + Scalar(2) * _tmp9 * q[1] * _tmp3 * _tmp11 * _tmp2;
-  const Scalar _tmp14 = _tmp7 + Scalar(2) * _tmp9 * q[0] * _tmp3 * _tmp11 * _tmp2;
-  const Scalar _tmp15 = _tmp12 * _tmp12 * _tmp0 + _tmp0 * _tmp13 * _tmp13 + _tmp14 * _tmp14 * _tmp0;
-  const Scalar _tmp16 = Scalar(1) / _tmp15;
-  const Scalar _tmp17 = v0[0] - Scalar(2) * v0[0] * _tmp0 * _tmp16 * _tmp14;
-  const Scalar v_after_0 = _tmp17;
-  const Scalar v_after_1 = -Scalar(2) * v0[0] * _tmp0 * _tmp16 * _tmp13 + v0[1];
-  const Scalar v_after_2 = v0[2] + Scalar(2) * _tmp12 * v0[0] * _tmp0 * _tmp16;
-  const Scalar lambda_0 = -Scalar(2) * (-_tmp9 * _tmp3 * _tmp11 * _tmp2 + _tmp3 * _tmp1) * v0[0] * _tmp16;
-  const Scalar lambda_1 = -Scalar(2) * v0[0] * _tmp9 * _tmp16 * _tmp11;
-  const Scalar mu = -Scalar(2) * v0[0] * _tmp16;
-  const Scalar gamma_after = -_tmp17;
-  const Scalar _tmp18 = Scalar(1) / _tmp0;
-  const Scalar det_ratio = -_tmp18 * _tmp10;
-  const Scalar normal_ratio = _tmp15 * _tmp18;
+  const Scalar inv_m_bead = Scalar(1) / params.m;
+  const Scalar Wm_0_x = Scalar(2) * q[0] * inv_m_bead;
+  const Scalar Wm_0_z = Scalar(2) * q[2] * inv_m_bead;
+  const Scalar inv_d_0 = Scalar(1) / (Scalar(2) * q[0] * Wm_0_x
+      + Scalar(2) * Scalar(2) * q[1] * inv_m_bead * q[1] + Scalar(2) * q[2] * Wm_0_z);
+  const Scalar _tmp0 = Scalar(2) * q[2] * inv_d_0 * Wm_0_z - Scalar(1);
+  const Scalar Wm_1_z = -_tmp0 * inv_m_bead;
+  const Scalar Wm_1_y = -Scalar(2) * q[1] * inv_m_bead * inv_d_0 * Wm_0_z;
+  const Scalar _tmp1 = -Scalar(2) * q[0] * inv_d_0 * Wm_0_x + Scalar(1);
+  const Scalar Wm_1_x = -Scalar(2) * q[0] * inv_m_bead * inv_d_0 * Wm_0_z;
+  const Scalar _tmp2 = Scalar(2) * q[2] * inv_d_0 * Wm_0_x * Wm_1_z
+      + Scalar(2) * q[1] * Wm_1_y * inv_d_0 * Wm_0_x - _tmp1 * Wm_1_x;
+  const Scalar _tmp3 = Scalar(2) * q[1] * Wm_1_y * inv_d_0 * Wm_0_z
+      + Scalar(2) * Wm_1_x * q[0] * inv_d_0 * Wm_0_z + _tmp0 * Wm_1_z;
+  const Scalar _tmp4 = Scalar(1) / _tmp3;
+  const Scalar t0_wall_1_z = -_tmp0 * _tmp2 * _tmp4 + Scalar(2) * q[2] * inv_d_0 * Wm_0_x;
+  const Scalar _tmp5 = -Scalar(2) * q[1] * inv_d_0 * Wm_0_x
+      + Scalar(2) * _tmp2 * q[1] * inv_d_0 * _tmp4 * Wm_0_z;
+  const Scalar _tmp6 = _tmp1 + Scalar(2) * _tmp2 * q[0] * inv_d_0 * _tmp4 * Wm_0_z;
+  const Scalar sum_m_R2_wall = t0_wall_1_z * t0_wall_1_z * inv_m_bead + inv_m_bead * _tmp5 * _tmp5
+      + _tmp6 * _tmp6 * inv_m_bead;
+  const Scalar _tmp7 = Scalar(1) / sum_m_R2_wall;
+  const Scalar _tmp8 = v0[0] - Scalar(2) * v0[0] * inv_m_bead * _tmp7 * _tmp6;
+  const Scalar v_after_0 = _tmp8;
+  const Scalar v_after_1 = -Scalar(2) * v0[0] * inv_m_bead * _tmp7 * _tmp5 + v0[1];
+  const Scalar v_after_2 = v0[2] + Scalar(2) * t0_wall_1_z * v0[0] * inv_m_bead * _tmp7;
+  const Scalar lambda_0 = -Scalar(2) * (-_tmp2 * inv_d_0 * _tmp4 * Wm_0_z
+      + inv_d_0 * Wm_0_x) * v0[0] * _tmp7;
+  const Scalar lambda_1 = -Scalar(2) * v0[0] * _tmp2 * _tmp7 * _tmp4;
+  const Scalar mu = -Scalar(2) * v0[0] * _tmp7;
+  const Scalar gamma_after = -_tmp8;
+  const Scalar _tmp9 = Scalar(1) / inv_m_bead;
+  const Scalar det_ratio = -_tmp9 * _tmp3;
+  const Scalar normal_ratio = sum_m_R2_wall * _tmp9;
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -253,7 +277,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return phi_wall(q, params);
   }
@@ -262,24 +287,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::wall: return contact_jacobian_wall(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::wall: return normal_velocity_wall(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return contact_offset_wall(q, params);
   }
@@ -295,9 +313,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return normal_velocity_wall(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::wall: return impact_wall(q, v0, params, out);
   }
@@ -313,7 +343,8 @@ struct Model {
   static constexpr bool kUsesTime = false;  // routines take t after q
   static constexpr std::size_t kNumCoordinates = ::circle_point_plane::kNumCoordinates;
   static constexpr std::size_t kNumConstraints = ::circle_point_plane::kNumConstraints;
-  static constexpr std::size_t kNumVelocityConstraints = ::circle_point_plane::kNumVelocityConstraints;
+  static constexpr std::size_t kNumVelocityConstraints
+      = ::circle_point_plane::kNumVelocityConstraints;
   static constexpr std::size_t kNumBilateralRows = ::circle_point_plane::kNumBilateralRows;
   static constexpr std::size_t kNumContacts = ::circle_point_plane::kNumContacts;
   static constexpr std::size_t kNumParameters = ::circle_point_plane::kNumParameters;
@@ -330,39 +361,48 @@ struct Model {
     return ::circle_point_plane::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::circle_point_plane::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::circle_point_plane::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::circle_point_plane::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::circle_point_plane::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::circle_point_plane::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::circle_point_plane::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::circle_point_plane::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::circle_point_plane::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::circle_point_plane::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -370,11 +410,14 @@ struct Model {
     return ::circle_point_plane::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::circle_point_plane::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::circle_point_plane::impact(contact, q, v0, params, out);
   }
 };

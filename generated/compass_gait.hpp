@@ -3,7 +3,9 @@
 // Regenerate: impactgen generate compass_gait.toml -o <dir>
 // Strategy: qr (auto: the cheaper of qr and householder)
 //
-// Compass-gait walker at heel strike: hip mass and two leg masses on massless legs; the stance foot is pinned at the origin, the swing heel hits the ground inelastically (restitution 0, frictionless).
+// Compass-gait walker at heel strike: hip mass and two leg masses on massless legs; the stance foot
+//   is pinned at the origin, the swing heel hits the ground inelastically (restitution 0,
+//   frictionless).
 //
 // Coordinates (index: name, point):
 //   0: xh (hip)
@@ -70,7 +72,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.mh * Scalar(0);
@@ -95,14 +98,21 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 23
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3] + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.mh * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[5] * v[5] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.mh;
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3]
+      + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m
+      + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * params.mh * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[5] * v[5]
+      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.mh;
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 22
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   f[0] = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   f[1] = -params.a * q[0] + params.l * q[2];
   f[2] = -params.a * q[1] + params.l * q[3];
@@ -115,10 +125,11 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 12
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* G) noexcept {
   G[0] = Scalar(2) * q[0];
-  const Scalar _tmp0 = Scalar(2) * q[1];
-  G[1] = _tmp0;
+  const Scalar G_stance_length_yh = Scalar(2) * q[1];
+  G[1] = G_stance_length_yh;
   G[2] = Scalar(0);
   G[3] = Scalar(0);
   G[4] = Scalar(0);
@@ -135,27 +146,29 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameter
   G[15] = params.l;
   G[16] = Scalar(0);
   G[17] = Scalar(0);
-  const Scalar _tmp1 = Scalar(2) * q[4] - Scalar(2) * q[0];
-  G[18] = -_tmp1;
-  const Scalar _tmp2 = -Scalar(2) * q[5] + _tmp0;
-  G[19] = _tmp2;
+  const Scalar G_swing_mass_xw = Scalar(2) * q[4] - Scalar(2) * q[0];
+  G[18] = -G_swing_mass_xw;
+  const Scalar G_swing_mass_yh = -Scalar(2) * q[5] + G_stance_length_yh;
+  G[19] = G_swing_mass_yh;
   G[20] = Scalar(0);
   G[21] = Scalar(0);
-  G[22] = _tmp1;
-  G[23] = -_tmp2;
+  G[22] = G_swing_mass_xw;
+  G[23] = -G_swing_mass_yh;
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
   c[1] = Scalar(0);
   c[2] = Scalar(0);
@@ -166,7 +179,8 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 52
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   r[0] = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   r[1] = -params.a * q[0] + params.l * q[2];
   r[2] = -params.a * q[1] + params.l * q[3];
@@ -177,9 +191,10 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
   r[4] = Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
   r[5] = params.l * v[2] - params.a * v[0];
   r[6] = -params.a * v[1] + params.l * v[3];
-  const Scalar _tmp3 = Scalar(2) * q[4] - Scalar(2) * q[0];
-  const Scalar _tmp4 = -Scalar(2) * q[5] + Scalar(2) * q[1];
-  r[7] = -v[0] * _tmp3 + v[4] * _tmp3 + _tmp4 * v[1] - _tmp4 * v[5];
+  const Scalar G_swing_mass_xw = Scalar(2) * q[4] - Scalar(2) * q[0];
+  const Scalar G_swing_mass_yh = -Scalar(2) * q[5] + Scalar(2) * q[1];
+  r[7] = -v[0] * G_swing_mass_xw + v[4] * G_swing_mass_xw + G_swing_mass_yh * v[1]
+      - G_swing_mass_yh * v[5];
   r[8] = q[1] + params.l * _tmp2 / _tmp1;
 }
 
@@ -195,7 +210,8 @@ inline Scalar phi_heel(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // gradient b_i = dphi/dq_i of contact 'heel' (b[kNumCoordinates])
 // Total ops: 6
 template <typename Scalar>
-inline void contact_jacobian_heel([[maybe_unused]] const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_heel([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   const Scalar _tmp0 = Scalar(1) / (params.a - params.l);
   b[1] = params.l * _tmp0 + Scalar(1);
@@ -208,7 +224,8 @@ inline void contact_jacobian_heel([[maybe_unused]] const Scalar q[kNumCoordinate
 // dphi/dt of contact 'heel' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_heel([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_heel([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -222,14 +239,17 @@ inline Scalar restitution_heel([[maybe_unused]] const Parameters<Scalar>& params
 // normal velocity gamma = b . v + dphi/dt of contact 'heel' (< 0 when approaching)
 // Total ops: 8
 template <typename Scalar>
-inline Scalar normal_velocity_heel([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_heel([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
   const Scalar _tmp0 = Scalar(1) / (params.a - params.l);
   return v0[1] * (params.l * _tmp0 + Scalar(1)) - params.l * v0[5] * _tmp0;
 }
 
-// Absolutely elastic impact on contact 'heel' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C M^-1/2, square-root free):
+// Absolutely elastic impact on contact 'heel' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C
+//   M^-1/2, square-root free):
 //   C = U W by MGS in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
-//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
+//   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
@@ -238,12 +258,14 @@ inline Scalar normal_velocity_heel([[maybe_unused]] const Scalar q[kNumCoordinat
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 368
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar _tmp0 = Scalar(1) / (params.a - params.l);
-  const Scalar _tmp1 = params.l * _tmp0 + Scalar(1);
-  const Scalar _tmp2 = -v0[1] * _tmp1 + params.l * v0[5] * _tmp0;
-  const Scalar gamma0 = -_tmp2;
+  const Scalar b_heel_yh = params.l * _tmp0 + Scalar(1);
+  const Scalar _tmp1 = -v0[1] * b_heel_yh + params.l * v0[5] * _tmp0;
+  const Scalar gamma0 = -_tmp1;
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
@@ -253,87 +275,113 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates], co
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp3 = Scalar(2) * q[4] - Scalar(2) * q[0];
-  const Scalar _tmp4 = Scalar(1) / params.mh;
-  const Scalar _tmp5 = Scalar(2) * q[0] * _tmp4;
-  const Scalar _tmp6 = -Scalar(2) * q[5] + Scalar(2) * q[1];
-  const Scalar _tmp7 = Scalar(2) * q[1] * _tmp4;
-  const Scalar _tmp8 = -_tmp3 * _tmp5 + _tmp6 * _tmp7;
-  const Scalar _tmp9 = Scalar(1) / (Scalar(2) * q[1] * _tmp7 + Scalar(2) * q[0] * _tmp5);
-  const Scalar _tmp10 = _tmp3 + Scalar(2) * _tmp8 * _tmp9 * q[0];
-  const Scalar _tmp11 = -params.a + Scalar(2) * params.a * _tmp9 * q[0] * _tmp5;
-  const Scalar _tmp12 = -_tmp6 + Scalar(2) * _tmp8 * _tmp9 * q[1];
-  const Scalar _tmp13 = Scalar(2) * params.a * _tmp9 * q[1] * _tmp5 * _tmp4;
-  const Scalar _tmp14 = _tmp11 * _tmp4;
-  const Scalar _tmp15 = _tmp12 * _tmp13 + _tmp10 * _tmp14;
-  const Scalar _tmp16 = Scalar(1) / params.m;
-  const Scalar _tmp17 = params.l * params.l * _tmp16;
-  const Scalar _tmp18 = Scalar(2) * params.a * _tmp9 * q[1] * _tmp5 * _tmp13 + _tmp17 + _tmp11 * _tmp14;
-  const Scalar _tmp19 = Scalar(1) / _tmp18;
-  const Scalar _tmp20 = _tmp10 - _tmp11 * _tmp15 * _tmp19;
-  const Scalar _tmp21 = params.a - Scalar(2) * params.a * _tmp9 * q[1] * _tmp7;
-  const Scalar _tmp22 = -_tmp21 * _tmp13 + Scalar(2) * params.a * _tmp9 * q[0] * _tmp14 * _tmp7;
-  const Scalar _tmp23 = Scalar(2) * params.a * _tmp9 * q[0] * _tmp7 - _tmp22 * _tmp11 * _tmp19;
-  const Scalar _tmp24 = _tmp12 - Scalar(2) * params.a * _tmp9 * q[1] * _tmp15 * _tmp5 * _tmp19;
-  const Scalar _tmp25 = _tmp21 + Scalar(2) * params.a * _tmp22 * _tmp9 * q[1] * _tmp5 * _tmp19;
-  const Scalar _tmp26 = -_tmp4 * _tmp25;
-  const Scalar _tmp27 = -params.l * _tmp22 * _tmp16 * _tmp19;
-  const Scalar _tmp28 = _tmp23 * _tmp4;
-  const Scalar _tmp29 = _tmp24 * _tmp26 - params.l * _tmp27 * _tmp15 * _tmp19 + _tmp28 * _tmp20;
-  const Scalar _tmp30 = -params.l * _tmp22 * _tmp27 * _tmp19 + _tmp23 * _tmp28 - _tmp26 * _tmp25 + _tmp17;
-  const Scalar _tmp31 = Scalar(1) / _tmp30;
-  const Scalar _tmp32 = -_tmp20 + _tmp23 * _tmp29 * _tmp31;
-  const Scalar _tmp33 = _tmp24 + _tmp29 * _tmp31 * _tmp25;
-  const Scalar _tmp34 = -_tmp4 * _tmp33;
-  const Scalar _tmp35 = -_tmp6 * _tmp16;
-  const Scalar _tmp36 = _tmp32 * _tmp4;
-  const Scalar _tmp37 = -params.l * _tmp22 * _tmp29 * _tmp31 * _tmp19 + params.l * _tmp15 * _tmp19;
-  const Scalar _tmp38 = _tmp37 * _tmp16;
-  const Scalar _tmp39 = params.l * _tmp29 * _tmp31 * _tmp16;
-  const Scalar _tmp40 = -_tmp34 * _tmp33 - _tmp6 * _tmp35 + _tmp3 * _tmp3 * _tmp16 + _tmp32 * _tmp36 + _tmp37 * _tmp38 + _tmp39 * params.l * _tmp29 * _tmp31;
-  const Scalar _tmp41 = Scalar(1) / _tmp40;
-  const Scalar _tmp42 = -_tmp1 + Scalar(2) * _tmp1 * _tmp9 * q[1] * _tmp7;
-  const Scalar _tmp43 = _tmp42 * _tmp13 + Scalar(2) * _tmp1 * _tmp9 * q[0] * _tmp14 * _tmp7;
-  const Scalar _tmp44 = -Scalar(2) * _tmp1 * _tmp9 * q[0] * _tmp7 + _tmp43 * _tmp11 * _tmp19;
-  const Scalar _tmp45 = Scalar(2) * params.a * _tmp43 * _tmp9 * q[1] * _tmp5 * _tmp19 - _tmp42;
-  const Scalar _tmp46 = params.l * _tmp43 * _tmp27 * _tmp19 + _tmp45 * _tmp26 + _tmp44 * _tmp28;
-  const Scalar _tmp47 = _tmp44 - _tmp23 * _tmp46 * _tmp31;
-  const Scalar _tmp48 = params.l * _tmp43 * _tmp19 + params.l * _tmp22 * _tmp46 * _tmp31 * _tmp19;
-  const Scalar _tmp49 = _tmp46 * _tmp31 * _tmp25 + _tmp45;
-  const Scalar _tmp50 = _tmp47 * _tmp36 + _tmp48 * _tmp38 + _tmp49 * _tmp34 - _tmp39 * params.l * _tmp46 * _tmp31 - params.l * _tmp0 * _tmp35;
-  const Scalar _tmp51 = _tmp32 * _tmp41 * _tmp50 - _tmp47;
-  const Scalar _tmp52 = _tmp48 - _tmp41 * _tmp37 * _tmp50;
-  const Scalar _tmp53 = params.l * _tmp41 * _tmp29 * _tmp31 * _tmp50 + params.l * _tmp46 * _tmp31;
-  const Scalar _tmp54 = _tmp49 + _tmp41 * _tmp50 * _tmp33;
-  const Scalar _tmp55 = -_tmp41 * _tmp3 * _tmp50;
-  const Scalar _tmp56 = -params.l * _tmp0;
-  const Scalar _tmp57 = _tmp6 * _tmp41 * _tmp50 + _tmp56;
-  const Scalar _tmp58 = _tmp52 * _tmp52 * _tmp16 + _tmp53 * _tmp53 * _tmp16 + _tmp4 * _tmp54 * _tmp54 + _tmp55 * _tmp55 * _tmp16 + _tmp16 * _tmp57 * _tmp57 + _tmp51 * _tmp51 * _tmp4;
-  const Scalar _tmp59 = Scalar(1) / _tmp58;
-  const Scalar v_after_0 = v0[0] - _tmp2 * _tmp51 * _tmp59 * _tmp4;
-  const Scalar _tmp60 = v0[1] + _tmp2 * _tmp59 * _tmp4 * _tmp54;
-  const Scalar v_after_1 = _tmp60;
-  const Scalar v_after_2 = v0[2] + _tmp2 * _tmp52 * _tmp59 * _tmp16;
-  const Scalar v_after_3 = v0[3] - _tmp2 * _tmp59 * _tmp16 * _tmp53;
-  const Scalar v_after_4 = v0[4] - _tmp2 * _tmp41 * _tmp3 * _tmp59 * _tmp16 * _tmp50;
-  const Scalar _tmp61 = v0[5] + _tmp2 * _tmp57 * _tmp59 * _tmp16;
-  const Scalar v_after_5 = _tmp61;
-  const Scalar _tmp62 = _tmp41 * _tmp29 * _tmp31 * _tmp50 + _tmp46 * _tmp31;
-  const Scalar _tmp63 = _tmp43 * _tmp19 + _tmp62 * _tmp22 * _tmp19 - _tmp41 * _tmp15 * _tmp19 * _tmp50;
-  const Scalar lambda_0 = -_tmp2 * (-_tmp62 * params.a * _tmp9 * _tmp7 + params.a * _tmp9 * _tmp5 * _tmp63 - _tmp1 * _tmp9 * _tmp7 + _tmp8 * _tmp41 * _tmp9 * _tmp50) * _tmp59;
-  const Scalar lambda_1 = -_tmp2 * _tmp59 * _tmp63;
-  const Scalar lambda_2 = _tmp2 * _tmp62 * _tmp59;
-  const Scalar lambda_3 = _tmp2 * _tmp41 * _tmp59 * _tmp50;
-  const Scalar mu = -_tmp2 * _tmp59;
-  const Scalar gamma_after = _tmp60 * _tmp1 - params.l * _tmp61 * _tmp0;
-  const Scalar _tmp64 = _tmp3 * _tmp3;
-  const Scalar _tmp65 = _tmp6 * _tmp6;
-  const Scalar _tmp66 = Scalar(1) / (params.a * params.a * _tmp4 + params.l * params.l * _tmp16);
-  const Scalar det_ratio = _tmp40 * _tmp66 * _tmp66 * _tmp30 * _tmp18 / (_tmp64 * _tmp4 + _tmp64 * _tmp16 + _tmp65 * _tmp16 + _tmp65 * _tmp4);
-  const Scalar normal_ratio = _tmp58 / (_tmp4 * _tmp1 * _tmp1 + _tmp16 * _tmp56 * _tmp56);
+  const Scalar G_swing_mass_xw = Scalar(2) * q[4] - Scalar(2) * q[0];
+  const Scalar inv_m_hip = Scalar(1) / params.mh;
+  const Scalar Wm_0_xh = Scalar(2) * q[0] * inv_m_hip;
+  const Scalar G_swing_mass_yh = -Scalar(2) * q[5] + Scalar(2) * q[1];
+  const Scalar Wm_0_yh = Scalar(2) * q[1] * inv_m_hip;
+  const Scalar _tmp2 = -G_swing_mass_xw * Wm_0_xh + G_swing_mass_yh * Wm_0_yh;
+  const Scalar inv_d_0 = Scalar(1) / (Scalar(2) * q[1] * Wm_0_yh + Scalar(2) * q[0] * Wm_0_xh);
+  const Scalar _tmp3 = G_swing_mass_xw + Scalar(2) * _tmp2 * inv_d_0 * q[0];
+  const Scalar w0_1_0_xh = -params.a + Scalar(2) * params.a * inv_d_0 * q[0] * Wm_0_xh;
+  const Scalar _tmp4 = -G_swing_mass_yh + Scalar(2) * _tmp2 * inv_d_0 * q[1];
+  const Scalar Wm_1_yh = Scalar(2) * params.a * inv_d_0 * q[1] * Wm_0_xh * inv_m_hip;
+  const Scalar Wm_1_xh = w0_1_0_xh * inv_m_hip;
+  const Scalar _tmp5 = _tmp4 * Wm_1_yh + _tmp3 * Wm_1_xh;
+  const Scalar inv_m_stance_leg = Scalar(1) / params.m;
+  const Scalar _tmp6 = params.l * params.l * inv_m_stance_leg;
+  const Scalar d_1 = Scalar(2) * params.a * inv_d_0 * q[1] * Wm_0_xh * Wm_1_yh + _tmp6
+      + w0_1_0_xh * Wm_1_xh;
+  const Scalar inv_d_1 = Scalar(1) / d_1;
+  const Scalar _tmp7 = _tmp3 - w0_1_0_xh * _tmp5 * inv_d_1;
+  const Scalar _tmp8 = params.a - Scalar(2) * params.a * inv_d_0 * q[1] * Wm_0_yh;
+  const Scalar _tmp9 = -_tmp8 * Wm_1_yh + Scalar(2) * params.a * inv_d_0 * q[0] * Wm_1_xh * Wm_0_yh;
+  const Scalar w0_2_1_xh = Scalar(2) * params.a * inv_d_0 * q[0] * Wm_0_yh
+      - _tmp9 * w0_1_0_xh * inv_d_1;
+  const Scalar _tmp10 = _tmp4 - Scalar(2) * params.a * inv_d_0 * q[1] * _tmp5 * Wm_0_xh * inv_d_1;
+  const Scalar _tmp11 = _tmp8 + Scalar(2) * params.a * _tmp9 * inv_d_0 * q[1] * Wm_0_xh * inv_d_1;
+  const Scalar Wm_2_yh = -inv_m_hip * _tmp11;
+  const Scalar Wm_2_xs = -params.l * _tmp9 * inv_m_stance_leg * inv_d_1;
+  const Scalar Wm_2_xh = w0_2_1_xh * inv_m_hip;
+  const Scalar _tmp12 = _tmp10 * Wm_2_yh - params.l * Wm_2_xs * _tmp5 * inv_d_1 + Wm_2_xh * _tmp7;
+  const Scalar d_2 = -params.l * _tmp9 * Wm_2_xs * inv_d_1 + w0_2_1_xh * Wm_2_xh - Wm_2_yh * _tmp11
+      + _tmp6;
+  const Scalar inv_d_2 = Scalar(1) / d_2;
+  const Scalar w0_3_2_xh = -_tmp7 + w0_2_1_xh * _tmp12 * inv_d_2;
+  const Scalar _tmp13 = _tmp10 + _tmp12 * inv_d_2 * _tmp11;
+  const Scalar Wm_3_yh = -inv_m_hip * _tmp13;
+  const Scalar Wm_3_yw = -G_swing_mass_yh * inv_m_stance_leg;
+  const Scalar Wm_3_xh = w0_3_2_xh * inv_m_hip;
+  const Scalar w0_3_2_xs = -params.l * _tmp9 * _tmp12 * inv_d_2 * inv_d_1
+      + params.l * _tmp5 * inv_d_1;
+  const Scalar Wm_3_xs = w0_3_2_xs * inv_m_stance_leg;
+  const Scalar Wm_3_ys = params.l * _tmp12 * inv_d_2 * inv_m_stance_leg;
+  const Scalar d_3 = -Wm_3_yh * _tmp13 - G_swing_mass_yh * Wm_3_yw
+      + G_swing_mass_xw * G_swing_mass_xw * inv_m_stance_leg + w0_3_2_xh * Wm_3_xh
+      + w0_3_2_xs * Wm_3_xs + Wm_3_ys * params.l * _tmp12 * inv_d_2;
+  const Scalar inv_d_3 = Scalar(1) / d_3;
+  const Scalar _tmp14 = -b_heel_yh + Scalar(2) * b_heel_yh * inv_d_0 * q[1] * Wm_0_yh;
+  const Scalar _tmp15 = _tmp14 * Wm_1_yh
+      + Scalar(2) * b_heel_yh * inv_d_0 * q[0] * Wm_1_xh * Wm_0_yh;
+  const Scalar t0_heel_1_xh = -Scalar(2) * b_heel_yh * inv_d_0 * q[0] * Wm_0_yh
+      + _tmp15 * w0_1_0_xh * inv_d_1;
+  const Scalar t0_heel_1_yh = Scalar(2) * params.a * _tmp15 * inv_d_0 * q[1] * Wm_0_xh * inv_d_1
+      - _tmp14;
+  const Scalar _tmp16 = params.l * _tmp15 * Wm_2_xs * inv_d_1 + t0_heel_1_yh * Wm_2_yh
+      + t0_heel_1_xh * Wm_2_xh;
+  const Scalar t0_heel_2_xh = t0_heel_1_xh - w0_2_1_xh * _tmp16 * inv_d_2;
+  const Scalar t0_heel_2_xs = params.l * _tmp15 * inv_d_1
+      + params.l * _tmp9 * _tmp16 * inv_d_2 * inv_d_1;
+  const Scalar t0_heel_2_yh = _tmp16 * inv_d_2 * _tmp11 + t0_heel_1_yh;
+  const Scalar _tmp17 = t0_heel_2_xh * Wm_3_xh + t0_heel_2_xs * Wm_3_xs + t0_heel_2_yh * Wm_3_yh
+      - Wm_3_ys * params.l * _tmp16 * inv_d_2 - params.l * _tmp0 * Wm_3_yw;
+  const Scalar _tmp18 = w0_3_2_xh * inv_d_3 * _tmp17 - t0_heel_2_xh;
+  const Scalar t0_heel_3_xs = t0_heel_2_xs - inv_d_3 * w0_3_2_xs * _tmp17;
+  const Scalar _tmp19 = params.l * inv_d_3 * _tmp12 * inv_d_2 * _tmp17
+      + params.l * _tmp16 * inv_d_2;
+  const Scalar t0_heel_3_yh = t0_heel_2_yh + inv_d_3 * _tmp17 * _tmp13;
+  const Scalar t0_heel_3_xw = -inv_d_3 * G_swing_mass_xw * _tmp17;
+  const Scalar b_heel_yw = -params.l * _tmp0;
+  const Scalar t0_heel_3_yw = G_swing_mass_yh * inv_d_3 * _tmp17 + b_heel_yw;
+  const Scalar sum_m_R2_heel = t0_heel_3_xs * t0_heel_3_xs * inv_m_stance_leg
+      + _tmp19 * _tmp19 * inv_m_stance_leg + inv_m_hip * t0_heel_3_yh * t0_heel_3_yh
+      + t0_heel_3_xw * t0_heel_3_xw * inv_m_stance_leg
+      + inv_m_stance_leg * t0_heel_3_yw * t0_heel_3_yw + _tmp18 * _tmp18 * inv_m_hip;
+  const Scalar _tmp20 = Scalar(1) / sum_m_R2_heel;
+  const Scalar v_after_0 = v0[0] - _tmp1 * _tmp18 * _tmp20 * inv_m_hip;
+  const Scalar _tmp21 = v0[1] + _tmp1 * _tmp20 * inv_m_hip * t0_heel_3_yh;
+  const Scalar v_after_1 = _tmp21;
+  const Scalar v_after_2 = v0[2] + _tmp1 * t0_heel_3_xs * _tmp20 * inv_m_stance_leg;
+  const Scalar v_after_3 = v0[3] - _tmp1 * _tmp20 * inv_m_stance_leg * _tmp19;
+  const Scalar v_after_4 = v0[4]
+      - _tmp1 * inv_d_3 * G_swing_mass_xw * _tmp20 * inv_m_stance_leg * _tmp17;
+  const Scalar _tmp22 = v0[5] + _tmp1 * t0_heel_3_yw * _tmp20 * inv_m_stance_leg;
+  const Scalar v_after_5 = _tmp22;
+  const Scalar y_heel_2 = inv_d_3 * _tmp12 * inv_d_2 * _tmp17 + _tmp16 * inv_d_2;
+  const Scalar _tmp23 = _tmp15 * inv_d_1 + y_heel_2 * _tmp9 * inv_d_1
+      - inv_d_3 * _tmp5 * inv_d_1 * _tmp17;
+  const Scalar lambda_0 = -_tmp1 * (-y_heel_2 * params.a * inv_d_0 * Wm_0_yh
+      + params.a * inv_d_0 * Wm_0_xh * _tmp23 - b_heel_yh * inv_d_0 * Wm_0_yh
+      + _tmp2 * inv_d_3 * inv_d_0 * _tmp17) * _tmp20;
+  const Scalar lambda_1 = -_tmp1 * _tmp20 * _tmp23;
+  const Scalar lambda_2 = _tmp1 * y_heel_2 * _tmp20;
+  const Scalar lambda_3 = _tmp1 * inv_d_3 * _tmp20 * _tmp17;
+  const Scalar mu = -_tmp1 * _tmp20;
+  const Scalar gamma_after = _tmp21 * b_heel_yh - params.l * _tmp22 * _tmp0;
+  const Scalar _tmp24 = G_swing_mass_xw * G_swing_mass_xw;
+  const Scalar _tmp25 = G_swing_mass_yh * G_swing_mass_yh;
+  const Scalar _tmp26 = Scalar(1) / (params.a * params.a * inv_m_hip
+      + params.l * params.l * inv_m_stance_leg);
+  const Scalar det_ratio = d_3 * _tmp26 * _tmp26 * d_2 * d_1 / (_tmp24 * inv_m_hip
+      + _tmp24 * inv_m_stance_leg + _tmp25 * inv_m_stance_leg + _tmp25 * inv_m_hip);
+  const Scalar normal_ratio = sum_m_R2_heel / (inv_m_hip * b_heel_yh * b_heel_yh
+      + inv_m_stance_leg * b_heel_yw * b_heel_yw);
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0) + v_after_5 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0) + lambda_2 * Scalar(0) + lambda_3 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + v_after_4 * Scalar(0) + v_after_5 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0)
+      + lambda_2 * Scalar(0) + lambda_3 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -361,7 +409,8 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates], co
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::heel: return phi_heel(q, params);
   }
@@ -370,24 +419,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::heel: return contact_jacobian_heel(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::heel: return normal_velocity_heel(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::heel: return contact_offset_heel(q, params);
   }
@@ -403,9 +445,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::heel: return normal_velocity_heel(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::heel: return impact_heel(q, v0, params, out);
   }
@@ -438,39 +492,48 @@ struct Model {
     return ::compass_gait::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::compass_gait::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::compass_gait::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::compass_gait::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::compass_gait::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::compass_gait::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::compass_gait::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::compass_gait::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::compass_gait::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::compass_gait::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -478,11 +541,14 @@ struct Model {
     return ::compass_gait::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::compass_gait::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::compass_gait::impact(contact, q, v0, params, out);
   }
 };

@@ -61,13 +61,15 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  return isfinite(params.m1) && isfinite(params.m2) && isfinite(params.l1) && isfinite(params.l2) && isfinite(params.d);
+  return isfinite(params.m1) && isfinite(params.m2) && isfinite(params.l1) && isfinite(params.l2)
+      && isfinite(params.d);
 }
 
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m1 * Scalar(0);
@@ -91,14 +93,19 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 15
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1
+      + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 14
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   f[0] = -params.l1 * params.l1 + q[0] * q[0] + q[1] * q[1];
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
@@ -108,31 +115,34 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 10
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
   G[0] = Scalar(2) * q[0];
-  const Scalar _tmp0 = Scalar(2) * q[1];
-  G[1] = _tmp0;
+  const Scalar G_upper_rod_y1 = Scalar(2) * q[1];
+  G[1] = G_upper_rod_y1;
   G[2] = Scalar(0);
   G[3] = Scalar(0);
-  const Scalar _tmp1 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  G[4] = -_tmp1;
-  const Scalar _tmp2 = -Scalar(2) * q[3] + _tmp0;
-  G[5] = _tmp2;
-  G[6] = _tmp1;
-  G[7] = -_tmp2;
+  const Scalar G_lower_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  G[4] = -G_lower_rod_x2;
+  const Scalar G_lower_rod_y1 = -Scalar(2) * q[3] + G_upper_rod_y1;
+  G[5] = G_lower_rod_y1;
+  G[6] = G_lower_rod_x2;
+  G[7] = -G_lower_rod_y1;
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
   c[1] = Scalar(0);
 }
@@ -141,15 +151,17 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 35
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   r[0] = -params.l1 * params.l1 + q[0] * q[0] + q[1] * q[1];
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
   r[1] = _tmp0 * _tmp0 - params.l2 * params.l2 + _tmp1 * _tmp1;
   r[2] = Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
-  const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  r[3] = -v[0] * _tmp2 + v[1] * _tmp3 + v[2] * _tmp2 - v[3] * _tmp3;
+  const Scalar G_lower_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar G_lower_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  r[3] = -v[0] * G_lower_rod_x2 + v[1] * G_lower_rod_y1 + v[2] * G_lower_rod_x2
+      - v[3] * G_lower_rod_y1;
   r[4] = params.d - q[2];
 }
 
@@ -165,7 +177,8 @@ inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // gradient b_i = dphi/dq_i of contact 'wall' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(0);
   b[2] = Scalar(-1);
@@ -175,7 +188,8 @@ inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinate
 // dphi/dt of contact 'wall' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -189,13 +203,16 @@ inline Scalar restitution_wall([[maybe_unused]] const Parameters<Scalar>& params
 // normal velocity gamma = b . v + dphi/dt of contact 'wall' (< 0 when approaching)
 // Total ops: 1
 template <typename Scalar>
-inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return -v0[2];
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C M^-1/2, square-root free):
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C
+//   M^-1/2, square-root free):
 //   C = U W by MGS in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
-//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
+//   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
@@ -204,7 +221,9 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 121
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = -v0[2];
   if (!(gamma0 < Scalar(0))) {
@@ -216,41 +235,51 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m1;
-  const Scalar _tmp1 = Scalar(2) * _tmp0 * q[0];
-  const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp4 = Scalar(2) * _tmp0 * q[1];
-  const Scalar _tmp5 = _tmp1 * _tmp2 - _tmp3 * _tmp4;
-  const Scalar _tmp6 = Scalar(1) / (Scalar(2) * q[1] * _tmp4 + Scalar(2) * _tmp1 * q[0]);
-  const Scalar _tmp7 = Scalar(2) * _tmp5 * _tmp6 * q[0] - _tmp2;
-  const Scalar _tmp8 = Scalar(1) / params.m2;
-  const Scalar _tmp9 = Scalar(2) * _tmp5 * _tmp6 * q[1] + _tmp3;
-  const Scalar _tmp10 = _tmp8 * _tmp2;
-  const Scalar _tmp11 = _tmp7 * _tmp7 * _tmp0 - (-_tmp8 * _tmp3) * _tmp3 + _tmp9 * _tmp9 * _tmp0 + _tmp10 * _tmp2;
-  const Scalar _tmp12 = Scalar(1) / _tmp11;
-  const Scalar _tmp13 = _tmp7 * _tmp12 * _tmp10;
-  const Scalar _tmp14 = _tmp9 * _tmp12 * _tmp10;
-  const Scalar _tmp15 = -_tmp12 * _tmp3 * _tmp10;
-  const Scalar _tmp16 = -_tmp12 * _tmp10 * _tmp2 + Scalar(1);
-  const Scalar _tmp17 = _tmp0 * _tmp13 * _tmp13 + _tmp0 * _tmp14 * _tmp14 + _tmp15 * _tmp15 * _tmp8 + _tmp16 * _tmp16 * _tmp8;
-  const Scalar _tmp18 = Scalar(1) / _tmp17;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp7 * v0[2] * _tmp12 * _tmp0 * _tmp10 * _tmp18;
-  const Scalar v_after_1 = v0[1] + Scalar(2) * _tmp9 * v0[2] * _tmp12 * _tmp0 * _tmp10 * _tmp18;
-  const Scalar _tmp19 = Scalar(2) * v0[2] * _tmp8 * _tmp16 * _tmp18 - v0[2];
-  const Scalar v_after_2 = -_tmp19;
-  const Scalar v_after_3 = -Scalar(2) * v0[2] * _tmp8 * _tmp12 * _tmp3 * _tmp10 * _tmp18 + v0[3];
-  const Scalar lambda_0 = -Scalar(2) * v0[2] * _tmp5 * _tmp12 * _tmp6 * _tmp10 * _tmp18;
-  const Scalar lambda_1 = -Scalar(2) * v0[2] * _tmp12 * _tmp10 * _tmp18;
-  const Scalar mu = -Scalar(2) * v0[2] * _tmp18;
-  const Scalar gamma_after = _tmp19;
-  const Scalar _tmp20 = _tmp3 * _tmp3;
-  const Scalar _tmp21 = _tmp2 * _tmp2;
-  const Scalar det_ratio = _tmp11 / (_tmp8 * _tmp20 + _tmp0 * _tmp20 + _tmp8 * _tmp21 + _tmp0 * _tmp21);
-  const Scalar normal_ratio = _tmp17 / _tmp8;
+  const Scalar inv_m_upper = Scalar(1) / params.m1;
+  const Scalar Wm_0_x1 = Scalar(2) * inv_m_upper * q[0];
+  const Scalar G_lower_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar G_lower_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar Wm_0_y1 = Scalar(2) * inv_m_upper * q[1];
+  const Scalar _tmp0 = Wm_0_x1 * G_lower_rod_x2 - G_lower_rod_y1 * Wm_0_y1;
+  const Scalar inv_d_0 = Scalar(1) / (Scalar(2) * q[1] * Wm_0_y1 + Scalar(2) * Wm_0_x1 * q[0]);
+  const Scalar w0_1_0_x1 = Scalar(2) * _tmp0 * inv_d_0 * q[0] - G_lower_rod_x2;
+  const Scalar inv_m_lower = Scalar(1) / params.m2;
+  const Scalar w0_1_0_y1 = Scalar(2) * _tmp0 * inv_d_0 * q[1] + G_lower_rod_y1;
+  const Scalar Wm_1_x2 = inv_m_lower * G_lower_rod_x2;
+  const Scalar d_1 = w0_1_0_x1 * w0_1_0_x1 * inv_m_upper
+      - (-inv_m_lower * G_lower_rod_y1) * G_lower_rod_y1 + w0_1_0_y1 * w0_1_0_y1 * inv_m_upper
+      + Wm_1_x2 * G_lower_rod_x2;
+  const Scalar inv_d_1 = Scalar(1) / d_1;
+  const Scalar t0_wall_1_x1 = w0_1_0_x1 * inv_d_1 * Wm_1_x2;
+  const Scalar t0_wall_1_y1 = w0_1_0_y1 * inv_d_1 * Wm_1_x2;
+  const Scalar t0_wall_1_y2 = -inv_d_1 * G_lower_rod_y1 * Wm_1_x2;
+  const Scalar _tmp1 = -inv_d_1 * Wm_1_x2 * G_lower_rod_x2 + Scalar(1);
+  const Scalar sum_m_R2_wall = inv_m_upper * t0_wall_1_x1 * t0_wall_1_x1
+      + inv_m_upper * t0_wall_1_y1 * t0_wall_1_y1 + t0_wall_1_y2 * t0_wall_1_y2 * inv_m_lower
+      + _tmp1 * _tmp1 * inv_m_lower;
+  const Scalar _tmp2 = Scalar(1) / sum_m_R2_wall;
+  const Scalar v_after_0 = v0[0]
+      + Scalar(2) * w0_1_0_x1 * v0[2] * inv_d_1 * inv_m_upper * Wm_1_x2 * _tmp2;
+  const Scalar v_after_1 = v0[1]
+      + Scalar(2) * w0_1_0_y1 * v0[2] * inv_d_1 * inv_m_upper * Wm_1_x2 * _tmp2;
+  const Scalar _tmp3 = Scalar(2) * v0[2] * inv_m_lower * _tmp1 * _tmp2 - v0[2];
+  const Scalar v_after_2 = -_tmp3;
+  const Scalar v_after_3 = -Scalar(2) * v0[2] * inv_m_lower * inv_d_1 * G_lower_rod_y1 * Wm_1_x2
+      * _tmp2 + v0[3];
+  const Scalar lambda_0 = -Scalar(2) * v0[2] * _tmp0 * inv_d_1 * inv_d_0 * Wm_1_x2 * _tmp2;
+  const Scalar lambda_1 = -Scalar(2) * v0[2] * inv_d_1 * Wm_1_x2 * _tmp2;
+  const Scalar mu = -Scalar(2) * v0[2] * _tmp2;
+  const Scalar gamma_after = _tmp3;
+  const Scalar _tmp4 = G_lower_rod_y1 * G_lower_rod_y1;
+  const Scalar _tmp5 = G_lower_rod_x2 * G_lower_rod_x2;
+  const Scalar det_ratio = d_1 / (inv_m_lower * _tmp4 + inv_m_upper * _tmp4 + inv_m_lower * _tmp5
+      + inv_m_upper * _tmp5);
+  const Scalar normal_ratio = sum_m_R2_wall / inv_m_lower;
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0)
+      + lambda_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -274,7 +303,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return phi_wall(q, params);
   }
@@ -283,24 +313,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::wall: return contact_jacobian_wall(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::wall: return normal_velocity_wall(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return contact_offset_wall(q, params);
   }
@@ -316,9 +339,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return normal_velocity_wall(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::wall: return impact_wall(q, v0, params, out);
   }
@@ -334,7 +369,8 @@ struct Model {
   static constexpr bool kUsesTime = false;  // routines take t after q
   static constexpr std::size_t kNumCoordinates = ::double_pendulum_wall::kNumCoordinates;
   static constexpr std::size_t kNumConstraints = ::double_pendulum_wall::kNumConstraints;
-  static constexpr std::size_t kNumVelocityConstraints = ::double_pendulum_wall::kNumVelocityConstraints;
+  static constexpr std::size_t kNumVelocityConstraints
+      = ::double_pendulum_wall::kNumVelocityConstraints;
   static constexpr std::size_t kNumBilateralRows = ::double_pendulum_wall::kNumBilateralRows;
   static constexpr std::size_t kNumContacts = ::double_pendulum_wall::kNumContacts;
   static constexpr std::size_t kNumParameters = ::double_pendulum_wall::kNumParameters;
@@ -351,39 +387,48 @@ struct Model {
     return ::double_pendulum_wall::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::double_pendulum_wall::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::double_pendulum_wall::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::double_pendulum_wall::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::double_pendulum_wall::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::double_pendulum_wall::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::double_pendulum_wall::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::double_pendulum_wall::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::double_pendulum_wall::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::double_pendulum_wall::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -391,11 +436,14 @@ struct Model {
     return ::double_pendulum_wall::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::double_pendulum_wall::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::double_pendulum_wall::impact(contact, q, v0, params, out);
   }
 };

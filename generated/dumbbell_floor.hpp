@@ -65,7 +65,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m1 * Scalar(0);
@@ -87,14 +88,19 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 15
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1
+      + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 9
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
   f[0] = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
@@ -103,26 +109,29 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 9
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
-  const Scalar _tmp0 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  G[0] = -_tmp0;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  G[1] = _tmp1;
-  G[2] = _tmp0;
-  G[3] = -_tmp1;
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  G[0] = -G_rod_x2;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  G[1] = G_rod_y1;
+  G[2] = G_rod_x2;
+  G[3] = -G_rod_y1;
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
 }
 
@@ -130,13 +139,14 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 24
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
   r[0] = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
-  const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  r[1] = -v[0] * _tmp2 + v[1] * _tmp3 + v[2] * _tmp2 - v[3] * _tmp3;
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  r[1] = -v[0] * G_rod_x2 + v[1] * G_rod_y1 + v[2] * G_rod_x2 - v[3] * G_rod_y1;
   r[2] = q[1];
   r[3] = q[3];
 }
@@ -146,14 +156,16 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // phi of contact 'floor1' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_floor1(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_floor1(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return q[1];
 }
 
 // gradient b_i = dphi/dq_i of contact 'floor1' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_floor1([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_floor1([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(1);
   b[2] = Scalar(0);
@@ -163,7 +175,8 @@ inline void contact_jacobian_floor1([[maybe_unused]] const Scalar q[kNumCoordina
 // dphi/dt of contact 'floor1' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_floor1([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_floor1([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -177,7 +190,8 @@ inline Scalar restitution_floor1([[maybe_unused]] const Parameters<Scalar>& para
 // normal velocity gamma = b . v + dphi/dt of contact 'floor1' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_floor1([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_floor1([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return v0[1];
 }
 
@@ -193,7 +207,9 @@ inline Scalar normal_velocity_floor1([[maybe_unused]] const Scalar q[kNumCoordin
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 78
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[1];
   if (!(gamma0 < Scalar(0))) {
@@ -205,32 +221,39 @@ inline ::impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], 
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m2;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp2 = _tmp1 * _tmp1;
-  const Scalar _tmp3 = Scalar(1) / params.m1;
-  const Scalar _tmp4 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp5 = _tmp4 * _tmp4;
-  const Scalar _tmp6 = Scalar(1) / (_tmp0 * _tmp2 + _tmp3 * _tmp2 + _tmp0 * _tmp5 + _tmp3 * _tmp5);
-  const Scalar _tmp7 = -_tmp6 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar _tmp8 = _tmp6 * _tmp3 * _tmp2;
-  const Scalar _tmp9 = _tmp8 - Scalar(1);
-  const Scalar _tmp10 = _tmp6 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar _tmp11 = _tmp0 * _tmp7 * _tmp7 + _tmp9 * _tmp9 * _tmp3 + _tmp0 * _tmp8 * _tmp8 + _tmp3 * _tmp10 * _tmp10;
-  const Scalar _tmp12 = Scalar(1) / _tmp11;
-  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[1] * _tmp6 * _tmp3 * _tmp3 * _tmp12 * _tmp1 * _tmp4;
-  const Scalar _tmp13 = v0[1] + Scalar(2) * v0[1] * _tmp9 * _tmp12 * _tmp3;
-  const Scalar v_after_1 = _tmp13;
-  const Scalar v_after_2 = v0[2] + Scalar(2) * v0[1] * _tmp6 * _tmp12 * _tmp0 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar v_after_3 = v0[3] - Scalar(2) * v0[1] * _tmp6 * _tmp12 * _tmp0 * _tmp3 * _tmp2;
-  const Scalar lambda_0 = -Scalar(2) * v0[1] * _tmp6 * _tmp12 * _tmp3 * _tmp1;
-  const Scalar mu = Scalar(2) * v0[1] * _tmp12;
-  const Scalar gamma_after = _tmp13;
+  const Scalar inv_m_end2 = Scalar(1) / params.m2;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp0 = G_rod_y1 * G_rod_y1;
+  const Scalar inv_m_end1 = Scalar(1) / params.m1;
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _tmp1 = G_rod_x2 * G_rod_x2;
+  const Scalar inv_det_a = Scalar(1) / (inv_m_end2 * _tmp0 + inv_m_end1 * _tmp0 + inv_m_end2 * _tmp1
+      + inv_m_end1 * _tmp1);
+  const Scalar t_floor1_x2 = -inv_det_a * inv_m_end1 * G_rod_y1 * G_rod_x2;
+  const Scalar t_floor1_y2 = inv_det_a * inv_m_end1 * _tmp0;
+  const Scalar _tmp2 = t_floor1_y2 - Scalar(1);
+  const Scalar t_floor1_x1 = inv_det_a * inv_m_end1 * G_rod_y1 * G_rod_x2;
+  const Scalar sum_m_R2_floor1 = inv_m_end2 * t_floor1_x2 * t_floor1_x2 + _tmp2 * _tmp2 * inv_m_end1
+      + inv_m_end2 * t_floor1_y2 * t_floor1_y2 + inv_m_end1 * t_floor1_x1 * t_floor1_x1;
+  const Scalar _tmp3 = Scalar(1) / sum_m_R2_floor1;
+  const Scalar v_after_0 = v0[0]
+      - Scalar(2) * v0[1] * inv_det_a * inv_m_end1 * inv_m_end1 * _tmp3 * G_rod_y1 * G_rod_x2;
+  const Scalar _tmp4 = v0[1] + Scalar(2) * v0[1] * _tmp2 * _tmp3 * inv_m_end1;
+  const Scalar v_after_1 = _tmp4;
+  const Scalar v_after_2 = v0[2]
+      + Scalar(2) * v0[1] * inv_det_a * _tmp3 * inv_m_end2 * inv_m_end1 * G_rod_y1 * G_rod_x2;
+  const Scalar v_after_3 = v0[3]
+      - Scalar(2) * v0[1] * inv_det_a * _tmp3 * inv_m_end2 * inv_m_end1 * _tmp0;
+  const Scalar lambda_0 = -Scalar(2) * v0[1] * inv_det_a * _tmp3 * inv_m_end1 * G_rod_y1;
+  const Scalar mu = Scalar(2) * v0[1] * _tmp3;
+  const Scalar gamma_after = _tmp4;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp11 / _tmp3;
+  const Scalar normal_ratio = sum_m_R2_floor1 / inv_m_end1;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -254,14 +277,16 @@ inline ::impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates], 
 // phi of contact 'floor2' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_floor2(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_floor2(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return q[3];
 }
 
 // gradient b_i = dphi/dq_i of contact 'floor2' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_floor2([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_floor2([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(0);
   b[2] = Scalar(0);
@@ -271,7 +296,8 @@ inline void contact_jacobian_floor2([[maybe_unused]] const Scalar q[kNumCoordina
 // dphi/dt of contact 'floor2' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_floor2([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_floor2([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -285,7 +311,8 @@ inline Scalar restitution_floor2([[maybe_unused]] const Parameters<Scalar>& para
 // normal velocity gamma = b . v + dphi/dt of contact 'floor2' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_floor2([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_floor2([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return v0[3];
 }
 
@@ -301,7 +328,9 @@ inline Scalar normal_velocity_floor2([[maybe_unused]] const Scalar q[kNumCoordin
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 80
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[3];
   if (!(gamma0 < Scalar(0))) {
@@ -313,32 +342,40 @@ inline ::impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], 
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m2;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp2 = _tmp1 * _tmp1;
-  const Scalar _tmp3 = Scalar(1) / params.m1;
-  const Scalar _tmp4 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp5 = _tmp4 * _tmp4;
-  const Scalar _tmp6 = Scalar(1) / (_tmp0 * _tmp2 + _tmp3 * _tmp2 + _tmp0 * _tmp5 + _tmp3 * _tmp5);
-  const Scalar _tmp7 = _tmp6 * _tmp0 * _tmp1 * _tmp4;
-  const Scalar _tmp8 = -_tmp6 * _tmp0 * _tmp2 + Scalar(1);
-  const Scalar _tmp9 = -_tmp6 * _tmp0 * _tmp1 * _tmp4;
-  const Scalar _tmp10 = _tmp6 * _tmp0 * _tmp2;
-  const Scalar _tmp11 = _tmp0 * _tmp7 * _tmp7 + _tmp0 * _tmp8 * _tmp8 + _tmp3 * _tmp9 * _tmp9 + _tmp10 * _tmp10 * _tmp3;
-  const Scalar _tmp12 = Scalar(1) / _tmp11;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp3 * _tmp1 * _tmp12 * _tmp4;
-  const Scalar v_after_1 = v0[1] - Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp3 * _tmp12 * _tmp2;
-  const Scalar v_after_2 = v0[2] - Scalar(2) * v0[3] * _tmp0 * _tmp0 * _tmp6 * _tmp1 * _tmp12 * _tmp4;
-  const Scalar _tmp13 = v0[3] - Scalar(2) * v0[3] * _tmp8 * _tmp0 * _tmp12;
-  const Scalar v_after_3 = _tmp13;
-  const Scalar lambda_0 = Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp1 * _tmp12;
-  const Scalar mu = Scalar(2) * v0[3] * _tmp12;
-  const Scalar gamma_after = _tmp13;
+  const Scalar inv_m_end2 = Scalar(1) / params.m2;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp0 = G_rod_y1 * G_rod_y1;
+  const Scalar inv_m_end1 = Scalar(1) / params.m1;
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _tmp1 = G_rod_x2 * G_rod_x2;
+  const Scalar inv_det_a = Scalar(1) / (inv_m_end2 * _tmp0 + inv_m_end1 * _tmp0 + inv_m_end2 * _tmp1
+      + inv_m_end1 * _tmp1);
+  const Scalar t_floor2_x2 = inv_det_a * inv_m_end2 * G_rod_y1 * G_rod_x2;
+  const Scalar t_floor2_y2 = -inv_det_a * inv_m_end2 * _tmp0 + Scalar(1);
+  const Scalar t_floor2_x1 = -inv_det_a * inv_m_end2 * G_rod_y1 * G_rod_x2;
+  const Scalar t_floor2_y1 = inv_det_a * inv_m_end2 * _tmp0;
+  const Scalar sum_m_R2_floor2 = inv_m_end2 * t_floor2_x2 * t_floor2_x2
+      + inv_m_end2 * t_floor2_y2 * t_floor2_y2 + inv_m_end1 * t_floor2_x1 * t_floor2_x1
+      + t_floor2_y1 * t_floor2_y1 * inv_m_end1;
+  const Scalar _tmp2 = Scalar(1) / sum_m_R2_floor2;
+  const Scalar v_after_0 = v0[0]
+      + Scalar(2) * v0[3] * inv_det_a * inv_m_end2 * inv_m_end1 * G_rod_y1 * _tmp2 * G_rod_x2;
+  const Scalar v_after_1 = v0[1]
+      - Scalar(2) * v0[3] * inv_det_a * inv_m_end2 * inv_m_end1 * _tmp2 * _tmp0;
+  const Scalar v_after_2 = v0[2]
+      - Scalar(2) * v0[3] * inv_m_end2 * inv_m_end2 * inv_det_a * G_rod_y1 * _tmp2 * G_rod_x2;
+  const Scalar _tmp3 = v0[3] - Scalar(2) * v0[3] * t_floor2_y2 * inv_m_end2 * _tmp2;
+  const Scalar v_after_3 = _tmp3;
+  const Scalar lambda_0 = Scalar(2) * v0[3] * inv_det_a * inv_m_end2 * G_rod_y1 * _tmp2;
+  const Scalar mu = Scalar(2) * v0[3] * _tmp2;
+  const Scalar gamma_after = _tmp3;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp11 / _tmp0;
+  const Scalar normal_ratio = sum_m_R2_floor2 / inv_m_end2;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -361,7 +398,8 @@ inline ::impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates], 
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::floor1: return phi_floor1(q, params);
     case Contact::floor2: return phi_floor2(q, params);
@@ -371,26 +409,18 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::floor1: return contact_jacobian_floor1(q, params, b);
     case Contact::floor2: return contact_jacobian_floor2(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::floor1: return normal_velocity_floor1(q, v0, params);
-    case Contact::floor2: return normal_velocity_floor2(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::floor1: return contact_offset_floor1(q, params);
     case Contact::floor2: return contact_offset_floor2(q, params);
@@ -408,9 +438,22 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::floor1: return normal_velocity_floor1(q, v0, params);
+    case Contact::floor2: return normal_velocity_floor2(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::floor1: return impact_floor1(q, v0, params, out);
     case Contact::floor2: return impact_floor2(q, v0, params, out);
@@ -444,39 +487,48 @@ struct Model {
     return ::dumbbell_floor::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::dumbbell_floor::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::dumbbell_floor::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::dumbbell_floor::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::dumbbell_floor::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::dumbbell_floor::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::dumbbell_floor::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::dumbbell_floor::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::dumbbell_floor::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::dumbbell_floor::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -484,11 +536,14 @@ struct Model {
     return ::dumbbell_floor::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::dumbbell_floor::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::dumbbell_floor::impact(contact, q, v0, params, out);
   }
 };

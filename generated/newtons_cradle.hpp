@@ -70,7 +70,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m * Scalar(0);
@@ -92,40 +93,51 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 19
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3] + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[3] * v[3]
+      + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m
+      + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
+inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
+inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 12
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* r) noexcept {
   const Scalar _tmp0 = Scalar(2) * params.r;
   r[0] = q[1] - _tmp0 - q[0];
   r[1] = -_tmp0 - q[1] + q[2];
@@ -145,7 +157,8 @@ inline Scalar phi_c01(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // gradient b_i = dphi/dq_i of contact 'c01' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c01([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_c01([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(-1);
   b[1] = Scalar(1);
   b[2] = Scalar(0);
@@ -156,7 +169,8 @@ inline void contact_jacobian_c01([[maybe_unused]] const Scalar q[kNumCoordinates
 // dphi/dt of contact 'c01' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c01([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_c01([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -170,7 +184,8 @@ inline Scalar restitution_c01([[maybe_unused]] const Parameters<Scalar>& params)
 // normal velocity gamma = b . v + dphi/dt of contact 'c01' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_c01([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_c01([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return -v0[0] + v0[1];
 }
 
@@ -186,7 +201,9 @@ inline Scalar normal_velocity_c01([[maybe_unused]] const Scalar q[kNumCoordinate
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 19
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar _tmp0 = v0[0] - v0[1];
   const Scalar gamma0 = -_tmp0;
@@ -199,21 +216,23 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates], con
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(1) / (Scalar(2) * _tmp1);
-  const Scalar _tmp3 = Scalar(2) * _tmp0 * _tmp1 * _tmp2;
-  const Scalar v_after_0 = v0[0] - _tmp3;
-  const Scalar v_after_1 = v0[1] + _tmp3;
+  const Scalar inv_m_ball0 = Scalar(1) / params.m;
+  const Scalar _tmp1 = Scalar(1) / (Scalar(2) * inv_m_ball0);
+  const Scalar _tmp2 = Scalar(2) * _tmp0 * inv_m_ball0 * _tmp1;
+  const Scalar v_after_0 = v0[0] - _tmp2;
+  const Scalar v_after_1 = v0[1] + _tmp2;
   const Scalar v_after_2 = v0[2];
   const Scalar v_after_3 = v0[3];
   const Scalar v_after_4 = v0[4];
-  const Scalar mu = -Scalar(2) * _tmp0 * _tmp2;
-  const Scalar gamma_after = -v0[0] + v0[1] + Scalar(4) * _tmp0 * _tmp1 * _tmp2;
+  const Scalar mu = -Scalar(2) * _tmp0 * _tmp1;
+  const Scalar gamma_after = -v0[0] + v0[1] + Scalar(4) * _tmp0 * inv_m_ball0 * _tmp1;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -244,7 +263,8 @@ inline Scalar phi_c12(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // gradient b_i = dphi/dq_i of contact 'c12' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c12([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_c12([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(-1);
   b[2] = Scalar(1);
@@ -255,7 +275,8 @@ inline void contact_jacobian_c12([[maybe_unused]] const Scalar q[kNumCoordinates
 // dphi/dt of contact 'c12' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c12([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_c12([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -269,7 +290,8 @@ inline Scalar restitution_c12([[maybe_unused]] const Parameters<Scalar>& params)
 // normal velocity gamma = b . v + dphi/dt of contact 'c12' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_c12([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_c12([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return -v0[1] + v0[2];
 }
 
@@ -285,7 +307,9 @@ inline Scalar normal_velocity_c12([[maybe_unused]] const Scalar q[kNumCoordinate
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 21
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar _tmp0 = v0[1] - v0[2];
   const Scalar gamma0 = -_tmp0;
@@ -299,19 +323,21 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates], con
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar v_after_0 = v0[0];
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(1) / (Scalar(2) * _tmp1);
-  const Scalar v_after_1 = v0[1] - Scalar(2) * _tmp0 * _tmp1 * _tmp2;
-  const Scalar v_after_2 = v0[2] + Scalar(2) * _tmp0 * _tmp1 * _tmp2;
+  const Scalar inv_m_ball1 = Scalar(1) / params.m;
+  const Scalar _tmp1 = Scalar(1) / (Scalar(2) * inv_m_ball1);
+  const Scalar v_after_1 = v0[1] - Scalar(2) * _tmp0 * inv_m_ball1 * _tmp1;
+  const Scalar v_after_2 = v0[2] + Scalar(2) * _tmp0 * inv_m_ball1 * _tmp1;
   const Scalar v_after_3 = v0[3];
   const Scalar v_after_4 = v0[4];
-  const Scalar mu = -Scalar(2) * _tmp0 * _tmp2;
-  const Scalar gamma_after = v0[2] + Scalar(4) * _tmp0 * _tmp1 * _tmp2 - v0[1];
+  const Scalar mu = -Scalar(2) * _tmp0 * _tmp1;
+  const Scalar gamma_after = v0[2] + Scalar(4) * _tmp0 * inv_m_ball1 * _tmp1 - v0[1];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -342,7 +368,8 @@ inline Scalar phi_c23(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // gradient b_i = dphi/dq_i of contact 'c23' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c23([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_c23([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(0);
   b[2] = Scalar(-1);
@@ -353,7 +380,8 @@ inline void contact_jacobian_c23([[maybe_unused]] const Scalar q[kNumCoordinates
 // dphi/dt of contact 'c23' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c23([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_c23([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -367,7 +395,8 @@ inline Scalar restitution_c23([[maybe_unused]] const Parameters<Scalar>& params)
 // normal velocity gamma = b . v + dphi/dt of contact 'c23' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_c23([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_c23([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return -v0[2] + v0[3];
 }
 
@@ -383,7 +412,9 @@ inline Scalar normal_velocity_c23([[maybe_unused]] const Scalar q[kNumCoordinate
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 19
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar _tmp0 = v0[2] - v0[3];
   const Scalar gamma0 = -_tmp0;
@@ -398,19 +429,21 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates], con
   }
   const Scalar v_after_0 = v0[0];
   const Scalar v_after_1 = v0[1];
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(1) / (Scalar(2) * _tmp1);
-  const Scalar _tmp3 = Scalar(2) * _tmp0 * _tmp1 * _tmp2;
-  const Scalar v_after_2 = -_tmp3 + v0[2];
-  const Scalar v_after_3 = v0[3] + _tmp3;
+  const Scalar inv_m_ball2 = Scalar(1) / params.m;
+  const Scalar _tmp1 = Scalar(1) / (Scalar(2) * inv_m_ball2);
+  const Scalar _tmp2 = Scalar(2) * _tmp0 * inv_m_ball2 * _tmp1;
+  const Scalar v_after_2 = -_tmp2 + v0[2];
+  const Scalar v_after_3 = v0[3] + _tmp2;
   const Scalar v_after_4 = v0[4];
-  const Scalar mu = -Scalar(2) * _tmp0 * _tmp2;
-  const Scalar gamma_after = v0[3] + Scalar(4) * _tmp0 * _tmp1 * _tmp2 - v0[2];
+  const Scalar mu = -Scalar(2) * _tmp0 * _tmp1;
+  const Scalar gamma_after = v0[3] + Scalar(4) * _tmp0 * inv_m_ball2 * _tmp1 - v0[2];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -441,7 +474,8 @@ inline Scalar phi_c34(const Scalar q[kNumCoordinates], const Parameters<Scalar>&
 // gradient b_i = dphi/dq_i of contact 'c34' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_c34([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_c34([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(0);
   b[2] = Scalar(0);
@@ -452,7 +486,8 @@ inline void contact_jacobian_c34([[maybe_unused]] const Scalar q[kNumCoordinates
 // dphi/dt of contact 'c34' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_c34([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_c34([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -466,7 +501,8 @@ inline Scalar restitution_c34([[maybe_unused]] const Parameters<Scalar>& params)
 // normal velocity gamma = b . v + dphi/dt of contact 'c34' (< 0 when approaching)
 // Total ops: 1
 template <typename Scalar>
-inline Scalar normal_velocity_c34([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_c34([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return v0[4] - v0[3];
 }
 
@@ -482,10 +518,12 @@ inline Scalar normal_velocity_c34([[maybe_unused]] const Scalar q[kNumCoordinate
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 17
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = v0[4] - v0[3];
-  const Scalar gamma0 = _tmp0;
+  const Scalar gamma0_c34 = v0[4] - v0[3];
+  const Scalar gamma0 = gamma0_c34;
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
@@ -498,18 +536,20 @@ inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates], con
   const Scalar v_after_0 = v0[0];
   const Scalar v_after_1 = v0[1];
   const Scalar v_after_2 = v0[2];
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(1) / (Scalar(2) * _tmp1);
-  const Scalar _tmp3 = Scalar(2) * _tmp0 * _tmp1 * _tmp2;
-  const Scalar v_after_3 = v0[3] + _tmp3;
-  const Scalar v_after_4 = v0[4] - _tmp3;
-  const Scalar mu = Scalar(2) * _tmp0 * _tmp2;
-  const Scalar gamma_after = -Scalar(4) * _tmp0 * _tmp1 * _tmp2 - v0[3] + v0[4];
+  const Scalar inv_m_ball3 = Scalar(1) / params.m;
+  const Scalar _tmp0 = Scalar(1) / (Scalar(2) * inv_m_ball3);
+  const Scalar _tmp1 = Scalar(2) * gamma0_c34 * inv_m_ball3 * _tmp0;
+  const Scalar v_after_3 = v0[3] + _tmp1;
+  const Scalar v_after_4 = v0[4] - _tmp1;
+  const Scalar mu = Scalar(2) * gamma0_c34 * _tmp0;
+  const Scalar gamma_after = -Scalar(4) * gamma0_c34 * inv_m_ball3 * _tmp0 - v0[3] + v0[4];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -532,7 +572,8 @@ inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates], con
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::c01: return phi_c01(q, params);
     case Contact::c12: return phi_c12(q, params);
@@ -544,7 +585,8 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::c01: return contact_jacobian_c01(q, params, b);
     case Contact::c12: return contact_jacobian_c12(q, params, b);
@@ -553,21 +595,10 @@ inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], c
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::c01: return normal_velocity_c01(q, v0, params);
-    case Contact::c12: return normal_velocity_c12(q, v0, params);
-    case Contact::c23: return normal_velocity_c23(q, v0, params);
-    case Contact::c34: return normal_velocity_c34(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::c01: return contact_offset_c01(q, params);
     case Contact::c12: return contact_offset_c12(q, params);
@@ -589,9 +620,24 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::c01: return normal_velocity_c01(q, v0, params);
+    case Contact::c12: return normal_velocity_c12(q, v0, params);
+    case Contact::c23: return normal_velocity_c23(q, v0, params);
+    case Contact::c34: return normal_velocity_c34(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::c01: return impact_c01(q, v0, params, out);
     case Contact::c12: return impact_c12(q, v0, params, out);
@@ -609,25 +655,30 @@ template <typename Scalar>
 using MultiImpactResult_cradle = ::impactgen::MultiImpactResult<Scalar, kNumCoordinates, 4>;
 
 // Two-phase impact law on the contacts of 'cradle' closed at once (theory.md section 3):
-// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
+// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by
+//   active-set
 // enumeration (2^4 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod a_aa and
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod
+//   a_aa and
 // nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 14
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_cradle<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    MultiImpactResult_cradle<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = -v0[0] + v0[1];
-  const Scalar gamma0_0 = _tmp0;
-  const Scalar _tmp1 = -v0[1] + v0[2];
-  const Scalar gamma0_1 = _tmp1;
-  const Scalar _tmp2 = -v0[2] + v0[3];
-  const Scalar gamma0_2 = _tmp2;
-  const Scalar _tmp3 = v0[4] - v0[3];
-  const Scalar gamma0_3 = _tmp3;
-  if (!(gamma0_0 < Scalar(0)) && !(gamma0_1 < Scalar(0)) && !(gamma0_2 < Scalar(0)) && !(gamma0_3 < Scalar(0))) {
+  const Scalar gamma0_c01 = -v0[0] + v0[1];
+  const Scalar gamma0_0 = gamma0_c01;
+  const Scalar gamma0_c12 = -v0[1] + v0[2];
+  const Scalar gamma0_1 = gamma0_c12;
+  const Scalar gamma0_c23 = -v0[2] + v0[3];
+  const Scalar gamma0_2 = gamma0_c23;
+  const Scalar gamma0_c34 = v0[4] - v0[3];
+  const Scalar gamma0_3 = gamma0_c34;
+  if (!(gamma0_0 < Scalar(0)) && !(gamma0_1 < Scalar(0)) && !(gamma0_2 < Scalar(0))
+      && !(gamma0_3 < Scalar(0))) {
     *out = MultiImpactResult_cradle<Scalar>{};
     for (std::size_t i = 0; i < kNumCoordinates; ++i) {
       out->velocities_after[i] = v0[i];
@@ -645,48 +696,48 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], 
   const Scalar u_free_2 = v0[2];
   const Scalar u_free_3 = v0[3];
   const Scalar u_free_4 = v0[4];
-  const Scalar _tmp4 = Scalar(1) / params.m;
-  const Scalar R_0_0 = _tmp4;
-  const Scalar _tmp5 = -_tmp4;
-  const Scalar R_0_1 = _tmp5;
+  const Scalar inv_m_ball0 = Scalar(1) / params.m;
+  const Scalar R_0_0 = inv_m_ball0;
+  const Scalar R_c01_x1 = -inv_m_ball0;
+  const Scalar R_0_1 = R_c01_x1;
   const Scalar R_0_2 = Scalar(0);
   const Scalar R_0_3 = Scalar(0);
   const Scalar R_0_4 = Scalar(0);
   const Scalar R_1_0 = Scalar(0);
-  const Scalar R_1_1 = _tmp4;
-  const Scalar R_1_2 = _tmp5;
+  const Scalar R_1_1 = inv_m_ball0;
+  const Scalar R_1_2 = R_c01_x1;
   const Scalar R_1_3 = Scalar(0);
   const Scalar R_1_4 = Scalar(0);
   const Scalar R_2_0 = Scalar(0);
   const Scalar R_2_1 = Scalar(0);
-  const Scalar R_2_2 = _tmp4;
-  const Scalar R_2_3 = _tmp5;
+  const Scalar R_2_2 = inv_m_ball0;
+  const Scalar R_2_3 = R_c01_x1;
   const Scalar R_2_4 = Scalar(0);
   const Scalar R_3_0 = Scalar(0);
   const Scalar R_3_1 = Scalar(0);
   const Scalar R_3_2 = Scalar(0);
-  const Scalar R_3_3 = _tmp4;
-  const Scalar R_3_4 = _tmp5;
-  const Scalar _tmp6 = _tmp4 * _tmp4;
-  const Scalar _tmp7 = Scalar(2) * params.m * _tmp6;
-  const Scalar D_0_0 = _tmp7;
-  const Scalar _tmp8 = -params.m * _tmp6;
-  const Scalar D_0_1 = _tmp8;
+  const Scalar R_3_3 = inv_m_ball0;
+  const Scalar R_3_4 = R_c01_x1;
+  const Scalar _tmp0 = inv_m_ball0 * inv_m_ball0;
+  const Scalar D_c01_c01 = Scalar(2) * params.m * _tmp0;
+  const Scalar D_0_0 = D_c01_c01;
+  const Scalar D_c01_c12 = -params.m * _tmp0;
+  const Scalar D_0_1 = D_c01_c12;
   const Scalar D_0_2 = Scalar(0);
   const Scalar D_0_3 = Scalar(0);
-  const Scalar D_1_1 = _tmp7;
-  const Scalar D_1_2 = _tmp8;
+  const Scalar D_1_1 = D_c01_c01;
+  const Scalar D_1_2 = D_c01_c12;
   const Scalar D_1_3 = Scalar(0);
-  const Scalar D_2_2 = _tmp7;
-  const Scalar D_2_3 = _tmp8;
-  const Scalar D_3_3 = _tmp7;
-  const Scalar q1_0 = _tmp0;
+  const Scalar D_2_2 = D_c01_c01;
+  const Scalar D_2_3 = D_c01_c12;
+  const Scalar D_3_3 = D_c01_c01;
+  const Scalar q1_0 = gamma0_c01;
   const Scalar e_0 = Scalar(1);
-  const Scalar q1_1 = _tmp1;
+  const Scalar q1_1 = gamma0_c12;
   const Scalar e_1 = Scalar(1);
-  const Scalar q1_2 = _tmp2;
+  const Scalar q1_2 = gamma0_c23;
   const Scalar e_2 = Scalar(1);
-  const Scalar q1_3 = _tmp3;
+  const Scalar q1_3 = gamma0_c34;
   const Scalar e_3 = Scalar(1);
   const Scalar m_0 = params.m;
   const Scalar m_1 = params.m;
@@ -713,9 +764,12 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates], 
   const Scalar gamma0[4] = {gamma0_0, gamma0_1, gamma0_2, gamma0_3};
   const Scalar q1[4] = {q1_0, q1_1, q1_2, q1_3};
   const Scalar e[4] = {e_0, e_1, e_2, e_3};
-  const Scalar R[4][kNumCoordinates] = {{R_0_0, R_0_1, R_0_2, R_0_3, R_0_4}, {R_1_0, R_1_1, R_1_2, R_1_3, R_1_4}, {R_2_0, R_2_1, R_2_2, R_2_3, R_2_4}, {R_3_0, R_3_1, R_3_2, R_3_3, R_3_4}};
-  const Scalar D[4][4] = {{D_0_0, D_0_1, D_0_2, D_0_3}, {D_0_1, D_1_1, D_1_2, D_1_3}, {D_0_2, D_1_2, D_2_2, D_2_3}, {D_0_3, D_1_3, D_2_3, D_3_3}};
-  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, inverse_conditioning_squared);
+  const Scalar R[4][kNumCoordinates] = {{R_0_0, R_0_1, R_0_2, R_0_3, R_0_4}, {R_1_0, R_1_1, R_1_2,
+      R_1_3, R_1_4}, {R_2_0, R_2_1, R_2_2, R_2_3, R_2_4}, {R_3_0, R_3_1, R_3_2, R_3_3, R_3_4}};
+  const Scalar D[4][4] = {{D_0_0, D_0_1, D_0_2, D_0_3}, {D_0_1, D_1_1, D_1_2, D_1_3}, {D_0_2, D_1_2,
+      D_2_2, D_2_3}, {D_0_3, D_1_3, D_2_3, D_3_3}};
+  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out,
+      inverse_conditioning_squared);
 }
 
 // Impact set 'cradle' as a type (listed in Model::ImpactSets).
@@ -726,7 +780,9 @@ struct ImpactSet_cradle {
   template <typename Scalar>
   using Result = MultiImpactResult_cradle<Scalar>;
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, Result<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      Result<Scalar>* out) noexcept {
     return impact_cradle(q, v0, params, out);
   }
 };
@@ -746,7 +802,8 @@ struct Model {
   static constexpr std::size_t kNumParameters = ::newtons_cradle::kNumParameters;
   static constexpr std::size_t kNumStateResiduals = ::newtons_cradle::kNumStateResiduals;
   static constexpr std::size_t kNumImpactSets = 1;
-  using ImpactSets = ::impactgen::TypeList<::newtons_cradle::ImpactSet_cradle>;  // ImpactSet_<set> types
+  using ImpactSets
+      = ::impactgen::TypeList<::newtons_cradle::ImpactSet_cradle>;  // ImpactSet_<set> types
   using Contact = ::newtons_cradle::Contact;
   template <typename Scalar>
   using Parameters = ::newtons_cradle::Parameters<Scalar>;
@@ -757,39 +814,48 @@ struct Model {
     return ::newtons_cradle::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::newtons_cradle::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::newtons_cradle::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::newtons_cradle::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::newtons_cradle::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::newtons_cradle::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::newtons_cradle::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::newtons_cradle::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::newtons_cradle::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::newtons_cradle::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -797,11 +863,14 @@ struct Model {
     return ::newtons_cradle::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::newtons_cradle::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::newtons_cradle::impact(contact, q, v0, params, out);
   }
 };

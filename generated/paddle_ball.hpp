@@ -63,7 +63,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, t, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar t, const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar t,
+    const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
   Scalar probe = t * Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m * Scalar(0);
@@ -83,40 +84,51 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 7
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* f) noexcept {
+inline void constraint_residuals([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params,
+    [[maybe_unused]] Scalar* f) noexcept {
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* G) noexcept {
+inline void constraint_jacobian([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params,
+    [[maybe_unused]] Scalar* G) noexcept {
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t,
+    const Parameters<Scalar>& params, Scalar* C) noexcept {
   constraint_jacobian(q, t, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params, [[maybe_unused]] Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params,
+    [[maybe_unused]] Scalar* c) noexcept {
 }
 
 // residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at contact: the
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 4
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar t, [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar t,
+    [[maybe_unused]] const Scalar v[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* r) noexcept {
   r[0] = -params.w * t + q[1] - params.h0;
 }
 
@@ -125,14 +137,17 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar t, [[m
 // phi of contact 'paddle' (>= 0 when not penetrating)
 // Total ops: 4
 template <typename Scalar>
-inline Scalar phi_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_paddle(const Scalar q[kNumCoordinates], const Scalar t,
+    const Parameters<Scalar>& params) noexcept {
   return -params.w * t + q[1] - params.h0;
 }
 
 // gradient b_i = dphi/dq_i of contact 'paddle' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_paddle([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_paddle([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar t, [[maybe_unused]] const Parameters<Scalar>& params,
+    Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(1);
 }
@@ -140,7 +155,8 @@ inline void contact_jacobian_paddle([[maybe_unused]] const Scalar q[kNumCoordina
 // dphi/dt of contact 'paddle' (0 unless it moves)
 // Total ops: 1
 template <typename Scalar>
-inline Scalar contact_offset_paddle([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar t, const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_paddle([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar t, const Parameters<Scalar>& params) noexcept {
   return -params.w;
 }
 
@@ -154,7 +170,9 @@ inline Scalar restitution_paddle([[maybe_unused]] const Parameters<Scalar>& para
 // normal velocity gamma = b . v + dphi/dt of contact 'paddle' (< 0 when approaching)
 // Total ops: 2
 template <typename Scalar>
-inline Scalar normal_velocity_paddle([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_paddle([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Scalar t, const Scalar v0[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   return -params.w + v0[1];
 }
 
@@ -170,7 +188,9 @@ inline Scalar normal_velocity_paddle([[maybe_unused]] const Scalar q[kNumCoordin
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 13
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_paddle(const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_paddle(const Scalar q[kNumCoordinates], const Scalar t,
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, t, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar _tmp0 = params.w - v0[1];
   const Scalar gamma0 = -_tmp0;
@@ -184,17 +204,18 @@ inline ::impactgen::ImpactStatus impact_paddle(const Scalar q[kNumCoordinates], 
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar v_after_0 = v0[0];
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(1) / _tmp1;
-  const Scalar _tmp3 = Scalar(2) * _tmp2 * _tmp0 * _tmp1;
-  const Scalar v_after_1 = v0[1] + _tmp3;
-  const Scalar mu = -Scalar(2) * _tmp2 * _tmp0;
-  const Scalar gamma_after = v0[1] + _tmp3 - params.w;
+  const Scalar inv_m_ball = Scalar(1) / params.m;
+  const Scalar _tmp1 = Scalar(1) / inv_m_ball;
+  const Scalar _tmp2 = Scalar(2) * _tmp1 * _tmp0 * inv_m_ball;
+  const Scalar v_after_1 = v0[1] + _tmp2;
+  const Scalar mu = -Scalar(2) * _tmp1 * _tmp0;
+  const Scalar gamma_after = v0[1] + _tmp2 - params.w;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -214,7 +235,8 @@ inline ::impactgen::ImpactStatus impact_paddle(const Scalar q[kNumCoordinates], 
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::paddle: return phi_paddle(q, t, params);
   }
@@ -223,24 +245,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::paddle: return contact_jacobian_paddle(q, t, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::paddle: return normal_velocity_paddle(q, t, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::paddle: return contact_offset_paddle(q, t, params);
   }
@@ -256,9 +271,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::paddle: return normal_velocity_paddle(q, t, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::paddle: return impact_paddle(q, t, v0, params, out);
   }
@@ -291,39 +318,48 @@ struct Model {
     return ::paddle_ball::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::paddle_ball::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::paddle_ball::constraint_residuals(q, t, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* G) noexcept {
     return ::paddle_ball::constraint_jacobian(q, t, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* C) noexcept {
     return ::paddle_ball::bilateral_rows(q, t, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* c) noexcept {
     return ::paddle_ball::bilateral_offsets(q, t, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar t, const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar t,
+      const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::paddle_ball::state_residuals(q, t, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
     return ::paddle_ball::phi(contact, q, t, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::paddle_ball::contact_jacobian(contact, q, t, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
     return ::paddle_ball::contact_offset(contact, q, t, params);
   }
   template <typename Scalar>
@@ -331,11 +367,14 @@ struct Model {
     return ::paddle_ball::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::paddle_ball::normal_velocity(contact, q, t, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::paddle_ball::impact(contact, q, t, v0, params, out);
   }
 };

@@ -58,13 +58,15 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  return isfinite(params.m) && isfinite(params.l) && isfinite(params.nx) && isfinite(params.ny) && isfinite(params.c);
+  return isfinite(params.m) && isfinite(params.l) && isfinite(params.nx) && isfinite(params.ny)
+      && isfinite(params.c);
 }
 
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m * Scalar(0);
@@ -86,21 +88,25 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 7
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 6
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   f[0] = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 2
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
   G[0] = Scalar(2) * q[0];
   G[1] = Scalar(2) * q[1];
 }
@@ -108,14 +114,16 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
 }
 
@@ -123,7 +131,8 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 15
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   r[0] = -params.l * params.l + q[0] * q[0] + q[1] * q[1];
   r[1] = Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
   r[2] = params.c + params.nx * q[0] + params.ny * q[1];
@@ -141,7 +150,8 @@ inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // gradient b_i = dphi/dq_i of contact 'wall' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = params.nx;
   b[1] = params.ny;
 }
@@ -149,7 +159,8 @@ inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinate
 // dphi/dt of contact 'wall' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -163,7 +174,8 @@ inline Scalar restitution_wall([[maybe_unused]] const Parameters<Scalar>& params
 // normal velocity gamma = b . v + dphi/dt of contact 'wall' (< 0 when approaching)
 // Total ops: 3
 template <typename Scalar>
-inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
   return v0[1] * params.ny + v0[0] * params.nx;
 }
 
@@ -179,10 +191,12 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 60
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = v0[1] * params.ny + v0[0] * params.nx;
-  const Scalar gamma0 = _tmp0;
+  const Scalar gamma0_wall = v0[1] * params.ny + v0[0] * params.nx;
+  const Scalar gamma0 = gamma0_wall;
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
@@ -192,27 +206,31 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(2) * params.nx * q[0] * _tmp1 + Scalar(2) * params.ny * q[1] * _tmp1;
-  const Scalar _tmp3 = Scalar(2) * q[1];
-  const Scalar _tmp4 = Scalar(2) * q[0];
-  const Scalar _tmp5 = Scalar(1) / (_tmp1 * _tmp3 * _tmp3 + _tmp1 * _tmp4 * _tmp4);
-  const Scalar _tmp6 = params.ny - Scalar(2) * _tmp2 * _tmp5 * q[1];
-  const Scalar _tmp7 = -params.nx + Scalar(2) * _tmp2 * _tmp5 * q[0];
-  const Scalar _tmp8 = _tmp1 * _tmp6 * _tmp6 + _tmp7 * _tmp7 * _tmp1;
-  const Scalar _tmp9 = Scalar(1) / _tmp8;
-  const Scalar _tmp10 = v0[0] + Scalar(2) * _tmp9 * _tmp0 * _tmp7 * _tmp1;
-  const Scalar v_after_0 = _tmp10;
-  const Scalar _tmp11 = v0[1] - Scalar(2) * _tmp9 * _tmp0 * _tmp1 * _tmp6;
-  const Scalar v_after_1 = _tmp11;
-  const Scalar lambda_0 = -Scalar(2) * _tmp2 * _tmp9 * _tmp5 * _tmp0;
-  const Scalar mu = Scalar(2) * _tmp9 * _tmp0;
-  const Scalar gamma_after = _tmp10 * params.nx + params.ny * _tmp11;
+  const Scalar inv_m_bob = Scalar(1) / params.m;
+  const Scalar a_wall_0 = Scalar(2) * params.nx * q[0] * inv_m_bob
+      + Scalar(2) * params.ny * q[1] * inv_m_bob;
+  const Scalar G_rod_y = Scalar(2) * q[1];
+  const Scalar G_rod_x = Scalar(2) * q[0];
+  const Scalar inv_det_a = Scalar(1) / (inv_m_bob * G_rod_y * G_rod_y
+      + inv_m_bob * G_rod_x * G_rod_x);
+  const Scalar t_wall_y = params.ny - Scalar(2) * a_wall_0 * inv_det_a * q[1];
+  const Scalar _tmp0 = -params.nx + Scalar(2) * a_wall_0 * inv_det_a * q[0];
+  const Scalar sum_m_R2_wall = inv_m_bob * t_wall_y * t_wall_y + _tmp0 * _tmp0 * inv_m_bob;
+  const Scalar _tmp1 = Scalar(1) / sum_m_R2_wall;
+  const Scalar _tmp2 = v0[0] + Scalar(2) * _tmp1 * gamma0_wall * _tmp0 * inv_m_bob;
+  const Scalar v_after_0 = _tmp2;
+  const Scalar _tmp3 = v0[1] - Scalar(2) * _tmp1 * gamma0_wall * inv_m_bob * t_wall_y;
+  const Scalar v_after_1 = _tmp3;
+  const Scalar lambda_0 = -Scalar(2) * a_wall_0 * _tmp1 * inv_det_a * gamma0_wall;
+  const Scalar mu = Scalar(2) * _tmp1 * gamma0_wall;
+  const Scalar gamma_after = _tmp2 * params.nx + params.ny * _tmp3;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp8 / (params.ny * params.ny * _tmp1 + params.nx * params.nx * _tmp1);
+  const Scalar normal_ratio = sum_m_R2_wall / (params.ny * params.ny * inv_m_bob
+      + params.nx * params.nx * inv_m_bob);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -233,7 +251,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return phi_wall(q, params);
   }
@@ -242,24 +261,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::wall: return contact_jacobian_wall(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::wall: return normal_velocity_wall(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return contact_offset_wall(q, params);
   }
@@ -275,9 +287,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return normal_velocity_wall(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::wall: return impact_wall(q, v0, params, out);
   }
@@ -293,7 +317,8 @@ struct Model {
   static constexpr bool kUsesTime = false;  // routines take t after q
   static constexpr std::size_t kNumCoordinates = ::pendulum_slanted_wall::kNumCoordinates;
   static constexpr std::size_t kNumConstraints = ::pendulum_slanted_wall::kNumConstraints;
-  static constexpr std::size_t kNumVelocityConstraints = ::pendulum_slanted_wall::kNumVelocityConstraints;
+  static constexpr std::size_t kNumVelocityConstraints
+      = ::pendulum_slanted_wall::kNumVelocityConstraints;
   static constexpr std::size_t kNumBilateralRows = ::pendulum_slanted_wall::kNumBilateralRows;
   static constexpr std::size_t kNumContacts = ::pendulum_slanted_wall::kNumContacts;
   static constexpr std::size_t kNumParameters = ::pendulum_slanted_wall::kNumParameters;
@@ -310,39 +335,48 @@ struct Model {
     return ::pendulum_slanted_wall::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::pendulum_slanted_wall::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::pendulum_slanted_wall::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::pendulum_slanted_wall::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::pendulum_slanted_wall::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::pendulum_slanted_wall::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::pendulum_slanted_wall::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::pendulum_slanted_wall::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::pendulum_slanted_wall::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::pendulum_slanted_wall::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -350,11 +384,14 @@ struct Model {
     return ::pendulum_slanted_wall::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::pendulum_slanted_wall::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::pendulum_slanted_wall::impact(contact, q, v0, params, out);
   }
 };

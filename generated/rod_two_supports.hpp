@@ -68,7 +68,8 @@ inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m1 * Scalar(0);
@@ -90,14 +91,19 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 15
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1
+      + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 9
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
   f[0] = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
@@ -106,26 +112,29 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 9
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
-  const Scalar _tmp0 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  G[0] = -_tmp0;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  G[1] = _tmp1;
-  G[2] = _tmp0;
-  G[3] = -_tmp1;
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  G[0] = -G_rod_x2;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  G[1] = G_rod_y1;
+  G[2] = G_rod_x2;
+  G[3] = -G_rod_y1;
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
 }
 
@@ -133,13 +142,14 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 24
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
   r[0] = -params.l * params.l + _tmp0 * _tmp0 + _tmp1 * _tmp1;
-  const Scalar _tmp2 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp3 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  r[1] = -v[0] * _tmp2 + v[1] * _tmp3 + v[2] * _tmp2 - v[3] * _tmp3;
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  r[1] = -v[0] * G_rod_x2 + v[1] * G_rod_y1 + v[2] * G_rod_x2 - v[3] * G_rod_y1;
   r[2] = q[1];
   r[3] = q[3];
 }
@@ -149,14 +159,16 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // phi of contact 'left' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_left(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_left(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return q[1];
 }
 
 // gradient b_i = dphi/dq_i of contact 'left' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_left([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_left([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(1);
   b[2] = Scalar(0);
@@ -166,7 +178,8 @@ inline void contact_jacobian_left([[maybe_unused]] const Scalar q[kNumCoordinate
 // dphi/dt of contact 'left' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_left([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_left([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -180,7 +193,8 @@ inline Scalar restitution_left([[maybe_unused]] const Parameters<Scalar>& params
 // normal velocity gamma = b . v + dphi/dt of contact 'left' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_left([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_left([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return v0[1];
 }
 
@@ -196,7 +210,9 @@ inline Scalar normal_velocity_left([[maybe_unused]] const Scalar q[kNumCoordinat
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 78
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[1];
   if (!(gamma0 < Scalar(0))) {
@@ -208,32 +224,42 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates], co
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m2;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp2 = _tmp1 * _tmp1;
-  const Scalar _tmp3 = Scalar(1) / params.m1;
-  const Scalar _tmp4 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp5 = _tmp4 * _tmp4;
-  const Scalar _tmp6 = Scalar(1) / (_tmp0 * _tmp2 + _tmp3 * _tmp2 + _tmp0 * _tmp5 + _tmp3 * _tmp5);
-  const Scalar _tmp7 = -_tmp6 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar _tmp8 = _tmp6 * _tmp3 * _tmp2;
-  const Scalar _tmp9 = _tmp8 - Scalar(1);
-  const Scalar _tmp10 = _tmp6 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar _tmp11 = _tmp0 * _tmp7 * _tmp7 + _tmp9 * _tmp9 * _tmp3 + _tmp0 * _tmp8 * _tmp8 + _tmp3 * _tmp10 * _tmp10;
-  const Scalar _tmp12 = Scalar(1) / _tmp11;
-  const Scalar v_after_0 = v0[0] - Scalar(2) * v0[1] * _tmp6 * _tmp3 * _tmp3 * _tmp12 * _tmp1 * _tmp4;
-  const Scalar _tmp13 = v0[1] + Scalar(2) * v0[1] * _tmp9 * _tmp12 * _tmp3;
-  const Scalar v_after_1 = _tmp13;
-  const Scalar v_after_2 = v0[2] + Scalar(2) * v0[1] * _tmp6 * _tmp12 * _tmp0 * _tmp3 * _tmp1 * _tmp4;
-  const Scalar v_after_3 = v0[3] - Scalar(2) * v0[1] * _tmp6 * _tmp12 * _tmp0 * _tmp3 * _tmp2;
-  const Scalar lambda_0 = -Scalar(2) * v0[1] * _tmp6 * _tmp12 * _tmp3 * _tmp1;
-  const Scalar mu = Scalar(2) * v0[1] * _tmp12;
-  const Scalar gamma_after = _tmp13;
+  const Scalar inv_m_right_end = Scalar(1) / params.m2;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp0 = G_rod_y1 * G_rod_y1;
+  const Scalar inv_m_left_end = Scalar(1) / params.m1;
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _tmp1 = G_rod_x2 * G_rod_x2;
+  const Scalar inv_det_a = Scalar(1) / (inv_m_right_end * _tmp0 + inv_m_left_end * _tmp0
+      + inv_m_right_end * _tmp1 + inv_m_left_end * _tmp1);
+  const Scalar t_left_x2 = -inv_det_a * inv_m_left_end * G_rod_y1 * G_rod_x2;
+  const Scalar t_left_y2 = inv_det_a * inv_m_left_end * _tmp0;
+  const Scalar _tmp2 = t_left_y2 - Scalar(1);
+  const Scalar t_left_x1 = inv_det_a * inv_m_left_end * G_rod_y1 * G_rod_x2;
+  const Scalar sum_m_R2_left = inv_m_right_end * t_left_x2 * t_left_x2
+      + _tmp2 * _tmp2 * inv_m_left_end + inv_m_right_end * t_left_y2 * t_left_y2
+      + inv_m_left_end * t_left_x1 * t_left_x1;
+  const Scalar _tmp3 = Scalar(1) / sum_m_R2_left;
+  const Scalar v_after_0 = v0[0]
+      - Scalar(2) * v0[1] * inv_det_a * inv_m_left_end * inv_m_left_end * _tmp3 * G_rod_y1
+      * G_rod_x2;
+  const Scalar _tmp4 = v0[1] + Scalar(2) * v0[1] * _tmp2 * _tmp3 * inv_m_left_end;
+  const Scalar v_after_1 = _tmp4;
+  const Scalar v_after_2 = v0[2]
+      + Scalar(2) * v0[1] * inv_det_a * _tmp3 * inv_m_right_end * inv_m_left_end * G_rod_y1
+      * G_rod_x2;
+  const Scalar v_after_3 = v0[3]
+      - Scalar(2) * v0[1] * inv_det_a * _tmp3 * inv_m_right_end * inv_m_left_end * _tmp0;
+  const Scalar lambda_0 = -Scalar(2) * v0[1] * inv_det_a * _tmp3 * inv_m_left_end * G_rod_y1;
+  const Scalar mu = Scalar(2) * v0[1] * _tmp3;
+  const Scalar gamma_after = _tmp4;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp11 / _tmp3;
+  const Scalar normal_ratio = sum_m_R2_left / inv_m_left_end;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -257,14 +283,16 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates], co
 // phi of contact 'right' (>= 0 when not penetrating)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar phi_right(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_right(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return q[3];
 }
 
 // gradient b_i = dphi/dq_i of contact 'right' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_right([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_right([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(0);
   b[2] = Scalar(0);
@@ -274,7 +302,8 @@ inline void contact_jacobian_right([[maybe_unused]] const Scalar q[kNumCoordinat
 // dphi/dt of contact 'right' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_right([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_right([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -288,7 +317,8 @@ inline Scalar restitution_right([[maybe_unused]] const Parameters<Scalar>& param
 // normal velocity gamma = b . v + dphi/dt of contact 'right' (< 0 when approaching)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return v0[3];
 }
 
@@ -304,7 +334,9 @@ inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordina
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 80
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[3];
   if (!(gamma0 < Scalar(0))) {
@@ -316,32 +348,42 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates], c
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m2;
-  const Scalar _tmp1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp2 = _tmp1 * _tmp1;
-  const Scalar _tmp3 = Scalar(1) / params.m1;
-  const Scalar _tmp4 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp5 = _tmp4 * _tmp4;
-  const Scalar _tmp6 = Scalar(1) / (_tmp0 * _tmp2 + _tmp3 * _tmp2 + _tmp0 * _tmp5 + _tmp3 * _tmp5);
-  const Scalar _tmp7 = _tmp6 * _tmp0 * _tmp1 * _tmp4;
-  const Scalar _tmp8 = -_tmp6 * _tmp0 * _tmp2 + Scalar(1);
-  const Scalar _tmp9 = -_tmp6 * _tmp0 * _tmp1 * _tmp4;
-  const Scalar _tmp10 = _tmp6 * _tmp0 * _tmp2;
-  const Scalar _tmp11 = _tmp0 * _tmp7 * _tmp7 + _tmp0 * _tmp8 * _tmp8 + _tmp3 * _tmp9 * _tmp9 + _tmp10 * _tmp10 * _tmp3;
-  const Scalar _tmp12 = Scalar(1) / _tmp11;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp3 * _tmp1 * _tmp12 * _tmp4;
-  const Scalar v_after_1 = v0[1] - Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp3 * _tmp12 * _tmp2;
-  const Scalar v_after_2 = v0[2] - Scalar(2) * v0[3] * _tmp0 * _tmp0 * _tmp6 * _tmp1 * _tmp12 * _tmp4;
-  const Scalar _tmp13 = v0[3] - Scalar(2) * v0[3] * _tmp8 * _tmp0 * _tmp12;
-  const Scalar v_after_3 = _tmp13;
-  const Scalar lambda_0 = Scalar(2) * v0[3] * _tmp6 * _tmp0 * _tmp1 * _tmp12;
-  const Scalar mu = Scalar(2) * v0[3] * _tmp12;
-  const Scalar gamma_after = _tmp13;
+  const Scalar inv_m_right_end = Scalar(1) / params.m2;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar _tmp0 = G_rod_y1 * G_rod_y1;
+  const Scalar inv_m_left_end = Scalar(1) / params.m1;
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar _tmp1 = G_rod_x2 * G_rod_x2;
+  const Scalar inv_det_a = Scalar(1) / (inv_m_right_end * _tmp0 + inv_m_left_end * _tmp0
+      + inv_m_right_end * _tmp1 + inv_m_left_end * _tmp1);
+  const Scalar t_right_x2 = inv_det_a * inv_m_right_end * G_rod_y1 * G_rod_x2;
+  const Scalar t_right_y2 = -inv_det_a * inv_m_right_end * _tmp0 + Scalar(1);
+  const Scalar t_right_x1 = -inv_det_a * inv_m_right_end * G_rod_y1 * G_rod_x2;
+  const Scalar t_right_y1 = inv_det_a * inv_m_right_end * _tmp0;
+  const Scalar sum_m_R2_right = inv_m_right_end * t_right_x2 * t_right_x2
+      + inv_m_right_end * t_right_y2 * t_right_y2 + inv_m_left_end * t_right_x1 * t_right_x1
+      + t_right_y1 * t_right_y1 * inv_m_left_end;
+  const Scalar _tmp2 = Scalar(1) / sum_m_R2_right;
+  const Scalar v_after_0 = v0[0]
+      + Scalar(2) * v0[3] * inv_det_a * inv_m_right_end * inv_m_left_end * G_rod_y1 * _tmp2
+      * G_rod_x2;
+  const Scalar v_after_1 = v0[1]
+      - Scalar(2) * v0[3] * inv_det_a * inv_m_right_end * inv_m_left_end * _tmp2 * _tmp0;
+  const Scalar v_after_2 = v0[2]
+      - Scalar(2) * v0[3] * inv_m_right_end * inv_m_right_end * inv_det_a * G_rod_y1 * _tmp2
+      * G_rod_x2;
+  const Scalar _tmp3 = v0[3] - Scalar(2) * v0[3] * t_right_y2 * inv_m_right_end * _tmp2;
+  const Scalar v_after_3 = _tmp3;
+  const Scalar lambda_0 = Scalar(2) * v0[3] * inv_det_a * inv_m_right_end * G_rod_y1 * _tmp2;
+  const Scalar mu = Scalar(2) * v0[3] * _tmp2;
+  const Scalar gamma_after = _tmp3;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp11 / _tmp0;
+  const Scalar normal_ratio = sum_m_R2_right / inv_m_right_end;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -364,7 +406,8 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates], c
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::left: return phi_left(q, params);
     case Contact::right: return phi_right(q, params);
@@ -374,26 +417,18 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::left: return contact_jacobian_left(q, params, b);
     case Contact::right: return contact_jacobian_right(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::left: return normal_velocity_left(q, v0, params);
-    case Contact::right: return normal_velocity_right(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::left: return contact_offset_left(q, params);
     case Contact::right: return contact_offset_right(q, params);
@@ -411,9 +446,22 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::left: return normal_velocity_left(q, v0, params);
+    case Contact::right: return normal_velocity_right(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::left: return impact_left(q, v0, params, out);
     case Contact::right: return impact_right(q, v0, params, out);
@@ -429,15 +477,19 @@ template <typename Scalar>
 using MultiImpactResult_flat = ::impactgen::MultiImpactResult<Scalar, kNumCoordinates, 2>;
 
 // Two-phase impact law on the contacts of 'flat' closed at once (theory.md section 3):
-// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by active-set
+// phase 1 inelastic LCP (D, q1), release w = u + P B^T (e lambda1), phase 2 Mayer LCP, by
+//   active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod a_aa and
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod
+//   a_aa and
 // nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 158
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, MultiImpactResult_flat<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    MultiImpactResult_flat<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0_0 = v0[1];
   const Scalar gamma0_1 = v0[3];
@@ -452,60 +504,70 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], co
     out->kinetic_energy_before = out->kinetic_energy_after = kinetic_energy(v0, params);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp1 = Scalar(2) * q[2] - Scalar(2) * q[0];
-  const Scalar _tmp2 = v0[1] * _tmp0 - v0[0] * _tmp1 + v0[2] * _tmp1 - v0[3] * _tmp0;
-  const Scalar _tmp3 = Scalar(1) / params.m2;
-  const Scalar _tmp4 = _tmp0 * _tmp0;
-  const Scalar _tmp5 = Scalar(1) / params.m1;
-  const Scalar _tmp6 = _tmp1 * _tmp1;
-  const Scalar _tmp7 = Scalar(1) / (_tmp3 * _tmp4 + _tmp5 * _tmp4 + _tmp3 * _tmp6 + _tmp5 * _tmp6);
-  const Scalar u_free_0 = v0[0] + _tmp2 * _tmp7 * _tmp5 * _tmp1;
-  const Scalar _tmp8 = -_tmp2 * _tmp7 * _tmp5 * _tmp0 + v0[1];
-  const Scalar u_free_1 = _tmp8;
-  const Scalar u_free_2 = v0[2] - _tmp2 * _tmp7 * _tmp3 * _tmp1;
-  const Scalar _tmp9 = _tmp2 * _tmp7 * _tmp3 * _tmp0 + v0[3];
-  const Scalar u_free_3 = _tmp9;
-  const Scalar _tmp10 = _tmp5 * _tmp5;
-  const Scalar _tmp11 = -_tmp7 * _tmp10 * _tmp0 * _tmp1;
-  const Scalar R_0_0 = _tmp11;
-  const Scalar _tmp12 = _tmp7 * _tmp5 * _tmp4;
-  const Scalar _tmp13 = _tmp12 - Scalar(1);
-  const Scalar _tmp14 = _tmp13 * _tmp5;
-  const Scalar R_0_1 = _tmp14;
-  const Scalar _tmp15 = _tmp7 * _tmp3 * _tmp5 * _tmp0 * _tmp1;
-  const Scalar R_0_2 = _tmp15;
-  const Scalar _tmp16 = -_tmp7 * _tmp3 * _tmp5 * _tmp4;
-  const Scalar R_0_3 = _tmp16;
-  const Scalar R_1_0 = _tmp15;
-  const Scalar R_1_1 = _tmp16;
-  const Scalar _tmp17 = _tmp3 * _tmp3;
-  const Scalar _tmp18 = -_tmp17 * _tmp7 * _tmp0 * _tmp1;
-  const Scalar R_1_2 = _tmp18;
-  const Scalar _tmp19 = -_tmp7 * _tmp3 * _tmp4 + Scalar(1);
-  const Scalar _tmp20 = -_tmp19 * _tmp3;
-  const Scalar R_1_3 = _tmp20;
-  const Scalar _tmp21 = _tmp16 * _tmp16;
-  const Scalar _tmp22 = _tmp15 * _tmp15;
-  const Scalar D_0_0 = params.m2 * _tmp21 + params.m1 * _tmp14 * _tmp14 + _tmp11 * _tmp11 * params.m1 + _tmp22 * params.m2;
-  const Scalar _tmp23 = _tmp7 * _tmp7;
-  const Scalar D_0_1 = -_tmp17 * _tmp3 * params.m2 * _tmp5 * _tmp6 * _tmp23 * _tmp4 - _tmp10 * _tmp3 * params.m1 * _tmp5 * _tmp6 * _tmp23 * _tmp4 + _tmp19 * _tmp17 * _tmp7 * params.m2 * _tmp5 * _tmp4 - _tmp13 * _tmp7 * _tmp10 * _tmp3 * params.m1 * _tmp4;
-  const Scalar D_1_1 = params.m1 * _tmp21 + _tmp18 * _tmp18 * params.m2 + _tmp22 * params.m1 + params.m2 * _tmp20 * _tmp20;
-  const Scalar q1_0 = _tmp8;
+  const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar G_rod_x2 = Scalar(2) * q[2] - Scalar(2) * q[0];
+  const Scalar r_0 = v0[1] * G_rod_y1 - v0[0] * G_rod_x2 + v0[2] * G_rod_x2 - v0[3] * G_rod_y1;
+  const Scalar inv_m_right_end = Scalar(1) / params.m2;
+  const Scalar _tmp0 = G_rod_y1 * G_rod_y1;
+  const Scalar inv_m_left_end = Scalar(1) / params.m1;
+  const Scalar _tmp1 = G_rod_x2 * G_rod_x2;
+  const Scalar inv_det_a = Scalar(1) / (inv_m_right_end * _tmp0 + inv_m_left_end * _tmp0
+      + inv_m_right_end * _tmp1 + inv_m_left_end * _tmp1);
+  const Scalar u_free_0 = v0[0] + r_0 * inv_det_a * inv_m_left_end * G_rod_x2;
+  const Scalar u_free_y1 = -r_0 * inv_det_a * inv_m_left_end * G_rod_y1 + v0[1];
+  const Scalar u_free_1 = u_free_y1;
+  const Scalar u_free_2 = v0[2] - r_0 * inv_det_a * inv_m_right_end * G_rod_x2;
+  const Scalar u_free_y2 = r_0 * inv_det_a * inv_m_right_end * G_rod_y1 + v0[3];
+  const Scalar u_free_3 = u_free_y2;
+  const Scalar _tmp2 = inv_m_left_end * inv_m_left_end;
+  const Scalar R_left_x1 = -inv_det_a * _tmp2 * G_rod_y1 * G_rod_x2;
+  const Scalar R_0_0 = R_left_x1;
+  const Scalar t_left_y2 = inv_det_a * inv_m_left_end * _tmp0;
+  const Scalar _tmp3 = t_left_y2 - Scalar(1);
+  const Scalar R_left_y1 = _tmp3 * inv_m_left_end;
+  const Scalar R_0_1 = R_left_y1;
+  const Scalar R_left_x2 = inv_det_a * inv_m_right_end * inv_m_left_end * G_rod_y1 * G_rod_x2;
+  const Scalar R_0_2 = R_left_x2;
+  const Scalar R_left_y2 = -inv_det_a * inv_m_right_end * inv_m_left_end * _tmp0;
+  const Scalar R_0_3 = R_left_y2;
+  const Scalar R_1_0 = R_left_x2;
+  const Scalar R_1_1 = R_left_y2;
+  const Scalar _tmp4 = inv_m_right_end * inv_m_right_end;
+  const Scalar R_right_x2 = -_tmp4 * inv_det_a * G_rod_y1 * G_rod_x2;
+  const Scalar R_1_2 = R_right_x2;
+  const Scalar t_right_y2 = -inv_det_a * inv_m_right_end * _tmp0 + Scalar(1);
+  const Scalar R_right_y2 = -t_right_y2 * inv_m_right_end;
+  const Scalar R_1_3 = R_right_y2;
+  const Scalar _tmp5 = R_left_y2 * R_left_y2;
+  const Scalar _tmp6 = R_left_x2 * R_left_x2;
+  const Scalar D_0_0 = params.m2 * _tmp5 + params.m1 * R_left_y1 * R_left_y1
+      + R_left_x1 * R_left_x1 * params.m1 + _tmp6 * params.m2;
+  const Scalar _tmp7 = inv_det_a * inv_det_a;
+  const Scalar D_0_1 = -_tmp4 * inv_m_right_end * params.m2 * inv_m_left_end * _tmp1 * _tmp7 * _tmp0
+      - _tmp2 * inv_m_right_end * params.m1 * inv_m_left_end * _tmp1 * _tmp7 * _tmp0
+      + t_right_y2 * _tmp4 * inv_det_a * params.m2 * inv_m_left_end * _tmp0
+      - _tmp3 * inv_det_a * _tmp2 * inv_m_right_end * params.m1 * _tmp0;
+  const Scalar D_1_1 = params.m1 * _tmp5 + R_right_x2 * R_right_x2 * params.m2 + _tmp6 * params.m1
+      + params.m2 * R_right_y2 * R_right_y2;
+  const Scalar q1_0 = u_free_y1;
   const Scalar e_0 = Scalar(1);
-  const Scalar q1_1 = _tmp9;
+  const Scalar q1_1 = u_free_y2;
   const Scalar e_1 = Scalar(1);
   const Scalar m_0 = params.m1;
   const Scalar m_1 = params.m1;
   const Scalar m_2 = params.m2;
   const Scalar m_3 = params.m2;
-  const Scalar _tmp24 = -_tmp7 * _tmp5 * _tmp0 * _tmp1;
-  const Scalar _tmp25 = _tmp7 * _tmp5 * _tmp0 * _tmp1;
-  const Scalar nr_0 = (_tmp3 * _tmp24 * _tmp24 + _tmp13 * _tmp13 * _tmp5 + _tmp3 * _tmp12 * _tmp12 + _tmp5 * _tmp25 * _tmp25) / _tmp5;
-  const Scalar _tmp26 = _tmp7 * _tmp3 * _tmp0 * _tmp1;
-  const Scalar _tmp27 = -_tmp7 * _tmp3 * _tmp0 * _tmp1;
-  const Scalar _tmp28 = _tmp7 * _tmp3 * _tmp4;
-  const Scalar nr_1 = (_tmp3 * _tmp26 * _tmp26 + _tmp3 * _tmp19 * _tmp19 + _tmp5 * _tmp27 * _tmp27 + _tmp28 * _tmp28 * _tmp5) / _tmp3;
+  const Scalar t_left_x2 = -inv_det_a * inv_m_left_end * G_rod_y1 * G_rod_x2;
+  const Scalar t_left_x1 = inv_det_a * inv_m_left_end * G_rod_y1 * G_rod_x2;
+  const Scalar nr_0 = (inv_m_right_end * t_left_x2 * t_left_x2 + _tmp3 * _tmp3 * inv_m_left_end
+      + inv_m_right_end * t_left_y2 * t_left_y2
+      + inv_m_left_end * t_left_x1 * t_left_x1) / inv_m_left_end;
+  const Scalar t_right_x2 = inv_det_a * inv_m_right_end * G_rod_y1 * G_rod_x2;
+  const Scalar t_right_x1 = -inv_det_a * inv_m_right_end * G_rod_y1 * G_rod_x2;
+  const Scalar t_right_y1 = inv_det_a * inv_m_right_end * _tmp0;
+  const Scalar nr_1 = (inv_m_right_end * t_right_x2 * t_right_x2
+      + inv_m_right_end * t_right_y2 * t_right_y2 + inv_m_left_end * t_right_x1 * t_right_x1
+      + t_right_y1 * t_right_y1 * inv_m_left_end) / inv_m_right_end;
   const Scalar det_ratio = Scalar(1);
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
@@ -522,7 +584,8 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates], co
   const Scalar e[2] = {e_0, e_1};
   const Scalar R[2][kNumCoordinates] = {{R_0_0, R_0_1, R_0_2, R_0_3}, {R_1_0, R_1_1, R_1_2, R_1_3}};
   const Scalar D[2][2] = {{D_0_0, D_0_1}, {D_0_1, D_1_1}};
-  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, inverse_conditioning_squared);
+  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out,
+      inverse_conditioning_squared);
 }
 
 // Impact set 'flat' as a type (listed in Model::ImpactSets).
@@ -533,7 +596,9 @@ struct ImpactSet_flat {
   template <typename Scalar>
   using Result = MultiImpactResult_flat<Scalar>;
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, Result<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      Result<Scalar>* out) noexcept {
     return impact_flat(q, v0, params, out);
   }
 };
@@ -547,13 +612,15 @@ struct Model {
   static constexpr bool kUsesTime = false;  // routines take t after q
   static constexpr std::size_t kNumCoordinates = ::rod_two_supports::kNumCoordinates;
   static constexpr std::size_t kNumConstraints = ::rod_two_supports::kNumConstraints;
-  static constexpr std::size_t kNumVelocityConstraints = ::rod_two_supports::kNumVelocityConstraints;
+  static constexpr std::size_t kNumVelocityConstraints
+      = ::rod_two_supports::kNumVelocityConstraints;
   static constexpr std::size_t kNumBilateralRows = ::rod_two_supports::kNumBilateralRows;
   static constexpr std::size_t kNumContacts = ::rod_two_supports::kNumContacts;
   static constexpr std::size_t kNumParameters = ::rod_two_supports::kNumParameters;
   static constexpr std::size_t kNumStateResiduals = ::rod_two_supports::kNumStateResiduals;
   static constexpr std::size_t kNumImpactSets = 1;
-  using ImpactSets = ::impactgen::TypeList<::rod_two_supports::ImpactSet_flat>;  // ImpactSet_<set> types
+  using ImpactSets
+      = ::impactgen::TypeList<::rod_two_supports::ImpactSet_flat>;  // ImpactSet_<set> types
   using Contact = ::rod_two_supports::Contact;
   template <typename Scalar>
   using Parameters = ::rod_two_supports::Parameters<Scalar>;
@@ -564,39 +631,48 @@ struct Model {
     return ::rod_two_supports::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::rod_two_supports::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::rod_two_supports::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::rod_two_supports::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::rod_two_supports::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::rod_two_supports::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::rod_two_supports::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::rod_two_supports::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::rod_two_supports::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::rod_two_supports::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -604,11 +680,14 @@ struct Model {
     return ::rod_two_supports::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::rod_two_supports::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::rod_two_supports::impact(contact, q, v0, params, out);
   }
 };

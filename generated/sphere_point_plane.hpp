@@ -60,13 +60,15 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  return isfinite(params.m) && isfinite(params.r) && isfinite(params.nx) && isfinite(params.ny) && isfinite(params.nz) && isfinite(params.h);
+  return isfinite(params.m) && isfinite(params.r) && isfinite(params.nx) && isfinite(params.ny)
+      && isfinite(params.nz) && isfinite(params.h);
 }
 
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m * Scalar(0);
@@ -90,21 +92,26 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 11
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 7
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   f[0] = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
 }
 
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 3
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
   G[0] = Scalar(2) * q[0];
   G[1] = Scalar(2) * q[1];
   G[2] = Scalar(2) * q[2];
@@ -113,14 +120,16 @@ inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
 }
 
@@ -128,7 +137,8 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 22
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   r[0] = q[2] * q[2] + q[0] * q[0] - params.r * params.r + q[1] * q[1];
   r[1] = Scalar(2) * v[2] * q[2] + Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
   r[2] = -params.h + params.nx * q[0] + params.ny * q[1] + params.nz * q[2];
@@ -139,14 +149,16 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
 // phi of contact 'plane' (>= 0 when not penetrating)
 // Total ops: 7
 template <typename Scalar>
-inline Scalar phi_plane(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi_plane(const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   return -params.h + params.nx * q[0] + params.ny * q[1] + params.nz * q[2];
 }
 
 // gradient b_i = dphi/dq_i of contact 'plane' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_plane([[maybe_unused]] const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_plane([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = params.nx;
   b[1] = params.ny;
   b[2] = params.nz;
@@ -155,7 +167,8 @@ inline void contact_jacobian_plane([[maybe_unused]] const Scalar q[kNumCoordinat
 // dphi/dt of contact 'plane' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_plane([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_plane([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -169,7 +182,8 @@ inline Scalar restitution_plane([[maybe_unused]] const Parameters<Scalar>& param
 // normal velocity gamma = b . v + dphi/dt of contact 'plane' (< 0 when approaching)
 // Total ops: 5
 template <typename Scalar>
-inline Scalar normal_velocity_plane([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_plane([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
   return v0[1] * params.ny + v0[2] * params.nz + v0[0] * params.nx;
 }
 
@@ -185,10 +199,12 @@ inline Scalar normal_velocity_plane([[maybe_unused]] const Scalar q[kNumCoordina
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 90
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_plane(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_plane(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
-  const Scalar _tmp0 = v0[1] * params.ny + v0[2] * params.nz + v0[0] * params.nx;
-  const Scalar gamma0 = _tmp0;
+  const Scalar gamma0_plane = v0[1] * params.ny + v0[2] * params.nz + v0[0] * params.nx;
+  const Scalar gamma0 = gamma0_plane;
   if (!(gamma0 < Scalar(0))) {
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
@@ -198,31 +214,36 @@ inline ::impactgen::ImpactStatus impact_plane(const Scalar q[kNumCoordinates], c
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = Scalar(1) / params.m;
-  const Scalar _tmp2 = Scalar(2) * params.nz * q[2] * _tmp1 + Scalar(2) * params.nx * q[0] * _tmp1 + Scalar(2) * params.ny * q[1] * _tmp1;
-  const Scalar _tmp3 = Scalar(2) * q[1];
-  const Scalar _tmp4 = Scalar(2) * q[0];
-  const Scalar _tmp5 = Scalar(2) * q[2];
-  const Scalar _tmp6 = Scalar(1) / (_tmp1 * _tmp3 * _tmp3 + _tmp1 * _tmp4 * _tmp4 + _tmp1 * _tmp5 * _tmp5);
-  const Scalar _tmp7 = params.nx - Scalar(2) * _tmp2 * q[0] * _tmp6;
-  const Scalar _tmp8 = -Scalar(2) * _tmp2 * q[2] * _tmp6 + params.nz;
-  const Scalar _tmp9 = -params.ny + Scalar(2) * _tmp2 * q[1] * _tmp6;
-  const Scalar _tmp10 = _tmp7 * _tmp7 * _tmp1 + _tmp1 * _tmp8 * _tmp8 + _tmp1 * _tmp9 * _tmp9;
-  const Scalar _tmp11 = Scalar(1) / _tmp10;
-  const Scalar _tmp12 = -v0[0] + Scalar(2) * _tmp7 * _tmp1 * _tmp0 * _tmp11;
-  const Scalar v_after_0 = -_tmp12;
-  const Scalar _tmp13 = Scalar(2) * _tmp9 * _tmp1 * _tmp0 * _tmp11 + v0[1];
-  const Scalar v_after_1 = _tmp13;
-  const Scalar _tmp14 = v0[2] - Scalar(2) * _tmp8 * _tmp1 * _tmp0 * _tmp11;
-  const Scalar v_after_2 = _tmp14;
-  const Scalar lambda_0 = -Scalar(2) * _tmp2 * _tmp0 * _tmp11 * _tmp6;
-  const Scalar mu = Scalar(2) * _tmp0 * _tmp11;
-  const Scalar gamma_after = _tmp13 * params.ny - params.nx * _tmp12 + _tmp14 * params.nz;
+  const Scalar inv_m_bead = Scalar(1) / params.m;
+  const Scalar a_plane_0 = Scalar(2) * params.nz * q[2] * inv_m_bead
+      + Scalar(2) * params.nx * q[0] * inv_m_bead + Scalar(2) * params.ny * q[1] * inv_m_bead;
+  const Scalar G_sphere_y = Scalar(2) * q[1];
+  const Scalar G_sphere_x = Scalar(2) * q[0];
+  const Scalar G_sphere_z = Scalar(2) * q[2];
+  const Scalar inv_det_a = Scalar(1) / (inv_m_bead * G_sphere_y * G_sphere_y
+      + inv_m_bead * G_sphere_x * G_sphere_x + inv_m_bead * G_sphere_z * G_sphere_z);
+  const Scalar t_plane_x = params.nx - Scalar(2) * a_plane_0 * q[0] * inv_det_a;
+  const Scalar t_plane_z = -Scalar(2) * a_plane_0 * q[2] * inv_det_a + params.nz;
+  const Scalar _tmp0 = -params.ny + Scalar(2) * a_plane_0 * q[1] * inv_det_a;
+  const Scalar sum_m_R2_plane = t_plane_x * t_plane_x * inv_m_bead
+      + inv_m_bead * t_plane_z * t_plane_z + inv_m_bead * _tmp0 * _tmp0;
+  const Scalar _tmp1 = Scalar(1) / sum_m_R2_plane;
+  const Scalar _tmp2 = -v0[0] + Scalar(2) * t_plane_x * inv_m_bead * gamma0_plane * _tmp1;
+  const Scalar v_after_0 = -_tmp2;
+  const Scalar _tmp3 = Scalar(2) * _tmp0 * inv_m_bead * gamma0_plane * _tmp1 + v0[1];
+  const Scalar v_after_1 = _tmp3;
+  const Scalar _tmp4 = v0[2] - Scalar(2) * t_plane_z * inv_m_bead * gamma0_plane * _tmp1;
+  const Scalar v_after_2 = _tmp4;
+  const Scalar lambda_0 = -Scalar(2) * a_plane_0 * gamma0_plane * _tmp1 * inv_det_a;
+  const Scalar mu = Scalar(2) * gamma0_plane * _tmp1;
+  const Scalar gamma_after = _tmp3 * params.ny - params.nx * _tmp2 + _tmp4 * params.nz;
   const Scalar det_ratio = Scalar(1);
-  const Scalar normal_ratio = _tmp10 / (params.ny * params.ny * _tmp1 + _tmp1 * params.nz * params.nz + params.nx * params.nx * _tmp1);
+  const Scalar normal_ratio = sum_m_R2_plane / (params.ny * params.ny * inv_m_bead
+      + inv_m_bead * params.nz * params.nz + params.nx * params.nx * inv_m_bead);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -244,7 +265,8 @@ inline ::impactgen::ImpactStatus impact_plane(const Scalar q[kNumCoordinates], c
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::plane: return phi_plane(q, params);
   }
@@ -253,24 +275,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::plane: return contact_jacobian_plane(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::plane: return normal_velocity_plane(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::plane: return contact_offset_plane(q, params);
   }
@@ -286,9 +301,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::plane: return normal_velocity_plane(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::plane: return impact_plane(q, v0, params, out);
   }
@@ -304,7 +331,8 @@ struct Model {
   static constexpr bool kUsesTime = false;  // routines take t after q
   static constexpr std::size_t kNumCoordinates = ::sphere_point_plane::kNumCoordinates;
   static constexpr std::size_t kNumConstraints = ::sphere_point_plane::kNumConstraints;
-  static constexpr std::size_t kNumVelocityConstraints = ::sphere_point_plane::kNumVelocityConstraints;
+  static constexpr std::size_t kNumVelocityConstraints
+      = ::sphere_point_plane::kNumVelocityConstraints;
   static constexpr std::size_t kNumBilateralRows = ::sphere_point_plane::kNumBilateralRows;
   static constexpr std::size_t kNumContacts = ::sphere_point_plane::kNumContacts;
   static constexpr std::size_t kNumParameters = ::sphere_point_plane::kNumParameters;
@@ -321,39 +349,48 @@ struct Model {
     return ::sphere_point_plane::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::sphere_point_plane::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::sphere_point_plane::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::sphere_point_plane::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::sphere_point_plane::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::sphere_point_plane::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::sphere_point_plane::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -361,11 +398,14 @@ struct Model {
     return ::sphere_point_plane::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::sphere_point_plane::impact(contact, q, v0, params, out);
   }
 };

@@ -66,13 +66,15 @@ using ImpactResult = ::impactgen::ImpactResult<Scalar, kNumCoordinates, kNumBila
 template <typename Scalar>
 inline bool parameters_are_finite(const Parameters<Scalar>& params) noexcept {
   using std::isfinite;
-  return isfinite(params.m1) && isfinite(params.m2) && isfinite(params.m3) && isfinite(params.l1) && isfinite(params.l2) && isfinite(params.l3) && isfinite(params.d);
+  return isfinite(params.m1) && isfinite(params.m2) && isfinite(params.m3) && isfinite(params.l1)
+      && isfinite(params.l2) && isfinite(params.l3) && isfinite(params.d);
 }
 
 // true when q, v and every parameter are finite (x * 0 is 0 for a finite x, NaN otherwise:
 // one comparison tests them all)
 template <typename Scalar>
-inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   Scalar probe = Scalar(0);
   for (std::size_t i = 0; i < kNumCoordinates; ++i) probe += q[i] * Scalar(0) + v[i] * Scalar(0);
   probe += params.m1 * Scalar(0);
@@ -100,14 +102,21 @@ inline void masses(const Parameters<Scalar>& params, Scalar* m) noexcept {
 // kinetic energy T = 1/2 sum m_i v_i^2
 // Total ops: 23
 template <typename Scalar>
-inline Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1] + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2] + (Scalar(1) / Scalar(2)) * params.m3 * v[5] * v[5] + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1 + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m3 + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
+inline Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
+  return (Scalar(1) / Scalar(2)) * params.m1 * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * params.m2 * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * params.m3 * v[5] * v[5]
+      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * params.m1
+      + (Scalar(1) / Scalar(2)) * v[4] * v[4] * params.m3
+      + (Scalar(1) / Scalar(2)) * v[3] * v[3] * params.m2;
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
 // Total ops: 21
 template <typename Scalar>
-inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+inline void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* f) noexcept {
   f[0] = -params.l1 * params.l1 + q[0] * q[0] + q[1] * q[1];
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
@@ -120,44 +129,47 @@ inline void constraint_residuals(const Scalar q[kNumCoordinates], const Paramete
 // constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * kNumCoordinates])
 // Total ops: 19
 template <typename Scalar>
-inline void constraint_jacobian(const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
+inline void constraint_jacobian(const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* G) noexcept {
   G[0] = Scalar(2) * q[0];
-  const Scalar _tmp0 = Scalar(2) * q[1];
-  G[1] = _tmp0;
+  const Scalar G_rod1_y1 = Scalar(2) * q[1];
+  G[1] = G_rod1_y1;
   G[2] = Scalar(0);
   G[3] = Scalar(0);
   G[4] = Scalar(0);
   G[5] = Scalar(0);
-  const Scalar _tmp1 = Scalar(2) * q[2];
-  const Scalar _tmp2 = _tmp1 - Scalar(2) * q[0];
-  G[6] = -_tmp2;
-  const Scalar _tmp3 = -Scalar(2) * q[3] + _tmp0;
-  G[7] = _tmp3;
-  G[8] = _tmp2;
-  G[9] = -_tmp3;
+  const Scalar _tmp0 = Scalar(2) * q[2];
+  const Scalar G_rod2_x2 = _tmp0 - Scalar(2) * q[0];
+  G[6] = -G_rod2_x2;
+  const Scalar G_rod2_y1 = -Scalar(2) * q[3] + G_rod1_y1;
+  G[7] = G_rod2_y1;
+  G[8] = G_rod2_x2;
+  G[9] = -G_rod2_y1;
   G[10] = Scalar(0);
   G[11] = Scalar(0);
   G[12] = Scalar(0);
   G[13] = Scalar(0);
-  const Scalar _tmp4 = -Scalar(2) * q[4] + _tmp1;
-  G[14] = _tmp4;
-  const Scalar _tmp5 = -Scalar(2) * q[5] + Scalar(2) * q[3];
-  G[15] = _tmp5;
-  G[16] = -_tmp4;
-  G[17] = -_tmp5;
+  const Scalar G_rod3_x2 = -Scalar(2) * q[4] + _tmp0;
+  G[14] = G_rod3_x2;
+  const Scalar G_rod3_y2 = -Scalar(2) * q[5] + Scalar(2) * q[3];
+  G[15] = G_rod3_y2;
+  G[16] = -G_rod3_x2;
+  G[17] = -G_rod3_y2;
 }
 
 // velocity-level bilateral rows C (admissible: C v + c = 0): without velocity constraints, the
 // constraint Jacobian G (C[kNumBilateralRows * kNumCoordinates])
 template <typename Scalar>
-inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+inline void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+    Scalar* C) noexcept {
   constraint_jacobian(q, params, C);
 }
 
 // velocity-level bilateral offsets c: df/dt, then the velocity-free parts (c[kNumBilateralRows])
 // Total ops: 0
 template <typename Scalar>
-inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
+inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* c) noexcept {
   c[0] = Scalar(0);
   c[1] = Scalar(0);
   c[2] = Scalar(0);
@@ -167,7 +179,8 @@ inline void bilateral_offsets([[maybe_unused]] const Scalar q[kNumCoordinates], 
 // constraints f_a(q), the velocity-level rows C v + c, then every contact's gap phi_j(q)
 // Total ops: 57
 template <typename Scalar>
-inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* r) noexcept {
   r[0] = -params.l1 * params.l1 + q[0] * q[0] + q[1] * q[1];
   const Scalar _tmp0 = q[2] - q[0];
   const Scalar _tmp1 = -q[1] + q[3];
@@ -177,12 +190,12 @@ inline void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNum
   r[2] = _tmp2 * _tmp2 - params.l3 * params.l3 + _tmp3 * _tmp3;
   r[3] = Scalar(2) * v[0] * q[0] + Scalar(2) * v[1] * q[1];
   const Scalar _tmp4 = Scalar(2) * q[2];
-  const Scalar _tmp5 = _tmp4 - Scalar(2) * q[0];
-  const Scalar _tmp6 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  r[4] = -v[0] * _tmp5 + v[1] * _tmp6 + v[2] * _tmp5 - v[3] * _tmp6;
-  const Scalar _tmp7 = -Scalar(2) * q[4] + _tmp4;
-  const Scalar _tmp8 = -Scalar(2) * q[5] + Scalar(2) * q[3];
-  r[5] = -v[4] * _tmp7 + v[2] * _tmp7 + v[3] * _tmp8 - v[5] * _tmp8;
+  const Scalar G_rod2_x2 = _tmp4 - Scalar(2) * q[0];
+  const Scalar G_rod2_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  r[4] = -v[0] * G_rod2_x2 + v[1] * G_rod2_y1 + v[2] * G_rod2_x2 - v[3] * G_rod2_y1;
+  const Scalar G_rod3_x2 = -Scalar(2) * q[4] + _tmp4;
+  const Scalar G_rod3_y2 = -Scalar(2) * q[5] + Scalar(2) * q[3];
+  r[5] = -v[4] * G_rod3_x2 + v[2] * G_rod3_x2 + v[3] * G_rod3_y2 - v[5] * G_rod3_y2;
   r[6] = params.d - q[4];
 }
 
@@ -198,7 +211,8 @@ inline Scalar phi_wall(const Scalar q[kNumCoordinates], const Parameters<Scalar>
 // gradient b_i = dphi/dq_i of contact 'wall' (b[kNumCoordinates])
 // Total ops: 0
 template <typename Scalar>
-inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params, Scalar* b) noexcept {
   b[0] = Scalar(0);
   b[1] = Scalar(0);
   b[2] = Scalar(0);
@@ -210,7 +224,8 @@ inline void contact_jacobian_wall([[maybe_unused]] const Scalar q[kNumCoordinate
 // dphi/dt of contact 'wall' (0 unless it moves)
 // Total ops: 0
 template <typename Scalar>
-inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return Scalar(0);
 }
 
@@ -224,13 +239,16 @@ inline Scalar restitution_wall([[maybe_unused]] const Parameters<Scalar>& params
 // normal velocity gamma = b . v + dphi/dt of contact 'wall' (< 0 when approaching)
 // Total ops: 1
 template <typename Scalar>
-inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
+inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], [[maybe_unused]] const Parameters<Scalar>& params) noexcept {
   return -v0[4];
 }
 
-// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C M^-1/2, square-root free):
+// Absolutely elastic impact on contact 'wall' (Kirgetov (1.3)-(1.6), qr form: unrolled MGS on J = C
+//   M^-1/2, square-root free):
 //   C = U W by MGS in <x, y> = x M^-1 y (W M^-1 W^T = diag d), t = b - sum_a (<W_a, t> / d_a) W_a,
-//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> / d_a.
+//   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
+//   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
@@ -239,7 +257,9 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
 // Total ops: 221
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = -v0[4];
   if (!(gamma0 < Scalar(0))) {
@@ -251,59 +271,77 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp0 = Scalar(1) / params.m1;
-  const Scalar _tmp1 = Scalar(2) * _tmp0 * q[0];
-  const Scalar _tmp2 = Scalar(2) * q[2];
-  const Scalar _tmp3 = _tmp2 - Scalar(2) * q[0];
-  const Scalar _tmp4 = -Scalar(2) * q[3] + Scalar(2) * q[1];
-  const Scalar _tmp5 = Scalar(2) * _tmp0 * q[1];
-  const Scalar _tmp6 = _tmp1 * _tmp3 - _tmp4 * _tmp5;
-  const Scalar _tmp7 = Scalar(1) / (Scalar(2) * q[1] * _tmp5 + Scalar(2) * _tmp1 * q[0]);
-  const Scalar _tmp8 = Scalar(2) * _tmp6 * _tmp7 * q[0] - _tmp3;
-  const Scalar _tmp9 = Scalar(1) / params.m2;
-  const Scalar _tmp10 = -_tmp9 * _tmp4;
-  const Scalar _tmp11 = Scalar(2) * _tmp6 * _tmp7 * q[1] + _tmp4;
-  const Scalar _tmp12 = _tmp9 * _tmp3;
-  const Scalar _tmp13 = _tmp8 * _tmp8 * _tmp0 - _tmp10 * _tmp4 + _tmp11 * _tmp11 * _tmp0 + _tmp12 * _tmp3;
-  const Scalar _tmp14 = Scalar(1) / _tmp13;
-  const Scalar _tmp15 = -Scalar(2) * q[4] + _tmp2;
-  const Scalar _tmp16 = -Scalar(2) * q[5] + Scalar(2) * q[3];
-  const Scalar _tmp17 = _tmp15 * _tmp12 + _tmp10 * _tmp16;
-  const Scalar _tmp18 = Scalar(1) / params.m3;
-  const Scalar _tmp19 = -_tmp15 * _tmp18;
-  const Scalar _tmp20 = _tmp14 * _tmp4 * _tmp17 + _tmp16;
-  const Scalar _tmp21 = _tmp15 - _tmp14 * _tmp3 * _tmp17;
-  const Scalar _tmp22 = _tmp8 * (-_tmp8 * _tmp14 * _tmp0 * _tmp17) * _tmp14 * _tmp17 + _tmp15 * _tmp19 + (-_tmp16 * _tmp18) * _tmp16 - _tmp9 * _tmp20 * _tmp20 - _tmp21 * _tmp21 * _tmp9 + _tmp11 * _tmp14 * (-_tmp11 * _tmp14 * _tmp0 * _tmp17) * _tmp17;
-  const Scalar _tmp23 = Scalar(1) / _tmp22;
-  const Scalar _tmp24 = -_tmp23 * _tmp19 * _tmp20;
-  const Scalar _tmp25 = -_tmp21 * _tmp23 * _tmp19;
-  const Scalar _tmp26 = _tmp8 * _tmp23 * _tmp14 * _tmp19 * _tmp17;
-  const Scalar _tmp27 = _tmp11 * _tmp23 * _tmp14 * _tmp19 * _tmp17;
-  const Scalar _tmp28 = -_tmp23 * _tmp15 * _tmp19 + Scalar(1);
-  const Scalar _tmp29 = _tmp23 * _tmp16 * _tmp19;
-  const Scalar _tmp30 = _tmp9 * _tmp24 * _tmp24 + _tmp9 * _tmp25 * _tmp25 + _tmp26 * _tmp26 * _tmp0 + _tmp27 * _tmp27 * _tmp0 + _tmp28 * _tmp28 * _tmp18 + _tmp29 * _tmp29 * _tmp18;
-  const Scalar _tmp31 = Scalar(1) / _tmp30;
-  const Scalar v_after_0 = v0[0] + Scalar(2) * _tmp8 * v0[4] * _tmp23 * _tmp14 * _tmp0 * _tmp19 * _tmp31 * _tmp17;
-  const Scalar v_after_1 = v0[1] + Scalar(2) * _tmp11 * v0[4] * _tmp23 * _tmp14 * _tmp0 * _tmp19 * _tmp31 * _tmp17;
-  const Scalar v_after_2 = -Scalar(2) * _tmp21 * v0[4] * _tmp9 * _tmp23 * _tmp19 * _tmp31 + v0[2];
-  const Scalar v_after_3 = v0[3] - Scalar(2) * v0[4] * _tmp9 * _tmp23 * _tmp19 * _tmp31 * _tmp20;
-  const Scalar _tmp32 = v0[4] - Scalar(2) * _tmp28 * v0[4] * _tmp31 * _tmp18;
-  const Scalar v_after_4 = _tmp32;
-  const Scalar v_after_5 = v0[5] + Scalar(2) * v0[4] * _tmp23 * _tmp16 * _tmp19 * _tmp31 * _tmp18;
-  const Scalar lambda_0 = -Scalar(2) * v0[4] * _tmp6 * _tmp23 * _tmp14 * _tmp7 * _tmp19 * _tmp31 * _tmp17;
-  const Scalar lambda_1 = -Scalar(2) * v0[4] * _tmp23 * _tmp14 * _tmp19 * _tmp31 * _tmp17;
-  const Scalar lambda_2 = Scalar(2) * v0[4] * _tmp23 * _tmp19 * _tmp31;
-  const Scalar mu = -Scalar(2) * v0[4] * _tmp31;
-  const Scalar gamma_after = -_tmp32;
-  const Scalar _tmp33 = _tmp4 * _tmp4;
-  const Scalar _tmp34 = _tmp3 * _tmp3;
-  const Scalar _tmp35 = _tmp15 * _tmp15;
-  const Scalar _tmp36 = _tmp16 * _tmp16;
-  const Scalar det_ratio = -_tmp13 * _tmp22 / ((_tmp9 * _tmp33 + _tmp0 * _tmp33 + _tmp9 * _tmp34 + _tmp0 * _tmp34) * (_tmp9 * _tmp35 + _tmp9 * _tmp36 + _tmp36 * _tmp18 + _tmp35 * _tmp18));
-  const Scalar normal_ratio = _tmp30 / _tmp18;
+  const Scalar inv_m_first = Scalar(1) / params.m1;
+  const Scalar Wm_0_x1 = Scalar(2) * inv_m_first * q[0];
+  const Scalar _tmp0 = Scalar(2) * q[2];
+  const Scalar G_rod2_x2 = _tmp0 - Scalar(2) * q[0];
+  const Scalar G_rod2_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];
+  const Scalar Wm_0_y1 = Scalar(2) * inv_m_first * q[1];
+  const Scalar _tmp1 = Wm_0_x1 * G_rod2_x2 - G_rod2_y1 * Wm_0_y1;
+  const Scalar inv_d_0 = Scalar(1) / (Scalar(2) * q[1] * Wm_0_y1 + Scalar(2) * Wm_0_x1 * q[0]);
+  const Scalar w0_1_0_x1 = Scalar(2) * _tmp1 * inv_d_0 * q[0] - G_rod2_x2;
+  const Scalar inv_m_second = Scalar(1) / params.m2;
+  const Scalar Wm_1_y2 = -inv_m_second * G_rod2_y1;
+  const Scalar w0_1_0_y1 = Scalar(2) * _tmp1 * inv_d_0 * q[1] + G_rod2_y1;
+  const Scalar Wm_1_x2 = inv_m_second * G_rod2_x2;
+  const Scalar d_1 = w0_1_0_x1 * w0_1_0_x1 * inv_m_first - Wm_1_y2 * G_rod2_y1
+      + w0_1_0_y1 * w0_1_0_y1 * inv_m_first + Wm_1_x2 * G_rod2_x2;
+  const Scalar inv_d_1 = Scalar(1) / d_1;
+  const Scalar G_rod3_x2 = -Scalar(2) * q[4] + _tmp0;
+  const Scalar G_rod3_y2 = -Scalar(2) * q[5] + Scalar(2) * q[3];
+  const Scalar _tmp2 = G_rod3_x2 * Wm_1_x2 + Wm_1_y2 * G_rod3_y2;
+  const Scalar inv_m_third = Scalar(1) / params.m3;
+  const Scalar Wm_2_x3 = -G_rod3_x2 * inv_m_third;
+  const Scalar w0_2_1_y2 = inv_d_1 * G_rod2_y1 * _tmp2 + G_rod3_y2;
+  const Scalar w0_2_1_x2 = G_rod3_x2 - inv_d_1 * G_rod2_x2 * _tmp2;
+  const Scalar _tmp3 = w0_1_0_x1 * (-w0_1_0_x1 * inv_d_1 * inv_m_first * _tmp2) * inv_d_1 * _tmp2
+      + G_rod3_x2 * Wm_2_x3 + (-G_rod3_y2 * inv_m_third) * G_rod3_y2
+      - inv_m_second * w0_2_1_y2 * w0_2_1_y2 - w0_2_1_x2 * w0_2_1_x2 * inv_m_second
+      + w0_1_0_y1 * inv_d_1 * (-w0_1_0_y1 * inv_d_1 * inv_m_first * _tmp2) * _tmp2;
+  const Scalar _tmp4 = Scalar(1) / _tmp3;
+  const Scalar t0_wall_2_y2 = -_tmp4 * Wm_2_x3 * w0_2_1_y2;
+  const Scalar t0_wall_2_x2 = -w0_2_1_x2 * _tmp4 * Wm_2_x3;
+  const Scalar t0_wall_2_x1 = w0_1_0_x1 * _tmp4 * inv_d_1 * Wm_2_x3 * _tmp2;
+  const Scalar t0_wall_2_y1 = w0_1_0_y1 * _tmp4 * inv_d_1 * Wm_2_x3 * _tmp2;
+  const Scalar _tmp5 = -_tmp4 * G_rod3_x2 * Wm_2_x3 + Scalar(1);
+  const Scalar t0_wall_2_y3 = _tmp4 * G_rod3_y2 * Wm_2_x3;
+  const Scalar sum_m_R2_wall = inv_m_second * t0_wall_2_y2 * t0_wall_2_y2
+      + inv_m_second * t0_wall_2_x2 * t0_wall_2_x2 + t0_wall_2_x1 * t0_wall_2_x1 * inv_m_first
+      + t0_wall_2_y1 * t0_wall_2_y1 * inv_m_first + _tmp5 * _tmp5 * inv_m_third
+      + t0_wall_2_y3 * t0_wall_2_y3 * inv_m_third;
+  const Scalar _tmp6 = Scalar(1) / sum_m_R2_wall;
+  const Scalar v_after_0 = v0[0]
+      + Scalar(2) * w0_1_0_x1 * v0[4] * _tmp4 * inv_d_1 * inv_m_first * Wm_2_x3 * _tmp6 * _tmp2;
+  const Scalar v_after_1 = v0[1]
+      + Scalar(2) * w0_1_0_y1 * v0[4] * _tmp4 * inv_d_1 * inv_m_first * Wm_2_x3 * _tmp6 * _tmp2;
+  const Scalar v_after_2 = -Scalar(2) * w0_2_1_x2 * v0[4] * inv_m_second * _tmp4 * Wm_2_x3 * _tmp6
+      + v0[2];
+  const Scalar v_after_3 = v0[3]
+      - Scalar(2) * v0[4] * inv_m_second * _tmp4 * Wm_2_x3 * _tmp6 * w0_2_1_y2;
+  const Scalar _tmp7 = v0[4] - Scalar(2) * _tmp5 * v0[4] * _tmp6 * inv_m_third;
+  const Scalar v_after_4 = _tmp7;
+  const Scalar v_after_5 = v0[5]
+      + Scalar(2) * v0[4] * _tmp4 * G_rod3_y2 * Wm_2_x3 * _tmp6 * inv_m_third;
+  const Scalar lambda_0 = -Scalar(2) * v0[4] * _tmp1 * _tmp4 * inv_d_1 * inv_d_0 * Wm_2_x3 * _tmp6
+      * _tmp2;
+  const Scalar lambda_1 = -Scalar(2) * v0[4] * _tmp4 * inv_d_1 * Wm_2_x3 * _tmp6 * _tmp2;
+  const Scalar lambda_2 = Scalar(2) * v0[4] * _tmp4 * Wm_2_x3 * _tmp6;
+  const Scalar mu = -Scalar(2) * v0[4] * _tmp6;
+  const Scalar gamma_after = -_tmp7;
+  const Scalar _tmp8 = G_rod2_y1 * G_rod2_y1;
+  const Scalar _tmp9 = G_rod2_x2 * G_rod2_x2;
+  const Scalar _tmp10 = G_rod3_x2 * G_rod3_x2;
+  const Scalar _tmp11 = G_rod3_y2 * G_rod3_y2;
+  const Scalar det_ratio = -d_1 * _tmp3 / ((inv_m_second * _tmp8 + inv_m_first * _tmp8
+      + inv_m_second * _tmp9 + inv_m_first * _tmp9) * (inv_m_second * _tmp10 + inv_m_second * _tmp11
+      + _tmp11 * inv_m_third + _tmp10 * inv_m_third));
+  const Scalar normal_ratio = sum_m_R2_wall / inv_m_third;
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0) + v_after_5 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0) + lambda_2 * Scalar(0);
+  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
+      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
+      + v_after_4 * Scalar(0) + v_after_5 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0)
+      + lambda_2 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -330,7 +368,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates], co
 
 // phi of the given contact
 template <typename Scalar>
-inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return phi_wall(q, params);
   }
@@ -339,24 +378,17 @@ inline Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parame
 
 // gradient of the given contact's phi (b[kNumCoordinates])
 template <typename Scalar>
-inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+inline void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params, Scalar* b) noexcept {
   switch (contact) {
     case Contact::wall: return contact_jacobian_wall(q, params, b);
   }
 }
 
-// normal velocity of the given contact
-template <typename Scalar>
-inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
-  switch (contact) {
-    case Contact::wall: return normal_velocity_wall(q, v0, params);
-  }
-  return Scalar(0);
-}
-
 // dphi/dt of the given contact
 template <typename Scalar>
-inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+inline Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+    const Parameters<Scalar>& params) noexcept {
   switch (contact) {
     case Contact::wall: return contact_offset_wall(q, params);
   }
@@ -372,9 +404,21 @@ inline Scalar restitution(Contact contact, const Parameters<Scalar>& params) noe
   return Scalar(1);
 }
 
+// normal velocity of the given contact
+template <typename Scalar>
+inline Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  switch (contact) {
+    case Contact::wall: return normal_velocity_wall(q, v0, params);
+  }
+  return Scalar(0);
+}
+
 // impact on the given contact (see impact_<contact>)
 template <typename Scalar>
-inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+inline ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+    const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+    ImpactResult<Scalar>* out) noexcept {
   switch (contact) {
     case Contact::wall: return impact_wall(q, v0, params, out);
   }
@@ -390,7 +434,8 @@ struct Model {
   static constexpr bool kUsesTime = false;  // routines take t after q
   static constexpr std::size_t kNumCoordinates = ::triple_pendulum_wall::kNumCoordinates;
   static constexpr std::size_t kNumConstraints = ::triple_pendulum_wall::kNumConstraints;
-  static constexpr std::size_t kNumVelocityConstraints = ::triple_pendulum_wall::kNumVelocityConstraints;
+  static constexpr std::size_t kNumVelocityConstraints
+      = ::triple_pendulum_wall::kNumVelocityConstraints;
   static constexpr std::size_t kNumBilateralRows = ::triple_pendulum_wall::kNumBilateralRows;
   static constexpr std::size_t kNumContacts = ::triple_pendulum_wall::kNumContacts;
   static constexpr std::size_t kNumParameters = ::triple_pendulum_wall::kNumParameters;
@@ -407,39 +452,48 @@ struct Model {
     return ::triple_pendulum_wall::masses(params, m);
   }
   template <typename Scalar>
-  static Scalar kinetic_energy(const Scalar v[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar kinetic_energy(const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::triple_pendulum_wall::kinetic_energy(v, params);
   }
   template <typename Scalar>
-  static void constraint_residuals(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* f) noexcept {
+  static void constraint_residuals(const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
     return ::triple_pendulum_wall::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
-  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* G) noexcept {
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* G) noexcept {
     return ::triple_pendulum_wall::constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
-  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* C) noexcept {
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* C) noexcept {
     return ::triple_pendulum_wall::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
-  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* c) noexcept {
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
+      Scalar* c) noexcept {
     return ::triple_pendulum_wall::bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
-  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* r) noexcept {
     return ::triple_pendulum_wall::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
-  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::triple_pendulum_wall::phi(contact, q, params);
   }
   template <typename Scalar>
-  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params, Scalar* b) noexcept {
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::triple_pendulum_wall::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
-  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
     return ::triple_pendulum_wall::contact_offset(contact, q, params);
   }
   template <typename Scalar>
@@ -447,11 +501,14 @@ struct Model {
     return ::triple_pendulum_wall::restitution(contact, params);
   }
   template <typename Scalar>
-  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
     return ::triple_pendulum_wall::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
-  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates], const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params, ImpactResult<Scalar>* out) noexcept {
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
     return ::triple_pendulum_wall::impact(contact, q, v0, params, out);
   }
 };

@@ -16,6 +16,7 @@ add_library(impactgen_core STATIC
   qr_projection.cpp
   householder_projection.cpp
   expression_dag.cpp
+  template_printer.cpp
   header_emitter.cpp
   reference_impact.cpp
   state_file.cpp

@@ -91,8 +91,8 @@ class CofactorProjection final : public BilateralProjection {
                                     minors.cofactor(b, a));
     if (k_ > 0) {
       const ex A =
-          defs.define("A", sum_over(k_, [&](std::size_t j) { return gram[0][j] * adj_[j][0]; }));
-      inv_A_ = defs.define("inv_A", 1 / A);
+          defs.define("det_a", sum_over(k_, [&](std::size_t j) { return gram[0][j] * adj_[j][0]; }));
+      inv_A_ = defs.define("inv_det_a", 1 / A);
       ex diag_product = 1;
       for (std::size_t a = 0; a < k_; ++a) diag_product *= gram[a][a];
       det_ratio_ = A / diag_product;

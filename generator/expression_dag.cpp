@@ -47,6 +47,7 @@ class DagBuilder {
       : inputs_(inputs), definitions_(definitions), grouped_(grouped) {}
 
   std::vector<Node> nodes;
+  std::map<NodeId, std::string> definition_names;  // a node -> the name of a definition of it
 
   // node for a GiNaC expression (memoised per expression)
   NodeId convert(const ex& e) {
@@ -90,10 +91,17 @@ class DagBuilder {
       auto def = definitions_.find(e);
       if (def != definitions_.end()) {
         const NodeId value = convert(def->second);
-        if (!grouped_.count(e) || nodes[value].kind == NodeKind::number ||
-            nodes[value].kind == NodeKind::input || nodes[value].kind == NodeKind::group)
-          return value;
-        return make(NodeKind::group, "", 0, {value});
+        const NodeId node = !grouped_.count(e) || nodes[value].kind == NodeKind::number ||
+                                    nodes[value].kind == NodeKind::input ||
+                                    nodes[value].kind == NodeKind::group
+                                ? value
+                                : make(NodeKind::group, "", 0, {value});
+        // the definition's name (the paper's: inv_m_*, a_*, R_*, ...) for a temporary of this
+        // node; of several, the least, so that the choice does not depend on GiNaC's order
+        const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+        auto [slot, inserted] = definition_names.emplace(node, name);
+        if (!inserted && name < slot->second) slot->second = name;
+        return node;
       }
       throw std::runtime_error("internal: symbol '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() +
                                "' is neither an input nor defined");
@@ -570,14 +578,28 @@ CompiledRoutine compile_routine(const std::vector<std::vector<NamedOutput>>& pha
   CompiledRoutine routine;
   routine.phases.resize(phases.size());
   Printer printer(nodes, temp_names);
-  std::size_t temp_counter = 0;
+  std::size_t temp_counter = 0, unnamed_counter = 0;
+  // locals take the names of the definitions they compute where they can: not the name of an
+  // output, an input or a function of the body, and each once
+  std::set<std::string> taken = {"q", "v", "v0", "t", "params", "out"};
+  for (const auto& [name, spelling] : function_spellings()) taken.insert(spelling);
+  taken.insert({"pow", "sqrt"});
+  for (const auto& phase : phases)
+    for (const NamedOutput& out : phase) taken.insert(out.name);
+  auto local_name = [&](NodeId id) {
+    ++temp_counter;
+    auto named = dag.definition_names.find(id);
+    if (named != dag.definition_names.end() && taken.insert(named->second).second)
+      return named->second;
+    return "_tmp" + std::to_string(unnamed_counter++);
+  };
   std::function<void(NodeId, std::vector<Statement>&)> emit = [&](NodeId id,
                                                                   std::vector<Statement>& out) {
     if (emitted[id]) return;
     emitted[id] = true;
     for (NodeId c : nodes[id].children) emit(c, out);
     if (refs[id] >= 2 && !is_leaf(id)) {
-      std::string name = "_tmp" + std::to_string(temp_counter++);
+      std::string name = local_name(id);
       const std::string rhs = printer.print(id, /*define=*/true);
       temp_names[id] = name;
       out.push_back({name, rhs});

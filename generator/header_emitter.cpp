@@ -5,8 +5,11 @@
 #include <cctype>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
 #include "expression_dag.hpp"
+#include "template_printer.hpp"
 #include "version.hpp"
 
 namespace impactgen {
@@ -33,6 +36,81 @@ std::string comment_text(std::string text) {
   return text;
 }
 
+// What a routine takes, in this order: the contact (dispatchers only), q (and t), v, v0, params.
+enum RoutineInput : unsigned {
+  kPositions = 1,
+  kVelocities = 2,
+  kInitialVelocities = 4,
+  kParams = 8,
+};
+
+// One routine of the header: its declaration, and how the dispatchers and `struct Model` reach
+// it. A per-contact routine is <name>_<contact>, and <name>(Contact, ...) dispatches to it.
+struct RoutineSpec {
+  const char* name;
+  const char* result;
+  unsigned inputs;     // RoutineInput flags
+  const char* output;  // the output parameter ("Scalar* m"), "" for a routine returning a value
+  bool per_contact;
+  const char* fallback;  // per contact: the dispatcher's value for an unknown contact ("": void)
+  const char* summary;   // per contact: the dispatcher's comment
+};
+
+// every routine the dispatchers and `struct Model` forward, in the order `struct Model` lists
+// them (the impact sets have their own types, impact_set_type)
+constexpr RoutineSpec kRoutines[] = {
+    {"masses", "void", kParams, "Scalar* m", false, "", ""},
+    {"kinetic_energy", "Scalar", kVelocities | kParams, "", false, "", ""},
+    {"constraint_residuals", "void", kPositions | kParams, "Scalar* f", false, "", ""},
+    {"constraint_jacobian", "void", kPositions | kParams, "Scalar* G", false, "", ""},
+    {"bilateral_rows", "void", kPositions | kParams, "Scalar* C", false, "", ""},
+    {"bilateral_offsets", "void", kPositions | kParams, "Scalar* c", false, "", ""},
+    {"state_residuals", "void", kPositions | kVelocities | kParams, "Scalar* r", false, "", ""},
+    {"phi", "Scalar", kPositions | kParams, "", true, "Scalar(0)", "phi of the given contact"},
+    {"contact_jacobian", "void", kPositions | kParams, "Scalar* b", true, "",
+     "gradient of the given contact's phi (b[kNumCoordinates])"},
+    {"contact_offset", "Scalar", kPositions | kParams, "", true, "Scalar(0)",
+     "dphi/dt of the given contact"},
+    {"restitution", "Scalar", kParams, "", true, "Scalar(1)", "restitution of the given contact"},
+    {"normal_velocity", "Scalar", kPositions | kInitialVelocities | kParams, "", true, "Scalar(0)",
+     "normal velocity of the given contact"},
+    {"impact", "::impactgen::ImpactStatus", kPositions | kInitialVelocities | kParams,
+     "ImpactResult<Scalar>* out", true, "::impactgen::ImpactStatus::degenerate",
+     "impact on the given contact (see impact_<contact>)"},
+};
+
+// the table's entry for `name` (the emitter only asks for names it lists)
+const RoutineSpec& routine_spec(std::string_view name) {
+  for (const RoutineSpec& r : kRoutines)
+    if (name == r.name) return r;
+  throw std::logic_error("internal: no routine '" + std::string(name) + "' in kRoutines");
+}
+
+// the name of a routine's output parameter ("m" of "Scalar* m")
+std::string output_name(const RoutineSpec& r) {
+  const std::string output = r.output;
+  return output.substr(output.rfind(' ') + 1);
+}
+
+// a dispatcher: the switch over the contacts calling <name>_<contact>
+constexpr const char* kDispatcherTemplate =
+    "// $summary$\n"
+    "template <typename Scalar>\n"
+    "inline $result$ $name$($parameters$) noexcept {\n"
+    "  switch (contact) {\n"
+    "$cases$"
+    "  }\n"
+    "$after$"
+    "}\n\n";
+constexpr const char* kDispatchCaseTemplate =
+    "    case Contact::$contact$: return $name$_$contact$($arguments$);\n";
+// a static member of `struct Model` forwarding to the namespace-level routine
+constexpr const char* kForwardTemplate =
+    "  template <typename Scalar>\n"
+    "  static $result$ $name$($parameters$) noexcept {\n"
+    "    return $namespace$$name$($arguments$);\n"
+    "  }\n";
+
 class HeaderWriter {
  public:
   HeaderWriter(const Model& model, const SymbolicModel& symbolic, const EmitOptions& options)
@@ -54,7 +132,56 @@ class HeaderWriter {
     for (const SymbolicImpactSet& set : sym_.impact_sets) impact_set_routine(set);
     model_type();
     out_ << "}  // namespace " << model_.name << options_.suffix << "\n";
-    return only_used_functions(out_.str());
+    return wrap_long_lines(only_used_functions(out_.str()));
+  }
+
+  // Breaks every line longer than kLineLimit columns, deterministically. Code breaks at the last
+  // space before the limit that follows a comma or precedes + - && || (else * / =), continuing
+  // 4 columns deeper; a comment breaks at its last space, continuing as a comment. Lines of
+  // the preprocessor or with string literals stay whole.
+  static constexpr std::size_t kLineLimit = 100;
+  static std::string wrap_long_lines(const std::string& text) {
+    std::string out;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      std::string line = text.substr(start, end - start);
+      start = end + 1;
+      const std::size_t indent = line.find_first_not_of(' ');
+      const bool comment = indent != std::string::npos && line.compare(indent, 2, "//") == 0;
+      const bool breakable = indent != std::string::npos && line[indent] != '#' &&
+                             (comment || line.find('"') == std::string::npos);
+      const std::string continuation =
+          std::string(indent == std::string::npos ? 0 : indent, ' ') + (comment ? "//   " : "    ");
+      while (breakable && line.size() > kLineLimit) {
+        const std::size_t cut = break_point(line, comment, continuation.size() + 8);
+        if (cut == std::string::npos) break;  // nothing to break at: leave it long
+        out += line.substr(0, cut) + "\n";
+        line = continuation + line.substr(cut + 1);
+      }
+      out += line;
+      if (end < text.size()) out += "\n";
+    }
+    return out;
+  }
+
+  // where wrap_long_lines breaks a line: the position of a space, npos for none
+  static std::size_t break_point(const std::string& line, bool comment, std::size_t least) {
+    auto operator_at = [&](std::size_t at, const char* ops) {
+      for (const char* op : {"&& ", "|| "})
+        if (std::string(ops).find(op[0]) != std::string::npos && line.compare(at + 1, 3, op) == 0)
+          return true;
+      return at + 2 < line.size() && std::string(ops).find(line[at + 1]) != std::string::npos &&
+             line[at + 2] == ' ';
+    };
+    for (const char* ops : {"+-&|,", "*/="}) {
+      for (std::size_t at = kLineLimit; at > least; --at) {
+        if (line[at] != ' ') continue;
+        if (comment || (line[at - 1] == ',' && ops[4] == ',') || operator_at(at, ops)) return at;
+      }
+    }
+    return std::string::npos;
   }
 
   // Replaces each routine's block of `using std::f;` lines (kUsings, then `using
@@ -258,9 +385,12 @@ class HeaderWriter {
       "  using std::copysign;\n";
 
   // a routine writing `count` outputs out[0..count) from expressions
-  void array_routine(const std::string& comment, const std::string& name, const std::string& inputs,
-                     const std::string& output, const std::vector<ex>& values,
-                     const std::string& velocity_array = "v") {
+  void array_routine(const std::string& comment, const char* routine, const std::vector<ex>& values,
+                     const std::string& contact = "") {
+    const RoutineSpec& spec = routine_spec(routine);
+    const std::string name = contact.empty() ? spec.name : spec.name + ("_" + contact);
+    const std::string inputs = input_parameters(spec, false), output = output_name(spec);
+    const std::string velocity_array = spec.inputs & kInitialVelocities ? "v0" : "v";
     std::vector<NamedOutput> outs;
     for (std::size_t i = 0; i < values.size(); ++i)
       outs.push_back({"_out" + std::to_string(i), values[i]});
@@ -292,9 +422,12 @@ class HeaderWriter {
   }
 
   // a routine returning one Scalar
-  void scalar_routine(const std::string& comment, const std::string& name,
-                      const std::string& inputs, const ex& value,
-                      const std::string& velocity_array = "v") {
+  void scalar_routine(const std::string& comment, const char* routine, const ex& value,
+                      const std::string& contact = "") {
+    const RoutineSpec& spec = routine_spec(routine);
+    const std::string name = contact.empty() ? spec.name : spec.name + ("_" + contact);
+    const std::string inputs = input_parameters(spec, false);
+    const std::string velocity_array = spec.inputs & kInitialVelocities ? "v0" : "v";
     const CompiledRoutine r =
         compile_routine({{{"_value", value}}}, input_names(model_, velocity_array),
                         sym_.definitions.by_symbol, sym_.definitions.grouped);
@@ -348,39 +481,70 @@ class HeaderWriter {
   const std::string v0_in = "const Scalar v0[kNumCoordinates]";
   const std::string p_in = "const Parameters<Scalar>& params";
 
+  // a routine's inputs as declared (a dispatcher takes the contact first; q carries t)
+  std::string input_parameters(const RoutineSpec& r, bool dispatcher) const {
+    std::vector<std::string> parts;
+    if (dispatcher) parts.push_back("Contact contact");
+    if (r.inputs & kPositions) parts.push_back(q_in);
+    if (r.inputs & kVelocities) parts.push_back(v_in);
+    if (r.inputs & kInitialVelocities) parts.push_back(v0_in);
+    if (r.inputs & kParams) parts.push_back(p_in);
+    return join(parts);
+  }
+  // the same inputs as the arguments of a call, and the output parameter when `with_output`
+  std::string input_arguments(const RoutineSpec& r, bool dispatcher, bool with_output) const {
+    std::vector<std::string> parts;
+    if (dispatcher) parts.push_back("contact");
+    if (r.inputs & kPositions) parts.push_back(q_args);
+    if (r.inputs & kVelocities) parts.push_back("v");
+    if (r.inputs & kInitialVelocities) parts.push_back("v0");
+    if (r.inputs & kParams) parts.push_back("params");
+    if (with_output && *r.output) parts.push_back(output_name(r));
+    return join(parts);
+  }
+  // every parameter of a routine, the output last
+  std::string all_parameters(const RoutineSpec& r, bool dispatcher) const {
+    const std::string inputs = input_parameters(r, dispatcher);
+    return *r.output ? inputs + ", " + r.output : inputs;
+  }
+  static std::string join(const std::vector<std::string>& parts) {
+    std::string out;
+    for (const std::string& part : parts) out += (out.empty() ? "" : ", ") + part;
+    return out;
+  }
+
   void basic_routines() {
-    array_routine("masses m_i, one per coordinate (m[kNumCoordinates])", "masses", p_in, "m",
-                  sym_.masses);
-    scalar_routine("kinetic energy T = 1/2 sum m_i v_i^2", "kinetic_energy", v_in + ", " + p_in,
-                   sym_.kinetic_energy);
+    array_routine("masses m_i, one per coordinate (m[kNumCoordinates])", "masses", sym_.masses);
+    scalar_routine("kinetic energy T = 1/2 sum m_i v_i^2", "kinetic_energy", sym_.kinetic_energy);
     array_routine("constraint residuals f_a(q) (f[kNumConstraints])", "constraint_residuals",
-                  q_in + ", " + p_in, "f", sym_.constraint_residuals);
+                  sym_.constraint_residuals);
     std::vector<ex> jacobian;
     for (const auto& row : sym_.constraint_jacobian)
       jacobian.insert(jacobian.end(), row.begin(), row.end());
     array_routine(
         "constraint Jacobian G_ai = df_a/dq_i, row-major (G[kNumConstraints * "
         "kNumCoordinates])",
-        "constraint_jacobian", q_in + ", " + p_in, "G", jacobian);
+        "constraint_jacobian", jacobian);
     std::vector<ex> rows;
     for (const auto& row : sym_.bilateral_rows) rows.insert(rows.end(), row.begin(), row.end());
     if (model_.velocity_constraints.empty()) {  // C = G: one body, the other forwards to it
       out_ << "// velocity-level bilateral rows C (admissible: C v + c = 0): without velocity "
               "constraints, the\n// constraint Jacobian G (C[kNumBilateralRows * "
               "kNumCoordinates])\n"
-           << "template <typename Scalar>\ninline void bilateral_rows(" << q_in << ", " << p_in
-           << ", Scalar* C) noexcept {\n  constraint_jacobian(" << q_args << ", params, C);\n}\n\n";
+           << "template <typename Scalar>\ninline void bilateral_rows("
+           << all_parameters(routine_spec("bilateral_rows"), false)
+           << ") noexcept {\n  constraint_jacobian(" << q_args << ", params, C);\n}\n\n";
     } else {
       array_routine(
           "velocity-level bilateral rows C (admissible: C v + c = 0): the constraint "
           "Jacobian, then the\n// velocity constraints' coefficients, row-major "
           "(C[kNumBilateralRows * kNumCoordinates])",
-          "bilateral_rows", q_in + ", " + p_in, "C", rows);
+          "bilateral_rows", rows);
     }
     array_routine(
         "velocity-level bilateral offsets c: df/dt, then the velocity-free parts "
         "(c[kNumBilateralRows])",
-        "bilateral_offsets", q_in + ", " + p_in, "c", sym_.bilateral_offsets);
+        "bilateral_offsets", sym_.bilateral_offsets);
     std::vector<ex> residuals = sym_.constraint_residuals;
     for (std::size_t a = 0; a < k_; ++a) {
       ex row = sym_.bilateral_offsets[a];
@@ -393,7 +557,7 @@ class HeaderWriter {
         "residuals of a state (r[kNumStateResiduals]), all 0 for an admissible state at "
         "contact: the\n// constraints f_a(q), the velocity-level rows C v + c, then every "
         "contact's gap phi_j(q)",
-        "state_residuals", q_in + ", " + v_in + ", " + p_in, "r", residuals);
+        "state_residuals", residuals);
   }
 
   void contact_routines(std::size_t c) {
@@ -401,18 +565,17 @@ class HeaderWriter {
     const ContactImpact& imp = contact.impact;
     out_ << "// ---- contact '" << contact.name
          << "': phi = " << comment_text(model_.contacts[c].text) << " >= 0 ----\n\n";
-    scalar_routine("phi of contact '" + contact.name + "' (>= 0 when not penetrating)",
-                   "phi_" + contact.name, q_in + ", " + p_in, contact.phi);
+    scalar_routine("phi of contact '" + contact.name + "' (>= 0 when not penetrating)", "phi",
+                   contact.phi, contact.name);
     array_routine("gradient b_i = dphi/dq_i of contact '" + contact.name + "' (b[kNumCoordinates])",
-                  "contact_jacobian_" + contact.name, q_in + ", " + p_in, "b", contact.gradient);
+                  "contact_jacobian", contact.gradient, contact.name);
     scalar_routine("dphi/dt of contact '" + contact.name + "' (0 unless it moves)",
-                   "contact_offset_" + contact.name, q_in + ", " + p_in, contact.time_derivative);
+                   "contact_offset", contact.time_derivative, contact.name);
     scalar_routine("restitution e of contact '" + contact.name + "' (1: absolutely elastic)",
-                   "restitution_" + contact.name, p_in, contact.restitution);
+                   "restitution", contact.restitution, contact.name);
     scalar_routine("normal velocity gamma = b . v + dphi/dt of contact '" + contact.name +
                        "' (< 0 when approaching)",
-                   "normal_velocity_" + contact.name, q_in + ", " + v0_in + ", " + p_in,
-                   imp.normal_velocity_before, "v0");
+                   "normal_velocity", imp.normal_velocity_before, contact.name);
 
     std::vector<NamedOutput> before = {{"gamma0", imp.normal_velocity_before}};
     std::vector<NamedOutput> after;
@@ -454,8 +617,8 @@ class HeaderWriter {
             "here); out->conditioning() takes the root.\n"
          << "// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\n"
-         << "inline ::impactgen::ImpactStatus impact_" << contact.name << "(" << q_in << ", "
-         << v0_in << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n"
+         << "inline ::impactgen::ImpactStatus impact_" << contact.name << "("
+         << all_parameters(routine_spec("impact"), false) << ") noexcept {\n"
          << kUsings << "  if (!inputs_are_finite(" << q_args
          << ", v0, params)) return ::impactgen::ImpactStatus::non_finite_input;\n";
     body(r, 0);
@@ -607,39 +770,23 @@ class HeaderWriter {
 
   void dispatch_routines() {
     out_ << "// ---- dispatch by contact index ----\n\n";
-    auto cases = [&](const std::string& call) {
-      std::string s;
+    for (const RoutineSpec& r : kRoutines) {
+      if (!r.per_contact) continue;
+      std::string cases;
       for (const auto& c : model_.contacts)
-        s += "    case Contact::" + c.name + ": return " + call.substr(0, call.find('(')) + "_" +
-             c.name + call.substr(call.find('(')) + ";\n";
-      return s;
-    };
-    out_ << "// phi of the given contact\ntemplate <typename Scalar>\n"
-         << "inline Scalar phi(Contact contact, " << q_in << ", " << p_in << ") noexcept {\n"
-         << "  switch (contact) {\n"
-         << cases("phi(" + q_args + ", params)") << "  }\n  return Scalar(0);\n}\n\n";
-    out_ << "// gradient of the given contact's phi (b[kNumCoordinates])\n"
-         << "template <typename Scalar>\ninline void contact_jacobian(Contact contact, " << q_in
-         << ", " << p_in << ", Scalar* b) noexcept {\n  switch (contact) {\n"
-         << cases("contact_jacobian(" + q_args + ", params, b)") << "  }\n}\n\n";
-    out_ << "// normal velocity of the given contact\ntemplate <typename Scalar>\n"
-         << "inline Scalar normal_velocity(Contact contact, " << q_in << ", " << v0_in << ", "
-         << p_in << ") noexcept {\n  switch (contact) {\n"
-         << cases("normal_velocity(" + q_args + ", v0, params)")
-         << "  }\n  return Scalar(0);\n}\n\n";
-    out_ << "// dphi/dt of the given contact\ntemplate <typename Scalar>\n"
-         << "inline Scalar contact_offset(Contact contact, " << q_in << ", " << p_in
-         << ") noexcept {\n  switch (contact) {\n"
-         << cases("contact_offset(" + q_args + ", params)") << "  }\n  return Scalar(0);\n}\n\n";
-    out_ << "// restitution of the given contact\ntemplate <typename Scalar>\n"
-         << "inline Scalar restitution(Contact contact, " << p_in << ") noexcept {\n"
-         << "  switch (contact) {\n"
-         << cases("restitution(params)") << "  }\n  return Scalar(1);\n}\n\n";
-    out_ << "// impact on the given contact (see impact_<contact>)\ntemplate <typename Scalar>\n"
-         << "inline ::impactgen::ImpactStatus impact(Contact contact, " << q_in << ", " << v0_in
-         << ", " << p_in << ", ImpactResult<Scalar>* out) noexcept {\n  switch (contact) {\n"
-         << cases("impact(" + q_args + ", v0, params, out)") << "  }\n"
-         << "  return ::impactgen::ImpactStatus::degenerate;\n}\n\n";
+        cases +=
+            substitute(kDispatchCaseTemplate, {{"contact", c.name},
+                                               {"name", r.name},
+                                               {"arguments", input_arguments(r, false, true)}});
+      out_ << substitute(
+          kDispatcherTemplate,
+          {{"summary", r.summary},
+           {"result", r.result},
+           {"name", r.name},
+           {"parameters", all_parameters(r, true)},
+           {"cases", cases},
+           {"after", *r.fallback ? std::string("  return ") + r.fallback + ";\n" : std::string()}});
+    }
   }
 
   // the header's routines as static members of one type, so generic code (tests, benchmarks,
@@ -666,37 +813,13 @@ class HeaderWriter {
          << "  template <typename Scalar>\n  using Parameters = " << ns << "Parameters<Scalar>;\n"
          << "  template <typename Scalar>\n  using ImpactResult = " << ns
          << "ImpactResult<Scalar>;\n";
-    const std::string c_in = "Contact contact, ";
-    struct Forward {
-      const char* result;
-      const char* name;
-      std::string inputs, args;
-    };
-    const std::vector<Forward> forwards = {
-        {"void", "masses", p_in + ", Scalar* m", "params, m"},
-        {"Scalar", "kinetic_energy", v_in + ", " + p_in, "v, params"},
-        {"void", "constraint_residuals", q_in + ", " + p_in + ", Scalar* f",
-         q_args + ", params, f"},
-        {"void", "constraint_jacobian", q_in + ", " + p_in + ", Scalar* G", q_args + ", params, G"},
-        {"void", "bilateral_rows", q_in + ", " + p_in + ", Scalar* C", q_args + ", params, C"},
-        {"void", "bilateral_offsets", q_in + ", " + p_in + ", Scalar* c", q_args + ", params, c"},
-        {"void", "state_residuals", q_in + ", " + v_in + ", " + p_in + ", Scalar* r",
-         q_args + ", v, params, r"},
-        {"Scalar", "phi", c_in + q_in + ", " + p_in, "contact, " + q_args + ", params"},
-        {"void", "contact_jacobian", c_in + q_in + ", " + p_in + ", Scalar* b",
-         "contact, " + q_args + ", params, b"},
-        {"Scalar", "contact_offset", c_in + q_in + ", " + p_in, "contact, " + q_args + ", params"},
-        {"Scalar", "restitution", c_in + p_in, "contact, params"},
-        {"Scalar", "normal_velocity", c_in + q_in + ", " + v0_in + ", " + p_in,
-         "contact, " + q_args + ", v0, params"},
-        {"::impactgen::ImpactStatus", "impact",
-         c_in + q_in + ", " + v0_in + ", " + p_in + ", ImpactResult<Scalar>* out",
-         "contact, " + q_args + ", v0, params, out"},
-    };
-    for (const Forward& f : forwards)
-      out_ << "  template <typename Scalar>\n  static " << f.result << " " << f.name << "("
-           << f.inputs << ") noexcept {\n    return " << ns << f.name << "(" << f.args
-           << ");\n  }\n";
+    for (const RoutineSpec& r : kRoutines)
+      out_ << substitute(kForwardTemplate,
+                         {{"result", r.result},
+                          {"name", r.name},
+                          {"parameters", all_parameters(r, r.per_contact)},
+                          {"namespace", ns},
+                          {"arguments", input_arguments(r, r.per_contact, true)}});
     out_ << "};\n\n";
   }
 

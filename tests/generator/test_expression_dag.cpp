@@ -1,6 +1,8 @@
 // @file test_expression_dag.cpp: DAG + CSE + printer: literals, powers, sharing, determinism.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "expression_dag.hpp"
 
 namespace {
@@ -68,10 +70,23 @@ TEST(ExpressionDag, CommonSubexpressionsGetOneTemporary) {
   const auto routine =
       impactgen::compile_routine({{{"r1", s * f.z}, {"r2", s + f.z}}}, f.names(), defs);
   ASSERT_EQ(routine.temp_count, 1u);
+  // the temporary takes the name of the definition it computes
+  EXPECT_EQ(routine.phases[0][0].lhs, "s");
   EXPECT_EQ(routine.phases[0][0].rhs, "sin(q[0] + q[1])");
-  EXPECT_EQ(routine.phases[0][1].rhs, "_tmp0 * q[2]");
-  EXPECT_EQ(routine.phases[0][2].rhs, "_tmp0 + q[2]");
+  EXPECT_EQ(routine.phases[0][1].rhs, "s * q[2]");
+  EXPECT_EQ(routine.phases[0][2].rhs, "s + q[2]");
   EXPECT_EQ(routine.op_count, 4u);  // +, sin, *, +
+}
+
+TEST(ExpressionDag, ADefinitionNameThatIsTakenFallsBackToATemporary) {
+  Fixture f;
+  realsymbol r1("r1"), v("v"), sqrt_name("sqrt");  // an output's, an input's, a function's
+  GiNaC::exmap defs{{r1, f.x + f.y}, {v, f.y * f.z}, {sqrt_name, f.x - f.z}};
+  const auto routine = impactgen::compile_routine(
+      {{{"r1", r1 * r1 + v * v + sqrt_name * sqrt_name}}}, f.names(), defs);
+  std::set<std::string> locals;
+  for (const auto& s : routine.phases[0]) locals.insert(s.lhs);
+  EXPECT_EQ(locals, (std::set<std::string>{"_tmp0", "_tmp1", "_tmp2", "r1"}));
 }
 
 TEST(ExpressionDag, LaterPhasesReuseEarlierTemporaries) {
@@ -84,7 +99,7 @@ TEST(ExpressionDag, LaterPhasesReuseEarlierTemporaries) {
   // s is needed by both phases: defined in the first, only referenced in the second
   EXPECT_EQ(routine.phases[0].size(), 2u);
   EXPECT_EQ(routine.phases[1].size(), 1u);
-  EXPECT_EQ(routine.phases[1][0].rhs, "_tmp0 * _tmp0 + Scalar(1)");
+  EXPECT_EQ(routine.phases[1][0].rhs, "s * s + Scalar(1)");
 }
 
 TEST(ExpressionDag, OrderDoesNotDependOnGinacHashes) {
@@ -118,8 +133,8 @@ TEST(ExpressionDag, GroupedDefinitionsStayUnitsAndAreShared) {
                                                   defs, GiNaC::exset{g});
   ASSERT_EQ(grouped.temp_count, 1u);
   EXPECT_EQ(grouped.phases[0][0].rhs, "Scalar(2) * q[0] * q[1]");
-  EXPECT_EQ(grouped.phases[0][1].rhs, "_tmp0 * q[2]");
-  EXPECT_EQ(grouped.phases[0][2].rhs, "_tmp0 * q[0]");
+  EXPECT_EQ(grouped.phases[0][1].rhs, "g * q[2]");
+  EXPECT_EQ(grouped.phases[0][2].rhs, "g * q[0]");
   // without grouping the factors are multiplied out into each product
   const auto inlined =
       impactgen::compile_routine({{{"r1", g * f.z}, {"r2", g * f.x}}}, f.names(), defs);
