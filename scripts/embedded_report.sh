@@ -79,6 +79,11 @@ wrappers() {
     /^\/\/ Total ops/ { ops = $NF }
     /^inline / {
       line = $0
+      # the generator wraps long signatures: join them up to the body
+      while (line !~ / noexcept \{$/ && (getline more) > 0) {
+        sub(/^ +/, "", more)
+        line = line " " more
+      }
       sub(/^inline /, "", line)
       sub(/ noexcept \{$/, "", line)
       open = index(line, "(")
@@ -97,6 +102,7 @@ wrappers() {
       args = ""
       for (i = 1; i <= count; ++i) {
         a = part[i]
+        sub(/^\[\[maybe_unused\]\] /, "", a)
         sub(/\[.*\]$/, "", a)
         sub(/.*[ *&]/, "", a)
         args = args (i > 1 ? ", " : "") a
@@ -457,7 +463,7 @@ impact_stack=$(sum_impacts 2)
 impact_stack_nme=$(sum_impacts 5)
 cradle_set=$(awk '$2 == "impact_cradle" { print $1 }' "$work/routines/newtons_cradle/map")
 read -r cradle_text cradle_stack _ <"$work/routines/newtons_cradle/r$cradle_set.txt"
-read -r dpw_text dpw_stack _ dpw_text_nme dpw_stack_nme _ <"$dpw/r$dpw_impact.txt"
+read -r dpw_text dpw_stack dpw_calls dpw_text_nme dpw_stack_nme _ <"$dpw/r$dpw_impact.txt"
 read -r double_text double_stack double_calls _ <"$work/double/r1.txt"
 declare -A ramp_text ramp_stack ramp_calls ramp_ops
 for ramp in ramp_tan ramp_k ramp_frozen; do
@@ -509,7 +515,9 @@ $count_impacts impact routines of models/ (one per contact and per impact set): 
 stack $impact_stack B -> $impact_stack_nme B. For double_pendulum_wall's \`impact_wall\`:
 $dpw_text B -> $dpw_text_nme B of .text, $dpw_stack B -> $dpw_stack_nme B of stack, and
 ${instructions[qr_float]} -> ${instructions[qr_float_nme]} instructions per impact under QEMU.
-It also drops \`sqrtf\` and \`__errno\` from the image. Use it at least for the translation unit
+Equal numbers mean no routine took a square root: since 0.3.0 the impact routines test their
+bound squared, and only the \`householder\` strategy or a model's own \`sqrt\` takes one; where one
+does, the flag also drops \`sqrtf\` and \`__errno\` from the image. Use it at least for the translation unit
 that holds the impact code.
 
 ### float or double
@@ -524,7 +532,7 @@ conversions) and \`sqrt\` runs in software. double_pendulum_wall's \`impact_wall
 | stack (B) | $dpw_stack | $double_stack |
 | smallest image holding it, with the library code it pulls in (B) | $float_image | $double_image |
 | instructions per impact (QEMU \`-icount\`) | ${instructions[qr_float]} | ${instructions[qr_double]} |
-| library calls | sqrtf | ${double_calls//,/, } |
+| library calls | ${dpw_calls//,/, } | ${double_calls//,/, } |
 
 QEMU counts instructions, not cycles (it does not model the pipeline): on the hardware a float
 division or square root takes 14 cycles, so cycles exceed these counts, but the soft-float ratio
@@ -536,7 +544,8 @@ the host (simulation, offline checks).
 ### cofactor or qr
 
 \`auto\` (the default) takes \`cofactor\` for at most one bilateral row, where both coincide, and
-\`qr\` otherwise. With several rows \`cofactor\` is smaller and faster but its error grows like
+otherwise the cheaper of \`qr\` and \`householder\` by the generator's estimate (\`qr\` on every
+model here; \`householder\`, which takes a square root per row, from about seven rows of a chain). With several rows \`cofactor\` is smaller and faster but its error grows like
 cond(J)^2 u against cond(J) u for \`qr\` ([generated-api.md](generated-api.md),
 [benchmarks.md](benchmarks.md)). In float that decides where a routine still answers: it reports
 \`degenerate\` once \`n * conditioning * FLT_EPSILON >= 1\`, so \`qr\` serves configurations up to
