@@ -91,17 +91,11 @@ std::string automatic_strategy(const std::string& path) {
       impactgen::build_symbolic_model(*model, impactgen::StrategyChoice::automatic).strategy);
 }
 
-// The generator's choice of a strategy name (as `generate --strategy NAME` reads it). The
-// generator library has no parser of these names, so the choices are tried in turn: the
-// explicit ones resolve to themselves whatever the row count, and to_string names them.
+// The generator's choice of a strategy name, as `generate --strategy NAME` reads it (an
+// explicit one: the benchmarks time each strategy by name).
 impactgen::StrategyChoice strategy_choice(const std::string& name) {
-  constexpr int kMostChoices = 16;  // far more than the generator has
-  for (int value = 0; value < kMostChoices; ++value) {
-    const auto choice = static_cast<impactgen::StrategyChoice>(value);
-    if (choice != impactgen::StrategyChoice::automatic &&
-        name == impactgen::to_string(impactgen::resolve_strategy(choice, 0)))
-      return choice;
-  }
+  const auto choice = impactgen::parse_strategy_choice(name);
+  if (choice && *choice != impactgen::StrategyChoice::automatic) return *choice;
   throw std::runtime_error("no generator strategy named " + name +
                            " (bench_strategies of bench/CMakeLists.txt)");
 }

@@ -15,6 +15,14 @@ const char* to_string(Strategy strategy) {
   return "cofactor";
 }
 
+std::optional<StrategyChoice> parse_strategy_choice(std::string_view name) {
+  if (name == "auto") return StrategyChoice::automatic;
+  if (name == "cofactor") return StrategyChoice::cofactor;
+  if (name == "qr") return StrategyChoice::qr;
+  if (name == "householder") return StrategyChoice::householder;
+  return std::nullopt;
+}
+
 Strategy resolve_strategy(StrategyChoice choice, std::size_t bilateral_rows) {
   switch (choice) {
     case StrategyChoice::cofactor:

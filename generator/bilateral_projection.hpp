@@ -6,7 +6,9 @@
 #include <ginac/ginac.h>
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace impactgen {
@@ -25,6 +27,9 @@ enum class StrategyChoice { automatic, cofactor, qr, householder };
 
 // "cofactor", "qr" or "householder"
 const char* to_string(Strategy strategy);
+
+// the choice a command line names: "auto", "cofactor", "qr" or "householder"; nullopt otherwise
+std::optional<StrategyChoice> parse_strategy_choice(std::string_view name);
 
 // auto: cofactor for at most one bilateral row (both forms coincide up to rounding and the
 // closed form is cheaper); for more, build_symbolic_model picks qr or householder by the

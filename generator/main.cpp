@@ -415,15 +415,9 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--strategy" || a.rfind("--strategy=", 0) == 0) {
       const std::string text = value("--strategy");
-      if (text == "auto")
-        generate_options.strategy = impactgen::StrategyChoice::automatic;
-      else if (text == "cofactor")
-        generate_options.strategy = impactgen::StrategyChoice::cofactor;
-      else if (text == "qr")
-        generate_options.strategy = impactgen::StrategyChoice::qr;
-      else if (text == "householder")
-        generate_options.strategy = impactgen::StrategyChoice::householder;
-      else {
+      if (const auto choice = impactgen::parse_strategy_choice(text)) {
+        generate_options.strategy = *choice;
+      } else {
         std::cerr << "impactgen: --strategy must be auto, cofactor, qr or householder (got '"
                   << text << "')\n";
         return 2;
