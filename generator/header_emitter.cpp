@@ -168,36 +168,38 @@ class HeaderWriter {
 
   // where wrap_long_lines breaks a line: the position of a space, npos for none
   static std::size_t break_point(const std::string& line, bool comment, std::size_t least) {
-    auto operator_at = [&](std::size_t at, const char* ops) {
-      for (const char* op : {"&& ", "|| "})
-        if (std::string(ops).find(op[0]) != std::string::npos && line.compare(at + 1, 3, op) == 0)
-          return true;
-      return at + 2 < line.size() && std::string(ops).find(line[at + 1]) != std::string::npos &&
-             line[at + 2] == ' ';
+    auto precedes = [&](std::size_t at, std::string_view op) {
+      return line.compare(at + 1, op.size(), op) == 0;
     };
-    for (const char* ops : {"+-&|,", "*/="}) {
-      for (std::size_t at = kLineLimit; at > least; --at) {
-        if (line[at] != ' ') continue;
-        if (comment || (line[at - 1] == ',' && ops[4] == ',') || operator_at(at, ops)) return at;
-      }
-    }
-    return std::string::npos;
+    auto low_precedence = [&](std::size_t at) {
+      return comment || line[at - 1] == ',' || precedes(at, "+ ") || precedes(at, "- ") ||
+             precedes(at, "&& ") || precedes(at, "|| ");
+    };
+    auto high_precedence = [&](std::size_t at) {
+      return precedes(at, "* ") || precedes(at, "/ ") || precedes(at, "= ");
+    };
+    auto last_space = [&](auto allowed) {
+      for (std::size_t at = kLineLimit; at > least; --at)
+        if (line[at] == ' ' && allowed(at)) return at;
+      return std::string::npos;
+    };
+    const std::size_t cut = last_space(low_precedence);
+    return cut != std::string::npos ? cut : last_space(high_precedence);
   }
 
-  // Replaces each routine's block of `using std::f;` lines (kUsings, then `using
-  // std::isfinite;` where present) by one line naming only the functions its body calls.
+  // Replaces each routine's block of `using std::f;` lines (kUsings) by one line naming only
+  // the functions its body calls.
   static std::string only_used_functions(const std::string& text) {
-    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan",     "atan2",   "cos",
-                                             "cosh", "exp",  "log",  "pow",      "sin",     "sinh",
-                                             "sqrt", "tan",  "tanh", "copysign", "isfinite"};
-    const std::string block = kUsings, finite = "  using std::isfinite;\n";
+    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan",    "atan2", "cos",
+                                             "cosh", "exp",  "log",  "pow",     "sin",   "sinh",
+                                             "sqrt", "tan",  "tanh", "copysign"};
+    const std::string block = kUsings;
     std::string out;
     std::size_t at = 0;
     for (std::size_t found = text.find(block); found != std::string::npos;
          found = text.find(block, at)) {
       out += text.substr(at, found - at);
       at = found + block.size();
-      if (text.compare(at, finite.size(), finite) == 0) at += finite.size();
       const std::size_t end = std::min(text.find("\n}\n", at), text.size());
       const std::string body = text.substr(at, end - at);
       std::string usings;
@@ -341,6 +343,12 @@ class HeaderWriter {
     for (const Parameter& p : model_.parameters)
       out_ << "  probe += params." << p.name << " * Scalar(0);\n";
     out_ << "  return probe == Scalar(0);\n}\n\n";
+  }
+
+  // the first statement of an impact routine: non_finite_input unless every input is finite
+  std::string input_check() const {
+    return "  if (!inputs_are_finite(" + q_args +
+           ", v0, params)) return ::impactgen::ImpactStatus::non_finite_input;\n";
   }
 
   // the strategy in words, for comments
@@ -619,8 +627,7 @@ class HeaderWriter {
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << contact.name << "("
          << all_parameters(routine_spec("impact"), false) << ") noexcept {\n"
-         << kUsings << "  if (!inputs_are_finite(" << q_args
-         << ", v0, params)) return ::impactgen::ImpactStatus::non_finite_input;\n";
+         << kUsings << input_check();
     body(r, 0);
     out_ << "  if (!(gamma0 < Scalar(0))) {\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = "
@@ -698,8 +705,7 @@ class HeaderWriter {
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
          << ", " << p_in << ", MultiImpactResult_" << set.name << "<Scalar>* out) noexcept {\n"
-         << kUsings << "  if (!inputs_are_finite(" << q_args
-         << ", v0, params)) return ::impactgen::ImpactStatus::non_finite_input;\n";
+         << kUsings << input_check();
     body(r, 0);
     out_ << "  if (";
     for (std::size_t j = 0; j < p; ++j)
