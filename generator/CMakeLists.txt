@@ -2,6 +2,7 @@
 # (exported as impactgen::impactgen).
 add_library(impactgen_core STATIC
   atomic_file.cpp
+  text_escape.cpp
   cxx_names.cpp
   expression_parser.cpp
   model_reader.cpp

@@ -1,14 +1,43 @@
-// @file atomic_file.hpp: replace a file atomically (write a temporary beside it, then rename).
+// @file atomic_file.hpp: write the outputs of a run all at once or not at all, never through a
+// link (exclusive temporaries beside each target, then rename(2), undone on failure).
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace impactgen {
 
-// writes `contents` to `path` via a temporary in the same directory and rename(2); on failure
-// the previous file is intact and `error` says why
-bool write_file_atomically(const std::string& path, const std::string& contents,
-                           std::string& error);
+// One file of a run's output: where it goes, what it holds, and the input it is made from (named
+// in messages, and never overwritten by it; "" for none).
+struct OutputFile {
+  std::string path;
+  std::string contents;
+  std::string source;
+};
+
+// Why a write failed: the path concerned and what happened.
+struct WriteError {
+  std::string path;
+  std::string message;
+};
+
+// renames a staged temporary over its target; rename(2) unless a test injects a failure
+using RenameFunction = int (*)(const char* from, const char* to);
+
+// Writes every file or none. Before anything is created it refuses two outputs with one path
+// (the directory compared canonically, the name as given), an output that is its own source, a
+// directory or other non-regular file in an output's place and an unusable output directory.
+// Then it creates missing directories, writes each changed file to a fresh temporary beside it
+// (O_CREAT | O_EXCL | O_NOFOLLOW under a random name: a planted file or link is never followed)
+// and renames them over the targets; if a rename fails, the targets already replaced get their
+// previous files back. A file whose content is unchanged is left alone (its mtime too). On
+// failure `error` says why and nothing of the run is left: no temporary, no new directory.
+bool write_files_atomically(const std::vector<OutputFile>& files, WriteError& error,
+                            RenameFunction rename_file = nullptr);
+
+// creates `path` for writing only if nothing (not even a dangling link) is there; the file
+// descriptor, or -1 with errno set
+int open_new_file(const std::string& path);
 
 // reads a whole file; false when it cannot be opened
 bool read_file(const std::string& path, std::string& contents);

@@ -103,6 +103,7 @@ bool compile_model(const std::string& path, const GenerateOptions& options, std:
   return true;
 }
 
+// compiles every model, then writes all their headers or none (atomic_file.hpp)
 int generate(const std::vector<std::string>& models, const std::string& out_dir,
              const GenerateOptions& options) {
   if (models.empty() || out_dir.empty()) {
@@ -110,7 +111,7 @@ int generate(const std::vector<std::string>& models, const std::string& out_dir,
     return 2;
   }
   // compile everything first: a failure in any model writes nothing
-  std::vector<std::pair<std::string, std::string>> outputs;
+  std::vector<impactgen::OutputFile> outputs;
   bool ok = true;
   for (const std::string& path : models) {
     impactgen::Diagnostics diags(path);
@@ -121,23 +122,16 @@ int generate(const std::vector<std::string>& models, const std::string& out_dir,
       continue;
     }
     const std::string stem = std::filesystem::path(path).stem().string();
-    outputs.emplace_back(
-        (std::filesystem::path(out_dir) / (stem + options.suffix + ".hpp")).string(), header);
+    outputs.push_back({(std::filesystem::path(out_dir) / (stem + options.suffix + ".hpp")).string(),
+                       header, path});
   }
   if (!ok) return 1;
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    std::cerr << out_dir << ": error: cannot create the output directory: " << ec.message() << "\n";
+  // every header of the run or none (atomic_file.hpp: collisions and directories are refused
+  // before anything is written, a failed rename restores the headers already replaced)
+  impactgen::WriteError error;
+  if (!impactgen::write_files_atomically(outputs, error)) {
+    std::cerr << error.path << ": error: " << error.message << "\n";
     return 1;
-  }
-  for (const auto& [path, text] : outputs) {
-    std::string existing, error;
-    if (impactgen::read_file(path, existing) && existing == text) continue;  // keep mtime
-    if (!impactgen::write_file_atomically(path, text, error)) {
-      std::cerr << path << ": error: " << error << "\n";
-      return 1;
-    }
   }
   return 0;
 }
