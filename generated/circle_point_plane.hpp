@@ -196,7 +196,7 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 //   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
 //   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -209,6 +209,10 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = -v0[0];
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -253,8 +257,9 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = sum_m_R2_wall * _tmp9;
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + lambda_0 * Scalar(0) + lambda_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||

@@ -194,7 +194,7 @@ inline Scalar normal_velocity_c01([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -208,6 +208,10 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates],
   const Scalar _tmp0 = v0[0] - v0[1];
   const Scalar gamma0 = -_tmp0;
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -230,9 +234,9 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
-      + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -300,7 +304,7 @@ inline Scalar normal_velocity_c12([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -314,6 +318,10 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates],
   const Scalar _tmp0 = v0[1] - v0[2];
   const Scalar gamma0 = -_tmp0;
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -335,9 +343,9 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
-      + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -405,7 +413,7 @@ inline Scalar normal_velocity_c23([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -419,6 +427,10 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates],
   const Scalar _tmp0 = v0[2] - v0[3];
   const Scalar gamma0 = -_tmp0;
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -441,9 +453,9 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
-      + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -511,7 +523,7 @@ inline Scalar normal_velocity_c34([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -525,6 +537,10 @@ inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates],
   const Scalar gamma0_c34 = v0[4] - v0[3];
   const Scalar gamma0 = gamma0_c34;
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -547,9 +563,9 @@ inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
-      + v_after_4 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -659,9 +675,9 @@ using MultiImpactResult_cradle = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 //   active-set
 // enumeration (2^4 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod
-//   a_aa and
-// nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
+// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 14
 template <typename Scalar>
@@ -679,6 +695,11 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
   const Scalar gamma0_3 = gamma0_c34;
   if (!(gamma0_0 < Scalar(0)) && !(gamma0_1 < Scalar(0)) && !(gamma0_2 < Scalar(0))
       && !(gamma0_3 < Scalar(0))) {
+    const Scalar energy = kinetic_energy(v0, params);
+    if (!(energy * Scalar(0) + gamma0_0 * Scalar(0) + gamma0_1 * Scalar(0) + gamma0_2 * Scalar(0)
+        + gamma0_3 * Scalar(0) == Scalar(0))) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     *out = MultiImpactResult_cradle<Scalar>{};
     for (std::size_t i = 0; i < kNumCoordinates; ++i) {
       out->velocities_after[i] = v0[i];
@@ -688,7 +709,7 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
     out->normal_velocity_before[1] = out->normal_velocity_after[1] = gamma0_1;
     out->normal_velocity_before[2] = out->normal_velocity_after[2] = gamma0_2;
     out->normal_velocity_before[3] = out->normal_velocity_after[3] = gamma0_3;
-    out->kinetic_energy_before = out->kinetic_energy_after = kinetic_energy(v0, params);
+    out->kinetic_energy_before = out->kinetic_energy_after = energy;
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar u_free_0 = v0[0];

@@ -203,7 +203,7 @@ inline Scalar normal_velocity_left([[maybe_unused]] const Scalar q[kNumCoordinat
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -216,6 +216,10 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates],
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[1];
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -257,9 +261,9 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = sum_m_R2_left / inv_m_left_end;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
-      + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -327,7 +331,7 @@ inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordina
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -340,6 +344,10 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
   if (!inputs_are_finite(q, v0, params)) return ::impactgen::ImpactStatus::non_finite_input;
   const Scalar gamma0 = v0[3];
   if (!(gamma0 < Scalar(0))) {
+    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no verdict
+    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = v0[i];
     for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = Scalar(0);
     out->mu = Scalar(0);
@@ -381,9 +389,9 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
   const Scalar normal_ratio = sum_m_R2_right / inv_m_right_end;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
-  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0) + v_after_0 * Scalar(0)
-      + v_after_1 * Scalar(0) + v_after_2 * Scalar(0) + v_after_3 * Scalar(0)
-      + lambda_0 * Scalar(0);
+  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
+      + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
+      + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + lambda_0 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
@@ -481,9 +489,9 @@ using MultiImpactResult_flat = ::impactgen::MultiImpactResult<Scalar, kNumCoordi
 //   active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with d = A / prod
-//   a_aa and
-// nr the least normal ratio of the set's contacts; or no active set solves the LCP) and
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
+// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 158
 template <typename Scalar>
@@ -494,6 +502,10 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
   const Scalar gamma0_0 = v0[1];
   const Scalar gamma0_1 = v0[3];
   if (!(gamma0_0 < Scalar(0)) && !(gamma0_1 < Scalar(0))) {
+    const Scalar energy = kinetic_energy(v0, params);
+    if (!(energy * Scalar(0) + gamma0_0 * Scalar(0) + gamma0_1 * Scalar(0) == Scalar(0))) {
+      return ::impactgen::ImpactStatus::degenerate;
+    }
     *out = MultiImpactResult_flat<Scalar>{};
     for (std::size_t i = 0; i < kNumCoordinates; ++i) {
       out->velocities_after[i] = v0[i];
@@ -501,7 +513,7 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
     }
     out->normal_velocity_before[0] = out->normal_velocity_after[0] = gamma0_0;
     out->normal_velocity_before[1] = out->normal_velocity_after[1] = gamma0_1;
-    out->kinetic_energy_before = out->kinetic_energy_after = kinetic_energy(v0, params);
+    out->kinetic_energy_before = out->kinetic_energy_after = energy;
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar G_rod_y1 = -Scalar(2) * q[3] + Scalar(2) * q[1];

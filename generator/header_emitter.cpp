@@ -615,7 +615,8 @@ class HeaderWriter {
            << "//   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,\n"
            << "//   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.\n";
     out_ << "// Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);\n"
-         << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or overflow) and\n"
+         << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, "
+            "gamma0 too) and\n"
          << "// non_finite_input leave *out untouched. conditioning = " << conditioning_text()
          << " with\n// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] "
             "(degenerate unless > 0);\n// the relative error of v is about kNumCoordinates * "
@@ -628,6 +629,10 @@ class HeaderWriter {
          << kUsings << input_check();
     body(r, 0);
     out_ << "  if (!(gamma0 < Scalar(0))) {\n"
+         << "    // NaN or +inf at finite inputs (a contact undefined there, or an overflow): no "
+            "verdict\n"
+         << "    if (!(gamma0 <= std::numeric_limits<Scalar>::max())) {\n"
+         << "      return ::impactgen::ImpactStatus::degenerate;\n    }\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) out->velocities_after[i] = "
             "v0[i];\n"
          << "    for (std::size_t a = 0; a < kNumBilateralRows; ++a) out->multipliers[a] = "
@@ -640,7 +645,8 @@ class HeaderWriter {
     out_ << "  const Scalar inverse_conditioning_squared = "
          << inverse_conditioning_squared_of("det_ratio", "normal_ratio") << ";\n"
          << "  // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)\n"
-         << "  const Scalar overflow_probe = mu * Scalar(0) + gamma_after * Scalar(0)";
+         << "  const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * "
+            "Scalar(0) + inverse_conditioning_squared * Scalar(0)";
     for (std::size_t i = 0; i < n_; ++i) out_ << " + v_after_" << i << " * Scalar(0)";
     for (std::size_t a = 0; a < k_; ++a) out_ << " + lambda_" << a << " * Scalar(0)";
     out_ << ";\n  if (" << degenerate_test() << " ||\n      !(overflow_probe == Scalar(0))) {\n"
@@ -697,8 +703,9 @@ class HeaderWriter {
          << ".\n// Status: ok; not_approaching (no contact approaches: velocities unchanged); "
             "degenerate\n// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = "
          << conditioning_text()
-         << " with d = A / prod a_aa and\n// nr the least normal ratio of the set's contacts; "
-            "or no active set solves the LCP) and\n// non_finite_input leave *out untouched.\n"
+         << " with\n// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no "
+            "active set solves\n// the LCP; or a NaN or overflow in any output, energies and "
+            "normal velocities too) and\n// non_finite_input leave *out untouched.\n"
          << "// Total ops (before the LCP): " << r.op_count << "\n"
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
@@ -708,15 +715,20 @@ class HeaderWriter {
     out_ << "  if (";
     for (std::size_t j = 0; j < p; ++j)
       out_ << (j ? " && " : "") << "!(gamma0_" << j << " < Scalar(0))";
-    out_ << ") {\n    *out = MultiImpactResult_" << set.name << "<Scalar>{};\n"
+    // not approaching, unless a normal velocity or the energy is NaN or overflows (then no
+    // verdict: degenerate, as in the one-contact routines)
+    out_ << ") {\n    const Scalar energy = kinetic_energy(v0, params);\n"
+         << "    if (!(energy * Scalar(0)";
+    for (std::size_t j = 0; j < p; ++j) out_ << " + gamma0_" << j << " * Scalar(0)";
+    out_ << " == Scalar(0))) {\n      return ::impactgen::ImpactStatus::degenerate;\n    }\n"
+         << "    *out = MultiImpactResult_" << set.name << "<Scalar>{};\n"
          << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
          << "      out->velocities_after[i] = v0[i];\n      out->velocities_inelastic[i] = v0[i];\n"
          << "    }\n";
     for (std::size_t j = 0; j < p; ++j)
       out_ << "    out->normal_velocity_before[" << j << "] = out->normal_velocity_after[" << j
            << "] = gamma0_" << j << ";\n";
-    out_ << "    out->kinetic_energy_before = out->kinetic_energy_after = kinetic_energy(v0, "
-            "params);\n"
+    out_ << "    out->kinetic_energy_before = out->kinetic_energy_after = energy;\n"
          << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
     body(r, 1);
     // the least strikeable contact bounds the accuracy of D (as nr does for one contact)

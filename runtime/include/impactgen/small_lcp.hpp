@@ -131,8 +131,10 @@ bool solve_small_lcp(const Scalar (&D)[P][P], const Scalar (&q)[P], Scalar (&z)[
 }
 
 // The two-phase law from the generated quantities: R[j] = -P b_j (per contact), the Delassus
-// matrix D = B P B^T, q1 = B u_free + b0 and the restitutions e. Writes *out only on ok;
-// `inverse_conditioning_squared` (the generated projection's estimate) is passed through.
+// matrix D = B P B^T, q1 = B u_free + b0 and the restitutions e. Writes *out only on ok, when
+// every output is finite (one probe over all of them: a sum of x * 0, NaN unless every x is
+// finite; an overflow, energies included, is degenerate); `inverse_conditioning_squared` (the
+// generated projection's estimate) is passed through.
 template <typename Scalar, std::size_t N, std::size_t P>
 ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
                            const Scalar (&D)[P][P], const Scalar (&q1)[P],
@@ -140,7 +142,6 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
                            const Scalar (&gamma0)[P], const Scalar* v0,
                            MultiImpactResult<Scalar, N, P>* out,
                            Scalar inverse_conditioning_squared = Scalar(1)) noexcept {
-  using std::isfinite;
   Scalar lambda1[P], g1[P], lambda2[P], g2[P], q2[P];
   if (!solve_small_lcp(D, q1, lambda1, g1)) return ImpactStatus::degenerate;
   for (std::size_t j = 0; j < P; ++j) {
@@ -150,8 +151,12 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
   }
   if (!solve_small_lcp(D, q2, lambda2, g2)) return ImpactStatus::degenerate;
   Scalar u[N], v[N], total[P];
-  for (std::size_t j = 0; j < P; ++j)
+  Scalar probe = inverse_conditioning_squared * Scalar(0);
+  for (std::size_t j = 0; j < P; ++j) {
     total[j] = (Scalar(1) + restitution[j]) * lambda1[j] + lambda2[j];
+    probe += total[j] * Scalar(0) + lambda1[j] * Scalar(0) + lambda2[j] * Scalar(0) +
+             gamma0[j] * Scalar(0) + g2[j] * Scalar(0);
+  }
   Scalar energy0 = Scalar(0), energy = Scalar(0);
   for (std::size_t i = 0; i < N; ++i) {
     Scalar ui = u_free[i], vi = u_free[i];
@@ -161,10 +166,14 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
     }
     u[i] = ui;
     v[i] = vi;
-    if (!isfinite(vi) || !isfinite(ui)) return ImpactStatus::degenerate;
     energy0 += masses[i] * v0[i] * v0[i];
     energy += masses[i] * vi * vi;
   }
+  energy0 /= Scalar(2);
+  energy /= Scalar(2);
+  for (std::size_t i = 0; i < N; ++i) probe += u[i] * Scalar(0) + v[i] * Scalar(0);
+  probe += energy0 * Scalar(0) + energy * Scalar(0);
+  if (!(probe == Scalar(0))) return ImpactStatus::degenerate;
   for (std::size_t i = 0; i < N; ++i) {
     out->velocities_after[i] = v[i];
     out->velocities_inelastic[i] = u[i];
@@ -177,8 +186,8 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
     out->normal_velocity_before[j] = gamma0[j];
     out->normal_velocity_after[j] = g2[j];
   }
-  out->kinetic_energy_before = energy0 / Scalar(2);
-  out->kinetic_energy_after = energy / Scalar(2);
+  out->kinetic_energy_before = energy0;
+  out->kinetic_energy_after = energy;
   out->inverse_conditioning_squared = inverse_conditioning_squared;
   return ImpactStatus::ok;
 }
