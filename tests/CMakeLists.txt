@@ -50,6 +50,27 @@ target_compile_definitions(test_models PRIVATE
 add_dependencies(test_models impactgen)
 gtest_discover_tests(test_models DISCOVERY_TIMEOUT 60)
 
+# Random and hostile inputs (NaN, inf, huge, tiny, subnormal) through every generated impact
+# routine of models/ and of the fixtures in models/random_inputs/: the status contract, and the
+# calls per model and status written to random_inputs.json in this build directory.
+file(GLOB random_input_fixtures CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/models/random_inputs/*.toml")
+impactgen_generate(impactgen_random_input_fixtures MODELS ${random_input_fixtures}
+                   OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_random_inputs")
+impactgen_test_fixture_list("${CMAKE_CURRENT_BINARY_DIR}/model_lists/random_input_fixtures.hpp"
+                            ${random_input_fixtures})
+add_executable(test_random_inputs models/random_inputs/test_random_inputs.cpp)
+target_include_directories(test_random_inputs PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support"
+                                                      "${CMAKE_CURRENT_BINARY_DIR}/model_lists")
+target_link_libraries(test_random_inputs PRIVATE impactgen_example_headers
+                                                 impactgen_test_scene_headers
+                                                 impactgen_random_input_fixtures
+                                                 nlohmann_json::nlohmann_json GTest::gtest_main)
+add_test(NAME random_inputs COMMAND test_random_inputs)
+set_tests_properties(random_inputs PROPERTIES
+  ENVIRONMENT "IMPACTGEN_RANDOM_INPUTS_JSON=${CMAKE_CURRENT_BINARY_DIR}/random_inputs.json"
+  TIMEOUT 300)
+
 # Every generated header compiles as strict C++17 without exceptions or RTTI.
 set(cxx17_source "${CMAKE_CURRENT_BINARY_DIR}/all_generated_headers.cpp")
 set(cxx17_text "// Includes every generated example header (C++17, -fno-exceptions, -fno-rtti).\n")

@@ -6,6 +6,7 @@
 # impactgen_test::ModelInfo (model_info.hpp: the model file, contact and coordinate names) for
 # each `struct Model`, and defines
 #   ExampleModels      ::testing::Types<...> of every EXAMPLES model (the one-contact suites)
+#   ExampleModelList   the same as an ::impactgen::TypeList<...>
 #   SetModels          ::impactgen::TypeList<...> of every model (the impact-set suites run over
 #                      their Model::ImpactSets)
 #   RestitutionScenes  ::impactgen::TypeList<ScenePair<scene, base>...>: every SCENES model
@@ -98,12 +99,39 @@ function(impactgen_test_model_lists header)
       "namespace impactgen_test {\n\n"
       "${infos}"
       "// every model of models/: the one-contact suites run over every contact of each\n"
-      "using ExampleModels = ::testing::Types<${examples_text}>;\n\n"
+      "using ExampleModels = ::testing::Types<${examples_text}>;\n"
+      "// the same as a TypeList, to combine with other lists (type_lists.hpp)\n"
+      "using ExampleModelList = ::impactgen::TypeList<${examples_text}>;\n\n"
       "// every model of models/ and tests/models/scenes/: the impact-set suites run over their\n"
       "// Model::ImpactSets\n"
       "using SetModels = ::impactgen::TypeList<${all_text}>;\n\n"
       "// every scene <base>_restitution.toml with its <base> model\n"
       "using RestitutionScenes = ::impactgen::TypeList<\n    ${pairs_text}>;\n\n"
+      "}  // namespace impactgen_test\n")
+  file(CONFIGURE OUTPUT "${header}" CONTENT "${text}" @ONLY)
+endfunction()
+
+# impactgen_test_fixture_list(<header> <model.toml>...) writes <header> at configure time: it
+# includes the generated header of each model (<stem>.hpp) and defines RandomInputFixtures, the
+# ::impactgen::TypeList<...> of their `struct Model`s (the fixtures of tests/models/random_inputs/).
+function(impactgen_test_fixture_list header)
+  set(includes "")
+  set(models "")
+  foreach(file IN LISTS ARGN)
+    get_filename_component(stem "${file}" NAME_WE)
+    _impactgen_test_model_name(name "${file}")
+    string(APPEND includes "#include \"${stem}.hpp\"\n")
+    list(APPEND models "::${name}::Model")
+  endforeach()
+  list(JOIN models ", " models_text)
+  string(CONCAT text
+      "// Generated at configure time by tests/support/model_lists.cmake from\n"
+      "// tests/models/random_inputs/*.toml: do not edit.\n"
+      "#pragma once\n\n"
+      "#include \"impactgen/impact_types.hpp\"\n\n"
+      "${includes}\n"
+      "namespace impactgen_test {\n\n"
+      "using RandomInputFixtures = ::impactgen::TypeList<${models_text}>;\n\n"
       "}  // namespace impactgen_test\n")
   file(CONFIGURE OUTPUT "${header}" CONTENT "${text}" @ONLY)
 endfunction()
