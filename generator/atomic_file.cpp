@@ -36,8 +36,8 @@ std::string errno_text() { return std::strerror(errno); }
 // resolved) and its name as given (rename replaces a link there, it never writes its target)
 std::string output_key(const std::string& path) {
   const fs::path p(path);
-  const fs::path dir = fs::absolute(p.parent_path().empty() ? fs::path(".") : p.parent_path());
   std::error_code ec;
+  const fs::path dir = fs::absolute(p.parent_path().empty() ? fs::path(".") : p.parent_path(), ec);
   const fs::path canonical = fs::weakly_canonical(dir, ec);
   return ((ec ? dir.lexically_normal() : canonical) / p.filename()).string();
 }
@@ -102,11 +102,12 @@ bool create_directories(const std::vector<OutputFile>& files, std::vector<fs::pa
     const fs::path dir = fs::path(file.path).parent_path();
     if (dir.empty()) continue;
     std::vector<fs::path> missing;  // dir and its missing ancestors, deepest first
-    for (fs::path d = dir; !d.empty() && !fs::exists(fs::symlink_status(d)); d = d.parent_path()) {
+    std::error_code ec;
+    for (fs::path d = dir; !d.empty() && !fs::exists(fs::symlink_status(d, ec));
+         d = d.parent_path()) {
       missing.push_back(d);
       if (d == d.parent_path()) break;
     }
-    std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) {
       error = {dir.string(), "cannot create the output directory: " + ec.message()};
