@@ -661,6 +661,28 @@ class HeaderWriter {
          << "  return ::impactgen::ImpactStatus::ok;\n}\n\n";
   }
 
+  // the branch of a set routine where no contact approaches: velocities and energy unchanged,
+  // unless a normal velocity or the energy is NaN or overflows (then no verdict: degenerate, as
+  // in the one-contact routines)
+  void set_not_approaching(const std::string& name, std::size_t p) {
+    out_ << "  if (";
+    for (std::size_t j = 0; j < p; ++j)
+      out_ << (j ? " && " : "") << "!(gamma0_" << j << " < Scalar(0))";
+    out_ << ") {\n    const Scalar energy = kinetic_energy(v0, params);\n"
+         << "    if (!(energy * Scalar(0)";
+    for (std::size_t j = 0; j < p; ++j) out_ << " + gamma0_" << j << " * Scalar(0)";
+    out_ << " == Scalar(0))) {\n      return ::impactgen::ImpactStatus::degenerate;\n    }\n"
+         << "    *out = MultiImpactResult_" << name << "<Scalar>{};\n"
+         << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
+         << "      out->velocities_after[i] = v0[i];\n      out->velocities_inelastic[i] = v0[i];\n"
+         << "    }\n";
+    for (std::size_t j = 0; j < p; ++j)
+      out_ << "    out->normal_velocity_before[" << j << "] = out->normal_velocity_after[" << j
+           << "] = gamma0_" << j << ";\n";
+    out_ << "    out->kinetic_energy_before = out->kinetic_energy_after = energy;\n"
+         << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
+  }
+
   // the two-phase law on a declared set of contacts
   void impact_set_routine(const SymbolicImpactSet& set) {
     const std::size_t p = set.contacts.size();
@@ -712,24 +734,7 @@ class HeaderWriter {
          << ", " << p_in << ", MultiImpactResult_" << set.name << "<Scalar>* out) noexcept {\n"
          << kUsings << input_check();
     body(r, 0);
-    out_ << "  if (";
-    for (std::size_t j = 0; j < p; ++j)
-      out_ << (j ? " && " : "") << "!(gamma0_" << j << " < Scalar(0))";
-    // not approaching, unless a normal velocity or the energy is NaN or overflows (then no
-    // verdict: degenerate, as in the one-contact routines)
-    out_ << ") {\n    const Scalar energy = kinetic_energy(v0, params);\n"
-         << "    if (!(energy * Scalar(0)";
-    for (std::size_t j = 0; j < p; ++j) out_ << " + gamma0_" << j << " * Scalar(0)";
-    out_ << " == Scalar(0))) {\n      return ::impactgen::ImpactStatus::degenerate;\n    }\n"
-         << "    *out = MultiImpactResult_" << set.name << "<Scalar>{};\n"
-         << "    for (std::size_t i = 0; i < kNumCoordinates; ++i) {\n"
-         << "      out->velocities_after[i] = v0[i];\n      out->velocities_inelastic[i] = v0[i];\n"
-         << "    }\n";
-    for (std::size_t j = 0; j < p; ++j)
-      out_ << "    out->normal_velocity_before[" << j << "] = out->normal_velocity_after[" << j
-           << "] = gamma0_" << j << ";\n";
-    out_ << "    out->kinetic_energy_before = out->kinetic_energy_after = energy;\n"
-         << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
+    set_not_approaching(set.name, p);
     body(r, 1);
     // the least strikeable contact bounds the accuracy of D (as nr does for one contact)
     out_ << "  Scalar normal_ratio = nr_0;\n";
