@@ -66,8 +66,10 @@ std::string target_problem(const std::vector<OutputFile>& files, std::size_t i,
                 : " (from " + first + " and " + file.source + ")") +
            ": give the model files different names, or generate them into different directories";
   }
-  if (!file.source.empty() && output_key(file.source) == key)
-    return "the output would overwrite its own model file " + file.source;
+  for (const OutputFile& input : files)  // any model file of the run, its own first
+    if (!input.source.empty() && output_key(input.source) == key)
+      return std::string("the output would overwrite ") +
+             (input.source == file.source ? "its own" : "the") + " model file " + input.source;
   struct stat st {};
   if (::lstat(file.path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode))

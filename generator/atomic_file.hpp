@@ -25,8 +25,9 @@ struct WriteError {
 using RenameFunction = int (*)(const char* from, const char* to);
 
 // Writes every file or none. Before anything is created it refuses two outputs with one path
-// (the directory compared canonically, the name as given), an output that is its own source, a
-// directory or other non-regular file in an output's place and an unusable output directory.
+// (the directory compared canonically, the name as given), an output that is a source of the
+// run, a directory or other non-regular file in an output's place and an unusable output
+// directory.
 // Then it creates missing directories, writes each changed file to a fresh temporary beside it
 // (O_CREAT | O_EXCL | O_NOFOLLOW under a random name: a planted file or link is never followed)
 // and renames them over the targets; if a rename fails, the targets already replaced get their

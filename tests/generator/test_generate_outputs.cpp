@@ -1,6 +1,6 @@
 // @file test_generate_outputs.cpp: the output side of `impactgen generate`, run as a separate
 // process in a fresh temporary directory: all headers of a run or none (a directory in an
-// output's place, two models with one output path, a model that would be its own output), links
+// output's place, two models with one output path, an output over a model file of the run), links
 // never followed (a planted temporary, an output that is a link), and user text (file names,
 // descriptions) copied into a header as comments and string literals that cannot inject code.
 #include <gtest/gtest.h>
@@ -113,6 +113,16 @@ TEST_F(GenerateOutputs, AModelIsNeverItsOwnOutput) {
   EXPECT_EQ(linked.err,
             "alias/m.hpp: error: the output would overwrite its own model file sub/../m.hpp\n");
   EXPECT_EQ(read_bytes(dir_ / "m.hpp"), kModel);
+
+  // nor another model's file of the run: x.toml's header sub/x_s.hpp is the second model
+  write_bytes(dir_ / "x.toml", kModel);
+  write_bytes(dir_ / "sub" / "x_s.hpp", kModel);
+  const RunResult other = impactgen("generate x.toml sub/x_s.hpp -o sub --suffix _s");
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_EQ(other.err,
+            "sub/x_s.hpp: error: the output would overwrite the model file sub/x_s.hpp\n");
+  EXPECT_EQ(read_bytes(dir_ / "sub" / "x_s.hpp"), kModel);
+  EXPECT_FALSE(fs::exists(dir_ / "sub" / "x_s_s.hpp"));
 }
 
 TEST_F(GenerateOutputs, APlantedTemporaryLinkIsNotFollowed) {
