@@ -125,22 +125,31 @@ void remove_directories(const std::vector<fs::path>& created) {
   for (auto d = created.rbegin(); d != created.rend(); ++d) ::rmdir(d->c_str());
 }
 
-// true when `path` is a regular file (not a link) holding exactly `contents`
-bool holds(const std::string& path, const std::string& contents) {
+// reads the regular file (not a link, not a FIFO) at `path`; false when there is none
+bool read_regular(const std::string& path, std::string& text, struct stat& st) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return false;
-  struct stat st {};
-  bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
-              static_cast<std::size_t>(st.st_size) == contents.size();
-  std::string text(same ? contents.size() : 0, '\0');
-  for (std::size_t at = 0; same && at < text.size();) {
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  text.assign(ok ? static_cast<std::size_t>(st.st_size) : 0, '\0');
+  std::size_t at = 0;
+  while (ok) {
+    if (at == text.size()) text.resize(at + 4096);  // the file grew since fstat
     const ssize_t n = ::read(fd, text.data() + at, text.size() - at);
     if (n < 0 && errno == EINTR) continue;
-    same = n > 0;
-    at += n > 0 ? static_cast<std::size_t>(n) : 0;
+    ok = n >= 0;
+    if (n <= 0) break;
+    at += static_cast<std::size_t>(n);
   }
   ::close(fd);
-  return same && text == contents;
+  text.resize(at);
+  return ok;
+}
+
+// true when `path` is a regular file (not a link) holding exactly `contents`
+bool holds(const std::string& path, const std::string& contents) {
+  std::string text;
+  struct stat st {};
+  return read_regular(path, text, st) && text == contents;
 }
 
 // writes all of `contents` to `fd`, flushes it to disk and closes it; false with errno set
@@ -182,18 +191,55 @@ std::string stage(const std::string& target, const std::string& contents, WriteE
   return "";
 }
 
+// a copy of the file or link at `target` under a new name beside it, for file systems without
+// hard links; the name, or "" with errno set
+std::string copy_previous(const std::string& target, const struct stat& st) {
+  std::string text;
+  struct stat file {};
+  if (S_ISLNK(st.st_mode)) {
+    text.resize(static_cast<std::size_t>(st.st_size) + 1);
+    const ssize_t n = ::readlink(target.c_str(), text.data(), text.size());
+    if (n < 0) return "";
+    text.resize(static_cast<std::size_t>(n));
+  } else if (!read_regular(target, text, file)) {
+    return "";
+  }
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    const std::string copy = random_name(target, "old");
+    if (S_ISLNK(st.st_mode)) {
+      if (::symlink(text.c_str(), copy.c_str()) == 0) return copy;
+      if (errno != EEXIST) return "";
+      continue;
+    }
+    const int fd = open_new_file(copy);
+    if (fd < 0 && errno == EEXIST) continue;
+    if (fd >= 0 && ::fchmod(fd, file.st_mode & 07777) == 0 && write_and_close(fd, text))
+      return copy;
+    const int saved = errno;
+    if (fd >= 0) ::unlink(copy.c_str());
+    errno = saved;
+    return "";
+  }
+  errno = EEXIST;
+  return "";
+}
+
 // keeps the file at the target (if any) under a second name, so that a failed run can put it
-// back; false with `error` set
-bool keep_previous(Staged& s, WriteError& error) {
+// back: a hard link (link(2) never follows a link), else a copy; false with `error` set
+bool keep_previous(Staged& s, const CommitCalls& calls, WriteError& error) {
   struct stat st {};
   if (::lstat(s.target.c_str(), &st) != 0) return true;  // nothing to keep
   for (int attempt = 0; attempt < 64; ++attempt) {
     const std::string backup = random_name(s.target, "old");
-    if (::link(s.target.c_str(), backup.c_str()) == 0) {  // link(2) never follows a link
+    if (calls.link(s.target.c_str(), backup.c_str()) == 0) {
       s.backup = backup;
       return true;
     }
     if (errno != EEXIST) break;
+  }
+  if (errno == EPERM || errno == ENOTSUP || errno == EOPNOTSUPP || errno == EMLINK) {
+    s.backup = copy_previous(s.target, st);
+    if (!s.backup.empty()) return true;
   }
   error = {s.target, "cannot keep the previous file while replacing it: " + errno_text()};
   return false;
@@ -215,13 +261,13 @@ void roll_back(std::vector<Staged>& staged, std::string& message) {
 }
 
 // renames every temporary over its target, or none of them in the end
-bool commit(std::vector<Staged>& staged, RenameFunction rename_file, WriteError& error) {
+bool commit(std::vector<Staged>& staged, const CommitCalls& calls, WriteError& error) {
   for (Staged& s : staged) {
-    if (!keep_previous(s, error)) {
+    if (!keep_previous(s, calls, error)) {
       roll_back(staged, error.message);
       return false;
     }
-    if (rename_file(s.temporary.c_str(), s.target.c_str()) != 0) {
+    if (calls.rename(s.temporary.c_str(), s.target.c_str()) != 0) {
       error = {s.target, "cannot replace the file: " + errno_text()};
       roll_back(staged, error.message);
       return false;
@@ -240,7 +286,7 @@ int open_new_file(const std::string& path) {
 }
 
 bool write_files_atomically(const std::vector<OutputFile>& files, WriteError& error,
-                            RenameFunction rename_file) {
+                            const CommitCalls& calls) {
   if (!check_targets(files, error)) return false;
   std::vector<fs::path> created;
   if (!create_directories(files, created, error)) {
@@ -260,10 +306,11 @@ bool write_files_atomically(const std::vector<OutputFile>& files, WriteError& er
     }
     staged.push_back(s);
   }
-  const RenameFunction posix_rename = [](const char* from, const char* to) {
-    return ::rename(from, to);
-  };
-  if (!commit(staged, rename_file ? rename_file : posix_rename, error)) {
+  CommitCalls system = calls;
+  if (!system.rename)
+    system.rename = [](const char* from, const char* to) { return ::rename(from, to); };
+  if (!system.link) system.link = [](const char* from, const char* to) { return ::link(from, to); };
+  if (!commit(staged, system, error)) {
     remove_directories(created);
     return false;
   }

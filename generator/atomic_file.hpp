@@ -21,8 +21,11 @@ struct WriteError {
   std::string message;
 };
 
-// renames a staged temporary over its target; rename(2) unless a test injects a failure
-using RenameFunction = int (*)(const char* from, const char* to);
+// The system calls that commit a run, rename(2) and link(2) unless a test injects failures.
+struct CommitCalls {
+  int (*rename)(const char* from, const char* to) = nullptr;  // a temporary over its target
+  int (*link)(const char* from, const char* to) = nullptr;    // the backup of a replaced file
+};
 
 // Writes every file or none. Before anything is created it refuses two outputs with one path
 // (the directory compared canonically, the name as given), an output that is a source of the
@@ -31,10 +34,11 @@ using RenameFunction = int (*)(const char* from, const char* to);
 // Then it creates missing directories, writes each changed file to a fresh temporary beside it
 // (O_CREAT | O_EXCL | O_NOFOLLOW under a random name: a planted file or link is never followed)
 // and renames them over the targets; if a rename fails, the targets already replaced get their
-// previous files back. A file whose content is unchanged is left alone (its mtime too). On
-// failure `error` says why and nothing of the run is left: no temporary, no new directory.
+// previous files back (kept as hard links, or as copies where the file system has none). A file
+// whose content is unchanged is left alone (its mtime too). On failure `error` says why and
+// nothing of the run is left: no temporary, no new directory.
 bool write_files_atomically(const std::vector<OutputFile>& files, WriteError& error,
-                            RenameFunction rename_file = nullptr);
+                            const CommitCalls& calls = {});
 
 // creates `path` for writing only if nothing (not even a dangling link) is there; the file
 // descriptor, or -1 with errno set

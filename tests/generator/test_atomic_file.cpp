@@ -1,8 +1,10 @@
 // @file test_atomic_file.cpp: the all-or-nothing writer (generator/atomic_file.hpp) where the
 // command line cannot reach: a rename that fails after others succeeded puts the previous files
-// back, new files of the run are removed, and exclusive creation refuses files and links already
-// there; and the escaping of user text for comments and string literals (text_escape.hpp).
+// back (from hard links, or from copies where link(2) fails), new files of the run are removed,
+// and exclusive creation refuses files and links already there; and the escaping of user text
+// for comments and string literals (text_escape.hpp).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -54,7 +56,7 @@ TEST_F(AtomicFile, AFailedRenameRestoresTheFilesAlreadyReplaced) {
     g_renames_allowed = allowed;
     g_renames = 0;
     impactgen::WriteError error;
-    EXPECT_FALSE(impactgen::write_files_atomically(files, error, &failing_rename));
+    EXPECT_FALSE(impactgen::write_files_atomically(files, error, {&failing_rename, nullptr}));
     EXPECT_EQ(g_renames, allowed + 1);
     EXPECT_EQ(error.path, files[static_cast<std::size_t>(allowed)].path);
     EXPECT_EQ(error.message, "cannot replace the file: " + std::string(std::strerror(EIO)));
@@ -69,13 +71,45 @@ TEST_F(AtomicFile, AFailedRenameRestoresTheFilesAlreadyReplaced) {
   EXPECT_EQ(listing(dir_), (std::set<std::string>{"a.hpp", "b.hpp", "c.hpp"}));
 }
 
+// link(2) of a file system without hard links
+int no_hard_links(const char*, const char*) {
+  errno = EPERM;
+  return -1;
+}
+
+TEST_F(AtomicFile, WithoutHardLinksThePreviousFilesAreKeptAsCopies) {
+  write_bytes(dir_ / "a.hpp", "old a\n");
+  ASSERT_EQ(::chmod((dir_ / "a.hpp").c_str(), 0640), 0);
+  write_bytes(dir_ / "target", "link target\n");
+  fs::create_symlink("target", dir_ / "c.hpp");
+  const std::vector<impactgen::OutputFile> files = {{(dir_ / "a.hpp").string(), "new a\n", ""},
+                                                    {(dir_ / "c.hpp").string(), "new c\n", ""}};
+  g_renames_allowed = 1;  // a.hpp replaced, then c.hpp fails: a.hpp comes back from its copy
+  g_renames = 0;
+  impactgen::WriteError error;
+  EXPECT_FALSE(impactgen::write_files_atomically(files, error, {&failing_rename, &no_hard_links}));
+  EXPECT_EQ(error.path, files[1].path);
+  EXPECT_EQ(read_bytes(dir_ / "a.hpp"), "old a\n");
+  EXPECT_EQ(fs::status(dir_ / "a.hpp").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_TRUE(fs::is_symlink(dir_ / "c.hpp"));
+  EXPECT_EQ(listing(dir_), (std::set<std::string>{"a.hpp", "c.hpp", "target"}));
+
+  ASSERT_TRUE(impactgen::write_files_atomically(files, error, {nullptr, &no_hard_links}))
+      << error.message;
+  EXPECT_EQ(read_bytes(dir_ / "a.hpp"), "new a\n");
+  EXPECT_EQ(read_bytes(dir_ / "c.hpp"), "new c\n");
+  EXPECT_EQ(read_bytes(dir_ / "target"), "link target\n");
+  EXPECT_EQ(listing(dir_), (std::set<std::string>{"a.hpp", "c.hpp", "target"}));
+}
+
 TEST_F(AtomicFile, AFailedRunRemovesTheDirectoriesItCreated) {
   const std::vector<impactgen::OutputFile> files = {
       {(dir_ / "new" / "deeper" / "a.hpp").string(), "a\n", ""}};
   g_renames_allowed = 0;
   g_renames = 0;
   impactgen::WriteError error;
-  EXPECT_FALSE(impactgen::write_files_atomically(files, error, &failing_rename));
+  EXPECT_FALSE(impactgen::write_files_atomically(files, error, {&failing_rename, nullptr}));
   EXPECT_EQ(listing(dir_), std::set<std::string>{});
 }
 
