@@ -187,7 +187,10 @@ std::string stage(const std::string& target, const std::string& contents, WriteE
     }
     return temporary;
   }
-  error = {target, "cannot create a temporary beside it: every name drawn was taken"};
+  error = {target,
+           "cannot create a temporary beside it: 64 random names were all taken; remove "
+           "stale files named " +
+               fs::path(target).filename().string() + ".tmp.* there"};
   return "";
 }
 
