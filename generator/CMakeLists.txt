@@ -22,6 +22,7 @@ add_library(impactgen_core STATIC
   reference_impact.cpp
   state_file.cpp
   state_check.cpp
+  utf8.cpp
 )
 set_target_properties(impactgen_core PROPERTIES CXX_EXTENSIONS OFF)
 target_compile_features(impactgen_core PUBLIC cxx_std_20)
