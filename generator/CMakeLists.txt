@@ -3,6 +3,7 @@
 add_library(impactgen_core STATIC
   atomic_file.cpp
   cxx_names.cpp
+  decimal_literal.cpp
   expression_parser.cpp
   model_reader.cpp
   model_checker.cpp
@@ -19,6 +20,7 @@ add_library(impactgen_core STATIC
   template_printer.cpp
   header_emitter.cpp
   reference_impact.cpp
+  exact_sign.cpp
   state_file.cpp
   state_check.cpp
 )

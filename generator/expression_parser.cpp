@@ -5,26 +5,21 @@
 // and recorded in the Diagnostics with the offset converted to a line/column of the model file.
 #include "expression_parser.hpp"
 
-#include <cln/integer.h>
-
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <exception>
+#include <sstream>
 #include <string>
 #include <utility>
+
+#include "decimal_literal.hpp"
+#include "input_limits.hpp"
 
 namespace impactgen {
 namespace {
 
 using GiNaC::ex;
-
-// Deepest nesting of parentheses, calls, unary signs and '^' accepted (guards the C++ stack).
-constexpr int kMaxDepth = 256;
-// Largest |decimal exponent| accepted in a number literal such as 1e-300.
-constexpr long kMaxDecimalExponent = 10000;
-// Largest size, in bits, of an exact rational power computed while parsing (e.g. 10^10^10).
-constexpr long kMaxPowerBits = 1L << 20;
 
 // A failure found while parsing: byte offset into the text and the complete message.
 struct ParseError {
@@ -133,45 +128,84 @@ std::string quote_char(std::string_view text, std::size_t i) {
   return std::string("'\\x") + kHex[c >> 4] + kHex[c & 0xF] + "'";
 }
 
-// Converts a validated decimal literal to an exact rational, or nullopt when it is malformed.
-// Throws ParseError ("number out of range") when the decimal exponent is absurdly large.
+// The exact value of a number literal; nullopt when it is malformed. Throws ParseError with the
+// reader's message when the literal is beyond a limit (digits, exponent, exact size).
 std::optional<GiNaC::numeric> decimal_value(std::string_view lexeme, std::size_t offset) {
-  std::string digits;
-  long fraction_digits = 0;
-  bool seen_point = false;
-  std::size_t i = 0;
-  for (; i < lexeme.size() && lexeme[i] != 'e' && lexeme[i] != 'E'; ++i) {
-    const char c = lexeme[i];
-    if (c == '.') {
-      if (seen_point) return std::nullopt;
-      seen_point = true;
-    } else if (is_digit(c)) {
-      digits += c;
-      if (seen_point) ++fraction_digits;
-    } else {
-      return std::nullopt;
+  std::string error;
+  auto value = read_decimal_literal(lexeme, error);
+  if (!value && !error.empty()) {
+    const std::string shown =
+        lexeme.size() <= 40 ? std::string(lexeme) : std::string(lexeme.substr(0, 30)) + "...";
+    throw ParseError{offset, "number out of range '" + shown + "': " + error};
+  }
+  return value;
+}
+
+// True when `e` contains no symbol: a constant such as asin(2) or sqrt(2) + pi.
+bool is_constant_expression(const ex& e) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) return false;
+  return true;
+}
+
+// True when a constant expression is a non-real number (asin(2) = 1.57... - 1.32...*I).
+bool is_nonreal_constant(const ex& e) {
+  if (!is_constant_expression(e)) return false;
+  try {
+    const ex value = e.evalf();
+    return GiNaC::is_a<GiNaC::numeric>(value) && !GiNaC::ex_to<GiNaC::numeric>(value).is_real();
+  } catch (const std::exception&) {
+    return false;  // not evaluable in floating point: the checker's sampling decides
+  }
+}
+
+// Refuses an exact number beyond limits::kMaxExactNumberBits in `e` itself or as the overall
+// coefficient of a product (where repeated products of literals would grow).
+void check_exact_size(const ex& e, std::size_t offset) {
+  const ex* number = nullptr;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) number = &e;
+  const ex coefficient = GiNaC::is_a<GiNaC::mul>(e) ? e.op(e.nops() - 1) : ex(0);
+  if (GiNaC::is_a<GiNaC::numeric>(coefficient)) number = &coefficient;
+  if (number != nullptr && !within_exact_size(GiNaC::ex_to<GiNaC::numeric>(*number)))
+    throw ParseError{offset, exact_size_message("the number this operation gives")};
+}
+
+// The message for the exponent of a power beyond limits::kMaxIntegerExponent.
+std::string exponent_limit_message(const GiNaC::numeric& exponent) {
+  std::ostringstream shown;
+  shown << exponent;
+  return "exponent " + shown.str() + " is beyond the limit of " +
+         std::to_string(limits::kMaxIntegerExponent) +
+         " for the numerator and denominator of the exponent of a power of an expression "
+         "(kMaxIntegerExponent, see Limits in docs/model-format.md): the generated code "
+         "multiplies the base out; write pow(x, k) with a smaller k or rescale";
+}
+
+// True when a rational exponent of a non-numeric base is within limits::kMaxIntegerExponent.
+bool exponent_within_limit(const GiNaC::numeric& exponent) {
+  const GiNaC::numeric limit(limits::kMaxIntegerExponent);
+  return GiNaC::abs(exponent.numer()) <= limit && exponent.denom() <= limit;
+}
+
+// Checks a whole parsed expression against the size limits: its node count, every exact
+// number and every rational exponent of a non-numeric base. Returns the message, "" when ok.
+std::string size_limit_violation(const ex& e) {
+  std::size_t nodes = 0;
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (++nodes > limits::kMaxExpressionNodes)
+      return "expression has more than " + std::to_string(limits::kMaxExpressionNodes) +
+             " nodes (kMaxExpressionNodes, see Limits in docs/model-format.md); split it or "
+             "simplify it";
+    if (GiNaC::is_a<GiNaC::numeric>(*it) && !within_exact_size(GiNaC::ex_to<GiNaC::numeric>(*it)))
+      return exact_size_message("a number in the expression");
+    if (GiNaC::is_a<GiNaC::power>(*it) && GiNaC::is_a<GiNaC::numeric>(it->op(1)) &&
+        !GiNaC::is_a<GiNaC::numeric>(it->op(0))) {
+      const auto& exponent = GiNaC::ex_to<GiNaC::numeric>(it->op(1));
+      if (exponent.is_rational() && !exponent_within_limit(exponent))
+        return exponent_limit_message(exponent);
     }
   }
-  if (digits.empty()) return std::nullopt;
-  long exponent = 0;
-  if (i < lexeme.size()) {  // exponent part: [eE][+-]?digits
-    ++i;
-    bool negative = false;
-    if (i < lexeme.size() && (lexeme[i] == '+' || lexeme[i] == '-')) negative = lexeme[i++] == '-';
-    if (i == lexeme.size()) return std::nullopt;
-    bool too_large = false;
-    for (; i < lexeme.size(); ++i) {
-      if (!is_digit(lexeme[i])) return std::nullopt;
-      if (!too_large) exponent = exponent * 10 + (lexeme[i] - '0');
-      if (exponent > kMaxDecimalExponent) too_large = true;
-    }
-    if (too_large) throw ParseError{offset, "number out of range '" + std::string(lexeme) + "'"};
-    if (negative) exponent = -exponent;
-  }
-  const GiNaC::numeric mantissa(cln::cl_I(digits.c_str()));
-  const long scale = exponent - fraction_digits;
-  if (scale == 0) return mantissa;
-  return mantissa * GiNaC::numeric(10).power(GiNaC::numeric(scale));
+  return {};
 }
 
 // Recursive-descent parser over a lazily tokenized text (so the first error in text order wins).
@@ -186,6 +220,8 @@ class Parser {
     ex value = parse_expr();
     const Token& t = peek();
     if (t.kind != TokenKind::end) fail_after_expression(t, /*inside_parens=*/false);
+    const std::string violation = size_limit_violation(value);
+    if (!violation.empty()) throw ParseError{0, violation};
     return value;
   }
 
@@ -282,19 +318,27 @@ class Parser {
 
   // Counts one level of nesting at `t`; throws when the expression is nested too deeply.
   void enter(const Token& t) {
-    if (++depth_ > kMaxDepth) throw ParseError{t.offset, "expression is nested too deeply"};
+    if (++depth_ > limits::kMaxExpressionDepth)
+      throw ParseError{t.offset, "expression is nested too deeply (more than " +
+                                     std::to_string(limits::kMaxExpressionDepth) +
+                                     " levels: kMaxExpressionDepth, see Limits in "
+                                     "docs/model-format.md); split it"};
   }
   // Leaves one level of nesting.
   void leave() { --depth_; }
 
-  // Runs `build` (a GiNaC operation); a GiNaC exception becomes an error at `offset`.
+  // Runs `build` (a GiNaC operation); a GiNaC exception becomes an error at `offset`, and so
+  // does an exact number in the result beyond limits::kMaxExactNumberBits.
   template <class F>
   static ex evaluate(std::size_t offset, F&& build) {
+    ex result;
     try {
-      return build();
+      result = build();
     } catch (const std::exception& e) {
       throw ParseError{offset, std::string("cannot evaluate: ") + e.what()};
     }
+    check_exact_size(result, offset);
+    return result;
   }
 
   // Reports what was found after a complete (sub)expression where an operator or end was expected.
@@ -371,9 +415,13 @@ class Parser {
         throw ParseError{offset, "division by zero"};
       if (b.is_rational() && e.is_rational() && !b.is_zero() && b != 1 && b != -1) {
         const GiNaC::numeric bits = std::max(b.numer().int_length(), b.denom().int_length());
-        if (GiNaC::abs(e) * bits > GiNaC::numeric(kMaxPowerBits))
-          throw ParseError{offset, "result of " + what + " is too large to compute exactly"};
+        if (GiNaC::abs(e) * bits > GiNaC::numeric(limits::kMaxExactNumberBits))
+          throw ParseError{offset, exact_size_message("result of " + what)};
       }
+    } else if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+      const auto& e = GiNaC::ex_to<GiNaC::numeric>(exponent);
+      if (e.is_rational() && !exponent_within_limit(e))
+        throw ParseError{offset, exponent_limit_message(e)};
     }
     const ex result = evaluate(offset, [&] { return GiNaC::pow(base, exponent); });
     if (has_nonreal(result) && !has_nonreal(base) && !has_nonreal(exponent))
@@ -458,7 +506,7 @@ class Parser {
       const ex result = evaluate(name.offset, [&] { return builtin->build(args); });
       bool args_real = true;
       for (const ex& a : args) args_real = args_real && !has_nonreal(a);
-      if (args_real && has_nonreal(result))
+      if (args_real && (has_nonreal(result) || is_nonreal_constant(result)))
         throw ParseError{name.offset, "result of '" + fname + "' is not a real number"};
       return result;
     }
@@ -499,6 +547,14 @@ SourcePos position_at(std::string_view text, SourcePos origin, std::size_t offse
 // Parses one expression; see the header for the contract.
 std::optional<GiNaC::ex> parse_expression(std::string_view text, SourcePos origin,
                                           const ExpressionContext& context, Diagnostics& diags) {
+  if (text.size() > limits::kMaxExpressionBytes) {
+    diags.error(origin, "expression is " + std::to_string(text.size()) +
+                            " bytes long, more than the limit of " +
+                            std::to_string(limits::kMaxExpressionBytes) +
+                            " (kMaxExpressionBytes, see Limits in docs/model-format.md); split "
+                            "it or name parts of it as parameters");
+    return std::nullopt;
+  }
   try {
     Parser parser(text, context);
     return parser.parse_all();

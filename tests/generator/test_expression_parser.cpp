@@ -256,9 +256,14 @@ TEST_F(ExpressionParserTest, MalformedNumber) {
 }
 
 TEST_F(ExpressionParserTest, NumberOutOfRange) {
-  EXPECT_EQ(error("x*1e99999"), "model.toml:7:14: error: number out of range '1e99999'\n");
+  const std::string exponent =
+      "its exponent is beyond the limit of +-1000 (kMaxLiteralExponent, see Limits in "
+      "docs/model-format.md); write the value in other units\n";
+  EXPECT_EQ(error("x*1e99999"),
+            "model.toml:7:14: error: number out of range '1e99999': " + exponent);
   EXPECT_EQ(error("1e-123456789012345678901234567890"),
-            "model.toml:7:12: error: number out of range '1e-123456789012345678901234567890'\n");
+            "model.toml:7:12: error: number out of range '1e-123456789012345678901234567890': " +
+                exponent);
 }
 
 TEST_F(ExpressionParserTest, DivisionByZero) {
@@ -299,17 +304,20 @@ TEST_F(ExpressionParserTest, NonRealResults) {
 
 TEST_F(ExpressionParserTest, HugeExactPowers) {
   EXPECT_TRUE(IsRational(value("2^2^2^2"), 65536));
-  EXPECT_EQ(error("10^10^10"),
-            "model.toml:7:14: error: result of '^' is too large to compute exactly\n");
-  EXPECT_EQ(error("pow(3, 1e7)"),
-            "model.toml:7:12: error: result of 'pow' is too large to compute exactly\n");
+  const std::string why =
+      " is too large to compute exactly (a numerator or denominator of more than 4096 bits, "
+      "about 1233 decimal digits: kMaxExactNumberBits, see Limits in docs/model-format.md); "
+      "write the model in other units\n";
+  EXPECT_EQ(error("10^10^10"), "model.toml:7:14: error: result of '^'" + why);
+  EXPECT_EQ(error("pow(3, 1e7)"), "model.toml:7:12: error: result of 'pow'" + why);
 }
 
 TEST_F(ExpressionParserTest, DeepNestingIsAnErrorNotACrash) {
-  EXPECT_EQ(error(std::string(100000, '(') + "x"),
-            "model.toml:7:268: error: expression is nested too deeply\n");
-  EXPECT_EQ(error(std::string(100000, '-') + "x"),
-            "model.toml:7:268: error: expression is nested too deeply\n");
+  const std::string why =
+      "expression is nested too deeply (more than 256 levels: kMaxExpressionDepth, see Limits "
+      "in docs/model-format.md); split it\n";
+  EXPECT_EQ(error(std::string(10000, '(') + "x"), "model.toml:7:268: error: " + why);
+  EXPECT_EQ(error(std::string(10000, '-') + "x"), "model.toml:7:268: error: " + why);
 }
 
 TEST_F(ExpressionParserTest, OnlyTheFirstErrorIsReported) {

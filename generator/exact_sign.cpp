@@ -1,0 +1,91 @@
+// @file exact_sign.cpp: signs of constants decided exactly or with enough precision.
+#include "exact_sign.hpp"
+
+#include <sstream>
+
+#include "input_limits.hpp"
+
+namespace impactgen {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+// Sets GiNaC::Digits for an evaluation and restores it on every exit.
+class DigitsGuard {
+ public:
+  explicit DigitsGuard(long digits) : saved_(GiNaC::Digits) { GiNaC::Digits = digits; }
+  ~DigitsGuard() { GiNaC::Digits = saved_; }
+  DigitsGuard(const DigitsGuard&) = delete;
+  DigitsGuard& operator=(const DigitsGuard&) = delete;
+
+ private:
+  long saved_;
+};
+
+// a number for a message: rationals as written when short, else 17 significant digits
+std::string shown(const numeric& x) {
+  std::ostringstream out;
+  out << x;
+  if (out.str().size() <= 40) return out.str();
+  const DigitsGuard digits(17);
+  std::ostringstream rounded;
+  rounded << x.evalf();
+  return rounded.str();
+}
+
+// `value` evaluated with `digits` significant digits, or false when it is not a number
+bool evaluated(const ex& value, long digits, numeric& out) {
+  const DigitsGuard guard(digits);
+  const ex v = value.evalf();
+  if (!GiNaC::is_a<numeric>(v)) return false;
+  out = GiNaC::ex_to<numeric>(v);
+  return true;
+}
+
+}  // namespace
+
+SignDecision decide_sign(const ex& e, const GiNaC::exmap& at) {
+  SignDecision out;
+  try {
+    const ex value = e.subs(at);
+    if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational()) {
+      const numeric& x = GiNaC::ex_to<numeric>(value);
+      out = {x.is_zero() ? 0 : x.is_positive() ? 1 : -1, true, shown(x), {}};
+      return out;
+    }
+    numeric previous;
+    if (!evaluated(value, 30, previous)) {
+      out.shown = "undefined";
+      out.why = "it does not evaluate to a number";
+      return out;
+    }
+    for (long digits = 60; digits <= 2 * limits::kMaxSignDigits; digits *= 2) {
+      numeric current;
+      if (!evaluated(value, std::min(digits, limits::kMaxSignDigits), current)) break;
+      if (!current.is_real() && !GiNaC::imag(current).is_zero()) {
+        out = {0, true, shown(current), {}};
+        return out;
+      }
+      const numeric re = GiNaC::real(current), before = GiNaC::real(previous);
+      const bool agree = !re.is_zero() && !before.is_zero() &&
+                         re.is_positive() == before.is_positive() &&
+                         GiNaC::abs(re - before) <= GiNaC::abs(re) * numeric(1, 10000000000LL);
+      if (agree) {
+        out = {re.is_positive() ? 1 : -1, true, shown(re), {}};
+        return out;
+      }
+      previous = current;
+      if (digits >= limits::kMaxSignDigits) break;
+    }
+    out.shown = shown(GiNaC::real(previous));
+    out.why = "its sign is not decided at " + std::to_string(limits::kMaxSignDigits) +
+              " significant digits (kMaxSignDigits, see Limits in docs/model-format.md): it is "
+              "0 or closer to 0 than that precision; write it exactly";
+  } catch (const std::exception& x) {
+    out = {0, false, "undefined", std::string("it cannot be evaluated: ") + x.what()};
+  }
+  return out;
+}
+
+}  // namespace impactgen

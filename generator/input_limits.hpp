@@ -1,0 +1,45 @@
+// @file input_limits.hpp: every resource limit on the generator's inputs (model files, state
+// files, eval's options), as named constants in one place. Each bounds the time or memory one
+// input can cost; an input beyond a limit is refused with a message that names the limit and
+// what to do. Documented in docs/model-format.md, "Limits".
+#pragma once
+
+#include <cstddef>
+
+namespace impactgen::limits {
+
+// Bytes of a model file (TOML): models are a few kilobytes.
+inline constexpr std::size_t kMaxModelFileBytes = std::size_t{1} << 20;  // 1 MiB
+// Bytes of a state file (JSON) read by `eval`.
+inline constexpr std::size_t kMaxStateFileBytes = std::size_t{1} << 20;  // 1 MiB
+// Nesting of arrays and inline tables in a model file, of arrays and objects in a state file
+// (a model needs 2: [[point]] coordinates; a state 2: "positions": {...}).
+inline constexpr int kMaxNestingDepth = 32;
+// Material points of one model ([[point]] tables).
+inline constexpr std::size_t kMaxPoints = 1000;
+// Bytes of the text of one expression (a constraint, contact, mass, ...).
+inline constexpr std::size_t kMaxExpressionBytes = 16384;
+// Nesting of parentheses, calls, unary signs and '^' in one expression (guards the C++ stack).
+inline constexpr int kMaxExpressionDepth = 256;
+// Digits of one number literal (2.5e3 has 2; 3/5 in a state file counts both parts).
+inline constexpr std::size_t kMaxLiteralDigits = 1000;
+// |decimal exponent| of one number literal (1e-300 has 300).
+inline constexpr long kMaxLiteralExponent = 1000;
+// Bits of the numerator and of the denominator of any exact number an input gives or
+// computes (literals, 10^400, products of literals): 4096 bits are about 1233 decimal digits,
+// so that the constants of the generated code stay within the range of long double.
+inline constexpr long kMaxExactNumberBits = 4096;
+// |numerator| and denominator of the rational exponent of a power of an expression
+// (x^100, x^(3/2)): the generated code multiplies the base out.
+inline constexpr long kMaxIntegerExponent = 100;
+// Nodes of an expression and of each of its first derivatives (the gradients the impact
+// formulas are built from), counting shared subexpressions once per use.
+inline constexpr std::size_t kMaxExpressionNodes = 50000;
+// Contacts one impact closes at once (an [impacts] set, eval's repeated --contact): the
+// two-phase law examines up to 2^12 active sets.
+inline constexpr std::size_t kMaxSimultaneousContacts = 12;
+// Significant digits used at most to decide the sign of a mass or a restitution bound that
+// is not an exact rational (pi - 314159/100000): beyond them the sign counts as undecidable.
+inline constexpr long kMaxSignDigits = 1000;
+
+}  // namespace impactgen::limits
