@@ -6,6 +6,7 @@ add_library(impactgen_core STATIC
   decimal_literal.cpp
   expression_parser.cpp
   model_reader.cpp
+  expression_checks.cpp
   model_checker.cpp
   scene_selection.cpp
   rank_check.cpp

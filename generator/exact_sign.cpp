@@ -23,8 +23,8 @@ class DigitsGuard {
   long saved_;
 };
 
-// a number for a message: rationals as written when short, else 17 significant digits
-std::string shown(const numeric& x) {
+// a value for a message: as written when short, else to 17 significant digits
+std::string shown(const ex& x) {
   std::ostringstream out;
   out << x;
   if (out.str().size() <= 40) return out.str();
@@ -51,7 +51,7 @@ SignDecision decide_sign(const ex& e, const GiNaC::exmap& at) {
     const ex value = e.subs(at);
     if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational()) {
       const numeric& x = GiNaC::ex_to<numeric>(value);
-      out = {x.is_zero() ? 0 : x.is_positive() ? 1 : -1, true, shown(x), {}};
+      out = {x.is_zero() ? 0 : x.is_positive() ? 1 : -1, true, true, shown(x), {}};
       return out;
     }
     numeric previous;
@@ -64,7 +64,7 @@ SignDecision decide_sign(const ex& e, const GiNaC::exmap& at) {
       numeric current;
       if (!evaluated(value, std::min(digits, limits::kMaxSignDigits), current)) break;
       if (!current.is_real() && !GiNaC::imag(current).is_zero()) {
-        out = {0, true, shown(current), {}};
+        out = {0, true, false, shown(value), {}};
         return out;
       }
       const numeric re = GiNaC::real(current), before = GiNaC::real(previous);
@@ -72,18 +72,18 @@ SignDecision decide_sign(const ex& e, const GiNaC::exmap& at) {
                          re.is_positive() == before.is_positive() &&
                          GiNaC::abs(re - before) <= GiNaC::abs(re) * numeric(1, 10000000000LL);
       if (agree) {
-        out = {re.is_positive() ? 1 : -1, true, shown(re), {}};
+        out = {re.is_positive() ? 1 : -1, true, true, shown(re), {}};
         return out;
       }
       previous = current;
       if (digits >= limits::kMaxSignDigits) break;
     }
-    out.shown = shown(GiNaC::real(previous));
+    out.shown = "0 to " + std::to_string(limits::kMaxSignDigits) + " digits";
     out.why = "its sign is not decided at " + std::to_string(limits::kMaxSignDigits) +
               " significant digits (kMaxSignDigits, see Limits in docs/model-format.md): it is "
-              "0 or closer to 0 than that precision; write it exactly";
+              "0 or closer to 0 than that; write it exactly";
   } catch (const std::exception& x) {
-    out = {0, false, "undefined", std::string("it cannot be evaluated: ") + x.what()};
+    out = {0, false, true, "undefined", std::string("it cannot be evaluated: ") + x.what()};
   }
   return out;
 }

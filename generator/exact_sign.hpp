@@ -13,6 +13,7 @@ namespace impactgen {
 struct SignDecision {
   int sign = 0;          // -1, 0 or +1; 0 also when undecided or not a real number
   bool decided = false;  // false: undefined there, or 0 to limits::kMaxSignDigits digits
+  bool real = true;      // false: a non-real number (sqrt(-1)), sign 0, decided
   std::string shown;     // the value for a message ("-1.5e-21", "3/5", "undefined")
   std::string why;       // when not decided: why not
 };

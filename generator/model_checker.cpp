@@ -9,7 +9,10 @@
 #include <sstream>
 
 #include "cxx_names.hpp"
+#include "exact_sign.hpp"
+#include "expression_checks.hpp"
 #include "expression_parser.hpp"
+#include "input_limits.hpp"
 #include "rank_check.hpp"
 
 namespace impactgen {
@@ -271,24 +274,17 @@ class Checker {
       return 1;
     }
     if (is_poisoned(*mass)) return *mass;
-    GiNaC::exmap defaults;
-    for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
-    GiNaC::ex value;
-    try {
-      value = mass->subs(defaults);
-      if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_rational())
-        value = value.evalf();
-    } catch (const std::exception& e) {
-      diags_.error(text.pos, "mass of point '" + point + "' cannot be evaluated: " + e.what());
-      return 1;
-    }
+    const SignDecision sign = decide_sign(*mass, default_values(model));
     const bool is_number = GiNaC::is_a<GiNaC::numeric>(*mass);
     const std::string got =
-        is_number ? "got " + text.text : "with the default parameters it is " + shown(value);
-    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real()) {
+        is_number ? "got " + text.text : "with the default parameters it is " + sign.shown;
+    if (!sign.real) {
       diags_.error(text.pos,
                    "mass of point '" + point + "' must be a positive real number; " + got);
-    } else if (!GiNaC::ex_to<GiNaC::numeric>(value).is_positive()) {
+    } else if (!sign.decided) {
+      diags_.error(text.pos, "mass of point '" + point + "' must be positive; " + got + " (" +
+                                 sign.why + ")");
+    } else if (sign.sign != 1) {
       diags_.error(text.pos, "mass of point '" + point + "' must be positive" +
                                  (is_number ? ", " : "; ") + got);
     }
@@ -313,6 +309,8 @@ class Checker {
                          " (expected an expression in the coordinates)");
         continue;
       }
+      std::vector<GiNaC::ex> variables = position_variables(model);
+      if (!check_generable(entry, what, *expr, variables, model)) continue;
       ConstraintExpr parsed{entry.key.text, entry.value.text, *expr, entry.key.pos};
       if (entry.restitution) {
         auto e = check_restitution(*entry.restitution, entry.key.text, model);
@@ -321,6 +319,49 @@ class Checker {
       }
       out.push_back(std::move(parsed));
     }
+  }
+
+  // the variables of a position-level expression: the coordinates and the time
+  static std::vector<GiNaC::ex> position_variables(const Model& model) {
+    std::vector<GiNaC::ex> out;
+    for (const Coordinate& c : model.coordinates) out.push_back(c.position);
+    out.push_back(model.time);
+    return out;
+  }
+
+  // the default value of every parameter
+  static GiNaC::exmap default_values(const Model& model) {
+    GiNaC::exmap defaults;
+    for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
+    return defaults;
+  }
+
+  // Refuses an expression whose code cannot be generated (its derivatives in `variables` too
+  // large or using a function without a spelling), or which is not real anywhere (not defined
+  // at the default parameters, or not real at any sampled configuration, e.g. sqrt(-1 - x^2)).
+  bool check_generable(const ParsedEntry& entry, const std::string& what, const GiNaC::ex& expr,
+                       const std::vector<GiNaC::ex>& variables, const Model& model) {
+    const std::string subject = what + " '" + entry.key.text + "'";
+    std::string obstacle = code_generation_obstacle(expr);
+    for (std::size_t i = 0; i < variables.size() && obstacle.empty(); ++i) {
+      obstacle = code_generation_obstacle(
+          real_derivative(expr, GiNaC::ex_to<GiNaC::symbol>(variables[i])));
+      if (!obstacle.empty())
+        obstacle = "its derivative in " + GiNaC::ex_to<GiNaC::symbol>(variables[i]).get_name() +
+                   " " + obstacle;
+    }
+    if (!obstacle.empty()) {
+      diags_.error(entry.value.pos, "cannot generate code for " + subject + ": " + obstacle);
+      return false;
+    }
+    std::vector<GiNaC::ex> sampled = position_variables(model);
+    for (const Coordinate& c : model.coordinates) sampled.push_back(c.velocity);
+    const std::string unreal = real_somewhere(expr, {sampled, default_values(model)});
+    if (!unreal.empty()) {
+      diags_.error(entry.value.pos, subject + " " + unreal);
+      return false;
+    }
+    return true;
   }
 
   // dot(x) is only meaningful in [velocity_constraints]
@@ -341,17 +382,13 @@ class Checker {
     for (const Parameter& p : model.parameters) parameters[p.name] = p.symbol;
     auto e = parse(text, parameters);
     if (!e) return std::nullopt;
-    GiNaC::exmap defaults;
-    for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
-    GiNaC::ex value = e->subs(defaults);
-    if (!GiNaC::is_a<GiNaC::numeric>(value)) value = value.evalf();
-    const bool ok =
-        GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_real() &&
-        GiNaC::ex_to<GiNaC::numeric>(value) >= 0 && GiNaC::ex_to<GiNaC::numeric>(value) <= 1;
-    if (!ok) {
+    const GiNaC::exmap defaults = default_values(model);
+    const SignDecision low = decide_sign(*e, defaults), high = decide_sign(1 - *e, defaults);
+    if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided) {
+      const std::string why = !low.decided ? low.why : !high.decided ? high.why : "";
       diags_.error(text.pos, "restitution of contact '" + contact +
                                  "' must lie in [0, 1]; with the default parameters it is " +
-                                 shown(value));
+                                 low.shown + (why.empty() ? "" : " (" + why + ")"));
       return std::nullopt;
     }
     return e;
@@ -393,6 +430,9 @@ class Checker {
                                           "' must be linear in the velocities dot(...)");
         continue;
       }
+      std::vector<GiNaC::ex> variables;
+      for (const Coordinate& c : model.coordinates) variables.push_back(c.velocity);
+      if (!check_generable(entry, "velocity constraint", *expr, variables, model)) continue;
       model.velocity_constraints.push_back(
           {entry.key.text, entry.value.text, *expr, entry.key.pos});
     }
@@ -400,7 +440,7 @@ class Checker {
 
   // [impacts]: named sets of contacts closed at once
   void read_impact_sets(Model& model) {
-    constexpr std::size_t kMaxContacts = 12;  // 2^12 active sets in the generated routine
+    constexpr std::size_t kMaxContacts = limits::kMaxSimultaneousContacts;
     for (const ParsedImpactSet& set : parsed_.impacts) {
       if (!check_name(set.name, "impact set") ||
           !claim(set.name, "impact set", "routine",

@@ -1,18 +1,61 @@
 // @file model_reader.cpp: TOML model file -> parsed model, with file:line:col diagnostics.
 #include "model_reader.hpp"
 
+#include <cln/integer.h>
+#include <cln/integer_io.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <sstream>
 #include <toml.hpp>
+
+#include "input_limits.hpp"
 
 namespace impactgen {
 namespace {
 
 using TomlValue = toml::value;
 
+// Line starts of the model text: a byte offset to a 1-based line and column in O(log lines)
+// (toml11's own locations count the lines from the start of the file on every call).
+class TextIndex {
+ public:
+  explicit TextIndex(const std::string& text) : text_(text) {
+    line_start_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_start_.push_back(i + 1);
+  }
+  // the line and column of a byte offset
+  SourcePos at(std::size_t offset) const {
+    const auto next = std::upper_bound(line_start_.begin(), line_start_.end(), offset);
+    const std::size_t line = static_cast<std::size_t>(next - line_start_.begin());
+    return {static_cast<std::uint32_t>(line),
+            static_cast<std::uint32_t>(offset - line_start_[line - 1] + 1)};
+  }
+  // the whole line holding a byte offset, without its newline
+  std::string line_at(std::size_t offset) const {
+    const std::size_t start = line_start_[at(offset).line - 1];
+    const std::size_t end = text_.find('\n', start);
+    return text_.substr(start, end == std::string::npos ? end : end - start);
+  }
+  // the text of a value (its region in the file): offset and size, false when toml11 kept none
+  static bool region_of(const TomlValue& value, std::size_t& offset, std::size_t& size) {
+    const auto* region = dynamic_cast<const toml::detail::region*>(toml::detail::get_region(value));
+    if (region == nullptr || !region->is_ok()) return false;
+    offset = static_cast<std::size_t>(region->first() - region->begin());
+    size = region->size();
+    return true;
+  }
+
+ private:
+  const std::string& text_;
+  std::vector<std::size_t> line_start_;
+};
+
 // position of the value's first character as toml11 reports it
-SourcePos position_of(const TomlValue& value) {
+SourcePos position_of(const TextIndex& index, const TomlValue& value) {
+  std::size_t offset = 0, size = 0;
+  if (TextIndex::region_of(value, offset, size)) return index.at(offset);
   const auto loc = value.location();
   return {static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(loc.column())};
 }
@@ -44,32 +87,41 @@ std::uint32_t key_column_in(const std::string& line, const std::string& key, std
 }
 
 // the 1-based column of `key` on the line of `value`, or 0 when it is not found there
-std::uint32_t key_column_on_line(const std::string& key, const TomlValue& value) {
-  const auto loc = value.location();
+std::uint32_t key_column_on_line(const TextIndex& index, const std::string& key,
+                                 const TomlValue& value) {
+  std::size_t offset = 0, size = 0;
+  if (!TextIndex::region_of(value, offset, size)) return 0;
+  const std::string line = index.line_at(offset);
   // a key comes before its value, except for tables, whose location is their [header]
-  return key_column_in(loc.line_str(), key,
-                       value.is_table() ? loc.line_str().size() : loc.column() - 1);
+  return key_column_in(line, key, value.is_table() ? line.size() : index.at(offset).column - 1);
 }
 
 // position of `key` on the line of its value, or the value's position when not found
-SourcePos key_position_of(const std::string& key, const TomlValue& value) {
-  const std::uint32_t column = key_column_on_line(key, value);
-  if (column == 0) return position_of(value);
-  return {static_cast<std::uint32_t>(value.location().line()), column};
+SourcePos key_position_of(const TextIndex& index, const std::string& key, const TomlValue& value) {
+  const std::uint32_t column = key_column_on_line(index, key, value);
+  const SourcePos pos = position_of(index, value);
+  if (column == 0) return pos;
+  return {pos.line, column};
 }
 
 // table entries sorted by source position (toml11 tables are unordered)
 std::vector<std::pair<std::string, const TomlValue*>> entries_in_file_order(
-    const TomlValue& table) {
-  std::vector<std::pair<std::string, const TomlValue*>> entries;
-  for (const auto& [key, value] : table.as_table()) entries.emplace_back(key, &value);
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    const SourcePos pa = position_of(*a.second), pb = position_of(*b.second);
-    if (pa.line != pb.line) return pa.line < pb.line;
-    if (pa.column != pb.column) return pa.column < pb.column;
-    return a.first < b.first;
+    const TextIndex& index, const TomlValue& table) {
+  struct Entry {
+    SourcePos pos;
+    std::pair<std::string, const TomlValue*> item;
+  };
+  std::vector<Entry> entries;  // each position computed once
+  for (const auto& [key, value] : table.as_table())
+    entries.push_back({position_of(index, value), {key, &value}});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.pos.line != b.pos.line) return a.pos.line < b.pos.line;
+    if (a.pos.column != b.pos.column) return a.pos.column < b.pos.column;
+    return a.item.first < b.item.first;
   });
-  return entries;
+  std::vector<std::pair<std::string, const TomlValue*>> out;
+  for (Entry& e : entries) out.push_back(std::move(e.item));
+  return out;
 }
 
 // a human name of the TOML type of value
@@ -327,12 +379,61 @@ std::vector<TomlMarker> toml_markers(const std::string& what) {
   return markers;
 }
 
+// The byte offset of the first '[' or '{' nested deeper than limits::kMaxNestingDepth in a
+// TOML text, skipping strings and comments, or npos. toml11 parses nesting by recursion (a
+// deep enough file overflows the stack) and slowly: this runs before it, in linear time.
+std::size_t too_deep_nesting(const std::string& text) {
+  int depth = 0;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '#') {
+      while (i < n && text[i] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool multiline = text.compare(i, 3, std::string(3, c)) == 0;
+      const std::string closing(multiline ? 3 : 1, c);
+      for (i += closing.size(); i < n; ++i) {
+        if (c == '"' && text[i] == '\\') {
+          ++i;  // an escaped character
+        } else if (text.compare(i, closing.size(), closing) == 0) {
+          i += closing.size() - 1;
+          break;
+        } else if (!multiline && text[i] == '\n') {
+          break;  // unterminated: toml11 reports it
+        }
+      }
+    } else if (c == '[' || c == '{') {
+      if (++depth > limits::kMaxNestingDepth) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
 class Reader {
  public:
-  Reader(const std::string& text, Diagnostics& diags) : text_(text), source_(text), diags_(diags) {}
+  Reader(const std::string& text, Diagnostics& diags)
+      : text_(text), source_(text), index_(text), diags_(diags) {}
 
   // reads the whole document
   std::optional<ParsedModel> read() {
+    if (text_.size() > limits::kMaxModelFileBytes) {
+      diags_.error({1, 1}, "the model file has " + std::to_string(text_.size()) +
+                               " bytes, more than the limit of " +
+                               std::to_string(limits::kMaxModelFileBytes) +
+                               " (kMaxModelFileBytes, see Limits in docs/model-format.md); a "
+                               "model needs a few kilobytes");
+      return std::nullopt;
+    }
+    const std::size_t deep = too_deep_nesting(text_);
+    if (deep != std::string::npos) {
+      diags_.error(index_.at(deep), "arrays and inline tables are nested more than " +
+                                        std::to_string(limits::kMaxNestingDepth) +
+                                        " levels deep (kMaxNestingDepth, see Limits in "
+                                        "docs/model-format.md); a model needs at most 2");
+      return std::nullopt;
+    }
     TomlValue root;
     try {
       std::istringstream stream(text_);
@@ -346,7 +447,7 @@ class Reader {
     }
     ParsedModel model;
     bool has_points = false;
-    for (const auto& [key, value] : entries_in_file_order(root)) {
+    for (const auto& [key, value] : entries_in_file_order(index_, root)) {
       if (key == "name") {
         model.name = string_value(key, *value);
       } else if (key == "description") {
@@ -357,7 +458,7 @@ class Reader {
         model.constraints = entry_table("constraint", key, *value, /*numbers_allowed=*/false);
       } else if (key == "contacts") {
         model.contacts = contact_table(key, *value);
-        model.contacts_pos = position_of(*value);
+        model.contacts_pos = position_of(index_, *value);
       } else if (key == "velocity_constraints") {
         model.velocity_constraints =
             entry_table("velocity constraint", key, *value, /*numbers_allowed=*/false);
@@ -370,7 +471,7 @@ class Reader {
         static const std::vector<std::string> expected = {
             "name",        "description", "parameters",           "point",
             "constraints", "contacts",    "velocity_constraints", "impacts"};
-        diags_.error(key_position_of(key, *value),
+        diags_.error(key_position_of(index_, key, *value),
                      "unknown key '" + key +
                          "' (expected name, description, parameters, point, constraints, "
                          "contacts, velocity_constraints, impacts)" +
@@ -443,7 +544,7 @@ class Reader {
 
   // the text of a TOML string value with the file position of each of its bytes
   LocatedText located_string(const TomlValue& value) {
-    LocatedText out{value.as_string().str, position_of(value), {}};
+    LocatedText out{value.as_string().str, position_of(index_, value), {}};
     std::string decoded;
     std::vector<SourcePos> where;
     if (source_.decode_string(out.pos, decoded, where) && decoded == out.text) {
@@ -455,33 +556,61 @@ class Reader {
     return out;
   }
 
-  // the literal text of a number value (integers in decimal, floats exactly as written)
+  // the literal text of a number value, read from the file (toml11 clamps integers to 64
+  // bits and rounds floats): decimal integers and floats exactly as written without '_',
+  // hexadecimal, octal and binary integers converted to decimal
   std::optional<LocatedText> number_value(const std::string& what, const TomlValue& value) {
-    if (value.is_integer())
-      return LocatedText{std::to_string(value.as_integer()), position_of(value), {}};
-    const auto loc = value.location();
-    const std::string& line = loc.line_str();
+    std::size_t offset = 0, size = 0;
     std::string literal;
-    if (loc.column() >= 1 && loc.column() - 1 < line.size()) {
-      literal = line.substr(loc.column() - 1, loc.region());
-    } else {  // not expected: fall back to the value, correctly rounded
+    if (TextIndex::region_of(value, offset, size)) {
+      literal = text_.substr(offset, size);
+    } else if (value.is_integer()) {  // not expected: fall back to the value
+      literal = std::to_string(value.as_integer());
+    } else {
       std::ostringstream shown;
       shown.precision(17);
       shown << value.as_floating();
       literal = shown.str();
     }
     literal.erase(std::remove(literal.begin(), literal.end(), '_'), literal.end());
+    const SourcePos pos = position_of(index_, value);
     if (literal.find("inf") != std::string::npos || literal.find("nan") != std::string::npos) {
-      diags_.error(position_of(value), what + " must be a finite number, got " + literal);
+      diags_.error(pos, what + " must be a finite number, got " + literal);
       return std::nullopt;
     }
-    return LocatedText{literal, position_of(value), {}};
+    if (value.is_integer() && literal.size() > 2 && literal[0] == '0' &&
+        (literal[1] == 'x' || literal[1] == 'o' || literal[1] == 'b')) {
+      const auto decimal = based_integer(literal);
+      if (!decimal) {
+        diags_.error(pos, what + " is out of range: it has more than " +
+                              std::to_string(limits::kMaxLiteralDigits) +
+                              " digits (kMaxLiteralDigits, see Limits in docs/model-format.md)");
+        return std::nullopt;
+      }
+      literal = *decimal;
+    }
+    return LocatedText{literal, pos, {}};
+  }
+
+  // 0x.., 0o.. or 0b.. (validated by toml11) in decimal; nullopt beyond the literal limit
+  static std::optional<std::string> based_integer(const std::string& literal) {
+    if (literal.size() > limits::kMaxLiteralDigits) return std::nullopt;
+    const int base = literal[1] == 'x' ? 16 : literal[1] == 'o' ? 8 : 2;
+    cln::cl_I n = 0;
+    for (std::size_t i = 2; i < literal.size(); ++i) {
+      const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(literal[i])));
+      n = n * base + (std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : c - 'a' + 10);
+    }
+    std::ostringstream out;
+    out << n;
+    return out.str();
   }
 
   // a string-valued key, or an error
   std::optional<LocatedText> string_value(const std::string& key, const TomlValue& value) {
     if (!value.is_string()) {
-      diags_.error(position_of(value), "'" + key + "' must be a string, got " + type_name(value));
+      diags_.error(position_of(index_, value),
+                   "'" + key + "' must be a string, got " + type_name(value));
       return std::nullopt;
     }
     return located_string(value);
@@ -493,7 +622,7 @@ class Reader {
     if (value.is_string()) return located_string(value);
     if (numbers_allowed && (value.is_integer() || value.is_floating()))
       return number_value(what, value);
-    diags_.error(position_of(value),
+    diags_.error(position_of(index_, value),
                  what + " must be " +
                      (numbers_allowed ? "a number or a string holding an expression"
                                       : "a string holding an expression") +
@@ -506,14 +635,15 @@ class Reader {
                                        const TomlValue& table, bool numbers_allowed) {
     std::vector<ParsedEntry> entries;
     if (!table.is_table()) {
-      diags_.error(position_of(table), "'" + table_key + "' must be a table ([" + table_key +
-                                           "]), got " + type_name(table));
+      diags_.error(position_of(index_, table), "'" + table_key + "' must be a table ([" +
+                                                   table_key + "]), got " + type_name(table));
       return entries;
     }
-    for (const auto& [key, value] : entries_in_file_order(table)) {
+    for (const auto& [key, value] : entries_in_file_order(index_, table)) {
       auto text = expression_value(what + " '" + key + "'", *value, numbers_allowed);
       if (text)
-        entries.push_back({LocatedText{key, key_position_of(key, *value), {}}, *text, std::nullopt});
+        entries.push_back(
+            {LocatedText{key, key_position_of(index_, key, *value), {}}, *text, std::nullopt});
     }
     return entries;
   }
@@ -522,12 +652,12 @@ class Reader {
   std::vector<ParsedEntry> contact_table(const std::string& table_key, const TomlValue& table) {
     std::vector<ParsedEntry> entries;
     if (!table.is_table()) {
-      diags_.error(position_of(table), "'" + table_key + "' must be a table ([" + table_key +
-                                           "]), got " + type_name(table));
+      diags_.error(position_of(index_, table), "'" + table_key + "' must be a table ([" +
+                                                   table_key + "]), got " + type_name(table));
       return entries;
     }
-    for (const auto& [key, value] : entries_in_file_order(table)) {
-      const LocatedText name{key, key_position_of(key, *value), {}};
+    for (const auto& [key, value] : entries_in_file_order(index_, table)) {
+      const LocatedText name{key, key_position_of(index_, key, *value), {}};
       if (!value->is_table()) {
         auto text = expression_value("contact '" + key + "'", *value, /*numbers_allowed=*/false);
         if (text) entries.push_back({name, *text, std::nullopt});
@@ -535,7 +665,7 @@ class Reader {
       }
       ParsedEntry entry{name, {}, std::nullopt};
       bool has_phi = false;
-      for (const auto& [field, field_value] : entries_in_file_order(*value)) {
+      for (const auto& [field, field_value] : entries_in_file_order(index_, *value)) {
         if (field == "phi") {
           auto text = expression_value("'phi' of contact '" + key + "'", *field_value, false);
           if (text) entry.value = *text;
@@ -545,13 +675,13 @@ class Reader {
                                                *field_value, /*numbers_allowed=*/true);
         } else {
           static const std::vector<std::string> expected = {"phi", "restitution"};
-          diags_.error(key_position_of(field, *field_value),
+          diags_.error(key_position_of(index_, field, *field_value),
                        "unknown key '" + field + "' in contact '" + key +
                            "' (expected phi, restitution)" + suggestion(field, expected));
         }
       }
       if (!value->as_table().count("phi"))
-        diags_.error(position_of(*value),
+        diags_.error(position_of(index_, *value),
                      "contact '" + key + "' is missing key 'phi' (the expression phi >= 0)");
       else if (has_phi)
         entries.push_back(std::move(entry));
@@ -560,25 +690,25 @@ class Reader {
   }
 
   // [impacts]: name = ["contact", ...]
-  std::vector<ParsedImpactSet> impact_table(const std::string& table_key,
-                                            const TomlValue& table) {
+  std::vector<ParsedImpactSet> impact_table(const std::string& table_key, const TomlValue& table) {
     std::vector<ParsedImpactSet> sets;
     if (!table.is_table()) {
-      diags_.error(position_of(table), "'" + table_key + "' must be a table ([" + table_key +
-                                           "]), got " + type_name(table));
+      diags_.error(position_of(index_, table), "'" + table_key + "' must be a table ([" +
+                                                   table_key + "]), got " + type_name(table));
       return sets;
     }
-    for (const auto& [key, value] : entries_in_file_order(table)) {
-      ParsedImpactSet set{{key, key_position_of(key, *value), {}}, {}, position_of(*value)};
+    for (const auto& [key, value] : entries_in_file_order(index_, table)) {
+      ParsedImpactSet set{
+          {key, key_position_of(index_, key, *value), {}}, {}, position_of(index_, *value)};
       if (!value->is_array()) {
-        diags_.error(position_of(*value), "impact set '" + key +
-                                              "' must be an array of contact names, got " +
-                                              type_name(*value));
+        diags_.error(
+            position_of(index_, *value),
+            "impact set '" + key + "' must be an array of contact names, got " + type_name(*value));
         continue;
       }
       for (const TomlValue& item : value->as_array()) {
         if (!item.is_string()) {
-          diags_.error(position_of(item),
+          diags_.error(position_of(index_, item),
                        "a contact name must be a string, got " + std::string(type_name(item)));
           continue;
         }
@@ -592,32 +722,40 @@ class Reader {
   // the [[point]] array of tables
   void read_points(const TomlValue& value, ParsedModel& model) {
     if (!value.is_array()) {
-      diags_.error(position_of(value), "'point' must be an array of tables ([[point]]), got " +
-                                           std::string(type_name(value)));
+      diags_.error(
+          position_of(index_, value),
+          "'point' must be an array of tables ([[point]]), got " + std::string(type_name(value)));
       return;
     }
     if (value.as_array().empty())
-      diags_.error(position_of(value),
+      diags_.error(position_of(index_, value),
                    "'point' is empty: at least one material point ([[point]]) is needed");
+    if (value.as_array().size() > limits::kMaxPoints) {
+      diags_.error(position_of(index_, value.as_array()[limits::kMaxPoints]),
+                   "the model has " + std::to_string(value.as_array().size()) +
+                       " points, more than the limit of " + std::to_string(limits::kMaxPoints) +
+                       " (kMaxPoints, see Limits in docs/model-format.md)");
+      return;
+    }
     for (const TomlValue& item : value.as_array()) {
       if (!item.is_table()) {
-        diags_.error(position_of(item),
+        diags_.error(position_of(index_, item),
                      "each point must be a table ([[point]]), got " + std::string(type_name(item)));
         continue;
       }
       ParsedPoint point;
-      point.pos = position_of(item);
-      for (const auto& [key, field] : entries_in_file_order(item)) {
+      point.pos = position_of(index_, item);
+      for (const auto& [key, field] : entries_in_file_order(index_, item)) {
         if (key == "name") {
           point.name = string_value(key, *field);
         } else if (key == "mass") {
           point.mass = expression_value("'mass'", *field, /*numbers_allowed=*/true);
         } else if (key == "coordinates") {
-          point.coordinates_pos = position_of(*field);
+          point.coordinates_pos = position_of(index_, *field);
           read_coordinates(*field, point);
         } else {
           static const std::vector<std::string> expected = {"name", "mass", "coordinates"};
-          diags_.error(key_position_of(key, *field),
+          diags_.error(key_position_of(index_, key, *field),
                        "unknown key '" + key + "' in [[point]] (expected name, mass, coordinates)" +
                            suggestion(key, expected));
         }
@@ -632,13 +770,14 @@ class Reader {
   // coordinates = ["x", "y"]
   void read_coordinates(const TomlValue& field, ParsedPoint& point) {
     if (!field.is_array()) {
-      diags_.error(position_of(field), "'coordinates' must be an array of 1 to 3 names, got " +
-                                           std::string(type_name(field)));
+      diags_.error(
+          position_of(index_, field),
+          "'coordinates' must be an array of 1 to 3 names, got " + std::string(type_name(field)));
       return;
     }
     for (const TomlValue& name : field.as_array()) {
       if (!name.is_string()) {
-        diags_.error(position_of(name),
+        diags_.error(position_of(index_, name),
                      "a coordinate name must be a string, got " + std::string(type_name(name)));
         continue;
       }
@@ -648,6 +787,7 @@ class Reader {
 
   const std::string& text_;
   SourceText source_;
+  TextIndex index_;
   Diagnostics& diags_;
 };
 

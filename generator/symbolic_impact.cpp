@@ -1,11 +1,11 @@
 // @file symbolic_impact.cpp: gradients, the projection by strategy and the impact formulas.
 #include "symbolic_impact.hpp"
 
-#include "strategy_choice.hpp"
-
 #include <stdexcept>
 
 #include "bilateral_projection.hpp"
+#include "expression_checks.hpp"
+#include "strategy_choice.hpp"
 
 namespace impactgen {
 namespace {
@@ -77,7 +77,7 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
     const ConstraintExpr& c = model.constraints[a];
     out.constraint_residuals.push_back(c.expr);
     for (std::size_t i = 0; i < n; ++i) {
-      const ex d = c.expr.diff(model.coordinates[i].position);
+      const ex d = real_derivative(c.expr, model.coordinates[i].position);
       require_differentiated(d, "constraint '" + c.name + "'");
       G[a][i] = defs.define("G_" + c.name + "_" + model.coordinates[i].name, d);
     }
@@ -89,7 +89,7 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
   std::vector<ex>& c_offset = out.bilateral_offsets;
   for (std::size_t a = 0; a < k; ++a) {
     C.push_back(G[a]);
-    const ex dt = model.constraints[a].expr.diff(model.time);
+    const ex dt = real_derivative(model.constraints[a].expr, model.time);
     require_differentiated(dt, "constraint '" + model.constraints[a].name + "'");
     c_offset.push_back(defs.define("c_" + model.constraints[a].name, dt));
   }
@@ -99,7 +99,7 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
     std::vector<ex> row(n);
     for (std::size_t i = 0; i < n; ++i)
       row[i] = defs.define("C_" + h.name + "_" + model.coordinates[i].name,
-                           h.expr.diff(model.coordinates[i].velocity));
+                           real_derivative(h.expr, model.coordinates[i].velocity));
     C.push_back(row);
     c_offset.push_back(defs.define("c_" + h.name, h.expr.subs(at_rest)));
   }
@@ -120,12 +120,12 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
     contact.restitution = c.restitution;
     std::vector<ex> b(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const ex d = c.expr.diff(model.coordinates[i].position);
+      const ex d = real_derivative(c.expr, model.coordinates[i].position);
       require_differentiated(d, "contact '" + c.name + "'");
       b[i] = defs.define("b_" + c.name + "_" + model.coordinates[i].name, d);
     }
     contact.gradient = b;
-    const ex b0 = c.expr.diff(model.time);
+    const ex b0 = real_derivative(c.expr, model.time);
     require_differentiated(b0, "contact '" + c.name + "'");
     contact.time_derivative = defs.define("b0_" + c.name, b0);
     ContactImpact& imp = contact.impact;
@@ -149,10 +149,9 @@ SymbolicModel build_symbolic_model(const Model& model, StrategyChoice choice) {
         contact.time_derivative;
     imp.det_ratio = det_ratio;
     // without bilateral rows P = M^-1 and sum m R^2 = b M^-1 b: the ratio is 1 exactly
-    imp.normal_ratio =
-        rows == 0 ? ex(1)
-                  : imp.sum_m_R2 /
-                        sum_over(n, [&](std::size_t i) { return GiNaC::pow(b[i], 2) * inv_m[i]; });
+    imp.normal_ratio = rows == 0 ? ex(1) : imp.sum_m_R2 / sum_over(n, [&](std::size_t i) {
+                                             return GiNaC::pow(b[i], 2) * inv_m[i];
+                                           });
     out.contacts.push_back(std::move(contact));
   }
 

@@ -1,0 +1,35 @@
+// @file expression_checks.hpp: the checks of a parsed user expression that need more than its
+// text: real derivatives (conjugate(f) = f), whether code can be generated for it and for its
+// derivatives (supported functions, size), and whether it is real and defined anywhere.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace impactgen {
+
+// d e / d s for a real expression: GiNaC writes the derivative of abs(f) with conjugate(f),
+// which it cannot drop unless f is known real; every value the model uses is real (the checker
+// refuses the rest), so conjugate(g) is replaced by g.
+GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& s);
+
+// Why code cannot be generated for `e`, "" when it can: more than limits::kMaxExpressionNodes
+// nodes, a function the code generator has no spelling for, an unevaluated derivative.
+std::string code_generation_obstacle(const GiNaC::ex& e);
+
+// Where an expression is sampled: the variables it may depend on (coordinates, velocities,
+// the time) and the parameters' default values.
+struct SampleSpace {
+  std::vector<GiNaC::ex> variables;  // symbols (realsymbols: kept as ex, not sliced)
+  GiNaC::exmap defaults;
+};
+
+// "" when `e` is defined and real at the default parameters for at least one of a fixed set of
+// sampled values of the variables (random rationals of magnitudes 10^-3 to 10^3, drawn the
+// same way on every run); else why not: "cannot be evaluated with the default parameters:
+// ..." or "is not a real number at any of the N sampled configurations (...)".
+std::string real_somewhere(const GiNaC::ex& e, const SampleSpace& space);
+
+}  // namespace impactgen
