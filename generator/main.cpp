@@ -14,6 +14,7 @@
 #include "header_emitter.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
+#include "input_limits.hpp"
 #include "model_checker.hpp"
 #include "reference_impact.hpp"
 #include "scene_selection.hpp"
@@ -196,9 +197,29 @@ int eval(const std::string& model_path, std::vector<std::string> contact_names,
                 << ")\n";
       return 1;
     }
+    if (std::find(contacts.begin(), contacts.end(), c) != contacts.end()) {
+      std::cerr << model_path << ": error: contact '" << name
+                << "' is given twice: name each struck contact once\n";
+      return 1;
+    }
     contacts.push_back(c);
   }
+  if (contacts.size() > impactgen::limits::kMaxSimultaneousContacts) {
+    std::cerr << model_path << ": error: " << contacts.size()
+              << " contacts struck at once, more than the limit of "
+              << impactgen::limits::kMaxSimultaneousContacts
+              << " (kMaxSimultaneousContacts, see Limits in docs/model-format.md)\n";
+    return 1;
+  }
   std::string state_text, error;
+  std::error_code size_error;
+  const auto state_size = std::filesystem::file_size(state_path, size_error);
+  if (!size_error && state_size > impactgen::limits::kMaxStateFileBytes) {
+    std::cerr << state_path << ": error: the state file has " << state_size
+              << " bytes, more than the limit of " << impactgen::limits::kMaxStateFileBytes
+              << " (kMaxStateFileBytes, see Limits in docs/model-format.md)\n";
+    return 1;
+  }
   if (!impactgen::read_file(state_path, state_text)) {
     std::cerr << state_path << ": error: cannot open the state file\n";
     return 1;

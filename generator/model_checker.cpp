@@ -2,6 +2,7 @@
 #include "model_checker.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -594,6 +595,16 @@ std::optional<Model> load_model(const std::string& path, Diagnostics& diags,
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     diags.error({}, "cannot open the model file");
+    return std::nullopt;
+  }
+  std::error_code size_error;  // a huge file is refused before it is read
+  const auto size = std::filesystem::file_size(path, size_error);
+  if (!size_error && size > limits::kMaxModelFileBytes) {
+    diags.error({1, 1}, "the model file has " + std::to_string(size) +
+                            " bytes, more than the limit of " +
+                            std::to_string(limits::kMaxModelFileBytes) +
+                            " (kMaxModelFileBytes, see Limits in docs/model-format.md); a model "
+                            "needs a few kilobytes");
     return std::nullopt;
   }
   std::ostringstream text;
