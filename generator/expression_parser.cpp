@@ -170,6 +170,13 @@ void check_exact_size(const ex& e, std::size_t offset) {
     throw ParseError{offset, exact_size_message("the number this operation gives")};
 }
 
+// the exponent of a power of a non-numeric base beyond limits::kMaxIntegerExponent, in `e`
+// itself or among its factors (y^60 * y^60 = y^120), or null
+const GiNaC::numeric* exponent_beyond_limit(const ex& e);
+
+// Refuses, at `offset`, a power whose exponent an operation took beyond the limit.
+void check_exponents(const ex& e, std::size_t offset);
+
 // The message for the exponent of a power beyond limits::kMaxIntegerExponent.
 std::string exponent_limit_message(const GiNaC::numeric& exponent) {
   std::ostringstream shown;
@@ -178,13 +185,32 @@ std::string exponent_limit_message(const GiNaC::numeric& exponent) {
          std::to_string(limits::kMaxIntegerExponent) +
          " for the numerator and denominator of the exponent of a power of an expression "
          "(kMaxIntegerExponent, see Limits in docs/model-format.md): the generated code "
-         "multiplies the base out; write pow(x, k) with a smaller k or rescale";
+         "multiplies the base out; use a smaller exponent";
 }
 
 // True when a rational exponent of a non-numeric base is within limits::kMaxIntegerExponent.
 bool exponent_within_limit(const GiNaC::numeric& exponent) {
   const GiNaC::numeric limit(limits::kMaxIntegerExponent);
   return GiNaC::abs(exponent.numer()) <= limit && exponent.denom() <= limit;
+}
+
+const GiNaC::numeric* exponent_beyond_limit(const ex& e) {
+  auto check = [](const ex& factor) -> const GiNaC::numeric* {
+    if (!GiNaC::is_a<GiNaC::power>(factor) || !GiNaC::is_a<GiNaC::numeric>(factor.op(1)) ||
+        GiNaC::is_a<GiNaC::numeric>(factor.op(0)))
+      return nullptr;
+    const auto& exponent = GiNaC::ex_to<GiNaC::numeric>(factor.op(1));
+    return exponent.is_rational() && !exponent_within_limit(exponent) ? &exponent : nullptr;
+  };
+  if (!GiNaC::is_a<GiNaC::mul>(e)) return check(e);
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (const GiNaC::numeric* found = check(e.op(i))) return found;
+  return nullptr;
+}
+
+void check_exponents(const ex& e, std::size_t offset) {
+  if (const GiNaC::numeric* exponent = exponent_beyond_limit(e))
+    throw ParseError{offset, exponent_limit_message(*exponent)};
 }
 
 // Checks a whole parsed expression against the size limits: its node count, every exact
@@ -338,6 +364,7 @@ class Parser {
       throw ParseError{offset, std::string("cannot evaluate: ") + e.what()};
     }
     check_exact_size(result, offset);
+    check_exponents(result, offset);
     return result;
   }
 
