@@ -27,6 +27,20 @@ target_compile_definitions(test_generator PRIVATE
 add_dependencies(test_generator impactgen)
 gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
 
+# Hostile inputs (issue 10): reproducers of crashes, hangs and silent acceptance, each expected
+# to end within seconds; the TIMEOUT is their only time bound.
+file(GLOB hostile_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/hostile/*.cpp")
+add_executable(test_hostile_inputs ${hostile_tests})
+target_include_directories(test_hostile_inputs PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/generator")
+target_link_libraries(test_hostile_inputs PRIVATE impactgen_core GTest::gtest_main)
+target_compile_definitions(test_hostile_inputs PRIVATE
+  IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+  IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPACTGEN_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include"
+  IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
+add_dependencies(test_hostile_inputs impactgen)
+gtest_discover_tests(test_hostile_inputs DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 30)
+
 # Generated code against the generic path, the reference and exact answers.
 file(GLOB scene_models CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/models/scenes/*.toml")
 impactgen_generate(impactgen_test_scene_headers MODELS ${scene_models}

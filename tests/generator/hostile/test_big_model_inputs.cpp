@@ -1,0 +1,162 @@
+// @file test_big_model_inputs.cpp: model files too large or too deep for the generator's
+// resources, built here (not checked in): each is refused within seconds at its position with a
+// message that names the limit (input_limits.hpp), exit status 1 and nothing written. The time
+// bound is the ctest TIMEOUT of these tests, not an assertion.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "hostile_support.hpp"
+#include "input_limits.hpp"
+
+namespace impactgen_test {
+namespace {
+
+namespace limits = impactgen::limits;
+
+using BigModelInputs = HostileModelTest;
+
+// the message for nesting beyond the limit
+std::string nesting_message() {
+  return "error: arrays and inline tables are nested more than " +
+         std::to_string(limits::kMaxNestingDepth) +
+         " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs at "
+         "most 2\n";
+}
+
+// the message for a file beyond the size limit
+std::string file_size_message(std::size_t bytes) {
+  return "m.toml:1:1: error: the model file has " + std::to_string(bytes) +
+         " bytes, more than the limit of " + std::to_string(limits::kMaxModelFileBytes) +
+         " (kMaxModelFileBytes, see Limits in docs/model-format.md); a model needs a few "
+         "kilobytes\n";
+}
+
+TEST_F(BigModelInputs, TenThousandNestedArraysAreRefusedBeforeToml11) {
+  // toml11 recursed into them until the stack overflowed (a segfault)
+  const std::string head = kPointModel + "[contacts]\nc = \"y\"\nz = ";
+  const std::string text = head + std::string(10000, '[') + std::string(10000, ']') + "\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml:" + position_of(text, head.size() + limits::kMaxNestingDepth) + ": " +
+                         nesting_message());
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, HundredThousandNestedInlineTablesAreRefusedBeforeToml11) {
+  // toml11 took more than 30 s on them
+  const std::string head = kPointModel + "[contacts]\nc = \"y\"\nz = ";
+  std::string text = head;
+  for (int i = 0; i < 100000; ++i) text += "{a = ";
+  text += "1" + std::string(100000, '}') + "\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  const std::size_t bracket = head.size() + 5 * limits::kMaxNestingDepth;  // "{a = " each
+  EXPECT_EQ(run.err, "m.toml:" + position_of(text, bracket) + ": " + nesting_message());
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, FiftyMegabyteDescriptionIsRefusedUnread) {
+  const std::string text = "name = \"m\"\ndescription = \"" + std::string(50u << 20, 'x') + "\"\n" +
+                           kPointModel.substr(11) + "[contacts]\nc = \"y\"\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, file_size_message(text.size()));
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, HundredThousandPointsAreRefused) {
+  // sorting them by position rescanned the file on every comparison (3,000 took 3.7 s)
+  std::string text = "name = \"m\"\n";
+  for (int i = 0; i < 100000; ++i)
+    text += "[[point]]\nname = \"p" + std::to_string(i) + "\"\nmass = 1\ncoordinates = [\"x" +
+            std::to_string(i) + "\"]\n";
+  text += "[contacts]\nc = \"x0\"\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, file_size_message(text.size()));
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, PointsBeyondTheLimitAreRefusedAtTheFirstOneTooMany) {
+  std::string text = "name = \"m\"\n";
+  std::size_t first_too_many = 0;
+  for (std::size_t i = 0; i <= limits::kMaxPoints; ++i) {
+    if (i == limits::kMaxPoints) first_too_many = text.size();
+    text += "[[point]]\nname = \"p" + std::to_string(i) + "\"\nmass = 1\ncoordinates = [\"x" +
+            std::to_string(i) + "\"]\n";
+  }
+  text += "[contacts]\nc = \"x0\"\n";
+  ASSERT_LE(text.size(), limits::kMaxModelFileBytes);
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml:" + position_of(text, first_too_many) + ": error: the model has " +
+                         std::to_string(limits::kMaxPoints + 1) +
+                         " points, more than the limit of " + std::to_string(limits::kMaxPoints) +
+                         " (kMaxPoints, see Limits in docs/model-format.md)\n");
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, ExpressionBeyondTheByteLimitIsRefused) {
+  std::string expression = "y";
+  while (expression.size() <= limits::kMaxExpressionBytes) expression += " + x";
+  const std::string head = kPointModel + "[contacts]\nc = \"";
+  const RunResult run = generate(head + expression + "\"\n");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml:" + position_of(head, head.size()) + ": error: expression is " +
+                         std::to_string(expression.size()) +
+                         " bytes long, more than the limit of " +
+                         std::to_string(limits::kMaxExpressionBytes) +
+                         " (kMaxExpressionBytes, see Limits in docs/model-format.md); split it "
+                         "or name parts of it as parameters\n");
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, RationalOfTwoHundredThousandDigitsIsRefused) {
+  // the decimal-literal reader searched its exponent with exact powers of 10, one at a time
+  const std::string head = "name = \"m\"\n[[point]]\nname = \"p\"\nmass = \"";
+  const std::string text = head + "1/" + std::string(200000, '7') +
+                           "\"\ncoordinates = [\"x\", \"y\"]\n[contacts]\nc = \"y\"\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml:" + position_of(text, head.size()) +
+                         ": error: expression is 200002 bytes long, more than the limit of " +
+                         std::to_string(limits::kMaxExpressionBytes) +
+                         " (kMaxExpressionBytes, see Limits in docs/model-format.md); split it "
+                         "or name parts of it as parameters\n");
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, LiteralBeyondTheDigitLimitIsRefused) {
+  const std::string digits(limits::kMaxLiteralDigits + 1, '3');
+  const std::string head = "name = \"m\"\n[[point]]\nname = \"p\"\nmass = \"1/";
+  const std::string text =
+      head + digits + "\"\ncoordinates = [\"x\", \"y\"]\n[contacts]\nc = \"y\"\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml:" + position_of(text, head.size()) + ": error: number out of range '" +
+                         digits.substr(0, 30) + "...': it has " + std::to_string(digits.size()) +
+                         " digits, more than the limit of " +
+                         std::to_string(limits::kMaxLiteralDigits) +
+                         " (kMaxLiteralDigits, see Limits in docs/model-format.md); round it\n");
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, DerivativeBeyondTheNodeLimitIsRefusedAtTheExpression) {
+  // d/dx of a product of n sums has n terms of n - 1 factors
+  std::string expression = "y";
+  for (int i = 1; i <= 300; ++i) expression += "*(x + " + std::to_string(i) + ")";
+  const std::string head = kPointModel + "[contacts]\nc = \"";
+  const RunResult run = generate(head + expression + "\"\n");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml:" + position_of(head, head.size()) +
+                         ": error: cannot generate code for contact 'c': its derivative in x has "
+                         "more than " +
+                         std::to_string(limits::kMaxExpressionNodes) +
+                         " nodes (kMaxExpressionNodes, see Limits in docs/model-format.md); "
+                         "simplify it or split it\n");
+  EXPECT_TRUE(nothing_written());
+}
+
+}  // namespace
+}  // namespace impactgen_test

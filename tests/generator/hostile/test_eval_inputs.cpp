@@ -1,0 +1,174 @@
+// @file test_eval_inputs.cpp: `impactgen eval` on hostile state files and options: numbers
+// that aborted, overflowed the stack or hung (subnormals, huge exponents, 50,000 digits), a
+// wrapped --digits, repeated contacts, duplicate keys, deep nesting, parameters outside their
+// domain. Each ends within seconds with its message and exit status.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+
+#include "hostile_support.hpp"
+#include "input_limits.hpp"
+#include "reference_impact.hpp"
+#include "state_file.hpp"
+
+namespace impactgen_test {
+namespace {
+
+namespace limits = impactgen::limits;
+
+// A model with a mass and a restitution given by parameters, and 13 contacts c01..c13.
+std::string eval_model() {
+  std::string text =
+      "name = \"m\"\n[parameters]\nmp = 1\ne = 1\n[[point]]\nname = \"p\"\nmass = \"mp\"\n"
+      "coordinates = [\"x\", \"y\"]\n[contacts]\nc01 = { phi = \"y\", restitution = \"e\" }\n";
+  for (int i = 2; i <= 13; ++i) {
+    const std::string n = (i < 10 ? "0" : "") + std::to_string(i);
+    text += "c" + n + " = \"y + " + std::to_string(i) + "\"\n";
+  }
+  return text;
+}
+
+// A test that runs eval on the model above with a state file s.json.
+class EvalInputs : public TempDirTest {
+ protected:
+  // writes the model and the state, runs `impactgen eval m.toml <options> --state s.json`
+  RunResult eval(const std::string& state, const std::string& options = "--contact c01") {
+    write_bytes(dir_ / "m.toml", eval_model());
+    write_bytes(dir_ / "s.json", state);
+    return run_impactgen("eval m.toml " + options + " --state s.json", dir_, dir_);
+  }
+  // a state with the velocity x given as `vx` (JSON text)
+  static std::string state_with_vx(const std::string& vx) {
+    return R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": )" + vx + R"(, "y": -1}})";
+  }
+};
+
+// the error message of a velocity x out of range for `why`
+std::string out_of_range(const std::string& why) {
+  return "s.json: error: \"velocities\".\"x\" is out of range: " + why + "\n";
+}
+
+// the reader's reason for an exponent beyond the limit
+std::string exponent_reason() {
+  return "its exponent is beyond the limit of +-" + std::to_string(limits::kMaxLiteralExponent) +
+         " (kMaxLiteralExponent, see Limits in docs/model-format.md); write the value in other "
+         "units";
+}
+
+TEST_F(EvalInputs, SubnormalJsonNumberIsExact) {
+  // aborted: an uncaught cln::floating_point_underflow_exception
+  const RunResult run = eval(state_with_vx("5e-324"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const double smallest = std::numeric_limits<double>::denorm_min();
+  const std::string exact = impactgen::decimal_string(impactgen::exact_value_of(smallest), 50);
+  // x is not struck: its velocity after is the velocity before, exactly
+  EXPECT_NE(run.out.find("\"x\": \"" + exact + "\""), std::string::npos) << run.out;
+  EXPECT_EQ(impactgen::exact_value_of(smallest) * GiNaC::pow(GiNaC::numeric(2), 1074), 1);
+}
+
+TEST_F(EvalInputs, ExponentsBeyondTheLimitAreRefused) {
+  // aborted (std::out_of_range from stol), hung, or hung at 1.3 GB
+  for (const char* text : {"1e99999999999999999999", "1e999999", "1e99999999999"}) {
+    SCOPED_TRACE(text);
+    const RunResult run = eval(state_with_vx(std::string("\"") + text + "\""));
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_EQ(run.err, out_of_range(exponent_reason()));
+  }
+}
+
+TEST_F(EvalInputs, FiftyThousandDigitsAreRefused) {
+  // overflowed the stack in std::regex
+  const RunResult run = eval(state_with_vx("\"" + std::string(50000, '1') + "\""));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, out_of_range("it has 50000 digits, more than the limit of " +
+                                  std::to_string(limits::kMaxLiteralDigits) +
+                                  " (kMaxLiteralDigits, see Limits in docs/model-format.md); "
+                                  "round it"));
+}
+
+TEST_F(EvalInputs, DigitsBeyondIntAreRefused) {
+  // 4294967346 wrapped to 50 as an int
+  const RunResult run = eval(state_with_vx("0"), "--contact c01 --digits 4294967346");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "impactgen: --digits must be an integer in 10..1000\n");
+  EXPECT_EQ(run.out, "");
+}
+
+TEST_F(EvalInputs, RepeatedContactIsRefused) {
+  // 30 repetitions never finished: the time doubled per contact
+  std::string options;
+  for (int i = 0; i < 30; ++i) options += " --contact c01";
+  const RunResult run = eval(state_with_vx("0"), options);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err,
+            "m.toml: error: contact 'c01' is given twice: name each struck contact once\n");
+}
+
+TEST_F(EvalInputs, MoreContactsThanTheLimitAreRefused) {
+  std::string options;
+  for (int i = 1; i <= 13; ++i)
+    options += std::string(" --contact c") + (i < 10 ? "0" : "") + std::to_string(i);
+  ASSERT_GT(13u, limits::kMaxSimultaneousContacts);
+  const RunResult run = eval(state_with_vx("0"), options);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "m.toml: error: 13 contacts struck at once, more than the limit of " +
+                         std::to_string(limits::kMaxSimultaneousContacts) +
+                         " (kMaxSimultaneousContacts, see Limits in docs/model-format.md)\n");
+}
+
+TEST_F(EvalInputs, DuplicateKeysAreRefusedAtAnyDepth) {
+  const RunResult nested =
+      eval(R"({"positions": {"x": 0, "y": 0, "x": 1}, "velocities": {"x": 0, "y": -1}})");
+  EXPECT_EQ(nested.exit_code, 1);
+  EXPECT_EQ(nested.err,
+            "s.json: error: duplicate key \"x\" in \"positions\" (each key may appear once)\n");
+  const RunResult top =
+      eval(R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 0, "y": -1}, "positions": {}})");
+  EXPECT_EQ(top.exit_code, 1);
+  EXPECT_EQ(top.err,
+            "s.json: error: duplicate key \"positions\" in the top level (each key may appear "
+            "once)\n");
+}
+
+TEST_F(EvalInputs, DeepNestingIsRefused) {
+  const RunResult run =
+      eval(R"({"positions": )" + std::string(100000, '[') + std::string(100000, ']') + "}");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "s.json: error: arrays and objects are nested more than " +
+                         std::to_string(limits::kMaxNestingDepth) +
+                         " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); "
+                         "a state needs 2\n");
+}
+
+TEST_F(EvalInputs, StateFileBeyondTheSizeLimitIsRefusedUnread) {
+  const std::string state = state_with_vx("0") + std::string(limits::kMaxStateFileBytes, ' ');
+  const RunResult run = eval(state);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "s.json: error: the state file has " + std::to_string(state.size()) +
+                         " bytes, more than the limit of " +
+                         std::to_string(limits::kMaxStateFileBytes) +
+                         " (kMaxStateFileBytes, see Limits in docs/model-format.md)\n");
+}
+
+TEST_F(EvalInputs, ParametersOutsideTheirDomainAreRefused) {
+  const std::string base = R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 0, "y": -1}, )";
+  for (const char* mass : {"0", "-1", "\"-1/3\""}) {
+    SCOPED_TRACE(mass);
+    const RunResult run = eval(base + R"("parameters": {"mp": )" + mass + "}}");
+    EXPECT_EQ(run.exit_code, 1);
+    const std::string shown = std::string(mass) == "\"-1/3\"" ? "-1/3" : mass;
+    EXPECT_EQ(run.err, "s.json: error: the \"parameters\" give point 'p' the mass " + shown +
+                           ": masses must be positive (see the [parameters] of the model)\n");
+  }
+  const RunResult restitution = eval(base + R"("parameters": {"e": 2}})");
+  EXPECT_EQ(restitution.exit_code, 1);
+  EXPECT_EQ(restitution.err,
+            "s.json: error: the \"parameters\" give contact 'c01' the restitution 2: a "
+            "restitution must lie in [0, 1]\n");
+  const RunResult fine = eval(base + R"("parameters": {"mp": "1/3", "e": 0}})");
+  EXPECT_EQ(fine.exit_code, 0) << fine.err;
+}
+
+}  // namespace
+}  // namespace impactgen_test
