@@ -15,8 +15,18 @@ inline constexpr std::size_t kMaxStateFileBytes = std::size_t{1} << 20;  // 1 Mi
 // Nesting of arrays and inline tables in a model file, of arrays and objects in a state file
 // (a model needs 2: [[point]] coordinates; a state 2: "positions": {...}).
 inline constexpr int kMaxNestingDepth = 32;
-// Material points of one model ([[point]] tables).
-inline constexpr std::size_t kMaxPoints = 1000;
+// Material points of one model ([[point]] tables): up to 300 coordinates. The generation time
+// grows with coordinates times constraints and contacts (100 points and 100 contacts: ~2 s).
+inline constexpr std::size_t kMaxPoints = 100;
+// Entries of [parameters].
+inline constexpr std::size_t kMaxParameters = 1000;
+// Bilateral rows: entries of [constraints] and [velocity_constraints] together (a chain of 60
+// links generates in ~6 s).
+inline constexpr std::size_t kMaxConstraints = 64;
+// Entries of [contacts].
+inline constexpr std::size_t kMaxContacts = 100;
+// Entries of [impacts].
+inline constexpr std::size_t kMaxImpactSets = 100;
 // Bytes of the text of one expression (a constraint, contact, mass, ...).
 inline constexpr std::size_t kMaxExpressionBytes = 16384;
 // Nesting of parentheses, calls, unary signs and '^' in one expression (guards the C++ stack).

@@ -478,6 +478,7 @@ class Reader {
                          suggestion(key, expected));
       }
     }
+    check_counts(model);
     if (!root.as_table().count("name"))
       diags_.error({1, 1}, "missing key 'name' (the model's C++ identifier, e.g. name = \"ball\")");
     if (!has_points)
@@ -540,6 +541,33 @@ class Reader {
       if (!hint.empty() && hint != "here") message += " (" + hint + ")";
     }
     diags_.error(pos, "TOML syntax: " + message);
+  }
+
+  // Refuses a table with more entries than its limit, at the first entry beyond it.
+  void check_count(const std::vector<SourcePos>& positions, std::size_t limit,
+                   const std::string& what, const char* name) {
+    if (positions.size() <= limit) return;
+    diags_.error(positions[limit], "the model has " + std::to_string(positions.size()) + " " +
+                                       what + ", more than the limit of " + std::to_string(limit) +
+                                       " (" + name + ", see Limits in docs/model-format.md)");
+  }
+
+  // the limits on the number of parameters, constraints, contacts and impact sets
+  void check_counts(const ParsedModel& model) {
+    auto keys = [](const std::vector<ParsedEntry>& entries) {
+      std::vector<SourcePos> out;
+      for (const ParsedEntry& e : entries) out.push_back(e.key.pos);
+      return out;
+    };
+    check_count(keys(model.parameters), limits::kMaxParameters, "parameters", "kMaxParameters");
+    std::vector<SourcePos> rows = keys(model.constraints);
+    for (const SourcePos& pos : keys(model.velocity_constraints)) rows.push_back(pos);
+    check_count(rows, limits::kMaxConstraints, "constraints and velocity constraints",
+                "kMaxConstraints");
+    check_count(keys(model.contacts), limits::kMaxContacts, "contacts", "kMaxContacts");
+    std::vector<SourcePos> sets;
+    for (const ParsedImpactSet& set : model.impacts) sets.push_back(set.name.pos);
+    check_count(sets, limits::kMaxImpactSets, "impact sets", "kMaxImpactSets");
   }
 
   // the text of a TOML string value with the file position of each of its bytes

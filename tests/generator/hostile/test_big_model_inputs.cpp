@@ -97,6 +97,45 @@ TEST_F(BigModelInputs, PointsBeyondTheLimitAreRefusedAtTheFirstOneTooMany) {
   EXPECT_TRUE(nothing_written());
 }
 
+// `count` lines "<prefix><i> = <value>" of a table; `first_too_many` gets the offset in `text`
+// (which the lines are appended to) of entry number `limit`
+void append_entries(std::string& text, const std::string& prefix, const std::string& value,
+                    std::size_t count, std::size_t limit, std::size_t& first_too_many) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i == limit) first_too_many = text.size();
+    text += prefix + std::to_string(i) + " = " + value + "\n";
+  }
+}
+
+TEST_F(BigModelInputs, TablesBeyondTheirLimitsAreRefusedAtTheFirstEntryTooMany) {
+  struct Case {
+    std::string table, prefix, value, what, name;
+    std::size_t limit;
+  };
+  const Case cases[] = {
+      {"parameters", "k", "1", "parameters", "kMaxParameters", limits::kMaxParameters},
+      {"constraints", "f", "\"x - y\"", "constraints and velocity constraints", "kMaxConstraints",
+       limits::kMaxConstraints},
+      {"contacts", "c", "\"y\"", "contacts", "kMaxContacts", limits::kMaxContacts},
+      {"impacts", "s", "[\"wall\"]", "impact sets", "kMaxImpactSets", limits::kMaxImpactSets},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.table);
+    std::string text = kPointModel;
+    if (c.table != "contacts") text += "[contacts]\nwall = \"y\"\n";
+    text += "[" + c.table + "]\n";
+    std::size_t first_too_many = 0;
+    append_entries(text, c.prefix, c.value, c.limit + 1, c.limit, first_too_many);
+    const RunResult run = generate(text);
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_EQ(run.err, "m.toml:" + position_of(text, first_too_many) + ": error: the model has " +
+                           std::to_string(c.limit + 1) + " " + c.what +
+                           ", more than the limit of " + std::to_string(c.limit) + " (" + c.name +
+                           ", see Limits in docs/model-format.md)\n");
+    EXPECT_TRUE(nothing_written());
+  }
+}
+
 TEST_F(BigModelInputs, ExpressionBeyondTheByteLimitIsRefused) {
   std::string expression = "y";
   while (expression.size() <= limits::kMaxExpressionBytes) expression += " + x";
