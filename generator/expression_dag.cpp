@@ -2,6 +2,7 @@
 #include "expression_dag.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <set>
@@ -502,8 +503,10 @@ class Printer {
 std::string decimal_literal(const numeric& value, int digits) {
   if (value.is_zero()) return "0.0";
   const numeric magnitude = GiNaC::abs(value);
-  // decimal exponent e with 10^e <= |value| < 10^(e+1), by exact comparisons
-  long e = 0;
+  // decimal exponent e with 10^e <= |value| < 10^(e+1): estimated from the bit lengths (off by
+  // at most 1), then settled by exact comparisons, a step or two whatever the size
+  const long bits = magnitude.numer().int_length() - magnitude.denom().int_length();
+  long e = static_cast<long>(std::floor(static_cast<double>(bits) * 0.30102999566398120));
   auto ten_to = [](long k) { return GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), numeric(k))); };
   while (magnitude >= ten_to(e + 1)) ++e;
   while (magnitude < ten_to(e)) --e;
