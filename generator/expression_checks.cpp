@@ -113,9 +113,13 @@ std::string real_somewhere(const ex& e, const SampleSpace& space) {
   for (int sample = 0; sample < kSamples; ++sample) {
     GiNaC::exmap point;
     std::string where;
+    // every other sample puts all variables at one scale (sqrt(1 - x^2 - y^2 - z^2) needs all
+    // small at once), the others draw a scale per variable
+    const int common = scale(rng);
     for (const ex& v : space.variables) {
+      const int power = sample % 2 == 0 ? common : scale(rng);
       const numeric x =
-          numeric(sign(rng) ? numerator(rng) : -numerator(rng), 64) * numeric(10).power(scale(rng));
+          numeric(sign(rng) ? numerator(rng) : -numerator(rng), 64) * numeric(10).power(power);
       point[v] = x;
       if (at_defaults.has(v)) where += (where.empty() ? "" : ", ") + shown(v) + " = " + shown(x);
     }

@@ -395,6 +395,17 @@ class Checker {
     return e;
   }
 
+  // true when a second derivative is 0: structurally, or after normal() when it is small
+  // enough for normal() to be cheap (a large one is taken as nonzero)
+  static bool vanishes(const GiNaC::ex& e) {
+    if (e.is_zero()) return true;
+    constexpr std::size_t kMaxNormalNodes = 500;
+    std::size_t nodes = 0;
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (++nodes > kMaxNormalNodes) return false;
+    return e.normal().is_zero();
+  }
+
   // [velocity_constraints]: expressions linear in dot(x), meaning expression = 0
   void read_velocity_constraints(Model& model) {
     auto dot = [&](std::string_view name,
@@ -412,12 +423,15 @@ class Checker {
                 "constraints, velocity constraints and contacts need distinct names");
       auto expr = parse(entry.value, time_symbols_, {}, dot);
       if (!expr || !name_ok || is_poisoned(*expr)) continue;
+      std::vector<GiNaC::ex> variables;
+      for (const Coordinate& c : model.coordinates) variables.push_back(c.velocity);
+      if (!check_generable(entry, "velocity constraint", *expr, variables, model)) continue;
       bool uses_velocity = false, linear = true;
       for (const Coordinate& c : model.coordinates) {
         const GiNaC::ex coefficient = expr->diff(c.velocity);
         if (!coefficient.is_zero()) uses_velocity = true;
         for (const Coordinate& d : model.coordinates)
-          if (!coefficient.diff(d.velocity).normal().is_zero()) linear = false;
+          if (!vanishes(coefficient.diff(d.velocity))) linear = false;
       }
       if (!uses_velocity) {
         diags_.error(entry.value.pos,
@@ -431,9 +445,6 @@ class Checker {
                                           "' must be linear in the velocities dot(...)");
         continue;
       }
-      std::vector<GiNaC::ex> variables;
-      for (const Coordinate& c : model.coordinates) variables.push_back(c.velocity);
-      if (!check_generable(entry, "velocity constraint", *expr, variables, model)) continue;
       model.velocity_constraints.push_back(
           {entry.key.text, entry.value.text, *expr, entry.key.pos});
     }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "hostile_support.hpp"
@@ -33,8 +34,9 @@ std::string eval_model() {
 class EvalInputs : public TempDirTest {
  protected:
   // writes the model and the state, runs `impactgen eval m.toml <options> --state s.json`
-  RunResult eval(const std::string& state, const std::string& options = "--contact c01") {
-    write_bytes(dir_ / "m.toml", eval_model());
+  RunResult eval(const std::string& state, const std::string& options = "--contact c01",
+                 const std::string& model = eval_model()) {
+    write_bytes(dir_ / "m.toml", model);
     write_bytes(dir_ / "s.json", state);
     return run_impactgen("eval m.toml " + options + " --state s.json", dir_, dir_);
   }
@@ -149,6 +151,26 @@ TEST_F(EvalInputs, StateFileBeyondTheSizeLimitIsRefusedUnread) {
                          " bytes, more than the limit of " +
                          std::to_string(limits::kMaxStateFileBytes) +
                          " (kMaxStateFileBytes, see Limits in docs/model-format.md)\n");
+}
+
+TEST_F(EvalInputs, HugeStateValuesArePrintedInSeconds) {
+  // values of 10^99000 (100 x^99 at x = 10^1000): printing searched their decimal exponent
+  // with exact powers of 10 one at a time (more than 60 s)
+  const std::string model = kPointModel + "[contacts]\nc01 = \"y + x^100\"\n";
+  const RunResult run =
+      eval(R"({"positions": {"x": "1e1000", "y": 0}, "velocities": {"x": "-1e1000", "y": 0}})",
+           "--contact c01 --no-state-check", model);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  ASSERT_EQ(out["status"], "ok");
+  // elastic and exact: the normal velocity is reversed exactly (the same 50 digits, the other
+  // sign); beyond the literal limits, so compared as text
+  ASSERT_EQ(out["exact"], true);
+  const std::string before = out["normal_velocity_before"], after = out["normal_velocity_after"];
+  ASSERT_FALSE(before.empty());
+  EXPECT_EQ(before[0] == '-' ? before.substr(1) : "-" + before, after);
+  // gamma0 = 100 x^99 v_x = -10^(2 + 99 * 1000 + 1000)
+  EXPECT_EQ(before, "-1." + std::string(49, '0') + "e" + std::to_string(2 + 99 * 1000 + 1000));
 }
 
 TEST_F(EvalInputs, ParametersOutsideTheirDomainAreRefused) {
