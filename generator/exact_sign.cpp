@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "bounded_evalf.hpp"
 #include "input_limits.hpp"
 
 namespace impactgen {
@@ -37,9 +38,9 @@ std::string shown(const ex& x) {
 // `value` evaluated with `digits` significant digits, or false when it is not a number
 bool evaluated(const ex& value, long digits, numeric& out) {
   const DigitsGuard guard(digits);
-  const ex v = value.evalf();
-  if (!GiNaC::is_a<numeric>(v)) return false;
-  out = GiNaC::ex_to<numeric>(v);
+  const auto v = bounded_evalf(value);
+  if (!v) return false;
+  out = *v;
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "bounded_evalf.hpp"
 #include "input_limits.hpp"
 
 namespace impactgen {
@@ -63,12 +64,12 @@ std::string shown_complex(const numeric& z) {
 // the value at one sampled point; false when undefined there
 bool sample_value(const ex& e, const GiNaC::exmap& point, numeric& out) {
   try {
-    const ex value = e.subs(point).evalf();
-    if (!GiNaC::is_a<numeric>(value)) return false;
-    out = GiNaC::ex_to<numeric>(value);
+    const auto value = bounded_evalf(e.subs(point));
+    if (!value) return false;
+    out = *value;
     return true;
   } catch (const std::exception&) {
-    return false;
+    return false;  // a pole met by the substitution
   }
 }
 
@@ -130,8 +131,11 @@ std::string real_somewhere(const ex& e, const SampleSpace& space) {
     any_defined = true;
   }
   if (!any_defined)
-    return "is undefined at every one of " + std::to_string(kSamples) +
-           " sampled configurations with the default parameters";
+    return "cannot be evaluated at any of " + std::to_string(kSamples) +
+           " sampled configurations with the default parameters: it is undefined there, or an "
+           "argument of exp, sinh, cosh, sin, cos or tan (or the logarithm of a power) exceeds " +
+           std::to_string(limits::kMaxEvaluationArgument) +
+           " (kMaxEvaluationArgument, see Limits in docs/model-format.md)";
   return "is not a real number at any of " + std::to_string(kSamples) +
          " sampled configurations with the default parameters (at " +
          (first_point.empty() ? std::string("the defaults") : first_point) + " it is " +

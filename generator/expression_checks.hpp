@@ -28,8 +28,10 @@ struct SampleSpace {
 
 // "" when `e` is defined and real at the default parameters for at least one of a fixed set of
 // sampled values of the variables (random rationals of magnitudes 10^-6 to 10^6, all at one
-// scale in every other sample, drawn the same way on every run); else why not: "cannot be evaluated with the default parameters:
-// ..." or "is not a real number at any of the N sampled configurations (...)".
+// scale in every other sample, drawn the same way on every run); else why not: "cannot be
+// evaluated with the default parameters: ...", "cannot be evaluated at any of the N sampled
+// configurations ..." (bounded_evalf.hpp) or "is not a real number at any of the N sampled
+// configurations (...)".
 std::string real_somewhere(const GiNaC::ex& e, const SampleSpace& space);
 
 }  // namespace impactgen

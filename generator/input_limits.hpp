@@ -48,6 +48,10 @@ inline constexpr std::size_t kMaxExpressionNodes = 50000;
 // Contacts one impact closes at once (an [impacts] set, eval's repeated --contact): the
 // two-phase law examines up to 2^12 active sets.
 inline constexpr std::size_t kMaxSimultaneousContacts = 12;
+// |argument| of exp, sinh, cosh, sin, cos and tan, and |log| of a power, when an expression is
+// evaluated numerically by the checks (sampling, signs, rank): beyond it CLN spends time and
+// memory proportional to the argument (exp(exp(exp(exp(x))))). The value counts as undefined.
+inline constexpr long kMaxEvaluationArgument = 1000000;
 // Significant digits used at most to decide the sign of a mass or a restitution bound that
 // is not an exact rational (pi - 314159/100000): beyond them the sign counts as undecidable.
 inline constexpr long kMaxSignDigits = 1000;

@@ -2,7 +2,10 @@
 // constraints) by high-precision sampling.
 #include "rank_check.hpp"
 
+#include <optional>
 #include <random>
+
+#include "bounded_evalf.hpp"
 
 namespace impactgen {
 namespace {
@@ -86,15 +89,17 @@ class Rows {
     return point;
   }
 
+  // the value of e at a point, false when it is not a finite real number there (or not within
+  // the bounds of bounded_evalf)
   static bool value_of(const ex& e, const GiNaC::exmap& point, numeric& out) {
-    ex value;
+    std::optional<numeric> value;
     try {
-      value = e.subs(point).evalf();
+      value = bounded_evalf(e.subs(point));
     } catch (const std::exception&) {
       return false;
     }
-    if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real()) return false;
-    out = GiNaC::ex_to<numeric>(value);
+    if (!value || !value->is_real()) return false;
+    out = *value;
     return true;
   }
 

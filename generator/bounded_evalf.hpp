@@ -1,0 +1,18 @@
+// @file bounded_evalf.hpp: numeric evaluation of a constant expression that refuses the
+// arguments CLN would spend time or memory proportional to their size on (exp of 10^400000,
+// the sine of 10^(10^6)), so that sampling user expressions ends within seconds.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+
+namespace impactgen {
+
+// The value of `e` (numbers, pi, +, *, ^ and the built-in functions only) at GiNaC::Digits,
+// or nullopt when it is undefined (a pole, a symbol left) or when an argument of exp, sinh,
+// cosh, sin, cos or tan, or the logarithm of a power, exceeds limits::kMaxEvaluationArgument in
+// magnitude. Never throws.
+std::optional<GiNaC::numeric> bounded_evalf(const GiNaC::ex& e);
+
+}  // namespace impactgen
