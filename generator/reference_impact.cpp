@@ -4,9 +4,13 @@
 #include <cln/rational.h>
 #include <cln/real.h>
 
+#include <optional>
 #include <sstream>
+#include <string>
 
+#include "bounded_evalf.hpp"
 #include "expression_dag.hpp"
+#include "input_limits.hpp"
 
 namespace impactgen {
 namespace {
@@ -179,10 +183,17 @@ numeric evaluate_at(const ex& e, const GiNaC::exmap& at, bool& exact) {
   if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational())
     return GiNaC::ex_to<numeric>(value);
   exact = false;
-  value = value.evalf();
-  if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real())
+  // bounded: exp(exp(exp(x))) at x = 20 would make CLN build integers of 10^8 bits
+  const std::optional<numeric> number = bounded_evalf(value);
+  if (!number)
+    throw std::runtime_error(
+        "the model cannot be evaluated at this state: it is undefined there, or an argument of "
+        "exp, sinh, cosh, sin, cos or tan (or the logarithm of a power) exceeds " +
+        std::to_string(limits::kMaxEvaluationArgument) +
+        " (kMaxEvaluationArgument, see Limits in docs/model-format.md)");
+  if (!number->is_real())
     throw std::runtime_error("the model does not evaluate to a real number at this state");
-  return GiNaC::ex_to<numeric>(value);
+  return *number;
 }
 
 GiNaC::exmap state_substitution(const Model& model, const ExactState& state) {

@@ -173,6 +173,20 @@ TEST_F(EvalInputs, HugeStateValuesArePrintedInSeconds) {
   EXPECT_EQ(before, "-1." + std::string(49, '0') + "e" + std::to_string(2 + 99 * 1000 + 1000));
 }
 
+TEST_F(EvalInputs, ExponentialTowerAtAStateIsRefusedInSeconds) {
+  // exp(exp(exp(20))): CLN would build integers of 10^8 bits; valid at the checker's samples
+  const std::string model = kPointModel + "[contacts]\nc01 = \"y + exp(exp(exp(x)))/10^1000\"\n";
+  const RunResult run = eval(R"({"positions": {"x": 20, "y": 0}, "velocities": {"x": 0, "y": -1}})",
+                             "--contact c01 --no-state-check", model);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err,
+            "s.json: error: the model cannot be evaluated at this state: it is undefined there, "
+            "or an argument of exp, sinh, cosh, sin, cos or tan (or the logarithm of a power) "
+            "exceeds " +
+                std::to_string(limits::kMaxEvaluationArgument) +
+                " (kMaxEvaluationArgument, see Limits in docs/model-format.md)\n");
+}
+
 TEST_F(EvalInputs, ParametersOutsideTheirDomainAreRefused) {
   const std::string base = R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 0, "y": -1}, )";
   for (const char* mass : {"0", "-1", "\"-1/3\""}) {
