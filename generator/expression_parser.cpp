@@ -451,7 +451,8 @@ class Parser {
         throw ParseError{offset, exponent_limit_message(e)};
     }
     const ex result = evaluate(offset, [&] { return GiNaC::pow(base, exponent); });
-    if (has_nonreal(result) && !has_nonreal(base) && !has_nonreal(exponent))
+    if ((has_nonreal(result) || is_nonreal_constant(result)) && !has_nonreal(base) &&
+        !has_nonreal(exponent))
       throw ParseError{offset, "result of " + what + " is not a real number"};
     return result;
   }
