@@ -170,37 +170,34 @@ double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::n
   return scale.is_zero() ? 0.0 : (worst / scale).to_double();
 }
 
-int eval(const std::string& model_path, std::vector<std::string> contact_names,
-         const std::string& impact_name, const EvalOptions& options) {
-  const std::string& state_path = options.state_path;
-  const int digits = options.digits;
-  impactgen::Diagnostics diags(model_path);
-  auto model = impactgen::load_model(model_path, diags);
-  if (!model) return report(diags);
+// the indices of the contacts `eval` strikes: those named, or those of the impact set; each
+// once, at most kMaxSimultaneousContacts. False (after printing the error) when one is unknown.
+bool struck_contacts(const impactgen::Model& model, const std::string& model_path,
+                     const std::string& impact_name, std::vector<std::string>& contact_names,
+                     std::vector<std::size_t>& contacts) {
   if (!impact_name.empty()) {
-    auto set = std::find_if(model->impacts.begin(), model->impacts.end(),
+    auto set = std::find_if(model.impacts.begin(), model.impacts.end(),
                             [&](const impactgen::ImpactSet& s) { return s.name == impact_name; });
-    if (set == model->impacts.end()) {
+    if (set == model.impacts.end()) {
       std::cerr << model_path << ": error: no impact set named '" << impact_name << "'\n";
-      return 1;
+      return false;
     }
-    for (std::size_t c : set->contacts) contact_names.push_back(model->contacts[c].name);
+    for (std::size_t c : set->contacts) contact_names.push_back(model.contacts[c].name);
   }
-  std::vector<std::size_t> contacts;
   for (const std::string& name : contact_names) {
     std::size_t c = 0;
-    while (c < model->contacts.size() && model->contacts[c].name != name) ++c;
-    if (c == model->contacts.size()) {
+    while (c < model.contacts.size() && model.contacts[c].name != name) ++c;
+    if (c == model.contacts.size()) {
       std::string known;
-      for (const auto& k : model->contacts) known += (known.empty() ? "" : ", ") + k.name;
+      for (const auto& k : model.contacts) known += (known.empty() ? "" : ", ") + k.name;
       std::cerr << model_path << ": error: no contact named '" << name << "' (contacts: " << known
                 << ")\n";
-      return 1;
+      return false;
     }
     if (std::find(contacts.begin(), contacts.end(), c) != contacts.end()) {
       std::cerr << model_path << ": error: contact '" << name
                 << "' is given twice: name each struck contact once\n";
-      return 1;
+      return false;
     }
     contacts.push_back(c);
   }
@@ -209,8 +206,20 @@ int eval(const std::string& model_path, std::vector<std::string> contact_names,
               << " contacts struck at once, more than the limit of "
               << impactgen::limits::kMaxSimultaneousContacts
               << " (kMaxSimultaneousContacts, see Limits in docs/model-format.md)\n";
-    return 1;
+    return false;
   }
+  return true;
+}
+
+int eval(const std::string& model_path, std::vector<std::string> contact_names,
+         const std::string& impact_name, const EvalOptions& options) {
+  const std::string& state_path = options.state_path;
+  const int digits = options.digits;
+  impactgen::Diagnostics diags(model_path);
+  auto model = impactgen::load_model(model_path, diags);
+  if (!model) return report(diags);
+  std::vector<std::size_t> contacts;
+  if (!struck_contacts(*model, model_path, impact_name, contact_names, contacts)) return 1;
   std::string state_text, error;
   std::error_code size_error;
   const auto state_size = std::filesystem::file_size(state_path, size_error);
