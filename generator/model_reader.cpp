@@ -380,10 +380,14 @@ std::vector<TomlMarker> toml_markers(const std::string& what) {
 }
 
 // The byte offset of the first '[' or '{' nested deeper than limits::kMaxNestingDepth in a
-// TOML text, skipping strings and comments, or npos. toml11 parses nesting by recursion (a
-// deep enough file overflows the stack) and slowly: this runs before it, in linear time.
-std::size_t too_deep_nesting(const std::string& text) {
-  int depth = 0;
+// TOML text, or of the first '.' of a dotted key with more parts than that (`dotted` set),
+// skipping strings and comments, or npos. toml11 parses nesting by recursion (a deep enough
+// file overflows the stack) and dotted keys in quadratic time: this runs before it, in linear
+// time. Dots are counted from the last newline, '=', ',', bracket or brace: a value between
+// them (a float, a date) has at most one.
+std::size_t too_deep_nesting(const std::string& text, bool& dotted) {
+  int depth = 0, dots = 0;
+  dotted = false;
   const std::size_t n = text.size();
   for (std::size_t i = 0; i < n; ++i) {
     const char c = text[i];
@@ -402,10 +406,19 @@ std::size_t too_deep_nesting(const std::string& text) {
           break;  // unterminated: toml11 reports it
         }
       }
+    } else if (c == '.') {
+      if (++dots >= limits::kMaxNestingDepth) {
+        dotted = true;
+        return i;
+      }
+    } else if (c == '\n' || c == '=' || c == ',') {
+      dots = 0;
     } else if (c == '[' || c == '{') {
+      dots = 0;
       if (++depth > limits::kMaxNestingDepth) return i;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
+    } else if (c == ']' || c == '}') {
+      dots = 0;
+      if (depth > 0) --depth;
     }
   }
   return std::string::npos;
@@ -426,12 +439,18 @@ class Reader {
                                "model needs a few kilobytes");
       return std::nullopt;
     }
-    const std::size_t deep = too_deep_nesting(text_);
+    bool dotted = false;
+    const std::size_t deep = too_deep_nesting(text_, dotted);
     if (deep != std::string::npos) {
-      diags_.error(index_.at(deep), "arrays and inline tables are nested more than " +
-                                        std::to_string(limits::kMaxNestingDepth) +
-                                        " levels deep (kMaxNestingDepth, see Limits in "
-                                        "docs/model-format.md); a model needs at most 2");
+      diags_.error(
+          index_.at(deep),
+          (dotted ? "a dotted key has more than " + std::to_string(limits::kMaxNestingDepth) +
+                        " parts (kMaxNestingDepth, see Limits in docs/model-format.md); "
+                        "a model needs at most 1"
+                  : "arrays and inline tables are nested more than " +
+                        std::to_string(limits::kMaxNestingDepth) +
+                        " levels deep (kMaxNestingDepth, see Limits in "
+                        "docs/model-format.md); a model needs at most 2"));
       return std::nullopt;
     }
     TomlValue root;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "hostile_support.hpp"
 #include "input_limits.hpp"
@@ -54,6 +55,27 @@ TEST_F(BigModelInputs, HundredThousandNestedInlineTablesAreRefusedBeforeToml11) 
   const std::size_t bracket = head.size() + 5 * limits::kMaxNestingDepth;  // "{a = " each
   EXPECT_EQ(run.err, "m.toml:" + position_of(text, bracket) + ": " + nesting_message());
   EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, DottedKeysOfHundredThousandPartsAreRefusedBeforeToml11) {
+  // toml11 took more than 30 s on each of these
+  std::string parts;
+  for (int i = 0; i < 100000; ++i) parts += ".a";
+  const std::string head = kPointModel + "[contacts]\nc = \"y\"\n";
+  for (const auto& [open, close] :
+       {std::pair<std::string, std::string>{"z", " = 1"}, {"[z", "]"}, {"[[z", "]]"}}) {
+    SCOPED_TRACE(open);
+    const std::string text = head + open + parts + close + "\n";
+    const RunResult run = generate(text);
+    EXPECT_EQ(run.exit_code, 1);
+    // the dot that makes the key's parts one more than the limit
+    const std::size_t dot = head.size() + open.size() + 2 * (limits::kMaxNestingDepth - 1);
+    EXPECT_EQ(run.err, "m.toml:" + position_of(text, dot) + ": error: a dotted key has more than " +
+                           std::to_string(limits::kMaxNestingDepth) +
+                           " parts (kMaxNestingDepth, see Limits in docs/model-format.md); a model "
+                           "needs at most 1\n");
+    EXPECT_TRUE(nothing_written());
+  }
 }
 
 TEST_F(BigModelInputs, FiftyMegabyteDescriptionIsRefusedUnread) {
