@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "input_limits.hpp"
+
 namespace impactgen {
 
 // A position in a model file; line and column are 1-based, 0 means "unknown".
@@ -27,9 +29,19 @@ class Diagnostics {
  public:
   explicit Diagnostics(std::string file = {}) : file_(std::move(file)) {}
 
-  // records an error at pos in the current file
+  // records an error at pos in the current file; after limits::kMaxReportedErrors errors, one
+  // more says so and the rest are dropped (a file of 90,000 unknown tables)
   void error(SourcePos pos, std::string message) {
-    items_.push_back({Severity::error, file_, pos, std::move(message)});
+    ++errors_;
+    if (errors_ <= limits::kMaxReportedErrors) {
+      items_.push_back({Severity::error, file_, pos, std::move(message)});
+    } else if (errors_ == limits::kMaxReportedErrors + 1) {
+      items_.push_back({Severity::error,
+                        file_,
+                        {},
+                        "more than " + std::to_string(limits::kMaxReportedErrors) +
+                            " errors; the rest are not reported (kMaxReportedErrors)"});
+    }
   }
   // records a warning at pos in the current file
   void warning(SourcePos pos, std::string message) {
@@ -67,6 +79,7 @@ class Diagnostics {
  private:
   std::string file_;
   std::vector<Diagnostic> items_;
+  std::size_t errors_ = 0;  // errors recorded, reported or not
 };
 
 }  // namespace impactgen

@@ -15,6 +15,9 @@ inline constexpr std::size_t kMaxStateFileBytes = std::size_t{1} << 20;  // 1 Mi
 // Nesting of arrays and inline tables in a model file, of arrays and objects in a state file
 // (a model needs 2: [[point]] coordinates; a state 2: "positions": {...}).
 inline constexpr int kMaxNestingDepth = 32;
+// Items of one array or inline table in a model file (toml11 reads long lists in quadratic
+// time; a model needs at most 12: the contacts of an impact set).
+inline constexpr std::size_t kMaxListItems = 1000;
 // Material points of one model ([[point]] tables): up to 300 coordinates. The generation time
 // grows with coordinates times constraints and contacts (100 points and 100 contacts: ~2 s).
 inline constexpr std::size_t kMaxPoints = 100;
@@ -52,6 +55,8 @@ inline constexpr std::size_t kMaxSimultaneousContacts = 12;
 // evaluated numerically by the checks (sampling, signs, rank): beyond it CLN spends time and
 // memory proportional to the argument (exp(exp(exp(exp(x))))). The value counts as undefined.
 inline constexpr long kMaxEvaluationArgument = 1000000;
+// Errors reported for one file; the rest are counted and dropped.
+inline constexpr std::size_t kMaxReportedErrors = 100;
 // Significant digits used at most to decide the sign of a mass or a restitution bound that
 // is not an exact rational (pi - 314159/100000): beyond them the sign counts as undecidable.
 inline constexpr long kMaxSignDigits = 1000;

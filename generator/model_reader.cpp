@@ -379,15 +379,23 @@ std::vector<TomlMarker> toml_markers(const std::string& what) {
   return markers;
 }
 
-// The byte offset of the first '[' or '{' nested deeper than limits::kMaxNestingDepth in a
-// TOML text, or of the first '.' of a dotted key with more parts than that (`dotted` set),
-// skipping strings and comments, or npos. toml11 parses nesting by recursion (a deep enough
-// file overflows the stack) and dotted keys in quadratic time: this runs before it, in linear
-// time. Dots are counted from the last newline, '=', ',', bracket or brace: a value between
-// them (a float, a date) has at most one.
-std::size_t too_deep_nesting(const std::string& text, bool& dotted) {
-  int depth = 0, dots = 0;
-  dotted = false;
+// What too_large_shape found: where, and which limit the text exceeds there.
+struct ShapeExcess {
+  enum class Kind { none, nesting, dotted_key, list_items } kind = Kind::none;
+  std::size_t offset = 0;
+};
+
+// The first place where a TOML text exceeds a limit of its shape, skipping strings and
+// comments: a '[' or '{' nested deeper than limits::kMaxNestingDepth, the '.' of a dotted key
+// with more parts than that, the ',' of an array or inline table with more than
+// limits::kMaxListItems items. toml11 parses nesting by recursion (a deep enough file
+// overflows the stack), long dotted keys and lists in quadratic time: this runs before it, in
+// linear time. Dots are counted from the last newline, '=', ',', bracket or brace: a value
+// between them (a float, a date) has at most one.
+ShapeExcess too_large_shape(const std::string& text) {
+  using Kind = ShapeExcess::Kind;
+  int dots = 0;
+  std::vector<std::size_t> items;  // per open bracket or brace: the commas seen in it
   const std::size_t n = text.size();
   for (std::size_t i = 0; i < n; ++i) {
     const char c = text[i];
@@ -407,21 +415,41 @@ std::size_t too_deep_nesting(const std::string& text, bool& dotted) {
         }
       }
     } else if (c == '.') {
-      if (++dots >= limits::kMaxNestingDepth) {
-        dotted = true;
-        return i;
-      }
+      if (++dots >= limits::kMaxNestingDepth) return {Kind::dotted_key, i};
     } else if (c == '\n' || c == '=' || c == ',') {
       dots = 0;
+      if (c == ',' && !items.empty() && ++items.back() >= limits::kMaxListItems)
+        return {Kind::list_items, i};
     } else if (c == '[' || c == '{') {
       dots = 0;
-      if (++depth > limits::kMaxNestingDepth) return i;
+      items.push_back(0);
+      if (items.size() > static_cast<std::size_t>(limits::kMaxNestingDepth))
+        return {Kind::nesting, i};
     } else if (c == ']' || c == '}') {
       dots = 0;
-      if (depth > 0) --depth;
+      if (!items.empty()) items.pop_back();
     }
   }
-  return std::string::npos;
+  return {};
+}
+
+// the message for a shape beyond its limit
+std::string shape_message(ShapeExcess::Kind kind) {
+  const std::string depth = std::to_string(limits::kMaxNestingDepth);
+  switch (kind) {
+    case ShapeExcess::Kind::dotted_key:
+      return "a dotted key has more than " + depth +
+             " parts (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs at "
+             "most 1";
+    case ShapeExcess::Kind::list_items:
+      return "an array or inline table has more than " + std::to_string(limits::kMaxListItems) +
+             " items (kMaxListItems, see Limits in docs/model-format.md); a model needs at most " +
+             std::to_string(limits::kMaxSimultaneousContacts);
+    default:
+      return "arrays and inline tables are nested more than " + depth +
+             " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs "
+             "at most 2";
+  }
 }
 
 class Reader {
@@ -439,18 +467,9 @@ class Reader {
                                "model needs a few kilobytes");
       return std::nullopt;
     }
-    bool dotted = false;
-    const std::size_t deep = too_deep_nesting(text_, dotted);
-    if (deep != std::string::npos) {
-      diags_.error(
-          index_.at(deep),
-          (dotted ? "a dotted key has more than " + std::to_string(limits::kMaxNestingDepth) +
-                        " parts (kMaxNestingDepth, see Limits in docs/model-format.md); "
-                        "a model needs at most 1"
-                  : "arrays and inline tables are nested more than " +
-                        std::to_string(limits::kMaxNestingDepth) +
-                        " levels deep (kMaxNestingDepth, see Limits in "
-                        "docs/model-format.md); a model needs at most 2"));
+    const ShapeExcess excess = too_large_shape(text_);
+    if (excess.kind != ShapeExcess::Kind::none) {
+      diags_.error(index_.at(excess.offset), shape_message(excess.kind));
       return std::nullopt;
     }
     TomlValue root;

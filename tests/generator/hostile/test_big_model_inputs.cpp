@@ -78,6 +78,41 @@ TEST_F(BigModelInputs, DottedKeysOfHundredThousandPartsAreRefusedBeforeToml11) {
   }
 }
 
+TEST_F(BigModelInputs, ListsBeyondTheItemLimitAreRefusedBeforeToml11) {
+  // toml11 took more than 30 s on an array of 400,000 items
+  const std::string head = kPointModel + "[contacts]\nc = \"y\"\nz = [1";
+  std::string text = head;
+  for (int i = 1; i < 400000; ++i) text += ",1";
+  text += "]\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  const std::size_t comma = head.size() + 2 * (limits::kMaxListItems - 1);  // the limit-th ','
+  EXPECT_EQ(run.err, "m.toml:" + position_of(text, comma) +
+                         ": error: an array or inline table has more than " +
+                         std::to_string(limits::kMaxListItems) +
+                         " items (kMaxListItems, see Limits in docs/model-format.md); a model "
+                         "needs at most " +
+                         std::to_string(limits::kMaxSimultaneousContacts) + "\n");
+  EXPECT_TRUE(nothing_written());
+}
+
+TEST_F(BigModelInputs, ErrorsBeyondTheReportLimitAreCounted) {
+  std::string text = kPointModel + "[contacts]\nc = \"y\"\n";
+  for (std::size_t i = 0; i < 10 * limits::kMaxReportedErrors; ++i)
+    text += "[unknown" + std::to_string(i) + "]\n";
+  const RunResult run = generate(text);
+  EXPECT_EQ(run.exit_code, 1);
+  std::size_t lines = 0;
+  for (char c : run.err) lines += c == '\n';
+  EXPECT_EQ(lines, limits::kMaxReportedErrors + 1);
+  const std::string last = "m.toml: error: more than " +
+                           std::to_string(limits::kMaxReportedErrors) +
+                           " errors; the rest are not reported (kMaxReportedErrors)\n";
+  ASSERT_GE(run.err.size(), last.size());
+  EXPECT_EQ(run.err.substr(run.err.size() - last.size()), last);
+  EXPECT_TRUE(nothing_written());
+}
+
 TEST_F(BigModelInputs, FiftyMegabyteDescriptionIsRefusedUnread) {
   const std::string text = "name = \"m\"\ndescription = \"" + std::string(50u << 20, 'x') + "\"\n" +
                            kPointModel.substr(11) + "[contacts]\nc = \"y\"\n";
