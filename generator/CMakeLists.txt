@@ -4,6 +4,7 @@ add_library(impactgen_core STATIC
   atomic_file.cpp
   cxx_names.cpp
   bounded_evalf.cpp
+  bounded_read.cpp
   decimal_literal.cpp
   expression_parser.cpp
   model_reader.cpp

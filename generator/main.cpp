@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "bounded_read.hpp"
 #include "header_emitter.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
@@ -221,15 +222,23 @@ int eval(const std::string& model_path, std::vector<std::string> contact_names,
   std::vector<std::size_t> contacts;
   if (!struck_contacts(*model, model_path, impact_name, contact_names, contacts)) return 1;
   std::string state_text, error;
-  std::error_code size_error;
+  std::error_code size_error;  // a huge regular file is refused before it is read
   const auto state_size = std::filesystem::file_size(state_path, size_error);
-  if (!size_error && state_size > impactgen::limits::kMaxStateFileBytes) {
-    std::cerr << state_path << ": error: the state file has " << state_size
-              << " bytes, more than the limit of " << impactgen::limits::kMaxStateFileBytes
+  const impactgen::ReadStatus status =
+      !size_error && state_size > impactgen::limits::kMaxStateFileBytes
+          ? impactgen::ReadStatus::too_large
+          : impactgen::read_bounded(state_path, impactgen::limits::kMaxStateFileBytes,
+                                    state_text);  // /dev/zero, pipes
+  if (status == impactgen::ReadStatus::too_large) {
+    const std::string limit = std::to_string(impactgen::limits::kMaxStateFileBytes);
+    std::cerr << state_path << ": error: the state file has "
+              << (size_error
+                      ? "more than the limit of " + limit + " bytes"
+                      : std::to_string(state_size) + " bytes, more than the limit of " + limit)
               << " (kMaxStateFileBytes, see Limits in docs/model-format.md)\n";
     return 1;
   }
-  if (!impactgen::read_file(state_path, state_text)) {
+  if (status == impactgen::ReadStatus::cannot_open) {
     std::cerr << state_path << ": error: cannot open the state file\n";
     return 1;
   }

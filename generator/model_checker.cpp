@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "bounded_read.hpp"
 #include "cxx_names.hpp"
 #include "exact_sign.hpp"
 #include "expression_checks.hpp"
@@ -603,29 +604,33 @@ std::optional<Model> check_model(const ParsedModel& parsed, const std::string& s
 
 std::optional<Model> load_model(const std::string& path, Diagnostics& diags,
                                 const SceneSelection& scene) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::error_code size_error;  // a huge regular file is refused before it is read
+  const auto size = std::filesystem::file_size(path, size_error);
+  std::string text;
+  const ReadStatus status =
+      !size_error && size > limits::kMaxModelFileBytes
+          ? ReadStatus::too_large
+          : read_bounded(path, limits::kMaxModelFileBytes, text);  // /dev/zero, pipes
+  if (status == ReadStatus::cannot_open) {
     diags.error({}, "cannot open the model file");
     return std::nullopt;
   }
-  std::error_code size_error;  // a huge file is refused before it is read
-  const auto size = std::filesystem::file_size(path, size_error);
-  if (!size_error && size > limits::kMaxModelFileBytes) {
-    diags.error({1, 1}, "the model file has " + std::to_string(size) +
-                            " bytes, more than the limit of " +
-                            std::to_string(limits::kMaxModelFileBytes) +
-                            " (kMaxModelFileBytes, see Limits in docs/model-format.md); a model "
-                            "needs a few kilobytes");
+  if (status == ReadStatus::too_large) {
+    const std::string limit = std::to_string(limits::kMaxModelFileBytes);
+    diags.error({1, 1},
+                (size_error ? "the model file has more than the limit of " + limit + " bytes"
+                            : "the model file has " + std::to_string(size) +
+                                  " bytes, more than the limit of " + limit) +
+                    " (kMaxModelFileBytes, see Limits in docs/model-format.md); a model "
+                    "needs a few kilobytes");
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto parsed = read_model(text.str(), diags);
+  auto parsed = read_model(text, diags);
   if (!parsed) return std::nullopt;
   if (!apply_frozen_values(*parsed, scene, diags)) return std::nullopt;
   const std::size_t slash = path.find_last_of('/');
   const std::string source_name = slash == std::string::npos ? path : path.substr(slash + 1);
-  auto model = check_model(*parsed, source_name, text.str(), diags);
+  auto model = check_model(*parsed, source_name, text, diags);
   if (!model || !select_scene(*model, scene, diags)) return std::nullopt;
   return model;
 }

@@ -122,6 +122,17 @@ TEST_F(BigModelInputs, FiftyMegabyteDescriptionIsRefusedUnread) {
   EXPECT_TRUE(nothing_written());
 }
 
+TEST_F(BigModelInputs, EndlessModelFileIsReadOnlyUpToTheLimit) {
+  // /dev/zero has no size: reading it to its end never ended
+  const RunResult run = run_impactgen("generate /dev/zero -o out", dir_, dir_);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "/dev/zero:1:1: error: the model file has more than the limit of " +
+                         std::to_string(limits::kMaxModelFileBytes) +
+                         " bytes (kMaxModelFileBytes, see Limits in docs/model-format.md); a "
+                         "model needs a few kilobytes\n");
+  EXPECT_TRUE(nothing_written());
+}
+
 TEST_F(BigModelInputs, HundredThousandPointsAreRefused) {
   // sorting them by position rescanned the file on every comparison (3,000 took 3.7 s)
   std::string text = "name = \"m\"\n";

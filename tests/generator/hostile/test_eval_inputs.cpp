@@ -187,6 +187,15 @@ TEST_F(EvalInputs, ExponentialTowerAtAStateIsRefusedInSeconds) {
                 " (kMaxEvaluationArgument, see Limits in docs/model-format.md)\n");
 }
 
+TEST_F(EvalInputs, EndlessStateFileIsReadOnlyUpToTheLimit) {
+  write_bytes(dir_ / "m.toml", eval_model());
+  const RunResult run = run_impactgen("eval m.toml --contact c01 --state /dev/zero", dir_, dir_);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "/dev/zero: error: the state file has more than the limit of " +
+                         std::to_string(limits::kMaxStateFileBytes) +
+                         " bytes (kMaxStateFileBytes, see Limits in docs/model-format.md)\n");
+}
+
 TEST_F(EvalInputs, ParametersOutsideTheirDomainAreRefused) {
   const std::string base = R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 0, "y": -1}, )";
   for (const char* mass : {"0", "-1", "\"-1/3\""}) {
