@@ -386,7 +386,7 @@ class Checker {
     if (!e) return std::nullopt;
     const GiNaC::exmap defaults = default_values(model);
     const SignDecision low = decide_sign(*e, defaults), high = decide_sign(1 - *e, defaults);
-    if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided) {
+    if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided || !low.real || !high.real) {
       const std::string why = !low.decided ? low.why : !high.decided ? high.why : "";
       diags_.error(text.pos, "restitution of contact '" + contact +
                                  "' must lie in [0, 1]; with the default parameters it is " +

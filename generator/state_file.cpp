@@ -189,7 +189,7 @@ std::string parameter_domain_error(const Model& model, const ExactState& state) 
   for (const ConstraintExpr& contact : model.contacts) {
     const SignDecision low = decide_sign(contact.restitution, at);
     const SignDecision high = decide_sign(1 - contact.restitution, at);
-    if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided)
+    if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided || !low.real || !high.real)
       return "the \"parameters\" give contact '" + contact.name + "' the restitution " + low.shown +
              ": a restitution must lie in [0, 1]";
   }
