@@ -4,8 +4,12 @@ add_library(impactgen_core STATIC
   atomic_file.cpp
   text_escape.cpp
   cxx_names.cpp
+  bounded_evalf.cpp
+  bounded_read.cpp
+  decimal_literal.cpp
   expression_parser.cpp
   model_reader.cpp
+  expression_checks.cpp
   model_checker.cpp
   scene_selection.cpp
   rank_check.cpp
@@ -20,6 +24,7 @@ add_library(impactgen_core STATIC
   template_printer.cpp
   header_emitter.cpp
   reference_impact.cpp
+  exact_sign.cpp
   state_file.cpp
   state_check.cpp
   utf8.cpp

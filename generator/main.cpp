@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "bounded_read.hpp"
 #include "header_emitter.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
+#include "input_limits.hpp"
 #include "model_checker.hpp"
 #include "reference_impact.hpp"
 #include "scene_selection.hpp"
@@ -163,6 +165,47 @@ double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::n
   return scale.is_zero() ? 0.0 : (worst / scale).to_double();
 }
 
+// the indices of the contacts `eval` strikes: those named, or those of the impact set; each
+// once, at most kMaxSimultaneousContacts. False (after printing the error) when one is unknown.
+bool struck_contacts(const impactgen::Model& model, const std::string& model_path,
+                     const std::string& impact_name, std::vector<std::string>& contact_names,
+                     std::vector<std::size_t>& contacts) {
+  if (!impact_name.empty()) {
+    auto set = std::find_if(model.impacts.begin(), model.impacts.end(),
+                            [&](const impactgen::ImpactSet& s) { return s.name == impact_name; });
+    if (set == model.impacts.end()) {
+      std::cerr << model_path << ": error: no impact set named '" << impact_name << "'\n";
+      return false;
+    }
+    for (std::size_t c : set->contacts) contact_names.push_back(model.contacts[c].name);
+  }
+  for (const std::string& name : contact_names) {
+    std::size_t c = 0;
+    while (c < model.contacts.size() && model.contacts[c].name != name) ++c;
+    if (c == model.contacts.size()) {
+      std::string known;
+      for (const auto& k : model.contacts) known += (known.empty() ? "" : ", ") + k.name;
+      std::cerr << model_path << ": error: no contact named '" << name << "' (contacts: " << known
+                << ")\n";
+      return false;
+    }
+    if (std::find(contacts.begin(), contacts.end(), c) != contacts.end()) {
+      std::cerr << model_path << ": error: contact '" << name
+                << "' is given twice: name each struck contact once\n";
+      return false;
+    }
+    contacts.push_back(c);
+  }
+  if (contacts.size() > impactgen::limits::kMaxSimultaneousContacts) {
+    std::cerr << model_path << ": error: " << contacts.size()
+              << " contacts struck at once, more than the limit of "
+              << impactgen::limits::kMaxSimultaneousContacts
+              << " (kMaxSimultaneousContacts, see Limits in docs/model-format.md)\n";
+    return false;
+  }
+  return true;
+}
+
 int eval(const std::string& model_path, std::vector<std::string> contact_names,
          const std::string& impact_name, const EvalOptions& options) {
   const std::string& state_path = options.state_path;
@@ -170,30 +213,26 @@ int eval(const std::string& model_path, std::vector<std::string> contact_names,
   impactgen::Diagnostics diags(model_path);
   auto model = impactgen::load_model(model_path, diags);
   if (!model) return report(diags);
-  if (!impact_name.empty()) {
-    auto set = std::find_if(model->impacts.begin(), model->impacts.end(),
-                            [&](const impactgen::ImpactSet& s) { return s.name == impact_name; });
-    if (set == model->impacts.end()) {
-      std::cerr << model_path << ": error: no impact set named '" << impact_name << "'\n";
-      return 1;
-    }
-    for (std::size_t c : set->contacts) contact_names.push_back(model->contacts[c].name);
-  }
   std::vector<std::size_t> contacts;
-  for (const std::string& name : contact_names) {
-    std::size_t c = 0;
-    while (c < model->contacts.size() && model->contacts[c].name != name) ++c;
-    if (c == model->contacts.size()) {
-      std::string known;
-      for (const auto& k : model->contacts) known += (known.empty() ? "" : ", ") + k.name;
-      std::cerr << model_path << ": error: no contact named '" << name << "' (contacts: " << known
-                << ")\n";
-      return 1;
-    }
-    contacts.push_back(c);
-  }
+  if (!struck_contacts(*model, model_path, impact_name, contact_names, contacts)) return 1;
   std::string state_text, error;
-  if (!impactgen::read_file(state_path, state_text)) {
+  std::error_code size_error;  // a huge regular file is refused before it is read
+  const auto state_size = std::filesystem::file_size(state_path, size_error);
+  const impactgen::ReadStatus status =
+      !size_error && state_size > impactgen::limits::kMaxStateFileBytes
+          ? impactgen::ReadStatus::too_large
+          : impactgen::read_bounded(state_path, impactgen::limits::kMaxStateFileBytes,
+                                    state_text);  // /dev/zero, pipes
+  if (status == impactgen::ReadStatus::too_large) {
+    const std::string limit = std::to_string(impactgen::limits::kMaxStateFileBytes);
+    std::cerr << state_path << ": error: the state file has "
+              << (size_error
+                      ? "more than the limit of " + limit + " bytes"
+                      : std::to_string(state_size) + " bytes, more than the limit of " + limit)
+              << " (kMaxStateFileBytes, see Limits in docs/model-format.md)\n";
+    return 1;
+  }
+  if (status == impactgen::ReadStatus::cannot_open) {
     std::cerr << state_path << ": error: cannot open the state file\n";
     return 1;
   }
