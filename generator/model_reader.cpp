@@ -10,9 +10,17 @@
 #include <toml.hpp>
 
 #include "input_limits.hpp"
+#include "utf8.hpp"
 
 namespace impactgen {
 namespace {
+
+// two hexadecimal digits of a byte, for messages about bytes that are not text
+std::string hex_byte(char c) {
+  static const char digits[] = "0123456789abcdef";
+  const auto byte = static_cast<unsigned char>(c);
+  return {digits[byte >> 4], digits[byte & 15]};
+}
 
 using TomlValue = toml::value;
 
@@ -465,6 +473,13 @@ class Reader {
                                std::to_string(limits::kMaxModelFileBytes) +
                                " (kMaxModelFileBytes, see Limits in docs/model-format.md); a "
                                "model needs a few kilobytes");
+      return std::nullopt;
+    }
+    // TOML is UTF-8, and toml11 reads past its buffer on some invalid bytes (in literal strings)
+    if (const std::size_t bad = first_invalid_utf8(text_); bad != std::string::npos) {
+      diags_.error(index_.at(bad), "the model file is not UTF-8 text (a TOML file must be): the "
+                                   "byte 0x" + hex_byte(text_[bad]) + " here starts no UTF-8 "
+                                   "character; save the file as UTF-8");
       return std::nullopt;
     }
     const ShapeExcess excess = too_large_shape(text_);
