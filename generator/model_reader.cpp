@@ -477,9 +477,10 @@ class Reader {
     }
     // TOML is UTF-8, and toml11 reads past its buffer on some invalid bytes (in literal strings)
     if (const std::size_t bad = first_invalid_utf8(text_); bad != std::string::npos) {
-      diags_.error(index_.at(bad), "the model file is not UTF-8 text (a TOML file must be): the "
-                                   "byte 0x" + hex_byte(text_[bad]) + " here starts no UTF-8 "
-                                   "character; save the file as UTF-8");
+      const std::string byte = hex_byte(text_[bad]);
+      diags_.error(index_.at(bad),
+                   "the model file is not UTF-8 text (a TOML file must be): the byte 0x" + byte +
+                       " here starts no UTF-8 character; save the file as UTF-8");
       return std::nullopt;
     }
     const ShapeExcess excess = too_large_shape(text_);
