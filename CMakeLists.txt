@@ -27,10 +27,12 @@ option(IMPACTGEN_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(IMPACTGEN_BUILD_EXAMPLES "Build the demo and the quick-start example" ${PROJECT_IS_TOP_LEVEL})
 option(IMPACTGEN_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
 option(IMPACTGEN_INSTALL "Add install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
-if((IMPACTGEN_BUILD_TESTS OR IMPACTGEN_BUILD_EXAMPLES OR IMPACTGEN_BUILD_BENCHMARKS) AND
+option(IMPACTGEN_FUZZ "Build the libFuzzer target fuzz/ (clang; see docs/reliability.md)" OFF)
+if((IMPACTGEN_BUILD_TESTS OR IMPACTGEN_BUILD_EXAMPLES OR IMPACTGEN_BUILD_BENCHMARKS OR
+    IMPACTGEN_FUZZ) AND
    NOT (IMPACTGEN_BUILD_GENERATOR AND IMPACTGEN_BUILD_RUNTIME))
-  message(FATAL_ERROR "impactgen: tests, examples and benchmarks need IMPACTGEN_BUILD_GENERATOR "
-                      "and IMPACTGEN_BUILD_RUNTIME")
+  message(FATAL_ERROR "impactgen: tests, examples, benchmarks and fuzzing need "
+                      "IMPACTGEN_BUILD_GENERATOR and IMPACTGEN_BUILD_RUNTIME")
 endif()
 
 include(GNUInstallDirs)  # before any target names an install directory
@@ -57,6 +59,10 @@ if(IMPACTGEN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(IMPACTGEN_BUILD_TESTS OR IMPACTGEN_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)  # the fuzzer (IMPACTGEN_FUZZ) or, in a test build, its replay
 endif()
 if(IMPACTGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -4,7 +4,9 @@
 # benchmarks' peer, bench/sympy_closed_form.py), which only bench/ needs.
 # --embedded also installs the Cortex-M cross toolchain (GCC, newlib and its C++ library) and
 # QEMU, which the embedded_cortex_m4 test and scripts/embedded_report.sh need.
-# The flags combine: install_dependencies.sh --benchmarks --embedded.
+# --fuzz also installs clang and its libFuzzer and sanitizer runtimes (libclang-rt-14-dev, which
+# clang only recommends), which the fuzz build (build-fuzz/, docs/reliability.md) needs.
+# The flags combine: install_dependencies.sh --benchmarks --embedded --fuzz.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libtoml11-dev
           nlohmann-json3-dev libgtest-dev ccache)
@@ -14,7 +16,9 @@ for flag in "$@"; do
     --embedded)
       packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
                  qemu-system-arm) ;;
-    *) echo "install_dependencies.sh: unknown option $flag (--benchmarks, --embedded)" >&2; exit 2 ;;
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install_dependencies.sh: unknown option $flag (--benchmarks, --embedded, --fuzz)" >&2
+       exit 2 ;;
   esac
 done
 missing=()

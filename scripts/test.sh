@@ -1,16 +1,89 @@
 #!/usr/bin/env bash
 # Quick start, step 2: install what is missing (the Cortex-M toolchain and QEMU included, for
-# the embedded test), build everything and run the whole test suite. ccache, when present,
-# makes the package tests' second build of the generator (FetchContent) nearly free.
+# the embedded test; clang and its libFuzzer runtime, for the fuzzer), then build and run the
+# test suite three times (docs/reliability.md):
+#   build/       Release: the whole suite, the fuzz corpora replayed
+#   build-asan/  AddressSanitizer + UndefinedBehaviorSanitizer: the suite but the package and
+#                embedded tests (they rebuild the project outside the sanitizers)
+#   build-fuzz/  clang + libFuzzer: the fuzz regressions and a bounded fuzzing session that
+#                writes build-fuzz/fuzz_stats.json
+# Every part runs even when an earlier one fails; a summary at the end names the failed parts.
+# ccache, when present, makes the rebuilds (and the package tests' FetchContent build) cheap.
+# Environment: IMPACTGEN_BUILD_DIR, IMPACTGEN_ASAN_BUILD_DIR, IMPACTGEN_FUZZ_BUILD_DIR (build
+# directories); IMPACTGEN_TEST_PARTS (default "release asan fuzz"); IMPACTGEN_FUZZ_SECONDS (the
+# bounded session's length, default 90).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${IMPACTGEN_BUILD_DIR:-"$root/build"}
-"$root/scripts/install_dependencies.sh" --embedded
+asan_build=${IMPACTGEN_ASAN_BUILD_DIR:-"$root/build-asan"}
+fuzz_build=${IMPACTGEN_FUZZ_BUILD_DIR:-"$root/build-fuzz"}
+parts=${IMPACTGEN_TEST_PARTS:-"release asan fuzz"}
+"$root/scripts/install_dependencies.sh" --embedded --fuzz
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR="$root"
 fi
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_TESTS=ON "${launcher[@]}"
-cmake --build "$build" -j"$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+jobs=$(nproc)
+failed=()
+# The sanitizers' run-time options: any report fails the program that made it; leaks inside the
+# system libraries (CLN) are suppressed by fuzz/lsan.supp.
+sanitizer_env=(ASAN_OPTIONS=detect_leaks=1
+               LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp
+               UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
+
+# runs one part (a function below, which returns non-zero at its first failing step), recording
+# a failure instead of stopping
+part() {
+  local name=$1
+  shift
+  echo "=== test.sh: $name"
+  local start=$SECONDS
+  if "$@"; then
+    echo "=== test.sh: $name passed in $((SECONDS - start)) s"
+  else
+    echo "=== test.sh: $name FAILED after $((SECONDS - start)) s"
+    failed+=("$name")
+  fi
+}
+
+# the Release build and the whole suite
+release() {
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_TESTS=ON \
+    "${launcher[@]}" || return 1
+  cmake --build "$build" -j"$jobs" || return 1
+  ctest --test-dir "$build" --output-on-failure -j"$jobs"
+}
+
+# the suite under ASan + UBSan, g++ (the project's compiler), -O1 with line tables
+asan() {
+  local flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  cmake -S "$root" -B "$asan_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
+    -DIMPACTGEN_BUILD_TESTS=ON "${launcher[@]}" || return 1
+  env "${sanitizer_env[@]}" cmake --build "$asan_build" -j"$jobs" || return 1
+  env "${sanitizer_env[@]}" ctest --test-dir "$asan_build" --output-on-failure -j"$jobs" \
+    -E '^(package_|embedded_)'
+}
+
+# the libFuzzer build: the regressions, then the bounded session (fuzz/run_fuzz.sh)
+fuzz() {
+  cmake -S "$root" -B "$fuzz_build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DIMPACTGEN_FUZZ=ON \
+    -DIMPACTGEN_BUILD_TESTS=OFF -DIMPACTGEN_BUILD_EXAMPLES=OFF -DIMPACTGEN_INSTALL=OFF \
+    "${launcher[@]}" || return 1
+  cmake --build "$fuzz_build" -j"$jobs" --target impactgen_fuzz || return 1
+  env "${sanitizer_env[@]}" ctest --test-dir "$fuzz_build" --output-on-failure -j"$jobs"
+}
+
+for p in $parts; do
+  case "$p" in
+    release | asan | fuzz) part "$p" "$p" ;;
+    *) echo "test.sh: unknown part '$p' in IMPACTGEN_TEST_PARTS (release, asan, fuzz)" >&2; exit 2 ;;
+  esac
+done
+if [ ${#failed[@]} -ne 0 ]; then
+  echo "=== test.sh: FAILED: ${failed[*]} (the output above each 'FAILED' line says what)"
+  exit 1
+fi
+echo "=== test.sh: all passed ($parts) in $SECONDS s"

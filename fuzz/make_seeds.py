@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Writes the fuzzer's seed corpus, fuzz/corpus/, from the repository's inputs (run it again
+after adding models or test data; the files are committed, so the fuzz build needs no Python):
+
+- every model file (models/, models/hard/, tests/models/scenes/, tests/data/**/*.toml): the model
+  alone, and the model followed by a state (fuzz/fuzz_entry.hpp's `#%state` line and eval's
+  JSON) with every coordinate, velocity, parameter and t given, as decimals, fractions and
+  JSON numbers;
+- every case of tests/data/exact_impacts.json as a model with its exact state;
+- every model text of tests/generator/test_model_diagnostics.cpp (the bad inputs, one per
+  error kind).
+File names are the sources' names, so a rerun rewrites the same files."""
+import json
+import pathlib
+import re
+import tomllib
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+OUT = ROOT / "fuzz" / "corpus"
+SEPARATOR = "\n#%state\n"
+
+
+def state_for(model):
+    """a state naming every coordinate and parameter of a parsed model, with varied spellings"""
+    coords = [c for p in model.get("point", []) for c in p.get("coordinates", [])]
+    spell = ["1/2", "-0.125", "1e-3", 0.75, 2, "3"]
+    state = {
+        "positions": {c: spell[i % len(spell)] for i, c in enumerate(coords)},
+        "velocities": {c: spell[(i + 3) % len(spell)] for i, c in enumerate(coords)},
+        "parameters": {k: str(v) for k, v in model.get("parameters", {}).items()},
+        "t": "0",
+    }
+    return json.dumps(state, indent=1)
+
+
+def model_files():
+    """the model files of the repository, by seed name"""
+    folders = [("models", "models/*.toml"), ("hard", "models/hard/*.toml"),
+               ("scene", "tests/models/scenes/*.toml"), ("data", "tests/data/**/*.toml")]
+    for prefix, pattern in folders:
+        for path in sorted(ROOT.glob(pattern)):
+            yield f"{prefix}_{path.stem}", path.read_text()
+
+
+def exact_case_models():
+    """tests/data/exact_impacts.json's cases as (seed name, model text, state JSON)"""
+    cases = json.loads((ROOT / "tests/data/exact_impacts.json").read_text())["cases"]
+    for case in cases:
+        dim = case["dim"]
+        lines = [f'name = "{case["name"]}"', f'description = "{case["description"]}"']
+        for i, (point, mass) in enumerate(zip(case["points"], case["masses"])):
+            coords = ", ".join(f'"q{dim * i + j}"' for j in range(dim))
+            lines += ["", "[[point]]", f'name = "{point}"', f'mass = "{mass}"',
+                      f"coordinates = [{coords}]"]
+        for table, key in (("constraints", "bilateral"), ("contacts", "unilateral")):
+            if case[key]:
+                lines += ["", f"[{table}]"]
+                lines += [f'{key[0]}{k} = "{e}"' for k, e in enumerate(case[key])]
+        flat = lambda rows: {f"q{k}": x for k, x in enumerate(x for row in rows for x in row)}
+        state = {"positions": flat(case["positions"]), "velocities": flat(case["v0"])}
+        yield f"exact_{case['name']}", "\n".join(lines) + "\n", json.dumps(state)
+
+
+def diagnostic_texts():
+    """the raw model texts R"m(...)m" of the diagnostics tests"""
+    source = (ROOT / "tests/generator/test_model_diagnostics.cpp").read_text()
+    for k, text in enumerate(re.findall(r'R"m\((.*?)\)m"', source, re.S)):
+        yield f"diagnostics_{k:03d}", text
+
+
+def main():
+    OUT.mkdir(parents=True, exist_ok=True)
+    seeds = {}
+    for name, text in model_files():
+        seeds[name + ".toml"] = text
+        seeds[name + "_state.txt"] = text.rstrip("\n") + SEPARATOR + state_for(tomllib.loads(text))
+    for name, text, state in exact_case_models():
+        seeds[name + ".txt"] = text.rstrip("\n") + SEPARATOR + state
+    for name, text in diagnostic_texts():
+        seeds[name + ".toml"] = text
+    for name, text in sorted(seeds.items()):
+        (OUT / name).write_text(text)
+    print(f"make_seeds.py: {len(seeds)} seeds in {OUT.relative_to(ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
