@@ -8,7 +8,10 @@ after adding models or test data; the files are committed, so the fuzz build nee
   JSON numbers;
 - every case of tests/data/exact_impacts.json as a model with its exact state;
 - every model text of tests/generator/test_model_diagnostics.cpp (the bad inputs, one per
-  error kind).
+  error kind);
+- FEATURES below: small valid models that use every function, number spelling, division by a
+  parameter, restitution expressions, time, velocity constraints and impact sets, so that the
+  fuzzer starts next to the inputs where evaluation can fail (poles, domains, huge numbers).
 File names are the sources' names, so a rerun rewrites the same files."""
 import json
 import pathlib
@@ -18,6 +21,63 @@ import tomllib
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "fuzz" / "corpus"
 SEPARATOR = "\n#%state\n"
+
+
+FEATURES = {
+    "feature_functions": """name = "functions"
+[parameters]
+a = 2
+b = "3/5"
+[[point]]
+name = "p"
+mass = "a/b"
+coordinates = ["x", "y", "z"]
+[constraints]
+c = "sqrt(x^2 + 1) + sin(y) + cos(z) + tan(x/a) - asin(b) - acos(b) - atan(x) - a"
+[contacts]
+f1 = "sinh(x) + cosh(y) + tanh(z) + exp(-x) + log(a + x^2) - abs(y) - 3"
+f2 = "atan2(y, x) + hypot(x, z) + pow(x, 2) - pi*z/(a - b)"
+""",
+    "feature_numbers": """name = "numbers"
+[parameters]
+a = 2.5E+2
+b = "1e-3"
+c = 0.5
+d = 1_000
+e = "-7/3"
+f = 0.1
+[[point]]
+name = "p"
+mass = "a*b + c^2"
+coordinates = ["x", "y"]
+[contacts]
+floor = { phi = "y - 1e-3*x + 2.5E+2 - a + d*b - 1 - e*0 + 12345678901234567890*f*0", restitution = "c" }
+""",
+    "feature_moving": """name = "moving"
+description = "time, velocity constraints, restitution expressions and impact sets"
+[parameters]
+m = 1
+e = "1/2"
+w = 3
+[[point]]
+name = "p"
+mass = "m"
+coordinates = ["x1", "y1"]
+[[point]]
+name = "q"
+mass = "2*m"
+coordinates = ["x2", "y2"]
+[constraints]
+rod = "(x2 - x1)^2 + (y2 - y1)^2 - 1"
+[velocity_constraints]
+knife = "-(y2 - y1)*dot(x1) + (x2 - x1)*dot(y1) + w*t*0"
+[contacts]
+left = { phi = "y1 - w*t", restitution = "e" }
+right = { phi = "y2 - w*t", restitution = 0 }
+[impacts]
+both = ["left", "right"]
+""",
+}
 
 
 def state_for(model):
@@ -78,6 +138,9 @@ def main():
         seeds[name + ".txt"] = text.rstrip("\n") + SEPARATOR + state
     for name, text in diagnostic_texts():
         seeds[name + ".toml"] = text
+    for name, text in FEATURES.items():
+        seeds[name + ".toml"] = text
+        seeds[name + "_state.txt"] = text.rstrip("\n") + SEPARATOR + state_for(tomllib.loads(text))
     for name, text in sorted(seeds.items()):
         (OUT / name).write_text(text)
     print(f"make_seeds.py: {len(seeds)} seeds in {OUT.relative_to(ROOT)}")
