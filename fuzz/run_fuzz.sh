@@ -26,6 +26,7 @@ start=$(date +%s.%N)
   -print_final_stats=1 ${IMPACTGEN_FUZZ_FLAGS:-} "$work" "$source_dir/corpus" >"$log" 2>&1
 status=$?
 end=$(date +%s.%N)
+elapsed=$(awk "BEGIN { printf \"%.1f\", $end - $start }")
 found=$(comm -13 <(echo "$before") <(find "$artifacts" -type f | sort) | grep -v '^$')
 
 # the last value of a final statistic (stat::NAME: value), 0 when libFuzzer printed none
@@ -49,7 +50,7 @@ cat >"$stats" <<EOF
   "sanitizers": "address,undefined",
   "result": "$result",
   "seconds_requested": $seconds,
-  "seconds": $(awk "BEGIN { printf \"%.1f\", $end - $start }"),
+  "seconds": $elapsed,
   "executions": $executions,
   "executions_per_second": $(stat average_exec_per_sec),
   "seed_corpus_files": $(find "$source_dir/corpus" -type f | wc -l),
@@ -60,11 +61,13 @@ cat >"$stats" <<EOF
   "artifacts": [$artifact_json]
 }
 EOF
-echo "fuzz_bounded: $result, $executions executions in ${seconds} s; numbers in $stats"
+echo "fuzz_bounded: $result, $executions executions in $elapsed s; numbers in $stats"
 if [ "$result" = ok ]; then exit 0; fi
 echo "fuzz_bounded: FOUND A BUG ($result, libFuzzer exit $status). The report (from $log):"
-grep -E -A40 '^==[0-9]+==ERROR|runtime error|contract broken|ALARM|out-of-memory|^SUMMARY' "$log" |
-  head -80
+# from the first line of the report (an uncaught exception, a sanitizer, a broken contract, the
+# time or memory limit) on, without libFuzzer's dumps of the input
+awk '/terminate called|==[0-9]+== ?ERROR|runtime error|contract broken|ALARM|out-of-memory/ { on = 1 }
+     on && !/^0x|^Base64|^MS:|^artifact_prefix/ { print; if (++n == 60) exit }' "$log"
 for f in $found; do
   echo "fuzz_bounded: input kept as $f"
   echo "  keep it as a regression: cp $f $source_dir/regressions/<what-it-is>"
