@@ -17,7 +17,7 @@ mkdir -p "$work" "$artifacts"
 rm -f "$stats"
 before=$(find "$artifacts" -type f | sort)
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1"
-export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$source_dir/lsan.supp"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$source_dir/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1:halt_on_error=1"
 start=$(date +%s.%N)
 # shellcheck disable=SC2086  # IMPACTGEN_FUZZ_FLAGS is a list of flags

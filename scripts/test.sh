@@ -27,9 +27,10 @@ fi
 jobs=$(nproc)
 failed=()
 # The sanitizers' run-time options: any report fails the program that made it; leaks inside the
-# system libraries (CLN) are suppressed by fuzz/lsan.supp.
+# system libraries (CLN) are suppressed by fuzz/lsan.supp, silently (the CLI tests compare
+# stderr).
 sanitizer_env=(ASAN_OPTIONS=detect_leaks=1
-               LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp
+               LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp:print_suppressions=0
                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
 
 # runs one part (a function below, which returns non-zero at its first failing step), recording
