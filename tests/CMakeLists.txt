@@ -64,6 +64,12 @@ target_compile_definitions(test_models PRIVATE
 add_dependencies(test_models impactgen)
 gtest_discover_tests(test_models DISCOVERY_TIMEOUT 60)
 
+# Every limit of generator/input_limits.hpp documented in docs/model-format.md, "Limits".
+add_test(NAME limits_documented
+         COMMAND ${CMAKE_COMMAND} -DLIMITS_HEADER=${PROJECT_SOURCE_DIR}/generator/input_limits.hpp
+                 -DFORMAT_DOC=${PROJECT_SOURCE_DIR}/docs/model-format.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_limits_documented.cmake)
+
 # Random and hostile inputs (NaN, inf, huge, tiny, subnormal) through every generated impact
 # routine of models/ and of the fixtures in models/random_inputs/: the status contract, and the
 # calls per model and status written to random_inputs.json in this build directory.
