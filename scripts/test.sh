@@ -26,6 +26,7 @@ if command -v ccache >/dev/null; then
 fi
 jobs=$(nproc)
 failed=()
+part_times=()
 # The sanitizers' run-time options: any report fails the program that made it; leaks inside the
 # system libraries (CLN) are suppressed by fuzz/lsan.supp, silently (the CLI tests compare
 # stderr).
@@ -46,6 +47,14 @@ part() {
     echo "=== test.sh: $name FAILED after $((SECONDS - start)) s"
     failed+=("$name")
   fi
+  part_times+=("\"$name\": $((SECONDS - start))")
+}
+
+# the seconds of each part, for docs/reliability.md (scripts/reliability_report.py)
+record_part_times() {
+  mkdir -p "$build"
+  local IFS=,
+  echo "{${part_times[*]}}" >"$build/test_parts.json"
 }
 
 # the Release build and the whole suite
@@ -83,6 +92,10 @@ for p in $parts; do
     *) echo "test.sh: unknown part '$p' in IMPACTGEN_TEST_PARTS (release, asan, fuzz)" >&2; exit 2 ;;
   esac
 done
+record_part_times
+# what this run measured, as docs/reliability.md quotes it (scripts/reliability_report.py)
+python3 "$root/scripts/reliability_report.py" --print --build "$build" --asan-build "$asan_build" \
+  --fuzz-build "$fuzz_build" || true
 if [ ${#failed[@]} -ne 0 ]; then
   echo "=== test.sh: FAILED: ${failed[*]} (the output above each 'FAILED' line says what)"
   exit 1
