@@ -6,7 +6,9 @@
 # the input's path and how to keep it as a regression, and exits 1.
 # Usage: run_fuzz.sh FUZZER FUZZ_SOURCE_DIR BUILD_DIR SECONDS TIMEOUT RSS_LIMIT_MB MAX_LEN
 # Environment: IMPACTGEN_FUZZ_SECONDS overrides SECONDS; IMPACTGEN_FUZZ_FLAGS adds libFuzzer
-# flags (e.g. "-fork=2 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1" for long runs).
+# flags (e.g. "-fork=2 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1" for long runs);
+# IMPACTGEN_FUZZ_SEED sets libFuzzer's seed (default 1, so that the test command's session
+# mutates the same way on every run; 0 lets libFuzzer pick one, as long runs should).
 set -uo pipefail
 fuzzer=$1 source_dir=$2 build=$3 seconds=${IMPACTGEN_FUZZ_SECONDS:-$4} timeout=$5 rss=$6 max_len=$7
 work="$build/fuzz_corpus"          # grows from run to run: each session starts where the last ended
@@ -22,7 +24,8 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-}:print_stacktrace=1:halt_on_error=1"
 start=$(date +%s.%N)
 # shellcheck disable=SC2086  # IMPACTGEN_FUZZ_FLAGS is a list of flags
 "$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb="$rss" \
-  -max_len="$max_len" -dict="$source_dir/impactgen.dict" -artifact_prefix="$artifacts/" \
+  -seed="${IMPACTGEN_FUZZ_SEED:-1}" -max_len="$max_len" -dict="$source_dir/impactgen.dict" \
+  -artifact_prefix="$artifacts/" \
   -print_final_stats=1 ${IMPACTGEN_FUZZ_FLAGS:-} "$work" "$source_dir/corpus" >"$log" 2>&1
 status=$?
 end=$(date +%s.%N)
