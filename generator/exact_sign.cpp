@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "bounded_evalf.hpp"
+#include "digits_guard.hpp"
 #include "input_limits.hpp"
 
 namespace impactgen {
@@ -12,17 +13,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-// Sets GiNaC::Digits for an evaluation and restores it on every exit.
-class DigitsGuard {
- public:
-  explicit DigitsGuard(long digits) : saved_(GiNaC::Digits) { GiNaC::Digits = digits; }
-  ~DigitsGuard() { GiNaC::Digits = saved_; }
-  DigitsGuard(const DigitsGuard&) = delete;
-  DigitsGuard& operator=(const DigitsGuard&) = delete;
-
- private:
-  long saved_;
-};
 
 // a value for a message: as written when short, else to 17 significant digits
 std::string shown(const ex& x) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bounded_evalf.hpp"
+#include "digits_guard.hpp"
 #include "input_limits.hpp"
 
 namespace impactgen {
@@ -34,17 +35,6 @@ const std::set<std::string>& generated_functions() {
   return names;
 }
 
-// Sets GiNaC::Digits for an evaluation and restores it on every exit.
-class DigitsGuard {
- public:
-  explicit DigitsGuard(long digits) : saved_(GiNaC::Digits) { GiNaC::Digits = digits; }
-  ~DigitsGuard() { GiNaC::Digits = saved_; }
-  DigitsGuard(const DigitsGuard&) = delete;
-  DigitsGuard& operator=(const DigitsGuard&) = delete;
-
- private:
-  long saved_;
-};
 
 // an expression printed for a message
 std::string shown(const ex& e) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "bounded_evalf.hpp"
+#include "digits_guard.hpp"
 
 namespace impactgen {
 namespace {
@@ -26,13 +27,6 @@ using Matrix = std::vector<Vector>;
 
 // 10^e at the working precision
 numeric ten_to(int e) { return GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), e).evalf()); }
-
-// restores GiNaC::Digits on scope exit
-struct DigitsGuard {
-  long saved = GiNaC::Digits;
-  explicit DigitsGuard(long digits) { GiNaC::Digits = digits; }
-  ~DigitsGuard() { GiNaC::Digits = saved; }
-};
 
 // The model's rows (constraint values, constraint and contact gradients, the coefficients of
 // dot(x) of the velocity constraints) with the default parameters substituted, evaluated

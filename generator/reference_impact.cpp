@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bounded_evalf.hpp"
+#include "digits_guard.hpp"
 #include "expression_dag.hpp"
 #include "input_limits.hpp"
 
@@ -208,8 +209,7 @@ GiNaC::exmap state_substitution(const Model& model, const ExactState& state) {
 
 ReferenceImpact reference_impact(const Model& model, std::size_t contact, const ExactState& state,
                                  int digits) {
-  const long saved_digits = GiNaC::Digits;
-  GiNaC::Digits = digits + 10;  // guard digits for the elimination
+  const DigitsGuard guard(digits + 10);  // guard digits for the elimination
   ReferenceImpact out;
   const NumericSystem sys = evaluate_system(model, {contact}, state);
   out.exact = sys.exact;
@@ -232,7 +232,6 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
     out.mu = 0;
     out.normal_velocity_after = gamma0;
     out.kinetic_energy_after = out.kinetic_energy_before;
-    GiNaC::Digits = saved_digits;
     return out;
   }
   // unknowns (dv, lambda, mu): M dv + C^T lambda + mu b = 0, C dv = 0, b.dv = -(1 + e) gamma0
@@ -248,7 +247,6 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
   std::vector<numeric> x;
   if (!solve(A, rhs, sys.exact, digits, x)) {
     out.status = ImpactStatus::degenerate;
-    GiNaC::Digits = saved_digits;
     return out;
   }
   for (std::size_t i = 0; i < n; ++i) out.velocities_after.push_back(v0[i] + x[i]);
@@ -256,15 +254,13 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
   out.mu = x[n + k];
   out.normal_velocity_after = dot(b, out.velocities_after) + sys.b0[0];
   out.kinetic_energy_after = kinetic_energy(sys.masses, out.velocities_after);
-  GiNaC::Digits = saved_digits;
   return out;
 }
 
 ReferenceMultiImpact reference_multi_impact(const Model& model,
                                             const std::vector<std::size_t>& contacts,
                                             const ExactState& state, int digits) {
-  const long saved_digits = GiNaC::Digits;
-  GiNaC::Digits = digits + 10;
+  const DigitsGuard guard(digits + 10);
   ReferenceMultiImpact out;
   const NumericSystem sys = evaluate_system(model, contacts, state);
   out.exact = sys.exact;
@@ -284,7 +280,6 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
   out.kinetic_energy_before = kinetic_energy(sys.masses, v0);
   auto finish = [&](ImpactStatus status) {
     out.status = status;
-    GiNaC::Digits = saved_digits;
     return out;
   };
   if (!approaching) {

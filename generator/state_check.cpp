@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "digits_guard.hpp"
 #include "reference_impact.hpp"
 
 namespace impactgen {
@@ -37,17 +38,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-// Sets GiNaC::Digits for the evaluation and restores it on every exit.
-class DigitsGuard {
- public:
-  explicit DigitsGuard(long digits) : saved_(GiNaC::Digits) { GiNaC::Digits = digits; }
-  ~DigitsGuard() { GiNaC::Digits = saved_; }
-  DigitsGuard(const DigitsGuard&) = delete;
-  DigitsGuard& operator=(const DigitsGuard&) = delete;
-
- private:
-  long saved_;
-};
 
 // the Euclidean norm (exact when the sum of squares is a rational square)
 numeric norm(const std::vector<numeric>& x) {
