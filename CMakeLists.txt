@@ -72,13 +72,13 @@ if(IMPACTGEN_INSTALL)
 endif()
 
 # one version everywhere: the project, the generator's banner and the runtime headers' check
-file(STRINGS "${PROJECT_SOURCE_DIR}/generator/version.hpp" impactgen_version_line
+file(STRINGS "${PROJECT_SOURCE_DIR}/generator/support/include/impactgen/support/version.hpp" impactgen_version_line
      REGEX "#define IMPACTGEN_VERSION_STRING")
 file(STRINGS "${PROJECT_SOURCE_DIR}/runtime/include/impactgen/impact_types.hpp"
      impactgen_runtime_line REGEX "#define IMPACTGEN_RUNTIME_VERSION")
 math(EXPR impactgen_runtime_number "${PROJECT_VERSION_MAJOR} * 10000 + ${PROJECT_VERSION_MINOR} * 100 + ${PROJECT_VERSION_PATCH}")
 if(NOT impactgen_version_line MATCHES "\"${PROJECT_VERSION}\"" OR
    NOT impactgen_runtime_line MATCHES " ${impactgen_runtime_number} ")
-  message(FATAL_ERROR "impactgen ${PROJECT_VERSION}: generator/version.hpp or "
+  message(FATAL_ERROR "impactgen ${PROJECT_VERSION}: generator/support/.../version.hpp or "
                       "runtime/include/impactgen/impact_types.hpp carries another version")
 endif()

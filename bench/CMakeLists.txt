@@ -55,7 +55,7 @@ add_custom_target(impactgen_sympy_headers DEPENDS ${sympy_outputs})
 add_library(impactgen_bench_support STATIC bench_support.cpp)
 target_include_directories(impactgen_bench_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
                                                           "${PROJECT_SOURCE_DIR}/tests/support")
-target_link_libraries(impactgen_bench_support PUBLIC impactgen_core benchmark::benchmark)
+target_link_libraries(impactgen_bench_support PUBLIC impactgen::generator benchmark::benchmark)
 
 # impactgen_bench_executable(<target> SCOPE full|scaling MODELS <toml>... SYMPY_DIR <dir>
 #                            SYMPY_TARGET <target>)

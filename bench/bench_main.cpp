@@ -15,10 +15,12 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "bilateral_projection.hpp"
-#include "header_emitter.hpp"
-#include "model_checker.hpp"
-#include "symbolic_impact.hpp"
+#include "impactgen/symbolic/bilateral_projection.hpp"
+#include "impactgen/codegen/header_emitter.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/codegen/strategy_choice.hpp"
+#include "impactgen/symbolic/symbolic_impact.hpp"
 
 // the registration functions of bench_model_<stem>.cpp
 #define IMPACTGEN_BENCH_MODEL(stem, path) \
@@ -61,7 +63,7 @@ void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyC
       st.SkipWithError(diags.to_string().c_str());
       return;
     }
-    const impactgen::SymbolicModel symbolic = impactgen::build_symbolic_model(*model, choice);
+    const impactgen::SymbolicModel symbolic = impactgen::choose_symbolic_model(*model, choice);
     impactgen::EmitOptions options;
     options.strategy_requested = true;  // as `impactgen generate --strategy NAME` writes it
     header = impactgen::emit_header(*model, symbolic, options);
@@ -88,7 +90,7 @@ std::string automatic_strategy(const std::string& path) {
   const std::optional<impactgen::Model> model = impactgen::load_model(path, diags);
   if (!model) throw std::runtime_error(diags.to_string());
   return impactgen::to_string(
-      impactgen::build_symbolic_model(*model, impactgen::StrategyChoice::automatic).strategy);
+      impactgen::choose_symbolic_model(*model, impactgen::StrategyChoice::automatic).strategy);
 }
 
 // The generator's choice of a strategy name, as `generate --strategy NAME` reads it (an

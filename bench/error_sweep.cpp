@@ -38,11 +38,12 @@
 #include <tuple>
 #include <vector>
 
-#include "diagnostics.hpp"
+#include "impactgen/model/diagnostics.hpp"
 #include "hard_cases.hpp"
-#include "model_checker.hpp"
-#include "reference_impact.hpp"
-#include "state_file.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/reference/reference_impact.hpp"
+#include "impactgen/reference/state_file.hpp"
 #include "sympy_runner.hpp"
 
 // the peers of every model (sympy_runner_<stem>.cpp)

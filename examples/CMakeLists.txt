@@ -20,5 +20,5 @@ target_link_libraries(quickstart_checked_in PRIVATE impactgen::runtime_headers)
 set_target_properties(quickstart_checked_in PROPERTIES CXX_STANDARD 17)
 
 add_executable(demo demo.cpp)
-target_link_libraries(demo PRIVATE impactgen_example_headers impactgen_core)
+target_link_libraries(demo PRIVATE impactgen_example_headers impactgen::generator)
 target_compile_definitions(demo PRIVATE IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

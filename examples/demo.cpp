@@ -14,12 +14,13 @@
 #include "impactgen/admissible_state.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
-#include "model_checker.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
 #include "newtons_cradle.hpp"
 #include "pendulum_slanted_wall.hpp"
-#include "reference_impact.hpp"
+#include "impactgen/reference/reference_impact.hpp"
 #include "sphere_point_plane.hpp"
-#include "state_file.hpp"
+#include "impactgen/reference/state_file.hpp"
 #include "triple_pendulum_wall.hpp"
 
 namespace {

@@ -14,10 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "model_checker.hpp"
-#include "model_reader.hpp"
-#include "state_check.hpp"
-#include "state_file.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/model/model_reader.hpp"
+#include "impactgen/reference/state_check.hpp"
+#include "impactgen/reference/state_file.hpp"
 
 namespace {
 
@@ -151,7 +152,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_diagnostics("read_model", parsed.has_value(), diags);
   if (!parsed) return 0;
   const std::optional<impactgen::Model> model =
-      impactgen::check_model(*parsed, kFileName, model_text, diags);
+      impactgen::check_and_analyse_model(*parsed, kFileName, model_text, diags);
   check_diagnostics("check_model", model.has_value(), diags);
   if (!model) return 0;
   check_model_ir(*model, model_text);

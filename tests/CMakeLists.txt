@@ -19,7 +19,7 @@ add_subdirectory(scene)
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
 add_executable(test_generator ${generator_tests})
-target_link_libraries(test_generator PRIVATE impactgen_core GTest::gtest_main)
+target_link_libraries(test_generator PRIVATE impactgen::generator GTest::gtest_main)
 target_compile_definitions(test_generator PRIVATE
   IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -32,7 +32,7 @@ gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
 file(GLOB hostile_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/hostile/*.cpp")
 add_executable(test_hostile_inputs ${hostile_tests})
 target_include_directories(test_hostile_inputs PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/generator")
-target_link_libraries(test_hostile_inputs PRIVATE impactgen_core GTest::gtest_main)
+target_link_libraries(test_hostile_inputs PRIVATE impactgen::generator GTest::gtest_main)
 target_compile_definitions(test_hostile_inputs PRIVATE
   IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -57,7 +57,7 @@ target_include_directories(test_models PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/supp
                                                "${CMAKE_CURRENT_BINARY_DIR}/model_lists")
 target_link_libraries(test_models PRIVATE impactgen_example_headers impactgen_test_scene_headers
                                           impactgen::runtime impactgen_hard_cases
-                                          impactgen_core GTest::gtest_main)
+                                          impactgen::generator GTest::gtest_main)
 target_compile_definitions(test_models PRIVATE
   IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
@@ -66,7 +66,7 @@ gtest_discover_tests(test_models DISCOVERY_TIMEOUT 60)
 
 # Every limit of generator/input_limits.hpp documented in docs/model-format.md, "Limits".
 add_test(NAME limits_documented
-         COMMAND ${CMAKE_COMMAND} -DLIMITS_HEADER=${PROJECT_SOURCE_DIR}/generator/input_limits.hpp
+         COMMAND ${CMAKE_COMMAND} -DLIMITS_HEADER=${PROJECT_SOURCE_DIR}/generator/support/include/impactgen/support/input_limits.hpp
                  -DFORMAT_DOC=${PROJECT_SOURCE_DIR}/docs/model-format.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_limits_documented.cmake)
 

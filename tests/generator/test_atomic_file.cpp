@@ -14,9 +14,9 @@
 #include <set>
 #include <string>
 
-#include "atomic_file.hpp"
+#include "impactgen/support/atomic_file.hpp"
 #include "cli_support.hpp"
-#include "text_escape.hpp"
+#include "impactgen/support/text_escape.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
-#include "version.hpp"
+#include "impactgen/support/version.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "expression_dag.hpp"
+#include "impactgen/codegen/expression_dag.hpp"
 
 namespace {
 

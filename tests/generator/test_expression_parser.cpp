@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "expression_parser.hpp"
+#include "impactgen/model/expression_parser.hpp"
 
 namespace impactgen {
 namespace {

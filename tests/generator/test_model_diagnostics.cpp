@@ -10,8 +10,9 @@
 #include <initializer_list>
 #include <string>
 
-#include "model_checker.hpp"
-#include "model_reader.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/model/model_reader.hpp"
 
 namespace impactgen {
 namespace {
@@ -21,7 +22,7 @@ std::string diagnose(const std::string& text) {
   Diagnostics diags("m.toml");
   const std::optional<ParsedModel> parsed = read_model(text, diags);
   if (parsed) {
-    const std::optional<Model> model = check_model(*parsed, "m.toml", text, diags);
+    const std::optional<Model> model = check_and_analyse_model(*parsed, "m.toml", text, diags);
     EXPECT_EQ(model.has_value(), !diags.has_errors());
   }
   return diags.to_string();

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "model_checker.hpp"
+#include "impactgen/model/model_checker.hpp"
 
 namespace {
 

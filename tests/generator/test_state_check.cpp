@@ -12,9 +12,10 @@
 #include <vector>
 
 #include "cli_support.hpp"
-#include "model_checker.hpp"
-#include "state_check.hpp"
-#include "state_file.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/reference/state_check.hpp"
+#include "impactgen/reference/state_file.hpp"
 
 namespace {
 

@@ -5,10 +5,12 @@
 #include <random>
 #include <tuple>
 
-#include "header_emitter.hpp"
-#include "model_checker.hpp"
-#include "reference_impact.hpp"
-#include "symbolic_impact.hpp"
+#include "impactgen/codegen/header_emitter.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/reference/reference_impact.hpp"
+#include "impactgen/codegen/strategy_choice.hpp"
+#include "impactgen/symbolic/symbolic_impact.hpp"
 
 namespace {
 
@@ -65,7 +67,7 @@ class SymbolicIdentities
  protected:
   impactgen::Model load_model() const { return load(std::get<0>(GetParam())); }
   impactgen::SymbolicModel build(const impactgen::Model& model) const {
-    return impactgen::build_symbolic_model(model, std::get<1>(GetParam()));
+    return impactgen::choose_symbolic_model(model, std::get<1>(GetParam()));
   }
   // true for a strategy with square roots (compared with kDigits digits)
   bool approximate() const {
@@ -182,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(ExampleModels, SymbolicIdentities,
 // the fully expanded identity G R = 0 holds as a rational function (small models)
 TEST(SymbolicIdentities, GRVanishesSymbolicallyForPendulum) {
   const impactgen::Model model = load("pendulum_slanted_wall");
-  const impactgen::SymbolicModel sym = impactgen::build_symbolic_model(model);
+  const impactgen::SymbolicModel sym = impactgen::choose_symbolic_model(model, impactgen::StrategyChoice::automatic);
   const auto& R = sym.contacts[0].impact.R;
   ex GR = 0;
   for (std::size_t i = 0; i < R.size(); ++i)

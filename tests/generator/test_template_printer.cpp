@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "template_printer.hpp"
+#include "impactgen/codegen/template_printer.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "utf8.hpp"
+#include "impactgen/support/utf8.hpp"
 
 namespace {
 

@@ -18,10 +18,11 @@
 #include <vector>
 
 #include "model_adapter.hpp"
-#include "model_checker.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
 #include "model_lists.hpp"
 #include "running_error.hpp"
-#include "state_file.hpp"
+#include "impactgen/reference/state_file.hpp"
 #include "type_lists.hpp"
 
 namespace {

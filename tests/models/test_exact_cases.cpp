@@ -14,10 +14,11 @@
 #include "ball_floor.hpp"
 #include "dumbbell_floor.hpp"
 #include "impactgen/generic_impact.hpp"
-#include "model_checker.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
 #include "pendulum_slanted_wall.hpp"
 #include "sphere_point_plane.hpp"
-#include "state_file.hpp"
+#include "impactgen/reference/state_file.hpp"
 
 namespace {
 

@@ -13,13 +13,14 @@
 #include "compass_gait.hpp"
 #include "cradle3.hpp"
 #include "impactgen/multi_contact.hpp"
-#include "model_checker.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
 #include "newtons_cradle.hpp"
 #include "paddle_ball.hpp"
-#include "reference_impact.hpp"
+#include "impactgen/reference/reference_impact.hpp"
 #include "rod_two_supports.hpp"
 #include "skate_wall.hpp"
-#include "state_file.hpp"
+#include "impactgen/reference/state_file.hpp"
 
 namespace {
 

@@ -64,15 +64,16 @@
 #include <vector>
 
 #include "admissible_states.hpp"
-#include "diagnostics.hpp"
+#include "impactgen/model/diagnostics.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/impact_checks.hpp"
 #include "model_adapter.hpp"
-#include "model_checker.hpp"
+#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/model_checker.hpp"
 #include "model_lists.hpp"
-#include "reference_impact.hpp"
+#include "impactgen/reference/reference_impact.hpp"
 #include "running_error.hpp"
-#include "state_file.hpp"
+#include "impactgen/reference/state_file.hpp"
 #include "type_lists.hpp"
 #include "worst_ratio.hpp"
 

@@ -32,7 +32,7 @@ add_library(impactgen_hard_cases STATIC "${CMAKE_CURRENT_LIST_DIR}/hard_cases.cp
                                         "${CMAKE_CURRENT_LIST_DIR}/hard_case_eval.cpp")
 target_include_directories(impactgen_hard_cases PUBLIC "${CMAKE_CURRENT_LIST_DIR}")
 target_link_libraries(impactgen_hard_cases
-                      PUBLIC impactgen_core impactgen::runtime
+                      PUBLIC impactgen::generator impactgen::runtime
                       PRIVATE impactgen_hard_headers_auto impactgen_hard_headers_cofactor
                               impactgen_hard_headers_qr impactgen_hard_headers_householder
                               impactgen_example_headers)

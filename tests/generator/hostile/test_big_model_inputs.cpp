@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "hostile_support.hpp"
-#include "input_limits.hpp"
+#include "impactgen/support/input_limits.hpp"
 
 namespace impactgen_test {
 namespace {

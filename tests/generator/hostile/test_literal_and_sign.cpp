@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "decimal_literal.hpp"
-#include "exact_sign.hpp"
-#include "input_limits.hpp"
+#include "impactgen/model/decimal_literal.hpp"
+#include "impactgen/support/exact_sign.hpp"
+#include "impactgen/support/input_limits.hpp"
 
 namespace impactgen {
 namespace {

@@ -8,7 +8,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "expression_checks.hpp"
+#include "impactgen/model/expression_checks.hpp"
 #include "hostile_support.hpp"
 
 namespace impactgen_test {

@@ -1,0 +1,85 @@
+// @file diagnostics.hpp: source positions and the error collector shared by every generator stage.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "impactgen/support/input_limits.hpp"
+
+namespace impactgen {
+
+// A position in a model file; line and column are 1-based, 0 means "unknown".
+struct SourcePos {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+
+enum class Severity { error, warning, note };
+
+struct Diagnostic {
+  Severity severity = Severity::error;
+  std::string file;
+  SourcePos pos;
+  std::string message;
+};
+
+// Collects diagnostics across a run so several errors can be reported before exiting.
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string file = {}) : file_(std::move(file)) {}
+
+  // records an error at pos in the current file; after limits::kMaxReportedErrors errors, one
+  // more says so and the rest are dropped (a file of 90,000 unknown tables)
+  void error(SourcePos pos, std::string message) {
+    ++errors_;
+    if (errors_ <= limits::kMaxReportedErrors) {
+      items_.push_back({Severity::error, file_, pos, std::move(message)});
+    } else if (errors_ == limits::kMaxReportedErrors + 1) {
+      items_.push_back({Severity::error,
+                        file_,
+                        {},
+                        "more than " + std::to_string(limits::kMaxReportedErrors) +
+                            " errors; the rest are not reported (kMaxReportedErrors)"});
+    }
+  }
+  // records a warning at pos in the current file
+  void warning(SourcePos pos, std::string message) {
+    items_.push_back({Severity::warning, file_, pos, std::move(message)});
+  }
+  // true when at least one error was recorded
+  bool has_errors() const {
+    for (const auto& d : items_)
+      if (d.severity == Severity::error) return true;
+    return false;
+  }
+  const std::vector<Diagnostic>& items() const { return items_; }
+  const std::string& file() const { return file_; }
+
+  // formats one diagnostic as "file:line:col: error: message"
+  static std::string format(const Diagnostic& d) {
+    std::string out = d.file;
+    if (d.pos.line != 0) {
+      out += ":" + std::to_string(d.pos.line);
+      if (d.pos.column != 0) out += ":" + std::to_string(d.pos.column);
+    }
+    out += d.severity == Severity::error     ? ": error: "
+           : d.severity == Severity::warning ? ": warning: "
+                                             : ": note: ";
+    out += d.message;
+    return out;
+  }
+  // all diagnostics, one per line, in the order they were recorded
+  std::string to_string() const {
+    std::string out;
+    for (const auto& d : items_) out += format(d) + "\n";
+    return out;
+  }
+
+ private:
+  std::string file_;
+  std::vector<Diagnostic> items_;
+  std::size_t errors_ = 0;  // errors recorded, reported or not
+};
+
+}  // namespace impactgen

@@ -1,0 +1,545 @@
+// @file model_checker.cpp: semantic checks of a parsed model and construction of the model IR.
+#include "impactgen/model/model_checker.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "impactgen/support/bounded_read.hpp"
+#include "impactgen/support/cxx_names.hpp"
+#include "impactgen/support/exact_sign.hpp"
+#include "impactgen/model/expression_checks.hpp"
+#include "impactgen/model/expression_parser.hpp"
+#include "impactgen/support/input_limits.hpp"
+
+namespace impactgen {
+namespace {
+
+// names the expression language uses itself (besides its functions and constants)
+const std::set<std::string>& expression_words() {
+  static const std::set<std::string> words = {"t", "dot"};
+  return words;
+}
+
+// checks a C++ identifier made of [A-Za-z_][A-Za-z0-9_]*
+bool is_identifier(const std::string& name) {
+  if (name.empty()) return false;
+  if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+// byte offset in `text` of a 1-based line/column counted from the start of `text`
+std::size_t offset_in_text(const std::string& text, SourcePos pos) {
+  std::size_t offset = 0;
+  for (std::uint32_t line = 1; line < pos.line && offset < text.size(); ++offset)
+    if (text[offset] == '\n') ++line;
+  return std::min(text.size(), offset + (pos.column == 0 ? 0 : pos.column - 1));
+}
+
+// byte offset of the first occurrence of identifier `name` as a whole token in an expression
+// text (number literals such as 1e5 are skipped), or npos
+std::size_t find_identifier(const std::string& text, const std::string& name) {
+  auto ident_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      while (i < text.size() && (ident_char(text[i]) || text[i] == '.')) {
+        const bool exponent = text[i] == 'e' || text[i] == 'E';
+        ++i;
+        if (exponent && i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+      }
+    } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      const std::size_t start = i;
+      while (i < text.size() && ident_char(text[i])) ++i;
+      if (text.compare(start, i - start, name) == 0 && i - start == name.size()) return start;
+    } else {
+      ++i;
+    }
+  }
+  return std::string::npos;
+}
+
+// prints an expression or number for a message
+std::string shown(const GiNaC::ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+class Checker {
+ public:
+  Checker(const ParsedModel& parsed, Diagnostics& diags) : parsed_(parsed), diags_(diags) {}
+
+  // runs every check; returns the model when there were no errors
+  std::optional<Model> run(const std::string& source_name, const std::string& source_text) {
+    Model model;
+    model.source_name = source_name;
+    model.source_text = source_text;
+    if (parsed_.name && check_name(*parsed_.name, "model name", NameScope::model_namespace))
+      model.name = parsed_.name->text;
+    if (parsed_.description) model.description = parsed_.description->text;
+    read_parameters(model);
+    read_points(model);
+    // constraints, contacts and velocity constraints may move: they see the time t
+    time_symbols_ = symbols_;
+    time_symbols_["t"] = model.time;
+    read_constraint_table(parsed_.constraints, "constraint", model, model.constraints);
+    read_constraint_table(parsed_.contacts, "contact", model, model.contacts);
+    read_velocity_constraints(model);
+    read_impact_sets(model);
+    for (const auto& c : model.constraints) model.uses_time |= c.expr.has(model.time);
+    for (const auto& c : model.contacts) model.uses_time |= c.expr.has(model.time);
+    for (const auto& h : model.velocity_constraints) model.uses_time |= h.expr.has(model.time);
+    if (parsed_.contacts.empty()) {
+      if (parsed_.contacts_pos.line != 0)
+        diags_.error(parsed_.contacts_pos,
+                     "[contacts] is empty: at least one contact name = \"phi\" (meaning phi >= "
+                     "0) is needed");
+      else
+        diags_.error({1, 1},
+                     "the model has no [contacts]: at least one contact name = \"phi\" (meaning "
+                     "phi >= 0) is needed");
+    }
+    if (diags_.has_errors()) return std::nullopt;
+    return model;
+  }
+
+ private:
+  // reports invalid or reserved names; returns true when the name is usable
+  bool check_name(const LocatedText& name, const std::string& what,
+                  NameScope scope = NameScope::other) {
+    if (!is_identifier(name.text)) {
+      diags_.error(name.pos, what + " '" + name.text +
+                                 "' is not a valid identifier (letters, digits and '_', not "
+                                 "starting with a digit)");
+      return false;
+    }
+    std::string why;
+    if (is_reserved_name(name.text, &why, scope)) {
+      diags_.error(name.pos, what + " '" + name.text + "' " + why);
+      return false;
+    }
+    return true;
+  }
+
+  // names shared by one C++ scope must be unique: `scope` groups them, `scope_rule` says so in
+  // the message. Returns false (after reporting) when the name is already taken.
+  bool claim(const LocatedText& name, const std::string& what, const std::string& scope,
+             const std::string& scope_rule) {
+    auto& seen = claimed_[scope];
+    auto it = seen.find(name.text);
+    if (it != seen.end()) {
+      const SourcePos at = it->second.second;
+      diags_.error(name.pos, "duplicate name '" + name.text + "': already used by " +
+                                 it->second.first + " '" + name.text + "' at line " +
+                                 std::to_string(at.line) + ", column " + std::to_string(at.column) +
+                                 " (" + scope_rule + ")");
+      return false;
+    }
+    seen.emplace(name.text, std::make_pair(what, name.pos));
+    return true;
+  }
+
+  // A symbol whose definition is in error: expressions using it are not checked further, so one
+  // mistake does not cascade into spurious "unknown symbol" or "depends on no coordinate" errors.
+  void poison(const std::string& name) {
+    auto it = symbols_.find(name);
+    if (it == symbols_.end()) it = symbols_.emplace(name, GiNaC::realsymbol(name)).first;
+    poisoned_.push_back(it->second);
+  }
+  bool is_poisoned(const GiNaC::ex& e) const {
+    return std::any_of(poisoned_.begin(), poisoned_.end(),
+                       [&](const GiNaC::ex& s) { return e.has(s); });
+  }
+
+  // Parses an expression located in the model file; every error is placed at its exact position
+  // in the file (escapes and multi-line strings included). `rewrite` may reword the messages.
+  std::optional<GiNaC::ex> parse(
+      const LocatedText& text, const SymbolMap& symbols,
+      const std::function<std::string(const std::string&)>& rewrite = {},
+      const decltype(ExpressionContext::extra_function)& extra_function = {}) {
+    Diagnostics local(diags_.file());
+    auto result = parse_expression(text.text, {1, 1}, {&symbols, extra_function}, local);
+    for (const Diagnostic& d : local.items()) {
+      const SourcePos pos = position_in(text, offset_in_text(text.text, d.pos));
+      diags_.error(pos, rewrite ? rewrite(d.message) : d.message);
+    }
+    return result;
+  }
+
+  static constexpr const char* kSymbolRule = "parameters and coordinates need distinct names";
+
+  void read_parameters(Model& model) {
+    const SymbolMap no_symbols;
+    for (const ParsedEntry& entry : parsed_.parameters) {
+      bool name_ok = check_name(entry.key, "parameter", NameScope::parameter_member);
+      if (name_ok && !claim(entry.key, "parameter", "symbol", kSymbolRule)) {
+        poison(entry.key.text);  // which of the two the expressions mean is unknown
+        name_ok = false;
+      } else if (!name_ok && is_identifier(entry.key.text)) {
+        poison(entry.key.text);
+      }
+      const std::string what = "default of parameter '" + entry.key.text + "'";
+      auto value = parse(entry.value, no_symbols, [&](const std::string& message) {
+        // "unknown symbol 'b'" or "'sin' is a function; ...": a default cannot use names
+        const std::size_t open = message.find('\'');
+        const std::size_t close = open == std::string::npos ? open : message.find('\'', open + 1);
+        if (close == std::string::npos || (message.rfind("unknown symbol ", 0) != 0 &&
+                                           message.find("is a function") == std::string::npos))
+          return message;
+        return what + " must be a number (e.g. 2, 0.1, \"3/5\"), not an expression in " +
+               message.substr(open, close - open + 1);
+      });
+      const bool value_ok = value && GiNaC::is_a<GiNaC::numeric>(*value) &&
+                            GiNaC::ex_to<GiNaC::numeric>(*value).is_rational();
+      if (value && !value_ok)
+        diags_.error(
+            entry.value.pos,
+            what + " must be a rational number (e.g. 2, 0.1, \"3/5\"), got " + shown(*value));
+      if (!name_ok) continue;
+      if (!value_ok) {
+        poison(entry.key.text);
+        continue;
+      }
+      Parameter p{entry.key.text, GiNaC::realsymbol(entry.key.text),
+                  GiNaC::ex_to<GiNaC::numeric>(*value), entry.key.pos};
+      symbols_[p.name] = p.symbol;
+      model.parameters.push_back(p);
+    }
+  }
+
+  void read_points(Model& model) {
+    // names and coordinates of every point first, so a mass may be checked against all of them
+    for (const ParsedPoint& point : parsed_.points) {
+      Point out;
+      out.pos = point.pos;
+      if (point.name) {
+        if (check_name(*point.name, "point name"))
+          claim(*point.name, "point", "point", "points need distinct names");
+        out.name = point.name->text;
+      }
+      if (point.coordinates.empty() || point.coordinates.size() > 3) {
+        diags_.error(point.coordinates_pos.line ? point.coordinates_pos : point.pos,
+                     "point '" + out.name + "' must have 1 to 3 coordinates, got " +
+                         std::to_string(point.coordinates.size()));
+      }
+      for (const LocatedText& coordinate : point.coordinates) {
+        if (!check_name(coordinate, "coordinate")) {
+          if (is_identifier(coordinate.text)) poison(coordinate.text);
+          continue;
+        }
+        if (!claim(coordinate, "coordinate", "symbol", kSymbolRule)) {
+          poison(coordinate.text);
+          continue;
+        }
+        Coordinate c{coordinate.text, GiNaC::realsymbol(coordinate.text),
+                     GiNaC::realsymbol("v_" + coordinate.text), model.points.size(),
+                     coordinate.pos};
+        symbols_[c.name] = c.position;
+        out.coordinates.push_back(model.coordinates.size());
+        model.coordinates.push_back(c);
+      }
+      model.points.push_back(std::move(out));
+    }
+    for (std::size_t i = 0; i < parsed_.points.size(); ++i) {
+      const ParsedPoint& point = parsed_.points[i];
+      if (point.mass) model.points[i].mass = check_mass(*point.mass, model.points[i].name, model);
+    }
+  }
+
+  // a mass expression in parameters, positive at the default parameter values
+  GiNaC::ex check_mass(const LocatedText& text, const std::string& point, const Model& model) {
+    auto mass = parse(text, symbols_);
+    if (!mass) return 1;
+    // the coordinate written first in the text
+    const Coordinate* first = nullptr;
+    std::size_t first_at = std::string::npos;
+    for (const Coordinate& c : model.coordinates) {
+      if (!mass->has(c.position)) continue;
+      const std::size_t at = find_identifier(text.text, c.name);
+      if (first == nullptr || at < first_at) first = &c, first_at = at;
+    }
+    if (first != nullptr) {
+      diags_.error(first_at == std::string::npos ? text.pos : position_in(text, first_at),
+                   "mass of point '" + point + "' depends on coordinate '" + first->name +
+                       "'; a mass may depend only on parameters");
+      return 1;
+    }
+    if (is_poisoned(*mass)) return *mass;
+    const SignDecision sign = decide_sign(*mass, default_values(model));
+    const bool is_number = GiNaC::is_a<GiNaC::numeric>(*mass);
+    const std::string got =
+        is_number ? "got " + text.text : "with the default parameters it is " + sign.shown;
+    if (!sign.real) {
+      diags_.error(text.pos,
+                   "mass of point '" + point + "' must be a positive real number; " + got);
+    } else if (!sign.decided) {
+      diags_.error(text.pos, "mass of point '" + point + "' must be positive; " + got + " (" +
+                                 sign.why + ")");
+    } else if (sign.sign != 1) {
+      diags_.error(text.pos, "mass of point '" + point + "' must be positive" +
+                                 (is_number ? ", " : "; ") + got);
+    }
+    return *mass;
+  }
+
+  void read_constraint_table(const std::vector<ParsedEntry>& entries, const std::string& what,
+                             const Model& model, std::vector<ConstraintExpr>& out) {
+    for (const ParsedEntry& entry : entries) {
+      const bool name_ok =
+          check_name(entry.key, what) &&
+          claim(entry.key, what, "routine", "constraints and contacts need distinct names");
+      auto expr = parse(entry.value, time_symbols_, {}, dot_outside_velocity_constraints());
+      if (!expr || !name_ok || is_poisoned(*expr)) continue;
+      const bool uses_coordinate =
+          std::any_of(model.coordinates.begin(), model.coordinates.end(),
+                      [&](const Coordinate& c) { return expr->has(c.position); });
+      if (!uses_coordinate) {
+        diags_.error(entry.value.pos,
+                     what + " '" + entry.key.text + "' depends on no coordinate: " +
+                         (what == "contact" ? "it can never be struck" : "it constrains nothing") +
+                         " (expected an expression in the coordinates)");
+        continue;
+      }
+      std::vector<GiNaC::ex> variables = position_variables(model);
+      if (!check_generable(entry, what, *expr, variables, model)) continue;
+      ConstraintExpr parsed{entry.key.text, entry.value.text, *expr, entry.key.pos};
+      if (entry.restitution) {
+        auto e = check_restitution(*entry.restitution, entry.key.text, model);
+        if (!e) continue;
+        parsed.restitution = *e;
+      }
+      out.push_back(std::move(parsed));
+    }
+  }
+
+  // the variables of a position-level expression: the coordinates and the time
+  static std::vector<GiNaC::ex> position_variables(const Model& model) {
+    std::vector<GiNaC::ex> out;
+    for (const Coordinate& c : model.coordinates) out.push_back(c.position);
+    out.push_back(model.time);
+    return out;
+  }
+
+  // the default value of every parameter
+  static GiNaC::exmap default_values(const Model& model) {
+    GiNaC::exmap defaults;
+    for (const Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
+    return defaults;
+  }
+
+  // Refuses an expression whose code cannot be generated (its derivatives in `variables` too
+  // large or using a function without a spelling), or which is not real anywhere (not defined
+  // at the default parameters, or not real at any sampled configuration, e.g. sqrt(-1 - x^2)).
+  bool check_generable(const ParsedEntry& entry, const std::string& what, const GiNaC::ex& expr,
+                       const std::vector<GiNaC::ex>& variables, const Model& model) {
+    const std::string subject = what + " '" + entry.key.text + "'";
+    std::string obstacle = code_generation_obstacle(expr);
+    for (std::size_t i = 0; i < variables.size() && obstacle.empty(); ++i) {
+      obstacle = code_generation_obstacle(
+          real_derivative(expr, GiNaC::ex_to<GiNaC::symbol>(variables[i])));
+      if (!obstacle.empty())
+        obstacle = "its derivative in " + GiNaC::ex_to<GiNaC::symbol>(variables[i]).get_name() +
+                   " " + obstacle;
+    }
+    if (!obstacle.empty()) {
+      diags_.error(entry.value.pos, "cannot generate code for " + subject + ": " + obstacle);
+      return false;
+    }
+    std::vector<GiNaC::ex> sampled = position_variables(model);
+    for (const Coordinate& c : model.coordinates) sampled.push_back(c.velocity);
+    const std::string unreal = real_somewhere(expr, {sampled, default_values(model)});
+    if (!unreal.empty()) {
+      diags_.error(entry.value.pos, subject + " " + unreal);
+      return false;
+    }
+    return true;
+  }
+
+  // dot(x) is only meaningful in [velocity_constraints]
+  std::function<std::optional<GiNaC::ex>(std::string_view, const std::vector<GiNaC::ex>&)>
+  dot_outside_velocity_constraints() const {
+    return [](std::string_view name, const std::vector<GiNaC::ex>&) -> std::optional<GiNaC::ex> {
+      if (name != "dot") return std::nullopt;
+      throw std::invalid_argument(
+          "dot() may only appear in [velocity_constraints] (positions constraints are "
+          "differentiated by impactgen)");
+    };
+  }
+
+  // a restitution coefficient: an expression in parameters with a default value in [0, 1]
+  std::optional<GiNaC::ex> check_restitution(const LocatedText& text, const std::string& contact,
+                                             const Model& model) {
+    SymbolMap parameters;
+    for (const Parameter& p : model.parameters) parameters[p.name] = p.symbol;
+    auto e = parse(text, parameters);
+    if (!e) return std::nullopt;
+    const GiNaC::exmap defaults = default_values(model);
+    const SignDecision low = decide_sign(*e, defaults), high = decide_sign(1 - *e, defaults);
+    if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided || !low.real || !high.real) {
+      const std::string why = !low.decided ? low.why : !high.decided ? high.why : "";
+      diags_.error(text.pos, "restitution of contact '" + contact +
+                                 "' must lie in [0, 1]; with the default parameters it is " +
+                                 low.shown + (why.empty() ? "" : " (" + why + ")"));
+      return std::nullopt;
+    }
+    return e;
+  }
+
+  // true when a second derivative is 0: structurally, or after normal() when it is small
+  // enough for normal() to be cheap (a large one is taken as nonzero)
+  static bool vanishes(const GiNaC::ex& e) {
+    if (e.is_zero()) return true;
+    constexpr std::size_t kMaxNormalNodes = 500;
+    std::size_t nodes = 0;
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (++nodes > kMaxNormalNodes) return false;
+    return e.normal().is_zero();
+  }
+
+  // [velocity_constraints]: expressions linear in dot(x), meaning expression = 0
+  void read_velocity_constraints(Model& model) {
+    auto dot = [&](std::string_view name,
+                   const std::vector<GiNaC::ex>& args) -> std::optional<GiNaC::ex> {
+      if (name != "dot") return std::nullopt;
+      if (args.size() != 1) throw std::invalid_argument("dot() takes one coordinate");
+      for (const Coordinate& c : model.coordinates)
+        if (args[0].is_equal(c.position)) return GiNaC::ex(c.velocity);
+      throw std::invalid_argument("dot() takes a coordinate name, e.g. dot(x1)");
+    };
+    for (const ParsedEntry& entry : parsed_.velocity_constraints) {
+      const bool name_ok =
+          check_name(entry.key, "velocity constraint") &&
+          claim(entry.key, "velocity constraint", "routine",
+                "constraints, velocity constraints and contacts need distinct names");
+      auto expr = parse(entry.value, time_symbols_, {}, dot);
+      if (!expr || !name_ok || is_poisoned(*expr)) continue;
+      std::vector<GiNaC::ex> variables;
+      for (const Coordinate& c : model.coordinates) variables.push_back(c.velocity);
+      if (!check_generable(entry, "velocity constraint", *expr, variables, model)) continue;
+      bool uses_velocity = false, linear = true;
+      for (const Coordinate& c : model.coordinates) {
+        const GiNaC::ex coefficient = expr->diff(c.velocity);
+        if (!coefficient.is_zero()) uses_velocity = true;
+        for (const Coordinate& d : model.coordinates)
+          if (!vanishes(coefficient.diff(d.velocity))) linear = false;
+      }
+      if (!uses_velocity) {
+        diags_.error(entry.value.pos,
+                     "velocity constraint '" + entry.key.text +
+                         "' depends on no velocity: write it with dot(x) of the coordinates "
+                         "(a position constraint belongs in [constraints])");
+        continue;
+      }
+      if (!linear) {
+        diags_.error(entry.value.pos, "velocity constraint '" + entry.key.text +
+                                          "' must be linear in the velocities dot(...)");
+        continue;
+      }
+      model.velocity_constraints.push_back(
+          {entry.key.text, entry.value.text, *expr, entry.key.pos});
+    }
+  }
+
+  // [impacts]: named sets of contacts closed at once
+  void read_impact_sets(Model& model) {
+    constexpr std::size_t kMaxContacts = limits::kMaxSimultaneousContacts;
+    for (const ParsedImpactSet& set : parsed_.impacts) {
+      if (!check_name(set.name, "impact set") ||
+          !claim(set.name, "impact set", "routine",
+                 "impact sets, constraints and contacts need distinct names"))
+        continue;
+      ImpactSet out{set.name.text, {}, set.name.pos};
+      bool ok = true;
+      for (const LocatedText& name : set.contacts) {
+        std::size_t index = model.contacts.size();
+        for (std::size_t c = 0; c < model.contacts.size(); ++c)
+          if (model.contacts[c].name == name.text) index = c;
+        if (index == model.contacts.size()) {
+          diags_.error(name.pos, "impact set '" + set.name.text + "' names '" + name.text +
+                                     "', which is not a contact of this model");
+          ok = false;
+        } else if (std::find(out.contacts.begin(), out.contacts.end(), index) !=
+                   out.contacts.end()) {
+          diags_.error(name.pos, "impact set '" + set.name.text + "' lists contact '" + name.text +
+                                     "' twice");
+          ok = false;
+        } else {
+          out.contacts.push_back(index);
+        }
+      }
+      if (ok && out.contacts.empty()) {
+        diags_.error(set.pos, "impact set '" + set.name.text + "' is empty");
+        ok = false;
+      }
+      if (ok && out.contacts.size() > kMaxContacts) {
+        diags_.error(set.pos, "impact set '" + set.name.text + "' has " +
+                                  std::to_string(out.contacts.size()) +
+                                  " contacts; generated routines handle at most " +
+                                  std::to_string(kMaxContacts) +
+                                  " (use the generic runtime path for more)");
+        ok = false;
+      }
+      if (ok) model.impacts.push_back(std::move(out));
+    }
+  }
+
+  const ParsedModel& parsed_;
+  Diagnostics& diags_;
+  SymbolMap symbols_;
+  SymbolMap time_symbols_;  // symbols_ and the time t
+  std::vector<GiNaC::ex> poisoned_;
+  std::map<std::string, std::map<std::string, std::pair<std::string, SourcePos>>> claimed_;
+};
+
+}  // namespace
+
+bool is_reserved_name(const std::string& name, std::string* why, NameScope scope) {
+  auto say = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return true;
+  };
+  if (is_cxx_keyword(name)) return say("is a C++ keyword");
+  const auto& functions = builtin_function_names();
+  if (std::find(functions.begin(), functions.end(), name) != functions.end())
+    return say("is the name of a built-in function");
+  const auto& constants = builtin_constant_names();
+  if (std::find(constants.begin(), constants.end(), name) != constants.end())
+    return say("is the name of a built-in constant");
+  if (expression_words().count(name))
+    return say("is a word of the expression language ('t' is the time, 'dot' a velocity)");
+  if (name.empty() || name[0] == '_' || name.find("__") != std::string::npos)
+    return say("is reserved (names starting with '_' or containing '__' belong to C++)");
+  if (is_header_macro(name))
+    return say(
+        "is a macro of the C/C++ headers generated code is compiled with (it would be "
+        "replaced in the header)");
+  if (scope == NameScope::model_namespace) {
+    if (name == "std" || name == "impactgen" || name == "main")
+      return say(
+          "would clash, as the generated namespace, with '" + name + "' (" +
+          (name == "main" ? "the program's main function)" : "a namespace of the same name)"));
+    if (is_global_c_name(name))
+      return say("would clash, as the generated namespace, with the C library's global '" + name +
+                 "'");
+  }
+  if (scope == NameScope::parameter_member && (name == "Scalar" || name == "Parameters"))
+    return say(std::string("would be a member of the generated struct Parameters<Scalar>, which "
+                           "C++ forbids for ") +
+               (name == "Scalar" ? "the name of its template parameter" : "the name of its class"));
+  return false;
+}
+
+std::optional<Model> check_model(const ParsedModel& parsed, const std::string& source_name,
+                                 const std::string& source_text, Diagnostics& diags) {
+  return Checker(parsed, diags).run(source_name, source_text);
+}
+
+}  // namespace impactgen

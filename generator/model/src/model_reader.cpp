@@ -1,0 +1,897 @@
+// @file model_reader.cpp: TOML model file -> parsed model, with file:line:col diagnostics.
+#include "impactgen/model/model_reader.hpp"
+
+#include <cln/integer.h>
+#include <cln/integer_io.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <sstream>
+#include <toml.hpp>
+
+#include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/utf8.hpp"
+
+namespace impactgen {
+namespace {
+
+// two hexadecimal digits of a byte, for messages about bytes that are not text
+std::string hex_byte(char c) {
+  static const char digits[] = "0123456789abcdef";
+  const auto byte = static_cast<unsigned char>(c);
+  return {digits[byte >> 4], digits[byte & 15]};
+}
+
+using TomlValue = toml::value;
+
+// Line starts of the model text: a byte offset to a 1-based line and column in O(log lines)
+// (toml11's own locations count the lines from the start of the file on every call).
+class TextIndex {
+ public:
+  explicit TextIndex(const std::string& text) : text_(text) {
+    line_start_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_start_.push_back(i + 1);
+  }
+  // the line and column of a byte offset
+  SourcePos at(std::size_t offset) const {
+    const auto next = std::upper_bound(line_start_.begin(), line_start_.end(), offset);
+    const std::size_t line = static_cast<std::size_t>(next - line_start_.begin());
+    return {static_cast<std::uint32_t>(line),
+            static_cast<std::uint32_t>(offset - line_start_[line - 1] + 1)};
+  }
+  // the whole line holding a byte offset, without its newline
+  std::string line_at(std::size_t offset) const {
+    const std::size_t start = line_start_[at(offset).line - 1];
+    const std::size_t end = text_.find('\n', start);
+    return text_.substr(start, end == std::string::npos ? end : end - start);
+  }
+  // the text of a value (its region in the file): offset and size, false when toml11 kept none
+  static bool region_of(const TomlValue& value, std::size_t& offset, std::size_t& size) {
+    const auto* region = dynamic_cast<const toml::detail::region*>(toml::detail::get_region(value));
+    if (region == nullptr || !region->is_ok()) return false;
+    offset = static_cast<std::size_t>(region->first() - region->begin());
+    size = region->size();
+    return true;
+  }
+
+ private:
+  const std::string& text_;
+  std::vector<std::size_t> line_start_;
+};
+
+// position of the value's first character as toml11 reports it
+SourcePos position_of(const TextIndex& index, const TomlValue& value) {
+  std::size_t offset = 0, size = 0;
+  if (TextIndex::region_of(value, offset, size)) return index.at(offset);
+  const auto loc = value.location();
+  return {static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(loc.column())};
+}
+
+// true for the characters of a TOML bare key
+bool is_bare_key_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+}
+
+// the 1-based column of `key` in `line` (bare, "quoted" or 'quoted', followed by '=', '.' or
+// ']') nearest before byte `limit`, or 0 when it is not found there
+std::uint32_t key_column_in(const std::string& line, const std::string& key, std::size_t limit) {
+  const std::string forms[] = {key, "\"" + key + "\"", "'" + key + "'"};
+  std::size_t best = std::string::npos;  // the last match: the key just before its value
+  for (const std::string& form : forms) {
+    if (form.empty()) continue;
+    for (std::size_t at = line.find(form); at != std::string::npos && at < limit;
+         at = line.find(form, at + 1)) {
+      if (at > 0 && std::string(" \t[.{,").find(line[at - 1]) == std::string::npos) continue;
+      std::size_t after = at + form.size();
+      if (form == key && after < line.size() && is_bare_key_char(line[after])) continue;
+      while (after < line.size() && (line[after] == ' ' || line[after] == '\t')) ++after;
+      if (after < line.size() && (line[after] == '=' || line[after] == '.' || line[after] == ']')) {
+        best = best == std::string::npos ? at : std::max(best, at);
+      }
+    }
+  }
+  return best == std::string::npos ? 0 : static_cast<std::uint32_t>(best + 1);
+}
+
+// the 1-based column of `key` on the line of `value`, or 0 when it is not found there
+std::uint32_t key_column_on_line(const TextIndex& index, const std::string& key,
+                                 const TomlValue& value) {
+  std::size_t offset = 0, size = 0;
+  if (!TextIndex::region_of(value, offset, size)) return 0;
+  const std::string line = index.line_at(offset);
+  // a key comes before its value, except for tables, whose location is their [header]
+  return key_column_in(line, key, value.is_table() ? line.size() : index.at(offset).column - 1);
+}
+
+// position of `key` on the line of its value, or the value's position when not found
+SourcePos key_position_of(const TextIndex& index, const std::string& key, const TomlValue& value) {
+  const std::uint32_t column = key_column_on_line(index, key, value);
+  const SourcePos pos = position_of(index, value);
+  if (column == 0) return pos;
+  return {pos.line, column};
+}
+
+// table entries sorted by source position (toml11 tables are unordered)
+std::vector<std::pair<std::string, const TomlValue*>> entries_in_file_order(
+    const TextIndex& index, const TomlValue& table) {
+  struct Entry {
+    SourcePos pos;
+    std::pair<std::string, const TomlValue*> item;
+  };
+  std::vector<Entry> entries;  // each position computed once
+  for (const auto& [key, value] : table.as_table())
+    entries.push_back({position_of(index, value), {key, &value}});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.pos.line != b.pos.line) return a.pos.line < b.pos.line;
+    if (a.pos.column != b.pos.column) return a.pos.column < b.pos.column;
+    return a.item.first < b.item.first;
+  });
+  std::vector<std::pair<std::string, const TomlValue*>> out;
+  for (Entry& e : entries) out.push_back(std::move(e.item));
+  return out;
+}
+
+// a human name of the TOML type of value
+const char* type_name(const TomlValue& value) {
+  switch (value.type()) {
+    case toml::value_t::boolean:
+      return "a boolean";
+    case toml::value_t::integer:
+      return "an integer";
+    case toml::value_t::floating:
+      return "a floating-point number";
+    case toml::value_t::string:
+      return "a string";
+    case toml::value_t::array:
+      return "an array";
+    case toml::value_t::table:
+      return "a table";
+    default:
+      return "a date or time";
+  }
+}
+
+// Levenshtein distance, for "did you mean" hints on unknown keys
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest expected key within two edits, or ""
+std::string suggestion(const std::string& key, const std::vector<std::string>& expected) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const std::string& candidate : expected) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance) best_distance = d, best = candidate;
+  }
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
+// encodes a code point as UTF-8
+std::string utf8(std::uint32_t cp) {
+  std::string out;
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+  return out;
+}
+
+// The model file's text with 1-based line/column addressing.
+class SourceText {
+ public:
+  explicit SourceText(const std::string& text) : text_(text) {
+    line_start_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_start_.push_back(i + 1);
+  }
+
+  // the text of a 1-based line, without its newline (empty when out of range)
+  std::string line(std::uint32_t number) const {
+    if (number == 0 || number > line_start_.size()) return {};
+    const std::size_t start = line_start_[number - 1];
+    const std::size_t end = text_.find('\n', start);
+    std::string out = text_.substr(start, end == std::string::npos ? end : end - start);
+    if (!out.empty() && out.back() == '\r') out.pop_back();
+    return out;
+  }
+
+  // byte offset of a position, or npos when it lies outside the text
+  std::size_t offset_of(SourcePos pos) const {
+    if (pos.line == 0 || pos.line > line_start_.size() || pos.column == 0) return std::string::npos;
+    const std::size_t at = line_start_[pos.line - 1] + pos.column - 1;
+    return at < text_.size() ? at : std::string::npos;
+  }
+
+  // Decodes the TOML string literal that starts at `pos` (its opening quote) and records the
+  // position of every decoded byte. Returns false when the literal is not recognised.
+  bool decode_string(SourcePos pos, std::string& decoded, std::vector<SourcePos>& where) const {
+    std::size_t i = offset_of(pos);
+    if (i == std::string::npos) return false;
+    const char quote = text_[i];
+    if (quote != '"' && quote != '\'') return false;
+    const bool multiline = text_.compare(i, 3, std::string(3, quote)) == 0;
+    SourcePos at = pos;
+    auto advance = [&](std::size_t count) {
+      for (std::size_t k = 0; k < count && i < text_.size(); ++k, ++i) {
+        if (text_[i] == '\n') {
+          ++at.line;
+          at.column = 1;
+        } else {
+          ++at.column;
+        }
+      }
+    };
+    advance(multiline ? 3 : 1);
+    if (multiline) {  // a newline right after the opening quotes is trimmed
+      if (text_.compare(i, 2, "\r\n") == 0)
+        advance(2);
+      else if (i < text_.size() && text_[i] == '\n')
+        advance(1);
+    }
+    const std::string closing(multiline ? 3 : 1, quote);
+    while (i < text_.size()) {
+      if (text_.compare(i, closing.size(), closing) == 0) {
+        // up to two quotes just before the closing ones belong to the content
+        std::size_t extra = 0;
+        while (multiline && extra < 2 && i + 3 + extra < text_.size() &&
+               text_[i + 3 + extra] == quote)
+          ++extra;
+        for (std::size_t k = 0; k < extra; ++k) {
+          decoded += quote;
+          where.push_back(at);
+          advance(1);
+        }
+        where.push_back(at);  // the end of the text: the closing quote
+        return true;
+      }
+      const char c = text_[i];
+      if (!multiline && (c == '\n' || c == '\r')) return false;
+      if (c != '\\' || quote == '\'') {
+        if (multiline && c == '\r' && i + 1 < text_.size() && text_[i + 1] == '\n') {
+          advance(1);  // toml11 keeps "\n" of a CRLF line ending
+          continue;
+        }
+        decoded += c;
+        where.push_back(at);
+        advance(1);
+        continue;
+      }
+      // an escape sequence: every decoded byte is attributed to its backslash
+      const SourcePos backslash = at;
+      if (i + 1 >= text_.size()) return false;
+      const char e = text_[i + 1];
+      std::string bytes;
+      std::size_t length = 2;
+      switch (e) {
+        case 'b':
+          bytes = "\b";
+          break;
+        case 't':
+          bytes = "\t";
+          break;
+        case 'n':
+          bytes = "\n";
+          break;
+        case 'f':
+          bytes = "\f";
+          break;
+        case 'r':
+          bytes = "\r";
+          break;
+        case '"':
+          bytes = "\"";
+          break;
+        case '\\':
+          bytes = "\\";
+          break;
+        case 'u':
+        case 'U': {
+          const std::size_t digits = e == 'u' ? 4 : 8;
+          if (i + 2 + digits > text_.size()) return false;
+          std::uint32_t cp = 0;
+          for (std::size_t k = 0; k < digits; ++k) {
+            const char h = text_[i + 2 + k];
+            if (!std::isxdigit(static_cast<unsigned char>(h))) return false;
+            cp = cp * 16 + static_cast<std::uint32_t>(
+                               std::isdigit(static_cast<unsigned char>(h))
+                                   ? h - '0'
+                                   : std::tolower(static_cast<unsigned char>(h)) - 'a' + 10);
+          }
+          bytes = utf8(cp);
+          length = 2 + digits;
+          break;
+        }
+        default: {
+          // a line-ending backslash (multi-line only) trims all whitespace up to the next text
+          std::size_t j = i + 1;
+          while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t')) ++j;
+          if (!multiline || j >= text_.size() || (text_[j] != '\n' && text_[j] != '\r'))
+            return false;
+          advance(j - i);
+          while (i < text_.size() && std::string(" \t\r\n").find(text_[i]) != std::string::npos)
+            advance(1);
+          continue;
+        }
+      }
+      for (std::size_t k = 0; k < bytes.size(); ++k) {
+        decoded += bytes[k];
+        where.push_back(backslash);
+      }
+      advance(length);
+    }
+    return false;
+  }
+
+ private:
+  const std::string& text_;
+  std::vector<std::size_t> line_start_;
+};
+
+// One "^--- hint" annotation of a toml11 error message: the position it points at and its text.
+struct TomlMarker {
+  SourcePos pos;
+  std::string hint;
+};
+
+// the annotations of a toml11 error message, in order
+std::vector<TomlMarker> toml_markers(const std::string& what) {
+  std::vector<TomlMarker> markers;
+  std::uint32_t source_line = 0;
+  std::istringstream lines(what);
+  std::string l;
+  while (std::getline(lines, l)) {
+    const std::size_t first = l.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    if (std::isdigit(static_cast<unsigned char>(l[first]))) {  // " 12 | source text"
+      std::size_t end = first;
+      while (end < l.size() && std::isdigit(static_cast<unsigned char>(l[end]))) ++end;
+      if (l.compare(end, 2, " |") == 0)
+        source_line = static_cast<std::uint32_t>(std::stoul(l.substr(first, end - first)));
+      continue;
+    }
+    if (l[first] != '|' || source_line == 0) continue;  // "    |      ^--- hint"
+    const std::size_t mark = l.find_first_not_of(' ', first + 1);
+    if (mark == std::string::npos || (l[mark] != '^' && l[mark] != '~') || mark < first + 2)
+      continue;
+    std::size_t text = mark;
+    while (text < l.size() && (l[text] == '^' || l[text] == '~' || l[text] == '-')) ++text;
+    std::string hint = l.substr(std::min(text, l.size()));
+    hint.erase(0, hint.find_first_not_of(' '));
+    while (!hint.empty() && (hint.back() == ' ' || hint.back() == '.')) hint.pop_back();
+    markers.push_back({{source_line, static_cast<std::uint32_t>(mark - first - 1)}, hint});
+  }
+  return markers;
+}
+
+// What too_large_shape found: where, and which limit the text exceeds there.
+struct ShapeExcess {
+  enum class Kind { none, nesting, dotted_key, list_items } kind = Kind::none;
+  std::size_t offset = 0;
+};
+
+// The first place where a TOML text exceeds a limit of its shape, skipping strings and
+// comments: a '[' or '{' nested deeper than limits::kMaxNestingDepth, the '.' of a dotted key
+// with more parts than that, the ',' of an array or inline table with more than
+// limits::kMaxListItems items. toml11 parses nesting by recursion (a deep enough file
+// overflows the stack), long dotted keys and lists in quadratic time: this runs before it, in
+// linear time. Dots are counted from the last newline, '=', ',', bracket or brace: a value
+// between them (a float, a date) has at most one.
+ShapeExcess too_large_shape(const std::string& text) {
+  using Kind = ShapeExcess::Kind;
+  int dots = 0;
+  std::vector<std::size_t> items;  // per open bracket or brace: the commas seen in it
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '#') {
+      while (i < n && text[i] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool multiline = text.compare(i, 3, std::string(3, c)) == 0;
+      const std::string closing(multiline ? 3 : 1, c);
+      for (i += closing.size(); i < n; ++i) {
+        if (c == '"' && text[i] == '\\') {
+          ++i;  // an escaped character
+        } else if (text.compare(i, closing.size(), closing) == 0) {
+          i += closing.size() - 1;
+          break;
+        } else if (!multiline && text[i] == '\n') {
+          break;  // unterminated: toml11 reports it
+        }
+      }
+    } else if (c == '.') {
+      if (++dots >= limits::kMaxNestingDepth) return {Kind::dotted_key, i};
+    } else if (c == '\n' || c == '=' || c == ',') {
+      dots = 0;
+      if (c == ',' && !items.empty() && ++items.back() >= limits::kMaxListItems)
+        return {Kind::list_items, i};
+    } else if (c == '[' || c == '{') {
+      dots = 0;
+      items.push_back(0);
+      if (items.size() > static_cast<std::size_t>(limits::kMaxNestingDepth))
+        return {Kind::nesting, i};
+    } else if (c == ']' || c == '}') {
+      dots = 0;
+      if (!items.empty()) items.pop_back();
+    }
+  }
+  return {};
+}
+
+// the message for a shape beyond its limit
+std::string shape_message(ShapeExcess::Kind kind) {
+  const std::string depth = std::to_string(limits::kMaxNestingDepth);
+  switch (kind) {
+    case ShapeExcess::Kind::dotted_key:
+      return "a dotted key has more than " + depth +
+             " parts (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs at "
+             "most 1";
+    case ShapeExcess::Kind::list_items:
+      return "an array or inline table has more than " + std::to_string(limits::kMaxListItems) +
+             " items (kMaxListItems, see Limits in docs/model-format.md); a model needs at most " +
+             std::to_string(limits::kMaxSimultaneousContacts);
+    default:
+      return "arrays and inline tables are nested more than " + depth +
+             " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs "
+             "at most 2";
+  }
+}
+
+class Reader {
+ public:
+  Reader(const std::string& text, Diagnostics& diags)
+      : text_(text), source_(text), index_(text), diags_(diags) {}
+
+  // reads the whole document
+  std::optional<ParsedModel> read() {
+    if (text_.size() > limits::kMaxModelFileBytes) {
+      diags_.error({1, 1}, "the model file has " + std::to_string(text_.size()) +
+                               " bytes, more than the limit of " +
+                               std::to_string(limits::kMaxModelFileBytes) +
+                               " (kMaxModelFileBytes, see Limits in docs/model-format.md); a "
+                               "model needs a few kilobytes");
+      return std::nullopt;
+    }
+    // TOML is UTF-8, and toml11 reads past its buffer on some invalid bytes (in literal strings)
+    if (const std::size_t bad = first_invalid_utf8(text_); bad != std::string::npos) {
+      const std::string byte = hex_byte(text_[bad]);
+      diags_.error(index_.at(bad),
+                   "the model file is not UTF-8 text (a TOML file must be): the byte 0x" + byte +
+                       " here starts no UTF-8 character; save the file as UTF-8");
+      return std::nullopt;
+    }
+    const ShapeExcess excess = too_large_shape(text_);
+    if (excess.kind != ShapeExcess::Kind::none) {
+      diags_.error(index_.at(excess.offset), shape_message(excess.kind));
+      return std::nullopt;
+    }
+    TomlValue root;
+    try {
+      std::istringstream stream(text_);
+      root = toml::parse(stream, diags_.file());
+    } catch (const toml::exception& e) {
+      report_syntax_error(e);
+      return std::nullopt;
+    } catch (const std::exception& e) {
+      diags_.error({1, 1}, std::string("TOML syntax: ") + e.what());
+      return std::nullopt;
+    }
+    ParsedModel model;
+    bool has_points = false;
+    for (const auto& [key, value] : entries_in_file_order(index_, root)) {
+      if (key == "name") {
+        model.name = string_value(key, *value);
+      } else if (key == "description") {
+        model.description = string_value(key, *value);
+      } else if (key == "parameters") {
+        model.parameters = entry_table("parameter", key, *value, /*numbers_allowed=*/true);
+      } else if (key == "constraints") {
+        model.constraints = entry_table("constraint", key, *value, /*numbers_allowed=*/false);
+      } else if (key == "contacts") {
+        model.contacts = contact_table(key, *value);
+        model.contacts_pos = position_of(index_, *value);
+      } else if (key == "velocity_constraints") {
+        model.velocity_constraints =
+            entry_table("velocity constraint", key, *value, /*numbers_allowed=*/false);
+      } else if (key == "impacts") {
+        model.impacts = impact_table(key, *value);
+      } else if (key == "point") {
+        has_points = true;
+        read_points(*value, model);
+      } else {
+        static const std::vector<std::string> expected = {
+            "name",        "description", "parameters",           "point",
+            "constraints", "contacts",    "velocity_constraints", "impacts"};
+        diags_.error(key_position_of(index_, key, *value),
+                     "unknown key '" + key +
+                         "' (expected name, description, parameters, point, constraints, "
+                         "contacts, velocity_constraints, impacts)" +
+                         suggestion(key, expected));
+      }
+    }
+    check_counts(model);
+    if (!root.as_table().count("name"))
+      diags_.error({1, 1}, "missing key 'name' (the model's C++ identifier, e.g. name = \"ball\")");
+    if (!has_points)
+      diags_.error({1, 1}, "the model has no [[point]]: at least one material point is needed");
+    if (diags_.has_errors()) return std::nullopt;
+    return model;
+  }
+
+ private:
+  // turns toml11's multi-line message into one diagnostic at the spot it points at
+  void report_syntax_error(const toml::exception& e) {
+    const std::string what = e.what();
+    std::string head = what.substr(0, what.find('\n'));
+    if (head.rfind("[error] ", 0) == 0) head = head.substr(8);
+    if (head.rfind("toml::", 0) == 0 || head.rfind("parse_", 0) == 0) {
+      const std::size_t colon = head.find(": ");
+      if (colon != std::string::npos) head = head.substr(colon + 2);
+    }
+    if (head.rfind("bad format: ", 0) == 0) head = head.substr(12);
+    while (!head.empty() && (head.back() == '.' || head.back() == ' ')) head.pop_back();
+
+    const std::vector<TomlMarker> markers = toml_markers(what);
+    const auto& loc = e.location();
+    SourcePos pos{static_cast<std::uint32_t>(loc.line()), static_cast<std::uint32_t>(loc.column())};
+    std::string hint;
+    if (!markers.empty()) {
+      pos = markers.back().pos;
+      hint = markers.back().hint;
+    }
+
+    std::string message;
+    const std::size_t exists = head.find(") already exists");
+    const std::size_t open = head.find("(\"");
+    if (exists != std::string::npos && open != std::string::npos && open < exists) {
+      // value ("name") already exists / table ("contacts") already exists
+      const std::string name = head.substr(open + 2, exists - open - 3);
+      const bool table = head.rfind("table", 0) == 0;
+      message = (table ? "table [" + name + "]" : "key '" + name + "'") + " is defined twice";
+      if (!table) {  // toml11 points at the second value: report its key
+        const std::uint32_t column = key_column_in(source_.line(pos.line), name, pos.column - 1);
+        if (column != 0) pos.column = column;
+      }
+      if (markers.size() >= 2 && markers.front().pos.line != pos.line)
+        message += " (first at line " + std::to_string(markers.front().pos.line) + ")";
+    } else if (head.find("not a valid string") != std::string::npos ||
+               head.find("not a valid multiline string") != std::string::npos) {
+      message = "invalid string: missing closing quote or invalid escape sequence";
+    } else if (head == "unknown value appeared") {
+      message = "invalid value (text must be quoted, e.g. mass = \"m1\")";
+    } else if (head == "an invalid key appeared") {
+      message =
+          "invalid key or table header (a header needs its closing ']'; bare keys use "
+          "only A-Z a-z 0-9 _ -)";
+    } else if (head == "invalid line format" && hint.rfind("expected newline, but got ", 0) == 0) {
+      message = "unexpected " + hint.substr(26) + " after the value (expected the end of the line)";
+    } else if (head.rfind("missing value after key-value separator", 0) == 0) {
+      message = "missing value after '='";
+    } else {
+      message = head;
+      if (!hint.empty() && hint != "here") message += " (" + hint + ")";
+    }
+    diags_.error(pos, "TOML syntax: " + message);
+  }
+
+  // Refuses a table with more entries than its limit, at the first entry beyond it.
+  void check_count(const std::vector<SourcePos>& positions, std::size_t limit,
+                   const std::string& what, const char* name) {
+    if (positions.size() <= limit) return;
+    diags_.error(positions[limit], "the model has " + std::to_string(positions.size()) + " " +
+                                       what + ", more than the limit of " + std::to_string(limit) +
+                                       " (" + name + ", see Limits in docs/model-format.md)");
+  }
+
+  // the limits on the number of parameters, constraints, contacts and impact sets
+  void check_counts(const ParsedModel& model) {
+    auto keys = [](const std::vector<ParsedEntry>& entries) {
+      std::vector<SourcePos> out;
+      for (const ParsedEntry& e : entries) out.push_back(e.key.pos);
+      return out;
+    };
+    check_count(keys(model.parameters), limits::kMaxParameters, "parameters", "kMaxParameters");
+    std::vector<SourcePos> rows = keys(model.constraints);
+    for (const SourcePos& pos : keys(model.velocity_constraints)) rows.push_back(pos);
+    check_count(rows, limits::kMaxConstraints, "constraints and velocity constraints",
+                "kMaxConstraints");
+    check_count(keys(model.contacts), limits::kMaxContacts, "contacts", "kMaxContacts");
+    std::vector<SourcePos> sets;
+    for (const ParsedImpactSet& set : model.impacts) sets.push_back(set.name.pos);
+    check_count(sets, limits::kMaxImpactSets, "impact sets", "kMaxImpactSets");
+  }
+
+  // the text of a TOML string value with the file position of each of its bytes
+  LocatedText located_string(const TomlValue& value) {
+    LocatedText out{value.as_string().str, position_of(index_, value), {}};
+    std::string decoded;
+    std::vector<SourcePos> where;
+    if (source_.decode_string(out.pos, decoded, where) && decoded == out.text) {
+      out.byte_pos = std::move(where);
+      out.pos = out.byte_pos.front();
+    } else {
+      ++out.pos.column;  // not recognised: assume the text starts after the opening quote
+    }
+    return out;
+  }
+
+  // the literal text of a number value, read from the file (toml11 clamps integers to 64
+  // bits and rounds floats): decimal integers and floats exactly as written without '_',
+  // hexadecimal, octal and binary integers converted to decimal
+  std::optional<LocatedText> number_value(const std::string& what, const TomlValue& value) {
+    std::size_t offset = 0, size = 0;
+    std::string literal;
+    if (TextIndex::region_of(value, offset, size)) {
+      literal = text_.substr(offset, size);
+    } else if (value.is_integer()) {  // not expected: fall back to the value
+      literal = std::to_string(value.as_integer());
+    } else {
+      std::ostringstream shown;
+      shown.precision(17);
+      shown << value.as_floating();
+      literal = shown.str();
+    }
+    literal.erase(std::remove(literal.begin(), literal.end(), '_'), literal.end());
+    const SourcePos pos = position_of(index_, value);
+    if (literal.find("inf") != std::string::npos || literal.find("nan") != std::string::npos) {
+      diags_.error(pos, what + " must be a finite number, got " + literal);
+      return std::nullopt;
+    }
+    if (value.is_integer() && literal.size() > 2 && literal[0] == '0' &&
+        (literal[1] == 'x' || literal[1] == 'o' || literal[1] == 'b')) {
+      const auto decimal = based_integer(literal);
+      if (!decimal) {
+        diags_.error(pos, what + " is out of range: it has more than " +
+                              std::to_string(limits::kMaxLiteralDigits) +
+                              " digits (kMaxLiteralDigits, see Limits in docs/model-format.md)");
+        return std::nullopt;
+      }
+      literal = *decimal;
+    }
+    return LocatedText{literal, pos, {}};
+  }
+
+  // 0x.., 0o.. or 0b.. (validated by toml11) in decimal; nullopt beyond the literal limit
+  static std::optional<std::string> based_integer(const std::string& literal) {
+    if (literal.size() > limits::kMaxLiteralDigits) return std::nullopt;
+    const int base = literal[1] == 'x' ? 16 : literal[1] == 'o' ? 8 : 2;
+    cln::cl_I n = 0;
+    for (std::size_t i = 2; i < literal.size(); ++i) {
+      const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(literal[i])));
+      n = n * base + (std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : c - 'a' + 10);
+    }
+    std::ostringstream out;
+    out << n;
+    return out.str();
+  }
+
+  // a string-valued key, or an error
+  std::optional<LocatedText> string_value(const std::string& key, const TomlValue& value) {
+    if (!value.is_string()) {
+      diags_.error(position_of(index_, value),
+                   "'" + key + "' must be a string, got " + type_name(value));
+      return std::nullopt;
+    }
+    return located_string(value);
+  }
+
+  // a string or number (number literal text kept exactly)
+  std::optional<LocatedText> expression_value(const std::string& what, const TomlValue& value,
+                                              bool numbers_allowed) {
+    if (value.is_string()) return located_string(value);
+    if (numbers_allowed && (value.is_integer() || value.is_floating()))
+      return number_value(what, value);
+    diags_.error(position_of(index_, value),
+                 what + " must be " +
+                     (numbers_allowed ? "a number or a string holding an expression"
+                                      : "a string holding an expression") +
+                     ", got " + type_name(value));
+    return std::nullopt;
+  }
+
+  // [parameters], [constraints] or [contacts]: name = value entries
+  std::vector<ParsedEntry> entry_table(const std::string& what, const std::string& table_key,
+                                       const TomlValue& table, bool numbers_allowed) {
+    std::vector<ParsedEntry> entries;
+    if (!table.is_table()) {
+      diags_.error(position_of(index_, table), "'" + table_key + "' must be a table ([" +
+                                                   table_key + "]), got " + type_name(table));
+      return entries;
+    }
+    for (const auto& [key, value] : entries_in_file_order(index_, table)) {
+      auto text = expression_value(what + " '" + key + "'", *value, numbers_allowed);
+      if (text)
+        entries.push_back(
+            {LocatedText{key, key_position_of(index_, key, *value), {}}, *text, std::nullopt});
+    }
+    return entries;
+  }
+
+  // [contacts]: name = "phi" or name = { phi = "...", restitution = e }
+  std::vector<ParsedEntry> contact_table(const std::string& table_key, const TomlValue& table) {
+    std::vector<ParsedEntry> entries;
+    if (!table.is_table()) {
+      diags_.error(position_of(index_, table), "'" + table_key + "' must be a table ([" +
+                                                   table_key + "]), got " + type_name(table));
+      return entries;
+    }
+    for (const auto& [key, value] : entries_in_file_order(index_, table)) {
+      const LocatedText name{key, key_position_of(index_, key, *value), {}};
+      if (!value->is_table()) {
+        auto text = expression_value("contact '" + key + "'", *value, /*numbers_allowed=*/false);
+        if (text) entries.push_back({name, *text, std::nullopt});
+        continue;
+      }
+      ParsedEntry entry{name, {}, std::nullopt};
+      bool has_phi = false;
+      for (const auto& [field, field_value] : entries_in_file_order(index_, *value)) {
+        if (field == "phi") {
+          auto text = expression_value("'phi' of contact '" + key + "'", *field_value, false);
+          if (text) entry.value = *text;
+          has_phi = text.has_value();
+        } else if (field == "restitution") {
+          entry.restitution = expression_value("'restitution' of contact '" + key + "'",
+                                               *field_value, /*numbers_allowed=*/true);
+        } else {
+          static const std::vector<std::string> expected = {"phi", "restitution"};
+          diags_.error(key_position_of(index_, field, *field_value),
+                       "unknown key '" + field + "' in contact '" + key +
+                           "' (expected phi, restitution)" + suggestion(field, expected));
+        }
+      }
+      if (!value->as_table().count("phi"))
+        diags_.error(position_of(index_, *value),
+                     "contact '" + key + "' is missing key 'phi' (the expression phi >= 0)");
+      else if (has_phi)
+        entries.push_back(std::move(entry));
+    }
+    return entries;
+  }
+
+  // [impacts]: name = ["contact", ...]
+  std::vector<ParsedImpactSet> impact_table(const std::string& table_key, const TomlValue& table) {
+    std::vector<ParsedImpactSet> sets;
+    if (!table.is_table()) {
+      diags_.error(position_of(index_, table), "'" + table_key + "' must be a table ([" +
+                                                   table_key + "]), got " + type_name(table));
+      return sets;
+    }
+    for (const auto& [key, value] : entries_in_file_order(index_, table)) {
+      ParsedImpactSet set{
+          {key, key_position_of(index_, key, *value), {}}, {}, position_of(index_, *value)};
+      if (!value->is_array()) {
+        diags_.error(
+            position_of(index_, *value),
+            "impact set '" + key + "' must be an array of contact names, got " + type_name(*value));
+        continue;
+      }
+      for (const TomlValue& item : value->as_array()) {
+        if (!item.is_string()) {
+          diags_.error(position_of(index_, item),
+                       "a contact name must be a string, got " + std::string(type_name(item)));
+          continue;
+        }
+        set.contacts.push_back(located_string(item));
+      }
+      sets.push_back(std::move(set));
+    }
+    return sets;
+  }
+
+  // the [[point]] array of tables
+  void read_points(const TomlValue& value, ParsedModel& model) {
+    if (!value.is_array()) {
+      diags_.error(
+          position_of(index_, value),
+          "'point' must be an array of tables ([[point]]), got " + std::string(type_name(value)));
+      return;
+    }
+    if (value.as_array().empty())
+      diags_.error(position_of(index_, value),
+                   "'point' is empty: at least one material point ([[point]]) is needed");
+    if (value.as_array().size() > limits::kMaxPoints) {
+      diags_.error(position_of(index_, value.as_array()[limits::kMaxPoints]),
+                   "the model has " + std::to_string(value.as_array().size()) +
+                       " points, more than the limit of " + std::to_string(limits::kMaxPoints) +
+                       " (kMaxPoints, see Limits in docs/model-format.md)");
+      return;
+    }
+    for (const TomlValue& item : value.as_array()) {
+      if (!item.is_table()) {
+        diags_.error(position_of(index_, item),
+                     "each point must be a table ([[point]]), got " + std::string(type_name(item)));
+        continue;
+      }
+      ParsedPoint point;
+      point.pos = position_of(index_, item);
+      for (const auto& [key, field] : entries_in_file_order(index_, item)) {
+        if (key == "name") {
+          point.name = string_value(key, *field);
+        } else if (key == "mass") {
+          point.mass = expression_value("'mass'", *field, /*numbers_allowed=*/true);
+        } else if (key == "coordinates") {
+          point.coordinates_pos = position_of(index_, *field);
+          read_coordinates(*field, point);
+        } else {
+          static const std::vector<std::string> expected = {"name", "mass", "coordinates"};
+          diags_.error(key_position_of(index_, key, *field),
+                       "unknown key '" + key + "' in [[point]] (expected name, mass, coordinates)" +
+                           suggestion(key, expected));
+        }
+      }
+      for (const char* key : {"name", "mass", "coordinates"})
+        if (!item.as_table().count(key))
+          diags_.error(point.pos, std::string("[[point]] is missing key '") + key + "'");
+      model.points.push_back(std::move(point));
+    }
+  }
+
+  // coordinates = ["x", "y"]
+  void read_coordinates(const TomlValue& field, ParsedPoint& point) {
+    if (!field.is_array()) {
+      diags_.error(
+          position_of(index_, field),
+          "'coordinates' must be an array of 1 to 3 names, got " + std::string(type_name(field)));
+      return;
+    }
+    for (const TomlValue& name : field.as_array()) {
+      if (!name.is_string()) {
+        diags_.error(position_of(index_, name),
+                     "a coordinate name must be a string, got " + std::string(type_name(name)));
+        continue;
+      }
+      point.coordinates.push_back(located_string(name));
+    }
+  }
+
+  const std::string& text_;
+  SourceText source_;
+  TextIndex index_;
+  Diagnostics& diags_;
+};
+
+}  // namespace
+
+SourcePos position_in(const LocatedText& t, std::size_t offset) {
+  if (!t.byte_pos.empty()) return t.byte_pos[std::min(offset, t.byte_pos.size() - 1)];
+  SourcePos pos = t.pos;
+  if (pos.line == 0) return pos;
+  for (std::size_t i = 0; i < offset && i < t.text.size(); ++i) {
+    if (t.text[i] == '\n') {
+      ++pos.line;
+      pos.column = 1;
+    } else if (pos.column != 0) {
+      ++pos.column;
+    }
+  }
+  return pos;
+}
+
+std::optional<ParsedModel> read_model(const std::string& text, Diagnostics& diags) {
+  return Reader(text, diags).read();
+}
+
+}  // namespace impactgen

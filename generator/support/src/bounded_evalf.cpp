@@ -1,0 +1,80 @@
+// @file bounded_evalf.cpp: bottom-up numeric evaluation with bounded arguments.
+#include "impactgen/support/bounded_evalf.hpp"
+
+#include <set>
+#include <string>
+
+#include "impactgen/support/input_limits.hpp"
+
+namespace impactgen {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+// Thrown inside the evaluation when a value is undefined or an argument too large.
+struct Unbounded {};
+
+// the functions whose cost or result grows with the size of their argument
+bool is_growing(const std::string& name) {
+  static const std::set<std::string> names = {"exp", "sinh", "cosh", "sin", "cos", "tan"};
+  return names.count(name) > 0;
+}
+
+// throws Unbounded when |x| exceeds the limit
+void require_bounded(const numeric& x) {
+  if (GiNaC::abs(x) > numeric(limits::kMaxEvaluationArgument)) throw Unbounded{};
+}
+
+// a numeric result of GiNaC's own evaluation, or Unbounded
+numeric as_number(const ex& value) {
+  if (!GiNaC::is_a<numeric>(value)) throw Unbounded{};
+  return GiNaC::ex_to<numeric>(value);
+}
+
+// evaluates e bottom-up, checking the arguments of growing functions and powers
+numeric evaluate(const ex& e) {
+  if (GiNaC::is_a<numeric>(e)) return as_number(e.evalf());
+  if (GiNaC::is_a<GiNaC::constant>(e)) return as_number(e.evalf());
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    const bool sum = GiNaC::is_a<GiNaC::add>(e);
+    numeric out = sum ? 0 : 1;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const numeric x = evaluate(e.op(i));
+      out = sum ? out + x : out * x;
+    }
+    return out;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const numeric base = evaluate(e.op(0)), exponent = evaluate(e.op(1));
+    if (base.is_zero()) return as_number(GiNaC::pow(base, exponent).evalf());
+    // |log of the result| = |exponent * log(base)|
+    require_bounded(exponent * GiNaC::log(GiNaC::abs(base)));
+    return as_number(GiNaC::pow(base, exponent).evalf());
+  }
+  if (GiNaC::is_a<GiNaC::function>(e)) {
+    const auto& f = GiNaC::ex_to<GiNaC::function>(e);
+    GiNaC::exvector args;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const numeric x = evaluate(e.op(i));
+      if (is_growing(f.get_name())) require_bounded(x);
+      args.push_back(x);
+    }
+    return as_number(GiNaC::function(f.get_serial(), args).evalf());
+  }
+  throw Unbounded{};  // a symbol or anything else not a constant
+}
+
+}  // namespace
+
+std::optional<numeric> bounded_evalf(const ex& e) {
+  try {
+    return evaluate(e);
+  } catch (const Unbounded&) {
+    return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;  // a pole, an overflow
+  }
+}
+
+}  // namespace impactgen

@@ -1,0 +1,198 @@
+// @file symbolic_impact.cpp: gradients, the projection by strategy and the impact formulas.
+#include "impactgen/symbolic/symbolic_impact.hpp"
+
+#include <stdexcept>
+
+#include "impactgen/symbolic/bilateral_projection.hpp"
+#include "impactgen/model/expression_checks.hpp"
+
+namespace impactgen {
+namespace {
+
+using GiNaC::ex;
+
+// true for expressions cheaper to repeat than to name: numbers and plain symbols
+bool is_trivial(const ex& e) {
+  return GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e) ||
+         GiNaC::is_a<GiNaC::constant>(e);
+}
+
+// refuses derivatives GiNaC could only write as D[...](f)
+void require_differentiated(const ex& e, const std::string& what) {
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (GiNaC::is_a<GiNaC::fderivative>(*it))
+      throw std::runtime_error("cannot differentiate " + what +
+                               ": the derivative of a function in it has no closed form");
+  }
+}
+
+}  // namespace
+
+ex Definitions::define(const std::string& name, const ex& value) {
+  if (is_trivial(value)) return value;
+  GiNaC::realsymbol symbol(name);
+  items.emplace_back(symbol, value);
+  by_symbol[symbol] = value;
+  return symbol;
+}
+
+ex Definitions::define_grouped(const std::string& name, const ex& value) {
+  const ex symbol = define(name, value);
+  if (GiNaC::is_a<GiNaC::symbol>(symbol) && by_symbol.count(symbol)) grouped.insert(symbol);
+  return symbol;
+}
+
+ex Definitions::expand_definitions(const ex& e) const {
+  ex current = e;
+  // definitions only refer to earlier ones: substituting in reverse order resolves all
+  for (auto it = items.rbegin(); it != items.rend(); ++it)
+    current = current.subs(GiNaC::exmap{{it->first, it->second}});
+  return current;
+}
+
+SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
+  SymbolicModel out;
+  Definitions& defs = out.definitions;
+  const std::size_t n = model.coordinates.size();
+  const std::size_t k = model.constraints.size();
+
+  std::vector<ex> inv_m(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.masses.push_back(model.mass_of(i));
+    out.kinetic_energy +=
+        GiNaC::numeric(1, 2) * model.mass_of(i) * GiNaC::pow(model.coordinates[i].velocity, 2);
+  }
+  // one inverse per point: its coordinates share the mass
+  std::vector<ex> inv_m_of_point(model.points.size());
+  for (std::size_t p = 0; p < model.points.size(); ++p)
+    inv_m_of_point[p] = defs.define("inv_m_" + model.points[p].name, 1 / model.points[p].mass);
+  for (std::size_t i = 0; i < n; ++i) inv_m[i] = inv_m_of_point[model.coordinates[i].point];
+
+  std::vector<std::vector<ex>> G(k, std::vector<ex>(n));
+  for (std::size_t a = 0; a < k; ++a) {
+    const ConstraintExpr& c = model.constraints[a];
+    out.constraint_residuals.push_back(c.expr);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ex d = real_derivative(c.expr, model.coordinates[i].position);
+      require_differentiated(d, "constraint '" + c.name + "'");
+      G[a][i] = defs.define("G_" + c.name + "_" + model.coordinates[i].name, d);
+    }
+  }
+  out.constraint_jacobian = G;
+
+  // all bilateral rows at velocity level: C v + c = 0
+  std::vector<std::vector<ex>>& C = out.bilateral_rows;
+  std::vector<ex>& c_offset = out.bilateral_offsets;
+  for (std::size_t a = 0; a < k; ++a) {
+    C.push_back(G[a]);
+    const ex dt = real_derivative(model.constraints[a].expr, model.time);
+    require_differentiated(dt, "constraint '" + model.constraints[a].name + "'");
+    c_offset.push_back(defs.define("c_" + model.constraints[a].name, dt));
+  }
+  GiNaC::exmap at_rest;
+  for (const Coordinate& c : model.coordinates) at_rest[c.velocity] = 0;
+  for (const VelocityConstraint& h : model.velocity_constraints) {
+    std::vector<ex> row(n);
+    for (std::size_t i = 0; i < n; ++i)
+      row[i] = defs.define("C_" + h.name + "_" + model.coordinates[i].name,
+                           real_derivative(h.expr, model.coordinates[i].velocity));
+    C.push_back(row);
+    c_offset.push_back(defs.define("c_" + h.name, h.expr.subs(at_rest)));
+  }
+  const std::size_t rows = C.size();
+
+  std::vector<std::string> coordinate_names;
+  for (const Coordinate& c : model.coordinates) coordinate_names.push_back(c.name);
+  out.strategy = strategy;
+  const auto projection =
+      make_projection(out.strategy, {C, inv_m, out.masses, coordinate_names}, defs);
+  const ex det_ratio = projection->det_ratio();
+
+  std::vector<ProjectedGradient> projected;  // per contact
+  for (const ConstraintExpr& c : model.contacts) {
+    SymbolicContact contact;
+    contact.name = c.name;
+    contact.phi = c.expr;
+    contact.restitution = c.restitution;
+    std::vector<ex> b(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ex d = real_derivative(c.expr, model.coordinates[i].position);
+      require_differentiated(d, "contact '" + c.name + "'");
+      b[i] = defs.define("b_" + c.name + "_" + model.coordinates[i].name, d);
+    }
+    contact.gradient = b;
+    const ex b0 = real_derivative(c.expr, model.time);
+    require_differentiated(b0, "contact '" + c.name + "'");
+    contact.time_derivative = defs.define("b0_" + c.name, b0);
+    ContactImpact& imp = contact.impact;
+    projected.push_back(projection->project(c.name, b));
+    const ProjectedGradient& pg = projected.back();
+    imp.R = pg.R;
+    imp.sum_m_R2 = pg.sum_m_R2;
+    imp.normal_velocity_before =
+        defs.define("gamma0_" + c.name, sum_over(n, [&](std::size_t i) {
+                                          return b[i] * model.coordinates[i].velocity;
+                                        }) + contact.time_derivative);
+    // (1.4), with the release scaled by the restitution (e = 1: the paper's factor 2)
+    imp.mu = defs.define("mu_" + c.name,
+                         (1 + c.restitution) * imp.normal_velocity_before / imp.sum_m_R2);
+    for (std::size_t i = 0; i < n; ++i)
+      imp.velocities_after.push_back(model.coordinates[i].velocity + imp.mu * imp.R[i]);
+    for (std::size_t a = 0; a < rows; ++a)
+      imp.multipliers.push_back(-imp.mu * pg.multiplier_direction[a]);
+    imp.normal_velocity_after =
+        sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; }) +
+        contact.time_derivative;
+    imp.det_ratio = det_ratio;
+    // without bilateral rows P = M^-1 and sum m R^2 = b M^-1 b: the ratio is 1 exactly
+    imp.normal_ratio = rows == 0 ? ex(1) : imp.sum_m_R2 / sum_over(n, [&](std::size_t i) {
+                                             return GiNaC::pow(b[i], 2) * inv_m[i];
+                                           });
+    out.contacts.push_back(std::move(contact));
+  }
+
+  // u_free = v0 - M^-1 C^T a^-1 (C v0 + c), shared by every impact set
+  std::vector<ex> u_free(n);
+  if (!model.impacts.empty()) {
+    std::vector<ex> residual(rows);
+    for (std::size_t a = 0; a < rows; ++a)
+      residual[a] =
+          defs.define("r_" + std::to_string(a), sum_over(n, [&](std::size_t i) {
+                                                  return C[a][i] * model.coordinates[i].velocity;
+                                                }) + c_offset[a]);
+    const std::vector<ex> correction = projection->correction(residual);
+    for (std::size_t i = 0; i < n; ++i)
+      u_free[i] = defs.define("u_free_" + model.coordinates[i].name,
+                              model.coordinates[i].velocity - correction[i]);
+  }
+  for (const ImpactSet& set : model.impacts) {
+    SymbolicImpactSet s;
+    s.name = set.name;
+    s.contacts = set.contacts;
+    s.u_free = u_free;
+    s.det_ratio = det_ratio;
+    const std::size_t p = set.contacts.size();
+    s.delassus.assign(p, std::vector<ex>(p));
+    for (std::size_t j = 0; j < p; ++j) {
+      const SymbolicContact& cj = out.contacts[set.contacts[j]];
+      s.normal_velocities_before.push_back(cj.impact.normal_velocity_before);
+      s.R.push_back(cj.impact.R);
+      s.restitution.push_back(cj.restitution);
+      s.normal_ratios.push_back(cj.impact.normal_ratio);
+      s.q1.push_back(sum_over(n, [&](std::size_t i) { return cj.gradient[i] * u_free[i]; }) +
+                     cj.time_derivative);
+      for (std::size_t l = j; l < p; ++l) {
+        const SymbolicContact& cl = out.contacts[set.contacts[l]];
+        // D_jl = b_j . P b_l = -b_j . R_l
+        s.delassus[j][l] = s.delassus[l][j] =
+            defs.define("D_" + cj.name + "_" + cl.name,
+                        projection->coupling(cj.gradient, projected[set.contacts[j]],
+                                             projected[set.contacts[l]]));
+      }
+    }
+    out.impact_sets.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace impactgen
