@@ -43,7 +43,6 @@ void check_diagnostics(const char* stage, bool accepted, const Diagnostics& diag
   if (!accepted && !diags.has_errors())
     contract_broken(std::string(stage) + " refused the input without an error", diags.to_string());
   for (const impactgen::Diagnostic& d : diags.items()) {
-    if (d.severity != impactgen::Severity::error) continue;
     if (d.pos.line == 0 || d.pos.column == 0)
       contract_broken(std::string(stage) + " reported an error without LINE:COL",
                       Diagnostics::format(d));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <set>
 
 #include "impactgen/cli/usage.hpp"
 #include "impactgen/support/version.hpp"
@@ -13,14 +14,18 @@
 namespace impactgen {
 
 std::optional<int> parse_command_line(const std::vector<std::string>& args, CommandLine& cl) {
+  // the options that take a value, as the next argument or after '='
+  static const std::set<std::string> kValueOptions = {
+      "-o",        "--out",   "--contact",  "--impact", "--freeze", "--state-tolerance",
+      "--state",   "--digits", "--strategy", "--suffix"};
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (kValueOptions.count(a) != 0 && i + 1 >= args.size()) {
+      std::cerr << "impactgen: " << a << " needs a value\n";
+      return 2;
+    }
     auto value = [&](const std::string& flag) -> std::string {
       if (a.rfind(flag + "=", 0) == 0) return a.substr(flag.size() + 1);
-      if (i + 1 >= args.size()) {
-        std::cerr << "impactgen: " << flag << " needs a value\n";
-        std::exit(2);
-      }
       return args[++i];
     };
     if (a == "-o" || a == "--out" || a.rfind("--out=", 0) == 0) {

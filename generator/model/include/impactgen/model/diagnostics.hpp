@@ -15,16 +15,15 @@ struct SourcePos {
   std::uint32_t column = 0;
 };
 
-enum class Severity { error, warning, note };
-
+// An error in a model file (the generator reports errors only: a doubtful model is refused, not
+// warned about, so that a build step never succeeds on one).
 struct Diagnostic {
-  Severity severity = Severity::error;
   std::string file;
   SourcePos pos;
   std::string message;
 };
 
-// Collects diagnostics across a run so several errors can be reported before exiting.
+// Collects errors across a run so several errors can be reported before exiting.
 class Diagnostics {
  public:
   explicit Diagnostics(std::string file = {}) : file_(std::move(file)) {}
@@ -34,25 +33,16 @@ class Diagnostics {
   void error(SourcePos pos, std::string message) {
     ++errors_;
     if (errors_ <= limits::kMaxReportedErrors) {
-      items_.push_back({Severity::error, file_, pos, std::move(message)});
+      items_.push_back({file_, pos, std::move(message)});
     } else if (errors_ == limits::kMaxReportedErrors + 1) {
-      items_.push_back({Severity::error,
-                        file_,
+      items_.push_back({file_,
                         {},
                         "more than " + std::to_string(limits::kMaxReportedErrors) +
                             " errors; the rest are not reported (kMaxReportedErrors)"});
     }
   }
-  // records a warning at pos in the current file
-  void warning(SourcePos pos, std::string message) {
-    items_.push_back({Severity::warning, file_, pos, std::move(message)});
-  }
   // true when at least one error was recorded
-  bool has_errors() const {
-    for (const auto& d : items_)
-      if (d.severity == Severity::error) return true;
-    return false;
-  }
+  bool has_errors() const { return errors_ > 0; }
   const std::vector<Diagnostic>& items() const { return items_; }
   const std::string& file() const { return file_; }
 
@@ -63,10 +53,7 @@ class Diagnostics {
       out += ":" + std::to_string(d.pos.line);
       if (d.pos.column != 0) out += ":" + std::to_string(d.pos.column);
     }
-    out += d.severity == Severity::error     ? ": error: "
-           : d.severity == Severity::warning ? ": warning: "
-                                             : ": note: ";
-    out += d.message;
+    out += ": error: " + d.message;
     return out;
   }
   // all diagnostics, one per line, in the order they were recorded
