@@ -26,6 +26,15 @@ target_compile_definitions(test_generator PRIVATE
   IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
 add_dependencies(test_generator impactgen)
 gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
+# One test per model of tests/data/diagnostics/ (test_model_diagnostics.cpp lists the folder when
+# it starts): a file that comes or goes rewrites the list below, which rebuilds test_generator,
+# whose tests ctest then lists again (editing a file needs no rebuild: the test reads it).
+file(GLOB diagnostics_models CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/data/diagnostics/*.toml")
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/diagnostics_models.txt"
+     CONTENT "${diagnostics_models}")
+set_property(SOURCE generator/test_model_diagnostics.cpp APPEND PROPERTY
+             OBJECT_DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/diagnostics_models.txt")
 
 # Hostile inputs (issue 10): reproducers of crashes, hangs and silent acceptance, each expected
 # to end within seconds; the TIMEOUT is their only time bound.
