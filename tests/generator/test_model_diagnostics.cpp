@@ -57,7 +57,8 @@ const std::filesystem::path kDiagnosticsFolder =
     std::filesystem::path(IMPACTGEN_SOURCE_DIR) / "tests" / "data" / "diagnostics";
 
 // The model files of the folder, sorted: read when the test binary starts, so that a new file is
-// a new test without a list to keep (tests/CMakeLists.txt rebuilds the binary when files come or go).
+// a new test without a list to keep (tests/CMakeLists.txt rebuilds the binary when files come or
+// go).
 std::vector<std::string> diagnostics_files() {
   std::vector<std::string> names;
   std::error_code error;
