@@ -2,25 +2,33 @@
 """Writes the fuzzer's seed corpus, fuzz/corpus/, from the repository's inputs (run it again
 after adding models or test data; the files are committed, so the fuzz build needs no Python):
 
-- every model file (models/, models/hard/, tests/models/scenes/, tests/data/**/*.toml): the model
-  alone, and the model followed by a state (fuzz/fuzz_entry.hpp's `#%state` line and eval's
-  JSON) with every coordinate, velocity, parameter and t given, as decimals, fractions and
-  JSON numbers;
+- every model file (models/, models/hard/, tests/models/scenes/): the model alone, and the model
+  followed by a state (fuzz/fuzz_entry.hpp's `#%state` line and eval's JSON) with every
+  coordinate, velocity, parameter and t given, as decimals, fractions and JSON numbers;
 - every case of tests/data/exact_impacts.json as a model with its exact state;
-- every model text of tests/generator/test_model_diagnostics.cpp (the bad inputs, one per
-  error kind);
+- every bad model of tests/data/diagnostics/ (one per error kind, read by
+  tests/generator/test_model_diagnostics.cpp) and of tests/data/bad_models/ (the hostile-input
+  reproducers of issue 10), alone and byte for byte: they are not all TOML, nor all UTF-8;
 - FEATURES below: small valid models that use every function, number spelling, division by a
   parameter, restitution expressions, time, velocity constraints and impact sets, so that the
   fuzzer starts next to the inputs where evaluation can fail (poles, domains, huge numbers).
-File names are the sources' names, so a rerun rewrites the same files."""
+File names are the sources' names, so a rerun rewrites the same files, and removes the seeds of
+these prefixes whose source is gone (seeds merged in by libFuzzer, named by their hash, stay)."""
 import json
 import pathlib
-import re
 import tomllib
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "fuzz" / "corpus"
 SEPARATOR = "\n#%state\n"
+# (seed name prefix, files): valid models, each seeded alone and with a state
+MODEL_FOLDERS = [("models", "models/*.toml"), ("hard", "models/hard/*.toml"),
+                 ("scene", "tests/models/scenes/*.toml")]
+# (seed name prefix, files): bad models, each seeded alone as its bytes
+BAD_FOLDERS = [("diagnostics", "tests/data/diagnostics/*.toml"),
+               ("bad", "tests/data/bad_models/*.toml")]
+# every prefix of a seed this script writes, the features' included
+PREFIXES = [prefix for prefix, _ in MODEL_FOLDERS + BAD_FOLDERS] + ["exact", "feature"]
 
 
 FEATURES = {
@@ -95,9 +103,7 @@ def state_for(model):
 
 def model_files():
     """the model files of the repository, by seed name"""
-    folders = [("models", "models/*.toml"), ("hard", "models/hard/*.toml"),
-               ("scene", "tests/models/scenes/*.toml"), ("data", "tests/data/**/*.toml")]
-    for prefix, pattern in folders:
+    for prefix, pattern in MODEL_FOLDERS:
         for path in sorted(ROOT.glob(pattern)):
             yield f"{prefix}_{path.stem}", path.read_text()
 
@@ -121,11 +127,11 @@ def exact_case_models():
         yield f"exact_{case['name']}", "\n".join(lines) + "\n", json.dumps(state)
 
 
-def diagnostic_texts():
-    """the raw model texts R"m(...)m" of the diagnostics tests"""
-    source = (ROOT / "tests/generator/test_model_diagnostics.cpp").read_text()
-    for k, text in enumerate(re.findall(r'R"m\((.*?)\)m"', source, re.S)):
-        yield f"diagnostics_{k:03d}", text
+def bad_models():
+    """the bad model files of the repository, by seed name, as bytes"""
+    for prefix, pattern in BAD_FOLDERS:
+        for path in sorted(ROOT.glob(pattern)):
+            yield f"{prefix}_{path.stem}", path.read_bytes()
 
 
 def main():
@@ -136,13 +142,20 @@ def main():
         seeds[name + "_state.txt"] = text.rstrip("\n") + SEPARATOR + state_for(tomllib.loads(text))
     for name, text, state in exact_case_models():
         seeds[name + ".txt"] = text.rstrip("\n") + SEPARATOR + state
-    for name, text in diagnostic_texts():
-        seeds[name + ".toml"] = text
+    for name, data in bad_models():
+        seeds[name + ".toml"] = data
     for name, text in FEATURES.items():
         seeds[name + ".toml"] = text
         seeds[name + "_state.txt"] = text.rstrip("\n") + SEPARATOR + state_for(tomllib.loads(text))
-    for name, text in sorted(seeds.items()):
-        (OUT / name).write_text(text)
+    for name, content in sorted(seeds.items()):
+        if isinstance(content, bytes):
+            (OUT / name).write_bytes(content)
+        else:
+            (OUT / name).write_text(content)
+    for path in sorted(OUT.iterdir()):
+        if path.name not in seeds and path.name.split("_")[0] in PREFIXES:
+            path.unlink()
+            print(f"make_seeds.py: removed {path.relative_to(ROOT)} (its source is gone)")
     print(f"make_seeds.py: {len(seeds)} seeds in {OUT.relative_to(ROOT)}")
 
 
