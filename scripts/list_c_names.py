@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Prints the name lists of generator/cxx_names.cpp, read off the installed compilers.
+"""Prints the name lists of generator/support/src/cxx_names.cpp, read off the installed compilers.
 
   scripts/list_c_names.py macros    object-like macros without a leading '_' (g++ and
                                     arm-none-eabi-g++, c++17 and gnu++17)

@@ -64,7 +64,7 @@ target_compile_definitions(test_models PRIVATE
 add_dependencies(test_models impactgen)
 gtest_discover_tests(test_models DISCOVERY_TIMEOUT 60)
 
-# Every limit of generator/input_limits.hpp documented in docs/model-format.md, "Limits".
+# Every limit of impactgen/support/input_limits.hpp documented in docs/model-format.md, "Limits".
 add_test(NAME limits_documented
          COMMAND ${CMAKE_COMMAND} -DLIMITS_HEADER=${PROJECT_SOURCE_DIR}/generator/support/include/impactgen/support/input_limits.hpp
                  -DFORMAT_DOC=${PROJECT_SOURCE_DIR}/docs/model-format.md

@@ -1,4 +1,4 @@
-# Every resource limit of generator/input_limits.hpp has its row in the "Limits" table of
+# Every resource limit of impactgen/support/input_limits.hpp has its row in the "Limits" table of
 # docs/model-format.md (a limit added without documentation fails here).
 file(READ "${LIMITS_HEADER}" header)
 file(READ "${FORMAT_DOC}" doc)
