@@ -121,3 +121,13 @@ set_tests_properties(quickstart_example PROPERTIES PASS_REGULAR_EXPRESSION "stat
 add_test(NAME quickstart_example_checked_in COMMAND quickstart_checked_in)
 set_tests_properties(quickstart_example_checked_in PROPERTIES PASS_REGULAR_EXPRESSION "status ok")
 add_test(NAME demo COMMAND demo)
+
+# docs/architecture.svg must be what scripts/architecture_svg.py draws from generator/CMakeLists.txt
+# (docs/architecture.md): a stage added or a dependency changed without redrawing fails here.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME architecture_svg_up_to_date
+           COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/architecture_svg.py" --check)
+else()
+  message(WARNING "python3 not found: the test architecture_svg_up_to_date is not added")
+endif()
