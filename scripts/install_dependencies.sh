@@ -6,7 +6,9 @@
 # QEMU, which the embedded_cortex_m4 test and scripts/embedded_report.sh need.
 # --fuzz also installs clang and its libFuzzer and sanitizer runtimes (libclang-rt-14-dev, which
 # clang only recommends), which the fuzz build (build-fuzz/, docs/reliability.md) needs.
-# The flags combine: install_dependencies.sh --benchmarks --embedded --fuzz.
+# --lint also installs clang-format and clang-tidy (14, Debian 12's) and python3, which
+# scripts/lint.sh needs.
+# The flags combine: install_dependencies.sh --benchmarks --embedded --fuzz --lint.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libtoml11-dev
           nlohmann-json3-dev libgtest-dev ccache)
@@ -17,7 +19,9 @@ for flag in "$@"; do
       packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
                  qemu-system-arm) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
-    *) echo "install_dependencies.sh: unknown option $flag (--benchmarks, --embedded, --fuzz)" >&2
+    --lint) packages+=(clang-format clang-tidy python3) ;;
+    *) echo "install_dependencies.sh: unknown option $flag (--benchmarks, --embedded, --fuzz," \
+            "--lint)" >&2
        exit 2 ;;
   esac
 done

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Quick start, step 2: install what is missing (the Cortex-M toolchain and QEMU included, for
-# the embedded test; clang and its libFuzzer runtime, for the fuzzer), then build and run the
-# test suite three times (docs/reliability.md):
+# the embedded test; clang and its libFuzzer runtime, for the fuzzer; clang-format and
+# clang-tidy, for the lint checks), then build and run the test suite three times
+# (docs/reliability.md), with the lint checks after the first:
 #   build/       Release: the whole suite, the fuzz corpora replayed
+#   (lint)       scripts/lint.sh: clang-format over every source, clang-tidy over the
+#                translation units of build/compile_commands.json (docs/architecture.md)
 #   build-asan/  AddressSanitizer + UndefinedBehaviorSanitizer: the suite but the package and
 #                embedded tests (they rebuild the project outside the sanitizers)
 #   build-fuzz/  clang + libFuzzer: the fuzz regressions and a bounded fuzzing session that
@@ -10,15 +13,15 @@
 # Every part runs even when an earlier one fails; a summary at the end names the failed parts.
 # ccache, when present, makes the rebuilds (and the package tests' FetchContent build) cheap.
 # Environment: IMPACTGEN_BUILD_DIR, IMPACTGEN_ASAN_BUILD_DIR, IMPACTGEN_FUZZ_BUILD_DIR (build
-# directories); IMPACTGEN_TEST_PARTS (default "release asan fuzz"); IMPACTGEN_FUZZ_SECONDS (the
-# bounded session's length, default 90).
+# directories); IMPACTGEN_TEST_PARTS (default "release lint asan fuzz"); IMPACTGEN_FUZZ_SECONDS
+# (the bounded session's length, default 90).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${IMPACTGEN_BUILD_DIR:-"$root/build"}
 asan_build=${IMPACTGEN_ASAN_BUILD_DIR:-"$root/build-asan"}
 fuzz_build=${IMPACTGEN_FUZZ_BUILD_DIR:-"$root/build-fuzz"}
-parts=${IMPACTGEN_TEST_PARTS:-"release asan fuzz"}
-"$root/scripts/install_dependencies.sh" --embedded --fuzz
+parts=${IMPACTGEN_TEST_PARTS:-"release lint asan fuzz"}
+"$root/scripts/install_dependencies.sh" --embedded --fuzz --lint
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -57,12 +60,32 @@ record_part_times() {
   echo "{${part_times[*]}}" >"$build/test_parts.json"
 }
 
+# the Release build, configured with the compile_commands.json the lint part reads
+configure_release() {
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_TESTS=ON \
+    -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "${launcher[@]}"
+}
+
 # the Release build and the whole suite
 release() {
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DIMPACTGEN_BUILD_TESTS=ON \
-    "${launcher[@]}" || return 1
+  configure_release || return 1
   cmake --build "$build" -j"$jobs" || return 1
   ctest --test-dir "$build" --output-on-failure -j"$jobs"
+}
+
+# the format check, then clang-tidy on the Release build (built here when the release part did
+# not run: the tests' translation units include the headers the build generates); the format
+# check runs even when the build fails
+lint() {
+  local status=0
+  "$root/scripts/lint.sh" format || status=1
+  if configure_release && cmake --build "$build" -j"$jobs"; then
+    IMPACTGEN_BUILD_DIR="$build" IMPACTGEN_LINT_JOBS="$jobs" "$root/scripts/lint.sh" tidy ||
+      status=1
+  else
+    status=1
+  fi
+  return "$status"
 }
 
 # the suite under ASan + UBSan, g++ (the project's compiler), -O1 with line tables
@@ -88,8 +111,9 @@ fuzz() {
 
 for p in $parts; do
   case "$p" in
-    release | asan | fuzz) part "$p" "$p" ;;
-    *) echo "test.sh: unknown part '$p' in IMPACTGEN_TEST_PARTS (release, asan, fuzz)" >&2; exit 2 ;;
+    release | lint | asan | fuzz) part "$p" "$p" ;;
+    *) echo "test.sh: unknown part '$p' in IMPACTGEN_TEST_PARTS (release, lint, asan, fuzz)" >&2
+       exit 2 ;;
   esac
 done
 record_part_times
