@@ -73,7 +73,7 @@ target_compile_definitions(test_models PRIVATE
 add_dependencies(test_models impactgen)
 gtest_discover_tests(test_models DISCOVERY_TIMEOUT 60)
 
-# Every limit of generator/input_limits.hpp documented in docs/model-format.md, "Limits".
+# Every limit of impactgen/support/input_limits.hpp documented in docs/model-format.md, "Limits".
 add_test(NAME limits_documented
          COMMAND ${CMAKE_COMMAND} -DLIMITS_HEADER=${PROJECT_SOURCE_DIR}/generator/support/include/impactgen/support/input_limits.hpp
                  -DFORMAT_DOC=${PROJECT_SOURCE_DIR}/docs/model-format.md
@@ -130,3 +130,13 @@ set_tests_properties(quickstart_example PROPERTIES PASS_REGULAR_EXPRESSION "stat
 add_test(NAME quickstart_example_checked_in COMMAND quickstart_checked_in)
 set_tests_properties(quickstart_example_checked_in PROPERTIES PASS_REGULAR_EXPRESSION "status ok")
 add_test(NAME demo COMMAND demo)
+
+# docs/architecture.svg must be what scripts/architecture_svg.py draws from generator/CMakeLists.txt
+# (docs/architecture.md): a stage added or a dependency changed without redrawing fails here.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME architecture_svg_up_to_date
+           COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/architecture_svg.py" --check)
+else()
+  message(WARNING "python3 not found: the test architecture_svg_up_to_date is not added")
+endif()
