@@ -18,6 +18,9 @@ add_subdirectory(scene)
 
 # Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
+# the support stage's tests (until the glob above is recursive over the per-stage folders)
+list(APPEND generator_tests
+     "${CMAKE_CURRENT_SOURCE_DIR}/generator/support/test_exact_linear_solve.cpp")
 add_executable(test_generator ${generator_tests})
 target_link_libraries(test_generator PRIVATE impactgen::generator GTest::gtest_main)
 target_compile_definitions(test_generator PRIVATE

@@ -7,6 +7,7 @@
 
 #include "impactgen/support/bounded_evalf.hpp"
 #include "impactgen/support/digits_guard.hpp"
+#include "impactgen/support/exact_linear_solve.hpp"
 
 namespace impactgen {
 namespace {
@@ -130,32 +131,6 @@ numeric dot(const Vector& a, const Vector& b) {
 
 numeric norm(const Vector& a) { return GiNaC::ex_to<numeric>(GiNaC::sqrt(dot(a, a)).evalf()); }
 
-// Solves the symmetric positive definite system m y = rhs by Gaussian elimination with partial
-// pivoting; false when it is numerically singular.
-bool solve(Matrix m, Vector rhs, Vector& y) {
-  const std::size_t k = rhs.size();
-  for (std::size_t c = 0; c < k; ++c) {
-    std::size_t pivot = c;
-    for (std::size_t r = c + 1; r < k; ++r)
-      if (GiNaC::abs(m[r][c]) > GiNaC::abs(m[pivot][c])) pivot = r;
-    if (m[pivot][c].is_zero()) return false;
-    std::swap(m[c], m[pivot]);
-    std::swap(rhs[c], rhs[pivot]);
-    for (std::size_t r = c + 1; r < k; ++r) {
-      const numeric factor = m[r][c] / m[c][c];
-      for (std::size_t j = c; j < k; ++j) m[r][j] -= factor * m[c][j];
-      rhs[r] -= factor * rhs[c];
-    }
-  }
-  y.assign(k, 0);
-  for (std::size_t c = k; c-- > 0;) {
-    numeric s = rhs[c];
-    for (std::size_t j = c + 1; j < k; ++j) s -= m[c][j] * y[j];
-    y[c] = s / m[c][c];
-  }
-  return true;
-}
-
 // Moves x onto {f = 0} by Levenberg-Marquardt steps with a line search (the steps are nearly
 // minimum-norm, so rank-deficient Jacobians are handled); false when it does not get there.
 bool project_onto_manifold(const Rows& rows, Vector& x) {
@@ -185,9 +160,12 @@ bool project_onto_manifold(const Rows& rows, Vector& x) {
     const numeric damping = std::min(numeric(1), size);
     const numeric weight = std::max(floor, damping * damping) * largest;
     for (std::size_t a = 0; a < k; ++a) m[a][a] += weight;
-    Vector rhs(k), y;
+    Vector rhs(k);
     for (std::size_t a = 0; a < k; ++a) rhs[a] = -f[a];
-    if (!solve(m, rhs, y)) return false;
+    // m is symmetric positive definite: only an exact zero pivot (a numerically singular m) fails
+    const std::optional<Vector> solved = solve_linear_system(m, rhs);
+    if (!solved) return false;
+    const Vector& y = *solved;
     Vector dx(rows.n(), 0);
     for (std::size_t a = 0; a < k; ++a)
       for (std::size_t i = 0; i < rows.n(); ++i) dx[i] += y[a] * g[a][i];

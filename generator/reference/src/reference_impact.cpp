@@ -9,8 +9,9 @@
 #include <string>
 
 #include "impactgen/support/bounded_evalf.hpp"
-#include "impactgen/support/digits_guard.hpp"
 #include "impactgen/support/decimal_text.hpp"
+#include "impactgen/support/digits_guard.hpp"
+#include "impactgen/support/exact_linear_solve.hpp"
 #include "impactgen/support/input_limits.hpp"
 
 namespace impactgen {
@@ -19,38 +20,12 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-// solves A x = r by Gaussian elimination with partial pivoting; false when singular
-// (an exact zero pivot, or one below `tiny` times the largest entry when inexact)
-bool solve(std::vector<std::vector<numeric>> A, std::vector<numeric> r, bool exact, int digits,
-           std::vector<numeric>& x) {
-  const std::size_t n = A.size();
-  numeric largest = 0;
-  for (const auto& row : A)
-    for (const numeric& a : row) largest = std::max(largest, GiNaC::abs(a));
-  const numeric tiny = largest * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -(digits - 8)));
-  for (std::size_t col = 0; col < n; ++col) {
-    std::size_t pivot = col;
-    for (std::size_t i = col + 1; i < n; ++i)
-      if (GiNaC::abs(A[i][col]) > GiNaC::abs(A[pivot][col])) pivot = i;
-    if (A[pivot][col].is_zero() || (!exact && GiNaC::abs(A[pivot][col]) <= tiny)) return false;
-    std::swap(A[pivot], A[col]);
-    std::swap(r[pivot], r[col]);
-    for (std::size_t i = col + 1; i < n; ++i) {
-      if (A[i][col].is_zero()) continue;
-      const numeric factor = A[i][col] / A[col][col];
-      for (std::size_t j = col; j < n; ++j) A[i][j] -= factor * A[col][j];
-      r[i] -= factor * r[col];
-    }
-  }
-  x.assign(n, 0);
-  for (std::size_t i = n; i-- > 0;) {
-    numeric sum = r[i];
-    for (std::size_t j = i + 1; j < n; ++j) sum -= A[i][j] * x[j];
-    x[i] = sum / A[i][i];
-  }
-  return true;
+// x with A x = r; nullopt when singular: an exact zero pivot, or, when the system is inexact,
+// one below relative_pivot_floor (8 digits of margin under the working precision)
+std::optional<std::vector<numeric>> solve(const std::vector<std::vector<numeric>>& A,
+                                          const std::vector<numeric>& r, bool exact, int digits) {
+  return solve_linear_system(A, r, exact ? numeric(0) : relative_pivot_floor(A, digits));
 }
-
 
 // every model quantity the impact needs, evaluated at an exact state
 struct NumericSystem {
@@ -133,8 +108,9 @@ bool projected_velocity(const NumericSystem& sys, const std::vector<numeric>& ta
   }
   for (std::size_t a = 0; a < r; ++a) rhs[n + a] = sys.c[a];
   for (std::size_t j = 0; j < s; ++j) rhs[n + r + j] = sys.b0[rows[j]];
-  std::vector<numeric> x;
-  if (!solve(A, rhs, sys.exact, digits, x)) return false;
+  const std::optional<std::vector<numeric>> solved = solve(A, rhs, sys.exact, digits);
+  if (!solved) return false;
+  const std::vector<numeric>& x = *solved;
   u.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
   lambda.assign(x.begin() + static_cast<std::ptrdiff_t>(n + r), x.end());
   return true;
@@ -244,11 +220,12 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
     A[i][n + k] = A[n + k][i] = b[i];
   }
   rhs[n + k] = -(1 + sys.restitution[0]) * gamma0;
-  std::vector<numeric> x;
-  if (!solve(A, rhs, sys.exact, digits, x)) {
+  const std::optional<std::vector<numeric>> solved = solve(A, rhs, sys.exact, digits);
+  if (!solved) {
     out.status = ImpactStatus::degenerate;
     return out;
   }
+  const std::vector<numeric>& x = *solved;
   for (std::size_t i = 0; i < n; ++i) out.velocities_after.push_back(v0[i] + x[i]);
   for (std::size_t a = 0; a < k; ++a) out.multipliers.push_back(x[n + a]);
   out.mu = x[n + k];

@@ -1,0 +1,26 @@
+// @file exact_linear_solve.hpp: a small dense linear solver over GiNaC::numeric (exact rationals
+// or CLN floats), shared by the rank check's Gauss-Newton steps and the reference impact.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <vector>
+
+namespace impactgen {
+
+using NumericVector = std::vector<GiNaC::numeric>;
+using NumericMatrix = std::vector<NumericVector>;
+
+// x with a x = b, by Gaussian elimination with partial pivoting (exact on rationals, at the
+// working precision on floats); nullopt when a pivot's absolute value is <= pivot_floor (0: only
+// an exact zero pivot is singular, which is the only sound test on rationals). a is square,
+// b as long as a.
+std::optional<NumericVector> solve_linear_system(NumericMatrix a, NumericVector b,
+                                                 const GiNaC::numeric& pivot_floor = 0);
+
+// largest |a_ij| * 10^-(digits - 8): a pivot floor for floats of `digits` digits that leaves
+// 8 digits of margin for the rounding of the elimination
+GiNaC::numeric relative_pivot_floor(const NumericMatrix& a, int digits);
+
+}  // namespace impactgen

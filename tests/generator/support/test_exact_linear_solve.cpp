@@ -1,0 +1,76 @@
+// @file test_exact_linear_solve.cpp: the shared Gaussian elimination over GiNaC::numeric
+// (rank check and reference impact) on exact, singular and inexact near-singular systems.
+#include <gtest/gtest.h>
+
+#include "impactgen/support/digits_guard.hpp"
+#include "impactgen/support/exact_linear_solve.hpp"
+
+namespace {
+
+using GiNaC::numeric;
+using impactgen::NumericMatrix;
+using impactgen::NumericVector;
+using impactgen::relative_pivot_floor;
+using impactgen::solve_linear_system;
+
+// a x, exactly, to check a solution against its right-hand side
+NumericVector times(const NumericMatrix& a, const NumericVector& x) {
+  NumericVector out(a.size(), 0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j) out[i] += a[i][j] * x[j];
+  return out;
+}
+
+TEST(ExactLinearSolve, RationalSystemSolvedExactly) {
+  // a zero first pivot: only row exchanges reach the answer (1/3, -2, 5/7)
+  const NumericMatrix a = {{0, 2, numeric(1, 2)}, {3, 1, -1}, {numeric(2, 5), 0, 7}};
+  const NumericVector expected = {numeric(1, 3), -2, numeric(5, 7)};
+  const NumericVector b = times(a, expected);
+  const auto x = solve_linear_system(a, b);
+  ASSERT_TRUE(x.has_value());
+  ASSERT_EQ(x->size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE((*x)[i].is_rational()) << i;
+    EXPECT_EQ((*x)[i], expected[i]) << i;
+  }
+}
+
+TEST(ExactLinearSolve, ExactZeroEntriesStayExact) {
+  // the unit matrix with rationals: no float may appear in the answer
+  const NumericMatrix a = {{1, 0}, {0, numeric(3, 4)}};
+  const auto x = solve_linear_system(a, {numeric(2, 9), 1});
+  ASSERT_TRUE(x.has_value());
+  EXPECT_EQ((*x)[0], numeric(2, 9));
+  EXPECT_EQ((*x)[1], numeric(4, 3));
+}
+
+TEST(ExactLinearSolve, SingularRationalSystemRejected) {
+  // third row = first + 2 * second: rank 2
+  const NumericMatrix a = {{1, 2, 3}, {numeric(1, 2), 0, -1}, {2, 2, 1}};
+  EXPECT_FALSE(solve_linear_system(a, {1, 2, 3}).has_value());
+  // a consistent right-hand side does not make it solvable: there is no unique x
+  EXPECT_FALSE(solve_linear_system(a, {1, numeric(1, 2), 2}).has_value());
+}
+
+TEST(ExactLinearSolve, NearSingularFloatsRejectedOnlyWithAFloor) {
+  const impactgen::DigitsGuard digits(30);
+  // second row = first row + 1e-25 in one entry, at 30 digits: singular to 22 digits
+  const numeric eps = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -25).evalf());
+  const numeric one = GiNaC::ex_to<numeric>(numeric(1).evalf());
+  const NumericMatrix a = {{one, 2 * one}, {one, 2 * one + eps}};
+  const NumericVector b = {3 * one, 3 * one + eps};
+  const numeric floor = relative_pivot_floor(a, 30);
+  EXPECT_GT(floor, eps);
+  EXPECT_FALSE(solve_linear_system(a, b, floor).has_value());
+  // without the floor the pivot eps is used, and the answer (1, 1) is still close
+  const auto x = solve_linear_system(a, b);
+  ASSERT_TRUE(x.has_value());
+  EXPECT_LT(GiNaC::abs((*x)[0] - 1), numeric(1, 1000));
+  EXPECT_LT(GiNaC::abs((*x)[1] - 1), numeric(1, 1000));
+  // a well-conditioned float system passes the same floor
+  const NumericMatrix well = {{one, 2 * one}, {3 * one, -one}};
+  EXPECT_TRUE(
+      solve_linear_system(well, {3 * one, 2 * one}, relative_pivot_floor(well, 30)).has_value());
+}
+
+}  // namespace
