@@ -185,6 +185,267 @@ const char* to_string(MultiContactDetail detail) noexcept {
   return "unknown";
 }
 
+namespace {
+
+// The bilateral step in M^1/2 coordinates y = M^1/2 v: the rank of J = C M^-1/2, an orthonormal
+// basis Q2 of null J and the correction dy = J^+ (C v0 + c), with y_free = y0 - dy.
+struct BilateralStep {
+  Index rank = 0;
+  MatrixXd Q2;                                           // orthonormal basis of null J
+  VectorXd dy;                                           // J^+ (C v0 + c)
+  Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod;  // of J^T / j_max (kappa reuses it)
+  double j_max = 0;
+};
+
+// Factors J^T once, scaled by 1 / max |J_ai| (range, rank and least-squares solutions up to that
+// factor are unchanged) so that squares of its entries cannot overflow.
+BilateralStep bilateral_step(const MatrixXd& C, const VectorXd& c, const VectorXd& v0,
+                             const VectorXd& inv_sqrt_m) {
+  const Index n = v0.size(), r = c.size();
+  BilateralStep s;
+  s.Q2 = MatrixXd::Identity(n, n);
+  s.dy = VectorXd::Zero(n);
+  if (r == 0) return s;
+  MatrixXd jt = inv_sqrt_m.asDiagonal() * C.transpose();
+  s.j_max = jt.cwiseAbs().maxCoeff();
+  if (!(s.j_max > 0)) return s;
+  jt /= s.j_max;
+  s.cod.setThreshold(rank_tolerance(n, r));
+  s.cod.compute(jt);
+  s.rank = s.cod.rank();
+  const MatrixXd Q = s.cod.householderQ();
+  s.Q2 = Q.rightCols(n - s.rank);
+  const VectorXd r0 = C * v0 + c;
+  // J^+ = (jt^+)^T / j_max, and jt^+ r0-like solves are minimum-norm least squares.
+  const MatrixXd jt_pinv = s.cod.pseudoInverse();  // r x n
+  s.dy = jt_pinv.transpose() * r0 / s.j_max;
+  return s;
+}
+
+// Redundant bilateral rows with conflicting offsets leave a residual above rounding in
+// C u_free + c: returns the first such row, or -1 when all rows hold.
+Index inconsistent_bilateral_row(const MatrixXd& C, const VectorXd& c, const VectorXd& inv_sqrt_m,
+                                 const VectorXd& y_free, const VectorXd& u_free) {
+  const Index n = u_free.size(), r = c.size();
+  if (r == 0) return -1;
+  const VectorXd res = C * u_free + c;
+  const double tol = rounding_tolerance(n, r);
+  const double y_norm = y_free.norm();
+  for (Index a = 0; a < r; ++a) {
+    const double scale =
+        (C.row(a).cwiseProduct(inv_sqrt_m.transpose())).norm() * y_norm + std::abs(c(a));
+    if (!(std::abs(res(a)) <= tol * scale)) return a;
+  }
+  return -1;
+}
+
+// The contacts a phase's LCP sees (active: the normal has a component outside span C) and
+// those in span C, which no impulse can reach.
+struct ContactSplit {
+  std::vector<bool> in_span;
+  std::vector<Index> active;
+  Index unstrikeable = -1;  // a contact in span C that approaches (the first), or -1
+};
+
+// Splits by the tangent share |T_j|^2 / |E_j|^2; a contact in span C that approaches beyond
+// the rounding level of q1 makes the impact impossible (reported in unstrikeable).
+ContactSplit split_contacts(const MatrixXd& E, const MatrixXd& T, const VectorXd& q1,
+                            const VectorXd& b0, double y_scale, Index r) {
+  const Index n = E.cols(), p = E.rows();
+  ContactSplit split;
+  split.in_span.assign(static_cast<std::size_t>(p), false);
+  const double tol_span = span_tolerance(n);
+  const double tol_span_q = rounding_tolerance(n, r);
+  for (Index j = 0; j < p; ++j) {
+    const double e2 = E.row(j).squaredNorm();
+    const double t2 = T.row(j).squaredNorm();
+    if (e2 > 0 && t2 > tol_span * e2) {
+      split.active.push_back(j);
+      continue;
+    }
+    split.in_span[static_cast<std::size_t>(j)] = true;
+    const double scale = std::sqrt(e2) * y_scale + std::abs(b0(j));
+    if (q1(j) < -tol_span_q * scale) {
+      split.unstrikeable = j;
+      return split;
+    }
+  }
+  return split;
+}
+
+// The LCP matrices are the Delassus block of the active contacts only.
+MatrixXd active_block(const MatrixXd& D, const std::vector<Index>& active) {
+  const Index pa = static_cast<Index>(active.size());
+  MatrixXd Da(pa, pa);
+  for (Index a = 0; a < pa; ++a) {
+    for (Index b = 0; b < pa; ++b) {
+      Da(a, b) = D(active[static_cast<std::size_t>(a)], active[static_cast<std::size_t>(b)]);
+    }
+  }
+  return Da;
+}
+
+// Everything both LCP phases share: the Delassus block, the contacts' rows and the scales of
+// their rounding levels.
+struct PhaseData {
+  const MatrixXd& E;   // contacts in y coordinates, p x n
+  const MatrixXd& D;   // Delassus matrix, p x p
+  const MatrixXd& Da;  // its active block
+  const std::vector<Index>& active;
+  const VectorXd& q1;  // B u_free + b0
+  const VectorXd& b0;
+  double y_scale;  // |y0| + |dy|
+  double tol_q;    // rounding_tolerance(n, r)
+};
+
+// Rounding level of q1: rounding_tolerance times |E_j| (|y0| + |dy|) + |b0_j|. Used only to
+// retry an LCP that ended on a ray (e.g. a ball pinned between opposite walls: q is then
+// consistent with D only up to rounding).
+VectorXd phase1_tolerances(const PhaseData& d) {
+  const Index pa = static_cast<Index>(d.active.size());
+  VectorXd tau1(pa);
+  for (Index a = 0; a < pa; ++a) {
+    const Index j = d.active[static_cast<std::size_t>(a)];
+    tau1(a) = d.tol_q * (d.E.row(j).norm() * d.y_scale + std::abs(d.b0(j)));
+  }
+  return tau1;
+}
+
+// Phase 2 (Mayer). q2 = B w + b0 is first formed through the impulses, q1 + D (Lambda1 +
+// e .* Lambda1): consistent with the computed D and exact in relative terms for tiny
+// approaches (rounding ~ eps (|E_j| |y0| + |b0_j| + |D| |Lambda|)). If that LCP fails, it is
+// formed directly, E w_y + b0 (rounding ~ eps (|E_j| |w_y| + |b0_j|)), which is better when large
+// impulses cancel (contacts jamming the body: Lambda1 with a large component in null D).
+LcpResult solve_mayer_phase(const PhaseData& d, const VectorXd& lambda_sum, const VectorXd& w_y,
+                            bool& relaxed) {
+  const Index p = d.q1.size(), pa = static_cast<Index>(d.active.size());
+  // rounding bound of q1 + D Lambda: that of q1 (as in phase 1) plus eps |D| |Lambda|
+  VectorXd bound_impulse = d.D.cwiseAbs() * lambda_sum.cwiseAbs();
+  for (Index j = 0; j < p; ++j) {
+    bound_impulse(j) += d.E.row(j).norm() * d.y_scale + std::abs(d.b0(j));
+  }
+  VectorXd tau2(pa), tau2_direct(pa);
+  for (Index a = 0; a < pa; ++a) {
+    const Index j = d.active[static_cast<std::size_t>(a)];
+    tau2(a) = d.tol_q * bound_impulse(j);
+    tau2_direct(a) =
+        d.tol_q * (d.E.row(j).norm() * w_y.norm() + std::abs(d.b0(j)) + bound_impulse(j));
+  }
+  LcpResult lcp2 =
+      solve_phase(d.Da, gather(VectorXd(d.q1 + d.D * lambda_sum), d.active), tau2, relaxed);
+  if (lcp2.status == LcpStatus::solved) return lcp2;
+  bool relaxed_direct = false;
+  LcpResult direct =
+      solve_phase(d.Da, gather(VectorXd(d.E * w_y + d.b0), d.active), tau2_direct, relaxed_direct);
+  if (direct.status == LcpStatus::solved) {
+    direct.iterations += lcp2.iterations;
+    relaxed = relaxed_direct;
+    return direct;
+  }
+  lcp2.iterations += direct.iterations;
+  return lcp2;
+}
+
+// The velocities before the impact, for the results that leave them unchanged.
+struct Before {
+  const VectorXd& v0;
+  const VectorXd& masses;
+  const VectorXd& gamma0;
+  Index r;
+};
+
+// The degenerate result of a failed phase; a secondary ray where the exact problem is known
+// feasible (phase 2, or fixed constraints) is ill-conditioning, not infeasibility.
+MultiContactImpact failed_phase(const Before& before, const LcpResult& lcp, int phase,
+                                int iterations_before, bool fixed_constraints) {
+  MultiContactDetail detail = lcp_detail(lcp.status);
+  if (detail == MultiContactDetail::infeasible && (phase == 2 || fixed_constraints)) {
+    detail = MultiContactDetail::ill_conditioned;
+  }
+  MultiContactImpact out = degenerate(detail, lcp_message(lcp, phase, detail), phase, before.v0,
+                                      before.masses, before.gamma0, before.r);
+  out.iterations = iterations_before + lcp.iterations;
+  out.iterations_phase1 = phase == 1 ? lcp.iterations : iterations_before;
+  out.iterations_phase2 = phase == 2 ? lcp.iterations : 0;
+  out.lcp_residual = lcp.residual;
+  out.solver_failure = true;
+  return out;
+}
+
+// The two phases' results in y coordinates, as the result is assembled from them.
+struct PhaseResults {
+  LcpResult lcp1, lcp2;
+  bool relaxed1 = false, relaxed2 = false;
+  VectorXd lambda1, released, lambda2;
+  VectorXd u_y, w_y, vp_y;  // after phase 1, after the release, after phase 2
+};
+
+// Fills the impact from the phases: velocities back in v coordinates, the bilateral impulse
+// kappa (J^T kappa = M^1/2 (v+ - v0) - E^T Lambda_total, minimum-norm least squares), which
+// contacts carried an impulse, the energies and the solver's counts.
+MultiContactImpact assemble_impact(const PhaseResults& ph, const BilateralStep& bil,
+                                   const ContactSplit& split, const MatrixXd& B, const VectorXd& b0,
+                                   const MatrixXd& E, const MatrixXd& D, const VectorXd& inv_sqrt_m,
+                                   const VectorXd& y0, const Before& before) {
+  const Index p = b0.size(), r = before.r;
+  MultiContactImpact out;
+  out.status = ImpactStatus::ok;
+  out.bilateral_rank = bil.rank;
+  out.velocities_after = inv_sqrt_m.cwiseProduct(ph.vp_y);
+  out.u = inv_sqrt_m.cwiseProduct(ph.u_y);
+  out.w = inv_sqrt_m.cwiseProduct(ph.w_y);
+  out.lambda_phase1 = ph.lambda1;
+  out.lambda_phase2 = ph.lambda2;
+  out.lambda_total = ph.lambda1 + ph.released + ph.lambda2;
+  out.kappa = VectorXd::Zero(r);
+  if (r > 0 && bil.j_max > 0) {
+    const VectorXd rhs = (ph.vp_y - y0) - E.transpose() * out.lambda_total;
+    out.kappa = bil.cod.solve(rhs) / bil.j_max;
+  }
+  out.in_bilateral_span = split.in_span;
+  out.carried_impulse.assign(static_cast<std::size_t>(p), false);
+  const double carried_scale = carried_tolerance(p) * (y0.norm() + ph.vp_y.norm());
+  for (Index j = 0; j < p; ++j) {
+    out.carried_impulse[static_cast<std::size_t>(j)] =
+        !split.in_span[static_cast<std::size_t>(j)] &&
+        out.lambda_total(j) * std::sqrt(D(j, j)) > carried_scale;
+  }
+  out.gamma_before = before.gamma0;
+  out.gamma_after = B * out.velocities_after + b0;
+  out.energy_before = kinetic_energy(before.masses, before.v0);
+  out.energy_phase1 = kinetic_energy(before.masses, out.u);
+  out.energy_release = kinetic_energy(before.masses, out.w);
+  out.energy_after = kinetic_energy(before.masses, out.velocities_after);
+  out.iterations_phase1 = ph.lcp1.iterations;
+  out.iterations_phase2 = ph.lcp2.iterations;
+  out.iterations = ph.lcp1.iterations + ph.lcp2.iterations;
+  out.lcp_residual = std::max(ph.lcp1.residual, ph.lcp2.residual);
+  out.relaxed_phase1 = ph.relaxed1;
+  out.relaxed_phase2 = ph.relaxed2;
+  return out;
+}
+
+// Any NaN or overflow in the results makes the whole impact degenerate.
+bool finite_impact(const MultiContactImpact& out) {
+  return out.velocities_after.allFinite() && out.u.allFinite() && out.w.allFinite() &&
+         out.lambda_total.allFinite() && out.kappa.allFinite() && out.gamma_after.allFinite() &&
+         std::isfinite(out.energy_after) && std::isfinite(out.energy_release);
+}
+
+// The public entry point throws on misuse (shapes), unlike the statuses for bad values.
+void check_shapes(const MatrixXd& C, const VectorXd& c, const MatrixXd& B, const VectorXd& b0,
+                  const VectorXd& masses, const VectorXd& v0, const VectorXd& restitution) {
+  const Index n = v0.size(), r = c.size(), p = b0.size();
+  if (C.rows() != r || C.cols() != n || B.rows() != p || B.cols() != n || masses.size() != n ||
+      restitution.size() != p) {
+    throw std::invalid_argument(
+        "impactgen::multi_contact_impact: C must be c.size() x n, B b0.size() x n, masses n "
+        "and restitution b0.size() entries (n = v0.size())");
+  }
+}
+
+}  // namespace
+
 // returns the two-phase impact with per-contact restitution (see multi_contact.hpp)
 MultiContactImpact multi_contact_impact(const MatrixXd& C_in, const VectorXd& c,
                                         const MatrixXd& B_in, const VectorXd& b0,
@@ -194,12 +455,7 @@ MultiContactImpact multi_contact_impact(const MatrixXd& C_in, const VectorXd& c,
   // An empty C or B may be given as 0 x 0.
   const MatrixXd C = (C_in.rows() == 0 && r == 0) ? MatrixXd(0, n) : C_in;
   const MatrixXd B = (B_in.rows() == 0 && p == 0) ? MatrixXd(0, n) : B_in;
-  if (C.rows() != r || C.cols() != n || B.rows() != p || B.cols() != n || masses.size() != n ||
-      restitution.size() != p) {
-    throw std::invalid_argument(
-        "impactgen::multi_contact_impact: C must be c.size() x n, B b0.size() x n, masses n "
-        "and restitution b0.size() entries (n = v0.size())");
-  }
+  check_shapes(C, c, B, b0, masses, v0, restitution);
   if (!(C.allFinite() && c.allFinite() && B.allFinite() && b0.allFinite() && masses.allFinite() &&
         v0.allFinite() && restitution.allFinite())) {
     return unchanged(ImpactStatus::non_finite_input, v0, masses, B * v0 + b0, r);
@@ -208,6 +464,7 @@ MultiContactImpact multi_contact_impact(const MatrixXd& C_in, const VectorXd& c,
     throw std::invalid_argument("impactgen::multi_contact_impact: restitution must lie in [0, 1]");
   }
   const VectorXd gamma0 = B * v0 + b0;
+  const Before before{v0, masses, gamma0, r};
   if (!(masses.array() > 0).all()) {
     return degenerate(MultiContactDetail::non_positive_mass, "a mass is <= 0", 0, v0, masses,
                       gamma0, r);
@@ -216,209 +473,64 @@ MultiContactImpact multi_contact_impact(const MatrixXd& C_in, const VectorXd& c,
     return unchanged(ImpactStatus::not_approaching, v0, masses, gamma0, r);
   }
 
-  // Bilateral step in M^1/2 coordinates y = M^1/2 v.
   const VectorXd inv_sqrt_m = masses.cwiseSqrt().cwiseInverse();
   const VectorXd y0 = masses.cwiseSqrt().cwiseProduct(v0);
   const MatrixXd E = B * inv_sqrt_m.asDiagonal();  // contacts, p x n
-  Index rank = 0;
-  MatrixXd Q2 = MatrixXd::Identity(n, n);  // orthonormal basis of null J
-  VectorXd dy = VectorXd::Zero(n);         // J^+ (C v0 + c): y_free = y0 - dy
-  Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod;
-  double j_max = 0;
-  if (r > 0) {
-    // J^T scaled by 1 / max |J_ai| (range, rank and least-squares solutions up to that factor
-    // are unchanged) so that squares of its entries cannot overflow.
-    MatrixXd jt = inv_sqrt_m.asDiagonal() * C.transpose();
-    j_max = jt.cwiseAbs().maxCoeff();
-    if (j_max > 0) {
-      jt /= j_max;
-      cod.setThreshold(rank_tolerance(n, r));
-      cod.compute(jt);
-      rank = cod.rank();
-      const MatrixXd Q = cod.householderQ();
-      Q2 = Q.rightCols(n - rank);
-      const VectorXd r0 = C * v0 + c;
-      // J^+ = (jt^+)^T / j_max, and jt^+ r0-like solves are minimum-norm least squares.
-      const MatrixXd jt_pinv = cod.pseudoInverse();  // r x n
-      dy = jt_pinv.transpose() * r0 / j_max;
-    } else {
-      Q2 = MatrixXd::Identity(n, n);
-    }
-  }
-  const VectorXd y_free = y0 - dy;
+  const BilateralStep bil = bilateral_step(C, c, v0, inv_sqrt_m);
+  const VectorXd y_free = y0 - bil.dy;
   const VectorXd u_free = inv_sqrt_m.cwiseProduct(y_free);
-  if (r > 0) {
-    const VectorXd res = C * u_free + c;
-    const double tol = rounding_tolerance(n, r);
-    const double y_norm = y_free.norm();
-    for (Index a = 0; a < r; ++a) {
-      const double scale =
-          (C.row(a).cwiseProduct(inv_sqrt_m.transpose())).norm() * y_norm + std::abs(c(a));
-      if (!(std::abs(res(a)) <= tol * scale)) {
-        return degenerate(MultiContactDetail::bilateral_inconsistent,
-                          "bilateral row " + std::to_string(a) +
-                              " cannot be satisfied together with the others (redundant rows "
-                              "with conflicting offsets c)",
-                          0, v0, masses, gamma0, r);
-      }
-    }
+  if (const Index a = inconsistent_bilateral_row(C, c, inv_sqrt_m, y_free, u_free); a >= 0) {
+    return degenerate(MultiContactDetail::bilateral_inconsistent,
+                      "bilateral row " + std::to_string(a) +
+                          " cannot be satisfied together with the others (redundant rows "
+                          "with conflicting offsets c)",
+                      0, v0, masses, gamma0, r);
   }
 
   // Contacts: tangent components T = E Q2, Delassus D = T T^T.
-  const MatrixXd T = E * Q2;
+  const MatrixXd T = E * bil.Q2;
   MatrixXd D = T * T.transpose();
   D = 0.5 * (D + D.transpose()).eval();
-  const VectorXd q1 = gamma0 - E * dy;  // B u_free + b0 without cancellation
-  std::vector<bool> in_span(static_cast<std::size_t>(p), false);
-  std::vector<Index> active;
-  {
-    const double tol_span = span_tolerance(n);
-    const double tol_span_q = rounding_tolerance(n, r);
-    const double y_scale = y0.norm() + dy.norm();
-    for (Index j = 0; j < p; ++j) {
-      const double e2 = E.row(j).squaredNorm();
-      const double t2 = T.row(j).squaredNorm();
-      if (e2 > 0 && t2 > tol_span * e2) {
-        active.push_back(j);
-        continue;
-      }
-      in_span[static_cast<std::size_t>(j)] = true;
-      const double scale = std::sqrt(e2) * y_scale + std::abs(b0(j));
-      if (q1(j) < -tol_span_q * scale) {
-        return degenerate(MultiContactDetail::unstrikeable_contact,
-                          "contact " + std::to_string(j) +
-                              " is approaching but its normal lies in the span of the bilateral "
-                              "rows: no impulse can stop it",
-                          0, v0, masses, gamma0, r);
-      }
-    }
+  const VectorXd q1 = gamma0 - E * bil.dy;  // B u_free + b0 without cancellation
+  const double y_scale = y0.norm() + bil.dy.norm();
+  const ContactSplit split = split_contacts(E, T, q1, b0, y_scale, r);
+  if (split.unstrikeable >= 0) {
+    return degenerate(MultiContactDetail::unstrikeable_contact,
+                      "contact " + std::to_string(split.unstrikeable) +
+                          " is approaching but its normal lies in the span of the bilateral "
+                          "rows: no impulse can stop it",
+                      0, v0, masses, gamma0, r);
   }
-  if (!(y0.allFinite() && E.allFinite() && D.allFinite() && q1.allFinite() && dy.allFinite())) {
+  if (!(y0.allFinite() && E.allFinite() && D.allFinite() && q1.allFinite() && bil.dy.allFinite())) {
     return degenerate(MultiContactDetail::non_finite_result,
                       "an intermediate overflowed (inputs too large for double)", 0, v0, masses,
                       gamma0, r);
   }
-  const Index pa = static_cast<Index>(active.size());
-  MatrixXd Da(pa, pa);
-  for (Index a = 0; a < pa; ++a) {
-    for (Index b = 0; b < pa; ++b) {
-      Da(a, b) = D(active[static_cast<std::size_t>(a)], active[static_cast<std::size_t>(b)]);
-    }
-  }
+  const MatrixXd Da = active_block(D, split.active);
+  const PhaseData data{E, D, Da, split.active, q1, b0, y_scale, rounding_tolerance(n, r)};
   // returns the y-coordinate velocity change M^1/2 P B^T lambda = Q2 T^T lambda
-  auto kick = [&](const VectorXd& lambda) -> VectorXd { return Q2 * (T.transpose() * lambda); };
-
-  // Rounding level of q1: rounding_tolerance times |E_j| (|y0| + |dy|) + |b0_j|. Used only to
-  // retry an LCP that ended on a ray (e.g. a ball pinned between opposite walls: q is then
-  // consistent with D only up to rounding).
-  const double tol_q = rounding_tolerance(n, r);
-  VectorXd tau1(pa);
-  for (Index a = 0; a < pa; ++a) {
-    const Index j = active[static_cast<std::size_t>(a)];
-    tau1(a) = tol_q * (E.row(j).norm() * (y0.norm() + dy.norm()) + std::abs(b0(j)));
-  }
+  auto kick = [&](const VectorXd& lambda) -> VectorXd { return bil.Q2 * (T.transpose() * lambda); };
   const bool fixed_constraints = (c.array() == 0).all() && (b0.array() == 0).all();
-  // returns the degenerate result of a failed phase
-  auto failed = [&](const LcpResult& lcp, int phase, int iterations_before) {
-    MultiContactDetail detail = lcp_detail(lcp.status);
-    if (detail == MultiContactDetail::infeasible && (phase == 2 || fixed_constraints)) {
-      detail = MultiContactDetail::ill_conditioned;
-    }
-    MultiContactImpact out =
-        degenerate(detail, lcp_message(lcp, phase, detail), phase, v0, masses, gamma0, r);
-    out.iterations = iterations_before + lcp.iterations;
-    out.iterations_phase1 = phase == 1 ? lcp.iterations : iterations_before;
-    out.iterations_phase2 = phase == 2 ? lcp.iterations : 0;
-    out.lcp_residual = lcp.residual;
-    out.solver_failure = true;
-    return out;
-  };
 
-  // Phase 1: inelastic.
-  bool relaxed1 = false, relaxed2 = false;
-  const LcpResult lcp1 = solve_phase(Da, gather(q1, active), tau1, relaxed1);
-  if (lcp1.status != LcpStatus::solved) return failed(lcp1, 1, 0);
-  const VectorXd lambda1 = scatter(lcp1.z, active, p);
-  const VectorXd kick1 = kick(lambda1);
-  const VectorXd u_y = y_free + kick1;
+  // Phase 1: inelastic; then the release w = u + kick(e .* Lambda1); then phase 2.
+  PhaseResults ph;
+  ph.lcp1 = solve_phase(Da, gather(q1, split.active), phase1_tolerances(data), ph.relaxed1);
+  if (ph.lcp1.status != LcpStatus::solved) {
+    return failed_phase(before, ph.lcp1, 1, 0, fixed_constraints);
+  }
+  ph.lambda1 = scatter(ph.lcp1.z, split.active, p);
+  ph.u_y = y_free + kick(ph.lambda1);
+  ph.released = restitution.cwiseProduct(ph.lambda1);
+  ph.w_y = ph.u_y + kick(ph.released);
+  ph.lcp2 = solve_mayer_phase(data, ph.lambda1 + ph.released, ph.w_y, ph.relaxed2);
+  if (ph.lcp2.status != LcpStatus::solved) {
+    return failed_phase(before, ph.lcp2, 2, ph.lcp1.iterations, fixed_constraints);
+  }
+  ph.lambda2 = scatter(ph.lcp2.z, split.active, p);
+  ph.vp_y = ph.w_y + kick(ph.lambda2);
 
-  // Release.
-  const VectorXd released = restitution.cwiseProduct(lambda1);
-  const VectorXd kick_e = kick(released);
-  const VectorXd w_y = u_y + kick_e;
-
-  // Phase 2: Mayer. q2 = B w + b0 is first formed through the impulses, q1 + D (Lambda1 +
-  // e .* Lambda1): consistent with the computed D and exact in relative terms for tiny
-  // approaches (rounding ~ eps (|E_j| |y0| + |b0_j| + |D| |Lambda|)). If that LCP fails, it is
-  // formed directly, E w_y + b0 (rounding ~ eps (|E_j| |w_y| + |b0_j|)), which is better when large
-  // impulses cancel (contacts jamming the body: Lambda1 with a large component in null D).
-  const VectorXd lambda_sum = lambda1 + released;
-  // rounding bound of q1 + D Lambda: that of q1 (as in phase 1) plus eps |D| |Lambda|
-  VectorXd bound_impulse = D.cwiseAbs() * lambda_sum.cwiseAbs();
-  for (Index j = 0; j < p; ++j) {
-    bound_impulse(j) += E.row(j).norm() * (y0.norm() + dy.norm()) + std::abs(b0(j));
-  }
-  VectorXd tau2(pa), tau2_direct(pa);
-  for (Index a = 0; a < pa; ++a) {
-    const Index j = active[static_cast<std::size_t>(a)];
-    tau2(a) = tol_q * bound_impulse(j);
-    tau2_direct(a) = tol_q * (E.row(j).norm() * w_y.norm() + std::abs(b0(j)) + bound_impulse(j));
-  }
-  LcpResult lcp2 = solve_phase(Da, gather(VectorXd(q1 + D * lambda_sum), active), tau2, relaxed2);
-  if (lcp2.status != LcpStatus::solved) {
-    bool relaxed_direct = false;
-    LcpResult direct =
-        solve_phase(Da, gather(VectorXd(E * w_y + b0), active), tau2_direct, relaxed_direct);
-    if (direct.status == LcpStatus::solved) {
-      direct.iterations += lcp2.iterations;
-      lcp2 = direct;
-      relaxed2 = relaxed_direct;
-    } else {
-      lcp2.iterations += direct.iterations;
-    }
-  }
-  if (lcp2.status != LcpStatus::solved) return failed(lcp2, 2, lcp1.iterations);
-  const VectorXd lambda2 = scatter(lcp2.z, active, p);
-  const VectorXd vp_y = w_y + kick(lambda2);
-
-  MultiContactImpact out;
-  out.status = ImpactStatus::ok;
-  out.bilateral_rank = rank;
-  out.velocities_after = inv_sqrt_m.cwiseProduct(vp_y);
-  out.u = inv_sqrt_m.cwiseProduct(u_y);
-  out.w = inv_sqrt_m.cwiseProduct(w_y);
-  out.lambda_phase1 = lambda1;
-  out.lambda_phase2 = lambda2;
-  out.lambda_total = lambda1 + released + lambda2;
-  // kappa: J^T kappa = M^1/2 (v+ - v0) - E^T Lambda_total, minimum-norm least squares.
-  out.kappa = VectorXd::Zero(r);
-  if (r > 0 && j_max > 0) {
-    const VectorXd rhs = (vp_y - y0) - E.transpose() * out.lambda_total;
-    out.kappa = cod.solve(rhs) / j_max;
-  }
-  out.in_bilateral_span = in_span;
-  out.carried_impulse.assign(static_cast<std::size_t>(p), false);
-  const double carried_scale = carried_tolerance(p) * (y0.norm() + vp_y.norm());
-  for (Index j = 0; j < p; ++j) {
-    out.carried_impulse[static_cast<std::size_t>(j)] =
-        !in_span[static_cast<std::size_t>(j)] &&
-        out.lambda_total(j) * std::sqrt(D(j, j)) > carried_scale;
-  }
-  out.gamma_before = gamma0;
-  out.gamma_after = B * out.velocities_after + b0;
-  out.energy_before = kinetic_energy(masses, v0);
-  out.energy_phase1 = kinetic_energy(masses, out.u);
-  out.energy_release = kinetic_energy(masses, out.w);
-  out.energy_after = kinetic_energy(masses, out.velocities_after);
-  out.iterations_phase1 = lcp1.iterations;
-  out.iterations_phase2 = lcp2.iterations;
-  out.iterations = lcp1.iterations + lcp2.iterations;
-  out.lcp_residual = std::max(lcp1.residual, lcp2.residual);
-  out.relaxed_phase1 = relaxed1;
-  out.relaxed_phase2 = relaxed2;
-  if (!(out.velocities_after.allFinite() && out.u.allFinite() && out.w.allFinite() &&
-        out.lambda_total.allFinite() && out.kappa.allFinite() && out.gamma_after.allFinite() &&
-        std::isfinite(out.energy_after) && std::isfinite(out.energy_release))) {
+  MultiContactImpact out = assemble_impact(ph, bil, split, B, b0, E, D, inv_sqrt_m, y0, before);
+  if (!finite_impact(out)) {
     MultiContactImpact bad = degenerate(MultiContactDetail::non_finite_result,
                                         "an intermediate overflowed (inputs too large for double)",
                                         0, v0, masses, gamma0, r);
