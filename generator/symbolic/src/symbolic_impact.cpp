@@ -50,24 +50,32 @@ ex Definitions::expand_definitions(const ex& e) const {
   return current;
 }
 
-SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
-  SymbolicModel out;
-  Definitions& defs = out.definitions;
-  const std::size_t n = model.coordinates.size();
-  const std::size_t k = model.constraints.size();
+namespace {
 
+// The masses, the kinetic energy and one named inverse mass per point (its coordinates share
+// it); returns the inverse mass of each coordinate.
+std::vector<ex> mass_terms(const Model& model, SymbolicModel& out) {
+  const std::size_t n = model.coordinates.size();
   std::vector<ex> inv_m(n);
   for (std::size_t i = 0; i < n; ++i) {
     out.masses.push_back(model.mass_of(i));
     out.kinetic_energy +=
         GiNaC::numeric(1, 2) * model.mass_of(i) * GiNaC::pow(model.coordinates[i].velocity, 2);
   }
-  // one inverse per point: its coordinates share the mass
   std::vector<ex> inv_m_of_point(model.points.size());
   for (std::size_t p = 0; p < model.points.size(); ++p)
-    inv_m_of_point[p] = defs.define("inv_m_" + model.points[p].name, 1 / model.points[p].mass);
+    inv_m_of_point[p] =
+        out.definitions.define("inv_m_" + model.points[p].name, 1 / model.points[p].mass);
   for (std::size_t i = 0; i < n; ++i) inv_m[i] = inv_m_of_point[model.coordinates[i].point];
+  return inv_m;
+}
 
+// The constraint Jacobian G and all bilateral rows at velocity level, C v + c = 0: the
+// constraints' gradients first, then the velocity constraints' coefficients of v.
+void bilateral_rows(const Model& model, SymbolicModel& out) {
+  Definitions& defs = out.definitions;
+  const std::size_t n = model.coordinates.size();
+  const std::size_t k = model.constraints.size();
   std::vector<std::vector<ex>> G(k, std::vector<ex>(n));
   for (std::size_t a = 0; a < k; ++a) {
     const ConstraintExpr& c = model.constraints[a];
@@ -80,7 +88,6 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   }
   out.constraint_jacobian = G;
 
-  // all bilateral rows at velocity level: C v + c = 0
   std::vector<std::vector<ex>>& C = out.bilateral_rows;
   std::vector<ex>& c_offset = out.bilateral_offsets;
   for (std::size_t a = 0; a < k; ++a) {
@@ -99,99 +106,137 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
     C.push_back(row);
     c_offset.push_back(defs.define("c_" + h.name, h.expr.subs(at_rest)));
   }
-  const std::size_t rows = C.size();
+}
+
+// One contact's gradient, projected gradient R and single-contact impact (1.4); its projection
+// is appended to `projected` for the impact sets' couplings.
+SymbolicContact symbolic_contact(const Model& model, const ConstraintExpr& c,
+                                 BilateralProjection& projection, const std::vector<ex>& inv_m,
+                                 const ex& det_ratio, Definitions& defs,
+                                 std::vector<ProjectedGradient>& projected) {
+  const std::size_t n = model.coordinates.size();
+  // the bilateral rows: constraints, then velocity constraints (as bilateral_rows lists them)
+  const std::size_t rows = model.constraints.size() + model.velocity_constraints.size();
+  SymbolicContact contact;
+  contact.name = c.name;
+  contact.phi = c.expr;
+  contact.restitution = c.restitution;
+  std::vector<ex> b(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ex d = real_derivative(c.expr, model.coordinates[i].position);
+    require_differentiated(d, "contact '" + c.name + "'");
+    b[i] = defs.define("b_" + c.name + "_" + model.coordinates[i].name, d);
+  }
+  contact.gradient = b;
+  const ex b0 = real_derivative(c.expr, model.time);
+  require_differentiated(b0, "contact '" + c.name + "'");
+  contact.time_derivative = defs.define("b0_" + c.name, b0);
+  ContactImpact& imp = contact.impact;
+  projected.push_back(projection.project(c.name, b));
+  const ProjectedGradient& pg = projected.back();
+  imp.R = pg.R;
+  imp.sum_m_R2 = pg.sum_m_R2;
+  imp.normal_velocity_before =
+      defs.define("gamma0_" + c.name, sum_over(n, [&](std::size_t i) {
+                                        return b[i] * model.coordinates[i].velocity;
+                                      }) + contact.time_derivative);
+  // (1.4), with the release scaled by the restitution (e = 1: the paper's factor 2)
+  imp.mu =
+      defs.define("mu_" + c.name, (1 + c.restitution) * imp.normal_velocity_before / imp.sum_m_R2);
+  for (std::size_t i = 0; i < n; ++i)
+    imp.velocities_after.push_back(model.coordinates[i].velocity + imp.mu * imp.R[i]);
+  for (std::size_t a = 0; a < rows; ++a)
+    imp.multipliers.push_back(-imp.mu * pg.multiplier_direction[a]);
+  imp.normal_velocity_after =
+      sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; }) +
+      contact.time_derivative;
+  imp.det_ratio = det_ratio;
+  // without bilateral rows P = M^-1 and sum m R^2 = b M^-1 b: the ratio is 1 exactly
+  imp.normal_ratio = rows == 0 ? ex(1) : imp.sum_m_R2 / sum_over(n, [&](std::size_t i) {
+                                           return GiNaC::pow(b[i], 2) * inv_m[i];
+                                         });
+  return contact;
+}
+
+// u_free = v0 - M^-1 C^T a^-1 (C v0 + c), shared by every impact set (none without sets: the
+// names would be unused)
+std::vector<ex> free_velocity(const Model& model, SymbolicModel& out,
+                              BilateralProjection& projection) {
+  const std::size_t n = model.coordinates.size();
+  const std::vector<std::vector<ex>>& C = out.bilateral_rows;
+  std::vector<ex> u_free(n);
+  if (model.impacts.empty()) return u_free;
+  std::vector<ex> residual(C.size());
+  for (std::size_t a = 0; a < C.size(); ++a)
+    residual[a] = out.definitions.define("r_" + std::to_string(a),
+                                         sum_over(n, [&](std::size_t i) {
+                                           return C[a][i] * model.coordinates[i].velocity;
+                                         }) + out.bilateral_offsets[a]);
+  const std::vector<ex> correction = projection.correction(residual);
+  for (std::size_t i = 0; i < n; ++i)
+    u_free[i] = out.definitions.define("u_free_" + model.coordinates[i].name,
+                                       model.coordinates[i].velocity - correction[i]);
+  return u_free;
+}
+
+// A declared impact set: its contacts' data gathered, q1 = B u_free + b0 and the Delassus
+// matrix D_jl = b_j . P b_l (upper triangle named, mirrored).
+SymbolicImpactSet symbolic_impact_set(const Model& model, const ImpactSet& set, SymbolicModel& out,
+                                      BilateralProjection& projection,
+                                      const std::vector<ex>& u_free, const ex& det_ratio,
+                                      const std::vector<ProjectedGradient>& projected) {
+  const std::size_t n = model.coordinates.size();
+  SymbolicImpactSet s;
+  s.name = set.name;
+  s.contacts = set.contacts;
+  s.u_free = u_free;
+  s.det_ratio = det_ratio;
+  const std::size_t p = set.contacts.size();
+  s.delassus.assign(p, std::vector<ex>(p));
+  for (std::size_t j = 0; j < p; ++j) {
+    const SymbolicContact& cj = out.contacts[set.contacts[j]];
+    s.normal_velocities_before.push_back(cj.impact.normal_velocity_before);
+    s.R.push_back(cj.impact.R);
+    s.restitution.push_back(cj.restitution);
+    s.normal_ratios.push_back(cj.impact.normal_ratio);
+    s.q1.push_back(sum_over(n, [&](std::size_t i) { return cj.gradient[i] * u_free[i]; }) +
+                   cj.time_derivative);
+    for (std::size_t l = j; l < p; ++l) {
+      const SymbolicContact& cl = out.contacts[set.contacts[l]];
+      // D_jl = b_j . P b_l = -b_j . R_l
+      s.delassus[j][l] = s.delassus[l][j] = out.definitions.define(
+          "D_" + cj.name + "_" + cl.name,
+          projection.coupling(cj.gradient, projected[set.contacts[j]], projected[set.contacts[l]]));
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+// The stages in the order their definitions are named (the generated code lists them in that
+// order): masses, bilateral rows, the projection, contacts, then the impact sets.
+SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
+  SymbolicModel out;
+  const std::vector<ex> inv_m = mass_terms(model, out);
+  bilateral_rows(model, out);
 
   std::vector<std::string> coordinate_names;
   for (const Coordinate& c : model.coordinates) coordinate_names.push_back(c.name);
   out.strategy = strategy;
-  const auto projection =
-      make_projection(out.strategy, {C, inv_m, out.masses, coordinate_names}, defs);
+  const auto projection = make_projection(
+      out.strategy, {out.bilateral_rows, inv_m, out.masses, coordinate_names}, out.definitions);
   const ex det_ratio = projection->det_ratio();
 
   std::vector<ProjectedGradient> projected;  // per contact
-  for (const ConstraintExpr& c : model.contacts) {
-    SymbolicContact contact;
-    contact.name = c.name;
-    contact.phi = c.expr;
-    contact.restitution = c.restitution;
-    std::vector<ex> b(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const ex d = real_derivative(c.expr, model.coordinates[i].position);
-      require_differentiated(d, "contact '" + c.name + "'");
-      b[i] = defs.define("b_" + c.name + "_" + model.coordinates[i].name, d);
-    }
-    contact.gradient = b;
-    const ex b0 = real_derivative(c.expr, model.time);
-    require_differentiated(b0, "contact '" + c.name + "'");
-    contact.time_derivative = defs.define("b0_" + c.name, b0);
-    ContactImpact& imp = contact.impact;
-    projected.push_back(projection->project(c.name, b));
-    const ProjectedGradient& pg = projected.back();
-    imp.R = pg.R;
-    imp.sum_m_R2 = pg.sum_m_R2;
-    imp.normal_velocity_before =
-        defs.define("gamma0_" + c.name, sum_over(n, [&](std::size_t i) {
-                                          return b[i] * model.coordinates[i].velocity;
-                                        }) + contact.time_derivative);
-    // (1.4), with the release scaled by the restitution (e = 1: the paper's factor 2)
-    imp.mu = defs.define("mu_" + c.name,
-                         (1 + c.restitution) * imp.normal_velocity_before / imp.sum_m_R2);
-    for (std::size_t i = 0; i < n; ++i)
-      imp.velocities_after.push_back(model.coordinates[i].velocity + imp.mu * imp.R[i]);
-    for (std::size_t a = 0; a < rows; ++a)
-      imp.multipliers.push_back(-imp.mu * pg.multiplier_direction[a]);
-    imp.normal_velocity_after =
-        sum_over(n, [&](std::size_t i) { return b[i] * imp.velocities_after[i]; }) +
-        contact.time_derivative;
-    imp.det_ratio = det_ratio;
-    // without bilateral rows P = M^-1 and sum m R^2 = b M^-1 b: the ratio is 1 exactly
-    imp.normal_ratio = rows == 0 ? ex(1) : imp.sum_m_R2 / sum_over(n, [&](std::size_t i) {
-                                             return GiNaC::pow(b[i], 2) * inv_m[i];
-                                           });
-    out.contacts.push_back(std::move(contact));
-  }
+  for (const ConstraintExpr& c : model.contacts)
+    out.contacts.push_back(
+        symbolic_contact(model, c, *projection, inv_m, det_ratio, out.definitions, projected));
 
-  // u_free = v0 - M^-1 C^T a^-1 (C v0 + c), shared by every impact set
-  std::vector<ex> u_free(n);
-  if (!model.impacts.empty()) {
-    std::vector<ex> residual(rows);
-    for (std::size_t a = 0; a < rows; ++a)
-      residual[a] =
-          defs.define("r_" + std::to_string(a), sum_over(n, [&](std::size_t i) {
-                                                  return C[a][i] * model.coordinates[i].velocity;
-                                                }) + c_offset[a]);
-    const std::vector<ex> correction = projection->correction(residual);
-    for (std::size_t i = 0; i < n; ++i)
-      u_free[i] = defs.define("u_free_" + model.coordinates[i].name,
-                              model.coordinates[i].velocity - correction[i]);
-  }
-  for (const ImpactSet& set : model.impacts) {
-    SymbolicImpactSet s;
-    s.name = set.name;
-    s.contacts = set.contacts;
-    s.u_free = u_free;
-    s.det_ratio = det_ratio;
-    const std::size_t p = set.contacts.size();
-    s.delassus.assign(p, std::vector<ex>(p));
-    for (std::size_t j = 0; j < p; ++j) {
-      const SymbolicContact& cj = out.contacts[set.contacts[j]];
-      s.normal_velocities_before.push_back(cj.impact.normal_velocity_before);
-      s.R.push_back(cj.impact.R);
-      s.restitution.push_back(cj.restitution);
-      s.normal_ratios.push_back(cj.impact.normal_ratio);
-      s.q1.push_back(sum_over(n, [&](std::size_t i) { return cj.gradient[i] * u_free[i]; }) +
-                     cj.time_derivative);
-      for (std::size_t l = j; l < p; ++l) {
-        const SymbolicContact& cl = out.contacts[set.contacts[l]];
-        // D_jl = b_j . P b_l = -b_j . R_l
-        s.delassus[j][l] = s.delassus[l][j] =
-            defs.define("D_" + cj.name + "_" + cl.name,
-                        projection->coupling(cj.gradient, projected[set.contacts[j]],
-                                             projected[set.contacts[l]]));
-      }
-    }
-    out.impact_sets.push_back(std::move(s));
-  }
+  const std::vector<ex> u_free = free_velocity(model, out, *projection);
+  for (const ImpactSet& set : model.impacts)
+    out.impact_sets.push_back(
+        symbolic_impact_set(model, set, out, *projection, u_free, det_ratio, projected));
   return out;
 }
 
