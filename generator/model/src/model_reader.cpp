@@ -1,4 +1,10 @@
 // @file model_reader.cpp: TOML model file -> parsed model, with file:line:col diagnostics.
+//
+// About 650 lines on purpose: the Reader reads every table into the ParsedModel and reports
+// every way a value can be wrong, where it is; its members share the diagnostics and the text
+// index, and the position helpers above it need toml11 (private to this stage). The pre-scan
+// of the text (toml_shape_scan) and the decoding of string literals (model_source_text) are
+// apart.
 #include "impactgen/model/model_reader.hpp"
 
 #include <cln/integer.h>
@@ -9,6 +15,8 @@
 #include <sstream>
 #include <toml.hpp>
 
+#include "impactgen/model/model_source_text.hpp"
+#include "impactgen/model/toml_shape_scan.hpp"
 #include "impactgen/support/input_limits.hpp"
 #include "impactgen/support/utf8.hpp"
 
@@ -179,178 +187,6 @@ std::string suggestion(const std::string& key, const std::vector<std::string>& e
   return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
-// encodes a code point as UTF-8
-std::string utf8(std::uint32_t cp) {
-  std::string out;
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-  return out;
-}
-
-// The model file's text with 1-based line/column addressing.
-class SourceText {
- public:
-  explicit SourceText(const std::string& text) : text_(text) {
-    line_start_.push_back(0);
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') line_start_.push_back(i + 1);
-  }
-
-  // the text of a 1-based line, without its newline (empty when out of range)
-  std::string line(std::uint32_t number) const {
-    if (number == 0 || number > line_start_.size()) return {};
-    const std::size_t start = line_start_[number - 1];
-    const std::size_t end = text_.find('\n', start);
-    std::string out = text_.substr(start, end == std::string::npos ? end : end - start);
-    if (!out.empty() && out.back() == '\r') out.pop_back();
-    return out;
-  }
-
-  // byte offset of a position, or npos when it lies outside the text
-  std::size_t offset_of(SourcePos pos) const {
-    if (pos.line == 0 || pos.line > line_start_.size() || pos.column == 0) return std::string::npos;
-    const std::size_t at = line_start_[pos.line - 1] + pos.column - 1;
-    return at < text_.size() ? at : std::string::npos;
-  }
-
-  // Decodes the TOML string literal that starts at `pos` (its opening quote) and records the
-  // position of every decoded byte. Returns false when the literal is not recognised.
-  bool decode_string(SourcePos pos, std::string& decoded, std::vector<SourcePos>& where) const {
-    std::size_t i = offset_of(pos);
-    if (i == std::string::npos) return false;
-    const char quote = text_[i];
-    if (quote != '"' && quote != '\'') return false;
-    const bool multiline = text_.compare(i, 3, std::string(3, quote)) == 0;
-    SourcePos at = pos;
-    auto advance = [&](std::size_t count) {
-      for (std::size_t k = 0; k < count && i < text_.size(); ++k, ++i) {
-        if (text_[i] == '\n') {
-          ++at.line;
-          at.column = 1;
-        } else {
-          ++at.column;
-        }
-      }
-    };
-    advance(multiline ? 3 : 1);
-    if (multiline) {  // a newline right after the opening quotes is trimmed
-      if (text_.compare(i, 2, "\r\n") == 0)
-        advance(2);
-      else if (i < text_.size() && text_[i] == '\n')
-        advance(1);
-    }
-    const std::string closing(multiline ? 3 : 1, quote);
-    while (i < text_.size()) {
-      if (text_.compare(i, closing.size(), closing) == 0) {
-        // up to two quotes just before the closing ones belong to the content
-        std::size_t extra = 0;
-        while (multiline && extra < 2 && i + 3 + extra < text_.size() &&
-               text_[i + 3 + extra] == quote)
-          ++extra;
-        for (std::size_t k = 0; k < extra; ++k) {
-          decoded += quote;
-          where.push_back(at);
-          advance(1);
-        }
-        where.push_back(at);  // the end of the text: the closing quote
-        return true;
-      }
-      const char c = text_[i];
-      if (!multiline && (c == '\n' || c == '\r')) return false;
-      if (c != '\\' || quote == '\'') {
-        if (multiline && c == '\r' && i + 1 < text_.size() && text_[i + 1] == '\n') {
-          advance(1);  // toml11 keeps "\n" of a CRLF line ending
-          continue;
-        }
-        decoded += c;
-        where.push_back(at);
-        advance(1);
-        continue;
-      }
-      // an escape sequence: every decoded byte is attributed to its backslash
-      const SourcePos backslash = at;
-      if (i + 1 >= text_.size()) return false;
-      const char e = text_[i + 1];
-      std::string bytes;
-      std::size_t length = 2;
-      switch (e) {
-        case 'b':
-          bytes = "\b";
-          break;
-        case 't':
-          bytes = "\t";
-          break;
-        case 'n':
-          bytes = "\n";
-          break;
-        case 'f':
-          bytes = "\f";
-          break;
-        case 'r':
-          bytes = "\r";
-          break;
-        case '"':
-          bytes = "\"";
-          break;
-        case '\\':
-          bytes = "\\";
-          break;
-        case 'u':
-        case 'U': {
-          const std::size_t digits = e == 'u' ? 4 : 8;
-          if (i + 2 + digits > text_.size()) return false;
-          std::uint32_t cp = 0;
-          for (std::size_t k = 0; k < digits; ++k) {
-            const char h = text_[i + 2 + k];
-            if (!std::isxdigit(static_cast<unsigned char>(h))) return false;
-            cp = cp * 16 + static_cast<std::uint32_t>(
-                               std::isdigit(static_cast<unsigned char>(h))
-                                   ? h - '0'
-                                   : std::tolower(static_cast<unsigned char>(h)) - 'a' + 10);
-          }
-          bytes = utf8(cp);
-          length = 2 + digits;
-          break;
-        }
-        default: {
-          // a line-ending backslash (multi-line only) trims all whitespace up to the next text
-          std::size_t j = i + 1;
-          while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t')) ++j;
-          if (!multiline || j >= text_.size() || (text_[j] != '\n' && text_[j] != '\r'))
-            return false;
-          advance(j - i);
-          while (i < text_.size() && std::string(" \t\r\n").find(text_[i]) != std::string::npos)
-            advance(1);
-          continue;
-        }
-      }
-      for (std::size_t k = 0; k < bytes.size(); ++k) {
-        decoded += bytes[k];
-        where.push_back(backslash);
-      }
-      advance(length);
-    }
-    return false;
-  }
-
- private:
-  const std::string& text_;
-  std::vector<std::size_t> line_start_;
-};
-
 // One "^--- hint" annotation of a toml11 error message: the position it points at and its text.
 struct TomlMarker {
   SourcePos pos;
@@ -385,79 +221,6 @@ std::vector<TomlMarker> toml_markers(const std::string& what) {
     markers.push_back({{source_line, static_cast<std::uint32_t>(mark - first - 1)}, hint});
   }
   return markers;
-}
-
-// What too_large_shape found: where, and which limit the text exceeds there.
-struct ShapeExcess {
-  enum class Kind { none, nesting, dotted_key, list_items } kind = Kind::none;
-  std::size_t offset = 0;
-};
-
-// The first place where a TOML text exceeds a limit of its shape, skipping strings and
-// comments: a '[' or '{' nested deeper than limits::kMaxNestingDepth, the '.' of a dotted key
-// with more parts than that, the ',' of an array or inline table with more than
-// limits::kMaxListItems items. toml11 parses nesting by recursion (a deep enough file
-// overflows the stack), long dotted keys and lists in quadratic time: this runs before it, in
-// linear time. Dots are counted from the last newline, '=', ',', bracket or brace: a value
-// between them (a float, a date) has at most one.
-ShapeExcess too_large_shape(const std::string& text) {
-  using Kind = ShapeExcess::Kind;
-  int dots = 0;
-  std::vector<std::size_t> items;  // per open bracket or brace: the commas seen in it
-  const std::size_t n = text.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const char c = text[i];
-    if (c == '#') {
-      while (i < n && text[i] != '\n') ++i;
-    } else if (c == '"' || c == '\'') {
-      const bool multiline = text.compare(i, 3, std::string(3, c)) == 0;
-      const std::string closing(multiline ? 3 : 1, c);
-      for (i += closing.size(); i < n; ++i) {
-        if (c == '"' && text[i] == '\\') {
-          ++i;  // an escaped character
-        } else if (text.compare(i, closing.size(), closing) == 0) {
-          i += closing.size() - 1;
-          break;
-        } else if (!multiline && text[i] == '\n') {
-          break;  // unterminated: toml11 reports it
-        }
-      }
-    } else if (c == '.') {
-      if (++dots >= limits::kMaxNestingDepth) return {Kind::dotted_key, i};
-    } else if (c == '\n' || c == '=' || c == ',') {
-      dots = 0;
-      if (c == ',' && !items.empty() && ++items.back() >= limits::kMaxListItems)
-        return {Kind::list_items, i};
-    } else if (c == '[' || c == '{') {
-      dots = 0;
-      items.push_back(0);
-      if (items.size() > static_cast<std::size_t>(limits::kMaxNestingDepth))
-        return {Kind::nesting, i};
-    } else if (c == ']' || c == '}') {
-      dots = 0;
-      if (!items.empty()) items.pop_back();
-    }
-  }
-  return {};
-}
-
-// the message for a shape beyond its limit
-std::string shape_message(ShapeExcess::Kind kind) {
-  const std::string depth = std::to_string(limits::kMaxNestingDepth);
-  switch (kind) {
-    case ShapeExcess::Kind::dotted_key:
-      return "a dotted key has more than " + depth +
-             " parts (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs at "
-             "most 1";
-    case ShapeExcess::Kind::list_items:
-      return "an array or inline table has more than " + std::to_string(limits::kMaxListItems) +
-             " items (kMaxListItems, see Limits in docs/model-format.md); a model needs at most " +
-             std::to_string(limits::kMaxSimultaneousContacts);
-    default:
-      return "arrays and inline tables are nested more than " + depth +
-             " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs "
-             "at most 2";
-  }
 }
 
 class Reader {
