@@ -1,4 +1,10 @@
 // @file header_emitter.cpp: prints the generated header (banner, sizes, parameters, routines).
+//
+// About 740 lines on purpose: HeaderWriter writes one stream in file order, and its sections
+// (banner, sizes and parameters, routines, impact sets, struct Model) share its state (the
+// stream, the model, the inputs' declarations); split by section they would pass all of it
+// around. The routine table (routine_table) and the passes over the finished text
+// (header_text_passes) are apart.
 #include "impactgen/codegen/header_emitter.hpp"
 
 #include <algorithm>
@@ -9,6 +15,8 @@
 #include <string_view>
 
 #include "impactgen/codegen/expression_dag.hpp"
+#include "impactgen/codegen/header_text_passes.hpp"
+#include "impactgen/codegen/routine_table.hpp"
 #include "impactgen/codegen/template_printer.hpp"
 #include "impactgen/support/hashing.hpp"
 #include "impactgen/support/text_escape.hpp"
@@ -33,62 +41,6 @@ InputNames input_names(const Model& model, const std::string& velocity_array) {
 
 // one line of a comment, with the model's text made safe for a // comment (text_escape.hpp)
 std::string comment_text(const std::string& text) { return comment_safe(text); }
-
-// What a routine takes, in this order: the contact (dispatchers only), q (and t), v, v0, params.
-enum RoutineInput : unsigned {
-  kPositions = 1,
-  kVelocities = 2,
-  kInitialVelocities = 4,
-  kParams = 8,
-};
-
-// One routine of the header: its declaration, and how the dispatchers and `struct Model` reach
-// it. A per-contact routine is <name>_<contact>, and <name>(Contact, ...) dispatches to it.
-struct RoutineSpec {
-  const char* name;
-  const char* result;
-  unsigned inputs;     // RoutineInput flags
-  const char* output;  // the output parameter ("Scalar* m"), "" for a routine returning a value
-  bool per_contact;
-  const char* fallback;  // per contact: the dispatcher's value for an unknown contact ("": void)
-  const char* summary;   // per contact: the dispatcher's comment
-};
-
-// every routine the dispatchers and `struct Model` forward, in the order `struct Model` lists
-// them (the impact sets have their own types, impact_set_type)
-constexpr RoutineSpec kRoutines[] = {
-    {"masses", "void", kParams, "Scalar* m", false, "", ""},
-    {"kinetic_energy", "Scalar", kVelocities | kParams, "", false, "", ""},
-    {"constraint_residuals", "void", kPositions | kParams, "Scalar* f", false, "", ""},
-    {"constraint_jacobian", "void", kPositions | kParams, "Scalar* G", false, "", ""},
-    {"bilateral_rows", "void", kPositions | kParams, "Scalar* C", false, "", ""},
-    {"bilateral_offsets", "void", kPositions | kParams, "Scalar* c", false, "", ""},
-    {"state_residuals", "void", kPositions | kVelocities | kParams, "Scalar* r", false, "", ""},
-    {"phi", "Scalar", kPositions | kParams, "", true, "Scalar(0)", "phi of the given contact"},
-    {"contact_jacobian", "void", kPositions | kParams, "Scalar* b", true, "",
-     "gradient of the given contact's phi (b[kNumCoordinates])"},
-    {"contact_offset", "Scalar", kPositions | kParams, "", true, "Scalar(0)",
-     "dphi/dt of the given contact"},
-    {"restitution", "Scalar", kParams, "", true, "Scalar(1)", "restitution of the given contact"},
-    {"normal_velocity", "Scalar", kPositions | kInitialVelocities | kParams, "", true, "Scalar(0)",
-     "normal velocity of the given contact"},
-    {"impact", "::impactgen::ImpactStatus", kPositions | kInitialVelocities | kParams,
-     "ImpactResult<Scalar>* out", true, "::impactgen::ImpactStatus::degenerate",
-     "impact on the given contact (see impact_<contact>)"},
-};
-
-// the table's entry for `name` (the emitter only asks for names it lists)
-const RoutineSpec& routine_spec(std::string_view name) {
-  for (const RoutineSpec& r : kRoutines)
-    if (name == r.name) return r;
-  throw std::logic_error("internal: no routine '" + std::string(name) + "' in kRoutines");
-}
-
-// the name of a routine's output parameter ("m" of "Scalar* m")
-std::string output_name(const RoutineSpec& r) {
-  const std::string output = r.output;
-  return output.substr(output.rfind(' ') + 1);
-}
 
 // a dispatcher: the switch over the contacts calling <name>_<contact>
 constexpr const char* kDispatcherTemplate =
@@ -130,90 +82,7 @@ class HeaderWriter {
     for (const SymbolicImpactSet& set : sym_.impact_sets) impact_set_routine(set);
     model_type();
     out_ << "}  // namespace " << model_.name << options_.suffix << "\n";
-    return wrap_long_lines(only_used_functions(out_.str()));
-  }
-
-  // Breaks every line longer than kLineLimit columns, deterministically. Code breaks at the last
-  // space before the limit that follows a comma or precedes + - && || (else * / =), continuing
-  // 4 columns deeper; a comment breaks at its last space, continuing as a comment. Lines of
-  // the preprocessor or with string literals stay whole.
-  static constexpr std::size_t kLineLimit = 100;
-  static std::string wrap_long_lines(const std::string& text) {
-    std::string out;
-    std::size_t start = 0;
-    while (start < text.size()) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string::npos) end = text.size();
-      std::string line = text.substr(start, end - start);
-      start = end + 1;
-      const std::size_t indent = line.find_first_not_of(' ');
-      const bool comment = indent != std::string::npos && line.compare(indent, 2, "//") == 0;
-      const bool breakable = indent != std::string::npos && line[indent] != '#' &&
-                             (comment || line.find('"') == std::string::npos);
-      const std::string continuation =
-          std::string(indent == std::string::npos ? 0 : indent, ' ') + (comment ? "//   " : "    ");
-      while (breakable && line.size() > kLineLimit) {
-        const std::size_t cut = break_point(line, comment, continuation.size() + 8);
-        if (cut == std::string::npos) break;  // nothing to break at: leave it long
-        out += line.substr(0, cut) + "\n";
-        line = continuation + line.substr(cut + 1);
-      }
-      out += line;
-      if (end < text.size()) out += "\n";
-    }
-    return out;
-  }
-
-  // where wrap_long_lines breaks a line: the position of a space, npos for none
-  static std::size_t break_point(const std::string& line, bool comment, std::size_t least) {
-    auto precedes = [&](std::size_t at, std::string_view op) {
-      return line.compare(at + 1, op.size(), op) == 0;
-    };
-    auto low_precedence = [&](std::size_t at) {
-      return comment || line[at - 1] == ',' || precedes(at, "+ ") || precedes(at, "- ") ||
-             precedes(at, "&& ") || precedes(at, "|| ");
-    };
-    auto high_precedence = [&](std::size_t at) {
-      return precedes(at, "* ") || precedes(at, "/ ") || precedes(at, "= ");
-    };
-    auto last_space = [&](auto allowed) {
-      for (std::size_t at = kLineLimit; at > least; --at)
-        if (line[at] == ' ' && allowed(at)) return at;
-      return std::string::npos;
-    };
-    const std::size_t cut = last_space(low_precedence);
-    return cut != std::string::npos ? cut : last_space(high_precedence);
-  }
-
-  // Replaces each routine's block of `using std::f;` lines (kUsings) by one line naming only
-  // the functions its body calls.
-  static std::string only_used_functions(const std::string& text) {
-    static const char* const kFunctions[] = {"abs",  "acos", "asin", "atan",    "atan2", "cos",
-                                             "cosh", "exp",  "log",  "pow",     "sin",   "sinh",
-                                             "sqrt", "tan",  "tanh", "copysign"};
-    const std::string block = kUsings;
-    std::string out;
-    std::size_t at = 0;
-    for (std::size_t found = text.find(block); found != std::string::npos;
-         found = text.find(block, at)) {
-      out += text.substr(at, found - at);
-      at = found + block.size();
-      const std::size_t end = std::min(text.find("\n}\n", at), text.size());
-      const std::string body = text.substr(at, end - at);
-      std::string usings;
-      for (const char* f : kFunctions) {
-        const std::string call = std::string(f) + "(";
-        for (std::size_t c = body.find(call); c != std::string::npos; c = body.find(call, c + 1)) {
-          const char before = c == 0 ? ' ' : body[c - 1];
-          if (std::isalnum(static_cast<unsigned char>(before)) || before == '_' || before == ':')
-            continue;
-          usings += std::string(usings.empty() ? "  " : " ") + "using std::" + f + ";";
-          break;
-        }
-      }
-      if (!usings.empty()) out += usings + "\n";
-    }
-    return out + text.substr(at);
+    return wrap_long_lines(only_used_functions(out_.str(), kUsings));
   }
 
  private:
@@ -385,11 +254,8 @@ class HeaderWriter {
       out_ << "  const Scalar " << s.lhs << " = " << s.rhs << ";\n";
   }
 
-  static constexpr const char* kUsings =
-      "  using std::abs; using std::acos; using std::asin; using std::atan; using std::atan2;\n"
-      "  using std::cos; using std::cosh; using std::exp; using std::log; using std::pow;\n"
-      "  using std::sin; using std::sinh; using std::sqrt; using std::tan; using std::tanh;\n"
-      "  using std::copysign;\n";
+  // every routine starts with all of them; only_used_functions keeps those it calls
+  static constexpr const char* kUsings = kMathUsings;
 
   // a routine writing `count` outputs out[0..count) from expressions
   void array_routine(const std::string& comment, const char* routine, const std::vector<ex>& values,
@@ -684,8 +550,9 @@ class HeaderWriter {
          << "    return ::impactgen::ImpactStatus::not_approaching;\n  }\n";
   }
 
-  // the two-phase law on a declared set of contacts
-  void impact_set_routine(const SymbolicImpactSet& set) {
+  // The set routine's values in two phases: the normal velocities before (phase 0, enough to
+  // tell whether any contact approaches), then everything two_phase_law needs (phase 1).
+  CompiledRoutine compile_impact_set(const SymbolicImpactSet& set) const {
     const std::size_t p = set.contacts.size();
     std::vector<NamedOutput> before, after;
     for (std::size_t j = 0; j < p; ++j)
@@ -707,9 +574,14 @@ class HeaderWriter {
     for (std::size_t j = 0; j < p; ++j)
       after.push_back({"nr_" + std::to_string(j), set.normal_ratios[j]});
     after.push_back({"det_ratio", set.det_ratio});
-    const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
-                                              sym_.definitions.by_symbol, sym_.definitions.grouped);
-    const std::string P = std::to_string(p);
+    return compile_routine({before, after}, input_names(model_, "v0"), sym_.definitions.by_symbol,
+                           sym_.definitions.grouped);
+  }
+
+  // the two-phase law on a declared set of contacts
+  void impact_set_routine(const SymbolicImpactSet& set) {
+    const std::size_t p = set.contacts.size();
+    const CompiledRoutine r = compile_impact_set(set);
     out_ << "// ---- impact set '" << set.name << "':";
     for (std::size_t c : set.contacts) out_ << " " << model_.contacts[c].name;
     out_ << " ----\n\n"
@@ -746,6 +618,16 @@ class HeaderWriter {
          << inverse_conditioning_squared_of("det_ratio", "normal_ratio") << ";\n"
          << "  if (" << degenerate_test() << ") {\n"
          << "    return ::impactgen::ImpactStatus::degenerate;\n  }\n";
+    law_arguments(p);
+    out_ << "  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, "
+            "inverse_conditioning_squared);\n}\n\n";
+    impact_set_type(set);
+  }
+
+  // two_phase_law takes arrays: the set routine's named values gathered into them (D from its
+  // upper triangle)
+  void law_arguments(std::size_t p) {
+    const std::string P = std::to_string(p);
     auto list = [&](const std::string& prefix, std::size_t count) {
       std::string s;
       for (std::size_t i = 0; i < count; ++i) s += (i ? ", " : "") + prefix + std::to_string(i);
@@ -766,10 +648,7 @@ class HeaderWriter {
         out_ << (l ? ", " : "") << "D_" << std::min(j, l) << "_" << std::max(j, l);
       out_ << "}";
     }
-    out_ << "};\n"
-         << "  return ::impactgen::two_phase_law(u_free, R, D, q1, e, m, gamma0, v0, out, "
-            "inverse_conditioning_squared);\n}\n\n";
-    impact_set_type(set);
+    out_ << "};\n";
   }
 
   // the set as a type with its sizes, contacts, result type and routine (in Model::ImpactSets)
