@@ -1,6 +1,6 @@
 // @file expression_parser.cpp: tokenizer and recursive-descent parser for model expressions.
-// (About 615 lines: the Parser class, half of it, is one grammar; the size and exponent checks
-// before it guard that grammar's results and are its only callers.)
+// (About 615 lines on purpose: the Parser class, half of it, is one grammar, and the size and
+// exponent checks before it guard what that grammar builds; the Parser is their only caller.)
 //
 // The parser builds GiNaC expressions structurally (no expand()/normal()) while it reads the text.
 // Errors are thrown internally as ParseError (byte offset + message), caught in parse_expression
