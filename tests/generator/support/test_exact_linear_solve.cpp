@@ -35,13 +35,18 @@ TEST(ExactLinearSolve, RationalSystemSolvedExactly) {
   }
 }
 
-TEST(ExactLinearSolve, ExactZeroEntriesStayExact) {
-  // the unit matrix with rationals: no float may appear in the answer
-  const NumericMatrix a = {{1, 0}, {0, numeric(3, 4)}};
-  const auto x = solve_linear_system(a, {numeric(2, 9), 1});
+TEST(ExactLinearSolve, FloatZeroBelowThePivotLeavesItsRowExact) {
+  // a 0.0 under a float pivot: subtracting 0.0 times the pivot row would turn the rational 1/3
+  // into a float; the row is skipped, so x_1 = (1/3) / (1/3) stays exact
+  const numeric zero(0.0);
+  ASSERT_TRUE(zero.is_zero());
+  ASSERT_FALSE(zero.is_rational());
+  const NumericMatrix a = {{numeric(2.0), numeric(1.0)}, {zero, numeric(1, 3)}};
+  const auto x = solve_linear_system(a, {numeric(3.0), numeric(1, 3)});
   ASSERT_TRUE(x.has_value());
-  EXPECT_EQ((*x)[0], numeric(2, 9));
-  EXPECT_EQ((*x)[1], numeric(4, 3));
+  EXPECT_TRUE((*x)[1].is_rational());
+  EXPECT_EQ((*x)[1], 1);
+  EXPECT_LT(GiNaC::abs((*x)[0] - 1), numeric(1, 1000000));
 }
 
 TEST(ExactLinearSolve, SingularRationalSystemRejected) {
