@@ -6,49 +6,7 @@
 // and every one-contact set against the core one-contact routine. docs/theory.md "Several
 // contacts" states the law and the properties.
 //
-// Error bounds. Per state (all in the kinetic metric w = M^1/2 v, relative to the velocity scale
-// V = max(|v0|_M, |v0 - v*|_M), v* the M-smallest velocity with C v* + c = 0 and B v* + b0 = 0,
-// so V = |v0|_M without offsets; u = unit roundoff, n coordinates, P contacts, mr = max m /
-// min m): J = C M^-1/2 with cond(a) = cond(J)^2, E = B M^-1/2, N an orthonormal basis of null J,
-// T = E N (the normals in the tangent space), D = T T^T the Delassus matrix (cond(D) =
-// cond(T)^2, |D^-1|_2 = 1 / sigma_min(T)^2), and rho = |E|_2 / sigma_min(T) >= 1 (1 / sqrt(normal
-// ratio) for P = 1). In w - v* the law is the scleronomic one (theory.md), so the bounds below,
-// derived for c = b0 = 0, hold relative to V.
-//   Data. Each method forms the tangent normals T_j (as R_j = -P b_j), D and q1 = B u_free + b0.
-//     As for one contact (test_model_properties.cpp) the tangent part of a normal carries an
-//     error <= delta |E_j|, delta_gen = (n + 3) (cond(a) + 1) u for the cofactor strategy, (n + 3)
-//     (cond(J) + 1) u for the orthogonal strategies (MGS or Householder QR of J) and delta_generic = (n + 3) (cond(J) + 1) u
-//     for the generic path's orthogonal decomposition of J^T. So |dT|_2
-//     <= sqrt(P) delta |E|_2, |dD|_2 <= 2 sqrt(P) delta |E|_2^2, and |dq_j| <= n u |b_j| |v0| <=
-//     n u sqrt(mr) |E_j| V.
-//   One phase on a fixed active set S: v - v_free = T_S^T lambda_S with lambda_S = -D_SS^-1 q_S
-//     and |T_S^T D_SS^-1| = 1 / sigma_min(T_S) <= 1 / sigma_min(T) (interlacing), |lambda| <=
-//     |v_free|_M / sigma_min. A data error moves the velocity by <= (|dD| |lambda| + |dq|) /
-//     sigma_min + |dT| |lambda| <= (3 sqrt(P) delta rho^2 + n u sqrt(mr) rho) V. Gaussian
-//     elimination with partial pivoting on D_SS (growth <= 2^(P-1), backward error <= 3 P
-//     2^(P-1) u |D|) adds 3 P 2^(P-1) cond(D) u, and forming v = v_free - sum_j lambda_j R_j (P + 1
-//     terms) adds (P + 1) (1 + sqrt(P) rho) u. So each phase has, relative to its input's size,
-//       eps_data = 3 sqrt(P) delta rho^2 + n u sqrt(mr) rho + 3 P 2^(P-1) cond(T)^2 u
-//                  + (P + 1) (1 + sqrt(P) rho) u.
-//     The active set is then the exact one, or the error stays within the same bound (the
-//     solution of an LCP with positive definite D is piecewise linear and continuous in q and D).
-//   Acceptance tolerance of the generated LCP (small_lcp.hpp): a set passes when its lambda_i >=
-//     -tol and w_i >= -tol, tol = 64 P eps (max|D| max|lambda| + max|q|) (one tolerance for
-//     impulses and velocities, as the runtime has it), and the clamped result
-//     solves exactly the LCP with q shifted by <= sqrt(P) tol max(1, |D|_2), which moves the
-//     velocity by <= that shift / sigma_min(T). This term applies only where a clamp is possible:
-//     where some contact has both lambda_j <= Delta / sigma_min^2 and g_j <= Delta (1 + cond(D))
-//     in the generic solution (Delta = the shift plus both methods' data errors in q), called
-//     "ambiguous" below; those states are counted and must be rare.
-//   The law. u carries the phase-1 error; w = u + P B^T (e lambda1) carries (1 + e) times it; v+
-//     adds the phase-2 error (relative to |w|_M; projections are 1-Lipschitz).
-// A comparison of two methods uses the sum of their bounds. Derived checks (normal velocities,
-// complementarity, energy) propagate these through the quantity checked (|b_j . dv| <= |E_j|
-// |dv|_M; impulses |dlambda| <= (|dv|_M + sqrt(P) delta |E| |lambda|) / sigma_min) and add the
-// rounding of the check itself (n u (|b_j| |v| + |b0_j|) for b_j . v + b0_j; 2 (n + 2) u for two
-// kinetic energies); each test states its own. These are worst-case bounds: the observed errors
-// stay below 1/50 of them (IMPACTGEN_TEST_VERBOSE=1 prints the worst observed/bound of each
-// check).
+// Error bounds: docs/theory.md, "Error bounds of the impact-set tests".
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
