@@ -7,7 +7,7 @@
                                     headers, with glibc and with newlib)
 
 Both read the headers generated code and controllers include (HEADERS below). A development
-tool: the build never runs it; tests/generator/test_names.cpp checks the macros at test time.
+tool: the build never runs it; tests/generator/model/test_names.cpp checks the macros at test time.
 """
 import re
 import subprocess

@@ -16,7 +16,42 @@ add_subdirectory(embedded)
 add_subdirectory(names)
 add_subdirectory(scene)
 
-# Generator stages (reader, checker, expression parser, symbolic stage, DAG/CSE, reference).
+# The generator's unit tests, one folder and one executable per stage (tests/generator/<stage>/
+# mirrors generator/<stage>/): test_generator_<stage> links impactgen::<stage> and, listed below,
+# only the stages its tests use as loaders or independent oracles, so a test that reaches up the
+# pipeline fails to build. hostile/ has its own executable (below).
+function(impactgen_generator_tests stage)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/${stage}/*.cpp")
+  add_executable(test_generator_${stage} ${sources})
+  target_include_directories(test_generator_${stage}
+                             PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+  target_link_libraries(test_generator_${stage} PRIVATE impactgen::${stage} ${ARGN}
+                                                        GTest::gtest_main)
+  target_compile_definitions(test_generator_${stage} PRIVATE
+    IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+    IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
+  add_dependencies(test_generator_${stage} impactgen)
+  gtest_discover_tests(test_generator_${stage} DISCOVERY_TIMEOUT 60)
+endfunction()
+impactgen_generator_tests(support)
+impactgen_generator_tests(model)
+# the symbolic stage's impact maps checked against the reference's exact KKT solution, through
+# the strategy choice and the emitter that use them
+impactgen_generator_tests(symbolic impactgen::codegen impactgen::reference)
+impactgen_generator_tests(codegen)
+# the reference on models loaded (and rank-checked) by the analysis stage
+impactgen_generator_tests(reference impactgen::analysis)
+impactgen_generator_tests(cli)
+# a new folder of tests/generator/ must be a stage listed above (or hostile/)
+file(GLOB generator_test_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/generator/*")
+foreach(dir IN LISTS generator_test_dirs)
+  get_filename_component(stage "${dir}" NAME)
+  if(IS_DIRECTORY "${dir}" AND NOT stage STREQUAL "hostile" AND NOT TARGET test_generator_${stage})
+    message(FATAL_ERROR "tests/generator/${stage}/: not a stage with tests (tests/CMakeLists.txt)")
+  endif()
+endforeach()
+# tests/generator/*.cpp outside a stage folder (the model diagnostics, across the front end)
 file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
 add_executable(test_generator ${generator_tests})
 target_link_libraries(test_generator PRIVATE impactgen::generator GTest::gtest_main)
@@ -31,7 +66,7 @@ gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
 # to end within seconds; the TIMEOUT is their only time bound.
 file(GLOB hostile_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/hostile/*.cpp")
 add_executable(test_hostile_inputs ${hostile_tests})
-target_include_directories(test_hostile_inputs PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/generator")
+target_include_directories(test_hostile_inputs PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_link_libraries(test_hostile_inputs PRIVATE impactgen::generator GTest::gtest_main)
 target_compile_definitions(test_hostile_inputs PRIVATE
   IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"

@@ -3,7 +3,7 @@
 // generated headers and typical controllers include (<cmath> <cstddef> <limits> <array> <cstdio>
 // <cstdlib> <cerrno> <cstdint> <climits> <cfloat> <cassert> <cstring>), in c++17 and gnu++17,
 // with g++ 12 on x86-64 (glibc) and arm-none-eabi-g++ 12 (newlib), by
-// scripts/list_c_names.py; tests/generator/test_names.cpp checks the macros against the
+// scripts/list_c_names.py; tests/generator/model/test_names.cpp checks the macros against the
 // compilers installed where the tests run.
 #include "impactgen/support/cxx_names.hpp"
 
