@@ -22,6 +22,9 @@ add_subdirectory(scene)
 # pipeline fails to build. hostile/ has its own executable (below).
 function(impactgen_generator_tests stage)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/${stage}/*.cpp")
+  if(NOT sources)
+    return()  # a stage without tests of its own (yet)
+  endif()
   add_executable(test_generator_${stage} ${sources})
   target_include_directories(test_generator_${stage}
                              PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
@@ -36,11 +39,12 @@ function(impactgen_generator_tests stage)
 endfunction()
 impactgen_generator_tests(support)
 impactgen_generator_tests(model)
-# the symbolic stage's impact maps checked against the reference's exact KKT solution, through
-# the strategy choice and the emitter that use them
-impactgen_generator_tests(symbolic impactgen::codegen impactgen::reference)
+impactgen_generator_tests(analysis)
+# the symbolic stage's impact maps on models loaded by the front end (analysis), checked against
+# the reference's exact KKT solution, through the strategy choice and the emitter that use them
+impactgen_generator_tests(symbolic impactgen::analysis impactgen::codegen impactgen::reference)
 impactgen_generator_tests(codegen)
-# the reference on models loaded (and rank-checked) by the analysis stage
+# the reference on models loaded (and rank-checked) by the front end
 impactgen_generator_tests(reference impactgen::analysis)
 impactgen_generator_tests(cli)
 # a new folder of tests/generator/ must be a stage listed above (or hostile/)
