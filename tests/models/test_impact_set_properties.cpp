@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "admissible_states.hpp"
+#include "fixture.hpp"
 #include "impact_set_states.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "model_adapter.hpp"
@@ -40,11 +41,9 @@ using namespace impactgen_test;
 constexpr std::size_t kStates = 256;  // per set and family
 constexpr double kU = std::numeric_limits<double>::epsilon() / 2;
 
-// a fixed seed per set and family (FNV-1a of the set's name)
+// a fixed seed per set and family
 std::uint64_t seed_of(const std::string& name, std::uint64_t salt) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char ch : name) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
-  return h ^ (0x9e3779b97f4a7c15ull * (salt + 1));
+  return name_seed(name) ^ (0x9e3779b97f4a7c15ull * (salt + 1));
 }
 
 // the states of the set's family, generated once
@@ -61,12 +60,6 @@ constexpr Family kFamilies[] = {Family::mixed, Family::approaching};
 
 // ---------------------------------------------------------------------------------------------
 // Small helpers.
-
-// an Eigen copy of an array
-template <std::size_t N>
-Eigen::VectorXd vec(const std::array<double, N>& a) {
-  return Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Eigen::Index>(N));
-}
 
 // |w|_M
 double m_norm(const Eigen::VectorXd& masses, const Eigen::VectorXd& w) {

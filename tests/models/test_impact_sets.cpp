@@ -15,6 +15,7 @@
 #include "impactgen/multi_contact.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/model/model_checker.hpp"
+#include "model_files.hpp"
 #include "newtons_cradle.hpp"
 #include "paddle_ball.hpp"
 #include "impactgen/reference/reference_impact.hpp"
@@ -52,12 +53,7 @@ std::vector<double> flatten(const json& per_point) {
 }
 
 // a model from models/ or tests/models/scenes/
-impactgen::Model load(const std::string& path) {
-  impactgen::Diagnostics diags(path);
-  auto model = impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/" + path, diags);
-  if (!model) throw std::runtime_error(diags.to_string());
-  return *model;
-}
+impactgen::Model load(const std::string& path) { return impactgen_test::load_source_model(path); }
 
 TEST(ImpactSets, CradleOfThreeReproducesExactCase) {
   const json c = find_case("f_cradle_3_100");

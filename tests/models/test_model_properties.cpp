@@ -64,6 +64,7 @@
 #include <vector>
 
 #include "admissible_states.hpp"
+#include "fixture.hpp"
 #include "impactgen/model/diagnostics.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/impact_checks.hpp"
@@ -117,11 +118,9 @@ double tol(double kappa, std::size_t n, double u) {
 // ---------------------------------------------------------------------------------------------
 // States, cached per model.
 
-// a fixed seed per model and contact (FNV-1a of the model name)
+// a fixed seed per model and contact
 std::uint64_t seed_of(const std::string& name, std::size_t contact) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char ch : name) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
-  return h ^ (0x9e3779b97f4a7c15ull * (contact + 1));
+  return name_seed(name) ^ (0x9e3779b97f4a7c15ull * (contact + 1));
 }
 
 // the states of every contact of the model
@@ -151,12 +150,6 @@ const std::vector<StateSet<Model>>& stress_sets() {
 
 // ---------------------------------------------------------------------------------------------
 // Small numeric helpers.
-
-// an Eigen copy of an array
-template <typename S, std::size_t N>
-Eigen::VectorX<S> vec(const std::array<S, N>& a) {
-  return Eigen::Map<const Eigen::VectorX<S>>(a.data(), static_cast<Eigen::Index>(N));
-}
 
 // an array copy of an Eigen vector of size N
 template <typename S, std::size_t N>

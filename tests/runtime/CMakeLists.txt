@@ -6,4 +6,5 @@ add_executable(test_runtime
   test_impact_checks.cpp
 )
 target_link_libraries(test_runtime PRIVATE impactgen::runtime GTest::gtest_main)
+target_include_directories(test_runtime PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../support")
 gtest_discover_tests(test_runtime)

@@ -10,32 +10,20 @@
 #include <tuple>
 #include <vector>
 
+#include "fixture.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/impact_checks.hpp"
 
 namespace impactgen {
 namespace {
 
+using impactgen_test::rows;
+using impactgen_test::vec;
+
 template <typename S>
 using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 template <typename S>
 using MatX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-
-template <typename S>
-VecX<S> vec(std::initializer_list<S> values) {
-  VecX<S> v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (S x : values) v(i++) = x;
-  return v;
-}
-
-template <typename S>
-MatX<S> rows(Eigen::Index n, std::initializer_list<std::initializer_list<S>> values) {
-  MatX<S> m(static_cast<Eigen::Index>(values.size()), n);
-  Eigen::Index a = 0;
-  for (const auto& row : values) m.row(a++) = vec<S>(row).transpose();
-  return m;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Exact scenes. Every expected value below was derived by hand from the scene's numbers (the

@@ -5,23 +5,18 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fixture.hpp"
 #include "impactgen/impact_checks.hpp"
 
 namespace impactgen {
 namespace {
 
+using impactgen_test::vec;
+
 template <typename S>
 using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 template <typename S>
 using MatX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-
-template <typename S>
-VecX<S> vec(std::initializer_list<S> values) {
-  VecX<S> v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (S x : values) v(i++) = x;
-  return v;
-}
 
 template <typename S>
 class ChecksTest : public ::testing::Test {

@@ -9,4 +9,5 @@ target_link_libraries(test_runtime_multi PRIVATE impactgen::runtime GTest::gtest
                                                  nlohmann_json::nlohmann_json)
 target_compile_definitions(test_runtime_multi PRIVATE
   IMPACTGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+target_include_directories(test_runtime_multi PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../support")
 gtest_discover_tests(test_runtime_multi)

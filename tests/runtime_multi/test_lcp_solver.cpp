@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "fixture.hpp"
 #include "impactgen/lcp_solver.hpp"
 
 namespace impactgen {
@@ -16,25 +17,14 @@ namespace {
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using impactgen_test::rows;
+using impactgen_test::vec;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// returns a vector from a list of values
-VectorXd vec(std::initializer_list<double> values) {
-  VectorXd v(static_cast<Index>(values.size()));
-  Index i = 0;
-  for (double x : values) v(i++) = x;
-  return v;
-}
-
-// returns a matrix from a list of rows
+// returns a matrix from a list of rows (at least one)
 MatrixXd mat(std::initializer_list<std::initializer_list<double>> values) {
-  const Index rows = static_cast<Index>(values.size());
-  const Index cols = rows > 0 ? static_cast<Index>(values.begin()->size()) : 0;
-  MatrixXd m(rows, cols);
-  Index a = 0;
-  for (const auto& row : values) m.row(a++) = vec(row).transpose();
-  return m;
+  return rows(static_cast<Index>(values.begin()->size()), values);
 }
 
 // returns the LCP solution w = M z + q by enumerating every complementary basis (small p;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fixture.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
 
@@ -23,24 +24,10 @@ namespace {
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using impactgen_test::rows;
+using impactgen_test::vec;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// returns a vector from a list of values
-VectorXd vec(std::initializer_list<double> values) {
-  VectorXd v(static_cast<Index>(values.size()));
-  Index i = 0;
-  for (double x : values) v(i++) = x;
-  return v;
-}
-
-// returns an r x n matrix from a list of rows (r may be 0)
-MatrixXd rows(Index n, std::initializer_list<std::initializer_list<double>> values) {
-  MatrixXd m(static_cast<Index>(values.size()), n);
-  Index a = 0;
-  for (const auto& row : values) m.row(a++) = vec(row).transpose();
-  return m;
-}
 
 // returns |v|_M = sqrt(v^T M v)
 double mnorm(const VectorXd& m, const VectorXd& v) { return std::sqrt(m.dot(v.cwiseAbs2())); }

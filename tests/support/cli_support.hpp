@@ -1,6 +1,6 @@
 // @file cli_support.hpp: running the impactgen binary (IMPACTGEN_BINARY) from the generator
-// tests as a separate process, and the file helpers those tests use (test_cli.cpp,
-// test_state_check.cpp).
+// tests as a separate process, the file helpers those tests use and the small valid model they
+// write (tests/generator/cli/, test_atomic_file.cpp, test_state_check.cpp, hostile/).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,10 +10,23 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
 namespace impactgen_test {
+
+// A valid model for the command-line tests: the point strikes the floor y = 0.
+inline constexpr const char* kGoodModel = R"(name = "m"
+
+[[point]]
+name = "p"
+mass = 2
+coordinates = ["x", "y"]
+
+[contacts]
+floor = "y"
+)";
 
 // A finished run of a command: exit code (-1 when it did not exit normally), stdout, stderr.
 struct RunResult {
@@ -34,6 +47,15 @@ inline std::string read_bytes(const std::filesystem::path& path) {
 inline void write_bytes(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
+}
+
+// the names of the entries of a directory (empty when it does not exist)
+inline std::set<std::string> listing(const std::filesystem::path& dir) {
+  std::set<std::string> names;
+  if (!std::filesystem::exists(dir)) return names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    names.insert(entry.path().filename());
+  return names;
 }
 
 // quotes a word for /bin/sh

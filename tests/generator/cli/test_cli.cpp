@@ -22,18 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using impactgen_test::kGoodModel;
+using impactgen_test::listing;
 using impactgen_test::quoted;
 using impactgen_test::read_bytes;
 using impactgen_test::RunResult;
 using impactgen_test::write_bytes;
-
-// the names of the entries of a directory (empty when it does not exist)
-std::set<std::string> listing(const fs::path& dir) {
-  std::set<std::string> names;
-  if (!fs::exists(dir)) return names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
 
 // the example models, sorted by name
 std::vector<fs::path> example_models() {
@@ -44,17 +38,7 @@ std::vector<fs::path> example_models() {
   return models;
 }
 
-// A valid model (the point strikes the floor y = 0) and a bad one (unknown symbol at 9:14).
-constexpr const char* kGoodModel = R"(name = "m"
-
-[[point]]
-name = "p"
-mass = 2
-coordinates = ["x", "y"]
-
-[contacts]
-floor = "y"
-)";
+// A bad model (unknown symbol at 9:14), next to kGoodModel (cli_support.hpp).
 constexpr const char* kBadModel = R"(name = "m"
 
 [[point]]

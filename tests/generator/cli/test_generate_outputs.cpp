@@ -18,30 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using impactgen_test::kGoodModel;
+using impactgen_test::listing;
 using impactgen_test::quoted;
 using impactgen_test::read_bytes;
 using impactgen_test::RunResult;
 using impactgen_test::write_bytes;
-
-// A valid model: the point strikes the floor y = 0.
-constexpr const char* kModel = R"(name = "m"
-
-[[point]]
-name = "p"
-mass = 2
-coordinates = ["x", "y"]
-
-[contacts]
-floor = "y"
-)";
-
-// the names of the entries of a directory (empty when it does not exist)
-std::set<std::string> listing(const fs::path& dir) {
-  std::set<std::string> names;
-  if (!fs::exists(dir)) return names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
 
 class GenerateOutputs : public impactgen_test::TempDirTest {
  protected:
@@ -52,8 +34,8 @@ class GenerateOutputs : public impactgen_test::TempDirTest {
 };
 
 TEST_F(GenerateOutputs, ADirectoryInAnOutputsPlaceWritesNothing) {
-  write_bytes(dir_ / "a.toml", kModel);
-  write_bytes(dir_ / "b.toml", kModel);
+  write_bytes(dir_ / "a.toml", kGoodModel);
+  write_bytes(dir_ / "b.toml", kGoodModel);
   fs::create_directories(dir_ / "out" / "b.hpp");
   const RunResult run = impactgen("generate a.toml b.toml -o out");
   EXPECT_EQ(run.exit_code, 1);
@@ -73,9 +55,9 @@ TEST_F(GenerateOutputs, ADirectoryInAnOutputsPlaceWritesNothing) {
 }
 
 TEST_F(GenerateOutputs, TwoModelsWithOneOutputPathAreRefused) {
-  write_bytes(dir_ / "m.toml", kModel);
+  write_bytes(dir_ / "m.toml", kGoodModel);
   fs::create_directories(dir_ / "sub");
-  write_bytes(dir_ / "sub" / "m.toml", kModel);
+  write_bytes(dir_ / "sub" / "m.toml", kGoodModel);
   const RunResult run = impactgen("generate m.toml sub/m.toml -o out");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err,
@@ -99,11 +81,11 @@ TEST_F(GenerateOutputs, TwoModelsWithOneOutputPathAreRefused) {
 }
 
 TEST_F(GenerateOutputs, AModelIsNeverItsOwnOutput) {
-  write_bytes(dir_ / "m.hpp", kModel);  // a model file whose name is its header's name
+  write_bytes(dir_ / "m.hpp", kGoodModel);  // a model file whose name is its header's name
   const RunResult run = impactgen("generate m.hpp -o .");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err, "./m.hpp: error: the output would overwrite its own model file m.hpp\n");
-  EXPECT_EQ(read_bytes(dir_ / "m.hpp"), kModel);
+  EXPECT_EQ(read_bytes(dir_ / "m.hpp"), kGoodModel);
 
   // the directories are compared canonically: alias is a link to ., sub/.. is .
   fs::create_directories(dir_ / "sub");
@@ -112,21 +94,21 @@ TEST_F(GenerateOutputs, AModelIsNeverItsOwnOutput) {
   EXPECT_EQ(linked.exit_code, 1);
   EXPECT_EQ(linked.err,
             "alias/m.hpp: error: the output would overwrite its own model file sub/../m.hpp\n");
-  EXPECT_EQ(read_bytes(dir_ / "m.hpp"), kModel);
+  EXPECT_EQ(read_bytes(dir_ / "m.hpp"), kGoodModel);
 
   // nor another model's file of the run: x.toml's header sub/x_s.hpp is the second model
-  write_bytes(dir_ / "x.toml", kModel);
-  write_bytes(dir_ / "sub" / "x_s.hpp", kModel);
+  write_bytes(dir_ / "x.toml", kGoodModel);
+  write_bytes(dir_ / "sub" / "x_s.hpp", kGoodModel);
   const RunResult other = impactgen("generate x.toml sub/x_s.hpp -o sub --suffix _s");
   EXPECT_EQ(other.exit_code, 1);
   EXPECT_EQ(other.err,
             "sub/x_s.hpp: error: the output would overwrite the model file sub/x_s.hpp\n");
-  EXPECT_EQ(read_bytes(dir_ / "sub" / "x_s.hpp"), kModel);
+  EXPECT_EQ(read_bytes(dir_ / "sub" / "x_s.hpp"), kGoodModel);
   EXPECT_FALSE(fs::exists(dir_ / "sub" / "x_s_s.hpp"));
 }
 
 TEST_F(GenerateOutputs, APlantedTemporaryLinkIsNotFollowed) {
-  write_bytes(dir_ / "m.toml", kModel);
+  write_bytes(dir_ / "m.toml", kGoodModel);
   write_bytes(dir_ / "victim", "precious\n");
   fs::create_directories(dir_ / "out");
   // the former temporary name, DIR/<stem>.hpp.tmp.<pid>: exec keeps the shell's pid ($$)
@@ -142,7 +124,7 @@ TEST_F(GenerateOutputs, APlantedTemporaryLinkIsNotFollowed) {
 }
 
 TEST_F(GenerateOutputs, AnOutputThatIsALinkIsReplacedNotWrittenThrough) {
-  write_bytes(dir_ / "m.toml", kModel);
+  write_bytes(dir_ / "m.toml", kGoodModel);
   write_bytes(dir_ / "victim", "precious\n");
   fs::create_directories(dir_ / "out");
   fs::create_symlink("../victim", dir_ / "out" / "m.hpp");
@@ -154,7 +136,7 @@ TEST_F(GenerateOutputs, AnOutputThatIsALinkIsReplacedNotWrittenThrough) {
 
   // a FIFO in an output's place is refused (reading it to compare would block)
   ASSERT_EQ(::mkfifo((dir_ / "out" / "f.hpp").c_str(), 0600), 0);
-  write_bytes(dir_ / "f.toml", kModel);
+  write_bytes(dir_ / "f.toml", kGoodModel);
   const RunResult fifo = impactgen("generate f.toml -o out");
   EXPECT_EQ(fifo.exit_code, 1);
   EXPECT_EQ(fifo.err,
@@ -167,7 +149,7 @@ TEST_F(GenerateOutputs, UserTextCannotInjectCode) {
   // and a line-splicing backslash at its end: each line the emitter copies them into must stay
   // a comment, and the #error literal must stay one string
   const std::string name = "m\n#error injected \"\\.toml";
-  std::string model = kModel;
+  std::string model = kGoodModel;
   model.insert(model.find("\n") + 1,
                "description = \"nul \\u0000 bell \\u0007 cr \\r newline \\n#error injected too "
                "\\\\\"\n");

@@ -16,6 +16,7 @@
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/reference/state_check.hpp"
 #include "impactgen/reference/state_file.hpp"
+#include "model_files.hpp"
 
 namespace {
 
@@ -28,11 +29,7 @@ using nlohmann::json;
 
 // an example model of models/
 impactgen::Model example_model(const std::string& stem) {
-  impactgen::Diagnostics diags;
-  auto model =
-      impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + stem + ".toml", diags);
-  if (!model) throw std::runtime_error(diags.to_string());
-  return *model;
+  return impactgen_test::load_example_model(stem);
 }
 
 // the residuals of the state `state_text` (STATE.json text) striking the named contacts

@@ -22,15 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using impactgen_test::listing;
 using impactgen_test::read_bytes;
 using impactgen_test::write_bytes;
-
-// the names of the entries of a directory
-std::set<std::string> listing(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
 
 // renames calls before the failing one, and the calls made
 int g_renames_allowed = 0;

@@ -11,6 +11,7 @@
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/codegen/strategy_choice.hpp"
 #include "impactgen/symbolic/symbolic_impact.hpp"
+#include "model_files.hpp"
 
 namespace {
 
@@ -22,13 +23,7 @@ const char* const kModels[] = {
     "sphere_point_plane", "circle_point_plane",    "triple_pendulum_wall"};
 
 // loads models/<name>.toml or fails the test
-impactgen::Model load(const std::string& name) {
-  impactgen::Diagnostics diags(name);
-  auto model =
-      impactgen::load_model(std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + name + ".toml", diags);
-  if (!model) throw std::runtime_error(diags.to_string());
-  return *model;
-}
+impactgen::Model load(const std::string& name) { return impactgen_test::load_example_model(name); }
 
 // The householder form takes square roots: its values at a rational point are radicals, which
 // GiNaC does not prove equal, so they are evaluated with kDigits digits and compared within

@@ -45,6 +45,7 @@
 #include <string>
 #include <type_traits>
 
+#include "fixture.hpp"
 #include "impactgen/impact_types.hpp"
 #include "impactgen/small_lcp.hpp"
 #include "model_adapter.hpp"
@@ -436,11 +437,9 @@ template <typename M>
 class RandomInputs : public ::testing::Test {};
 TYPED_TEST_SUITE(RandomInputs, typename GtestTypes<RandomInputModels>::type, TypeName);
 
-// the seed of a model and scalar type (FNV-1a of the name)
+// the seed of a model and scalar type
 std::uint64_t seed_of(const std::string& name, std::uint64_t salt) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char ch : name) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
-  return h ^ salt;
+  return name_seed(name) ^ salt;
 }
 
 TYPED_TEST(RandomInputs, StatusContractHolds) {
