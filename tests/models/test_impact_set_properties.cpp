@@ -30,6 +30,7 @@
 #include "impactgen/multi_contact.hpp"
 #include "model_adapter.hpp"
 #include "model_lists.hpp"
+#include "seeds.hpp"
 #include "type_lists.hpp"
 #include "worst_ratio.hpp"
 

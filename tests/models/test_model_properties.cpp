@@ -72,6 +72,7 @@
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "model_lists.hpp"
+#include "seeds.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 #include "running_error.hpp"
 #include "impactgen/reference/state_file.hpp"

@@ -1,14 +1,12 @@
-// @file fixture.hpp: the small helpers that several test files share (Eigen vectors from literals
-// and arrays, matrices from rows, the tests' seeds), written once here. Header-only and free of
-// the generator, so the runtime tests include it as well as the model tests.
+// @file fixture.hpp: the small Eigen helpers that several test files share (vectors from literals
+// and arrays, matrices from rows), written once here. Header-only and free of the generator, so
+// the runtime tests include it as well as the model tests. The seeds are in seeds.hpp.
 #pragma once
 
 #include <Eigen/Dense>
 #include <array>
 #include <cstddef>
-#include <cstdint>
 #include <initializer_list>
-#include <string_view>
 #include <type_traits>
 
 namespace impactgen_test {
@@ -39,17 +37,6 @@ Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> rows(
   Eigen::Index a = 0;
   for (const auto& row : values) m.row(a++) = vec<S>(row).transpose();
   return m;
-}
-
-// The seed of a test's random states from a name (a model, a contact, an impact set), so that a
-// failure reproduces on every machine: FNV-1a's step over the name's bytes, started from
-// 1469598103934665603, which is not FNV's offset basis (14695981039346656037, one digit more:
-// impactgen/support/hashing.hpp). It stays: every random state of the suites derives from it,
-// and the tolerances were checked on those states.
-inline std::uint64_t name_seed(std::string_view name) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char ch : name) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
-  return h;
 }
 
 }  // namespace impactgen_test

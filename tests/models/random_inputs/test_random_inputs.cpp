@@ -45,12 +45,12 @@
 #include <string>
 #include <type_traits>
 
-#include "fixture.hpp"
 #include "impactgen/impact_types.hpp"
 #include "impactgen/small_lcp.hpp"
 #include "model_adapter.hpp"
 #include "model_lists.hpp"
 #include "random_input_fixtures.hpp"
+#include "seeds.hpp"
 #include "type_lists.hpp"
 
 namespace {
