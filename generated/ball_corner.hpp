@@ -517,6 +517,8 @@ struct Model {
   using ImpactSets
       = ::impactgen::TypeList<::ball_corner::ImpactSet_corner>;  // ImpactSet_<set> types
   using Contact = ::ball_corner::Contact;
+  static constexpr const char* const* kCoordinateNames = ::ball_corner::kCoordinateNames;
+  static constexpr const char* const* kContactNames = ::ball_corner::kContactNames;
   template <typename Scalar>
   using Parameters = ::ball_corner::Parameters<Scalar>;
   template <typename Scalar>
@@ -536,9 +538,19 @@ struct Model {
     return ::ball_corner::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
   static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
       Scalar* G) noexcept {
     return ::ball_corner::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
   static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
@@ -546,9 +558,19 @@ struct Model {
     return ::ball_corner::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
   static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
       Scalar* c) noexcept {
     return ::ball_corner::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
   static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
@@ -556,9 +578,29 @@ struct Model {
     return ::ball_corner::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar,
+      const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+    return state_residuals(q, v, params, r);
+  }
+  template <typename Scalar>
   static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
       const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params) noexcept {
+    return phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar phi(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
+    return phi(static_cast<Contact>(contact), q, params);
+  }
+  template <typename Scalar>
+  static Scalar phi(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
+    return phi(static_cast<Contact>(contact), q, t, params);
   }
   template <typename Scalar>
   static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
@@ -566,13 +608,47 @@ struct Model {
     return ::ball_corner::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(static_cast<Contact>(contact), q, params, b);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(static_cast<Contact>(contact), q, t, params, b);
+  }
+  template <typename Scalar>
   static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
       const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::contact_offset(contact, q, params);
   }
   template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(static_cast<Contact>(contact), q, params);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(static_cast<Contact>(contact), q, t, params);
+  }
+  template <typename Scalar>
   static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
     return ::ball_corner::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(std::size_t contact, const Parameters<Scalar>& params) noexcept {
+    return restitution(static_cast<Contact>(contact), params);
   }
   template <typename Scalar>
   static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
@@ -580,10 +656,43 @@ struct Model {
     return ::ball_corner::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(static_cast<Contact>(contact), q, v0, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(static_cast<Contact>(contact), q, t, v0, params);
+  }
+  template <typename Scalar>
   static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
       const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
       ImpactResult<Scalar>* out) noexcept {
     return ::ball_corner::impact(contact, q, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(contact, q, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(static_cast<Contact>(contact), q, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(static_cast<Contact>(contact), q, t, v0, params, out);
   }
 };
 

@@ -313,6 +313,8 @@ struct Model {
   static constexpr std::size_t kNumImpactSets = 0;
   using ImpactSets = ::impactgen::TypeList<>;  // ImpactSet_<set> types
   using Contact = ::paddle_ball::Contact;
+  static constexpr const char* const* kCoordinateNames = ::paddle_ball::kCoordinateNames;
+  static constexpr const char* const* kContactNames = ::paddle_ball::kContactNames;
   template <typename Scalar>
   using Parameters = ::paddle_ball::Parameters<Scalar>;
   template <typename Scalar>
@@ -357,9 +359,19 @@ struct Model {
     return ::paddle_ball::phi(contact, q, t, params);
   }
   template <typename Scalar>
+  static Scalar phi(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
+    return phi(static_cast<Contact>(contact), q, t, params);
+  }
+  template <typename Scalar>
   static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
       const Parameters<Scalar>& params, Scalar* b) noexcept {
     return ::paddle_ball::contact_jacobian(contact, q, t, params, b);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(static_cast<Contact>(contact), q, t, params, b);
   }
   template <typename Scalar>
   static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
@@ -367,8 +379,17 @@ struct Model {
     return ::paddle_ball::contact_offset(contact, q, t, params);
   }
   template <typename Scalar>
+  static Scalar contact_offset(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(static_cast<Contact>(contact), q, t, params);
+  }
+  template <typename Scalar>
   static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
     return ::paddle_ball::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(std::size_t contact, const Parameters<Scalar>& params) noexcept {
+    return restitution(static_cast<Contact>(contact), params);
   }
   template <typename Scalar>
   static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar t,
@@ -376,10 +397,21 @@ struct Model {
     return ::paddle_ball::normal_velocity(contact, q, t, v0, params);
   }
   template <typename Scalar>
+  static Scalar normal_velocity(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(static_cast<Contact>(contact), q, t, v0, params);
+  }
+  template <typename Scalar>
   static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
       const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
       ImpactResult<Scalar>* out) noexcept {
     return ::paddle_ball::impact(contact, q, t, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(static_cast<Contact>(contact), q, t, v0, params, out);
   }
 };
 

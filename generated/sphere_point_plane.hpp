@@ -345,6 +345,8 @@ struct Model {
   static constexpr std::size_t kNumImpactSets = 0;
   using ImpactSets = ::impactgen::TypeList<>;  // ImpactSet_<set> types
   using Contact = ::sphere_point_plane::Contact;
+  static constexpr const char* const* kCoordinateNames = ::sphere_point_plane::kCoordinateNames;
+  static constexpr const char* const* kContactNames = ::sphere_point_plane::kContactNames;
   template <typename Scalar>
   using Parameters = ::sphere_point_plane::Parameters<Scalar>;
   template <typename Scalar>
@@ -364,9 +366,19 @@ struct Model {
     return ::sphere_point_plane::constraint_residuals(q, params, f);
   }
   template <typename Scalar>
+  static void constraint_residuals(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* f) noexcept {
+    return constraint_residuals(q, params, f);
+  }
+  template <typename Scalar>
   static void constraint_jacobian(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
       Scalar* G) noexcept {
     return ::sphere_point_plane::constraint_jacobian(q, params, G);
+  }
+  template <typename Scalar>
+  static void constraint_jacobian(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* G) noexcept {
+    return constraint_jacobian(q, params, G);
   }
   template <typename Scalar>
   static void bilateral_rows(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
@@ -374,9 +386,19 @@ struct Model {
     return ::sphere_point_plane::bilateral_rows(q, params, C);
   }
   template <typename Scalar>
+  static void bilateral_rows(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* C) noexcept {
+    return bilateral_rows(q, params, C);
+  }
+  template <typename Scalar>
   static void bilateral_offsets(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
       Scalar* c) noexcept {
     return ::sphere_point_plane::bilateral_offsets(q, params, c);
+  }
+  template <typename Scalar>
+  static void bilateral_offsets(const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* c) noexcept {
+    return bilateral_offsets(q, params, c);
   }
   template <typename Scalar>
   static void state_residuals(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
@@ -384,9 +406,29 @@ struct Model {
     return ::sphere_point_plane::state_residuals(q, v, params, r);
   }
   template <typename Scalar>
+  static void state_residuals(const Scalar q[kNumCoordinates], const Scalar,
+      const Scalar v[kNumCoordinates], const Parameters<Scalar>& params, Scalar* r) noexcept {
+    return state_residuals(q, v, params, r);
+  }
+  template <typename Scalar>
   static Scalar phi(Contact contact, const Scalar q[kNumCoordinates],
       const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar phi(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params) noexcept {
+    return phi(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar phi(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
+    return phi(static_cast<Contact>(contact), q, params);
+  }
+  template <typename Scalar>
+  static Scalar phi(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
+    return phi(static_cast<Contact>(contact), q, t, params);
   }
   template <typename Scalar>
   static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates],
@@ -394,13 +436,47 @@ struct Model {
     return ::sphere_point_plane::contact_jacobian(contact, q, params, b);
   }
   template <typename Scalar>
+  static void contact_jacobian(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(contact, q, params, b);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(static_cast<Contact>(contact), q, params, b);
+  }
+  template <typename Scalar>
+  static void contact_jacobian(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params, Scalar* b) noexcept {
+    return contact_jacobian(static_cast<Contact>(contact), q, t, params, b);
+  }
+  template <typename Scalar>
   static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates],
       const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::contact_offset(contact, q, params);
   }
   template <typename Scalar>
+  static Scalar contact_offset(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(contact, q, params);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(static_cast<Contact>(contact), q, params);
+  }
+  template <typename Scalar>
+  static Scalar contact_offset(std::size_t contact, const Scalar q[kNumCoordinates], const Scalar t,
+      const Parameters<Scalar>& params) noexcept {
+    return contact_offset(static_cast<Contact>(contact), q, t, params);
+  }
+  template <typename Scalar>
   static Scalar restitution(Contact contact, const Parameters<Scalar>& params) noexcept {
     return ::sphere_point_plane::restitution(contact, params);
+  }
+  template <typename Scalar>
+  static Scalar restitution(std::size_t contact, const Parameters<Scalar>& params) noexcept {
+    return restitution(static_cast<Contact>(contact), params);
   }
   template <typename Scalar>
   static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates],
@@ -408,10 +484,43 @@ struct Model {
     return ::sphere_point_plane::normal_velocity(contact, q, v0, params);
   }
   template <typename Scalar>
+  static Scalar normal_velocity(Contact contact, const Scalar q[kNumCoordinates], const Scalar,
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(contact, q, v0, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(static_cast<Contact>(contact), q, v0, params);
+  }
+  template <typename Scalar>
+  static Scalar normal_velocity(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params) noexcept {
+    return normal_velocity(static_cast<Contact>(contact), q, t, v0, params);
+  }
+  template <typename Scalar>
   static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
       const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
       ImpactResult<Scalar>* out) noexcept {
     return ::sphere_point_plane::impact(contact, q, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(Contact contact, const Scalar q[kNumCoordinates],
+      const Scalar, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(contact, q, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(static_cast<Contact>(contact), q, v0, params, out);
+  }
+  template <typename Scalar>
+  static ::impactgen::ImpactStatus impact(std::size_t contact, const Scalar q[kNumCoordinates],
+      const Scalar t, const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
+      ImpactResult<Scalar>* out) noexcept {
+    return impact(static_cast<Contact>(contact), q, t, v0, params, out);
   }
 };
 

@@ -1,11 +1,11 @@
-// @file model_adapter.hpp: one uniform face over every generated model, so that a test is written
-// once and runs typed over all of them (and over every contact and impact set of each).
+// @file model_adapter.hpp: what the typed suites add to a generated model, so that a test is
+// written once and runs typed over all of them (and over every contact and impact set of each).
 //
-// TestModel<M> wraps a generated `struct Model` M (generated/<model>.hpp: sizes, Parameters,
-// ImpactResult and every routine as a static member, contacts by the `Contact` enum). Its
-// routines take the contact as a plain index and always take the time t after q: for a model
-// without moving constraints (M::kUsesTime false) t is ignored. Names and the model file come from
-// ModelInfo<M> (model_info.hpp, specialised per model at configure time).
+// TestModel<M> is the generated `struct Model` M (generated/<model>.hpp: sizes, Parameters,
+// ImpactResult, contact and coordinate names, and every routine as a static member, which also
+// takes the contact as a plain index and, for a model without moving constraints, the time t
+// after q, ignored: docs/generated-api.md) with the tests' short names for its sizes, the model
+// file (ModelInfo<M>, model_info.hpp, written at configure time) and names as std::string.
 //
 // Parameters are reached without knowing their names (parameters.hpp); which of them are masses
 // or restitutions is found numerically, by perturbing each in turn.
@@ -25,147 +25,23 @@
 namespace impactgen_test {
 
 template <typename M>
-struct TestModel {
+struct TestModel : M {
   using Generated = M;
   static constexpr std::size_t kN = M::kNumCoordinates;
   static constexpr std::size_t kK = M::kNumConstraints;    // holonomic rows f_a(q, t) = 0
   static constexpr std::size_t kR = M::kNumBilateralRows;  // velocity-level rows C (kK first)
   static constexpr std::size_t kContacts = M::kNumContacts;
   static constexpr std::size_t kP = M::kNumParameters;
-  static constexpr bool kUsesTime = M::kUsesTime;
   static constexpr bool kQr = std::string_view(M::kStrategy) != "cofactor";  // orthogonal
-  template <typename S>
-  using Parameters = typename M::template Parameters<S>;
   template <typename S>
   using Result = typename M::template ImpactResult<S>;
 
-  // the model's name (its namespace)
+  // the model's name (its namespace), as the typed tests' names want it
   static std::string name() { return M::kName; }
   // the model file, for the reference (which reads the model itself)
   static const char* file() { return ModelInfo<M>::kFile; }
-  static std::string contact_name(std::size_t c) { return ModelInfo<M>::kContactNames[c]; }
-  static std::string coordinate_name(std::size_t i) { return ModelInfo<M>::kCoordinateNames[i]; }
-
-  // masses m_i (m[kN])
-  template <typename S>
-  static void masses(const Parameters<S>& p, S* m) {
-    M::masses(p, m);
-  }
-  // T = 1/2 sum m v^2
-  template <typename S>
-  static S kinetic_energy(const S* v, const Parameters<S>& p) {
-    return M::kinetic_energy(v, p);
-  }
-  // f_a(q, t) (f[kK])
-  template <typename S>
-  static void constraint_residuals(const S* q, S t, const Parameters<S>& p, S* f) {
-    if constexpr (kUsesTime) {
-      M::constraint_residuals(q, t, p, f);
-    } else {
-      (void)t;
-      M::constraint_residuals(q, p, f);
-    }
-  }
-  // G = df/dq, row-major (G[kK * kN])
-  template <typename S>
-  static void constraint_jacobian(const S* q, S t, const Parameters<S>& p, S* G) {
-    if constexpr (kUsesTime) {
-      M::constraint_jacobian(q, t, p, G);
-    } else {
-      (void)t;
-      M::constraint_jacobian(q, p, G);
-    }
-  }
-  // C: G, then the velocity constraints' coefficients, row-major (C[kR * kN])
-  template <typename S>
-  static void bilateral_rows(const S* q, S t, const Parameters<S>& p, S* C) {
-    if constexpr (kUsesTime) {
-      M::bilateral_rows(q, t, p, C);
-    } else {
-      (void)t;
-      M::bilateral_rows(q, p, C);
-    }
-  }
-  // c: admissible velocities satisfy C v + c = 0 (c[kR])
-  template <typename S>
-  static void bilateral_offsets(const S* q, S t, const Parameters<S>& p, S* c) {
-    if constexpr (kUsesTime) {
-      M::bilateral_offsets(q, t, p, c);
-    } else {
-      (void)t;
-      M::bilateral_offsets(q, p, c);
-    }
-  }
-  // r: f(q, t), then C v + c, then every contact's phi (r[kNumStateResiduals])
-  template <typename S>
-  static void state_residuals(const S* q, S t, const S* v, const Parameters<S>& p, S* r) {
-    if constexpr (kUsesTime) {
-      M::state_residuals(q, t, v, p, r);
-    } else {
-      (void)t;
-      M::state_residuals(q, v, p, r);
-    }
-  }
-  // phi of contact c
-  template <typename S>
-  static S phi(std::size_t c, const S* q, S t, const Parameters<S>& p) {
-    if constexpr (kUsesTime) {
-      return M::phi(contact(c), q, t, p);
-    } else {
-      (void)t;
-      return M::phi(contact(c), q, p);
-    }
-  }
-  // b = dphi/dq of contact c (b[kN])
-  template <typename S>
-  static void contact_jacobian(std::size_t c, const S* q, S t, const Parameters<S>& p, S* b) {
-    if constexpr (kUsesTime) {
-      M::contact_jacobian(contact(c), q, t, p, b);
-    } else {
-      (void)t;
-      M::contact_jacobian(contact(c), q, p, b);
-    }
-  }
-  // b0 = dphi/dt of contact c
-  template <typename S>
-  static S contact_offset(std::size_t c, const S* q, S t, const Parameters<S>& p) {
-    if constexpr (kUsesTime) {
-      return M::contact_offset(contact(c), q, t, p);
-    } else {
-      (void)t;
-      return M::contact_offset(contact(c), q, p);
-    }
-  }
-  // e of contact c
-  template <typename S>
-  static S restitution(std::size_t c, const Parameters<S>& p) {
-    return M::restitution(contact(c), p);
-  }
-  // gamma = b.v + b0 of contact c
-  template <typename S>
-  static S normal_velocity(std::size_t c, const S* q, S t, const S* v, const Parameters<S>& p) {
-    if constexpr (kUsesTime) {
-      return M::normal_velocity(contact(c), q, t, v, p);
-    } else {
-      (void)t;
-      return M::normal_velocity(contact(c), q, v, p);
-    }
-  }
-  // the one-contact impact on contact c
-  template <typename S>
-  static impactgen::ImpactStatus impact(std::size_t c, const S* q, S t, const S* v0,
-                                        const Parameters<S>& p, Result<S>* out) {
-    if constexpr (kUsesTime) {
-      return M::impact(contact(c), q, t, v0, p, out);
-    } else {
-      (void)t;
-      return M::impact(contact(c), q, v0, p, out);
-    }
-  }
-
- private:
-  // the generated enum of contact index c
-  static typename M::Contact contact(std::size_t c) { return static_cast<typename M::Contact>(c); }
+  static std::string contact_name(std::size_t c) { return M::kContactNames[c]; }
+  static std::string coordinate_name(std::size_t i) { return M::kCoordinateNames[i]; }
 };
 
 // the array converted element-wise to To

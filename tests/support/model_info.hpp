@@ -1,16 +1,14 @@
 // @file model_info.hpp: what a typed suite needs of a generated model beyond its `struct Model`:
-// the model file it came from and the names of its contacts and coordinates (which live in the
-// model's namespace, not in `struct Model`). The specialisations for every model of models/ and
-// tests/models/scenes/ are written at configure time by tests/CMakeLists.txt into
-// model_lists.hpp, with the suites' type lists; nothing here names a model.
+// the model file it came from (the generated header does not know where its model file lives
+// at test time). The specialisations for every model of models/ and tests/models/scenes/ are
+// written at configure time by tests/CMakeLists.txt into model_lists.hpp, with the suites' type
+// lists; nothing here names a model.
 #pragma once
 
 namespace impactgen_test {
 
 // Specialised per generated model (model_lists.hpp) with
-//   static constexpr const char* kFile;                    the model file (absolute path)
-//   static constexpr const char* const* kContactNames;     per contact index
-//   static constexpr const char* const* kCoordinateNames;  per coordinate index
+//   static constexpr const char* kFile;  the model file (absolute path)
 template <typename Model>
 struct ModelInfo;
 

@@ -3,7 +3,7 @@
 #
 # impactgen_test_model_lists(<header> EXAMPLES <model.toml>... SCENES <model.toml>...)
 # writes <header> at configure time: it includes every generated header (<stem>.hpp), specialises
-# impactgen_test::ModelInfo (model_info.hpp: the model file, contact and coordinate names) for
+# impactgen_test::ModelInfo (model_info.hpp: the model file) for
 # each `struct Model`, and defines
 #   ExampleModels      ::testing::Types<...> of every EXAMPLES model (the one-contact suites)
 #   ExampleModelList   the same as an ::impactgen::TypeList<...>
@@ -66,9 +66,6 @@ function(impactgen_test_model_lists header)
              "template <>\n"
              "struct ModelInfo<::${name}::Model> {\n"
              "  static constexpr const char* kFile = \"${file}\";\n"
-             "  static constexpr const char* const* kContactNames = ::${name}::kContactNames;\n"
-             "  static constexpr const char* const* kCoordinateNames = "
-             "::${name}::kCoordinateNames;\n"
              "};\n\n")
       list(APPEND all "::${name}::Model")
       if(kind STREQUAL "EXAMPLES")

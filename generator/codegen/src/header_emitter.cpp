@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "impactgen/codegen/expression_dag.hpp"
 #include "impactgen/codegen/template_printer.hpp"
@@ -832,16 +834,42 @@ class HeaderWriter {
       out_ << (s ? ", " : "") << ns << "ImpactSet_" << sym_.impact_sets[s].name;
     out_ << ">;  // ImpactSet_<set> types\n";
     out_ << "  using Contact = " << ns << "Contact;\n"
+         << "  static constexpr const char* const* kCoordinateNames = " << ns
+         << "kCoordinateNames;\n"
+         << "  static constexpr const char* const* kContactNames = " << ns << "kContactNames;\n"
          << "  template <typename Scalar>\n  using Parameters = " << ns << "Parameters<Scalar>;\n"
          << "  template <typename Scalar>\n  using ImpactResult = " << ns
          << "ImpactResult<Scalar>;\n";
-    for (const RoutineSpec& r : kRoutines)
-      out_ << substitute(kForwardTemplate,
-                         {{"result", r.result},
-                          {"name", r.name},
-                          {"parameters", all_parameters(r, r.per_contact)},
-                          {"namespace", ns},
-                          {"arguments", input_arguments(r, r.per_contact, true)}});
+    // Generic code calls every model alike: a model without moving constraints also takes t
+    // after q (ignored), and a per-contact routine also takes the contact as its index.
+    const std::string q_decl = "const Scalar q[kNumCoordinates]";
+    // `text` with `with` in place of the first `from`
+    const auto replaced = [](std::string text, const std::string& from, const std::string& with) {
+      return text.replace(text.find(from), from.size(), with);
+    };
+    for (const RoutineSpec& r : kRoutines) {
+      const std::string parameters = all_parameters(r, r.per_contact);
+      const std::string arguments = input_arguments(r, r.per_contact, true);
+      const auto forward = [&](const std::string& declared, const std::string& namespace_prefix,
+                               const std::string& passed) {
+        out_ << substitute(kForwardTemplate, {{"result", r.result},
+                                              {"name", r.name},
+                                              {"parameters", declared},
+                                              {"namespace", namespace_prefix},
+                                              {"arguments", passed}});
+      };
+      forward(parameters, ns, arguments);
+      std::vector<std::pair<std::string, std::string>> forms = {{parameters, arguments}};
+      if (!model_.uses_time && (r.inputs & kPositions)) {
+        forward(replaced(parameters, q_decl, q_decl + ", const Scalar"), "", arguments);
+        forms.emplace_back(replaced(parameters, q_decl, q_decl + ", const Scalar t"),
+                           replaced(arguments, "q", "q, t"));
+      }
+      if (!r.per_contact) continue;
+      for (const auto& [declared, passed] : forms)
+        forward(replaced(declared, "Contact contact", "std::size_t contact"), "",
+                replaced(passed, "contact", "static_cast<Contact>(contact)"));
+    }
     out_ << "};\n\n";
   }
 
