@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "impactgen/symbolic/bilateral_projection.hpp"
-#include "impactgen/codegen/header_emitter.hpp"
 #include "impactgen/analysis/front_end.hpp"
-#include "impactgen/model/model_checker.hpp"
+#include "impactgen/codegen/header_emitter.hpp"
 #include "impactgen/codegen/strategy_choice.hpp"
+#include "impactgen/model/model_checker.hpp"
+#include "impactgen/symbolic/bilateral_projection.hpp"
 #include "impactgen/symbolic/symbolic_impact.hpp"
 
 // the registration functions of bench_model_<stem>.cpp

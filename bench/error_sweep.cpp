@@ -38,9 +38,9 @@
 #include <tuple>
 #include <vector>
 
-#include "impactgen/model/diagnostics.hpp"
 #include "hard_cases.hpp"
 #include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/diagnostics.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/reference/state_file.hpp"

@@ -7,7 +7,7 @@ after adding models or test data; the files are committed, so the fuzz build nee
   coordinate, velocity, parameter and t given, as decimals, fractions and JSON numbers;
 - every case of tests/data/exact_impacts.json as a model with its exact state;
 - every bad model of tests/data/diagnostics/ (one per error kind, read by
-  tests/generator/test_model_diagnostics.cpp) and of tests/data/bad_models/ (the hostile-input
+  tests/generator/analysis/test_model_diagnostics.cpp) and of tests/data/bad_models/ (the hostile-input
   reproducers of issue 10), alone and byte for byte: they are not all TOML, nor all UTF-8;
 - FEATURES below: small valid models that use every function, number spelling, division by a
   parameter, restitution expressions, time, velocity constraints and impact sets, so that the

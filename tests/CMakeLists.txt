@@ -55,27 +55,14 @@ foreach(dir IN LISTS generator_test_dirs)
     message(FATAL_ERROR "tests/generator/${stage}/: not a stage with tests (tests/CMakeLists.txt)")
   endif()
 endforeach()
-# tests/generator/*.cpp outside a stage folder (the model diagnostics, across the front end)
-file(GLOB generator_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp")
-# the support stage's tests (until the glob above is recursive over the per-stage folders)
-list(APPEND generator_tests
-     "${CMAKE_CURRENT_SOURCE_DIR}/generator/support/test_exact_linear_solve.cpp")
-add_executable(test_generator ${generator_tests})
-target_link_libraries(test_generator PRIVATE impactgen::generator GTest::gtest_main)
-target_compile_definitions(test_generator PRIVATE
-  IMPACTGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
-  IMPACTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  IMPACTGEN_BINARY="$<TARGET_FILE:impactgen>")
-add_dependencies(test_generator impactgen)
-gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60)
-# One test per model of tests/data/diagnostics/ (test_model_diagnostics.cpp lists the folder when
-# it starts): a file that comes or goes rewrites the list below, which rebuilds test_generator,
+# One test per model of tests/data/diagnostics/ (analysis/test_model_diagnostics.cpp lists the
+# folder when it starts): a file that comes or goes rewrites the list below, which rebuilds it,
 # whose tests ctest then lists again (editing a file needs no rebuild: the test reads it).
 file(GLOB diagnostics_models CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/data/diagnostics/*.toml")
 file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/diagnostics_models.txt"
      CONTENT "${diagnostics_models}")
-set_property(SOURCE generator/test_model_diagnostics.cpp APPEND PROPERTY
+set_property(SOURCE generator/analysis/test_model_diagnostics.cpp APPEND PROPERTY
              OBJECT_DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/diagnostics_models.txt")
 
 # Hostile inputs (issue 10): reproducers of crashes, hangs and silent acceptance, each expected

@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "model_adapter.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/model/model_checker.hpp"
+#include "impactgen/reference/state_file.hpp"
+#include "model_adapter.hpp"
 #include "model_lists.hpp"
 #include "running_error.hpp"
-#include "impactgen/reference/state_file.hpp"
 #include "type_lists.hpp"
 
 namespace {

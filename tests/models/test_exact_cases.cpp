@@ -7,18 +7,18 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 #include "ball_floor.hpp"
 #include "dumbbell_floor.hpp"
-#include "impactgen/generic_impact.hpp"
 #include "impactgen/analysis/front_end.hpp"
+#include "impactgen/generic_impact.hpp"
 #include "impactgen/model/model_checker.hpp"
+#include "impactgen/reference/state_file.hpp"
 #include "pendulum_slanted_wall.hpp"
 #include "sphere_point_plane.hpp"
-#include "impactgen/reference/state_file.hpp"
 
 namespace {
 
@@ -131,16 +131,16 @@ void check_generated(const json& c, ImpactFn impact, JacobianFn jacobian, MassFn
 
 }  // namespace
 
-#define EXACT_CASE_TEST(test_name, ns, contact_name, case_name)                                  \
+#define EXACT_CASE_TEST(test_name, ns, contact_name, case_name)                                 \
   TEST(ExactCases, test_name) {                                                                 \
     const ns::Parameters<double> params;                                                        \
     auto impact = [&](const double* q, const double* v0, ns::ImpactResult<double>* out) {       \
-      return ns::impact_##contact_name(q, v0, params, out);                                    \
+      return ns::impact_##contact_name(q, v0, params, out);                                     \
     };                                                                                          \
     auto jacobian = [&](const double* q, double* G) { ns::constraint_jacobian(q, params, G); }; \
     auto masses = [&](double* m) { ns::masses(params, m); };                                    \
     auto gradient = [&](const double* q, double* b) {                                           \
-      ns::contact_jacobian_##contact_name(q, params, b);                                       \
+      ns::contact_jacobian_##contact_name(q, params, b);                                        \
     };                                                                                          \
     check_generated<ns::ImpactResult<double>, decltype(impact), decltype(jacobian),             \
                     decltype(masses), decltype(gradient), ns::kNumCoordinates,                  \
@@ -199,11 +199,11 @@ TEST(ExactCases, EvalReproducesCasesTo40Digits) {
     const std::string state_path = testing::TempDir() + "/exact_" + case_name + ".json";
     std::ofstream(state_path) << state.dump();
     int status = 0;
-    const std::string output = run(std::string("'") + IMPACTGEN_BINARY + "' eval '" +
-                                       IMPACTGEN_SOURCE_DIR + "/models/" + target.model +
-                                       ".toml' --contact " + target.contact + " --state '" +
-                                       state_path + "' --digits 45",
-                                   status);
+    const std::string output =
+        run(std::string("'") + IMPACTGEN_BINARY + "' eval '" + IMPACTGEN_SOURCE_DIR + "/models/" +
+                target.model + ".toml' --contact " + target.contact + " --state '" + state_path +
+                "' --digits 45",
+            status);
     ASSERT_EQ(status, 0) << output;
     const json result = json::parse(output);
     ASSERT_EQ(result["status"], "ok");

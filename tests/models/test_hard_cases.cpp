@@ -25,7 +25,8 @@
 // same formula on the exact ratios (x = n cond_true eps), the test demands degenerate where
 // x >= 4 and ok where x <= 1/4, with the returned conditioning within a factor 2 of cond_true
 // there (a rounding error of d or nr of a few units of u, relative to ratios of at least
-// (4 n eps)^2, moves it by far less). In the band between, either status is right. Every ok result of every method has finite outputs.
+// (4 n eps)^2, moves it by far less). In the band between, either status is right. Every ok result
+// of every method has finite outputs.
 //
 // Grazing (the two grazing families): v stays accurate (the bounds above hold), and so does
 // gamma+ in absolute terms, |gamma+ - gamma+_ref| <= (tol + n u) |M^-1/2 b| |v0|_M (the error

@@ -12,16 +12,16 @@
 #include "ball_corner.hpp"
 #include "compass_gait.hpp"
 #include "cradle3.hpp"
-#include "impactgen/multi_contact.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/model/model_checker.hpp"
+#include "impactgen/multi_contact.hpp"
+#include "impactgen/reference/reference_impact.hpp"
+#include "impactgen/reference/state_file.hpp"
 #include "model_files.hpp"
 #include "newtons_cradle.hpp"
 #include "paddle_ball.hpp"
-#include "impactgen/reference/reference_impact.hpp"
 #include "rod_two_supports.hpp"
 #include "skate_wall.hpp"
-#include "impactgen/reference/state_file.hpp"
 
 namespace {
 
@@ -81,9 +81,9 @@ TEST(ImpactSets, ObtuseCornerReproducesExactCase) {
   const std::vector<double> q = flatten(c["positions"]), v0 = flatten(c["v0"]);
   const std::vector<double> v = flatten(c["two_phase_lcp"]["v_plus"]);
   ball_corner::MultiImpactResult_corner<double> out;
-  ASSERT_EQ(ball_corner::impact_corner(q.data(), v0.data(), ball_corner::Parameters<double>{},
-                                       &out),
-            impactgen::ImpactStatus::ok);
+  ASSERT_EQ(
+      ball_corner::impact_corner(q.data(), v0.data(), ball_corner::Parameters<double>{}, &out),
+      impactgen::ImpactStatus::ok);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(out.velocities_after[i], v[i], kTol);
   // phase 1 must not pull: the floor carries no impulse (a bilateral copy would give -4/3)
   EXPECT_NEAR(out.lambda_phase1[0], number(c["two_phase_lcp"]["lambda_phase1"][0]), kTol);
@@ -98,9 +98,9 @@ TEST(ImpactSets, MovingPaddleReproducesExactCase) {
   const std::vector<double> v = flatten(c["two_phase_lcp"]["v_plus"]);
   paddle_ball::ImpactResult<double> out;
   const double t = 0;
-  ASSERT_EQ(paddle_ball::impact_paddle(q.data(), t, v0.data(), paddle_ball::Parameters<double>{},
-                                       &out),
-            impactgen::ImpactStatus::ok);
+  ASSERT_EQ(
+      paddle_ball::impact_paddle(q.data(), t, v0.data(), paddle_ball::Parameters<double>{}, &out),
+      impactgen::ImpactStatus::ok);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(out.velocities_after[i], v[i], kTol);
   EXPECT_NEAR(out.normal_velocity_before, number(c["gamma0"][0]), kTol);
   EXPECT_NEAR(out.normal_velocity_after, number(c["two_phase_lcp"]["gamma_plus"][0]), kTol);
@@ -177,8 +177,12 @@ TEST(ImpactSets, HeelStrikeWithZeroRestitutionIsInelastic) {
   // rotation of the stance leg about the foot (omega) and of the swing leg about the hip
   const double omega = -1.0, omega_swing = 2.0;
   const double vh[2] = {omega * yh, -omega * xh};
-  const double v0[6] = {vh[0], vh[1], a * vh[0], a * vh[1],
-                        vh[0] + omega_swing * (q[5] - yh), vh[1] - omega_swing * (q[4] - xh)};
+  const double v0[6] = {vh[0],
+                        vh[1],
+                        a * vh[0],
+                        a * vh[1],
+                        vh[0] + omega_swing * (q[5] - yh),
+                        vh[1] - omega_swing * (q[4] - xh)};
   compass_gait::ImpactResult<double> out;
   ASSERT_EQ(compass_gait::impact_heel(q, v0, compass_gait::Parameters<double>{}, &out),
             impactgen::ImpactStatus::ok);

@@ -65,17 +65,17 @@
 
 #include "admissible_states.hpp"
 #include "fixture.hpp"
-#include "impactgen/model/diagnostics.hpp"
+#include "impactgen/analysis/front_end.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/impact_checks.hpp"
-#include "model_adapter.hpp"
-#include "impactgen/analysis/front_end.hpp"
+#include "impactgen/model/diagnostics.hpp"
 #include "impactgen/model/model_checker.hpp"
-#include "model_lists.hpp"
-#include "seeds.hpp"
 #include "impactgen/reference/reference_impact.hpp"
-#include "running_error.hpp"
 #include "impactgen/reference/state_file.hpp"
+#include "model_adapter.hpp"
+#include "model_lists.hpp"
+#include "running_error.hpp"
+#include "seeds.hpp"
 #include "type_lists.hpp"
 #include "worst_ratio.hpp"
 
@@ -896,7 +896,8 @@ TYPED_TEST(ModelProperties, OkWritesEveryOutput) {
       Result r;
       r.velocities_after.fill(nan);
       r.multipliers.fill(nan);
-      r.mu = r.normal_velocity_before = r.normal_velocity_after = r.inverse_conditioning_squared = nan;
+      r.mu = r.normal_velocity_before = r.normal_velocity_after = r.inverse_conditioning_squared =
+          nan;
       ASSERT_EQ(Model::impact(c, s.q.data(), s.t, s.v0.data(), s.params, &r), ImpactStatus::ok)
           << describe(s, i);
       int nans = std::isnan(r.mu) + std::isnan(r.normal_velocity_before) +
@@ -934,7 +935,8 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
   auto same = [](const Result& a, const Result& b) {
     return a.velocities_after == b.velocities_after && a.multipliers == b.multipliers &&
            a.mu == b.mu && a.normal_velocity_before == b.normal_velocity_before &&
-           a.normal_velocity_after == b.normal_velocity_after && a.inverse_conditioning_squared == b.inverse_conditioning_squared;
+           a.normal_velocity_after == b.normal_velocity_after &&
+           a.inverse_conditioning_squared == b.inverse_conditioning_squared;
   };
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
     SCOPED_TRACE(label<Model>(c, "status"));
@@ -1005,7 +1007,8 @@ TYPED_TEST(ModelProperties, ZeroMassIsDegenerateAndLeavesOutputUntouched) {
     auto put = [&](double x) { std::memcpy(out.data() + (at++) * sizeof x, &x, sizeof x); };
     for (double x : r.velocities_after) put(x);
     for (double x : r.multipliers) put(x);
-    put(r.mu), put(r.normal_velocity_before), put(r.normal_velocity_after), put(r.inverse_conditioning_squared);
+    put(r.mu), put(r.normal_velocity_before), put(r.normal_velocity_after),
+        put(r.inverse_conditioning_squared);
     return out;
   };
   int checked = 0;

@@ -9,14 +9,14 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "impactgen/model/diagnostics.hpp"
 #include "hard_cases.hpp"
-#include "impactgen/generic_impact.hpp"
 #include "impactgen/analysis/front_end.hpp"
+#include "impactgen/generic_impact.hpp"
+#include "impactgen/model/diagnostics.hpp"
 #include "impactgen/model/model_checker.hpp"
-#include "parameters.hpp"  // for_each_parameter
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/reference/state_file.hpp"
+#include "parameters.hpp"  // for_each_parameter
 
 // The models of the families, each in four strategies: auto (no suffix), cofactor, qr,
 // householder. The auto

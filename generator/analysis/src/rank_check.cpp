@@ -335,18 +335,18 @@ bool check_generic_rank(const Model& model, Diagnostics& diags) {
     const ConstraintExpr& c = model.constraints[a];
     if (a == 0 || report.vanishing_gradient) {
       diags.error(c.pos, "constraint '" + c.name +
-                              "' is degenerate: its gradient vanishes wherever the constraints "
-                              "hold (the Gram matrix a is identically singular)");
+                             "' is degenerate: its gradient vanishes wherever the constraints "
+                             "hold (the Gram matrix a is identically singular)");
     } else {
       std::string before;
       for (std::size_t b = 0; b < a; ++b)
         before += (b == 0 ? "'" : b + 1 == a ? "' and '" : "', '") + model.constraints[b].name;
       diags.error(c.pos, "constraint '" + c.name +
-                              "' is redundant: its gradient is a combination of the gradients "
-                              "of " +
-                              before +
-                              "' wherever the constraints hold (the Gram matrix a is "
-                              "identically singular)");
+                             "' is redundant: its gradient is a combination of the gradients "
+                             "of " +
+                             before +
+                             "' wherever the constraints hold (the Gram matrix a is "
+                             "identically singular)");
     }
   }
   if (report.first_dependent_velocity_constraint) {
@@ -354,9 +354,9 @@ bool check_generic_rank(const Model& model, Diagnostics& diags) {
     const VelocityConstraint& v = model.velocity_constraints[h];
     if (report.vanishing_velocity_row) {
       diags.error(v.pos, "velocity constraint '" + v.name +
-                              "' is degenerate: its coefficients of dot(...) vanish wherever "
-                              "the constraints hold (the bilateral rows are identically "
-                              "dependent)");
+                             "' is degenerate: its coefficients of dot(...) vanish wherever "
+                             "the constraints hold (the bilateral rows are identically "
+                             "dependent)");
     } else {
       std::vector<std::string> names;
       for (const ConstraintExpr& c : model.constraints) names.push_back(c.name);
@@ -365,11 +365,11 @@ bool check_generic_rank(const Model& model, Diagnostics& diags) {
       for (std::size_t b = 0; b < names.size(); ++b)
         before += (b == 0 ? "'" : b + 1 == names.size() ? "' and '" : "', '") + names[b];
       diags.error(v.pos, "velocity constraint '" + v.name +
-                              "' is redundant: its coefficients of dot(...) are a combination "
-                              "of the rows of " +
-                              before +
-                              "' wherever the constraints hold (the bilateral rows are "
-                              "identically dependent: C M^-1 C^T is singular)");
+                             "' is redundant: its coefficients of dot(...) are a combination "
+                             "of the rows of " +
+                             before +
+                             "' wherever the constraints hold (the bilateral rows are "
+                             "identically dependent: C M^-1 C^T is singular)");
     }
   }
   const std::string span = model.velocity_constraints.empty()
@@ -378,8 +378,8 @@ bool check_generic_rank(const Model& model, Diagnostics& diags) {
   for (std::size_t contact : report.unstrikeable_contacts) {
     const ConstraintExpr& c = model.contacts[contact];
     diags.error(c.pos, "contact '" + c.name +
-                            "' can never be struck: its gradient lies in the span of the " +
-                            span + " wherever the constraints hold");
+                           "' can never be struck: its gradient lies in the span of the " + span +
+                           " wherever the constraints hold");
   }
   return !diags.has_errors();
 }

@@ -16,8 +16,8 @@ namespace impactgen {
 std::optional<int> parse_command_line(const std::vector<std::string>& args, CommandLine& cl) {
   // the options that take a value, as the next argument or after '='
   static const std::set<std::string> kValueOptions = {
-      "-o",        "--out",   "--contact",  "--impact", "--freeze", "--state-tolerance",
-      "--state",   "--digits", "--strategy", "--suffix"};
+      "-o",      "--out",    "--contact",  "--impact", "--freeze", "--state-tolerance",
+      "--state", "--digits", "--strategy", "--suffix"};
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (kValueOptions.count(a) != 0 && i + 1 >= args.size()) {
@@ -121,7 +121,8 @@ int run_command_line(const std::vector<std::string>& args) {
                    "SET, and --state STATE.json\n";
       return 2;
     }
-    return run_eval(cl.positional[0], cl.contacts, cl.impacts.empty() ? "" : cl.impacts[0], cl.eval);
+    return run_eval(cl.positional[0], cl.contacts, cl.impacts.empty() ? "" : cl.impacts[0],
+                    cl.eval);
   }
   std::cerr << "impactgen: unknown command '" << command << "'\n" << usage_text();
   return 2;

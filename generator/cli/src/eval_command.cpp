@@ -64,11 +64,10 @@ std::optional<ExactState> read_state_file(const std::string& state_path, const M
   std::string state_text, error;
   std::error_code size_error;  // a huge regular file is refused before it is read
   const auto state_size = std::filesystem::file_size(state_path, size_error);
-  const ReadStatus status =
-      !size_error && state_size > limits::kMaxStateFileBytes
-          ? ReadStatus::too_large
-          : read_bounded(state_path, limits::kMaxStateFileBytes,
-                                    state_text);  // /dev/zero, pipes
+  const ReadStatus status = !size_error && state_size > limits::kMaxStateFileBytes
+                                ? ReadStatus::too_large
+                                : read_bounded(state_path, limits::kMaxStateFileBytes,
+                                               state_text);  // /dev/zero, pipes
   if (status == ReadStatus::too_large) {
     const std::string limit = std::to_string(limits::kMaxStateFileBytes);
     std::cerr << state_path << ": error: the state file has "

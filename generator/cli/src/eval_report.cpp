@@ -72,104 +72,98 @@ class EvalPrinter {
 
   // the reference impact of the one contact and the generic path at the same data
   void single(nlohmann::ordered_json& out) const {
-      const auto ref = reference_impact(*model, contacts[0], *state, digits);
-      out["contact"] = contact_names[0];
-      out["status"] = to_string(ref.status);
-      out["exact"] = ref.exact;
-      if (ref.status == ImpactStatus::ok ||
-          ref.status == ImpactStatus::not_approaching) {
-        out["velocities_after"] = by_coordinate(ref.velocities_after);
-        out["mu"] = text(ref.mu);
-        nlohmann::ordered_json multipliers = nlohmann::ordered_json::object();
-        for (std::size_t a = 0; a < model->constraints.size(); ++a)
-          multipliers[model->constraints[a].name] = text(ref.multipliers[a]);
-        for (std::size_t a = 0; a < model->velocity_constraints.size(); ++a)
-          multipliers[model->velocity_constraints[a].name] =
-              text(ref.multipliers[model->constraints.size() + a]);
-        out["multipliers"] = multipliers;
-        out["normal_velocity_after"] = text(ref.normal_velocity_after);
-        out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
-      }
-      out["normal_velocity_before"] = text(ref.normal_velocity_before);
-      out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
-      // the generic double path on the same data rounded to double
-      const Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
-      const Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses);
-      nlohmann::ordered_json g;
-      Eigen::VectorXd velocities;
-      ImpactStatus status;
-      if (ref.restitution == 1) {
-        const auto generic =
-            generic_impact<double>(C, b, m, v0, ref.contact_offset.to_double());
-        status = generic.status;
-        velocities = generic.velocities_after;
-        g["mu"] = generic.mu;
-        g["cond_j"] = generic.cond_j;
-      } else {
-        const auto generic = multi_contact_impact(
-            C, to_vector(ref.bilateral_offsets), b.transpose(),
-            Eigen::VectorXd::Constant(1, ref.contact_offset.to_double()), m, v0,
-            ref.restitution.to_double());
-        status = generic.status;
-        velocities = generic.velocities_after;
-      }
-      g["status"] = to_string(status);
-      if (status == ImpactStatus::ok ||
-          status == ImpactStatus::not_approaching) {
-        nlohmann::ordered_json gv = nlohmann::ordered_json::object();
-        for (std::size_t i = 0; i < n; ++i)
-          gv[model->coordinates[i].name] = velocities(static_cast<Eigen::Index>(i));
-        g["velocities_after"] = gv;
-        if (ref.status == status)
-          g["relative_error"] = relative_error(velocities, ref.velocities_after, state->velocities);
-      }
-      out["generic"] = g;
+    const auto ref = reference_impact(*model, contacts[0], *state, digits);
+    out["contact"] = contact_names[0];
+    out["status"] = to_string(ref.status);
+    out["exact"] = ref.exact;
+    if (ref.status == ImpactStatus::ok || ref.status == ImpactStatus::not_approaching) {
+      out["velocities_after"] = by_coordinate(ref.velocities_after);
+      out["mu"] = text(ref.mu);
+      nlohmann::ordered_json multipliers = nlohmann::ordered_json::object();
+      for (std::size_t a = 0; a < model->constraints.size(); ++a)
+        multipliers[model->constraints[a].name] = text(ref.multipliers[a]);
+      for (std::size_t a = 0; a < model->velocity_constraints.size(); ++a)
+        multipliers[model->velocity_constraints[a].name] =
+            text(ref.multipliers[model->constraints.size() + a]);
+      out["multipliers"] = multipliers;
+      out["normal_velocity_after"] = text(ref.normal_velocity_after);
+      out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
+    }
+    out["normal_velocity_before"] = text(ref.normal_velocity_before);
+    out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
+    // the generic double path on the same data rounded to double
+    const Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
+    const Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses);
+    nlohmann::ordered_json g;
+    Eigen::VectorXd velocities;
+    ImpactStatus status;
+    if (ref.restitution == 1) {
+      const auto generic = generic_impact<double>(C, b, m, v0, ref.contact_offset.to_double());
+      status = generic.status;
+      velocities = generic.velocities_after;
+      g["mu"] = generic.mu;
+      g["cond_j"] = generic.cond_j;
+    } else {
+      const auto generic =
+          multi_contact_impact(C, to_vector(ref.bilateral_offsets), b.transpose(),
+                               Eigen::VectorXd::Constant(1, ref.contact_offset.to_double()), m, v0,
+                               ref.restitution.to_double());
+      status = generic.status;
+      velocities = generic.velocities_after;
+    }
+    g["status"] = to_string(status);
+    if (status == ImpactStatus::ok || status == ImpactStatus::not_approaching) {
+      nlohmann::ordered_json gv = nlohmann::ordered_json::object();
+      for (std::size_t i = 0; i < n; ++i)
+        gv[model->coordinates[i].name] = velocities(static_cast<Eigen::Index>(i));
+      g["velocities_after"] = gv;
+      if (ref.status == status)
+        g["relative_error"] = relative_error(velocities, ref.velocities_after, state->velocities);
+    }
+    out["generic"] = g;
   }
 
   // the two-phase reference impact and the generic multi-contact solver
   void simultaneous(nlohmann::ordered_json& out) const {
-      const auto ref = reference_multi_impact(*model, contacts, *state, digits);
-      out["contacts"] = contact_names;
-      if (!impact_name.empty()) out["impact"] = impact_name;
-      out["status"] = to_string(ref.status);
-      out["exact"] = ref.exact;
-      out["normal_velocity_before"] = by_contact(ref.normal_velocity_before);
-      out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
-      if (ref.status == ImpactStatus::ok ||
-          ref.status == ImpactStatus::not_approaching) {
-        out["velocities_after"] = by_coordinate(ref.velocities_after);
-        out["phase1"] = {{"velocities", by_coordinate(ref.velocities_inelastic)},
-                         {"impulses", by_contact(ref.lambda_phase1)},
-                         {"kinetic_energy", text(ref.kinetic_energy_inelastic)}};
-        out["release"] = {{"velocities", by_coordinate(ref.velocities_released)}};
-        out["phase2"] = {{"impulses", by_contact(ref.lambda_phase2)}};
-        out["impulses_total"] = by_contact(ref.lambda_total);
-        out["normal_velocity_after"] = by_contact(ref.normal_velocity_after);
-        out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
-      }
-      const auto generic = multi_contact_impact(
-          to_matrix(ref.bilateral_rows, n), to_vector(ref.bilateral_offsets),
-          to_matrix(ref.contact_gradients, n), to_vector(ref.contact_offsets),
-          to_vector(ref.masses), v0, to_vector(ref.restitution));
-      nlohmann::ordered_json g;
-      g["status"] = to_string(generic.status);
-      if (!generic.message.empty()) g["message"] = generic.message;
-      if (generic.status == ImpactStatus::ok ||
-          generic.status == ImpactStatus::not_approaching) {
-        nlohmann::ordered_json gv = nlohmann::ordered_json::object();
-        for (std::size_t i = 0; i < n; ++i)
-          gv[model->coordinates[i].name] = generic.velocities_after(static_cast<Eigen::Index>(i));
-        g["velocities_after"] = gv;
-        nlohmann::ordered_json impulses = nlohmann::ordered_json::object();
-        for (std::size_t j = 0; j < contacts.size(); ++j)
-          impulses[contact_names[j]] = generic.lambda_total(static_cast<Eigen::Index>(j));
-        g["impulses_total"] = impulses;
-        if (ref.status == generic.status)
-          g["relative_error"] =
-              relative_error(generic.velocities_after, ref.velocities_after, state->velocities);
-      }
-      out["generic"] = g;
-  
+    const auto ref = reference_multi_impact(*model, contacts, *state, digits);
+    out["contacts"] = contact_names;
+    if (!impact_name.empty()) out["impact"] = impact_name;
+    out["status"] = to_string(ref.status);
+    out["exact"] = ref.exact;
+    out["normal_velocity_before"] = by_contact(ref.normal_velocity_before);
+    out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
+    if (ref.status == ImpactStatus::ok || ref.status == ImpactStatus::not_approaching) {
+      out["velocities_after"] = by_coordinate(ref.velocities_after);
+      out["phase1"] = {{"velocities", by_coordinate(ref.velocities_inelastic)},
+                       {"impulses", by_contact(ref.lambda_phase1)},
+                       {"kinetic_energy", text(ref.kinetic_energy_inelastic)}};
+      out["release"] = {{"velocities", by_coordinate(ref.velocities_released)}};
+      out["phase2"] = {{"impulses", by_contact(ref.lambda_phase2)}};
+      out["impulses_total"] = by_contact(ref.lambda_total);
+      out["normal_velocity_after"] = by_contact(ref.normal_velocity_after);
+      out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
+    }
+    const auto generic =
+        multi_contact_impact(to_matrix(ref.bilateral_rows, n), to_vector(ref.bilateral_offsets),
+                             to_matrix(ref.contact_gradients, n), to_vector(ref.contact_offsets),
+                             to_vector(ref.masses), v0, to_vector(ref.restitution));
+    nlohmann::ordered_json g;
+    g["status"] = to_string(generic.status);
+    if (!generic.message.empty()) g["message"] = generic.message;
+    if (generic.status == ImpactStatus::ok || generic.status == ImpactStatus::not_approaching) {
+      nlohmann::ordered_json gv = nlohmann::ordered_json::object();
+      for (std::size_t i = 0; i < n; ++i)
+        gv[model->coordinates[i].name] = generic.velocities_after(static_cast<Eigen::Index>(i));
+      g["velocities_after"] = gv;
+      nlohmann::ordered_json impulses = nlohmann::ordered_json::object();
+      for (std::size_t j = 0; j < contacts.size(); ++j)
+        impulses[contact_names[j]] = generic.lambda_total(static_cast<Eigen::Index>(j));
+      g["impulses_total"] = impulses;
+      if (ref.status == generic.status)
+        g["relative_error"] =
+            relative_error(generic.velocities_after, ref.velocities_after, state->velocities);
+    }
+    out["generic"] = g;
   }
 
  private:

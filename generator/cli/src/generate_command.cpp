@@ -17,12 +17,10 @@ bool compile_model(const std::string& path, const GenerateOptions& options, std:
   auto model = load_model(path, diags, options.scene);
   if (!model) return false;
   try {
-    const SymbolicModel symbolic =
-        choose_symbolic_model(*model, options.strategy);
+    const SymbolicModel symbolic = choose_symbolic_model(*model, options.strategy);
     header = emit_header(
         *model, symbolic,
-        {options.suffix, options.strategy != StrategyChoice::automatic,
-         options.scene.flags()});
+        {options.suffix, options.strategy != StrategyChoice::automatic, options.scene.flags()});
   } catch (const std::exception& e) {
     diags.error({}, e.what());
     return false;

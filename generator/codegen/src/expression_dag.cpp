@@ -1,9 +1,6 @@
 // @file expression_dag.cpp: DAG construction, canonical ordering, CSE and C++ printing.
 #include "impactgen/codegen/expression_dag.hpp"
 
-#include "impactgen/support/decimal_text.hpp"
-#include "impactgen/support/hashing.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -11,6 +8,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "impactgen/support/decimal_text.hpp"
+#include "impactgen/support/hashing.hpp"
 
 namespace impactgen {
 namespace {

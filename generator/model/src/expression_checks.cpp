@@ -35,7 +35,6 @@ const std::set<std::string>& generated_functions() {
   return names;
 }
 
-
 // an expression printed for a message
 std::string shown(const ex& e) {
   std::ostringstream out;

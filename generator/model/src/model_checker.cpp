@@ -9,11 +9,11 @@
 #include <set>
 #include <sstream>
 
+#include "impactgen/model/expression_checks.hpp"
+#include "impactgen/model/expression_parser.hpp"
 #include "impactgen/support/bounded_read.hpp"
 #include "impactgen/support/cxx_names.hpp"
 #include "impactgen/support/exact_sign.hpp"
-#include "impactgen/model/expression_checks.hpp"
-#include "impactgen/model/expression_parser.hpp"
 #include "impactgen/support/input_limits.hpp"
 
 namespace impactgen {

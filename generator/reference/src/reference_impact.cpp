@@ -94,8 +94,8 @@ numeric kinetic_energy(const std::vector<numeric>& masses, const std::vector<num
 // of `B` (given as indices), B_j u + b0_j = 0; impulses are returned with the sign
 // M (u - target) = C^T kappa + B_S^T lambda_S. False when singular.
 bool projected_velocity(const NumericSystem& sys, const std::vector<numeric>& target,
-                        const std::vector<std::size_t>& rows, int digits,
-                        std::vector<numeric>& u, std::vector<numeric>& lambda) {
+                        const std::vector<std::size_t>& rows, int digits, std::vector<numeric>& u,
+                        std::vector<numeric>& lambda) {
   const std::size_t n = target.size(), r = sys.C.size(), s = rows.size();
   const std::size_t size = n + r + s;
   std::vector<std::vector<numeric>> A(size, std::vector<numeric>(size, 0));
@@ -124,9 +124,9 @@ bool contact_projection(const NumericSystem& sys, const std::vector<numeric>& ta
   const std::size_t p = sys.B.size();
   numeric scale = 1;
   for (const numeric& x : target) scale = std::max(scale, GiNaC::abs(x));
-  const numeric tol =
-      sys.exact ? numeric(0)
-                : scale * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -(digits - 5)));
+  const numeric tol = sys.exact
+                          ? numeric(0)
+                          : scale * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -(digits - 5)));
   for (std::size_t size = 0; size <= p; ++size) {
     for (unsigned mask = 0; mask < (1u << p); ++mask) {
       std::vector<std::size_t> rows;
@@ -275,7 +275,8 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
   std::vector<numeric> impulse_velocity(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     numeric s = 0;
-    for (std::size_t j = 0; j < p; ++j) s += sys.B[j][i] * sys.restitution[j] * out.lambda_phase1[j];
+    for (std::size_t j = 0; j < p; ++j)
+      s += sys.B[j][i] * sys.restitution[j] * out.lambda_phase1[j];
     impulse_velocity[i] = s / sys.masses[i];
   }
   std::vector<numeric> delta, kappa;

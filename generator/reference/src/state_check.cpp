@@ -29,15 +29,14 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "impactgen/support/digits_guard.hpp"
 #include "impactgen/reference/reference_impact.hpp"
+#include "impactgen/support/digits_guard.hpp"
 
 namespace impactgen {
 namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
-
 
 // the Euclidean norm (exact when the sum of squares is a rational square)
 numeric norm(const std::vector<numeric>& x) {

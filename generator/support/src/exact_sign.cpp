@@ -13,7 +13,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-
 // a value for a message: as written when short, else to 17 significant digits
 std::string shown(const ex& x) {
   std::ostringstream out;

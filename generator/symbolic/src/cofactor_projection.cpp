@@ -90,8 +90,8 @@ class CofactorProjection final : public BilateralProjection {
                       : defs.define("cof_" + std::to_string(a) + "_" + std::to_string(b),
                                     minors.cofactor(b, a));
     if (k_ > 0) {
-      const ex A =
-          defs.define("det_a", sum_over(k_, [&](std::size_t j) { return gram[0][j] * adj_[j][0]; }));
+      const ex A = defs.define(
+          "det_a", sum_over(k_, [&](std::size_t j) { return gram[0][j] * adj_[j][0]; }));
       inv_A_ = defs.define("inv_det_a", 1 / A);
       ex diag_product = 1;
       for (std::size_t a = 0; a < k_; ++a) diag_product *= gram[a][a];
@@ -119,9 +119,9 @@ class CofactorProjection final : public BilateralProjection {
       t[i] = defs_.define("t_" + name + "_" + names_[i], b[i] - along_constraints * inv_A_);
       out.R[i] = defs_.define("R_" + name + "_" + names_[i], -inv_m_[i] * t[i]);
     }
-    out.sum_m_R2 = defs_.define("sum_m_R2_" + name, sum_over(n_, [&](std::size_t i) {
-                                  return GiNaC::pow(t[i], 2) * inv_m_[i];
-                                }));
+    out.sum_m_R2 =
+        defs_.define("sum_m_R2_" + name,
+                     sum_over(n_, [&](std::size_t i) { return GiNaC::pow(t[i], 2) * inv_m_[i]; }));
     for (std::size_t a = 0; a < k_; ++a) out.multiplier_direction.push_back(y[a] * inv_A_);
     return out;
   }

@@ -3,8 +3,8 @@
 
 #include <stdexcept>
 
-#include "impactgen/symbolic/bilateral_projection.hpp"
 #include "impactgen/model/expression_checks.hpp"
+#include "impactgen/symbolic/bilateral_projection.hpp"
 
 namespace impactgen {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "hostile_support.hpp"
-#include "impactgen/support/input_limits.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/reference/state_file.hpp"
+#include "impactgen/support/input_limits.hpp"
 
 namespace impactgen_test {
 namespace {

@@ -8,8 +8,8 @@
 #include <initializer_list>
 #include <string>
 
-#include "impactgen/model/expression_checks.hpp"
 #include "hostile_support.hpp"
+#include "impactgen/model/expression_checks.hpp"
 
 namespace impactgen_test {
 namespace {

@@ -14,8 +14,8 @@
 #include <set>
 #include <string>
 
-#include "impactgen/support/atomic_file.hpp"
 #include "cli_support.hpp"
+#include "impactgen/support/atomic_file.hpp"
 #include "impactgen/support/text_escape.hpp"
 
 namespace {

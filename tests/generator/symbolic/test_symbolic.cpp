@@ -5,11 +5,11 @@
 #include <random>
 #include <tuple>
 
-#include "impactgen/codegen/header_emitter.hpp"
 #include "impactgen/analysis/front_end.hpp"
+#include "impactgen/codegen/header_emitter.hpp"
+#include "impactgen/codegen/strategy_choice.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/reference/reference_impact.hpp"
-#include "impactgen/codegen/strategy_choice.hpp"
 #include "impactgen/symbolic/symbolic_impact.hpp"
 #include "model_files.hpp"
 
@@ -179,7 +179,8 @@ INSTANTIATE_TEST_SUITE_P(ExampleModels, SymbolicIdentities,
 // the fully expanded identity G R = 0 holds as a rational function (small models)
 TEST(SymbolicIdentities, GRVanishesSymbolicallyForPendulum) {
   const impactgen::Model model = load("pendulum_slanted_wall");
-  const impactgen::SymbolicModel sym = impactgen::choose_symbolic_model(model, impactgen::StrategyChoice::automatic);
+  const impactgen::SymbolicModel sym =
+      impactgen::choose_symbolic_model(model, impactgen::StrategyChoice::automatic);
   const auto& R = sym.contacts[0].impact.R;
   ex GR = 0;
   for (std::size_t i = 0; i < R.size(); ++i)

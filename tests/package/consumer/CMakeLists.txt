@@ -23,7 +23,7 @@ else()
 endif()
 
 # a subproject leaves the parent's settings alone and adds none of its own demo or test targets
-foreach(target IN ITEMS demo quickstart quickstart_checked_in test_models test_generator
+foreach(target IN ITEMS demo quickstart quickstart_checked_in test_models test_generator_analysis
                         test_generator_cli impactgen_example_headers impactgen_bench)
   if(TARGET ${target})
     message(FATAL_ERROR "impactgen added its own target '${target}' to the consumer")

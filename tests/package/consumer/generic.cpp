@@ -33,8 +33,8 @@ int main() {
     worst = std::fmax(worst, std::fabs(generic.velocities_after(i) - out.velocities_after[i]));
     scale = std::fmax(scale, std::fabs(v0[i]));
   }
-  const double bound =
-      10 * n * (generic.cond_j + out.conditioning()) * std::numeric_limits<double>::epsilon() * scale;
+  const double bound = 10 * n * (generic.cond_j + out.conditioning()) *
+                       std::numeric_limits<double>::epsilon() * scale;
   std::printf("generic: status %s, |generic - generated| = %.3g (bound %.3g)\n",
               impactgen::to_string(generic.status), worst, bound);
   return generic.status == impactgen::ImpactStatus::ok && worst <= bound ? 0 : 1;

@@ -20,10 +20,10 @@ enum class NodeKind { number, input, add, mul, power, function, group };
 
 struct Node {
   NodeKind kind;
-  std::string text;                // number: "p/q" or "pi"; input: C++ text; function: name
-  GiNaC::numeric value;            // number: its value; power: the exponent
-  std::vector<NodeId> children;    // canonical order for add/mul
-  std::uint64_t hash = 0;          // structural, machine-independent
+  std::string text;              // number: "p/q" or "pi"; input: C++ text; function: name
+  GiNaC::numeric value;          // number: its value; power: the exponent
+  std::vector<NodeId> children;  // canonical order for add/mul
+  std::uint64_t hash = 0;        // structural, machine-independent
 };
 
 // Maps the input symbols of a routine to the C++ text that reads them ("q[0]", "params.m1").
@@ -39,7 +39,7 @@ struct Statement {
 // return between phases skips the work of later ones.
 struct CompiledRoutine {
   std::vector<std::vector<Statement>> phases;
-  std::size_t op_count = 0;     // + - * / and function calls in all statements
+  std::size_t op_count = 0;  // + - * / and function calls in all statements
   std::size_t temp_count = 0;
 };
 

@@ -67,15 +67,16 @@ struct FrozenValue {
 };
 
 struct Model {
-  std::string name;         // C++ identifier: namespace of the generated code
+  std::string name;  // C++ identifier: namespace of the generated code
   std::string description;
-  std::string source_name;  // file name of the model (no directory: keeps output machine-independent)
+  std::string
+      source_name;  // file name of the model (no directory: keeps output machine-independent)
   std::string source_text;  // raw bytes of the model file, for the banner hash
   std::vector<Parameter> parameters;
   std::vector<Point> points;
   std::vector<Coordinate> coordinates;
-  std::vector<ConstraintExpr> constraints;  // bilateral
-  std::vector<ConstraintExpr> contacts;     // unilateral
+  std::vector<ConstraintExpr> constraints;               // bilateral
+  std::vector<ConstraintExpr> contacts;                  // unilateral
   std::vector<VelocityConstraint> velocity_constraints;  // nonholonomic (bilateral)
   std::vector<ImpactSet> impacts;                        // simultaneous contact sets
   std::vector<FrozenValue> frozen;                       // folded into the code (--freeze)

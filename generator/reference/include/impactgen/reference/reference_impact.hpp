@@ -21,11 +21,11 @@ struct ReferenceImpact {
   std::vector<GiNaC::numeric> multipliers;       // lambda_a, paper's sign
   GiNaC::numeric mu, normal_velocity_before, normal_velocity_after;
   GiNaC::numeric kinetic_energy_before, kinetic_energy_after;
-  std::vector<GiNaC::numeric> masses;                           // at the state's parameters
+  std::vector<GiNaC::numeric> masses;                            // at the state's parameters
   std::vector<std::vector<GiNaC::numeric>> constraint_jacobian;  // C: every bilateral row
-  std::vector<GiNaC::numeric> bilateral_offsets;                // c (C v + c = 0)
-  std::vector<GiNaC::numeric> contact_gradient;                 // b (n)
-  GiNaC::numeric contact_offset = 0;                            // dphi/dt
+  std::vector<GiNaC::numeric> bilateral_offsets;                 // c (C v + c = 0)
+  std::vector<GiNaC::numeric> contact_gradient;                  // b (n)
+  GiNaC::numeric contact_offset = 0;                             // dphi/dt
   GiNaC::numeric restitution = 1;
 };
 

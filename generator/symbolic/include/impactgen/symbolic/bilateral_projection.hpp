@@ -25,7 +25,6 @@ enum class Strategy {
 // "cofactor", "qr" or "householder"
 const char* to_string(Strategy strategy);
 
-
 // A contact gradient b after projection: R = -P b and what the impact formulas need of it.
 struct ProjectedGradient {
   std::vector<GiNaC::ex> R;                     // R_i = -(P b)_i, paper (1.5)

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "impactgen/symbolic/bilateral_projection.hpp"
 #include "impactgen/model/model_ir.hpp"
+#include "impactgen/symbolic/bilateral_projection.hpp"
 
 namespace impactgen {
 
@@ -33,15 +33,15 @@ struct Definitions {
 // The impact map of one contact (paper Section 1), every output an expression in
 // positions, velocities v0, parameters and the intermediate symbols.
 struct ContactImpact {
-  GiNaC::ex normal_velocity_before;          // gamma0 = b . v0 + b0
-  std::vector<GiNaC::ex> velocities_after;   // v_i = v0_i + mu R_i
-  std::vector<GiNaC::ex> multipliers;        // lambda_a = -mu (a^-1 a_b)_a, per bilateral row
-  GiNaC::ex mu;                              // (1 + e) gamma0 / sum m R^2 (e = 1: (1.4))
-  GiNaC::ex normal_velocity_after;           // b . v + b0
-  GiNaC::ex det_ratio;                       // A / prod a_aa, in (0, 1]; 1 when k = 0
-  GiNaC::ex normal_ratio;                    // sum m R^2 / (b^T M^-1 b), in [0, 1]
-  std::vector<GiNaC::ex> R;                  // R_i (1.5)
-  GiNaC::ex sum_m_R2;                        // sum m_i R_i^2
+  GiNaC::ex normal_velocity_before;         // gamma0 = b . v0 + b0
+  std::vector<GiNaC::ex> velocities_after;  // v_i = v0_i + mu R_i
+  std::vector<GiNaC::ex> multipliers;       // lambda_a = -mu (a^-1 a_b)_a, per bilateral row
+  GiNaC::ex mu;                             // (1 + e) gamma0 / sum m R^2 (e = 1: (1.4))
+  GiNaC::ex normal_velocity_after;          // b . v + b0
+  GiNaC::ex det_ratio;                      // A / prod a_aa, in (0, 1]; 1 when k = 0
+  GiNaC::ex normal_ratio;                   // sum m R^2 / (b^T M^-1 b), in [0, 1]
+  std::vector<GiNaC::ex> R;                 // R_i (1.5)
+  GiNaC::ex sum_m_R2;                       // sum m_i R_i^2
 };
 
 struct SymbolicContact {
@@ -58,27 +58,27 @@ struct SymbolicContact {
 // velocity u_free (v0 made to satisfy C v + c = 0) and q1 = B u_free + b0.
 struct SymbolicImpactSet {
   std::string name;
-  std::vector<std::size_t> contacts;                 // indices into SymbolicModel::contacts
-  std::vector<GiNaC::ex> normal_velocities_before;   // gamma0_j = b_j . v0 + b0_j
-  std::vector<std::vector<GiNaC::ex>> R;             // R[j][i]
-  std::vector<std::vector<GiNaC::ex>> delassus;      // D[j][l]
-  std::vector<GiNaC::ex> u_free;                     // per coordinate
-  std::vector<GiNaC::ex> q1;                         // per contact
-  std::vector<GiNaC::ex> restitution;                // per contact
-  std::vector<GiNaC::ex> normal_ratios;              // per contact, as in ContactImpact
-  GiNaC::ex det_ratio;                               // as in ContactImpact
+  std::vector<std::size_t> contacts;                // indices into SymbolicModel::contacts
+  std::vector<GiNaC::ex> normal_velocities_before;  // gamma0_j = b_j . v0 + b0_j
+  std::vector<std::vector<GiNaC::ex>> R;            // R[j][i]
+  std::vector<std::vector<GiNaC::ex>> delassus;     // D[j][l]
+  std::vector<GiNaC::ex> u_free;                    // per coordinate
+  std::vector<GiNaC::ex> q1;                        // per contact
+  std::vector<GiNaC::ex> restitution;               // per contact
+  std::vector<GiNaC::ex> normal_ratios;             // per contact, as in ContactImpact
+  GiNaC::ex det_ratio;                              // as in ContactImpact
 };
 
 struct SymbolicModel {
   Strategy strategy = Strategy::cofactor;                   // how the projection is evaluated
-  std::vector<GiNaC::ex> masses;                           // m_i per coordinate
-  std::vector<GiNaC::ex> constraint_residuals;             // f_a
+  std::vector<GiNaC::ex> masses;                            // m_i per coordinate
+  std::vector<GiNaC::ex> constraint_residuals;              // f_a
   std::vector<std::vector<GiNaC::ex>> constraint_jacobian;  // G_ai = df_a/dx_i
   // every bilateral row at velocity level, C v + c = 0: holonomic rows (G, c = df/dt), then
   // nonholonomic rows (coefficients of the velocities, c = the velocity-free part)
   std::vector<std::vector<GiNaC::ex>> bilateral_rows;
   std::vector<GiNaC::ex> bilateral_offsets;
-  GiNaC::ex kinetic_energy;                                 // 1/2 sum m_i v_i^2
+  GiNaC::ex kinetic_energy;  // 1/2 sum m_i v_i^2
   std::vector<SymbolicContact> contacts;
   std::vector<SymbolicImpactSet> impact_sets;
   Definitions definitions;  // shared intermediates (gradients, Gram entries, minors, ...)
