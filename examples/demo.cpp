@@ -40,7 +40,9 @@ bool demo(typename Model::Contact contact, std::vector<double> q_guess,
     std::vector<double> g(static_cast<std::size_t>(k * n) + 1);
     Model::constraint_jacobian(q.data(), params, g.data());
     for (int a = 0; a < k; ++a)
-      for (int i = 0; i < n; ++i) G(a, i) = g[static_cast<std::size_t>(a * n + i)];
+      for (int i = 0; i < n; ++i)
+        G(a, i) =
+            g[static_cast<std::size_t>(a) * Model::kNumCoordinates + static_cast<std::size_t>(i)];
     return G;
   };
   auto gradient_b = [&](const Eigen::VectorXd& q) {

@@ -64,7 +64,7 @@ std::optional<GiNaC::numeric> value_at_defaults(const impactgen::Model& model, c
   GiNaC::exmap defaults;
   for (const impactgen::Parameter& p : model.parameters) defaults[p.symbol] = p.default_value;
   const long saved = GiNaC::Digits;
-  GiNaC::Digits = 2 * kEvalDigits;
+  GiNaC::Digits = 2L * kEvalDigits;
   std::optional<GiNaC::numeric> out;
   try {
     const GiNaC::ex v = e.subs(defaults).evalf();

@@ -178,7 +178,7 @@ std::vector<FloatState> random_states(const Spec& spec) {
     for (std::size_t i = 0; i < n; ++i) v(static_cast<Eigen::Index>(i)) = speed * rng.normal();
     if (rows > 0) {
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(C);
-      const Eigen::VectorXd sv = svd.singularValues();
+      const Eigen::VectorXd& sv = svd.singularValues();
       if (!(sv(sv.size() - 1) > 1e-2 * sv(0))) continue;  // keep cond(C) <= 100
       v -= min_norm_solve(C, C * v + c);
     }

@@ -119,7 +119,8 @@ void check_generated(const json& c, ImpactFn impact, JacobianFn jacobian, MassFn
   masses(m);
   Eigen::MatrixXd Gm(K, N);
   for (std::size_t a = 0; a < K; ++a)
-    for (std::size_t i = 0; i < N; ++i) Gm(a, i) = G[a * N + i];
+    for (std::size_t i = 0; i < N; ++i)
+      Gm(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i)) = G[a * N + i];
   const Eigen::VectorXd bv = Eigen::Map<Eigen::VectorXd>(b, N);
   const Eigen::VectorXd mv = Eigen::Map<Eigen::VectorXd>(m, N);
   const Eigen::VectorXd v0v = Eigen::Map<Eigen::VectorXd>(v0, N);

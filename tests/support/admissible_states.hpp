@@ -309,6 +309,7 @@ Placement place(const std::vector<std::size_t>& closed, std::array<double, Model
                 const typename Model::template Parameters<double>& params, double length,
                 Random& rng, double& residual, bool& repaired) {
   std::vector<ContactTarget> targets;
+  targets.reserve(closed.size());
   for (std::size_t c : closed) targets.push_back({c, 0.0});
   repaired = false;
   for (int round = 0; round <= kRepairRounds; ++round) {
@@ -325,8 +326,8 @@ Placement place(const std::vector<std::size_t>& closed, std::array<double, Model
     if (penetrated.empty()) {
       Eigen::VectorXd F;
       Eigen::MatrixXd jac;
-      const std::vector<ContactTarget> closed_only(targets.begin(),
-                                                   targets.begin() + closed.size());
+      const std::vector<ContactTarget> closed_only(
+          targets.begin(), targets.begin() + static_cast<std::ptrdiff_t>(closed.size()));
       position_rows<Model>(closed_only, q, t, params, F, jac);
       residual =
           relative_residual(F, jac, Eigen::Map<const Eigen::VectorXd>(q.data(), Model::kN), length);

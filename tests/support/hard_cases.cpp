@@ -367,7 +367,7 @@ const std::vector<HardFamily>& hard_families() {
 }
 
 std::string model_path(const std::string& stem) {
-  const std::string hard = std::string(IMPACTGEN_SOURCE_DIR) + "/models/hard/" + stem + ".toml";
+  std::string hard = std::string(IMPACTGEN_SOURCE_DIR) + "/models/hard/" + stem + ".toml";
   if (std::ifstream(hard).good()) return hard;
   return std::string(IMPACTGEN_SOURCE_DIR) + "/models/" + stem + ".toml";
 }

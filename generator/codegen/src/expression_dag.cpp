@@ -97,7 +97,7 @@ class DagBuilder {
       const NodeKind kind = GiNaC::is_a<GiNaC::add>(e) ? NodeKind::add : NodeKind::mul;
       std::vector<NodeId> children;
       for (std::size_t i = 0; i < e.nops(); ++i) children.push_back(convert(e.op(i)));
-      return make_commutative(kind, std::move(children));
+      return make_commutative(kind, children);
     }
     if (GiNaC::is_a<GiNaC::power>(e)) {
       const NodeId base = convert(e.op(0));
@@ -167,7 +167,7 @@ class DagBuilder {
 
   // sums and products: constants folded, sign wrappers lifted into the product's coefficient,
   // children sorted; a sum is stored as the canonical one of S and -S (see make_power)
-  NodeId make_commutative(NodeKind kind, std::vector<NodeId> children) {
+  NodeId make_commutative(NodeKind kind, const std::vector<NodeId>& children) {
     std::vector<NodeId> flat;
     numeric constant = kind == NodeKind::add ? 0 : 1;
     for (NodeId c : children) {
@@ -216,6 +216,7 @@ class DagBuilder {
     // the sum and its negation: keep the smaller in the structural order
     const NodeId sum = make(kind, "", 0, flat);
     std::vector<NodeId> negated;
+    negated.reserve(flat.size());
     for (NodeId c : flat) negated.push_back(negate(c));
     std::sort(negated.begin(), negated.end(), [this](NodeId a, NodeId b) { return less(a, b); });
     const NodeId negated_sum = make(kind, "", 0, std::move(negated));
@@ -255,12 +256,12 @@ class DagBuilder {
     auto key = std::make_tuple(kind, text, children);
     auto found = unique_.find(key);
     if (found != unique_.end()) return found->second;
-    Node node{kind, text, value, children, 0};
+    Node node{kind, text, value, std::move(children), 0};
     std::uint64_t h = kFnv1aOffsetBasis;
     const int k = static_cast<int>(kind);
     h = fnv1a_append(h, &k, sizeof k);
     h = fnv1a_append(h, text.data(), text.size());
-    for (NodeId c : children) h = fnv1a_append(h, &nodes[c].hash, sizeof(std::uint64_t));
+    for (NodeId c : node.children) h = fnv1a_append(h, &nodes[c].hash, sizeof(std::uint64_t));
     node.hash = h;
     nodes.push_back(std::move(node));
     unique_.emplace(std::move(key), nodes.size() - 1);

@@ -415,7 +415,7 @@ class Parser {
     if (t.kind != TokenKind::minus && t.kind != TokenKind::plus) return parse_power();
     const Token op = next();
     enter(op);
-    const ex operand = parse_unary();
+    ex operand = parse_unary();
     leave();
     if (op.kind == TokenKind::plus) return operand;
     return evaluate(op.offset, [&] { return -operand; });
@@ -423,7 +423,7 @@ class Parser {
 
   // power := primary ('^' unary)?
   ex parse_power() {
-    const ex base = parse_primary();
+    ex base = parse_primary();
     if (peek().kind != TokenKind::caret) return base;
     const Token op = next();
     enter(op);
@@ -452,7 +452,7 @@ class Parser {
       if (e.is_rational() && !exponent_within_limit(e))
         throw ParseError{offset, exponent_limit_message(e)};
     }
-    const ex result = evaluate(offset, [&] { return GiNaC::pow(base, exponent); });
+    ex result = evaluate(offset, [&] { return GiNaC::pow(base, exponent); });
     if ((has_nonreal(result) || is_nonreal_constant(result)) && !has_nonreal(base) &&
         !has_nonreal(exponent))
       throw ParseError{offset, "result of " + what + " is not a real number"};
@@ -470,7 +470,7 @@ class Parser {
         return lookup_name(t);
       case TokenKind::lparen: {
         enter(t);
-        const ex value = parse_expr();
+        ex value = parse_expr();
         leave();
         const Token& close = peek();
         if (close.kind != TokenKind::rparen) fail_after_expression(close, /*inside_parens=*/true);
@@ -533,7 +533,7 @@ class Parser {
                                           (builtin->arity == 1 ? " argument" : " arguments") +
                                           ", got " + std::to_string(args.size())};
       if (builtin->name == "pow") return make_power(args[0], args[1], name.offset, "'pow'");
-      const ex result = evaluate(name.offset, [&] { return builtin->build(args); });
+      ex result = evaluate(name.offset, [&] { return builtin->build(args); });
       bool args_real = true;
       for (const ex& a : args) args_real = args_real && !has_nonreal(a);
       if (args_real && (has_nonreal(result) || is_nonreal_constant(result)))
@@ -602,6 +602,7 @@ std::optional<GiNaC::ex> parse_expression(std::string_view text, SourcePos origi
 const std::vector<std::string>& builtin_function_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
+    out.reserve(kBuiltins.size());
     for (const Builtin& b : kBuiltins) out.emplace_back(b.name);
     return out;
   }();

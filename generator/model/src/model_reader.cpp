@@ -136,6 +136,7 @@ std::vector<std::pair<std::string, const TomlValue*>> entries_in_file_order(
     return a.item.first < b.item.first;
   });
   std::vector<std::pair<std::string, const TomlValue*>> out;
+  out.reserve(entries.size());
   for (Entry& e : entries) out.push_back(std::move(e.item));
   return out;
 }
@@ -373,6 +374,7 @@ class Reader {
   void check_counts(const ParsedModel& model) {
     auto keys = [](const std::vector<ParsedEntry>& entries) {
       std::vector<SourcePos> out;
+      out.reserve(entries.size());
       for (const ParsedEntry& e : entries) out.push_back(e.key.pos);
       return out;
     };

@@ -177,7 +177,7 @@ bool write_and_close(int fd, const std::string& contents) {
 // writes `contents` to a new temporary beside `target`; its name, or "" with `error` set
 std::string stage(const std::string& target, const std::string& contents, WriteError& error) {
   for (int attempt = 0; attempt < 64; ++attempt) {
-    const std::string temporary = random_name(target, "tmp");
+    std::string temporary = random_name(target, "tmp");
     const int fd = open_new_file(temporary);
     if (fd < 0 && errno == EEXIST) continue;  // a name taken (or planted): draw another
     if (fd < 0 || !write_and_close(fd, contents)) {
@@ -208,7 +208,7 @@ std::string copy_previous(const std::string& target, const struct stat& st) {
     return "";
   }
   for (int attempt = 0; attempt < 64; ++attempt) {
-    const std::string copy = random_name(target, "old");
+    std::string copy = random_name(target, "old");
     if (S_ISLNK(st.st_mode)) {
       if (::symlink(text.c_str(), copy.c_str()) == 0) return copy;
       if (errno != EEXIST) return "";
@@ -240,6 +240,8 @@ bool keep_previous(Staged& s, const CommitCalls& calls, WriteError& error) {
     }
     if (errno != EEXIST) break;
   }
+  // ENOTSUP and EOPNOTSUPP are one value on Linux, two on other systems
+  // NOLINTNEXTLINE(misc-redundant-expression)
   if (errno == EPERM || errno == ENOTSUP || errno == EOPNOTSUPP || errno == EMLINK) {
     s.backup = copy_previous(s.target, st);
     if (!s.backup.empty()) return true;

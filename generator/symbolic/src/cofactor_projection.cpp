@@ -50,7 +50,7 @@ class MinorExpansion {
     for (auto r : rows) name += std::to_string(r);
     name += "_";
     for (auto c : cols) name += std::to_string(c);
-    const ex named = defs_.define(name, sum);
+    ex named = defs_.define(name, sum);
     memo_.emplace(key, named);
     return named;
   }

@@ -97,7 +97,7 @@ class QrProjection final : public OrthogonalProjection {
   ex remove_component(std::vector<ex>& w, std::size_t b, const std::string& name) {
     const ex h = with_row(b, w);
     if (h.is_zero()) return 0;  // disjoint supports: nothing to remove
-    const ex named = defs_.define("h_" + name, h * inv_d_[b]);
+    ex named = defs_.define("h_" + name, h * inv_d_[b]);
     for (std::size_t i = 0; i < n_; ++i)
       if (!W_[b][i].is_zero()) w[i] = defs_.define(name + "_" + names_[i], w[i] - named * W_[b][i]);
     return named;

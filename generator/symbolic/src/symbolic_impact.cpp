@@ -37,7 +37,7 @@ ex Definitions::define(const std::string& name, const ex& value) {
 }
 
 ex Definitions::define_grouped(const std::string& name, const ex& value) {
-  const ex symbol = define(name, value);
+  ex symbol = define(name, value);
   if (GiNaC::is_a<GiNaC::symbol>(symbol) && by_symbol.count(symbol)) grouped.insert(symbol);
   return symbol;
 }

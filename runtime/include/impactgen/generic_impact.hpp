@@ -306,7 +306,8 @@ GenericImpact<Scalar, N, K> generic_impact(const Eigen::Matrix<Scalar, K, N>& G,
   const Scalar c_max = n > 0 ? c.cwiseAbs().maxCoeff() : Scalar(0);
   bool degenerate = !(c_max > Scalar(0));
   const Vec cs = degenerate ? Vec(c) : Vec(c / c_max);
-  Vec ts = cs;                             // tangent part of cs: cs - Q1 Q1^T cs
+  // tangent part of cs: cs - Q1 Q1^T cs (assigned below: clang-tidy 14 misses it)
+  Vec ts = cs;                             // NOLINT(performance-unnecessary-copy-initialization)
   Eigen::Matrix<Scalar, K, 1> lambda_dir;  // a^-1 J c / c_max = Pi R1^-1 (Q^T cs)_1 (lambda/-mu)
   lambda_dir.setZero(k);
   Scalar cond_j = Scalar(1);

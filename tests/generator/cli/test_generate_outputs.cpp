@@ -150,7 +150,7 @@ TEST_F(GenerateOutputs, UserTextCannotInjectCode) {
   // a comment, and the #error literal must stay one string
   const std::string name = "m\n#error injected \"\\.toml";
   std::string model = kGoodModel;
-  model.insert(model.find("\n") + 1,
+  model.insert(model.find('\n') + 1,
                "description = \"nul \\u0000 bell \\u0007 cr \\r newline \\n#error injected too "
                "\\\\\"\n");
   write_bytes(dir_ / name, model);

@@ -52,7 +52,8 @@ TEST_F(BigModelInputs, HundredThousandNestedInlineTablesAreRefusedBeforeToml11) 
   text += "1" + std::string(100000, '}') + "\n";
   const RunResult run = generate(text);
   EXPECT_EQ(run.exit_code, 1);
-  const std::size_t bracket = head.size() + 5 * limits::kMaxNestingDepth;  // "{a = " each
+  const std::size_t bracket =
+      head.size() + 5 * std::size_t{limits::kMaxNestingDepth};  // "{a = " each
   EXPECT_EQ(run.err, "m.toml:" + position_of(text, bracket) + ": " + nesting_message());
   EXPECT_TRUE(nothing_written());
 }
@@ -69,7 +70,8 @@ TEST_F(BigModelInputs, DottedKeysOfHundredThousandPartsAreRefusedBeforeToml11) {
     const RunResult run = generate(text);
     EXPECT_EQ(run.exit_code, 1);
     // the dot that makes the key's parts one more than the limit
-    const std::size_t dot = head.size() + open.size() + 2 * (limits::kMaxNestingDepth - 1);
+    const std::size_t dot =
+        head.size() + open.size() + 2 * std::size_t{limits::kMaxNestingDepth - 1};
     EXPECT_EQ(run.err, "m.toml:" + position_of(text, dot) + ": error: a dotted key has more than " +
                            std::to_string(limits::kMaxNestingDepth) +
                            " parts (kMaxNestingDepth, see Limits in docs/model-format.md); a model "

@@ -20,7 +20,6 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 using GiNaC::numeric;
 using impactgen::ResidualKind;
 using impactgen_test::RunResult;

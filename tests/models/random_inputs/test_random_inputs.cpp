@@ -122,7 +122,7 @@ class Random {
 template <typename S>
 S power_of_two_scale(Random& random, int e_lo, int e_hi) {
   const S mantissa = static_cast<S>(random.uniform(0.5, 1.0));
-  const int e = e_lo + static_cast<int>(random.below(static_cast<std::uint64_t>(e_hi - e_lo + 1)));
+  const int e = e_lo + static_cast<int>(random.below(static_cast<std::uint64_t>(e_hi - e_lo) + 1));
   const S value = std::ldexp(mantissa, e);
   return random.below(2) ? value : -value;
 }
@@ -239,6 +239,9 @@ std::string one_contact_violation(const Inputs<M, S>& in, ImpactStatus status,
     return in.non_finite() ? "a non-finite input not reported"
                            : "non_finite_input at finite inputs";
   if (status == ImpactStatus::degenerate || status == ImpactStatus::non_finite_input)
+    // bytes, padding included: both were filled with one pattern and a routine that fails
+    // must write nothing (a NaN written over a NaN would compare unequal as values)
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     return std::memcmp(&out, &before, sizeof out) == 0 ? "" : "outputs written on a failure";
   const bool finite = all_finite(out.velocities_after) && all_finite(out.multipliers) &&
                       std::isfinite(out.mu) && std::isfinite(out.normal_velocity_before) &&
@@ -270,6 +273,9 @@ std::string impact_set_violation(const Inputs<M, S>& in, ImpactStatus status, co
     return in.non_finite() ? "a non-finite input not reported"
                            : "non_finite_input at finite inputs";
   if (status == ImpactStatus::degenerate || status == ImpactStatus::non_finite_input)
+    // bytes, padding included: both were filled with one pattern and a routine that fails
+    // must write nothing (a NaN written over a NaN would compare unequal as values)
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     return std::memcmp(&out, &before, sizeof out) == 0 ? "" : "outputs written on a failure";
   const bool finite =
       all_finite(out.velocities_after) && all_finite(out.velocities_inelastic) &&
@@ -302,12 +308,11 @@ std::string impact_set_violation(const Inputs<M, S>& in, ImpactStatus status, co
   return unchanged ? "" : "not_approaching with changed outputs or an approaching contact";
 }
 
-// a result filled with a byte pattern, to see whether a routine wrote it
+// fills a result, padding included, with a byte pattern, to see whether a routine wrote it
+// (both the output and its reference copy are filled so: a copy need not copy the padding)
 template <typename Result>
-Result sentinel() {
-  Result r;
+void fill_sentinel(Result& r) {
   std::memset(static_cast<void*>(&r), 0xa5, sizeof r);
-  return r;
 }
 
 // describes the inputs of a failed call (the first of each tally)
@@ -337,8 +342,9 @@ void check_sets(const Inputs<M, S>& in, Tally& tally, impactgen::TypeList<Sets..
   auto one = [&](auto set) {
     using Set = decltype(set);
     using Result = typename Set::template Result<S>;
-    const Result before = sentinel<Result>();
-    Result out = before;
+    Result before, out;
+    fill_sentinel(before);
+    fill_sentinel(out);
     ImpactStatus status;
     if constexpr (M::kUsesTime)
       status = Set::impact(in.q.data(), in.t, in.v0.data(), in.params, &out);
@@ -358,8 +364,9 @@ template <typename M, typename S>
 void check_inputs(const Inputs<M, S>& in, Tally& one_contact, Tally& impact_set) {
   for (std::size_t c = 0; c < M::kNumContacts; ++c) {
     using Result = typename M::template ImpactResult<S>;
-    const Result before = sentinel<Result>();
-    Result out = before;
+    Result before, out;
+    fill_sentinel(before);
+    fill_sentinel(out);
     const ImpactStatus status =
         TestModel<M>::impact(c, in.q.data(), in.t, in.v0.data(), in.params, &out);
     ++one_contact.calls[std::min(status_index(status), kStatuses - 1)];
