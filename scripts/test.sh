@@ -26,6 +26,8 @@ launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR="$root"
+  # the -g builds (asan, fuzz) otherwise hash the working directory: a new clone would miss
+  export CCACHE_NOHASHDIR=1
 fi
 jobs=$(nproc)
 failed=()
