@@ -15,6 +15,10 @@
 #
 # Environment: IMPACTGEN (a host impactgen; default: build it in IMPACTGEN_EMBEDDED_BUILD_DIR,
 # default build-embedded), IMPACTGEN_JOBS (default 2).
+#
+# Long on purpose (~700 lines): one report whose sections share the build of the measured
+# routines (the toolchain flags, the wrappers, the call-graph reading); each section is a
+# function.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${IMPACTGEN_EMBEDDED_BUILD_DIR:-"$root/build-embedded"}

@@ -7,6 +7,10 @@
 // contacts" states the law and the properties.
 //
 // Error bounds: docs/theory.md, "Error bounds of the impact-set tests".
+//
+// Long on purpose (~1,250 lines): 16 typed tests of one subject over one fixture (the set's
+// states, the generic two-phase law as the oracle, the error bounds); apart, each file would
+// repeat the fixture.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

@@ -48,6 +48,10 @@
 // Derived checks (normal velocity, energy, bilateral constraints, minimum property, KKT
 // residual, state residuals) propagate err <= tol through the quantity checked; each states its
 // bound.
+//
+// Long on purpose (~1,200 lines): 16 typed tests of one subject sharing the error model above and
+// its helpers (kinetic-metric errors, the velocity scale, the reference draws); apart, each file
+// would repeat them.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

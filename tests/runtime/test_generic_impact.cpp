@@ -1,4 +1,6 @@
 // @file test_generic_impact.cpp: tests of generic_impact, two_phase_impact and kkt_impact.
+// Long on purpose (~780 lines): three routines of one law (generic, two-phase, KKT) held against
+// each other over the same scenes and random states, which they share.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>

@@ -1,4 +1,6 @@
 // @file test_multi_contact.cpp: tests of multi_contact_impact (the generic two-phase law).
+// Long on purpose (~980 lines): the exact textbook cases, the properties over random scenes and
+// the failure statuses of one routine, sharing one set of scene builders.
 #include <gtest/gtest.h>
 
 #include <cmath>
