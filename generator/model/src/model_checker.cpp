@@ -343,11 +343,13 @@ class Checker {
     const std::string subject = what + " '" + entry.key.text + "'";
     std::string obstacle = code_generation_obstacle(expr);
     for (std::size_t i = 0; i < variables.size() && obstacle.empty(); ++i) {
-      obstacle = code_generation_obstacle(
-          real_derivative(expr, GiNaC::ex_to<GiNaC::symbol>(variables[i])));
-      if (!obstacle.empty())
-        obstacle = "its derivative in " + GiNaC::ex_to<GiNaC::symbol>(variables[i]).get_name() +
-                   " " + obstacle;
+      const GiNaC::symbol& variable = GiNaC::ex_to<GiNaC::symbol>(variables[i]);
+      try {
+        obstacle = code_generation_obstacle(real_derivative(expr, variable));
+      } catch (const std::exception& e) {  // GiNaC's pole_error: 0^f differentiated, say
+        obstacle = std::string("is undefined (GiNaC: ") + e.what() + "; a power of zero?)";
+      }
+      if (!obstacle.empty()) obstacle = "its derivative in " + variable.get_name() + " " + obstacle;
     }
     if (!obstacle.empty()) {
       diags_.error(entry.value.pos, "cannot generate code for " + subject + ": " + obstacle);
