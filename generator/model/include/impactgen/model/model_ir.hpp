@@ -19,12 +19,13 @@ struct Parameter {
   SourcePos pos;
 };
 
-// One Cartesian coordinate of a material point; carries the point's mass.
+// One coordinate: a Cartesian coordinate of a material point (format v1) or a generalized
+// coordinate (format v2).
 struct Coordinate {
   std::string name;
-  GiNaC::realsymbol position;  // x_i
+  GiNaC::realsymbol position;  // x_i (q_i)
   GiNaC::realsymbol velocity;  // v_i (symbol used by the symbolic stage)
-  std::size_t point = 0;       // index into Model::points
+  std::size_t point = 0;       // v1: index into Model::points; v2: unused
   SourcePos pos;
 };
 
@@ -32,7 +33,26 @@ struct Coordinate {
 struct Point {
   std::string name;
   GiNaC::ex mass;
-  std::vector<std::size_t> coordinates;  // indices into Model::coordinates
+  std::vector<std::size_t> coordinates;  // v1: indices into Model::coordinates
+  std::vector<GiNaC::ex> position;       // v2: 1 to 3 expressions in the coordinates
+  SourcePos pos;
+};
+
+// One elementary rotation of a spatial body: about axis 0 (x), 1 (y) or 2 (z) by `angle`.
+struct AxisRotation {
+  int axis = 2;
+  GiNaC::ex angle;
+};
+
+// A rigid body of a format v2 model.
+struct Body {
+  std::string name;
+  GiNaC::ex mass;
+  // about the centre of mass, in body axes: 1x1 for a planar body, else 3x3 (symmetric)
+  std::vector<std::vector<GiNaC::ex>> inertia;
+  std::vector<GiNaC::ex> position;  // centre of mass: 2 entries (planar) or 3
+  // body to world: R = R_0 R_1 ... (planar: one rotation about z by the body's angle)
+  std::vector<AxisRotation> rotation;
   SourcePos pos;
 };
 
@@ -82,10 +102,23 @@ struct Model {
   std::vector<FrozenValue> frozen;                       // folded into the code (--freeze)
   GiNaC::realsymbol time{"t"};                           // the impact instant, `t` in expressions
   bool uses_time = false;                                // some constraint or contact moves
+  // format v2: coordinates are generalized, points are placed by `position`, bodies exist
+  bool generalized = false;
+  std::vector<Body> bodies;  // v2 only
+  // M(q), n x n and symmetric, in the coordinates and parameters: T = 1/2 v^T M v
+  // (v1: diag of the points' masses; v2: from the points' and bodies' kinematics)
+  std::vector<std::vector<GiNaC::ex>> mass_matrix;
 
-  // mass of coordinate i as an expression in the parameters
+  // v1 only: mass of coordinate i as an expression in the parameters
   const GiNaC::ex& mass_of(std::size_t coordinate) const {
     return points[coordinates[coordinate].point].mass;
+  }
+  // true when M has no structural off-diagonal entry (every v1 model)
+  bool mass_matrix_is_diagonal() const {
+    for (std::size_t i = 0; i < mass_matrix.size(); ++i)
+      for (std::size_t j = 0; j < mass_matrix.size(); ++j)
+        if (i != j && !mass_matrix[i][j].is_zero()) return false;
+    return true;
   }
 };
 

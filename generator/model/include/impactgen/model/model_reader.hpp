@@ -44,15 +44,44 @@ struct ParsedPoint {
   SourcePos pos;  // the [[point]] header
   std::optional<LocatedText> name;
   std::optional<LocatedText> mass;
-  std::vector<LocatedText> coordinates;
-  SourcePos coordinates_pos;  // the '[' of the coordinates array (0:0 when absent)
+  std::vector<LocatedText> coordinates;  // format v1: its Cartesian coordinates' names
+  SourcePos coordinates_pos;             // the '[' of the coordinates array (0:0 when absent)
+  std::vector<LocatedText> position;     // format v2: 1 to 3 expressions in the coordinates
+  SourcePos position_pos;                // the '[' of the position array (0:0 when absent)
+};
+
+// How a body's inertia was written.
+enum class InertiaShape {
+  absent,
+  scalar,     // inertia = "I": a planar body's moment about its centre of mass
+  principal,  // inertia = ["Ixx", "Iyy", "Izz"]: principal moments in body axes
+  matrix,     // inertia = [[...], [...], [...]]: the 3x3 tensor in body axes, row by row
+};
+
+// [[body]] of a format v2 model: a rigid body placed by expressions in the coordinates.
+struct ParsedBody {
+  SourcePos pos;  // the [[body]] header
+  std::optional<LocatedText> name;
+  std::optional<LocatedText> mass;
+  InertiaShape inertia_shape = InertiaShape::absent;
+  std::vector<LocatedText> inertia;  // 1, 3 or 9 entries (row-major) as inertia_shape says
+  SourcePos inertia_pos;             // the value of 'inertia' (0:0 when absent)
+  std::vector<LocatedText> position;  // centre of mass: 2 entries (planar) or 3 (spatial)
+  SourcePos position_pos;             // the '[' of the position array (0:0 when absent)
+  std::optional<LocatedText> angle;   // planar orientation
+  std::vector<LocatedText> rotation;  // spatial orientation: "axis:angle" texts, as written
+  SourcePos rotation_pos;             // the '[' of the rotation array (0:0 when absent)
 };
 
 struct ParsedModel {
   std::optional<LocatedText> name;
   std::optional<LocatedText> description;
+  // format v2: the generalized coordinates (present, even empty, = v2)
+  std::optional<std::vector<LocatedText>> coordinates;
+  SourcePos coordinates_pos;  // the '[' of the top-level coordinates array
   std::vector<ParsedEntry> parameters;
   std::vector<ParsedPoint> points;
+  std::vector<ParsedBody> bodies;  // format v2 only
   std::vector<ParsedEntry> constraints;
   std::vector<ParsedEntry> contacts;
   SourcePos contacts_pos;  // the [contacts] header (0:0 when there is no such table)
