@@ -108,7 +108,15 @@ class Checker {
                      "phi >= 0) is needed");
     }
     if (diags_.has_errors()) return std::nullopt;
+    if (!model.generalized) diagonal_mass_matrix(model);
     return model;
+  }
+
+  // format v1: M = diag(m), each coordinate carrying its point's mass
+  static void diagonal_mass_matrix(Model& model) {
+    const std::size_t n = model.coordinates.size();
+    model.mass_matrix.assign(n, std::vector<GiNaC::ex>(n, 0));
+    for (std::size_t i = 0; i < n; ++i) model.mass_matrix[i][i] = model.mass_of(i);
   }
 
  private:

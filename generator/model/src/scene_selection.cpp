@@ -141,7 +141,19 @@ bool select_scene(Model& model, const SceneSelection& scene, Diagnostics& diags)
   }
   if (values.empty()) return true;
   model.parameters = std::move(parameters);
-  for (Point& point : model.points) point.mass = point.mass.subs(values);
+  for (Point& point : model.points) {
+    point.mass = point.mass.subs(values);
+    for (GiNaC::ex& x : point.position) x = x.subs(values);
+  }
+  for (Body& body : model.bodies) {
+    body.mass = body.mass.subs(values);
+    for (auto& row : body.inertia)
+      for (GiNaC::ex& x : row) x = x.subs(values);
+    for (GiNaC::ex& x : body.position) x = x.subs(values);
+    for (AxisRotation& r : body.rotation) r.angle = r.angle.subs(values);
+  }
+  for (auto& row : model.mass_matrix)
+    for (GiNaC::ex& x : row) x = x.subs(values);
   for (auto* table : {&model.constraints, &model.contacts})
     for (ConstraintExpr& c : *table) {
       c.expr = c.expr.subs(values);
