@@ -69,6 +69,7 @@ class HeaderWriter {
       : model_(model),
         sym_(symbolic),
         options_(options),
+        format_(model_format(model.generalized)),
         n_(model.coordinates.size()),
         k_(symbolic.bilateral_rows.size()),
         q_in("const Scalar q[kNumCoordinates]" +
@@ -106,10 +107,14 @@ class HeaderWriter {
                                             : " (auto: at most one bilateral row)")
          << "\n//\n";
     if (!model_.description.empty()) out_ << "// " << comment_text(model_.description) << "\n//\n";
-    out_ << "// Coordinates (index: name, point):\n";
-    for (std::size_t i = 0; i < n_; ++i)
-      out_ << "//   " << i << ": " << model_.coordinates[i].name << " ("
-           << model_.points[model_.coordinates[i].point].name << ")\n";
+    if (model_.generalized) {
+      generalized_banner();
+    } else {
+      out_ << "// Coordinates (index: name, point):\n";
+      for (std::size_t i = 0; i < n_; ++i)
+        out_ << "//   " << i << ": " << model_.coordinates[i].name << " ("
+             << model_.points[model_.coordinates[i].point].name << ")\n";
+    }
     out_ << "// Bilateral constraints f_a(q) = 0:\n";
     if (model_.constraints.empty()) out_ << "//   (none)\n";
     for (std::size_t a = 0; a < model_.constraints.size(); ++a)
@@ -150,6 +155,24 @@ class HeaderWriter {
          << " was compiled by impactgen " IMPACTGEN_VERSION_STRING
             " and needs the matching impactgen runtime headers: regenerate it\"\n"
          << "#endif\n\n";
+  }
+
+  // format v2: the generalized coordinates, the parts moving with them, the metric
+  void generalized_banner() {
+    out_ << "// Generalized coordinates (index: name):\n";
+    for (std::size_t i = 0; i < n_; ++i)
+      out_ << "//   " << i << ": " << model_.coordinates[i].name << "\n";
+    out_ << "// Points and bodies (kinetic energy T = 1/2 v^T M(q) v):\n";
+    for (const Point& p : model_.points) out_ << "//   point " << p.name << "\n";
+    for (const Body& b : model_.bodies)
+      out_ << "//   body " << b.name << (b.inertia.size() == 1 ? " (planar)" : " (spatial)")
+           << "\n";
+    out_ << "// Metric: "
+         << (model_.mass_matrix_is_diagonal()
+                 ? "M(q) is diagonal"
+                 : "M(q) = L D L^T, unrolled (unit lower L, structural zeros kept); the "
+                   "projection runs in u = L^T v")
+         << "\n";
   }
 
   void sizes_and_parameters() {
@@ -262,7 +285,7 @@ class HeaderWriter {
   // a routine writing `count` outputs out[0..count) from expressions
   void array_routine(const std::string& comment, const char* routine, const std::vector<ex>& values,
                      const std::string& contact = "") {
-    const RoutineSpec& spec = routine_spec(routine);
+    const RoutineSpec& spec = routine_spec(routine, format_);
     const std::string name = contact.empty() ? spec.name : spec.name + ("_" + contact);
     const std::string inputs = input_parameters(spec, false), output = output_name(spec);
     const std::string velocity_array = spec.inputs & kInitialVelocities ? "v0" : "v";
@@ -299,7 +322,7 @@ class HeaderWriter {
   // a routine returning one Scalar
   void scalar_routine(const std::string& comment, const char* routine, const ex& value,
                       const std::string& contact = "") {
-    const RoutineSpec& spec = routine_spec(routine);
+    const RoutineSpec& spec = routine_spec(routine, format_);
     const std::string name = contact.empty() ? spec.name : spec.name + ("_" + contact);
     const std::string inputs = input_parameters(spec, false);
     const std::string velocity_array = spec.inputs & kInitialVelocities ? "v0" : "v";
@@ -389,8 +412,17 @@ class HeaderWriter {
   }
 
   void basic_routines() {
-    array_routine("masses m_i, one per coordinate (m[kNumCoordinates])", "masses", sym_.masses);
-    scalar_routine("kinetic energy T = 1/2 sum m_i v_i^2", "kinetic_energy", sym_.kinetic_energy);
+    if (model_.generalized) {
+      std::vector<ex> entries;
+      for (const auto& row : sym_.mass_matrix)
+        entries.insert(entries.end(), row.begin(), row.end());
+      array_routine("mass matrix M(q), symmetric, row-major (M[kNumCoordinates * kNumCoordinates])",
+                    "mass_matrix", entries);
+      scalar_routine("kinetic energy T = 1/2 v^T M(q) v", "kinetic_energy", sym_.kinetic_energy);
+    } else {
+      array_routine("masses m_i, one per coordinate (m[kNumCoordinates])", "masses", sym_.masses);
+      scalar_routine("kinetic energy T = 1/2 sum m_i v_i^2", "kinetic_energy", sym_.kinetic_energy);
+    }
     array_routine("constraint residuals f_a(q) (f[kNumConstraints])", "constraint_residuals",
                   sym_.constraint_residuals);
     std::vector<ex> jacobian;
@@ -407,7 +439,7 @@ class HeaderWriter {
               "constraints, the\n// constraint Jacobian G (C[kNumBilateralRows * "
               "kNumCoordinates])\n"
            << "template <typename Scalar>\ninline void bilateral_rows("
-           << all_parameters(routine_spec("bilateral_rows"), false)
+           << all_parameters(routine_spec("bilateral_rows", format_), false)
            << ") noexcept {\n  constraint_jacobian(" << q_args << ", params, C);\n}\n\n";
     } else {
       array_routine(
@@ -674,7 +706,7 @@ class HeaderWriter {
   void dispatch_routines() {
     out_ << "// ---- dispatch by contact index ----\n\n";
     for (const RoutineSpec& r : kRoutines) {
-      if (!r.per_contact) continue;
+      if (!r.per_contact || !(r.formats & format_)) continue;
       std::string cases;
       for (const auto& c : model_.contacts)
         cases +=
@@ -727,6 +759,7 @@ class HeaderWriter {
       return text.replace(text.find(from), from.size(), with);
     };
     for (const RoutineSpec& r : kRoutines) {
+      if (!(r.formats & format_)) continue;
       const std::string parameters = all_parameters(r, r.per_contact);
       const std::string arguments = input_arguments(r, r.per_contact, true);
       const auto forward = [&](const std::string& declared, const std::string& namespace_prefix,
@@ -755,9 +788,10 @@ class HeaderWriter {
   const Model& model_;
   const SymbolicModel& sym_;
   const EmitOptions& options_;
-  const std::size_t n_, k_;  // coordinates, bilateral rows (holonomic + nonholonomic)
-  const std::string q_in;    // the configuration inputs: q, and t for moving constraints
-  const std::string q_args;  // the same as call arguments
+  const ModelFormat format_;  // which routines of kRoutines the header has
+  const std::size_t n_, k_;   // coordinates, bilateral rows (holonomic + nonholonomic)
+  const std::string q_in;     // the configuration inputs: q, and t for moving constraints
+  const std::string q_args;   // the same as call arguments
   std::ostringstream out_;
 };
 

@@ -6,9 +6,9 @@
 namespace impactgen {
 
 // the table's entry for `name` (the emitter only asks for names it lists)
-const RoutineSpec& routine_spec(std::string_view name) {
+const RoutineSpec& routine_spec(std::string_view name, ModelFormat format) {
   for (const RoutineSpec& r : kRoutines)
-    if (name == r.name) return r;
+    if (name == r.name && (r.formats & format)) return r;
   throw std::logic_error("internal: no routine '" + std::string(name) + "' in kRoutines");
 }
 

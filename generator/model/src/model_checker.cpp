@@ -11,6 +11,7 @@
 
 #include "impactgen/model/expression_checks.hpp"
 #include "impactgen/model/expression_parser.hpp"
+#include "impactgen/model/mass_matrix.hpp"
 #include "impactgen/support/bounded_read.hpp"
 #include "impactgen/support/cxx_names.hpp"
 #include "impactgen/support/exact_sign.hpp"
@@ -86,7 +87,13 @@ class Checker {
       model.name = parsed_.name->text;
     if (parsed_.description) model.description = parsed_.description->text;
     read_parameters(model);
-    read_points(model);
+    if (parsed_.coordinates) {
+      read_generalized_coordinates(model);
+      read_placed_points(model);
+      read_bodies(model);
+    } else {
+      read_points(model);
+    }
     // constraints, contacts and velocity constraints may move: they see the time t
     time_symbols_ = symbols_;
     time_symbols_["t"] = model.time;
@@ -108,7 +115,12 @@ class Checker {
                      "phi >= 0) is needed");
     }
     if (diags_.has_errors()) return std::nullopt;
-    if (!model.generalized) diagonal_mass_matrix(model);
+    if (!model.generalized) {
+      diagonal_mass_matrix(model);
+    } else {
+      model.mass_matrix = generalized_mass_matrix(model);
+      if (!check_every_coordinate_moves_mass(model)) return std::nullopt;
+    }
     return model;
   }
 
@@ -258,12 +270,22 @@ class Checker {
     }
     for (std::size_t i = 0; i < parsed_.points.size(); ++i) {
       const ParsedPoint& point = parsed_.points[i];
-      if (point.mass) model.points[i].mass = check_mass(*point.mass, model.points[i].name, model);
+      if (point.mass)
+        model.points[i].mass =
+            check_mass(*point.mass, "point '" + model.points[i].name + "'", model);
     }
   }
 
-  // a mass expression in parameters, positive at the default parameter values
-  GiNaC::ex check_mass(const LocatedText& text, const std::string& point, const Model& model) {
+  // a mass expression in parameters, positive at the default parameter values; `subject` is
+  // "point 'name'" or "body 'name'"
+  GiNaC::ex check_mass(const LocatedText& text, const std::string& subject, const Model& model) {
+    return check_parameter_quantity(text, "mass of " + subject, model, /*zero_allowed=*/false);
+  }
+
+  // an expression in the parameters only, positive (or, when zero_allowed, not negative) at the
+  // default parameter values; `what` names it in messages ("mass of point 'p'")
+  GiNaC::ex check_parameter_quantity(const LocatedText& text, const std::string& what,
+                                     const Model& model, bool zero_allowed) {
     auto mass = parse(text, symbols_);
     if (!mass) return 1;
     // the coordinate written first in the text
@@ -276,8 +298,9 @@ class Checker {
     }
     if (first != nullptr) {
       diags_.error(first_at == std::string::npos ? text.pos : position_in(text, first_at),
-                   "mass of point '" + point + "' depends on coordinate '" + first->name +
-                       "'; a mass may depend only on parameters");
+                   what + " depends on coordinate '" + first->name + "'; " +
+                       (what.rfind("mass", 0) == 0 ? "a mass" : "it") +
+                       " may depend only on parameters");
       return 1;
     }
     if (is_poisoned(*mass)) return *mass;
@@ -286,16 +309,196 @@ class Checker {
     const std::string got =
         is_number ? "got " + text.text : "with the default parameters it is " + sign.shown;
     if (!sign.real) {
-      diags_.error(text.pos,
-                   "mass of point '" + point + "' must be a positive real number; " + got);
+      diags_.error(text.pos, what + " must be a " + (zero_allowed ? "nonnegative" : "positive") +
+                                 " real number; " + got);
     } else if (!sign.decided) {
-      diags_.error(text.pos, "mass of point '" + point + "' must be positive; " + got + " (" +
-                                 sign.why + ")");
-    } else if (sign.sign != 1) {
-      diags_.error(text.pos, "mass of point '" + point + "' must be positive" +
+      diags_.error(text.pos, what + " must be " + (zero_allowed ? "nonnegative" : "positive") +
+                                 "; " + got + " (" + sign.why + ")");
+    } else if (sign.sign != 1 && !(zero_allowed && sign.sign == 0)) {
+      diags_.error(text.pos, what + " must be " + (zero_allowed ? "nonnegative" : "positive") +
                                  (is_number ? ", " : "; ") + got);
     }
     return *mass;
+  }
+
+  // ---- format v2: generalized coordinates, placed points, rigid bodies ----
+
+  // the top-level coordinates: names claimed like v1's coordinates
+  void read_generalized_coordinates(Model& model) {
+    model.generalized = true;
+    if (parsed_.coordinates->empty())
+      diags_.error(parsed_.coordinates_pos,
+                   "'coordinates' is empty: a format v2 model needs at least one generalized "
+                   "coordinate");
+    for (const LocatedText& coordinate : *parsed_.coordinates) {
+      if (!check_name(coordinate, "coordinate")) {
+        if (is_identifier(coordinate.text)) poison(coordinate.text);
+        continue;
+      }
+      if (!claim(coordinate, "coordinate", "symbol", kSymbolRule)) {
+        poison(coordinate.text);
+        continue;
+      }
+      Coordinate c{coordinate.text, GiNaC::realsymbol(coordinate.text),
+                   GiNaC::realsymbol("v_" + coordinate.text), 0, coordinate.pos};
+      symbols_[c.name] = c.position;
+      model.coordinates.push_back(c);
+    }
+  }
+
+  // a name of a point or body (they share one scope: both name masses in the banner)
+  std::string read_part_name(const std::optional<LocatedText>& name, const std::string& what) {
+    if (!name) return {};
+    if (check_name(*name, what + " name"))
+      claim(*name, what, "point", "points and bodies need distinct names");
+    return name->text;
+  }
+
+  // `text` from byte `offset` on, positions kept
+  static LocatedText suffix_of(const LocatedText& text, std::size_t offset) {
+    LocatedText out{text.text.substr(offset), position_in(text, offset), {}};
+    if (!text.byte_pos.empty())
+      out.byte_pos.assign(text.byte_pos.begin() + static_cast<std::ptrdiff_t>(offset),
+                          text.byte_pos.end());
+    return out;
+  }
+
+  // an expression placing a part: in the coordinates and parameters (not t), with derivatives
+  // code can be generated for, real somewhere; nullopt after reporting
+  std::optional<GiNaC::ex> placement(const LocatedText& text, const std::string& subject,
+                                     const Model& model) {
+    const auto no_time = [](const std::string& message) {
+      return message == "unknown symbol 't'"
+                 ? std::string(
+                       "positions and orientations may not depend on t (the kinetic "
+                       "energy must be a quadratic form in the velocities; write a "
+                       "moving frame as a moving constraint)")
+                 : message;
+    };
+    auto expr = parse(text, symbols_, no_time, dot_outside_velocity_constraints());
+    if (!expr || is_poisoned(*expr)) return std::nullopt;
+    std::vector<GiNaC::ex> variables;
+    for (const Coordinate& c : model.coordinates) variables.push_back(c.position);
+    if (!check_generable(subject, text.pos, *expr, variables, model)) return std::nullopt;
+    return expr;
+  }
+
+  // a position list of `allowed` sizes (checked by the reader too); empty after an error
+  std::vector<GiNaC::ex> read_position(const std::vector<LocatedText>& texts,
+                                       const std::string& subject, const Model& model) {
+    std::vector<GiNaC::ex> out;
+    bool ok = true;
+    for (std::size_t k = 0; k < texts.size(); ++k) {
+      auto x = placement(texts[k], "position " + std::to_string(k + 1) + " of " + subject, model);
+      ok = ok && x.has_value();
+      out.push_back(x ? *x : GiNaC::ex(0));
+    }
+    return ok ? out : std::vector<GiNaC::ex>{};
+  }
+
+  // [[point]] of a v2 model: name, mass, position
+  void read_placed_points(Model& model) {
+    for (const ParsedPoint& point : parsed_.points) {
+      Point out;
+      out.pos = point.pos;
+      out.name = read_part_name(point.name, "point");
+      if (point.mass) out.mass = check_mass(*point.mass, "point '" + out.name + "'", model);
+      out.position = read_position(point.position, "point '" + out.name + "'", model);
+      model.points.push_back(std::move(out));
+    }
+  }
+
+  // [[body]]: name, mass, inertia, position and one orientation key (the reader has checked
+  // which keys are present and that their kinds match)
+  void read_bodies(Model& model) {
+    for (const ParsedBody& body : parsed_.bodies) {
+      Body out;
+      out.pos = body.pos;
+      out.name = read_part_name(body.name, "body");
+      const std::string subject = "body '" + out.name + "'";
+      if (body.mass) out.mass = check_mass(*body.mass, subject, model);
+      out.position = read_position(body.position, subject, model);
+      out.inertia = read_inertia(body, subject, model);
+      if (body.angle) {
+        if (auto angle = placement(*body.angle, "the angle of " + subject, model))
+          out.rotation.push_back({2, *angle});
+      }
+      for (const LocatedText& r : body.rotation) {
+        const int axis =
+            r.text.size() > 2 && r.text[1] == ':' ? std::string("xyz").find(r.text[0]) : -1;
+        if (axis < 0 || axis > 2) {
+          diags_.error(r.pos,
+                       "rotation axis must be x, y or z, written \"axis:angle\" (e.g. "
+                       "\"z:yaw\"), got '" +
+                           r.text + "'");
+          continue;
+        }
+        if (auto angle = placement(suffix_of(r, 2), "a rotation angle of " + subject, model))
+          out.rotation.push_back({axis, *angle});
+      }
+      model.bodies.push_back(std::move(out));
+    }
+  }
+
+  // the inertia about the centre of mass in body axes: 1x1 (planar) or a symmetric 3x3 (three
+  // principal moments are its diagonal); each moment nonnegative at the defaults
+  std::vector<std::vector<GiNaC::ex>> read_inertia(const ParsedBody& body,
+                                                   const std::string& subject, const Model& model) {
+    const auto moment = [&](const LocatedText& text) {
+      return check_parameter_quantity(text, "the inertia of " + subject, model,
+                                      /*zero_allowed=*/true);
+    };
+    switch (body.inertia_shape) {
+      case InertiaShape::scalar:
+        return {{moment(body.inertia.at(0))}};
+      case InertiaShape::principal: {
+        std::vector<std::vector<GiNaC::ex>> I(3, std::vector<GiNaC::ex>(3, 0));
+        for (std::size_t k = 0; k < 3; ++k) I[k][k] = moment(body.inertia.at(k));
+        return I;
+      }
+      case InertiaShape::matrix: {
+        std::vector<std::vector<GiNaC::ex>> I(3, std::vector<GiNaC::ex>(3, 0));
+        for (std::size_t r = 0; r < 3; ++r)
+          for (std::size_t c = 0; c < 3; ++c) {
+            const LocatedText& text = body.inertia.at(3 * r + c);
+            if (r == c) {
+              I[r][c] = moment(text);
+            } else if (auto e = parse(text, symbols_)) {
+              I[r][c] = *e;
+            }
+          }
+        for (std::size_t r = 0; r < 3; ++r)
+          for (std::size_t c = r + 1; c < 3; ++c)
+            if (!(I[r][c] - I[c][r]).expand().is_zero())
+              diags_.error(body.inertia.at(3 * c + r).pos,
+                           "the inertia of " + subject + " must be symmetric: entry (" +
+                               std::to_string(c + 1) + ", " + std::to_string(r + 1) +
+                               ") differs from entry (" + std::to_string(r + 1) + ", " +
+                               std::to_string(c + 1) + ")");
+        return I;
+      }
+      case InertiaShape::absent:
+        break;
+    }
+    return {};
+  }
+
+  // A coordinate no point or body position or orientation depends on moves no mass: its row of
+  // M is zero and every impact would be undefined. (M singular only at special configurations
+  // is the analysis stage's sampled check.)
+  bool check_every_coordinate_moves_mass(const Model& model) {
+    bool ok = true;
+    for (std::size_t i = 0; i < model.coordinates.size(); ++i) {
+      const bool moves = std::any_of(model.mass_matrix[i].begin(), model.mass_matrix[i].end(),
+                                     [](const GiNaC::ex& e) { return !e.is_zero(); });
+      if (moves) continue;
+      diags_.error(model.coordinates[i].pos,
+                   "coordinate '" + model.coordinates[i].name +
+                       "' moves no mass: no point's or body's position or orientation depends "
+                       "on it, so the mass matrix is singular");
+      ok = false;
+    }
+    return ok;
   }
 
   void read_constraint_table(const std::vector<ParsedEntry>& entries, const std::string& what,
@@ -317,7 +520,9 @@ class Checker {
         continue;
       }
       std::vector<GiNaC::ex> variables = position_variables(model);
-      if (!check_generable(entry, what, *expr, variables, model)) continue;
+      if (!check_generable(what + " '" + entry.key.text + "'", entry.value.pos, *expr, variables,
+                           model))
+        continue;
       ConstraintExpr parsed{entry.key.text, entry.value.text, *expr, entry.key.pos};
       if (entry.restitution) {
         auto e = check_restitution(*entry.restitution, entry.key.text, model);
@@ -346,9 +551,8 @@ class Checker {
   // Refuses an expression whose code cannot be generated (its derivatives in `variables` too
   // large or using a function without a spelling), or which is not real anywhere (not defined
   // at the default parameters, or not real at any sampled configuration, e.g. sqrt(-1 - x^2)).
-  bool check_generable(const ParsedEntry& entry, const std::string& what, const GiNaC::ex& expr,
+  bool check_generable(const std::string& subject, SourcePos pos, const GiNaC::ex& expr,
                        const std::vector<GiNaC::ex>& variables, const Model& model) {
-    const std::string subject = what + " '" + entry.key.text + "'";
     std::string obstacle = code_generation_obstacle(expr);
     for (std::size_t i = 0; i < variables.size() && obstacle.empty(); ++i) {
       const GiNaC::symbol& variable = GiNaC::ex_to<GiNaC::symbol>(variables[i]);
@@ -360,14 +564,14 @@ class Checker {
       if (!obstacle.empty()) obstacle = "its derivative in " + variable.get_name() + " " + obstacle;
     }
     if (!obstacle.empty()) {
-      diags_.error(entry.value.pos, "cannot generate code for " + subject + ": " + obstacle);
+      diags_.error(pos, "cannot generate code for " + subject + ": " + obstacle);
       return false;
     }
     std::vector<GiNaC::ex> sampled = position_variables(model);
     for (const Coordinate& c : model.coordinates) sampled.push_back(c.velocity);
     const std::string unreal = real_somewhere(expr, {sampled, default_values(model)});
     if (!unreal.empty()) {
-      diags_.error(entry.value.pos, subject + " " + unreal);
+      diags_.error(pos, subject + " " + unreal);
       return false;
     }
     return true;
@@ -433,7 +637,9 @@ class Checker {
       if (!expr || !name_ok || is_poisoned(*expr)) continue;
       std::vector<GiNaC::ex> variables;
       for (const Coordinate& c : model.coordinates) variables.push_back(c.velocity);
-      if (!check_generable(entry, "velocity constraint", *expr, variables, model)) continue;
+      if (!check_generable("velocity constraint '" + entry.key.text + "'", entry.value.pos, *expr,
+                           variables, model))
+        continue;
       bool uses_velocity = false, linear = true;
       for (const Coordinate& c : model.coordinates) {
         const GiNaC::ex coefficient = expr->diff(c.velocity);

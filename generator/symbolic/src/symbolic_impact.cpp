@@ -5,6 +5,7 @@
 
 #include "impactgen/model/expression_checks.hpp"
 #include "impactgen/symbolic/bilateral_projection.hpp"
+#include "impactgen/symbolic/mass_factorization.hpp"
 
 namespace impactgen {
 namespace {
@@ -52,22 +53,24 @@ ex Definitions::expand_definitions(const ex& e) const {
 
 namespace {
 
-// The masses, the kinetic energy and one named inverse mass per point (its coordinates share
-// it); returns the inverse mass of each coordinate.
-std::vector<ex> mass_terms(const Model& model, SymbolicModel& out) {
+// The masses (v1) or the mass matrix (v2) and the kinetic energy 1/2 v^T M v.
+void mass_terms(const Model& model, SymbolicModel& out) {
   const std::size_t n = model.coordinates.size();
-  std::vector<ex> inv_m(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    out.masses.push_back(model.mass_of(i));
-    out.kinetic_energy +=
-        GiNaC::numeric(1, 2) * model.mass_of(i) * GiNaC::pow(model.coordinates[i].velocity, 2);
+  out.mass_matrix = model.mass_matrix;
+  if (!model.generalized) {
+    for (std::size_t i = 0; i < n; ++i) {
+      out.masses.push_back(model.mass_of(i));
+      out.kinetic_energy +=
+          GiNaC::numeric(1, 2) * model.mass_of(i) * GiNaC::pow(model.coordinates[i].velocity, 2);
+    }
+    return;
   }
-  std::vector<ex> inv_m_of_point(model.points.size());
-  for (std::size_t p = 0; p < model.points.size(); ++p)
-    inv_m_of_point[p] =
-        out.definitions.define("inv_m_" + model.points[p].name, 1 / model.points[p].mass);
-  for (std::size_t i = 0; i < n; ++i) inv_m[i] = inv_m_of_point[model.coordinates[i].point];
-  return inv_m;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ex& vi = model.coordinates[i].velocity;
+    out.kinetic_energy += GiNaC::numeric(1, 2) * model.mass_matrix[i][i] * GiNaC::pow(vi, 2);
+    for (std::size_t j = i + 1; j < n; ++j)
+      out.kinetic_energy += model.mass_matrix[i][j] * vi * model.coordinates[j].velocity;
+  }
 }
 
 // The constraint Jacobian G and all bilateral rows at velocity level, C v + c = 0: the
@@ -111,9 +114,10 @@ void bilateral_rows(const Model& model, SymbolicModel& out) {
 // One contact's gradient, projected gradient R and single-contact impact (1.4); its projection
 // is appended to `projected` for the impact sets' couplings.
 SymbolicContact symbolic_contact(const Model& model, const ConstraintExpr& c,
-                                 BilateralProjection& projection, const std::vector<ex>& inv_m,
+                                 BilateralProjection& projection, const MassFactorization& metric,
                                  const ex& det_ratio, Definitions& defs,
-                                 std::vector<ProjectedGradient>& projected) {
+                                 std::vector<ProjectedGradient>& projected,
+                                 std::vector<std::vector<ex>>& metric_gradients) {
   const std::size_t n = model.coordinates.size();
   // the bilateral rows: constraints, then velocity constraints (as bilateral_rows lists them)
   const std::size_t rows = model.constraints.size() + model.velocity_constraints.size();
@@ -132,9 +136,12 @@ SymbolicContact symbolic_contact(const Model& model, const ConstraintExpr& c,
   require_differentiated(b0, "contact '" + c.name + "'");
   contact.time_derivative = defs.define("b0_" + c.name, b0);
   ContactImpact& imp = contact.impact;
-  projected.push_back(projection.project(c.name, b));
+  // the projection runs in u = L^T v (mass_factorization.hpp): gradient L^-1 b, R = L^-T R_u
+  metric_gradients.push_back(metric.to_metric(b, "bu_" + c.name));
+  const std::vector<ex>& bu = metric_gradients.back();
+  projected.push_back(projection.project(c.name, bu));
   const ProjectedGradient& pg = projected.back();
-  imp.R = pg.R;
+  imp.R = metric.to_velocity(pg.R, "Rv_" + c.name);
   imp.sum_m_R2 = pg.sum_m_R2;
   imp.normal_velocity_before =
       defs.define("gamma0_" + c.name, sum_over(n, [&](std::size_t i) {
@@ -153,7 +160,7 @@ SymbolicContact symbolic_contact(const Model& model, const ConstraintExpr& c,
   imp.det_ratio = det_ratio;
   // without bilateral rows P = M^-1 and sum m R^2 = b M^-1 b: the ratio is 1 exactly
   imp.normal_ratio = rows == 0 ? ex(1) : imp.sum_m_R2 / sum_over(n, [&](std::size_t i) {
-                                           return GiNaC::pow(b[i], 2) * inv_m[i];
+                                           return GiNaC::pow(bu[i], 2) * metric.inv_d()[i];
                                          });
   return contact;
 }
@@ -161,7 +168,7 @@ SymbolicContact symbolic_contact(const Model& model, const ConstraintExpr& c,
 // u_free = v0 - M^-1 C^T a^-1 (C v0 + c), shared by every impact set (none without sets: the
 // names would be unused)
 std::vector<ex> free_velocity(const Model& model, SymbolicModel& out,
-                              BilateralProjection& projection) {
+                              BilateralProjection& projection, const MassFactorization& metric) {
   const std::size_t n = model.coordinates.size();
   const std::vector<std::vector<ex>>& C = out.bilateral_rows;
   std::vector<ex> u_free(n);
@@ -172,7 +179,8 @@ std::vector<ex> free_velocity(const Model& model, SymbolicModel& out,
                                          sum_over(n, [&](std::size_t i) {
                                            return C[a][i] * model.coordinates[i].velocity;
                                          }) + out.bilateral_offsets[a]);
-  const std::vector<ex> correction = projection.correction(residual);
+  const std::vector<ex> correction =
+      metric.to_velocity(projection.correction(residual), "correction");
   for (std::size_t i = 0; i < n; ++i)
     u_free[i] = out.definitions.define("u_free_" + model.coordinates[i].name,
                                        model.coordinates[i].velocity - correction[i]);
@@ -184,7 +192,8 @@ std::vector<ex> free_velocity(const Model& model, SymbolicModel& out,
 SymbolicImpactSet symbolic_impact_set(const Model& model, const ImpactSet& set, SymbolicModel& out,
                                       BilateralProjection& projection,
                                       const std::vector<ex>& u_free, const ex& det_ratio,
-                                      const std::vector<ProjectedGradient>& projected) {
+                                      const std::vector<ProjectedGradient>& projected,
+                                      const std::vector<std::vector<ex>>& metric_gradients) {
   const std::size_t n = model.coordinates.size();
   SymbolicImpactSet s;
   s.name = set.name;
@@ -206,7 +215,8 @@ SymbolicImpactSet symbolic_impact_set(const Model& model, const ImpactSet& set, 
       // D_jl = b_j . P b_l = -b_j . R_l
       s.delassus[j][l] = s.delassus[l][j] = out.definitions.define(
           "D_" + cj.name + "_" + cl.name,
-          projection.coupling(cj.gradient, projected[set.contacts[j]], projected[set.contacts[l]]));
+          projection.coupling(metric_gradients[set.contacts[j]], projected[set.contacts[j]],
+                              projected[set.contacts[l]]));
     }
   }
   return s;
@@ -218,25 +228,32 @@ SymbolicImpactSet symbolic_impact_set(const Model& model, const ImpactSet& set, 
 // order): masses, bilateral rows, the projection, contacts, then the impact sets.
 SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   SymbolicModel out;
-  const std::vector<ex> inv_m = mass_terms(model, out);
+  out.generalized = model.generalized;
+  mass_terms(model, out);
+  const MassFactorization metric(model, out.definitions);
   bilateral_rows(model, out);
 
   std::vector<std::string> coordinate_names;
   for (const Coordinate& c : model.coordinates) coordinate_names.push_back(c.name);
+  // the bilateral rows in u = L^T v: L^-1 C_a (C itself when M is diagonal)
+  std::vector<std::vector<ex>> metric_rows;
+  for (std::size_t a = 0; a < out.bilateral_rows.size(); ++a)
+    metric_rows.push_back(metric.to_metric(out.bilateral_rows[a], "Cu_" + std::to_string(a)));
   out.strategy = strategy;
   const auto projection = make_projection(
-      out.strategy, {out.bilateral_rows, inv_m, out.masses, coordinate_names}, out.definitions);
+      out.strategy, {metric_rows, metric.inv_d(), metric.d(), coordinate_names}, out.definitions);
   const ex det_ratio = projection->det_ratio();
 
-  std::vector<ProjectedGradient> projected;  // per contact
+  std::vector<ProjectedGradient> projected;       // per contact, in u
+  std::vector<std::vector<ex>> metric_gradients;  // per contact, L^-1 b
   for (const ConstraintExpr& c : model.contacts)
-    out.contacts.push_back(
-        symbolic_contact(model, c, *projection, inv_m, det_ratio, out.definitions, projected));
+    out.contacts.push_back(symbolic_contact(model, c, *projection, metric, det_ratio,
+                                            out.definitions, projected, metric_gradients));
 
-  const std::vector<ex> u_free = free_velocity(model, out, *projection);
+  const std::vector<ex> u_free = free_velocity(model, out, *projection, metric);
   for (const ImpactSet& set : model.impacts)
-    out.impact_sets.push_back(
-        symbolic_impact_set(model, set, out, *projection, u_free, det_ratio, projected));
+    out.impact_sets.push_back(symbolic_impact_set(model, set, out, *projection, u_free, det_ratio,
+                                                  projected, metric_gradients));
   return out;
 }
 

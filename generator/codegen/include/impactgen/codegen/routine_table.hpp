@@ -15,6 +15,13 @@ enum RoutineInput : unsigned {
   kParams = 8,
 };
 
+// Which model formats have a routine (v1: masses; v2: the mass matrix M(q)).
+enum ModelFormat : unsigned {
+  kFormatV1 = 1,
+  kFormatV2 = 2,
+  kAnyFormat = kFormatV1 | kFormatV2,
+};
+
 // One routine of the header: its declaration, and how the dispatchers and `struct Model` reach
 // it. A per-contact routine is <name>_<contact>, and <name>(Contact, ...) dispatches to it.
 struct RoutineSpec {
@@ -25,13 +32,16 @@ struct RoutineSpec {
   bool per_contact;
   const char* fallback;  // per contact: the dispatcher's value for an unknown contact ("": void)
   const char* summary;   // per contact: the dispatcher's comment
+  unsigned formats = kAnyFormat;  // ModelFormat flags: the model formats that have it
 };
 
 // every routine the dispatchers and `struct Model` forward, in the order `struct Model` lists
 // them (the impact sets have their own types, impact_set_type)
 inline constexpr RoutineSpec kRoutines[] = {
-    {"masses", "void", kParams, "Scalar* m", false, "", ""},
-    {"kinetic_energy", "Scalar", kVelocities | kParams, "", false, "", ""},
+    {"masses", "void", kParams, "Scalar* m", false, "", "", kFormatV1},
+    {"mass_matrix", "void", kPositions | kParams, "Scalar* M", false, "", "", kFormatV2},
+    {"kinetic_energy", "Scalar", kVelocities | kParams, "", false, "", "", kFormatV1},
+    {"kinetic_energy", "Scalar", kPositions | kVelocities | kParams, "", false, "", "", kFormatV2},
     {"constraint_residuals", "void", kPositions | kParams, "Scalar* f", false, "", ""},
     {"constraint_jacobian", "void", kPositions | kParams, "Scalar* G", false, "", ""},
     {"bilateral_rows", "void", kPositions | kParams, "Scalar* C", false, "", ""},
@@ -50,8 +60,11 @@ inline constexpr RoutineSpec kRoutines[] = {
      "impact on the given contact (see impact_<contact>)"},
 };
 
-// the table's entry for `name` (the emitter only asks for names it lists)
-const RoutineSpec& routine_spec(std::string_view name);
+// the table's entry for `name` in a model of `format` (the emitter only asks for names it lists)
+const RoutineSpec& routine_spec(std::string_view name, ModelFormat format = kFormatV1);
+
+// the format flag of a model (generalized: v2)
+inline ModelFormat model_format(bool generalized) { return generalized ? kFormatV2 : kFormatV1; }
 
 // the name of a routine's output parameter ("m" of "Scalar* m")
 std::string output_name(const RoutineSpec& r);

@@ -71,14 +71,16 @@ struct SymbolicImpactSet {
 
 struct SymbolicModel {
   Strategy strategy = Strategy::cofactor;                   // how the projection is evaluated
-  std::vector<GiNaC::ex> masses;                            // m_i per coordinate
+  bool generalized = false;                                 // format v2: M(q), no masses
+  std::vector<GiNaC::ex> masses;                            // v1: m_i per coordinate
+  std::vector<std::vector<GiNaC::ex>> mass_matrix;          // M(q), n x n
   std::vector<GiNaC::ex> constraint_residuals;              // f_a
   std::vector<std::vector<GiNaC::ex>> constraint_jacobian;  // G_ai = df_a/dx_i
   // every bilateral row at velocity level, C v + c = 0: holonomic rows (G, c = df/dt), then
   // nonholonomic rows (coefficients of the velocities, c = the velocity-free part)
   std::vector<std::vector<GiNaC::ex>> bilateral_rows;
   std::vector<GiNaC::ex> bilateral_offsets;
-  GiNaC::ex kinetic_energy;  // 1/2 sum m_i v_i^2
+  GiNaC::ex kinetic_energy;  // 1/2 v^T M v (v1: 1/2 sum m_i v_i^2)
   std::vector<SymbolicContact> contacts;
   std::vector<SymbolicImpactSet> impact_sets;
   Definitions definitions;  // shared intermediates (gradients, Gram entries, minors, ...)

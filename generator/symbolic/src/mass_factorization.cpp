@@ -1,0 +1,82 @@
+// @file mass_factorization.cpp: the unrolled LDL^T of M and the substitutions (see the header).
+#include "impactgen/symbolic/mass_factorization.hpp"
+
+#include "impactgen/symbolic/bilateral_projection.hpp"
+#include "impactgen/symbolic/symbolic_impact.hpp"
+
+namespace impactgen {
+
+using GiNaC::ex;
+
+MassFactorization::MassFactorization(const Model& model, Definitions& defs) : defs_(defs) {
+  const std::size_t n = model.coordinates.size();
+  for (const Coordinate& c : model.coordinates) names_.push_back(c.name);
+  if (!model.generalized) {  // v1: the points' masses, one named inverse per point
+    std::vector<ex> inv_m_of_point(model.points.size());
+    for (std::size_t p = 0; p < model.points.size(); ++p)
+      inv_m_of_point[p] = defs.define("inv_m_" + model.points[p].name, 1 / model.points[p].mass);
+    for (std::size_t i = 0; i < n; ++i) {
+      d_.push_back(model.mass_of(i));
+      inv_d_.push_back(inv_m_of_point[model.coordinates[i].point]);
+    }
+    return;
+  }
+  if (model.mass_matrix_is_diagonal()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      d_.push_back(defs.define("m_" + names_[i], model.mass_matrix[i][i]));
+      inv_d_.push_back(defs.define("inv_m_" + names_[i], 1 / d_.back()));
+    }
+    return;
+  }
+  factor(model);
+}
+
+// E_ij = M_ij - sum_{k<j} E_ik L_jk (= L_ij D_j), L_ij = E_ij / D_j, D_j = M_jj - sum E_jk L_jk
+void MassFactorization::factor(const Model& model) {
+  const std::size_t n = model.coordinates.size();
+  std::vector<std::vector<ex>> M(n, std::vector<ex>(n)), E(n, std::vector<ex>(n, 0));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j <= i; ++j)
+      M[i][j] = defs_.define("M_" + names_[i] + "_" + names_[j], model.mass_matrix[i][j]);
+  L_.assign(n, std::vector<ex>(n, 0));
+  d_.assign(n, 0);
+  inv_d_.assign(n, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    const ex dj = M[j][j] - sum_over(j, [&](std::size_t k) { return E[j][k] * L_[j][k]; });
+    d_[j] = defs_.define("D_" + names_[j], dj);
+    inv_d_[j] = defs_.define("inv_D_" + names_[j], 1 / d_[j]);
+    for (std::size_t i = j + 1; i < n; ++i) {
+      const ex e = M[i][j] - sum_over(j, [&](std::size_t k) { return E[i][k] * L_[j][k]; });
+      if (e.is_zero()) continue;  // structural zero: no fill here
+      E[i][j] = defs_.define("E_" + names_[i] + "_" + names_[j], e);
+      L_[i][j] = defs_.define("L_" + names_[i] + "_" + names_[j], E[i][j] * inv_d_[j]);
+    }
+  }
+}
+
+std::vector<ex> MassFactorization::to_metric(const std::vector<ex>& x,
+                                             const std::string& name) const {
+  if (is_diagonal()) return x;
+  const std::size_t n = x.size();
+  std::vector<ex> y(n);
+  for (std::size_t i = 0; i < n; ++i)
+    y[i] = defs_.define(name + "_" + names_[i],
+                        x[i] - sum_over(i, [&](std::size_t k) { return L_[i][k] * y[k]; }));
+  return y;
+}
+
+std::vector<ex> MassFactorization::to_velocity(const std::vector<ex>& y,
+                                               const std::string& name) const {
+  if (is_diagonal()) return y;
+  const std::size_t n = y.size();
+  std::vector<ex> x(n);
+  for (std::size_t i = n; i-- > 0;) {
+    ex sum = 0;
+    for (std::size_t k = i + 1; k < n; ++k)
+      if (!L_[k][i].is_zero() && !x[k].is_zero()) sum += L_[k][i] * x[k];
+    x[i] = defs_.define(name + "_" + names_[i], y[i] - sum);
+  }
+  return x;
+}
+
+}  // namespace impactgen
