@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "impactgen/analysis/mass_matrix_check.hpp"
 #include "impactgen/analysis/rank_check.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/support/bounded_read.hpp"
@@ -15,7 +16,8 @@ std::optional<Model> check_and_analyse_model(const ParsedModel& parsed,
                                              const std::string& source_name,
                                              const std::string& source_text, Diagnostics& diags) {
   std::optional<Model> model = check_model(parsed, source_name, source_text, diags);
-  if (!model || !check_generic_rank(*model, diags)) return std::nullopt;
+  if (!model || !check_mass_matrix(*model, diags) || !check_generic_rank(*model, diags))
+    return std::nullopt;
   return model;
 }
 

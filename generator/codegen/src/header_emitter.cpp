@@ -569,7 +569,8 @@ class HeaderWriter {
     out_ << "  if (";
     for (std::size_t j = 0; j < p; ++j)
       out_ << (j ? " && " : "") << "!(gamma0_" << j << " < Scalar(0))";
-    out_ << ") {\n    const Scalar energy = kinetic_energy(v0, params);\n"
+    out_ << ") {\n    const Scalar energy = kinetic_energy("
+         << (model_.generalized ? q_args + ", " : std::string()) << "v0, params);\n"
          << "    if (!(energy * Scalar(0)";
     for (std::size_t j = 0; j < p; ++j) out_ << " + gamma0_" << j << " * Scalar(0)";
     out_ << " == Scalar(0))) {\n      return ::impactgen::ImpactStatus::degenerate;\n    }\n"
@@ -603,8 +604,15 @@ class HeaderWriter {
       after.push_back({"q1_" + std::to_string(j), set.q1[j]});
       after.push_back({"e_" + std::to_string(j), set.restitution[j]});
     }
-    for (std::size_t i = 0; i < n_; ++i)
-      after.push_back({"m_" + std::to_string(i), sym_.masses[i]});
+    if (model_.generalized) {  // M's upper triangle, for the energies
+      for (std::size_t i = 0; i < n_; ++i)
+        for (std::size_t j = i; j < n_; ++j)
+          after.push_back(
+              {"M_" + std::to_string(i) + "_" + std::to_string(j), sym_.mass_matrix[i][j]});
+    } else {
+      for (std::size_t i = 0; i < n_; ++i)
+        after.push_back({"m_" + std::to_string(i), sym_.masses[i]});
+    }
     for (std::size_t j = 0; j < p; ++j)
       after.push_back({"nr_" + std::to_string(j), set.normal_ratios[j]});
     after.push_back({"det_ratio", set.det_ratio});
@@ -667,8 +675,20 @@ class HeaderWriter {
       for (std::size_t i = 0; i < count; ++i) s += (i ? ", " : "") + prefix + std::to_string(i);
       return s;
     };
-    out_ << "  const Scalar u_free[kNumCoordinates] = {" << list("u_free_", n_) << "};\n"
-         << "  const Scalar m[kNumCoordinates] = {" << list("m_", n_) << "};\n"
+    out_ << "  const Scalar u_free[kNumCoordinates] = {" << list("u_free_", n_) << "};\n";
+    if (model_.generalized) {
+      out_ << "  const Scalar m[kNumCoordinates][kNumCoordinates] = {";
+      for (std::size_t i = 0; i < n_; ++i) {
+        out_ << (i ? ", " : "") << "{";
+        for (std::size_t j = 0; j < n_; ++j)
+          out_ << (j ? ", " : "") << "M_" << std::min(i, j) << "_" << std::max(i, j);
+        out_ << "}";
+      }
+      out_ << "};\n";
+    } else {
+      out_ << "  const Scalar m[kNumCoordinates] = {" << list("m_", n_) << "};\n";
+    }
+    out_
          << "  const Scalar gamma0[" << P << "] = {" << list("gamma0_", p) << "};\n"
          << "  const Scalar q1[" << P << "] = {" << list("q1_", p) << "};\n"
          << "  const Scalar e[" << P << "] = {" << list("e_", p) << "};\n"

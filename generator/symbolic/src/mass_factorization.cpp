@@ -45,6 +45,7 @@ void MassFactorization::factor(const Model& model) {
     const ex dj = M[j][j] - sum_over(j, [&](std::size_t k) { return E[j][k] * L_[j][k]; });
     d_[j] = defs_.define("D_" + names_[j], dj);
     inv_d_[j] = defs_.define("inv_D_" + names_[j], 1 / d_[j]);
+    if (j > 0) hadamard_ratio_ *= d_[j] / M[j][j];  // D_0 = M_00
     for (std::size_t i = j + 1; i < n; ++i) {
       const ex e = M[i][j] - sum_over(j, [&](std::size_t k) { return E[i][k] * L_[j][k]; });
       if (e.is_zero()) continue;  // structural zero: no fill here
@@ -52,6 +53,7 @@ void MassFactorization::factor(const Model& model) {
       L_[i][j] = defs_.define("L_" + names_[i] + "_" + names_[j], E[i][j] * inv_d_[j]);
     }
   }
+  hadamard_ratio_ = defs_.define("M_ratio", hadamard_ratio_);
 }
 
 std::vector<ex> MassFactorization::to_metric(const std::vector<ex>& x,

@@ -135,13 +135,15 @@ bool solve_small_lcp(const Scalar (&D)[P][P], const Scalar (&q)[P], Scalar (&z)[
 // every output is finite (one probe over all of them: a sum of x * 0, NaN unless every x is
 // finite; an overflow, energies included, is degenerate); `inverse_conditioning_squared` (the
 // generated projection's estimate) is passed through.
-template <typename Scalar, std::size_t N, std::size_t P>
-ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
-                           const Scalar (&D)[P][P], const Scalar (&q1)[P],
-                           const Scalar (&restitution)[P], const Scalar (&masses)[N],
-                           const Scalar (&gamma0)[P], const Scalar* v0,
-                           MultiImpactResult<Scalar, N, P>* out,
-                           Scalar inverse_conditioning_squared = Scalar(1)) noexcept {
+namespace detail {
+// the law with the kinetic energy 2T(x) given as `twice_energy` (masses or a mass matrix)
+template <typename Scalar, std::size_t N, std::size_t P, typename TwiceEnergy>
+ImpactStatus two_phase_law_in(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
+                              const Scalar (&D)[P][P], const Scalar (&q1)[P],
+                              const Scalar (&restitution)[P], TwiceEnergy twice_energy,
+                              const Scalar (&gamma0)[P], const Scalar* v0,
+                              MultiImpactResult<Scalar, N, P>* out,
+                              Scalar inverse_conditioning_squared) noexcept {
   Scalar lambda1[P], g1[P], lambda2[P], g2[P], q2[P];
   if (!solve_small_lcp(D, q1, lambda1, g1)) return ImpactStatus::degenerate;
   for (std::size_t j = 0; j < P; ++j) {
@@ -157,7 +159,6 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
     probe += total[j] * Scalar(0) + lambda1[j] * Scalar(0) + lambda2[j] * Scalar(0) +
              gamma0[j] * Scalar(0) + g2[j] * Scalar(0);
   }
-  Scalar energy0 = Scalar(0), energy = Scalar(0);
   for (std::size_t i = 0; i < N; ++i) {
     Scalar ui = u_free[i], vi = u_free[i];
     for (std::size_t j = 0; j < P; ++j) {
@@ -166,11 +167,8 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
     }
     u[i] = ui;
     v[i] = vi;
-    energy0 += masses[i] * v0[i] * v0[i];
-    energy += masses[i] * vi * vi;
   }
-  energy0 /= Scalar(2);
-  energy /= Scalar(2);
+  const Scalar energy0 = twice_energy(v0) / Scalar(2), energy = twice_energy(v) / Scalar(2);
   for (std::size_t i = 0; i < N; ++i) probe += u[i] * Scalar(0) + v[i] * Scalar(0);
   probe += energy0 * Scalar(0) + energy * Scalar(0);
   if (!(probe == Scalar(0))) return ImpactStatus::degenerate;
@@ -190,6 +188,46 @@ ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
   out->kinetic_energy_after = energy;
   out->inverse_conditioning_squared = inverse_conditioning_squared;
   return ImpactStatus::ok;
+}
+
+}  // namespace detail
+
+// the law for a model with point masses (format v1): T = 1/2 sum m_i v_i^2
+template <typename Scalar, std::size_t N, std::size_t P>
+ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
+                           const Scalar (&D)[P][P], const Scalar (&q1)[P],
+                           const Scalar (&restitution)[P], const Scalar (&masses)[N],
+                           const Scalar (&gamma0)[P], const Scalar* v0,
+                           MultiImpactResult<Scalar, N, P>* out,
+                           Scalar inverse_conditioning_squared = Scalar(1)) noexcept {
+  const auto twice_energy = [&](const Scalar* x) {
+    Scalar sum = Scalar(0);
+    for (std::size_t i = 0; i < N; ++i) sum += masses[i] * x[i] * x[i];
+    return sum;
+  };
+  return detail::two_phase_law_in(u_free, R, D, q1, restitution, twice_energy, gamma0, v0, out,
+                                  inverse_conditioning_squared);
+}
+
+// the law for a model with a mass matrix (format v2): T = 1/2 v^T M v, M symmetric
+template <typename Scalar, std::size_t N, std::size_t P>
+ImpactStatus two_phase_law(const Scalar (&u_free)[N], const Scalar (&R)[P][N],
+                           const Scalar (&D)[P][P], const Scalar (&q1)[P],
+                           const Scalar (&restitution)[P], const Scalar (&mass_matrix)[N][N],
+                           const Scalar (&gamma0)[P], const Scalar* v0,
+                           MultiImpactResult<Scalar, N, P>* out,
+                           Scalar inverse_conditioning_squared = Scalar(1)) noexcept {
+  const auto twice_energy = [&](const Scalar* x) {
+    Scalar sum = Scalar(0);
+    for (std::size_t i = 0; i < N; ++i) {
+      Scalar row = Scalar(0);
+      for (std::size_t j = 0; j < N; ++j) row += mass_matrix[i][j] * x[j];
+      sum += x[i] * row;
+    }
+    return sum;
+  };
+  return detail::two_phase_law_in(u_free, R, D, q1, restitution, twice_energy, gamma0, v0, out,
+                                  inverse_conditioning_squared);
 }
 
 }  // namespace impactgen

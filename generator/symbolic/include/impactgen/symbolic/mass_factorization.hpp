@@ -26,6 +26,10 @@ class MassFactorization {
   bool is_diagonal() const { return L_.empty(); }
   const std::vector<GiNaC::ex>& d() const { return d_; }          // D_i ("masses" in u)
   const std::vector<GiNaC::ex>& inv_d() const { return inv_d_; }  // 1 / D_i
+  // det M / prod M_ii = prod D_i / M_ii in (0, 1]: M's Hadamard ratio, 1 when diagonal, 0 when
+  // M is singular (a pivot vanishes); it joins the strategies' A / prod a_aa, so a nearly
+  // singular M counts in the conditioning estimate and a singular one is `degenerate`
+  const GiNaC::ex& hadamard_ratio() const { return hadamard_ratio_; }
   // L^-1 x (forward substitution), intermediates named `name`_<coordinate>; x when diagonal
   std::vector<GiNaC::ex> to_metric(const std::vector<GiNaC::ex>& x, const std::string& name) const;
   // L^-T y (back substitution): a velocity in u back to v; y when diagonal
@@ -38,6 +42,7 @@ class MassFactorization {
   Definitions& defs_;
   std::vector<std::string> names_;  // the coordinates' names
   std::vector<GiNaC::ex> d_, inv_d_;
+  GiNaC::ex hadamard_ratio_ = 1;
   std::vector<std::vector<GiNaC::ex>> L_;  // strictly lower part; empty: L = I
 };
 
