@@ -89,7 +89,19 @@ void check_model_ir(const impactgen::Model& model, const std::string& text) {
                       text);
   }
   for (const impactgen::Coordinate& c : model.coordinates)
-    if (c.point >= model.points.size()) contract_broken("a coordinate's point out of range", text);
+    if (!model.generalized && c.point >= model.points.size())
+      contract_broken("a coordinate's point out of range", text);
+  for (const impactgen::Body& b : model.bodies) {
+    const auto mass = value_at_defaults(model, b.mass);
+    if (mass && !mass->is_positive())
+      contract_broken("accepted a mass that is not positive at the defaults: body '" + b.name +
+                          "', mass " + text_of(*mass),
+                      text);
+  }
+  const std::size_t n = model.coordinates.size();
+  bool square = model.mass_matrix.size() == n;
+  for (const auto& row : model.mass_matrix) square = square && row.size() == n;
+  if (!square) contract_broken("the mass matrix is not n x n", text);
   for (const impactgen::ConstraintExpr& contact : model.contacts) {
     const auto e = value_at_defaults(model, contact.restitution);
     if (e && (e->is_negative() || *e > 1))

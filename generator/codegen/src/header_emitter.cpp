@@ -688,8 +688,7 @@ class HeaderWriter {
     } else {
       out_ << "  const Scalar m[kNumCoordinates] = {" << list("m_", n_) << "};\n";
     }
-    out_
-         << "  const Scalar gamma0[" << P << "] = {" << list("gamma0_", p) << "};\n"
+    out_ << "  const Scalar gamma0[" << P << "] = {" << list("gamma0_", p) << "};\n"
          << "  const Scalar q1[" << P << "] = {" << list("q1_", p) << "};\n"
          << "  const Scalar e[" << P << "] = {" << list("e_", p) << "};\n"
          << "  const Scalar R[" << P << "][kNumCoordinates] = {";

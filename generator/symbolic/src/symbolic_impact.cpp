@@ -243,10 +243,10 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   const auto projection = make_projection(
       out.strategy, {metric_rows, metric.inv_d(), metric.d(), coordinate_names}, out.definitions);
   // A / prod a_aa of J = C M^-1/2, times M's own Hadamard ratio (1 for a diagonal M)
-  const ex det_ratio = metric.is_diagonal() ? projection->det_ratio()
-                                            : out.definitions.define(
-                                                  "det_ratio", projection->det_ratio() *
-                                                                   metric.hadamard_ratio());
+  const ex det_ratio =
+      metric.is_diagonal()
+          ? projection->det_ratio()
+          : out.definitions.define("det_ratio", projection->det_ratio() * metric.hadamard_ratio());
 
   std::vector<ProjectedGradient> projected;       // per contact, in u
   std::vector<std::vector<ex>> metric_gradients;  // per contact, L^-1 b
