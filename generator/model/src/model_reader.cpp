@@ -1,10 +1,11 @@
 // @file model_reader.cpp: TOML model file -> parsed model, with file:line:col diagnostics.
 //
-// About 650 lines on purpose: the Reader reads every table into the ParsedModel and reports
+// About 700 lines on purpose: the Reader reads every table into the ParsedModel and reports
 // every way a value can be wrong, where it is; its members share the diagnostics and the text
 // index, and the position helpers above it need toml11 (private to this stage). The pre-scan
-// of the text (toml_shape_scan) and the decoding of string literals (model_source_text) are
-// apart.
+// of the text (toml_shape_scan), the decoding of string literals (model_source_text) and the
+// [[point]] and [[body]] tables (point_body_reader, through the ValueReader interface of
+// toml_value_reader.hpp, which the Reader implements) are apart.
 #include "impactgen/model/model_reader.hpp"
 
 #include <cln/integer.h>
@@ -19,9 +20,68 @@
 #include "impactgen/model/toml_shape_scan.hpp"
 #include "impactgen/support/input_limits.hpp"
 #include "impactgen/support/utf8.hpp"
+#include "toml_value_reader.hpp"
 
 namespace impactgen {
+namespace reader_detail {
+
+// a human name of the TOML type of value
+const char* type_name(const toml::value& value) {
+  switch (value.type()) {
+    case toml::value_t::boolean:
+      return "a boolean";
+    case toml::value_t::integer:
+      return "an integer";
+    case toml::value_t::floating:
+      return "a floating-point number";
+    case toml::value_t::string:
+      return "a string";
+    case toml::value_t::array:
+      return "an array";
+    case toml::value_t::table:
+      return "a table";
+    default:
+      return "a date or time";
+  }
+}
+
 namespace {
+
+// Levenshtein distance, for "did you mean" hints on unknown keys
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+// "; did you mean 'x'?" for the closest expected key within two edits, or ""
+std::string suggestion(const std::string& key, const std::vector<std::string>& expected) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const std::string& candidate : expected) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance) best_distance = d, best = candidate;
+  }
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
+}  // namespace reader_detail
+
+namespace {
+
+using reader_detail::suggestion;
+using reader_detail::type_name;
 
 // two hexadecimal digits of a byte, for messages about bytes that are not text
 std::string hex_byte(char c) {
@@ -141,53 +201,6 @@ std::vector<std::pair<std::string, const TomlValue*>> entries_in_file_order(
   return out;
 }
 
-// a human name of the TOML type of value
-const char* type_name(const TomlValue& value) {
-  switch (value.type()) {
-    case toml::value_t::boolean:
-      return "a boolean";
-    case toml::value_t::integer:
-      return "an integer";
-    case toml::value_t::floating:
-      return "a floating-point number";
-    case toml::value_t::string:
-      return "a string";
-    case toml::value_t::array:
-      return "an array";
-    case toml::value_t::table:
-      return "a table";
-    default:
-      return "a date or time";
-  }
-}
-
-// Levenshtein distance, for "did you mean" hints on unknown keys
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// "; did you mean 'x'?" for the closest expected key within two edits, or ""
-std::string suggestion(const std::string& key, const std::vector<std::string>& expected) {
-  std::string best;
-  std::size_t best_distance = 3;
-  for (const std::string& candidate : expected) {
-    const std::size_t d = edit_distance(key, candidate);
-    if (d < best_distance) best_distance = d, best = candidate;
-  }
-  return best.empty() ? "" : "; did you mean '" + best + "'?";
-}
-
 // One "^--- hint" annotation of a toml11 error message: the position it points at and its text.
 struct TomlMarker {
   SourcePos pos;
@@ -224,13 +237,44 @@ std::vector<TomlMarker> toml_markers(const std::string& what) {
   return markers;
 }
 
-class Reader {
+class Reader : public reader_detail::ValueReader {
  public:
   Reader(const std::string& text, Diagnostics& diags)
       : text_(text), source_(text), index_(text), diags_(diags) {}
 
   // reads the whole document
   std::optional<ParsedModel> read() {
+    std::optional<TomlValue> root = parse_document();
+    if (!root) return std::nullopt;
+    ParsedModel model;
+    const bool v2 = root->as_table().count("coordinates") > 0;
+    for (const auto& [key, value] : entries_in_file_order(index_, *root)) {
+      if (key == "point" || key == "body")
+        read_mass_tables(key, *value, *root, v2, model);
+      else
+        read_top_level_key(key, *value, v2, model);
+    }
+    check_counts(model);
+    report_missing_top_level_keys(*root, v2);
+    if (diags_.has_errors()) return std::nullopt;
+    return model;
+  }
+
+  SourcePos position(const TomlValue& value) const override { return position_of(index_, value); }
+
+  SourcePos key_position(const std::string& key, const TomlValue& value) const override {
+    return key_position_of(index_, key, value);
+  }
+
+  reader_detail::TableEntries entries(const TomlValue& table) const override {
+    return entries_in_file_order(index_, table);
+  }
+
+  void error(SourcePos pos, const std::string& message) override { diags_.error(pos, message); }
+
+ private:
+  // The checks before toml11 (size, UTF-8, shape), then the TOML parse; nullopt after an error.
+  std::optional<TomlValue> parse_document() {
     if (text_.size() > limits::kMaxModelFileBytes) {
       diags_.error({1, 1}, "the model file has " + std::to_string(text_.size()) +
                                " bytes, more than the limit of " +
@@ -252,60 +296,136 @@ class Reader {
       diags_.error(index_.at(excess.offset), shape_message(excess.kind));
       return std::nullopt;
     }
-    TomlValue root;
     try {
       std::istringstream stream(text_);
-      root = toml::parse(stream, diags_.file());
+      return toml::parse(stream, diags_.file());
     } catch (const toml::exception& e) {
       report_syntax_error(e);
-      return std::nullopt;
     } catch (const std::exception& e) {
       diags_.error({1, 1}, std::string("TOML syntax: ") + e.what());
-      return std::nullopt;
     }
-    ParsedModel model;
-    bool has_points = false;
-    for (const auto& [key, value] : entries_in_file_order(index_, root)) {
-      if (key == "name") {
-        model.name = string_value(key, *value);
-      } else if (key == "description") {
-        model.description = string_value(key, *value);
-      } else if (key == "parameters") {
-        model.parameters = entry_table("parameter", key, *value, /*numbers_allowed=*/true);
-      } else if (key == "constraints") {
-        model.constraints = entry_table("constraint", key, *value, /*numbers_allowed=*/false);
-      } else if (key == "contacts") {
-        model.contacts = contact_table(key, *value);
-        model.contacts_pos = position_of(index_, *value);
-      } else if (key == "velocity_constraints") {
-        model.velocity_constraints =
-            entry_table("velocity constraint", key, *value, /*numbers_allowed=*/false);
-      } else if (key == "impacts") {
-        model.impacts = impact_table(key, *value);
-      } else if (key == "point") {
-        has_points = true;
-        read_points(*value, model);
-      } else {
-        static const std::vector<std::string> expected = {
-            "name",        "description", "parameters",           "point",
-            "constraints", "contacts",    "velocity_constraints", "impacts"};
-        diags_.error(key_position_of(index_, key, *value),
-                     "unknown key '" + key +
-                         "' (expected name, description, parameters, point, constraints, "
-                         "contacts, velocity_constraints, impacts)" +
-                         suggestion(key, expected));
-      }
-    }
-    check_counts(model);
-    if (!root.as_table().count("name"))
-      diags_.error({1, 1}, "missing key 'name' (the model's C++ identifier, e.g. name = \"ball\")");
-    if (!has_points)
-      diags_.error({1, 1}, "the model has no [[point]]: at least one material point is needed");
-    if (diags_.has_errors()) return std::nullopt;
-    return model;
+    return std::nullopt;
   }
 
- private:
+  // One top-level key other than point and body.
+  void read_top_level_key(const std::string& key, const TomlValue& value, bool v2,
+                          ParsedModel& model) {
+    if (key == "name") {
+      model.name = string_value(key, value);
+    } else if (key == "description") {
+      model.description = string_value(key, value);
+    } else if (key == "coordinates") {
+      read_model_coordinates(value, model);
+    } else if (key == "parameters") {
+      model.parameters = entry_table("parameter", key, value, /*numbers_allowed=*/true);
+    } else if (key == "constraints") {
+      model.constraints = entry_table("constraint", key, value, /*numbers_allowed=*/false);
+    } else if (key == "contacts") {
+      model.contacts = contact_table(key, value);
+      model.contacts_pos = position_of(index_, value);
+    } else if (key == "velocity_constraints") {
+      model.velocity_constraints =
+          entry_table("velocity constraint", key, value, /*numbers_allowed=*/false);
+    } else if (key == "impacts") {
+      model.impacts = impact_table(key, value);
+    } else {
+      static const std::vector<std::string> expected = {
+          "name", "description", "coordinates", "parameters",           "point",
+          "body", "constraints", "contacts",    "velocity_constraints", "impacts"};
+      // a format v1 model lists the keys of v1 (its messages predate v2)
+      const std::string listed =
+          v2 ? "name, description, coordinates, parameters, point, body, constraints, contacts, "
+               "velocity_constraints, impacts"
+             : "name, description, parameters, point, constraints, contacts, "
+               "velocity_constraints, impacts";
+      diags_.error(
+          key_position_of(index_, key, value),
+          "unknown key '" + key + "' (expected " + listed + ")" + suggestion(key, expected));
+    }
+  }
+
+  // [[point]] or [[body]] (format v2 only), unless the model has more of them than the limit
+  void read_mass_tables(const std::string& key, const TomlValue& value, const TomlValue& root,
+                        bool v2, ParsedModel& model) {
+    if (!mass_tables_fit_) mass_tables_fit_ = mass_tables_within_limit(root, v2);
+    if (!*mass_tables_fit_) return;
+    if (key == "point") {
+      reader_detail::read_point_tables(*this, value, v2, model);
+    } else if (v2) {
+      reader_detail::read_body_tables(*this, value, model);
+    } else {
+      diags_.error(key_position_of(index_, key, value),
+                   "[[body]] needs format v2: list the generalized coordinates in a top-level "
+                   "'coordinates' key");
+    }
+  }
+
+  // The limit on the [[point]] tables (v1) or on the [[point]] and [[body]] tables together
+  // (v2), refused at the first table beyond it; false when there are too many.
+  bool mass_tables_within_limit(const TomlValue& root, bool v2) {
+    const auto& table = root.as_table();
+    const auto points = table.find("point");
+    if (!v2) {
+      if (points == table.end() || !points->second.is_array() ||
+          points->second.as_array().size() <= limits::kMaxPoints)
+        return true;
+      const auto& items = points->second.as_array();
+      diags_.error(position_of(index_, items[limits::kMaxPoints]),
+                   "the model has " + std::to_string(items.size()) +
+                       " points, more than the limit of " + std::to_string(limits::kMaxPoints) +
+                       " (kMaxPoints, see Limits in docs/model-format.md)");
+      return false;
+    }
+    std::vector<SourcePos> tables;
+    for (const auto& found : {points, table.find("body")})
+      if (found != table.end() && found->second.is_array())
+        for (const TomlValue& item : found->second.as_array())
+          tables.push_back(position_of(index_, item));
+    if (tables.size() <= limits::kMaxPoints) return true;
+    std::sort(tables.begin(), tables.end(), [](SourcePos a, SourcePos b) {
+      return a.line != b.line ? a.line < b.line : a.column < b.column;
+    });
+    check_count(tables, limits::kMaxPoints, "points and bodies", "kMaxPoints");
+    return false;
+  }
+
+  // coordinates = ["q1", "q2"] at the top level: the generalized coordinates of format v2
+  void read_model_coordinates(const TomlValue& value, ParsedModel& model) {
+    model.coordinates_pos = position_of(index_, value);
+    model.coordinates.emplace();
+    if (!value.is_array()) {
+      diags_.error(model.coordinates_pos,
+                   "'coordinates' must be an array of the names of the generalized coordinates, "
+                   "got " +
+                       std::string(type_name(value)));
+      return;
+    }
+    std::vector<SourcePos> positions;
+    for (const TomlValue& name : value.as_array()) {
+      positions.push_back(position_of(index_, name));
+      if (!name.is_string()) {
+        diags_.error(positions.back(),
+                     "a coordinate name must be a string, got " + std::string(type_name(name)));
+        continue;
+      }
+      model.coordinates->push_back(located_string(name));
+    }
+    check_count(positions, limits::kMaxCoordinates, "coordinates", "kMaxCoordinates");
+  }
+
+  // the top-level keys a model cannot do without: name, and a point (v1) or a point or body (v2)
+  void report_missing_top_level_keys(const TomlValue& root, bool v2) {
+    const auto& table = root.as_table();
+    if (!table.count("name"))
+      diags_.error({1, 1}, "missing key 'name' (the model's C++ identifier, e.g. name = \"ball\")");
+    if (!v2 && !table.count("point"))
+      diags_.error({1, 1}, "the model has no [[point]]: at least one material point is needed");
+    if (v2 && !table.count("point") && !table.count("body"))
+      diags_.error({1, 1},
+                   "the model has no [[point]] and no [[body]]: at least one point or body is "
+                   "needed");
+  }
+
   // turns toml11's multi-line message into one diagnostic at the spot it points at
   void report_syntax_error(const toml::exception& e) {
     const std::string what = e.what();
@@ -390,7 +510,7 @@ class Reader {
   }
 
   // the text of a TOML string value with the file position of each of its bytes
-  LocatedText located_string(const TomlValue& value) {
+  LocatedText located_string(const TomlValue& value) override {
     LocatedText out{value.as_string().str, position_of(index_, value), {}};
     std::string decoded;
     std::vector<SourcePos> where;
@@ -454,7 +574,7 @@ class Reader {
   }
 
   // a string-valued key, or an error
-  std::optional<LocatedText> string_value(const std::string& key, const TomlValue& value) {
+  std::optional<LocatedText> string_value(const std::string& key, const TomlValue& value) override {
     if (!value.is_string()) {
       diags_.error(position_of(index_, value),
                    "'" + key + "' must be a string, got " + type_name(value));
@@ -465,7 +585,7 @@ class Reader {
 
   // a string or number (number literal text kept exactly)
   std::optional<LocatedText> expression_value(const std::string& what, const TomlValue& value,
-                                              bool numbers_allowed) {
+                                              bool numbers_allowed) override {
     if (value.is_string()) return located_string(value);
     if (numbers_allowed && (value.is_integer() || value.is_floating()))
       return number_value(what, value);
@@ -566,76 +686,11 @@ class Reader {
     return sets;
   }
 
-  // the [[point]] array of tables
-  void read_points(const TomlValue& value, ParsedModel& model) {
-    if (!value.is_array()) {
-      diags_.error(
-          position_of(index_, value),
-          "'point' must be an array of tables ([[point]]), got " + std::string(type_name(value)));
-      return;
-    }
-    if (value.as_array().empty())
-      diags_.error(position_of(index_, value),
-                   "'point' is empty: at least one material point ([[point]]) is needed");
-    if (value.as_array().size() > limits::kMaxPoints) {
-      diags_.error(position_of(index_, value.as_array()[limits::kMaxPoints]),
-                   "the model has " + std::to_string(value.as_array().size()) +
-                       " points, more than the limit of " + std::to_string(limits::kMaxPoints) +
-                       " (kMaxPoints, see Limits in docs/model-format.md)");
-      return;
-    }
-    for (const TomlValue& item : value.as_array()) {
-      if (!item.is_table()) {
-        diags_.error(position_of(index_, item),
-                     "each point must be a table ([[point]]), got " + std::string(type_name(item)));
-        continue;
-      }
-      ParsedPoint point;
-      point.pos = position_of(index_, item);
-      for (const auto& [key, field] : entries_in_file_order(index_, item)) {
-        if (key == "name") {
-          point.name = string_value(key, *field);
-        } else if (key == "mass") {
-          point.mass = expression_value("'mass'", *field, /*numbers_allowed=*/true);
-        } else if (key == "coordinates") {
-          point.coordinates_pos = position_of(index_, *field);
-          read_coordinates(*field, point);
-        } else {
-          static const std::vector<std::string> expected = {"name", "mass", "coordinates"};
-          diags_.error(key_position_of(index_, key, *field),
-                       "unknown key '" + key + "' in [[point]] (expected name, mass, coordinates)" +
-                           suggestion(key, expected));
-        }
-      }
-      for (const char* key : {"name", "mass", "coordinates"})
-        if (!item.as_table().count(key))
-          diags_.error(point.pos, std::string("[[point]] is missing key '") + key + "'");
-      model.points.push_back(std::move(point));
-    }
-  }
-
-  // coordinates = ["x", "y"]
-  void read_coordinates(const TomlValue& field, ParsedPoint& point) {
-    if (!field.is_array()) {
-      diags_.error(
-          position_of(index_, field),
-          "'coordinates' must be an array of 1 to 3 names, got " + std::string(type_name(field)));
-      return;
-    }
-    for (const TomlValue& name : field.as_array()) {
-      if (!name.is_string()) {
-        diags_.error(position_of(index_, name),
-                     "a coordinate name must be a string, got " + std::string(type_name(name)));
-        continue;
-      }
-      point.coordinates.push_back(located_string(name));
-    }
-  }
-
   const std::string& text_;
   SourceText source_;
   TextIndex index_;
   Diagnostics& diags_;
+  std::optional<bool> mass_tables_fit_;  // the limit on [[point]] and [[body]], once checked
 };
 
 }  // namespace

@@ -18,9 +18,14 @@ inline constexpr int kMaxNestingDepth = 32;
 // Items of one array or inline table in a model file (toml11 reads long lists in quadratic
 // time; a model needs at most 12: the contacts of an impact set).
 inline constexpr std::size_t kMaxListItems = 1000;
-// Material points of one model ([[point]] tables): up to 300 coordinates. The generation time
+// Material points of one model ([[point]] tables; with the [[body]] tables in format v2): up to
+// 300 coordinates in format v1. The generation time
 // grows with coordinates times constraints and contacts (100 points and 100 contacts: ~2 s).
 inline constexpr std::size_t kMaxPoints = 100;
+// Generalized coordinates of a format v2 model (its top-level 'coordinates'): as many as the
+// Cartesian coordinates of kMaxPoints points of format v1. Points and bodies of v2 count
+// together against kMaxPoints.
+inline constexpr std::size_t kMaxCoordinates = 3 * kMaxPoints;
 // Entries of [parameters].
 inline constexpr std::size_t kMaxParameters = 1000;
 // Bilateral rows: entries of [constraints] and [velocity_constraints] together (a chain of 60
