@@ -57,6 +57,7 @@ std::string at(SourcePos pos) {
 // the texts of located texts
 std::vector<std::string> texts(const std::vector<LocatedText>& located) {
   std::vector<std::string> out;
+  out.reserve(located.size());
   for (const LocatedText& t : located) out.push_back(t.text);
   return out;
 }

@@ -16,7 +16,8 @@ inline constexpr std::size_t kMaxStateFileBytes = std::size_t{1} << 20;  // 1 Mi
 // (a model needs 2: [[point]] coordinates; a state 2: "positions": {...}).
 inline constexpr int kMaxNestingDepth = 32;
 // Items of one array or inline table in a model file (toml11 reads long lists in quadratic
-// time; a model needs at most 12: the contacts of an impact set).
+// time; a model of format v1 needs at most 12: the contacts of an impact set; one of format v2
+// up to kMaxCoordinates, its generalized coordinates).
 inline constexpr std::size_t kMaxListItems = 1000;
 // Material points of one model ([[point]] tables; with the [[body]] tables in format v2): up to
 // 300 coordinates in format v1. The generation time
