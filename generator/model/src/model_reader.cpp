@@ -260,16 +260,20 @@ class Reader : public reader_detail::ValueReader {
     return model;
   }
 
+  // ValueReader: the position of a value's first character
   SourcePos position(const TomlValue& value) const override { return position_of(index_, value); }
 
+  // ValueReader: the position of a key on the line of its value
   SourcePos key_position(const std::string& key, const TomlValue& value) const override {
     return key_position_of(index_, key, value);
   }
 
+  // ValueReader: a table's entries in file order
   reader_detail::TableEntries entries(const TomlValue& table) const override {
     return entries_in_file_order(index_, table);
   }
 
+  // ValueReader: reports an error
   void error(SourcePos pos, const std::string& message) override { diags_.error(pos, message); }
 
  private:
