@@ -64,8 +64,8 @@ struct ParsedBody {
   std::optional<LocatedText> name;
   std::optional<LocatedText> mass;
   InertiaShape inertia_shape = InertiaShape::absent;
-  std::vector<LocatedText> inertia;  // 1, 3 or 9 entries (row-major) as inertia_shape says
-  SourcePos inertia_pos;             // the value of 'inertia' (0:0 when absent)
+  std::vector<LocatedText> inertia;   // 1, 3 or 9 entries (row-major) as inertia_shape says
+  SourcePos inertia_pos;              // the value of 'inertia' (0:0 when absent)
   std::vector<LocatedText> position;  // centre of mass: 2 entries (planar) or 3 (spatial)
   SourcePos position_pos;             // the '[' of the position array (0:0 when absent)
   std::optional<LocatedText> angle;   // planar orientation
