@@ -3,7 +3,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <optional>
 
+#include "impactgen/cli/unit_metric.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "impactgen/reference/reference_impact.hpp"
@@ -24,6 +26,10 @@ Eigen::MatrixXd to_matrix(const std::vector<std::vector<GiNaC::numeric>>& rows, 
       out(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i)) = rows[a][i].to_double();
   return out;
 }
+
+// the message of the generic path when M does not factor in double precision
+const char* const kNoCholesky =
+    "the mass matrix M rounded to double is not positive definite (no Cholesky factor)";
 
 // max |generic - reference| / max |v0|, when both computed an impact
 double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::numeric>& reference,
@@ -62,6 +68,15 @@ class EvalPrinter {
     return out;
   }
 
+  // format v2: M at the state, each row keyed by coordinate name (v1 prints no masses)
+  void add_mass_matrix(const std::vector<std::vector<GiNaC::numeric>>& M,
+                       nlohmann::ordered_json& out) const {
+    if (!model->generalized) return;
+    nlohmann::ordered_json rows = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < n; ++i) rows[model->coordinates[i].name] = by_coordinate(M[i]);
+    out["mass_matrix"] = rows;
+  }
+
   // values in struck-contact order, keyed by contact name
   nlohmann::ordered_json by_contact(const std::vector<GiNaC::numeric>& values) const {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
@@ -75,6 +90,7 @@ class EvalPrinter {
     const auto ref = reference_impact(*model, contacts[0], *state, digits);
     out["contact"] = contact_names[0];
     out["status"] = to_string(ref.status);
+    if (!ref.reason.empty()) out["reason"] = ref.reason;
     out["exact"] = ref.exact;
     if (ref.status == ImpactStatus::ok || ref.status == ImpactStatus::not_approaching) {
       out["velocities_after"] = by_coordinate(ref.velocities_after);
@@ -91,14 +107,29 @@ class EvalPrinter {
     }
     out["normal_velocity_before"] = text(ref.normal_velocity_before);
     out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
-    // the generic double path on the same data rounded to double
-    const Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
-    const Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses);
+    add_mass_matrix(ref.mass_matrix, out);
+    out["generic"] = generic_single(ref);
+  }
+
+  // the generic double path of one contact on the reference's data rounded to double (format
+  // v2: in the unit metric of M, unit_metric.hpp, and mapped back)
+  nlohmann::ordered_json generic_single(const ReferenceImpact& ref) const {
+    Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
+    Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses), v = v0;
     nlohmann::ordered_json g;
+    std::optional<UnitMetric> metric;  // format v2 only
+    if (model->generalized) {
+      metric.emplace(to_matrix(ref.mass_matrix, n));
+      if (!metric->positive_definite()) return {{"status", "degenerate"}, {"message", kNoCholesky}};
+      C = metric->rows(C);
+      b = metric->gradient(b);
+      m = metric->masses();
+      v = metric->to_unit(v0);
+    }
     Eigen::VectorXd velocities;
     ImpactStatus status;
     if (ref.restitution == 1) {
-      const auto generic = generic_impact<double>(C, b, m, v0, ref.contact_offset.to_double());
+      const auto generic = generic_impact<double>(C, b, m, v, ref.contact_offset.to_double());
       status = generic.status;
       velocities = generic.velocities_after;
       g["mu"] = generic.mu;
@@ -106,11 +137,12 @@ class EvalPrinter {
     } else {
       const auto generic =
           multi_contact_impact(C, to_vector(ref.bilateral_offsets), b.transpose(),
-                               Eigen::VectorXd::Constant(1, ref.contact_offset.to_double()), m, v0,
+                               Eigen::VectorXd::Constant(1, ref.contact_offset.to_double()), m, v,
                                ref.restitution.to_double());
       status = generic.status;
       velocities = generic.velocities_after;
     }
+    if (metric && velocities.size() == v.size()) velocities = metric->from_unit(velocities);
     g["status"] = to_string(status);
     if (status == ImpactStatus::ok || status == ImpactStatus::not_approaching) {
       nlohmann::ordered_json gv = nlohmann::ordered_json::object();
@@ -120,7 +152,7 @@ class EvalPrinter {
       if (ref.status == status)
         g["relative_error"] = relative_error(velocities, ref.velocities_after, state->velocities);
     }
-    out["generic"] = g;
+    return g;
   }
 
   // the two-phase reference impact and the generic multi-contact solver
@@ -129,6 +161,7 @@ class EvalPrinter {
     out["contacts"] = contact_names;
     if (!impact_name.empty()) out["impact"] = impact_name;
     out["status"] = to_string(ref.status);
+    if (!ref.reason.empty()) out["reason"] = ref.reason;
     out["exact"] = ref.exact;
     out["normal_velocity_before"] = by_contact(ref.normal_velocity_before);
     out["kinetic_energy_before"] = text(ref.kinetic_energy_before);
@@ -143,10 +176,29 @@ class EvalPrinter {
       out["normal_velocity_after"] = by_contact(ref.normal_velocity_after);
       out["kinetic_energy_after"] = text(ref.kinetic_energy_after);
     }
-    const auto generic =
-        multi_contact_impact(to_matrix(ref.bilateral_rows, n), to_vector(ref.bilateral_offsets),
-                             to_matrix(ref.contact_gradients, n), to_vector(ref.contact_offsets),
-                             to_vector(ref.masses), v0, to_vector(ref.restitution));
+    add_mass_matrix(ref.mass_matrix, out);
+    out["generic"] = generic_simultaneous(ref);
+  }
+
+  // the generic multi-contact solver on the reference's data rounded to double (format v2: in
+  // the unit metric of M, unit_metric.hpp, and mapped back)
+  nlohmann::ordered_json generic_simultaneous(const ReferenceMultiImpact& ref) const {
+    Eigen::MatrixXd C = to_matrix(ref.bilateral_rows, n), B = to_matrix(ref.contact_gradients, n);
+    Eigen::VectorXd m = to_vector(ref.masses), v = v0;
+    std::optional<UnitMetric> metric;  // format v2 only
+    if (model->generalized) {
+      metric.emplace(to_matrix(ref.mass_matrix, n));
+      if (!metric->positive_definite()) return {{"status", "degenerate"}, {"message", kNoCholesky}};
+      C = metric->rows(C);
+      B = metric->rows(B);
+      m = metric->masses();
+      v = metric->to_unit(v0);
+    }
+    auto generic =
+        multi_contact_impact(C, to_vector(ref.bilateral_offsets), B, to_vector(ref.contact_offsets),
+                             m, v, to_vector(ref.restitution));
+    if (metric && generic.velocities_after.size() == v.size())
+      generic.velocities_after = metric->from_unit(generic.velocities_after);
     nlohmann::ordered_json g;
     g["status"] = to_string(generic.status);
     if (!generic.message.empty()) g["message"] = generic.message;
@@ -163,7 +215,7 @@ class EvalPrinter {
         g["relative_error"] =
             relative_error(generic.velocities_after, ref.velocities_after, state->velocities);
     }
-    out["generic"] = g;
+    return g;
   }
 
  private:

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "impactgen/reference/mass_matrix_at_state.hpp"
 #include "impactgen/support/bounded_evalf.hpp"
 #include "impactgen/support/decimal_text.hpp"
 #include "impactgen/support/digits_guard.hpp"
@@ -30,7 +31,8 @@ std::optional<std::vector<numeric>> solve(const std::vector<std::vector<numeric>
 // every model quantity the impact needs, evaluated at an exact state
 struct NumericSystem {
   bool exact = true;
-  std::vector<numeric> masses;
+  NumericMatrix M;                      // the mass matrix
+  bool positive_definite = true;        // M (else the impact is degenerate)
   std::vector<std::vector<numeric>> G;  // holonomic rows
   std::vector<std::vector<numeric>> C;  // all bilateral rows at velocity level
   std::vector<numeric> c;               // their offsets (C v + c = 0)
@@ -39,14 +41,14 @@ struct NumericSystem {
   std::vector<numeric> restitution;
 };
 
+// the system at the state; M's definiteness is decided with the reference's pivot floor
 NumericSystem evaluate_system(const Model& model, const std::vector<std::size_t>& contacts,
-                              const ExactState& state) {
+                              const ExactState& state, int digits) {
   NumericSystem sys;
   const std::size_t n = model.coordinates.size();
   const GiNaC::exmap at = state_substitution(model, state);
   bool& exact = sys.exact;
-  for (std::size_t i = 0; i < n; ++i)
-    sys.masses.push_back(evaluate_at(model.mass_of(i), at, exact));
+  sys.M = mass_matrix_at(model, at, exact);
   auto gradient = [&](const ex& e) {
     std::vector<numeric> row;
     for (std::size_t i = 0; i < n; ++i)
@@ -73,20 +75,21 @@ NumericSystem evaluate_system(const Model& model, const std::vector<std::size_t>
     sys.b0.push_back(evaluate_at(phi.expr.diff(model.time), at, exact));
     sys.restitution.push_back(evaluate_at(phi.restitution, at, exact));
   }
+  sys.positive_definite = positive_definite(sys.M, exact, digits);
   return sys;
+}
+
+// the mass matrix into a result; v1 models also keep their masses (M's diagonal)
+template <typename Result>
+void record_mass_matrix(const Model& model, const NumericSystem& sys, Result& out) {
+  out.mass_matrix = sys.M;
+  if (!model.generalized) out.masses = diagonal_of(sys.M);
 }
 
 // a . b
 numeric dot(const std::vector<numeric>& a, const std::vector<numeric>& b) {
   numeric s = 0;
   for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
-// 1/2 sum m v^2
-numeric kinetic_energy(const std::vector<numeric>& masses, const std::vector<numeric>& v) {
-  numeric s = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) s += masses[i] * v[i] * v[i] / 2;
   return s;
 }
 
@@ -100,9 +103,10 @@ bool projected_velocity(const NumericSystem& sys, const std::vector<numeric>& ta
   const std::size_t size = n + r + s;
   std::vector<std::vector<numeric>> A(size, std::vector<numeric>(size, 0));
   std::vector<numeric> rhs(size, 0);
+  const std::vector<numeric> momentum = mass_times(sys.M, target);
   for (std::size_t i = 0; i < n; ++i) {
-    A[i][i] = sys.masses[i];
-    rhs[i] = sys.masses[i] * target[i];
+    for (std::size_t j = 0; j < n; ++j) A[i][j] = sys.M[i][j];
+    rhs[i] = momentum[i];
     for (std::size_t a = 0; a < r; ++a) A[i][n + a] = A[n + a][i] = -sys.C[a][i];
     for (std::size_t j = 0; j < s; ++j) A[i][n + r + j] = A[n + r + j][i] = -sys.B[rows[j]][i];
   }
@@ -187,9 +191,9 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
                                  int digits) {
   const DigitsGuard guard(digits + 10);  // guard digits for the elimination
   ReferenceImpact out;
-  const NumericSystem sys = evaluate_system(model, {contact}, state);
+  const NumericSystem sys = evaluate_system(model, {contact}, state, digits);
   out.exact = sys.exact;
-  out.masses = sys.masses;
+  record_mass_matrix(model, sys, out);
   out.constraint_jacobian = sys.C;
   out.bilateral_offsets = sys.c;
   out.contact_gradient = sys.B[0];
@@ -200,7 +204,12 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
   const auto& v0 = state.velocities;
   const numeric gamma0 = dot(b, v0) + sys.b0[0];
   out.normal_velocity_before = gamma0;
-  out.kinetic_energy_before = kinetic_energy(sys.masses, v0);
+  out.kinetic_energy_before = kinetic_energy(sys.M, v0);
+  if (!sys.positive_definite) {
+    out.status = ImpactStatus::degenerate;
+    out.reason = kMassMatrixNotPositiveDefinite;
+    return out;
+  }
   if (!gamma0.is_negative()) {
     out.status = ImpactStatus::not_approaching;
     out.velocities_after = v0;
@@ -215,7 +224,7 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
   std::vector<std::vector<numeric>> A(size, std::vector<numeric>(size, 0));
   std::vector<numeric> rhs(size, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    A[i][i] = sys.masses[i];
+    for (std::size_t j = 0; j < n; ++j) A[i][j] = sys.M[i][j];
     for (std::size_t a = 0; a < k; ++a) A[i][n + a] = A[n + a][i] = sys.C[a][i];
     A[i][n + k] = A[n + k][i] = b[i];
   }
@@ -230,7 +239,7 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
   for (std::size_t a = 0; a < k; ++a) out.multipliers.push_back(x[n + a]);
   out.mu = x[n + k];
   out.normal_velocity_after = dot(b, out.velocities_after) + sys.b0[0];
-  out.kinetic_energy_after = kinetic_energy(sys.masses, out.velocities_after);
+  out.kinetic_energy_after = kinetic_energy(sys.M, out.velocities_after);
   return out;
 }
 
@@ -239,9 +248,9 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
                                             const ExactState& state, int digits) {
   const DigitsGuard guard(digits + 10);
   ReferenceMultiImpact out;
-  const NumericSystem sys = evaluate_system(model, contacts, state);
+  const NumericSystem sys = evaluate_system(model, contacts, state, digits);
   out.exact = sys.exact;
-  out.masses = sys.masses;
+  record_mass_matrix(model, sys, out);
   out.bilateral_rows = sys.C;
   out.bilateral_offsets = sys.c;
   out.contact_gradients = sys.B;
@@ -254,11 +263,15 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
     out.normal_velocity_before.push_back(dot(sys.B[j], v0) + sys.b0[j]);
     approaching = approaching || out.normal_velocity_before[j].is_negative();
   }
-  out.kinetic_energy_before = kinetic_energy(sys.masses, v0);
+  out.kinetic_energy_before = kinetic_energy(sys.M, v0);
   auto finish = [&](ImpactStatus status) {
     out.status = status;
     return out;
   };
+  if (!sys.positive_definite) {
+    out.reason = kMassMatrixNotPositiveDefinite;
+    return finish(ImpactStatus::degenerate);
+  }
   if (!approaching) {
     out.velocities_after = out.velocities_inelastic = out.velocities_released = v0;
     out.lambda_phase1 = out.lambda_phase2 = out.lambda_total = std::vector<numeric>(p, 0);
@@ -272,15 +285,15 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
   // release: the impulses e_j lambda_j again, through the bilateral constraints
   NumericSystem release = sys;
   release.c.assign(sys.c.size(), 0);
-  std::vector<numeric> impulse_velocity(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    numeric s = 0;
+  std::vector<numeric> impulse(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < p; ++j)
-      s += sys.B[j][i] * sys.restitution[j] * out.lambda_phase1[j];
-    impulse_velocity[i] = s / sys.masses[i];
-  }
+      impulse[i] += sys.B[j][i] * sys.restitution[j] * out.lambda_phase1[j];
+  const std::optional<std::vector<numeric>> impulse_velocity =  // M^-1 B^T (e lambda1)
+      mass_solve(sys.M, impulse, sys.exact, digits);
   std::vector<numeric> delta, kappa;
-  if (!projected_velocity(release, impulse_velocity, {}, digits, delta, kappa))
+  if (!impulse_velocity ||
+      !projected_velocity(release, *impulse_velocity, {}, digits, delta, kappa))
     return finish(ImpactStatus::degenerate);
   for (std::size_t i = 0; i < n; ++i)
     out.velocities_released.push_back(out.velocities_inelastic[i] + delta[i]);
@@ -291,8 +304,8 @@ ReferenceMultiImpact reference_multi_impact(const Model& model,
     out.lambda_total.push_back((1 + sys.restitution[j]) * out.lambda_phase1[j] +
                                out.lambda_phase2[j]);
   out.normal_velocity_after = gamma2;
-  out.kinetic_energy_inelastic = kinetic_energy(sys.masses, out.velocities_inelastic);
-  out.kinetic_energy_after = kinetic_energy(sys.masses, out.velocities_after);
+  out.kinetic_energy_inelastic = kinetic_energy(sys.M, out.velocities_inelastic);
+  out.kinetic_energy_after = kinetic_energy(sys.M, out.velocities_after);
   return finish(ImpactStatus::ok);
 }
 

@@ -176,15 +176,27 @@ GiNaC::exmap parameter_values(const Model& model, const ExactState& state) {
   return at;
 }
 
-// the parameters keep every mass positive and every restitution in [0, 1]; else the error
+// the error when `mass` (of the point or body `what`) is not positive at `at`, else empty
+std::string mass_domain_error(const std::string& what, const GiNaC::ex& mass,
+                              const GiNaC::exmap& at) {
+  const SignDecision sign = decide_sign(mass, at);
+  if (sign.sign == 1) return {};
+  return "the \"parameters\" give " + what + " the mass " + sign.shown +
+         (sign.decided ? "" : " (" + sign.why + ")") +
+         ": masses must be positive (see the [parameters] of the model)";
+}
+
+// the parameters keep every mass (of points, and of bodies in format v2) positive and every
+// restitution in [0, 1]; else the error
 std::string parameter_domain_error(const Model& model, const ExactState& state) {
   const GiNaC::exmap at = parameter_values(model, state);
   for (const Point& point : model.points) {
-    const SignDecision sign = decide_sign(point.mass, at);
-    if (sign.sign != 1)
-      return "the \"parameters\" give point '" + point.name + "' the mass " + sign.shown +
-             (sign.decided ? "" : " (" + sign.why + ")") +
-             ": masses must be positive (see the [parameters] of the model)";
+    std::string error = mass_domain_error("point '" + point.name + "'", point.mass, at);
+    if (!error.empty()) return error;
+  }
+  for (const Body& body : model.bodies) {
+    std::string error = mass_domain_error("body '" + body.name + "'", body.mass, at);
+    if (!error.empty()) return error;
   }
   for (const ConstraintExpr& contact : model.contacts) {
     const SignDecision low = decide_sign(contact.restitution, at);

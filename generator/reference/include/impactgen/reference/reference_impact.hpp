@@ -1,11 +1,13 @@
-// @file reference_impact.hpp: the high-precision reference. Evaluates the model's gradients at an
-// exact rational state and solves the impact's KKT system in exact rational arithmetic (or CLN
-// floats at `digits` digits when the model has transcendental terms). Independent of the
-// cofactor formulas the generator emits.
+// @file reference_impact.hpp: the high-precision reference. Evaluates the model's gradients and
+// its mass matrix M(q) at an exact rational state and solves the impact's KKT system in exact
+// rational arithmetic (or CLN floats at `digits` digits when the model has transcendental terms,
+// e.g. cos(th1) in M). Independent of the cofactor formulas the generator emits. A singular or
+// not positive definite M at the state is `degenerate`, with `reason` set.
 #pragma once
 
 #include <ginac/ginac.h>
 
+#include <string>
 #include <vector>
 
 #include "impactgen/impact_types.hpp"
@@ -16,12 +18,14 @@ namespace impactgen {
 
 struct ReferenceImpact {
   ImpactStatus status = ImpactStatus::ok;
+  std::string reason;                            // why degenerate, when known (else empty)
   bool exact = true;                             // every number exact (no rounding at all)
   std::vector<GiNaC::numeric> velocities_after;  // per coordinate
   std::vector<GiNaC::numeric> multipliers;       // lambda_a, paper's sign
   GiNaC::numeric mu, normal_velocity_before, normal_velocity_after;
   GiNaC::numeric kinetic_energy_before, kinetic_energy_after;
-  std::vector<GiNaC::numeric> masses;                            // at the state's parameters
+  std::vector<std::vector<GiNaC::numeric>> mass_matrix;  // M at the state (n x n, symmetric)
+  std::vector<GiNaC::numeric> masses;  // v1: M's diagonal, one per coordinate; v2: empty
   std::vector<std::vector<GiNaC::numeric>> constraint_jacobian;  // C: every bilateral row
   std::vector<GiNaC::numeric> bilateral_offsets;                 // c (C v + c = 0)
   std::vector<GiNaC::numeric> contact_gradient;                  // b (n)
@@ -37,12 +41,14 @@ ReferenceImpact reference_impact(const Model& model, std::size_t contact, const 
 // of each phase's LCP is tried (smallest first) by solving its KKT system with exact rationals.
 struct ReferenceMultiImpact {
   ImpactStatus status = ImpactStatus::ok;
+  std::string reason;  // why degenerate, when known (else empty)
   bool exact = true;
   std::vector<GiNaC::numeric> velocities_after, velocities_inelastic, velocities_released;
   std::vector<GiNaC::numeric> lambda_phase1, lambda_phase2, lambda_total;  // per contact
   std::vector<GiNaC::numeric> normal_velocity_before, normal_velocity_after;
   GiNaC::numeric kinetic_energy_before, kinetic_energy_inelastic, kinetic_energy_after;
-  // the data at the state, for the generic double path
+  // the data at the state, for the generic double path (masses: v1 only, M's diagonal)
+  std::vector<std::vector<GiNaC::numeric>> mass_matrix;
   std::vector<GiNaC::numeric> masses, bilateral_offsets, contact_offsets, restitution;
   std::vector<std::vector<GiNaC::numeric>> bilateral_rows, contact_gradients;
 };

@@ -11,7 +11,8 @@
 
 namespace impactgen {
 
-// An exact state of a model, every value a rational.
+// An exact state of a model, every value a rational, per coordinate: the points' Cartesian
+// coordinates (format v1) or the generalized coordinates (format v2).
 struct ExactState {
   std::vector<GiNaC::numeric> positions;   // per coordinate
   std::vector<GiNaC::numeric> velocities;  // per coordinate
@@ -31,10 +32,11 @@ std::optional<GiNaC::numeric> parse_exact_number(const std::string& text);
 GiNaC::numeric exact_value_of(double value);
 
 // reads STATE.json text: {"positions": {...}, "velocities": {...}, "parameters": {...},
-// "t": ...} (t optional, default 0);
+// "t": ...} (t optional, default 0), positions and velocities keyed by coordinate name;
 // JSON numbers are doubles converted exactly, strings are exact decimals or fractions; refuses
 // (nullopt, `error` set) duplicate keys at any depth, the limits of input_limits.hpp, and
-// parameters outside their domain (a mass not positive, a restitution outside [0, 1])
+// parameters outside their domain (a point's or body's mass not positive, a restitution outside
+// [0, 1])
 std::optional<ExactState> read_state(const std::string& json_text, const Model& model,
                                      std::string& error);
 
