@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "hand_v2_models.hpp"
 #include "impactgen/reference/mass_matrix_at_state.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/reference/state_file.hpp"
@@ -31,52 +32,11 @@ using impactgen::ImpactStatus;
 using impactgen::Model;
 using impactgen::NumericMatrix;
 using impactgen::NumericVector;
+using impactgen_test::two_coordinates;
+using impactgen_test::V2Model;
 
 const int kDigits = 50;
 const numeric kTolerance = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -40));
-
-// A format v2 model written by hand: its coordinates, parameters, M(q) and contacts.
-class V2Model {
- public:
-  explicit V2Model(const std::string& name) {
-    model.name = name;
-    model.generalized = true;
-  }
-  // adds a generalized coordinate; its position symbol
-  GiNaC::realsymbol coordinate(const std::string& name) {
-    impactgen::Coordinate c;
-    c.name = name;
-    c.position = GiNaC::realsymbol(name);
-    c.velocity = GiNaC::realsymbol("v_" + name);
-    model.coordinates.push_back(c);
-    return c.position;
-  }
-  // adds a parameter with its default; its symbol
-  GiNaC::realsymbol parameter(const std::string& name, const numeric& value) {
-    impactgen::Parameter p;
-    p.name = name;
-    p.symbol = GiNaC::realsymbol(name);
-    p.default_value = value;
-    model.parameters.push_back(p);
-    return p.symbol;
-  }
-  // adds a contact phi >= 0 with restitution e
-  void contact(const std::string& name, const ex& phi, const ex& e = 1) {
-    impactgen::ConstraintExpr c;
-    c.name = name;
-    c.expr = phi;
-    c.restitution = e;
-    model.contacts.push_back(c);
-  }
-  // adds a bilateral constraint f = 0
-  void constraint(const std::string& name, const ex& f) {
-    impactgen::ConstraintExpr c;
-    c.name = name;
-    c.expr = f;
-    model.constraints.push_back(c);
-  }
-  Model model;
-};
 
 // the state (positions, velocities) with the model's default parameters
 ExactState state_of(const Model& model, const NumericVector& q, const NumericVector& v) {
@@ -196,24 +156,17 @@ TEST(ReferenceMassMatrix, UniformRodHitsTheFloor) {
 
 // ---- a double pendulum in its two angles against the Cartesian v1 model ------------------------
 
-// models/double_pendulum_wall.toml in the angles of the rods from the downward vertical:
+// models/double_pendulum_wall.toml in both formats (hand_v2_models.hpp); the kinematics
 // x1 = l1 sin th1, y1 = -l1 cos th1, x2 = x1 + l2 sin th2, y2 = y1 - l2 cos th2
 struct DoublePendulum {
-  Model v2, v1 = impactgen_test::load_example_model("double_pendulum_wall");
+  Model v2 = impactgen_test::double_pendulum_in_angles();
+  Model v1 = impactgen_test::load_example_model("double_pendulum_wall");
   std::vector<ex> cartesian;  // (x1, y1, x2, y2) in th1, th2 and the v1 parameters' values
   GiNaC::realsymbol th1, th2;
 
   DoublePendulum() {
-    V2Model b("double_pendulum_angles");
-    th1 = b.coordinate("th1");
-    th2 = b.coordinate("th2");
-    const auto m1 = b.parameter("m1", 1), m2 = b.parameter("m2", 3);
-    const auto l1 = b.parameter("l1", 1), l2 = b.parameter("l2", 2);
-    const auto d = b.parameter("d", numeric(11, 5));
-    const ex c12 = m2 * l1 * l2 * GiNaC::cos(th1 - th2);
-    b.model.mass_matrix = {{(m1 + m2) * l1 * l1, c12}, {c12, m2 * l2 * l2}};
-    b.contact("wall", d - l1 * GiNaC::sin(th1) - l2 * GiNaC::sin(th2));
-    v2 = b.model;
+    th1 = v2.coordinates[0].position;
+    th2 = v2.coordinates[1].position;
     const ex x1 = GiNaC::sin(th1), y1 = -GiNaC::cos(th1);  // l1 = 1, l2 = 2
     cartesian = {x1, y1, x1 + 2 * GiNaC::sin(th2), y1 - 2 * GiNaC::cos(th2)};
   }
@@ -286,15 +239,6 @@ TEST(ReferenceMassMatrix, V1ModelsKeepTheirMasses) {
 }
 
 // ---- a singular or indefinite M ----------------------------------------------------------------
-
-// two coordinates with M = [[a, b], [b, c]] (rational entries) and a contact q1 >= 0
-Model two_coordinates(const ex& a, const ex& b, const ex& c) {
-  V2Model m("two_coordinates");
-  const auto q1 = m.coordinate("q1"), q2 = m.coordinate("q2");
-  m.model.mass_matrix = {{a, b}, {b, c}};
-  m.contact("floor", q1 + q2);
-  return m.model;
-}
 
 // singular and indefinite M: degenerate, with the reason, for one contact and the two-phase law
 TEST(ReferenceMassMatrix, SingularOrIndefiniteMassMatrixIsDegenerate) {
