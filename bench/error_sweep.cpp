@@ -136,11 +136,19 @@ PeerRun run_peer(const impactgen_bench::SympyRunner& peer,
   if (run.status != "ok" || (ref.status != impactgen::ImpactStatus::ok &&
                              ref.status != impactgen::ImpactStatus::not_approaching))
     return run;
+  // the M-norms |v - v_ref|_M^2 and |v0|_M^2 (exact zeros of M skipped: v1's diagonal M gives
+  // the per-coordinate sums m_i d_i^2)
+  const std::vector<std::vector<numeric>>& M = ref.mass_matrix;
+  std::vector<numeric> d;
+  for (std::size_t i = 0; i < n; ++i)
+    d.push_back(impactgen::exact_value_of(v[i]) - ref.velocities_after[i]);
   numeric diff2 = 0, v0_2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const numeric d = impactgen::exact_value_of(v[i]) - ref.velocities_after[i];
-    diff2 += ref.masses[i] * d * d;
-    v0_2 += ref.masses[i] * exact.velocities[i] * exact.velocities[i];
+    for (std::size_t j = 0; j < n; ++j) {
+      if (M[i][j].is_zero()) continue;
+      diff2 += M[i][j] * d[i] * d[j];
+      v0_2 += M[i][j] * exact.velocities[i] * exact.velocities[j];
+    }
   }
   run.rel_error = diff2.is_zero() ? 0.0 : std::sqrt((diff2 / v0_2).to_double());
   return run;

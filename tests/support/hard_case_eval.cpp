@@ -446,6 +446,10 @@ CaseEvaluation evaluate(const HardCase& hard_case) {
   for (double x : values) exact.parameters.push_back(impactgen::exact_value_of(x));
   const impactgen::ReferenceImpact ref =
       impactgen::reference_impact(ir, contact, exact, kReferenceDigits);
+  // the measures below use the per-coordinate masses (M^-1 = diag(1/m)): format v1 only
+  if (ref.masses.size() != e.n)
+    throw std::runtime_error("hard cases: " + hard_case.model +
+                             " is not a format v1 model (no per-coordinate masses)");
   e.reference_status = ref.status;
   conditioning(ref, e);
   e.manifold_residual = runner.manifold_residual(contact, q, values);
