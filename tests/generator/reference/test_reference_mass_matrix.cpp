@@ -85,8 +85,9 @@ TEST(ReferenceMassMatrix, PendulumInItsAngleExact) {
     ASSERT_EQ(ref.status, ImpactStatus::ok);
     EXPECT_TRUE(ref.exact);
     EXPECT_EQ(ref.velocities_after, NumericVector{-e * 5});
-    EXPECT_EQ(ref.kinetic_energy_before, numeric(3 * 4 * 25, 2));
-    EXPECT_EQ(ref.kinetic_energy_after, numeric(3 * 4 * 25, 2) * e * e);
+    const numeric energy = 150;  // 1/2 m l^2 thdot^2 = 1/2 3 4 25
+    EXPECT_EQ(ref.kinetic_energy_before, energy);
+    EXPECT_EQ(ref.kinetic_energy_after, energy * e * e);
     EXPECT_EQ(ref.mass_matrix, NumericMatrix{{12}});
     EXPECT_TRUE(ref.masses.empty());  // v2: no per-coordinate masses
     // b = -l cos th = -2, gamma0 = -10; M dv + mu b = 0, b dv = 10 (1 + e): mu = -30 (1 + e)
