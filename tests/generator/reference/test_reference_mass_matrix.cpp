@@ -4,7 +4,7 @@
 // closed forms, a double pendulum in its two angles against models/double_pendulum_wall.toml
 // in Cartesian coordinates (v_cart = J(q) qdot), exactly at a rational configuration and at 50
 // digits at a transcendental one; a singular or indefinite M is degenerate; v2 states are read
-// keyed by the generalized coordinates.
+// and checked keyed by the generalized coordinates.
 //
 // Tolerances at transcendental states: the reference works at digits + 10 = 60 digits (its
 // DigitsGuard), the systems here have condition numbers below 10^3, and the inputs (the v1
@@ -19,6 +19,7 @@
 #include "hand_v2_models.hpp"
 #include "impactgen/reference/mass_matrix_at_state.hpp"
 #include "impactgen/reference/reference_impact.hpp"
+#include "impactgen/reference/state_check.hpp"
 #include "impactgen/reference/state_file.hpp"
 #include "impactgen/support/digits_guard.hpp"
 #include "model_files.hpp"
@@ -301,6 +302,21 @@ TEST(ReferenceMassMatrix, V2StateIsKeyedByTheGeneralizedCoordinates) {
   EXPECT_FALSE(impactgen::read_state(
       R"({"positions": {"x1": 0, "y1": 0}, "velocities": {"th1": 0, "th2": 0}})", p.v2, error));
   EXPECT_NE(error.find("x1"), std::string::npos) << error;
+}
+
+// the state check of a v2 state: residuals over the generalized coordinates (the rod's gap
+// y - l/2 sin th is closed at y = th = 0, open at y = 1)
+TEST(ReferenceMassMatrix, V2StateCheck) {
+  const Model model = falling_rod(1);
+  auto closed = impactgen::state_residuals(model, {0}, state_of(model, {0, 0, 0}, {0, -1, 0}));
+  ASSERT_EQ(closed.rows.size(), 1u);
+  EXPECT_EQ(closed.rows[0].kind, impactgen::ResidualKind::contact_gap);
+  EXPECT_EQ(closed.rows[0].value, 0);
+  EXPECT_TRUE(impactgen::state_check_error(closed, 1e-9).empty());
+  auto open = impactgen::state_residuals(model, {0}, state_of(model, {0, 1, 0}, {0, -1, 0}));
+  EXPECT_EQ(open.rows[0].value, 1);
+  EXPECT_NE(impactgen::state_check_error(open, 1e-9).find("struck contact 'floor' is open"),
+            std::string::npos);
 }
 
 // a body's mass must be positive, as a point's
