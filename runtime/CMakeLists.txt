@@ -12,6 +12,9 @@ if(IMPACTGEN_BUILD_RUNTIME)
   add_library(impactgen_runtime STATIC
     src/generic_impact.cpp
     src/impact_checks.cpp
+    src/mass_matrix_checks.cpp
+    src/mass_matrix_impact.cpp
+    src/mass_matrix_multi_contact.cpp
     src/lcp_solver.cpp
     src/multi_contact.cpp
   )

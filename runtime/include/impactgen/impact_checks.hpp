@@ -75,4 +75,51 @@ Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::Vector
                             std::type_identity_t<Scalar> gamma_offset = Scalar(0),
                             std::type_identity_t<Scalar>* competitor_violation = nullptr);
 
+// ---------------------------------------------------------------------------------------------
+// The same checks with a dense symmetric positive definite mass matrix M (T = 1/2 v^T M v,
+// issue 12; implemented in mass_matrix_checks.cpp). |w|_M = sqrt(w^T M w) and
+// |p|_{M^-1} = |L^-1 p| with M = L L^T (Eigen::LLT); the overloads that need M^-1 throw
+// std::invalid_argument when M is not positive definite. The masses overloads above are these
+// with M = diag(masses). The normal reversal and the Euclidean bilateral residual do not
+// involve the masses and serve both.
+
+// returns T = 1/2 v^T M v
+template <typename Scalar>
+Scalar kinetic_energy(const Eigen::MatrixX<Scalar>& M, const Eigen::VectorX<Scalar>& v);
+
+// returns |T - T0| / T0 with T = kinetic_energy(M, v), T0 = kinetic_energy(M, v0)
+// (+inf if T0 = 0 < T).
+template <typename Scalar>
+Scalar energy_residual(const Eigen::MatrixX<Scalar>& M, const Eigen::VectorX<Scalar>& v0,
+                       const Eigen::VectorX<Scalar>& v);
+
+// returns max_a |G_a (v - v0)| / (|G_a|_{M^-1} max(|v0|_M, |v|_M)): bilateral_velocity_residual
+// in the kinetic metric of M.
+template <typename Scalar>
+Scalar bilateral_velocity_residual(const Eigen::MatrixX<Scalar>& G, const Eigen::MatrixX<Scalar>& M,
+                                   const Eigen::VectorX<Scalar>& v0,
+                                   const Eigen::VectorX<Scalar>& v);
+
+// returns |M (v - v0) + G^T lambda + mu b|_{M^-1} /
+//         (|v0|_M + |v|_M + sum_a |lambda_a| |G_a|_{M^-1} + |mu| |b|_{M^-1}),
+// the residual in the M^-1 metric formed as |L^T (v - v0) + L^-1 (G^T lambda + mu b)| (M (v - v0)
+// is never formed and then divided).
+template <typename Scalar>
+Scalar kkt_residual(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar>& b,
+                    const Eigen::MatrixX<Scalar>& M, const Eigen::VectorX<Scalar>& v0,
+                    const Eigen::VectorX<Scalar>& v, const Eigen::VectorX<Scalar>& lambda,
+                    std::type_identity_t<Scalar> mu);
+
+// returns (D(v*) - D(v)) / D(v), D(w) = 1/2 |w - v0|_M^2, evaluated as
+// (1/2 |v* - v|_M^2 + (v* - v)^T M (v - v0)) / D(v): the minimum property in the M metric
+// (docs/theory.md section 5), non-negative up to rounding for every admissible competitor v* if
+// v is the impact. competitor_violation as in the masses overload, the bilateral part in the
+// kinetic metric of M.
+template <typename Scalar>
+Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar>& b,
+                            const Eigen::MatrixX<Scalar>& M, const Eigen::VectorX<Scalar>& v0,
+                            const Eigen::VectorX<Scalar>& v, const Eigen::VectorX<Scalar>& v_star,
+                            std::type_identity_t<Scalar> gamma_offset = Scalar(0),
+                            std::type_identity_t<Scalar>* competitor_violation = nullptr);
+
 }  // namespace impactgen
