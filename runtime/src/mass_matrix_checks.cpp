@@ -96,7 +96,8 @@ Scalar kkt_residual(const Eigen::MatrixX<Scalar>& G, const Eigen::VectorX<Scalar
   const auto lower = L.template triangularView<Eigen::Lower>();
   // L^-1 (M (v - v0) + G^T lambda + mu b) = L^T (v - v0) + L^-1 (G^T lambda + mu b)
   const Eigen::VectorX<Scalar> impulse = G.transpose() * lambda + mu * b;
-  const Eigen::VectorX<Scalar> r = L.transpose().template triangularView<Eigen::Upper>() * (v - v0) + lower.solve(impulse);
+  const Eigen::VectorX<Scalar> r =
+      L.transpose().template triangularView<Eigen::Upper>() * (v - v0) + lower.solve(impulse);
   const Eigen::VectorX<Scalar> g_norms = row_inverse_norms(L, G);
   Scalar den = m_norm(L, v0) + m_norm(L, v) + std::abs(mu) * lower.solve(b).norm();
   for (Eigen::Index a = 0; a < G.rows(); ++a) den += std::abs(lambda(a)) * g_norms(a);
@@ -128,17 +129,17 @@ Scalar minimum_property_gap(const Eigen::MatrixX<Scalar>& G, const Eigen::Vector
                          : -std::numeric_limits<Scalar>::infinity();
 }
 
-#define IMPACTGEN_MASS_MATRIX_CHECKS_INSTANTIATION(T)                                          \
-  template T kinetic_energy(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&);               \
-  template T energy_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,               \
-                             const Eigen::VectorX<T>&);                                        \
-  template T bilateral_velocity_residual(const Eigen::MatrixX<T>&, const Eigen::MatrixX<T>&,   \
-                                         const Eigen::VectorX<T>&, const Eigen::VectorX<T>&);  \
-  template T kkt_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,                  \
-                          const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,                  \
-                          const Eigen::VectorX<T>&, const Eigen::VectorX<T>&, T);              \
-  template T minimum_property_gap(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,          \
-                                  const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,          \
+#define IMPACTGEN_MASS_MATRIX_CHECKS_INSTANTIATION(T)                                         \
+  template T kinetic_energy(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&);              \
+  template T energy_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,              \
+                             const Eigen::VectorX<T>&);                                       \
+  template T bilateral_velocity_residual(const Eigen::MatrixX<T>&, const Eigen::MatrixX<T>&,  \
+                                         const Eigen::VectorX<T>&, const Eigen::VectorX<T>&); \
+  template T kkt_residual(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,                 \
+                          const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,                 \
+                          const Eigen::VectorX<T>&, const Eigen::VectorX<T>&, T);             \
+  template T minimum_property_gap(const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,         \
+                                  const Eigen::MatrixX<T>&, const Eigen::VectorX<T>&,         \
                                   const Eigen::VectorX<T>&, const Eigen::VectorX<T>&, T, T*);
 
 IMPACTGEN_MASS_MATRIX_CHECKS_INSTANTIATION(float)

@@ -92,9 +92,8 @@ MultiContactImpact multi_contact_impact_mass_matrix(const MatrixXd& C_in, const 
                       gamma0, r);
   }
   const VectorXd w0 = L.transpose().triangularView<Eigen::Upper>() * v0;
-  MultiContactImpact out = multi_contact_impact(rows_times_inverse_lt(L, C), c,
-                                                rows_times_inverse_lt(L, B), b0, ones, w0,
-                                                restitution);
+  MultiContactImpact out = multi_contact_impact(
+      rows_times_inverse_lt(L, C), c, rows_times_inverse_lt(L, B), b0, ones, w0, restitution);
   if (out.status == ImpactStatus::non_finite_input) {
     return degenerate(MultiContactDetail::non_finite_result,
                       "an intermediate overflowed in the change of variables w = L^T v", M, v0,

@@ -19,10 +19,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "impactgen/impact_checks.hpp"
 #include "impactgen/mass_matrix_impact.hpp"
@@ -105,19 +108,27 @@ Problem random_problem(Eigen::Index n, Eigen::Index k, double cond, std::mt19937
 }
 
 // returns the Section 2 two-phase impact solved in long double from the KKT system
-// [M G^T b; G 0 0; b^T 0 0] (u - v0, l, nu) = (0, 0, -gamma0): v = v0 + (1 + e)(u - v0)
+// [M G^T b; G 0 0; b^T 0 0] (u - v0, l, nu) = (0, 0, -gamma0): v = v0 + (1 + e)(u - v0). The
+// system is first transformed by the congruence diag(L^-1, I) . diag(L^-T, I), M = L L^T in long
+// double, to [I J^T; J 0] with J = [G; b^T] L^-T (FullPivLU of the unreduced KKT would carry
+// cond(KKT) ~ cond(M)^2 into the reference); its error is ~ (cond(H) + cond(J)^2) u_long_double,
+// below 1e-8 for every problem here, far under the double tolerances.
 LVec reference_velocities(const Problem& p, long double e) {
   const Eigen::Index n = p.b.size(), k = p.G.rows();
+  const Eigen::LLT<LMat> llt(p.M.cast<long double>());
+  const LMat L = llt.matrixL();
+  LMat rows(k + 1, n);
+  rows << p.G.cast<long double>(), p.b.transpose().cast<long double>();
+  const LMat J = L.triangularView<Eigen::Lower>().solve(rows.transpose()).transpose();
   LMat kkt = LMat::Zero(n + k + 1, n + k + 1);
-  kkt.topLeftCorner(n, n) = p.M.cast<long double>();
-  kkt.block(0, n, n, k) = p.G.transpose().cast<long double>();
-  kkt.block(n, 0, k, n) = p.G.cast<long double>();
-  kkt.block(0, n + k, n, 1) = p.b.cast<long double>();
-  kkt.block(n + k, 0, 1, n) = p.b.transpose().cast<long double>();
+  kkt.topLeftCorner(n, n) = LMat::Identity(n, n);
+  kkt.topRightCorner(n, k + 1) = J.transpose();
+  kkt.bottomLeftCorner(k + 1, n) = J;
   LVec rhs = LVec::Zero(n + k + 1);
   rhs(n + k) = -p.b.cast<long double>().dot(p.v0.cast<long double>());
-  const LVec x = kkt.fullPivLu().solve(rhs);
-  return p.v0.cast<long double>() + (1 + e) * x.head(n);
+  const LVec y = kkt.fullPivLu().solve(rhs);  // y = (L^T (u - v0), l, nu)
+  const LVec du = L.transpose().triangularView<Eigen::Upper>().solve(y.head(n));
+  return p.v0.cast<long double>() + (1 + e) * du;
 }
 
 // returns |v - v_ref|_M / |v0|_M
@@ -273,9 +284,8 @@ TEST(MassMatrixImpact, DenseTwoPhaseMatchesReference) {
           << where;
       EXPECT_LE(m_distance(p.M, r.velocities_inelastic, reference_velocities(p, 0), p.v0), tol)
           << where;
-      const double scale =
-          static_cast<double>(inverse_m_norm(p.M, p.b.cast<long double>()) *
-                              m_norm(p.M, p.v0.cast<long double>()));
+      const double scale = static_cast<double>(inverse_m_norm(p.M, p.b.cast<long double>()) *
+                                               m_norm(p.M, p.v0.cast<long double>()));
       EXPECT_LE(std::abs(r.normal_velocity_inelastic), tol * scale) << where;
       EXPECT_LE(std::abs(r.normal_velocity_after + e * r.normal_velocity_before), tol * scale)
           << where;
@@ -347,9 +357,9 @@ TEST(MassMatrixImpact, MultiContactDenseAgreesWithDiagonalAfterChangeOfVariables
     const LVec dev = Eigen::SelfAdjointEigenSolver<LMat>(D).eigenvalues();
     const Eigen::JacobiSVD<MatrixXd> svd(T);
     const double cond_t = svd.singularValues()(0) / svd.singularValues()(n - 1);
-    const double tol = 16.0 * static_cast<double>(n) * kU *
-                       (scaled_condition(Mq) + cond_t + static_cast<double>(dev.maxCoeff() /
-                                                                             dev.minCoeff()));
+    const double tol =
+        16.0 * static_cast<double>(n) * kU *
+        (scaled_condition(Mq) + cond_t + static_cast<double>(dev.maxCoeff() / dev.minCoeff()));
     const LVec vx = x.velocities_after.cast<long double>();
     const LVec mapped = T.cast<long double>() * q.velocities_after.cast<long double>();
     const MatrixXd Mx = m.asDiagonal();
@@ -372,13 +382,11 @@ std::vector<std::pair<std::string, MatrixXd>> bad_mass_matrices(std::mt19937_64&
   MatrixXd nan = spd_matrix(3, 10, 1, rng);
   nan(1, 0) = nan(0, 1) = std::numeric_limits<double>::quiet_NaN();
   MatrixXd indefinite(3, 3);
-  indefinite << 2, 0, 1, 0, 1, 0, 1, 0, -1;
+  indefinite << 1, 2, 0, 2, 1, 0, 0, 0, 1;  // positive diagonal, eigenvalues 3, 1, -1
   MatrixXd exactly_singular(3, 3);
   exactly_singular << 1, 2, 0, 2, 4, 0, 0, 0, 1;
-  const LMat q =
-      Eigen::HouseholderQR<LMat>(gaussian(3, 3, rng).cast<long double>()).householderQ();
-  const LMat s = q * LVec(LVec::Constant(3, 1.0L).cwiseProduct(LVec::LinSpaced(3, 1, 0))).asDiagonal() *
-                 q.transpose();
+  const LMat q = Eigen::HouseholderQR<LMat>(gaussian(3, 3, rng).cast<long double>()).householderQ();
+  const LMat s = q * LVec::LinSpaced(3, 1, 0).asDiagonal() * q.transpose();  // eigenvalue 0
   const MatrixXd rounded_singular = (0.5L * (s + s.transpose())).cast<double>();
   return {{"nan", nan},
           {"indefinite", indefinite},
@@ -407,12 +415,12 @@ TEST(MassMatrixImpact, BadMassMatrixStatuses) {
     const auto k = kkt_impact(G, b, M, v0);
     EXPECT_EQ(k.status, expected) << name;
     EXPECT_EQ(k.velocities_after, v0) << name;
-    const MultiContactImpact mc = multi_contact_impact(G, VectorXd::Zero(1), B,
-                                                       VectorXd::Zero(2), M, v0, 1.0);
+    const MultiContactImpact mc =
+        multi_contact_impact(G, VectorXd::Zero(1), B, VectorXd::Zero(2), M, v0, 1.0);
     EXPECT_EQ(mc.status, expected) << name;
     EXPECT_EQ(mc.velocities_after, v0) << name;
-    EXPECT_EQ(mc.detail, name == "nan" ? MultiContactDetail::none
-                                       : MultiContactDetail::non_positive_mass)
+    EXPECT_EQ(mc.detail,
+              name == "nan" ? MultiContactDetail::none : MultiContactDetail::non_positive_mass)
         << name;
   }
 }
@@ -425,16 +433,16 @@ TEST(MassMatrixImpact, OverloadsStayUnambiguous) {
   const Eigen::Matrix<double, 0, 3> G;
   EXPECT_EQ(generic_impact(G, b, m, v0).status, ImpactStatus::ok);
   EXPECT_EQ(generic_impact(G, b, Eigen::Matrix3d(m.asDiagonal()), v0).status, ImpactStatus::ok);
-  const MultiContactImpact r = multi_contact_impact(
-      MatrixXd(0, 3), VectorXd(0), MatrixXd(b.transpose()), VectorXd::Zero(1), VectorXd::Ones(3),
-      VectorXd(v0), 1.0);
+  const MultiContactImpact r =
+      multi_contact_impact(MatrixXd(0, 3), VectorXd(0), MatrixXd(b.transpose()), VectorXd::Zero(1),
+                           VectorXd::Ones(3), VectorXd(v0), 1.0);
   EXPECT_EQ(r.status, ImpactStatus::ok);
   const VectorXd scaled = (VectorXd(3) << 1e-9, 1, 1e9).finished();
-  const auto s = generic_impact(MatrixXd(0, 3), VectorXd(b), MatrixXd(scaled.asDiagonal()),
-                                VectorXd(v0));
+  const auto s =
+      generic_impact(MatrixXd(0, 3), VectorXd(b), MatrixXd(scaled.asDiagonal()), VectorXd(v0));
   EXPECT_EQ(s.status, ImpactStatus::ok);
-  EXPECT_EQ(kinetic_energy(MatrixXd(scaled.asDiagonal()), VectorXd(v0)),
-            kinetic_energy(scaled, VectorXd(v0)));
+  const double t = kinetic_energy(scaled, VectorXd(v0));  // the sums round differently
+  EXPECT_NEAR(kinetic_energy(MatrixXd(scaled.asDiagonal()), VectorXd(v0)), t, 4 * 3 * kU * t);
 }
 
 }  // namespace

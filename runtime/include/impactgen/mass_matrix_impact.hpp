@@ -210,13 +210,10 @@ TwoPhaseImpact<Scalar, N, K> from_unit_mass(const TwoPhaseImpact<Scalar, N, K>& 
 }
 
 // returns the multi-contact impact with a dense M (mass_matrix_multi_contact.cpp)
-MultiContactImpact multi_contact_impact_mass_matrix(const Eigen::MatrixXd& C,
-                                                    const Eigen::VectorXd& c,
-                                                    const Eigen::MatrixXd& B,
-                                                    const Eigen::VectorXd& b0,
-                                                    const Eigen::MatrixXd& M,
-                                                    const Eigen::VectorXd& v0,
-                                                    const Eigen::VectorXd& restitution);
+MultiContactImpact multi_contact_impact_mass_matrix(
+    const Eigen::MatrixXd& C, const Eigen::VectorXd& c, const Eigen::MatrixXd& B,
+    const Eigen::VectorXd& b0, const Eigen::MatrixXd& M, const Eigen::VectorXd& v0,
+    const Eigen::VectorXd& restitution);
 
 }  // namespace detail
 
@@ -228,25 +225,22 @@ MultiContactImpact multi_contact_impact_mass_matrix(const Eigen::MatrixXd& C,
 // returns the one-contact impact of generic_impact (Householder QR, backward stable in the M
 // metric) with T = 1/2 v^T M v
 template <typename Scalar, int N, int K>
-  requires(N != 1)
-GenericImpact<Scalar, N, K> generic_impact(const Eigen::Matrix<Scalar, K, N>& G,
-                                           const Eigen::Matrix<Scalar, N, 1>& b,
-                                           const Eigen::Matrix<Scalar, N, N>& M,
-                                           const Eigen::Matrix<Scalar, N, 1>& v0,
-                                           std::type_identity_t<Scalar> gamma_offset = Scalar(0)) {
+requires(N != 1) GenericImpact<Scalar, N, K> generic_impact(
+    const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scalar, N, 1>& b,
+    const Eigen::Matrix<Scalar, N, N>& M, const Eigen::Matrix<Scalar, N, 1>& v0,
+    std::type_identity_t<Scalar> gamma_offset = Scalar(0)) {
   const auto p = detail::unit_mass_problem(G, b, M, v0, Scalar(gamma_offset));
   if (p.status != ImpactStatus::ok) {
     return detail::unchanged<Scalar, N, K>(p.status, v0, G.rows(), p.gamma0);
   }
-  return detail::from_unit_mass(generic_impact(p.G, p.b, p.masses, p.w0, p.gamma_offset), p, b,
-                                v0, Scalar(gamma_offset));
+  return detail::from_unit_mass(generic_impact(p.G, p.b, p.masses, p.w0, p.gamma_offset), p, b, v0,
+                                Scalar(gamma_offset));
 }
 
 // returns the Section 2 two-phase impact of two_phase_impact (dense KKT) with T = 1/2 v^T M v;
 // restitution outside [0, 1] throws std::invalid_argument (after the non_finite_input check)
 template <typename Scalar, int N, int K>
-  requires(N != 1)
-TwoPhaseImpact<Scalar, N, K> two_phase_impact(
+requires(N != 1) TwoPhaseImpact<Scalar, N, K> two_phase_impact(
     const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scalar, N, 1>& b,
     const Eigen::Matrix<Scalar, N, N>& M, const Eigen::Matrix<Scalar, N, 1>& v0,
     std::type_identity_t<Scalar> restitution = Scalar(1),
@@ -263,18 +257,16 @@ TwoPhaseImpact<Scalar, N, K> two_phase_impact(
   if (p.status != ImpactStatus::ok) {
     return detail::unchanged_two_phase<Scalar, N, K>(p.status, v0, G.rows(), p.gamma0, e);
   }
-  return detail::from_unit_mass(two_phase_impact(p.G, p.b, p.masses, p.w0, e, p.gamma_offset), p,
-                                b, v0, Scalar(gamma_offset));
+  return detail::from_unit_mass(two_phase_impact(p.G, p.b, p.masses, p.w0, e, p.gamma_offset), p, b,
+                                v0, Scalar(gamma_offset));
 }
 
 // returns the impact of kkt_impact (one dense KKT solve, a baseline) with T = 1/2 v^T M v
 template <typename Scalar, int N, int K>
-  requires(N != 1)
-GenericImpact<Scalar, N, K> kkt_impact(const Eigen::Matrix<Scalar, K, N>& G,
-                                       const Eigen::Matrix<Scalar, N, 1>& b,
-                                       const Eigen::Matrix<Scalar, N, N>& M,
-                                       const Eigen::Matrix<Scalar, N, 1>& v0,
-                                       std::type_identity_t<Scalar> gamma_offset = Scalar(0)) {
+requires(N != 1) GenericImpact<Scalar, N, K> kkt_impact(
+    const Eigen::Matrix<Scalar, K, N>& G, const Eigen::Matrix<Scalar, N, 1>& b,
+    const Eigen::Matrix<Scalar, N, N>& M, const Eigen::Matrix<Scalar, N, 1>& v0,
+    std::type_identity_t<Scalar> gamma_offset = Scalar(0)) {
   const auto p = detail::unit_mass_problem(G, b, M, v0, Scalar(gamma_offset));
   if (p.status != ImpactStatus::ok) {
     return detail::unchanged<Scalar, N, K>(p.status, v0, G.rows(), p.gamma0);
@@ -288,44 +280,42 @@ GenericImpact<Scalar, N, K> kkt_impact(const Eigen::Matrix<Scalar, K, N>& G,
 // VectorXd::Ones(n)) converts to VectorXd and MatrixXd alike, and still selects the masses
 // overload unambiguously.
 template <typename MassMatrix>
-  requires std::same_as<MassMatrix, Eigen::MatrixXd>
-MultiContactImpact multi_contact_impact(const Eigen::MatrixXd& C, const Eigen::VectorXd& c,
-                                        const Eigen::MatrixXd& B, const Eigen::VectorXd& b0,
-                                        const MassMatrix& M, const Eigen::VectorXd& v0,
-                                        const Eigen::VectorXd& restitution) {
+requires std::same_as<MassMatrix, Eigen::MatrixXd> MultiContactImpact
+multi_contact_impact(const Eigen::MatrixXd& C, const Eigen::VectorXd& c, const Eigen::MatrixXd& B,
+                     const Eigen::VectorXd& b0, const MassMatrix& M, const Eigen::VectorXd& v0,
+                     const Eigen::VectorXd& restitution) {
   return detail::multi_contact_impact_mass_matrix(C, c, B, b0, M, v0, restitution);
 }
 
 // returns the two-phase multi-contact impact with the same restitution e in [0, 1] for every
 // contact and T = 1/2 v^T M v
 template <typename MassMatrix>
-  requires std::same_as<MassMatrix, Eigen::MatrixXd>
-MultiContactImpact multi_contact_impact(const Eigen::MatrixXd& C, const Eigen::VectorXd& c,
-                                        const Eigen::MatrixXd& B, const Eigen::VectorXd& b0,
-                                        const MassMatrix& M, const Eigen::VectorXd& v0,
-                                        double restitution = 1.0) {
-  return detail::multi_contact_impact_mass_matrix(C, c, B, b0, M, v0,
-                                                  Eigen::VectorXd::Constant(b0.size(), restitution));
+requires std::same_as<MassMatrix, Eigen::MatrixXd> MultiContactImpact
+multi_contact_impact(const Eigen::MatrixXd& C, const Eigen::VectorXd& c, const Eigen::MatrixXd& B,
+                     const Eigen::VectorXd& b0, const MassMatrix& M, const Eigen::VectorXd& v0,
+                     double restitution = 1.0) {
+  return detail::multi_contact_impact_mass_matrix(
+      C, c, B, b0, M, v0, Eigen::VectorXd::Constant(b0.size(), restitution));
 }
 
 // ---------------------------------------------------------------------------------------------
 // Explicit instantiations of the dynamic-size versions live in mass_matrix_impact.cpp.
 
-#define IMPACTGEN_MASS_MATRIX_IMPACT_INSTANTIATION(EXTERN, T)                                \
-  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> generic_impact(           \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                               \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&,                                            \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                               \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T);                                        \
-  EXTERN template TwoPhaseImpact<T, Eigen::Dynamic, Eigen::Dynamic> two_phase_impact(        \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                               \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&,                                            \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                               \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T, T);                                     \
-  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> kkt_impact(               \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                               \
-      const Eigen::Matrix<T, Eigen::Dynamic, 1>&,                                            \
-      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                               \
+#define IMPACTGEN_MASS_MATRIX_IMPACT_INSTANTIATION(EXTERN, T)                         \
+  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> generic_impact(    \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                        \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&,                                     \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                        \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T);                                 \
+  EXTERN template TwoPhaseImpact<T, Eigen::Dynamic, Eigen::Dynamic> two_phase_impact( \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                        \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&,                                     \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                        \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T, T);                              \
+  EXTERN template GenericImpact<T, Eigen::Dynamic, Eigen::Dynamic> kkt_impact(        \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                        \
+      const Eigen::Matrix<T, Eigen::Dynamic, 1>&,                                     \
+      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&,                        \
       const Eigen::Matrix<T, Eigen::Dynamic, 1>&, T);
 
 IMPACTGEN_MASS_MATRIX_IMPACT_INSTANTIATION(extern, float)
