@@ -328,6 +328,7 @@ TEST(MassMatrixImpact, DenseKktAndFixedSize) {
 TEST(MassMatrixImpact, MultiContactDenseAgreesWithDiagonalAfterChangeOfVariables) {
   std::mt19937_64 rng(impactgen_test::name_seed("mass_matrix/multi_contact"));
   std::uniform_real_distribution<double> mass(1, 3);
+  int impacts = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Index n = 4 + trial % 3, r = trial % 2, p = 2;
     VectorXd m(n);
@@ -346,6 +347,7 @@ TEST(MassMatrixImpact, MultiContactDenseAgreesWithDiagonalAfterChangeOfVariables
     const std::string where = "trial " + std::to_string(trial);
     ASSERT_EQ(x.status, q.status) << where << ": " << q.message;
     if (x.status != ImpactStatus::ok) continue;
+    ++impacts;
     // Delassus matrix in the M^-1 metric, long double
     const LVec inv_m = m.cast<long double>().cwiseInverse();
     LMat P = inv_m.asDiagonal();
@@ -372,6 +374,7 @@ TEST(MassMatrixImpact, MultiContactDenseAgreesWithDiagonalAfterChangeOfVariables
                      std::sqrt(m.minCoeff())))
         << where;
   }
+  EXPECT_GE(impacts, 15);  // the comparisons above ran on most trials
 }
 
 // ---------------------------------------------------------------------------------------------
