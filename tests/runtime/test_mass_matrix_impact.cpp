@@ -277,8 +277,9 @@ TEST(MassMatrixImpact, DenseTwoPhaseMatchesReference) {
       const auto r = two_phase_impact(p.G, p.b, p.M, p.v0, e);
       ASSERT_EQ(r.status, ImpactStatus::ok);
       // the KKT form squares the conditioning (generic_impact.hpp, kkt_threshold)
-      const double kappa = tolerance(p, g.cond_j, g.tangent_ratio) / (16 * n * kU);
-      const double tol = 16 * n * kU * kappa * kappa;
+      const double unit = 16 * static_cast<double>(n) * kU;
+      const double kappa = tolerance(p, g.cond_j, g.tangent_ratio) / unit;
+      const double tol = unit * kappa * kappa;
       const std::string where = "e " + std::to_string(e) + " trial " + std::to_string(trial);
       EXPECT_LE(m_distance(p.M, r.velocities_after, reference_velocities(p, e), p.v0), tol)
           << where;
