@@ -2,6 +2,8 @@
 // routine (its strategy: cofactor or qr), by the generic Eigen path (QR) and by the high-precision
 // reference (exact rationals / CLN at 50 digits), with the errors of the first two against the
 // third.
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -14,6 +16,7 @@
 #include "impactgen/admissible_state.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/generic_impact.hpp"
+#include "impactgen/mass_matrix_impact.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "impactgen/reference/reference_impact.hpp"
@@ -24,6 +27,45 @@
 #include "triple_pendulum_wall.hpp"
 
 namespace {
+
+// true for a format v2 model (generalized coordinates: mass_matrix(q, [t,] params, M) instead of
+// masses(params, m))
+template <typename Model>
+constexpr bool kGeneralized = requires(const double* q, double* out,
+                                       const typename Model::template Parameters<double>& p) {
+  Model::mass_matrix(q, p, out);
+};
+
+// M(q): the generated mass_matrix (v2) or diag(masses) (v1)
+template <typename Model>
+Eigen::MatrixXd mass_matrix_at(const Eigen::VectorXd& q,
+                               const typename Model::template Parameters<double>& params) {
+  const auto n = static_cast<Eigen::Index>(Model::kNumCoordinates);
+  if constexpr (kGeneralized<Model>) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M(n, n);
+    Model::mass_matrix(q.data(), params, M.data());
+    return M;
+  } else {
+    Eigen::VectorXd m(n);
+    Model::masses(params, m.data());
+    return m.asDiagonal();
+  }
+}
+
+// v projected onto {G v = 0} in the metric M: v - M^-1 G^T (G M^-1 G^T)^-1 G v, through the
+// Cholesky factor M = L L^T and a QR of (L^-1 G^T) (the M-closest admissible velocity)
+Eigen::VectorXd project_velocities_in(const Eigen::MatrixXd& G, const Eigen::MatrixXd& M,
+                                      const Eigen::VectorXd& v) {
+  if (G.rows() == 0) return v;
+  const Eigen::LLT<Eigen::MatrixXd> llt(M);
+  const Eigen::MatrixXd L = llt.matrixL();
+  const Eigen::MatrixXd Jt = L.triangularView<Eigen::Lower>().solve(G.transpose());  // L^-1 G^T
+  const Eigen::VectorXd w = L.transpose() * v;                                       // L^T v
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Jt);
+  const Eigen::MatrixXd Q1 = qr.householderQ() * Eigen::MatrixXd::Identity(Jt.rows(), Jt.cols());
+  const Eigen::VectorXd w_free = w - Q1 * (Q1.transpose() * w);
+  return L.transpose().triangularView<Eigen::Upper>().solve(w_free);
+}
 
 // Builds an admissible approaching state from a guess, then prints the three computations.
 // `Model` is a generated header's `struct Model`.
@@ -68,17 +110,20 @@ bool demo(typename Model::Contact contact, std::vector<double> q_guess,
     std::printf("%s: could not place the state on the constraint manifold\n", name);
     return false;
   }
-  Eigen::VectorXd m(n);
-  Model::masses(params, m.data());
   const Eigen::MatrixXd G = jacobian_G(q);
   const Eigen::VectorXd b = gradient_b(q);
-  Eigen::VectorXd v0 =
-      impactgen::project_velocities(G, m, Eigen::Map<Eigen::VectorXd>(v_guess.data(), n));
+  const Eigen::VectorXd v_start = Eigen::Map<Eigen::VectorXd>(v_guess.data(), n);
+  // v1: the masses path, as the runtime offers it; v2: the metric of M(q)
+  const Eigen::MatrixXd M = mass_matrix_at<Model>(q, params);
+  const Eigen::VectorXd m = M.diagonal();
+  Eigen::VectorXd v0 = kGeneralized<Model> ? project_velocities_in(G, M, v_start)
+                                           : impactgen::project_velocities(G, m, v_start);
   if (b.dot(v0) > 0) v0 = -v0;  // make the contact approach
 
   typename Model::template ImpactResult<double> generated;
   const auto status = Model::impact(contact, q.data(), v0.data(), params, &generated);
-  const auto generic = impactgen::generic_impact<double>(G, b, m, v0);
+  const auto generic = kGeneralized<Model> ? impactgen::generic_impact<double>(G, b, M, v0)
+                                           : impactgen::generic_impact<double>(G, b, m, v0);
 
   impactgen::Diagnostics diags(name);
   const auto ir =

@@ -1,13 +1,14 @@
 // @file test_codegen_values.cpp: CSE and printing preserve values. Every generated routine that
-// is not an impact map (masses, kinetic energy, constraint residuals and Jacobian, bilateral rows
-// and offsets, state residuals, phi, contact gradient and offset, restitution, normal velocity)
-// of every model of models/ (ExampleModels, model_lists.hpp) is compared with GiNaC's own
-// evaluation of the model's unstructured expressions at random points (t included for a model
-// with moving constraints). The bound is derived per output: the routine instantiated with
-// Bounded (running_error.hpp) returns the double result (checked bit for bit against the double
-// instantiation) and a bound on its rounding error at those inputs; GiNaC evaluates the model's
-// expression at the same double inputs (exactly for rational expressions, to 30 digits
-// otherwise: 1e-25 relative covers that) and the reference is rounded to double (u |ref|).
+// is not an impact map (the mass matrix M(q) (v1: the masses), kinetic energy, constraint residuals
+// and Jacobian, bilateral rows and offsets, state residuals, phi, contact gradient and offset,
+// restitution, normal velocity) of every model of models/ (ExampleModels, model_lists.hpp) is
+// compared with GiNaC's own evaluation of the model's unstructured expressions at random points (t
+// included for a model with moving constraints). The bound is derived per output: the routine
+// instantiated with Bounded (running_error.hpp) returns the double result (checked bit for bit
+// against the double instantiation) and a bound on its rounding error at those inputs; GiNaC
+// evaluates the model's expression at the same double inputs (exactly for rational expressions, to
+// 30 digits otherwise: 1e-25 relative covers that) and the reference is rounded to double (u
+// |ref|).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -94,17 +95,24 @@ TYPED_TEST(GeneratedValues, PlainRoutinesMatchTheModelExpressions) {
           << what << index << " = " << d << ", reference " << ref << ", trial " << trial;
     };
 
-    std::array<double, n> m{}, b{};
-    std::array<Bounded, n> mb{}, bb{};
-    Model::masses(params, m.data());
-    Model::masses(bounded_params, mb.data());
+    // M(q) (v1: diag(masses), the IR's M too) and T = 1/2 v^T M v
+    std::array<double, n> b{};
+    std::array<Bounded, n> bb{};
+    std::array<double, n * n> m{};
+    std::array<Bounded, n * n> mb{};
+    Model::mass_matrix_at(q.data(), t, params, m.data());
+    Model::mass_matrix_at(qb.data(), tb, bounded_params, mb.data());
+    ASSERT_EQ(model->mass_matrix.size(), n);
     ex energy = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      check("m", i, mb[i], m[i], model->mass_of(i), at);
-      energy += model->mass_of(i) * GiNaC::pow(model->coordinates[i].velocity, 2) / 2;
+      for (std::size_t j = 0; j < n; ++j) {
+        check("M", i * n + j, mb[i * n + j], m[i * n + j], model->mass_matrix[i][j], at);
+        energy += model->mass_matrix[i][j] * model->coordinates[i].velocity *
+                  model->coordinates[j].velocity / 2;
+      }
     }
-    check("T", 0, Model::kinetic_energy(vb.data(), bounded_params),
-          Model::kinetic_energy(v.data(), params), energy, at);
+    check("T", 0, Model::energy(qb.data(), tb, vb.data(), bounded_params),
+          Model::energy(q.data(), t, v.data(), params), energy, at);
 
     // constraints, their Jacobian, the bilateral rows and offsets, the state residuals
     std::array<double, k + 1> f{};

@@ -32,8 +32,11 @@
 #include "fixture.hpp"
 #include "impact_set_states.hpp"
 #include "impactgen/multi_contact.hpp"
+#include "mass_metric.hpp"
+#include "metric_paths.hpp"
 #include "model_adapter.hpp"
 #include "model_lists.hpp"
+#include "running_error.hpp"
 #include "seeds.hpp"
 #include "type_lists.hpp"
 #include "worst_ratio.hpp"
@@ -66,9 +69,10 @@ constexpr Family kFamilies[] = {Family::mixed, Family::approaching};
 // ---------------------------------------------------------------------------------------------
 // Small helpers.
 
-// |w|_M
-double m_norm(const Eigen::VectorXd& masses, const Eigen::VectorXd& w) {
-  return std::sqrt((masses.array() * w.array().square()).sum());
+// |w|_M (v1: sqrt(sum m w^2) in double, as before format v2)
+double m_norm(const MassMetric<double>& metric, const Eigen::VectorXd& w) {
+  if (metric.diagonal()) return std::sqrt((metric.masses().array() * w.array().square()).sum());
+  return static_cast<double>(metric.norm(w));
 }
 
 // E(x) = 1/2 |x - v*|_M^2 with the generated kinetic energy: T(x) itself without offsets
@@ -78,14 +82,56 @@ double energy(const SetState<Set>& s, const Eigen::VectorXd& x) {
   std::array<double, Set::kN> w{};
   for (std::size_t i = 0; i < Set::kN; ++i)
     w[i] = x(static_cast<Eigen::Index>(i)) - s.v_star(static_cast<Eigen::Index>(i));
-  return Set::kinetic_energy(w.data(), s.params);
+  return Set::energy(s.q.data(), s.t, w.data(), s.params);
 }
 
-// the rounding of two energies E: n + 2 operations each, and with offsets the differences
-// x - v* (u relative each, 2 u in E)
+// the rounding of the energy T(w) = 1/2 w^T M w of a v2 model, absolute: the running error of
+// the generated M entries (Bounded) and gamma_{2n+2} |w|^T |M| |w| / 2 for the quadratic form
 template <typename Set>
-double energy_rounding(const SetState<Set>& s) {
-  return 2 * (Set::kN + 2) * kU + (s.fixed ? 0.0 : 4 * kU);
+double quadratic_form_rounding(const SetState<Set>& s, const Eigen::VectorXd& w) {
+  constexpr std::size_t n = Set::kN;
+  const auto q = convert<Bounded>(s.q);
+  const auto params = convert_parameters<Set, Bounded, double>(s.params);
+  std::array<Bounded, n * n> M{};
+  Set::mass_matrix_at(q.data(), Bounded(s.t), params, M.data());
+  double entries = 0, magnitude = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const double ww = std::abs(w(static_cast<Eigen::Index>(i)) * w(static_cast<Eigen::Index>(j)));
+      entries += M[i * n + j].error() * ww;
+      magnitude += std::abs(M[i * n + j].value()) * ww;
+    }
+  }
+  return entries / 2 + (2 * n + 2) * kU * magnitude / 2;
+}
+
+// |T_a - T_b| of two computed values of (about) the energy t of velocity x, absolute: v1, n + 2
+// operations each, 2 (n + 2) u t; v2, twice quadratic_form_rounding at x, scaled to t
+template <typename Set>
+double two_energies_rounding(const SetState<Set>& s, double t, const Eigen::VectorXd& x) {
+  if constexpr (!Set::kGeneralized) {
+    (void)s, (void)x;
+    return 2 * (Set::kN + 2) * kU * t;
+  } else {
+    const double tx = static_cast<double>(s.data.metric.squared_norm(x)) / 2;
+    return tx > 0 ? 2 * quadratic_form_rounding(s, x) * t / tx : 0.0;
+  }
+}
+
+// the rounding of two energies E(v0), E(x), relative to E(v0): v1, n + 2 operations each (2 (n +
+// 2) u); v2, quadratic_form_rounding of each; with offsets the differences x - v* (u relative
+// each, 2 u in E)
+template <typename Set>
+double energy_rounding(const SetState<Set>& s, const Eigen::VectorXd& x) {
+  const double offsets = s.fixed ? 0.0 : 4 * kU;
+  if constexpr (!Set::kGeneralized) {
+    (void)x;
+    return 2 * (Set::kN + 2) * kU + offsets;
+  } else {
+    const Eigen::VectorXd w0 = vec(s.v0) - s.v_star, w = x - s.v_star;
+    return (quadratic_form_rounding(s, w0) + quadratic_form_rounding(s, w)) / energy(s, vec(s.v0)) +
+           offsets;
+  }
 }
 
 // text of a state, for failure messages
@@ -139,8 +185,7 @@ struct Outcome {
 template <typename Set>
 impactgen::MultiContactImpact generic_at(const SetState<Set>& s, const Eigen::VectorXd& v,
                                          const Eigen::VectorXd& e) {
-  return impactgen::multi_contact_impact(s.data.C, s.data.c, s.data.B, s.data.b0, s.data.masses, v,
-                                         e);
+  return multi_contact_impact_in(s.data.metric, s.data.C, s.data.c, s.data.B, s.data.b0, v, e);
 }
 
 // the generated routine and the generic path at state s, with parameters `params` (default:
@@ -190,7 +235,7 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
   constexpr double n = static_cast<double>(Set::kN), P = static_cast<double>(Set::kSetSize);
   const SetConditioning& c = s.geometry.cond;
   const impactgen::MultiContactImpact& g = o.generic;
-  const Eigen::VectorXd& m = s.data.masses;
+  const MassMetric<double>& m = s.data.metric;
   const double rho = c.rho(), cond_d = c.cond_t() * c.cond_t(), sqrt_mr = std::sqrt(s.mass_ratio);
   Bounds b;
   b.sqrt_p = std::sqrt(P);
@@ -249,8 +294,7 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
 template <typename Set>
 std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   const SetData& d = s.data;
-  const Eigen::VectorXd inv_sqrt_m = d.masses.cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd J = d.C * inv_sqrt_m.asDiagonal();
+  const Eigen::MatrixXd J = d.metric.unit_rows(d.C);
   double h = 1;
   if (d.C.rows() > 1) {
     const Eigen::MatrixXd a = J * J.transpose();
@@ -261,7 +305,7 @@ std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   const Eigen::MatrixXd Q =
       qr.householderQ() * Eigen::MatrixXd::Identity(J.cols(), std::max<Eigen::Index>(J.rows(), 0));
   for (Eigen::Index j = 0; j < d.B.rows(); ++j) {
-    const Eigen::VectorXd c = inv_sqrt_m.asDiagonal() * d.B.row(j).transpose();
+    const Eigen::VectorXd c = d.metric.unit_gradient(d.B.row(j).transpose());
     const Eigen::VectorXd t = c - Q * (Q.transpose() * c);
     nr = std::min(nr, t.squaredNorm() / c.squaredNorm());
   }
@@ -500,7 +544,7 @@ TYPED_TEST(ImpactSetProperties, StatusesAreOkOrExplained) {
                   Set::normal_velocity(Set::contact(j), s.q.data(), s.t, v.data(), s.params));
         EXPECT_EQ(r.normal_velocity_after[j], r.normal_velocity_before[j]);
       }
-      EXPECT_EQ(r.kinetic_energy_before, Set::kinetic_energy(v.data(), s.params));
+      EXPECT_EQ(r.kinetic_energy_before, Set::energy(s.q.data(), s.t, v.data(), s.params));
       EXPECT_EQ(r.kinetic_energy_after, r.kinetic_energy_before);
       const auto generic = generic_at(s, vec(v), vec(Set::restitutions(s.params)));
       EXPECT_EQ(generic.status, ImpactStatus::not_approaching) << what;
@@ -597,7 +641,7 @@ TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
       for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i,
                                         const Outcome<Set>& o, const Bounds& b) {
         counts.add(b.ambiguous[0] || b.ambiguous[1] ? "ambiguous" : "clear");
-        const Eigen::VectorXd& m = s.data.masses;
+        const MassMetric<double>& m = s.data.metric;
         after.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
         inelastic.add(m_norm(m, o.u - o.generic.u) / b.v0_m, b.u_both, s, i);
         const Eigen::VectorXd l1 = vec(o.out.lambda_phase1), l2 = vec(o.out.lambda_phase2);
@@ -612,14 +656,15 @@ TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
               n * kU * (s.data.B.row(ji).norm() * vec(s.v0).norm() + std::abs(s.data.b0(ji))), s,
               i);
         }
-        const double t0 = Set::kinetic_energy(s.v0.data(), s.params);
-        before.add(std::abs(o.out.kinetic_energy_before - t0), 2 * (n + 2) * kU * t0, s, i);
+        const double t0 = Set::energy(s.q.data(), s.t, s.v0.data(), s.params);
+        before.add(std::abs(o.out.kinetic_energy_before - t0),
+                   two_energies_rounding(s, t0, vec(s.v0)), s, i);
         const double t_gen = o.out.kinetic_energy_after, t_generic = o.generic.energy_after;
         const double half_v2 = b.v0_m * b.v0_m / 2;
         energy_after.add(
             std::abs(t_gen - t_generic) / half_v2,
             ((m_norm(m, o.v) + m_norm(m, o.generic.velocities_after)) / 2 * b.v_both * b.v0_m +
-             2 * (n + 2) * kU * (t_gen + t_generic)) /
+             two_energies_rounding(s, t_gen + t_generic, o.v)) /
                 half_v2,
             s, i);
         // the projection's and the least strikeable contact's (see expected_conditioning)
@@ -734,7 +779,7 @@ TYPED_TEST(ImpactSetProperties, KineticEnergyNeverIncreases) {
       for_each_outcome<Set>(family, [&](const SetState<Set>& s, std::size_t i,
                                         const Outcome<Set>& o, const Bounds& b) {
         const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
-        const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
+        const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s, o.v);
         gain.add((e - e0) / e0, bound, s, i);
         ++checks;
         if (s.fixed) {
@@ -781,8 +826,8 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
     for_each_outcome<Set>(Family::approaching, [&](const SetState<Set>& s, std::size_t i,
                                                    const Outcome<Set>& o, const Bounds& b) {
       const double e0 = energy(s, vec(s.v0)), e = energy(s, o.v);
-      conserved.add(std::abs(e - e0) / e0, 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s), s,
-                    i);
+      conserved.add(std::abs(e - e0) / e0,
+                    2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s, o.v), s, i);
       if ((-s.gamma0.array() > b.delta_q[1]).all()) {
         counts.add("lambda2 = 0 expected");
         for (std::size_t j = 0; j < p; ++j)
@@ -791,16 +836,22 @@ TYPED_TEST(ImpactSetProperties, EnergyConservedWhenNoContactSeparates) {
         counts.add("gamma0 within Delta of 0");
       }
       // v0 - u_free and S_i (R_j = -M^-1/2 N T_j^T, lambda1 of the generated result)
-      const Eigen::VectorXd v0 = vec(s.v0), &m = s.data.masses;
+      const Eigen::VectorXd v0 = vec(s.v0);
+      const MassMetric<double>& m = s.data.metric;
       Eigen::VectorXd correction = Eigen::VectorXd::Zero(v0.size());
       if (s.data.C.rows() > 0) {
-        const Eigen::MatrixXd CMinv = s.data.C * m.cwiseInverse().asDiagonal();
+        const Eigen::MatrixXd CMinv =
+            m.diagonal()
+                ? Eigen::MatrixXd(s.data.C * m.masses().cwiseInverse().asDiagonal())
+                : Eigen::MatrixXd(
+                      m.unit_rows(s.data.C) *
+                      m.unit_rows(Eigen::MatrixXd::Identity(v0.size(), v0.size())).transpose());
         correction =
             CMinv.transpose() *
             (CMinv * s.data.C.transpose()).ldlt().solve(Eigen::VectorXd(s.data.C * v0 + s.data.c));
       }
-      const Eigen::MatrixXd R = -(m.cwiseSqrt().cwiseInverse().asDiagonal() * s.geometry.N *
-                                  s.geometry.T.transpose());  // n x P, column j = R_j
+      const Eigen::MatrixXd R =
+          -m.from_unit_columns(s.geometry.N * s.geometry.T.transpose());  // n x P, column j = R_j
       const Eigen::VectorXd S = R.cwiseAbs() * vec(o.out.lambda_phase1).cwiseAbs();
       for (Eigen::Index t_i = 0; t_i < v0.size(); ++t_i) {
         const double u_free = std::abs(v0(t_i)) + std::abs(correction(t_i));
@@ -870,7 +921,7 @@ TYPED_TEST(ImpactSetProperties, ZeroRestitutionGivesPhaseOne) {
             }
             const Outcome<Set> elastic_run = run(s, with_restitution(s, ones));
             ASSERT_EQ(elastic_run.status, ImpactStatus::ok) << describe(s, i);
-            const Eigen::VectorXd& m = s.data.masses;
+            const MassMetric<double>& m = s.data.metric;
             phase1.add(m_norm(m, o.u - elastic_run.u) / b.v0_m, 2 * b.u_gen, s, i);
             generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.u_both, s, i);
             for (std::size_t j = 0; j < p; ++j) {
@@ -885,7 +936,7 @@ TYPED_TEST(ImpactSetProperties, ZeroRestitutionGivesPhaseOne) {
             }
             const double e0 = energy(s, vec(s.v0));
             gain.add((energy(s, o.v) - e0) / e0,
-                     2 * b.u_gen + b.u_gen * b.u_gen + energy_rounding(s), s, i);
+                     2 * b.u_gen + b.u_gen * b.u_gen + energy_rounding(s, o.v), s, i);
           });
       exact.expect_ok(static_cast<int>((2 * p + 1) * kStates));
       phase1.expect_ok(static_cast<int>(kStates));
@@ -928,10 +979,10 @@ TYPED_TEST(ImpactSetProperties, RandomRestitutionMatchesGenericPath) {
         for_each_outcome<Set>(
             family, draw,
             [&](const SetState<Set>& s, std::size_t i, const Outcome<Set>& o, const Bounds& b) {
-              generic.add(m_norm(s.data.masses, o.v - o.generic.velocities_after) / b.v0_m,
+              generic.add(m_norm(s.data.metric, o.v - o.generic.velocities_after) / b.v0_m,
                           b.v_both, s, i);
               const double e0 = energy(s, vec(s.v0));
-              const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s);
+              const double bound = 2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s, o.v);
               gain.add((energy(s, o.v) - e0) / e0, bound, s, i);
               counts.add((energy(s, o.generic.w) - e0) / e0 > bound ? "gained" : "kept");
             });
@@ -1044,7 +1095,7 @@ TYPED_TEST(RestitutionScene, EqualsItsBaseModelAtDefaultRestitutions) {
       ASSERT_EQ(scene.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(base.status, ImpactStatus::ok) << describe(s, i);
       const Bounds b = bounds(s, scene);
-      same.add(m_norm(s.data.masses, scene.v - base.v) / b.v0_m, 2 * b.v_gen, s, i);
+      same.add(m_norm(s.data.metric, scene.v - base.v) / b.v0_m, 2 * b.v_gen, s, i);
     }
     same.expect_ok(static_cast<int>(kStates));
   }
@@ -1125,7 +1176,7 @@ TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
       const double cond = Core::kQr ? a.cond.cond_j : a.cond.cond_j * a.cond.cond_j;
       const double tol_gen = 16 * n * (cond + 1) / std::sqrt(a.cond.normal_ratio) * kU;
       const double e = o.e[0];
-      const Eigen::VectorXd& m = s.data.masses;
+      const MassMetric<double>& m = s.data.metric;
       velocity.add(m_norm(m, o.v - vec(core.velocities_after)) / b.v0_m,
                    tol_gen * a.scale / b.v0_m + b.v_gen, s, i);
       generic.add(m_norm(m, o.v - o.generic.velocities_after) / b.v0_m, b.v_both, s, i);
@@ -1147,13 +1198,14 @@ TYPED_TEST(OneContactSet, EqualsTheCoreRoutine) {
           std::abs(o.out.normal_velocity_after[0] - core.normal_velocity_after),
           e_norm * (tol_gen * a.scale + b.v_gen * b.v0_m) + 2 * n * kU * (b_norm * o.v.norm() + b0),
           s, i);
-      const double t0 = Core::kinetic_energy(a.v0.data(), a.params);
+      const double t0 = Core::energy(a.q.data(), a.t, a.v0.data(), a.params);
       if (e == 1 && s.fixed) {
         energy_check.add(std::abs(o.out.kinetic_energy_after - t0) / t0,
-                         2 * b.v_gen + b.v_gen * b.v_gen + 2 * (n + 2) * kU, s, i);
+                         2 * b.v_gen + b.v_gen * b.v_gen + energy_rounding(s, o.v), s, i);
       } else {  // the reported energy is T(v+), to the rounding of two energies
-        const double t = Core::kinetic_energy(o.out.velocities_after.data(), a.params);
-        energy_check.add(std::abs(o.out.kinetic_energy_after - t), 2 * (n + 2) * kU * t, s, i);
+        const double t = Core::energy(a.q.data(), a.t, o.out.velocities_after.data(), a.params);
+        energy_check.add(std::abs(o.out.kinetic_energy_after - t), two_energies_rounding(s, t, o.v),
+                         s, i);
       }
       const auto [expected, bound] = expected_conditioning(s);
       conditioning.add(std::abs(o.out.conditioning() - expected) / expected, bound, s, i);
@@ -1182,7 +1234,7 @@ TYPED_TEST(OneContactSet, StatusesAgreeWithTheCoreRoutine) {
     const StateSet<Core>& set = single_states<Set>();
     for (std::size_t i = 0; i < 32; ++i) {
       const AdmissibleState<Core>& a = set.states[i];
-      const Eigen::VectorXd v0 = vec(a.v0), m_inv_b = a.data.b.cwiseQuotient(a.data.masses);
+      const Eigen::VectorXd v0 = vec(a.v0), m_inv_b = a.data.metric.solve(a.data.b);
       const Eigen::VectorXd reflected = v0 - 2 * a.gamma0 / a.data.b.dot(m_inv_b) * m_inv_b;
       std::array<double, n> reversed{}, zero{}, mirrored{};
       for (std::size_t t = 0; t < n; ++t) {

@@ -76,8 +76,11 @@
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/reference/state_file.hpp"
+#include "mass_metric.hpp"
+#include "metric_paths.hpp"
 #include "model_adapter.hpp"
 #include "model_lists.hpp"
+#include "reference_metric.hpp"
 #include "running_error.hpp"
 #include "seeds.hpp"
 #include "type_lists.hpp"
@@ -164,25 +167,22 @@ std::array<S, N> arr(const Eigen::VectorX<S>& v) {
   return out;
 }
 
-// |w|_M = sqrt(sum m w^2), in long double
+// |w|_M = sqrt(w^T M w) (sum m w^2 for v1), in long double
 template <typename S>
-LD m_norm(const Eigen::VectorXd& masses, const Eigen::VectorX<S>& w) {
-  LD sum = 0;
-  for (Eigen::Index i = 0; i < w.size(); ++i)
-    sum += static_cast<LD>(masses(i)) * static_cast<LD>(w(i)) * static_cast<LD>(w(i));
-  return std::sqrt(sum);
+LD m_norm(const MassMetric<double>& metric, const Eigen::VectorX<S>& w) {
+  return metric.norm(w);
 }
 
 // |x - y|_M, differences formed in long double
 template <typename S, typename T>
-double m_dist(const Eigen::VectorXd& masses, const Eigen::VectorX<S>& x,
+double m_dist(const MassMetric<double>& metric, const Eigen::VectorX<S>& x,
               const Eigen::VectorX<T>& y) {
-  return static_cast<double>(m_norm<LD>(masses, x.template cast<LD>() - y.template cast<LD>()));
+  return static_cast<double>(m_norm<LD>(metric, x.template cast<LD>() - y.template cast<LD>()));
 }
 
-// |c|, c = M^-1/2 b (a gradient in the kinetic metric: |b.w| <= |c| |w|_M)
-double inv_m_norm(const Eigen::VectorXd& masses, const Eigen::VectorXd& b) {
-  return b.cwiseQuotient(masses.cwiseSqrt()).norm();
+// |c| = |b|_{M^-1}, c = M^-1/2 b (a gradient in the kinetic metric: |b.w| <= |c| |w|_M)
+double inv_m_norm(const MassMetric<double>& metric, const Eigen::VectorXd& b) {
+  return metric.inverse_norm(b);
 }
 
 // the generated routine in scalar S at the state (inputs converted from double)
@@ -232,7 +232,7 @@ template <typename Model>
 GenericResult<double> generic(const AdmissibleState<Model>& s) {
   const Eigen::VectorXd v0 = vec(s.v0);
   return with_restitution<double>(
-      impactgen::generic_impact(s.data.C, s.data.b, s.data.masses, v0, s.data.b0), v0, s.data.e);
+      generic_impact_in(s.data.metric, s.data.C, s.data.b, v0, s.data.b0), v0, s.data.e);
 }
 
 // the generic QR path in long double on data evaluated in long double: an accurate reference
@@ -243,14 +243,14 @@ GenericResult<LD> accurate(const AdmissibleState<Model>& s) {
   const auto params = convert_parameters<Model, LD, double>(s.params);
   const ModelData<LD> d = model_data<Model, LD>(s.contact, q.data(), static_cast<LD>(s.t), params);
   const Eigen::VectorX<LD> v0 = vec(convert<LD>(s.v0));
-  return with_restitution<LD>(impactgen::generic_impact(d.C, d.b, d.masses, v0, d.b0), v0, d.e);
+  return with_restitution<LD>(generic_impact_in(d.metric, d.C, d.b, v0, d.b0), v0, d.e);
 }
 
 // A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 without rows)
 template <typename Model>
 double hadamard_ratio(const AdmissibleState<Model>& s) {
   if (Model::kR == 0) return 1;
-  const Eigen::MatrixXd J = s.data.C * s.data.masses.cwiseSqrt().cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd J = s.data.metric.unit_rows(s.data.C);
   const Eigen::MatrixXd a = J * J.transpose();
   return a.determinant() / a.diagonal().prod();
 }
@@ -328,7 +328,7 @@ TYPED_TEST(ModelProperties, AdmissibleStatesAreAdmissible) {
     for (std::size_t i = 0; i < set.states.size(); ++i) {
       const AdmissibleState<Model>& s = set.states[i];
       perturbed += s.perturbed;
-      EXPECT_TRUE((s.data.masses.array() > 0).all());
+      EXPECT_TRUE(s.data.metric.positive_definite());
       EXPECT_LE(std::abs(s.t), Model::kUsesTime ? length : 0.0);
       const Eigen::VectorXd v0 = vec(s.v0);
       const double gamma0 = Model::normal_velocity(c, s.q.data(), s.t, s.v0.data(), s.params);
@@ -447,7 +447,7 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
       ASSERT_EQ(gen.status, ImpactStatus::ok) << describe(s, i);
       // both sides within their bounds of the exact impact
       const double bound = tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u);
-      velocity.add(m_dist(s.data.masses, g.v, gen.v) / s.scale, bound, s, i);
+      velocity.add(m_dist(s.data.metric, g.v, gen.v) / s.scale, bound, s, i);
       // mu = (1 + e) gamma0 / |t|^2: relative error 2 |dt| / |t|, half the velocity bound
       mu.add(std::abs(g.result.mu - gen.mu) / std::abs(gen.mu), bound, s, i);
       // each factor of the estimate carries a relative error <= the cofactor bound
@@ -459,7 +459,7 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
       const GenericResult<LD> ref = accurate(s);
       ASSERT_EQ(ref.status, ImpactStatus::ok);
       accuracy.add(
-          m_dist(s.data.masses, g.v, ref.v) / s.scale,
+          m_dist(s.data.metric, g.v, ref.v) / s.scale,
           tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, unit_roundoff<LD>()), s,
           i);
     }
@@ -493,17 +493,17 @@ TYPED_TEST(ModelProperties, EachMethodWithinItsBoundOnWideMassRatios) {
       const Eigen::VectorXd v0 = vec(s.v0);
       const GenericResult<double> gen = generic(s);
       const auto two =
-          impactgen::two_phase_impact(s.data.C, s.data.b, s.data.masses, v0, s.data.e, s.data.b0);
+          two_phase_impact_in(s.data.metric, s.data.C, s.data.b, v0, s.data.e, s.data.b0);
       const GenericResult<LD> ref = accurate(s);
       ASSERT_EQ(gen.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(two.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(ref.status, ImpactStatus::ok) << describe(s, i);
       const double ref_tol = tol(kappa_qr(s.cond), n, u_ld);
-      cof.add(m_dist(s.data.masses, g.v, ref.v) / s.scale,
+      cof.add(m_dist(s.data.metric, g.v, ref.v) / s.scale,
               tol(kappa_gen<Model>(s.cond), n, u) + ref_tol, s, i);
-      qr.add(m_dist(s.data.masses, gen.v, ref.v) / s.scale, tol(kappa_qr(s.cond), n, u) + ref_tol,
+      qr.add(m_dist(s.data.metric, gen.v, ref.v) / s.scale, tol(kappa_qr(s.cond), n, u) + ref_tol,
              s, i);
-      kkt.add(m_dist(s.data.masses, two.velocities_after, ref.v) / s.scale,
+      kkt.add(m_dist(s.data.metric, two.velocities_after, ref.v) / s.scale,
               tol(kappa_kkt(s.cond), n, u) + ref_tol, s, i);
     }
     cof.expect_ok(static_cast<int>(kStressStates));
@@ -539,7 +539,7 @@ TYPED_TEST(ModelProperties, NormalVelocityIsReversed) {
       const double b_norm = s.data.b.norm();
       const double rounding = n * u * (b_norm * (v0.norm() + g.v.norm()) + 2 * std::abs(b0));
       const double bound =
-          tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) * s.scale +
+          tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.metric, s.data.b) * s.scale +
           rounding;
       reversed.add(std::abs(gamma + e * gamma0), bound, s, i);
       reported_after.add(std::abs(g.result.normal_velocity_after + e * gamma0), bound, s, i);
@@ -565,15 +565,11 @@ TYPED_TEST(ModelProperties, NormalVelocityIsReversed) {
 // e = 1 change of velocity.
 template <typename Model>
 struct RelativeEnergy {
-  Eigen::VectorX<LD> v_star, masses;
+  Eigen::VectorX<LD> v_star;
+  MassMetric<LD> metric;
   // E(x), in long double
   LD operator()(const Eigen::VectorXd& x) const {
-    LD sum = 0;
-    for (Eigen::Index i = 0; i < x.size(); ++i) {
-      const LD d = static_cast<LD>(x(i)) - v_star(i);
-      sum += masses(i) * d * d;
-    }
-    return sum / 2;
+    return metric.squared_norm(Eigen::VectorX<LD>(x.cast<LD>() - v_star)) / 2;
   }
 };
 
@@ -584,16 +580,42 @@ RelativeEnergy<Model> relative_energy(const AdmissibleState<Model>& s) {
   const auto params = convert_parameters<Model, LD, double>(s.params);
   const ModelData<LD> d = model_data<Model, LD>(s.contact, q.data(), static_cast<LD>(s.t), params);
   RelativeEnergy<Model> e;
-  e.masses = d.masses;
-  const Eigen::VectorX<LD> inv_sqrt_m = d.masses.cwiseSqrt().cwiseInverse();
+  e.metric = d.metric;
   Eigen::MatrixX<LD> rows(static_cast<Eigen::Index>(r + 1), static_cast<Eigen::Index>(n));
   Eigen::VectorX<LD> rhs(static_cast<Eigen::Index>(r + 1));
-  rows.topRows(static_cast<Eigen::Index>(r)) = d.C * inv_sqrt_m.asDiagonal();
-  rows.row(static_cast<Eigen::Index>(r)) = d.b.cwiseProduct(inv_sqrt_m).transpose();
+  rows.topRows(static_cast<Eigen::Index>(r)) = d.metric.unit_rows(d.C);
+  rows.row(static_cast<Eigen::Index>(r)) = d.metric.unit_gradient(d.b).transpose();
   rhs.head(static_cast<Eigen::Index>(r)) = -d.c;
   rhs(static_cast<Eigen::Index>(r)) = -d.b0;
-  e.v_star = inv_sqrt_m.cwiseProduct(rows.completeOrthogonalDecomposition().solve(rhs));
+  e.v_star = d.metric.from_unit(rows.completeOrthogonalDecomposition().solve(rhs));
   return e;
+}
+
+// |T_generated(q, v) - kinetic_energy(M(q), v)| of a v2 model: the running error bounds of the
+// generated T and of the generated M entries (as the library reads them), and gamma_2n
+// |v|^T |M| |v| / 2 for 0.5 v.(M v) in double (n products and sums per entry of M v, n more in
+// the dot)
+template <typename Model>
+double library_energy_bound(const AdmissibleState<Model>& s, const Eigen::VectorXd& v) {
+  constexpr std::size_t n = Model::kN;
+  const auto q = convert<Bounded>(s.q);
+  const auto params = convert_parameters<Model, Bounded, double>(s.params);
+  std::array<Bounded, n> vb{};
+  for (std::size_t i = 0; i < n; ++i) vb[i] = Bounded(v(static_cast<Eigen::Index>(i)));
+  const Bounded t(s.t);
+  std::array<Bounded, n * n> M{};
+  Model::mass_matrix_at(q.data(), t, params, M.data());
+  double entries = 0, magnitude = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const double vv = std::abs(v(static_cast<Eigen::Index>(i)) * v(static_cast<Eigen::Index>(j)));
+      entries += M[i * n + j].error() * vv;
+      magnitude += std::abs(M[i * n + j].value()) * vv;
+    }
+  }
+  const double gamma = 2 * n * unit_roundoff<double>() / (1 - 2 * n * unit_roundoff<double>());
+  return Model::energy(q.data(), t, vb.data(), params).error() + entries / 2 +
+         gamma * magnitude / 2;
 }
 
 // (3) the kinetic energy: E(v) = E(v0) - (1 - e^2) |dv_1|_M^2 / 8 (RelativeEnergy; with fixed
@@ -606,8 +628,10 @@ RelativeEnergy<Model> relative_energy(const AdmissibleState<Model>& s) {
 // when E_expected is ~0: a plastic impact that the constraints absorb, as the compass gait's heel
 // strike). Reported relative to V^2 / 2 (= T0 without offsets: then the bound is 2 tol + tol^2
 // plus that term).
-// The generated kinetic_energy equals impactgen::kinetic_energy to the rounding of two energies
-// (n + 2 operations each: 2 (n + 2) u).
+// The generated kinetic_energy equals impactgen::kinetic_energy to the rounding of two energies:
+// v1, n + 2 operations each: 2 (n + 2) u relative; v2 (library_energy_bound), the running error
+// of the generated T(q, v) and of the generated M(q) entries (Bounded), plus 0.5 v.(M v) in
+// double, <= gamma_2n |v|^T |M| |v| / 2.
 TYPED_TEST(ModelProperties, KineticEnergyIsConserved) {
   using Model = TestModel<TypeParam>;
   constexpr std::size_t n = Model::kN;
@@ -626,7 +650,7 @@ TYPED_TEST(ModelProperties, KineticEnergyIsConserved) {
       const Eigen::VectorX<LD> v0 = vec(convert<LD>(s.v0));
       const LD e = static_cast<LD>(s.data.e);
       // dv_1 = 2 (v_e - v0) / (1 + e)
-      const LD dv1 = 2 * m_norm(s.data.masses, Eigen::VectorX<LD>(ref.v - v0)) / (1 + e);
+      const LD dv1 = 2 * m_norm(s.data.metric, Eigen::VectorX<LD>(ref.v - v0)) / (1 + e);
       const LD expected = E(vec(s.v0)) - (1 - e * e) * dv1 * dv1 / 8;
       const double half_v2 = s.scale * s.scale / 2;
       const double t = tol(kappa_gen<Model>(s.cond), n, u) * s.scale;
@@ -637,9 +661,12 @@ TYPED_TEST(ModelProperties, KineticEnergyIsConserved) {
                            t * t / 2 + 2 * tol(kappa_qr(s.cond), n, unit_roundoff<LD>()) * half_v2 +
                            work;
       energy.add(static_cast<double>(std::abs(E(g.v) - expected)) / half_v2, bound / half_v2, s, i);
-      const double t_gen = Model::kinetic_energy(g.result.velocities_after.data(), s.params);
-      const double t_lib = impactgen::kinetic_energy<double>(s.data.masses, g.v);
-      library.add(std::abs(t_gen - t_lib) / t_lib, 2 * (n + 2) * u, s, i);
+      const double t_gen =
+          Model::energy(s.q.data(), s.t, g.result.velocities_after.data(), s.params);
+      const double t_lib = kinetic_energy_in(s.data.metric, g.v);
+      const double relative_bound =
+          Model::kGeneralized ? library_energy_bound(s, g.v) / t_lib : 2 * (n + 2) * u;
+      library.add(std::abs(t_gen - t_lib) / t_lib, relative_bound, s, i);
     }
     energy.expect_ok(static_cast<int>(kStatesPerContact));
     library.expect_ok(static_cast<int>(kStatesPerContact));
@@ -666,7 +693,7 @@ TYPED_TEST(ModelProperties, BilateralVelocityConstraintsHold) {
       for (Eigen::Index a = 0; a < s.data.C.rows(); ++a) {
         const Eigen::VectorXd ca = s.data.C.row(a).transpose();
         const double bound =
-            tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.masses, ca) * s.scale +
+            tol(kappa_gen<Model>(s.cond), n, u) * inv_m_norm(s.data.metric, ca) * s.scale +
             tangent_rounding(s, a) + n * u * (ca.norm() * g.v.norm() + std::abs(s.data.c(a)));
         held.add(std::abs(ca.dot(g.v) + s.data.c(a)), bound, s, i);
       }
@@ -708,17 +735,16 @@ TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const Eigen::VectorXd& m = s.data.masses;
-      const Eigen::VectorXd inv_sqrt_m = m.cwiseSqrt().cwiseInverse();
+      const MassMetric<double>& m = s.data.metric;
       const Eigen::Index k = s.data.C.rows();
       Eigen::MatrixXd B(k + 1, static_cast<Eigen::Index>(n));  // [J; c]
-      B.topRows(k) = s.data.C * inv_sqrt_m.asDiagonal();
-      B.row(k) = s.data.b.cwiseProduct(inv_sqrt_m).transpose();
+      B.topRows(k) = m.unit_rows(s.data.C);
+      B.row(k) = m.unit_gradient(s.data.b).transpose();
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
       Eigen::VectorXd target(k + 1);
       target.head(k) = s.data.C * v0;
       target(k) = -s.data.e * (s.data.b.dot(v0) + s.data.b0) - s.data.b0;
-      const Eigen::VectorXd min_norm = inv_sqrt_m.cwiseProduct(svd.solve(target));
+      const Eigen::VectorXd min_norm = m.from_unit(svd.solve(target));
       const Eigen::MatrixXd null_basis =
           svd.matrixV().rightCols(static_cast<Eigen::Index>(n) - k - 1);
       const GenericResult<double> gen = generic(s);
@@ -731,16 +757,15 @@ TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
         const double w_scale = std::max(static_cast<double>(m_norm(m, w)), s.scale);
         const double d_w = tol(kappa_qr(s.cond), n, u) * w_scale;
         double viol = 0;
-        const double g_rel = impactgen::minimum_property_gap<double>(
-            s.data.C, s.data.b, m, v0, g.v, w, s.data.b0, s.data.e == 1 ? &viol : nullptr);
+        const double g_rel = minimum_property_gap_in<double>(
+            m, s.data.C, s.data.b, v0, g.v, w, s.data.b0, s.data.e == 1 ? &viol : nullptr);
         if (s.data.e != 1) {  // the library's violation measure assumes e = 1
-          viol = std::max(impactgen::bilateral_velocity_residual<double>(s.data.C, m, v0, w),
+          viol = std::max(bilateral_velocity_residual_in<double>(m, s.data.C, v0, w),
                           normal_target_residual(s, w));
         }
         gap.add(-g_rel, (d_v + d_w) * (r_w + r_v) / (r_v * r_v), s, i);
         // the competitor is admissible to its own bound, in the library's relative measure
-        violation.add(viol, d_w / w_scale * std::sqrt(m.maxCoeff() / m.minCoeff()) + 4 * n * u, s,
-                      i);
+        violation.add(viol, d_w / w_scale * std::sqrt(m.ratio()) + 4 * n * u, s, i);
       };
       check(gen.v);
       check(min_norm);
@@ -748,7 +773,7 @@ TYPED_TEST(ModelProperties, MinimumPropertyAgainstAdmissibleCompetitors) {
         Eigen::VectorXd z(null_basis.cols());
         for (Eigen::Index t = 0; t < z.size(); ++t) z(t) = rng.normal();
         const double scale = std::pow(10.0, rng.uniform(-6, 1)) * r_v / z.norm();
-        const Eigen::VectorXd dw = inv_sqrt_m.cwiseProduct(null_basis * z) * scale;
+        const Eigen::VectorXd dw = m.from_unit(null_basis * z) * scale;
         check(Eigen::VectorXd((j % 2 == 0 ? gen.v : min_norm) + dw));
       }
     }
@@ -777,17 +802,16 @@ TYPED_TEST(ModelProperties, TwoPhaseEqualsGenerated) {
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
       const double e = s.data.e;
-      const auto two =
-          impactgen::two_phase_impact(s.data.C, s.data.b, s.data.masses, v0, e, s.data.b0);
+      const auto two = two_phase_impact_in(s.data.metric, s.data.C, s.data.b, v0, e, s.data.b0);
       ASSERT_EQ(two.status, ImpactStatus::ok) << describe(s, i);
       const double bound = tol(kappa_kkt(s.cond), n, u) + tol(kappa_gen<Model>(s.cond), n, u);
-      after.add(m_dist(s.data.masses, two.velocities_after, g.v) / s.scale, bound, s, i);
+      after.add(m_dist(s.data.metric, two.velocities_after, g.v) / s.scale, bound, s, i);
       const Eigen::VectorXd mid = v0 + (g.v - v0) / (1 + e);
-      inelastic.add(m_dist(s.data.masses, two.velocities_inelastic, mid) / s.scale, bound / (1 + e),
+      inelastic.add(m_dist(s.data.metric, two.velocities_inelastic, mid) / s.scale, bound / (1 + e),
                     s, i);
       stuck.add(
           std::abs(two.normal_velocity_inelastic),
-          tol(kappa_kkt(s.cond), n, u) * inv_m_norm(s.data.masses, s.data.b) * s.scale +
+          tol(kappa_kkt(s.cond), n, u) * inv_m_norm(s.data.metric, s.data.b) * s.scale +
               n * u * (s.data.b.norm() * two.velocities_inelastic.norm() + std::abs(s.data.b0)),
           s, i);
       mu.add(std::abs(two.mu - (1 + e) * two.phase1_mu) + std::abs(two.mu - g.result.mu),
@@ -817,8 +841,8 @@ TYPED_TEST(ModelProperties, MultipliersSatisfyKkt) {
       const Generated<Model, double> g = generated<Model, double>(s);
       ASSERT_EQ(g.status, ImpactStatus::ok) << describe(s, i);
       const Eigen::VectorXd v0 = vec(s.v0);
-      const double r = impactgen::kkt_residual<double>(s.data.C, s.data.b, s.data.masses, v0, g.v,
-                                                       g.lambda, g.result.mu);
+      const double r = kkt_residual_in<double>(s.data.metric, s.data.C, s.data.b, v0, g.v, g.lambda,
+                                               g.result.mu);
       kkt.add(r, tol(kappa_gen<Model>(s.cond), n, u) + (n + Model::kR + 2) * u, s, i);
       // mu = (1 + e) gamma0 / sum m R^2 < 0 for an approaching contact
       sign.add(g.result.mu < 0 ? 0.0 : 1.0, 0.5, s, i);
@@ -860,15 +884,15 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
       }
       if (gf.status == ImpactStatus::ok) {
         ++float_checked;
-        single.add(m_dist(s.data.masses, gf.v, gd.v) / s.scale,
+        single.add(m_dist(s.data.metric, gf.v, gd.v) / s.scale,
                    tol(kappa_gen<Model>(s.cond), n, unit_roundoff<float>()) +
                        tol(kappa_gen<Model>(s.cond), n, unit_roundoff<double>()),
                    s, i);
       }
       const GenericResult<LD> ref = accurate(s);
       ASSERT_EQ(ref.status, ImpactStatus::ok);
-      const double e_ld = m_dist(s.data.masses, gl.v, ref.v) / s.scale;
-      const double e_d = m_dist(s.data.masses, gd.v, ref.v) / s.scale;
+      const double e_ld = m_dist(s.data.metric, gl.v, ref.v) / s.scale;
+      const double e_d = m_dist(s.data.metric, gd.v, ref.v) / s.scale;
       extended.add(e_ld,
                    tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()) +
                        tol(kappa_qr(s.cond), n, unit_roundoff<LD>()),
@@ -947,7 +971,7 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < kStatusStates; ++i) {
       const AdmissibleState<Model>& s = states[i];
-      const Eigen::VectorXd v0 = vec(s.v0), m_inv_b = s.data.b.cwiseQuotient(s.data.masses);
+      const Eigen::VectorXd v0 = vec(s.v0), m_inv_b = s.data.metric.solve(s.data.b);
       const Eigen::VectorXd reflected = v0 - 2 * s.gamma0 / s.data.b.dot(m_inv_b) * m_inv_b;
       std::vector<std::array<double, n>> tried;
       for (const Eigen::VectorXd& v :
@@ -988,9 +1012,10 @@ TYPED_TEST(ModelProperties, StatusNotApproachingAndNonFiniteInput) {
   }
 }
 
-// (10b) degenerate: a mass parameter set to 0, where that makes some coordinate's mass 0, gives
-// degenerate (1/m overflows; the routine's finiteness checks report it) and leaves *out untouched
-// bit for bit (prefilled with NaN and a sentinel: compared through their bits).
+// (10b) degenerate: a mass parameter set to 0, where that makes some coordinate's mass 0 (a zero
+// diagonal entry of M(q), so a zero row, for v2), gives degenerate (1/m overflows; the routine's
+// finiteness checks report it) and leaves *out untouched bit for bit (prefilled with NaN and a
+// sentinel: compared through their bits).
 TYPED_TEST(ModelProperties, ZeroMassIsDegenerateAndLeavesOutputUntouched) {
   using Model = TestModel<TypeParam>;
   using Result = typename Model::template Result<double>;
@@ -1027,9 +1052,12 @@ TYPED_TEST(ModelProperties, ZeroMassIsDegenerateAndLeavesOutputUntouched) {
         for_each_parameter<Model::kP>(params, [&](double& x) {
           if (index++ == j) x = 0;
         });
-        std::array<double, n> m{};
-        Model::masses(params, m.data());
-        if (std::find(m.begin(), m.end(), 0.0) == m.end()) continue;
+        // a zero diagonal entry of M (v1: a zero mass) is a zero row: M singular
+        std::array<double, n * n> M{};
+        Model::mass_matrix_at(s.q.data(), s.t, params, M.data());
+        bool singular = false;
+        for (std::size_t d = 0; d < n; ++d) singular = singular || M[d * n + d] == 0.0;
+        if (!singular) continue;
         ++checked;
         Result r = sentinel();
         EXPECT_EQ(Model::impact(c, s.q.data(), s.t, s.v0.data(), params, &r),
@@ -1054,15 +1082,18 @@ bool rational_model(const impactgen::Model& model) {
     if (!rational(x.expr)) return false;
   for (const auto& x : model.points)
     if (!rational(x.mass)) return false;
+  for (const auto& row : model.mass_matrix)  // v2: M(q) from positions, bodies (v1: diag(m))
+    for (const auto& x : row)
+      if (!rational(x)) return false;
   return true;
 }
 
 // (11) the generated double and long double results against the exact reference
 // (reference_impact on the exact rational values of the double inputs, t included): v within
 // tol_gen of each precision, mu relative within tol_gen, the impulse C^T lambda within tol_gen in
-// the kkt_residual scale; the reference's data (masses, C, c, b, b0, e) equals the generated
-// data within the running error bound of its evaluation (running_error.hpp) plus the rounding of
-// the reference to double (this also checks that Parameters<> is in model-file order).
+// the kkt_residual scale; the reference's data (M: the masses for v1, C, c, b, b0, e) equals the
+// generated data within the running error bound of its evaluation (running_error.hpp) plus the
+// rounding of the reference to double (this also checks that Parameters<> is in model-file order).
 TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
   using Model = TestModel<TypeParam>;
   using GiNaC::numeric;
@@ -1117,6 +1148,7 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
       const impactgen::ReferenceImpact ref = impactgen::reference_impact(*model, c, exact, 50);
       ASSERT_EQ(ref.status, ImpactStatus::ok) << describe(s, i);
       EXPECT_EQ(ref.exact, rational);
+      const std::vector<std::vector<numeric>> ref_M = reference_mass_matrix(ref);
       const Generated<Model, double> gd = generated<Model, double>(s);
       const Generated<Model, LD> gl = generated<Model, LD>(s);
       ASSERT_EQ(gd.status, ImpactStatus::ok);
@@ -1127,10 +1159,11 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
         const auto q = convert<Bounded>(s.q);
         const auto params = convert_parameters<Model, Bounded, double>(s.params);
         const Bounded t(s.t);
-        std::array<Bounded, n> masses{}, b{};
+        std::array<Bounded, n> b{};
+        std::array<Bounded, n * n> M{};
         std::array<Bounded, r * n + 1> C{};
         std::array<Bounded, r + 1> offsets{};
-        Model::masses(params, masses.data());
+        Model::mass_matrix_at(q.data(), t, params, M.data());
         Model::contact_jacobian(c, q.data(), t, params, b.data());
         Model::bilateral_rows(q.data(), t, params, C.data());
         Model::bilateral_offsets(q.data(), t, params, offsets.data());
@@ -1138,11 +1171,11 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
           const double value = exact_value.to_double();
           data.add(std::abs(value - x.value()), x.error() + u * std::abs(value), s, i);
         };
-        ASSERT_EQ(ref.masses.size(), n);
+        ASSERT_EQ(ref_M.size(), n);
         ASSERT_EQ(ref.constraint_jacobian.size(), r);
         ASSERT_EQ(ref.bilateral_offsets.size(), r);
         for (std::size_t t_i = 0; t_i < n; ++t_i) {
-          check(ref.masses[t_i], masses[t_i]);
+          for (std::size_t j = 0; j < n; ++j) check(ref_M[t_i][j], M[t_i * n + j]);
           check(ref.contact_gradient[t_i], b[t_i]);
           for (std::size_t a = 0; a < r; ++a)
             check(ref.constraint_jacobian[a][t_i], C[a * n + t_i]);
@@ -1151,16 +1184,14 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
         check(ref.contact_offset, Model::contact_offset(c, q.data(), t, params));
         check(ref.restitution, Model::restitution(c, params));
       }
-      // velocities, differences exact
-      numeric err_d2 = 0, err_l2 = 0;
+      // velocities, differences exact, in the exact metric
+      std::vector<numeric> dd(n), dl(n);
       for (std::size_t t = 0; t < n; ++t) {
-        const numeric& m = ref.masses[t];
-        const numeric dd =
-            impactgen::exact_value_of(gd.result.velocities_after[t]) - ref.velocities_after[t];
-        const numeric dl = exact_ld(gl.result.velocities_after[t]) - ref.velocities_after[t];
-        err_d2 += m * dd * dd;
-        err_l2 += m * dl * dl;
+        dd[t] = impactgen::exact_value_of(gd.result.velocities_after[t]) - ref.velocities_after[t];
+        dl[t] = exact_ld(gl.result.velocities_after[t]) - ref.velocities_after[t];
       }
+      const numeric err_d2 = exact_quadratic_form(ref_M, dd);
+      const numeric err_l2 = exact_quadratic_form(ref_M, dl);
       vd.add(std::sqrt(err_d2.to_double()) / s.scale, tol(kappa_gen<Model>(s.cond), n, u), s, i);
       vl.add(std::sqrt(err_l2.to_double()) / s.scale,
              tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()), s, i);
@@ -1174,16 +1205,16 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
       Eigen::VectorXd v_ref(static_cast<Eigen::Index>(n));
       for (std::size_t t = 0; t < n; ++t)
         v_ref(static_cast<Eigen::Index>(t)) = ref.velocities_after[t].to_double();
-      double scale = s.v0_m + static_cast<double>(m_norm(s.data.masses, v_ref)) +
-                     std::abs(mu_ref) * inv_m_norm(s.data.masses, s.data.b);
+      double scale = s.v0_m + static_cast<double>(m_norm(s.data.metric, v_ref)) +
+                     std::abs(mu_ref) * inv_m_norm(s.data.metric, s.data.b);
       for (std::size_t a = 0; a < r; ++a) {
         lam_diff(static_cast<Eigen::Index>(a)) =
             (impactgen::exact_value_of(gd.result.multipliers[a]) - ref.multipliers[a]).to_double();
         scale += std::abs(ref.multipliers[a].to_double()) *
-                 inv_m_norm(s.data.masses, s.data.C.row(static_cast<Eigen::Index>(a)).transpose());
+                 inv_m_norm(s.data.metric, s.data.C.row(static_cast<Eigen::Index>(a)).transpose());
       }
       const Eigen::VectorXd imp = s.data.C.transpose() * lam_diff;
-      impulse.add(inv_m_norm(s.data.masses, imp) / scale, tol(kappa_gen<Model>(s.cond), n, u), s,
+      impulse.add(inv_m_norm(s.data.metric, imp) / scale, tol(kappa_gen<Model>(s.cond), n, u), s,
                   i);
     }
     data.expect_ok();

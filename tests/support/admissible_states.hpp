@@ -18,7 +18,9 @@
 // Velocities are random in the kinetic metric, projected in the M metric onto the affine space
 // {C v + c = 0}: v0 = v_p + M^-1/2 N z, N an orthonormal basis of null(J), J = C M^-1/2,
 // v_p = -M^-1/2 J^+ c (the M-smallest admissible velocity, 0 without offsets), z ~ N(0, s^2 I),
-// with z negated if that makes the contact approach.
+// with z negated if that makes the contact approach. For a format v2 model M = M(q) is dense and
+// M^-1/2 stands for W = L^-T, M = L L^T (mass_metric.hpp: the same metric, J with the singular
+// values of C M^-1/2); for v1 M = diag(m) and every number is as before format v2.
 // Rejected (and counted): projections that do not converge, states penetrating another contact
 // after the repairs, ill-conditioned states (cond(J) > kMaxCondJ or normal ratio <
 // kMinNormalRatio), velocities left with |C_a v0 + c_a| above their construction rounding
@@ -36,6 +38,7 @@
 #include <utility>
 #include <vector>
 
+#include "mass_metric.hpp"
 #include "model_adapter.hpp"
 
 namespace impactgen_test {
@@ -72,15 +75,14 @@ struct Conditioning {
                             // the row space of J (1 without bilateral rows)
 };
 
-// the conditioning of (C, b, masses)
+// the conditioning of (C, b) in the metric M
 inline Conditioning conditioning(const Eigen::MatrixXd& C, const Eigen::VectorXd& b,
-                                 const Eigen::VectorXd& masses) {
+                                 const MassMetric<double>& metric) {
   Conditioning out;
-  const Eigen::VectorXd inv_sqrt_m = masses.cwiseSqrt().cwiseInverse();
-  const Eigen::VectorXd c = b.cwiseProduct(inv_sqrt_m);
+  const Eigen::VectorXd c = metric.unit_gradient(b);
   const Eigen::Index k = C.rows();
   if (k == 0) return out;
-  const Eigen::MatrixXd J = C * inv_sqrt_m.asDiagonal();
+  const Eigen::MatrixXd J = metric.unit_rows(C);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   const Eigen::VectorXd& s = svd.singularValues();
   out.cond_j = s(k - 1) > 0 ? s(0) / s(k - 1) : std::numeric_limits<double>::infinity();
@@ -93,12 +95,12 @@ inline Conditioning conditioning(const Eigen::MatrixXd& C, const Eigen::VectorXd
 // Numeric data of a model at (q, t, params) for one contact, in scalar S, as Eigen objects.
 template <typename S>
 struct ModelData {
-  Eigen::MatrixX<S> C;       // R x n velocity-level bilateral rows (the constraint gradients first)
-  Eigen::VectorX<S> c;       // their offsets: admissible velocities satisfy C v + c = 0
-  Eigen::VectorX<S> b;       // contact gradient
-  S b0 = 0;                  // contact offset dphi/dt
-  S e = 1;                   // restitution
-  Eigen::VectorX<S> masses;  // per coordinate
+  Eigen::MatrixX<S> C;   // R x n velocity-level bilateral rows (the constraint gradients first)
+  Eigen::VectorX<S> c;   // their offsets: admissible velocities satisfy C v + c = 0
+  Eigen::VectorX<S> b;   // contact gradient
+  S b0 = 0;              // contact offset dphi/dt
+  S e = 1;               // restitution
+  MassMetric<S> metric;  // M(q, t): diag(masses) for v1
 };
 
 // the data of contact `contact` at (q, t, params)
@@ -123,39 +125,38 @@ ModelData<S> model_data(std::size_t contact, const S* q, S t,
   d.b = Eigen::Map<const Eigen::VectorX<S>>(tmp.data(), static_cast<Eigen::Index>(n));
   d.b0 = Model::contact_offset(contact, q, t, params);
   d.e = Model::restitution(contact, params);
-  Model::masses(params, tmp.data());
-  d.masses = Eigen::Map<const Eigen::VectorX<S>>(tmp.data(), static_cast<Eigen::Index>(n));
+  d.metric = mass_metric_at<Model, S>(q, t, params);
   return d;
 }
 
 // The admissible velocities {C v + c = 0} in the kinetic metric: v = v_p + M^-1/2 N z.
 struct VelocitySpace {
-  Eigen::VectorXd inv_sqrt_m;  // M^-1/2
-  Eigen::MatrixXd N;           // orthonormal basis of null(J), J = C M^-1/2 (n x (n - R))
-  Eigen::VectorXd v_p;         // -M^-1/2 J^+ c: the M-smallest admissible velocity
+  Eigen::MatrixXd N;    // orthonormal basis of null(J), J = C M^-1/2 (n x (n - R))
+  Eigen::VectorXd v_p;  // -M^-1/2 J^+ c: the M-smallest admissible velocity
 };
 
+// the admissible velocities of rows C, offsets c in the metric
 inline VelocitySpace velocity_space(const Eigen::MatrixXd& C, const Eigen::VectorXd& c,
-                                    const Eigen::VectorXd& masses) {
+                                    const MassMetric<double>& metric) {
   VelocitySpace s;
-  const Eigen::Index n = masses.size(), r = C.rows();
-  s.inv_sqrt_m = masses.cwiseSqrt().cwiseInverse();
+  const Eigen::Index n = metric.size(), r = C.rows();
   s.N = Eigen::MatrixXd::Identity(n, n);
   s.v_p = Eigen::VectorXd::Zero(n);
   if (r > 0) {
-    const Eigen::MatrixXd J = C * s.inv_sqrt_m.asDiagonal();
+    const Eigen::MatrixXd J = metric.unit_rows(C);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
     s.N = svd.matrixV().rightCols(n - r);
     // exactly 0 when c = 0 (scleronomic rows)
-    s.v_p = -s.inv_sqrt_m.cwiseProduct(svd.solve(c));
+    s.v_p = -metric.from_unit(svd.solve(c));
   }
   return s;
 }
 
 // The rounding left in C_a v0 + c_a by constructing v0 = v_p + M^-1/2 N z in double (the SVD
-// null vectors are orthogonal to the rows of J to n u |J_a| |z|, and |J_a| |z| <= sqrt(max m /
-// min m) |C_a| |v0|; the particular solution leaves n u (|C_a| |v_p| + |c_a|)), with a factor 4:
-// an acceptance tolerance of the states, as kManifoldTolerance is for the positions.
+// null vectors are orthogonal to the rows of J to n u |J_a| |z|, and |J_a| |z| <= sqrt(cond(M))
+// |C_a| |v0|, cond(M) = max m / min m for v1: MassMetric::ratio; the particular solution leaves n u
+// (|C_a| |v_p| + |c_a|)), with a factor 4: an acceptance tolerance of the states, as
+// kManifoldTolerance is for the positions.
 inline double velocity_tolerance(const Eigen::MatrixXd& C, const Eigen::VectorXd& c, Eigen::Index a,
                                  const Eigen::VectorXd& v0, double mass_ratio) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
@@ -191,7 +192,7 @@ struct AdmissibleState {
   double gamma0 = 0;             // b.v0 + b0 (< 0)
   double approach_ratio = 0;     // |gamma0| / (|b| |v0| + |b0|)
   double manifold_residual = 0;  // max relative residual of [f; phi_c] at q
-  double mass_ratio = 1;         // max m / min m
+  double mass_ratio = 1;         // cond(M) (max m / min m for v1)
   double v0_m = 0;               // |v0|_M
   // The velocity scale of the error bounds: V = max(|v0|_M, |gamma0| / (|b|_{M^-1} sqrt(nr))).
   // The impact changes v by dv = (1 + e) nu R with |nu R|_M = |gamma0| / |P b|_M, so |dv|_M <=
@@ -217,6 +218,12 @@ struct StateSet {
   std::vector<AdmissibleState<Model>> states;
   GenerationStats stats;
 };
+
+// |v0|_M of a drawn state (v1: sqrt(sum m v0^2) in double, as before format v2)
+inline double v0_norm(const MassMetric<double>& metric, const Eigen::VectorXd& v0) {
+  if (metric.diagonal()) return std::sqrt((metric.masses().array() * v0.array().square()).sum());
+  return static_cast<double>(metric.norm(v0));
+}
 
 namespace detail {
 
@@ -434,22 +441,23 @@ StateSet<Model> admissible_states(std::size_t contact, std::size_t count, std::u
       continue;
     }
     s.data = model_data<Model, double>(contact, s.q.data(), s.t, s.params);
-    if (!((s.data.masses.array() > 0).all())) {  // cannot happen: factors are positive
+    // v1: cannot happen (factors are positive); v2: M(q) singular at this configuration
+    if (!s.data.metric.positive_definite()) {
       ++stats.ill_conditioned;
       continue;
     }
-    s.mass_ratio = s.data.masses.maxCoeff() / s.data.masses.minCoeff();
-    s.cond = conditioning(s.data.C, s.data.b, s.data.masses);
+    s.mass_ratio = s.data.metric.ratio();
+    s.cond = conditioning(s.data.C, s.data.b, s.data.metric);
     if (!(s.cond.cond_j <= kMaxCondJ) || !(s.cond.normal_ratio >= kMinNormalRatio)) {
       ++stats.ill_conditioned;
       continue;
     }
     // velocities: random in the kinetic metric, admissible (C v0 + c = 0)
-    const VelocitySpace space = velocity_space(s.data.C, s.data.c, s.data.masses);
+    const VelocitySpace space = velocity_space(s.data.C, s.data.c, s.data.metric);
     Eigen::VectorXd z(space.N.cols());
     const double speed = std::exp(rng.uniform(-1, 1));
     for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = speed * rng.normal();
-    const Eigen::VectorXd free = space.inv_sqrt_m.cwiseProduct(space.N * z);
+    const Eigen::VectorXd free = s.data.metric.from_unit(space.N * z);
     const double gamma_p = s.data.b.dot(space.v_p) + s.data.b0;
     Eigen::VectorXd v0 = space.v_p + free;
     if (!(gamma_p + s.data.b.dot(free) < 0)) v0 = space.v_p - free;
@@ -468,8 +476,8 @@ StateSet<Model> admissible_states(std::size_t contact, std::size_t count, std::u
       continue;
     }
     for (std::size_t i = 0; i < n; ++i) s.v0[i] = v0(static_cast<Eigen::Index>(i));
-    s.v0_m = std::sqrt((s.data.masses.array() * v0.array().square()).sum());
-    const double b_m = s.data.b.cwiseQuotient(s.data.masses.cwiseSqrt()).norm();
+    s.v0_m = v0_norm(s.data.metric, v0);
+    const double b_m = s.data.metric.inverse_norm(s.data.b);
     s.scale = std::max(s.v0_m, std::abs(s.gamma0) / (b_m * std::sqrt(s.cond.normal_ratio)));
     stats.repaired += repaired;
     stats.max_manifold_residual = std::max(stats.max_manifold_residual, s.manifold_residual);

@@ -19,7 +19,8 @@
 // contacts that the result penetrates held open at a random gap (admissible_states.hpp).
 // Velocities, in the kinetic metric (w = M^1/2 v, N an orthonormal basis of null(J),
 // J = C M^-1/2, E = B M^-1/2, T = E N the contact normals in the tangent space, v_p the
-// M-smallest admissible velocity, 0 without offsets):
+// M-smallest admissible velocity, 0 without offsets; for a format v2 model M^-1/2 stands for
+// L^-T, M(q) = L L^T, as in admissible_states.hpp):
 //   Family::mixed        v0 = v_p + M^-1/2 N z, z ~ N(0, s^2 I). Draws in which no contact
 //                        approaches (B v0 + b0 >= 0) are kept apart (not_approaching) for the
 //                        status tests and drawn again: each stored state has at least one
@@ -95,11 +96,11 @@ struct SetsOf<impactgen::TypeList<M...>> {
 
 // Numeric data of an impact set at (q, t, params), as Eigen objects.
 struct SetData {
-  Eigen::MatrixXd C;       // r x n velocity-level bilateral rows
-  Eigen::VectorXd c;       // their offsets: admissible velocities satisfy C v + c = 0
-  Eigen::MatrixXd B;       // P x n contact gradients, in set order
-  Eigen::VectorXd b0;      // P contact offsets dphi_j/dt
-  Eigen::VectorXd masses;  // per coordinate
+  Eigen::MatrixXd C;          // r x n velocity-level bilateral rows
+  Eigen::VectorXd c;          // their offsets: admissible velocities satisfy C v + c = 0
+  Eigen::MatrixXd B;          // P x n contact gradients, in set order
+  Eigen::VectorXd b0;         // P contact offsets dphi_j/dt
+  MassMetric<double> metric;  // M(q, t): diag(masses) for v1 (mass_metric.hpp)
 };
 
 template <typename Set>
@@ -111,7 +112,7 @@ SetData set_data(const double* q, double t,
   SetData out;
   out.C = d.C;
   out.c = d.c;
-  out.masses = d.masses;
+  out.metric = d.metric;
   std::array<double, n> tmp{};
   out.B.resize(static_cast<Eigen::Index>(p), ni);
   out.b0.resize(static_cast<Eigen::Index>(p));
@@ -142,11 +143,11 @@ struct SetGeometry {
 
 inline SetGeometry set_geometry(const SetData& d) {
   SetGeometry g;
-  const VelocitySpace space = velocity_space(d.C, d.c, d.masses);
+  const VelocitySpace space = velocity_space(d.C, d.c, d.metric);
   g.N = space.N;
   g.v_p = space.v_p;
-  g.cond.cond_j = conditioning(d.C, d.B.row(0).transpose(), d.masses).cond_j;
-  g.E = d.B * space.inv_sqrt_m.asDiagonal();
+  g.cond.cond_j = conditioning(d.C, d.B.row(0).transpose(), d.metric).cond_j;
+  g.E = d.metric.unit_rows(d.B);
   g.T = g.E * g.N;
   const Eigen::Index p = d.B.rows();
   g.cond.e_norm = Eigen::JacobiSVD<Eigen::MatrixXd>(g.E).singularValues()(0);
@@ -162,15 +163,14 @@ inline SetGeometry set_geometry(const SetData& d) {
 // without offsets. In w = v - v* the set's problem is the scleronomic one (C w = 0, normal
 // velocities B w), so the energy statements of theory.md hold for E(v) = 1/2 |v - v*|_M^2.
 inline Eigen::VectorXd set_reference_velocity(const SetData& d) {
-  const Eigen::Index n = d.masses.size(), r = d.C.rows(), p = d.B.rows();
-  const Eigen::VectorXd inv_sqrt_m = d.masses.cwiseSqrt().cwiseInverse();
+  const Eigen::Index n = d.metric.size(), r = d.C.rows(), p = d.B.rows();
   Eigen::MatrixXd rows(r + p, n);
   Eigen::VectorXd rhs(r + p);
-  rows.topRows(r) = d.C * inv_sqrt_m.asDiagonal();
-  rows.bottomRows(p) = d.B * inv_sqrt_m.asDiagonal();
+  rows.topRows(r) = d.metric.unit_rows(d.C);
+  rows.bottomRows(p) = d.metric.unit_rows(d.B);
   rhs.head(r) = -d.c;
   rhs.tail(p) = -d.b0;
-  return inv_sqrt_m.cwiseProduct(rows.completeOrthogonalDecomposition().solve(rhs));
+  return d.metric.from_unit(rows.completeOrthogonalDecomposition().solve(rhs));
 }
 
 enum class Family { mixed, approaching };
@@ -191,7 +191,7 @@ struct SetState {
   Eigen::VectorXd v_star;        // set_reference_velocity (0 without offsets)
   bool fixed = true;             // no offsets at all (c = 0, b0 = 0): v* = 0
   double manifold_residual = 0;  // max relative residual of [f; phi_S] at q
-  double mass_ratio = 1;         // max m / min m
+  double mass_ratio = 1;         // cond(M) (max m / min m for v1)
 };
 
 // Counts of the rejected draws.
@@ -219,7 +219,7 @@ void complete_set_state(SetState<Set>& s) {
   constexpr std::size_t p = Set::kSetSize;
   s.data = set_data<Set>(s.q.data(), s.t, s.params);
   s.geometry = set_geometry(s.data);
-  s.mass_ratio = s.data.masses.maxCoeff() / s.data.masses.minCoeff();
+  s.mass_ratio = s.data.metric.ratio();
   s.fixed = (s.data.c.array() == 0).all() && (s.data.b0.array() == 0).all();
   s.v_star = s.fixed ? Eigen::VectorXd::Zero(Set::kN) : set_reference_velocity(s.data);
   s.gamma0.resize(static_cast<Eigen::Index>(p));
@@ -266,16 +266,19 @@ SetStateSet<Set> set_states(Family family, std::size_t count, std::uint64_t seed
       continue;
     }
     s.data = set_data<Set>(s.q.data(), s.t, s.params);
+    if (!s.data.metric.positive_definite()) {  // v2: M(q) singular here (v1: cannot happen)
+      ++stats.ill_conditioned;
+      continue;
+    }
     s.geometry = set_geometry(s.data);
     const SetConditioning& cond = s.geometry.cond;
-    s.mass_ratio = s.data.masses.maxCoeff() / s.data.masses.minCoeff();
+    s.mass_ratio = s.data.metric.ratio();
     if (!(cond.cond_j <= kMaxCondJ) || !(cond.sigma_min > 0) ||
         !(cond.rho() * cond.rho() <= 1 / kMinNormalRatio)) {
       ++stats.ill_conditioned;
       continue;
     }
     // velocities
-    const Eigen::VectorXd inv_sqrt_m = s.data.masses.cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd& T = s.geometry.T;
     const double speed = std::exp(rng.uniform(-1, 1));
     Eigen::VectorXd z(T.cols());
@@ -287,7 +290,7 @@ SetStateSet<Set> set_states(Family family, std::size_t count, std::uint64_t seed
       const Eigen::VectorXd offset = s.data.B * s.geometry.v_p + s.data.b0;
       z += T.completeOrthogonalDecomposition().solve(gamma - offset - T * z);
     }
-    const Eigen::VectorXd v0 = s.geometry.v_p + inv_sqrt_m.cwiseProduct(s.geometry.N * z);
+    const Eigen::VectorXd v0 = s.geometry.v_p + s.data.metric.from_unit(s.geometry.N * z);
     if (!(velocity_residual_ratio(s.data.C, s.data.c, v0, s.mass_ratio) <= 1)) {
       ++stats.velocity_failures;
       continue;

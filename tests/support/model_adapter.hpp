@@ -9,6 +9,11 @@
 //
 // Parameters are reached without knowing their names (parameters.hpp); which of them are masses
 // or restitutions is found numerically, by perturbing each in turn.
+//
+// The model format is detected (kGeneralized: format v2 has mass_matrix(q, [t,] params, M) and
+// kinetic_energy(q, [t,] v, params), v1 has masses(params, m) and kinetic_energy(v, params)), and
+// mass_matrix_at and energy give both formats one interface: M(q) row-major (diag(m) for v1) and
+// T = 1/2 v^T M(q) v.
 #pragma once
 
 #include <array>
@@ -17,6 +22,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "impactgen/impact_types.hpp"
 #include "model_info.hpp"
@@ -33,6 +39,11 @@ struct TestModel : M {
   static constexpr std::size_t kContacts = M::kNumContacts;
   static constexpr std::size_t kP = M::kNumParameters;
   static constexpr bool kQr = std::string_view(M::kStrategy) != "cofactor";  // orthogonal
+  // format v2 (generalized coordinates, M(q)); v1 has masses(params, m) instead
+  static constexpr bool kGeneralized =
+      requires(const double* q, double* out, const typename M::template Parameters<double>& p) {
+    M::mass_matrix(q, 0.0, p, out);
+  };
   template <typename S>
   using Result = typename M::template ImpactResult<S>;
 
@@ -42,7 +53,40 @@ struct TestModel : M {
   static const char* file() { return ModelInfo<M>::kFile; }
   static std::string contact_name(std::size_t c) { return M::kContactNames[c]; }
   static std::string coordinate_name(std::size_t i) { return M::kCoordinateNames[i]; }
+
+  // writes M(q, t) row-major to out[kN * kN]: v2's mass_matrix, v1's diag(masses)
+  template <typename S>
+  static void mass_matrix_at(const S* q, S t, const typename M::template Parameters<S>& params,
+                             S* out) {
+    if constexpr (kGeneralized) {
+      M::mass_matrix(q, t, params, out);
+    } else {
+      std::array<S, kN> m{};
+      M::masses(params, m.data());
+      for (std::size_t i = 0; i < kN * kN; ++i) out[i] = S(0);
+      for (std::size_t i = 0; i < kN; ++i) out[i * kN + i] = m[i];
+    }
+  }
+
+  // the generated kinetic energy T = 1/2 v^T M(q, t) v (v1: 1/2 sum m_i v_i^2, q and t unused)
+  template <typename S>
+  static S energy(const S* q, S t, const S* v, const typename M::template Parameters<S>& params) {
+    if constexpr (kGeneralized) {
+      return M::kinetic_energy(q, t, v, params);
+    } else {
+      return M::kinetic_energy(v, params);
+    }
+  }
 };
+
+// a configuration of no special symmetry (no angle a multiple of pi/4 or near one, no two
+// coordinates equal), where a parameter that M(q) depends on changes it
+template <std::size_t N>
+std::array<double, N> generic_configuration() {
+  std::array<double, N> q{};
+  for (std::size_t i = 0; i < N; ++i) q[i] = 0.37 + 0.23 * static_cast<double>(i);
+  return q;
+}
 
 // the array converted element-wise to To
 template <typename To, typename From, std::size_t N>
@@ -85,15 +129,60 @@ typename Model::template Parameters<double> perturbed_default(std::size_t j) {
   return p;
 }
 
-// true for the parameters that the masses depend on (found by perturbing each in turn)
+// the model's geometry at (q, t) with parameters p: every constraint residual and Jacobian
+// entry, the bilateral rows and offsets, and each contact's phi, gradient and offset
+template <typename Model>
+std::vector<double> geometry_at(const std::array<double, Model::kN>& q, double t,
+                                const typename Model::template Parameters<double>& p) {
+  constexpr std::size_t n = Model::kN, k = Model::kK, r = Model::kR;
+  std::array<double, k + 1> f{};
+  std::array<double, k * n + 1> G{};
+  std::array<double, r * n + 1> C{};
+  std::array<double, r + 1> c{};
+  std::array<double, n> b{};
+  Model::constraint_residuals(q.data(), t, p, f.data());
+  Model::constraint_jacobian(q.data(), t, p, G.data());
+  Model::bilateral_rows(q.data(), t, p, C.data());
+  Model::bilateral_offsets(q.data(), t, p, c.data());
+  std::vector<double> out(f.begin(), f.begin() + k);
+  out.insert(out.end(), G.begin(), G.begin() + k * n);
+  out.insert(out.end(), C.begin(), C.begin() + r * n);
+  out.insert(out.end(), c.begin(), c.begin() + r);
+  for (std::size_t j = 0; j < Model::kContacts; ++j) {
+    Model::contact_jacobian(j, q.data(), t, p, b.data());
+    out.insert(out.end(), b.begin(), b.end());
+    out.push_back(Model::phi(j, q.data(), t, p));
+    out.push_back(Model::contact_offset(j, q.data(), t, p));
+  }
+  return out;
+}
+
+// true for the parameters that the masses depend on (found by perturbing each in turn). v1: those
+// that change masses(params). v2: those that change M(q) at generic_configuration() but none of
+// the geometry there (geometry_at): an inertia or a mass, not a length, which also moves the
+// points and so the contacts (scaling it like a mass would leave the states' geometry).
 template <typename Model>
 std::array<bool, Model::kP> mass_parameters() {
-  std::array<double, Model::kN> base{}, perturbed{};
-  Model::masses(typename Model::template Parameters<double>{}, base.data());
   std::array<bool, Model::kP> out{};
-  for (std::size_t j = 0; j < Model::kP; ++j) {
-    Model::masses(perturbed_default<Model>(j), perturbed.data());
-    out[j] = perturbed != base;
+  if constexpr (Model::kGeneralized) {
+    constexpr std::size_t n = Model::kN;
+    const auto q = generic_configuration<n>();
+    const typename Model::template Parameters<double> defaults{};
+    std::array<double, n * n> base{}, perturbed{};
+    Model::mass_matrix_at(q.data(), 0.0, defaults, base.data());
+    const std::vector<double> geometry = geometry_at<Model>(q, 0.0, defaults);
+    for (std::size_t j = 0; j < Model::kP; ++j) {
+      const auto p = perturbed_default<Model>(j);
+      Model::mass_matrix_at(q.data(), 0.0, p, perturbed.data());
+      out[j] = perturbed != base && geometry_at<Model>(q, 0.0, p) == geometry;
+    }
+  } else {
+    std::array<double, Model::kN> base{}, perturbed{};
+    Model::masses(typename Model::template Parameters<double>{}, base.data());
+    for (std::size_t j = 0; j < Model::kP; ++j) {
+      Model::masses(perturbed_default<Model>(j), perturbed.data());
+      out[j] = perturbed != base;
+    }
   }
   return out;
 }
