@@ -14,7 +14,8 @@
 //                                         dynamic / fixed sizes
 //     dense_kkt_lu                        impactgen::kkt_impact (equilibrated FullPivLU)
 //     dense_kkt_partial_lu                the plain (n + k + 1) KKT matrix, PartialPivLU
-//     model_data                          only the evaluation of C, b, masses into Eigen objects
+//     model_data                          only the evaluation of C, b, masses (v2: M(q)) into Eigen
+//     objects
 //                                         (part of every generic_* and dense_* time)
 //     sympy                               the peer: the paper's closed form from sympy (cse,
 //                                         ccode; bench/sympy_closed_form.py), velocities only,
@@ -54,8 +55,10 @@
 
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/lcp_solver.hpp"
+#include "impactgen/mass_matrix_impact.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "impactgen/small_lcp.hpp"
+#include "mass_metric.hpp"  // tests/support: the kinetic metric of both model formats
 
 namespace impactgen_bench {
 
@@ -77,6 +80,14 @@ decltype(auto) at(F&& f, const S* q, S t, A&&... rest) {
     return f(q, std::forward<A>(rest)...);
   }
 }
+
+// true for a format v2 model (generalized coordinates): mass_matrix(q, [t,] params, M) and no
+// masses(params, m)
+template <class M>
+constexpr bool kGeneralized = requires(const double* q, double* out,
+                                       const typename M::template Parameters<double>& p) {
+  M::mass_matrix(q, 0.0, p, out);
+};
 
 template <std::size_t N>
 struct State {
@@ -104,13 +115,16 @@ std::vector<StateAs<S, N>> convert(const std::vector<State<N>>& states) {
   return out;
 }
 
-// The numeric data of the generic paths: G = C (all bilateral rows), b, masses, v0 and
-// gamma_offset = dphi/dt; Eigen objects of fixed (NE, KE) or dynamic sizes.
+// The numeric data of the generic paths: G = C (all bilateral rows), b, masses (v1) or the mass
+// matrix M(q) (v2: generalized), v0 and gamma_offset = dphi/dt; Eigen objects of fixed (NE, KE)
+// or dynamic sizes.
 template <class S, int NE, int KE>
 struct Data {
   Eigen::Matrix<S, KE, NE> G;
   Eigen::Matrix<S, NE, 1> b, masses, v0;
+  Eigen::Matrix<S, NE, NE> M;
   S offset{};
+  bool generalized = false;  // M holds M(q) (format v2); else masses holds the masses
 };
 
 template <class M, int NE, int KE, class S>
@@ -127,11 +141,34 @@ Data<S, NE, KE> model_data(std::size_t contact, const StateAs<S, M::kNumCoordina
       d.G(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i)) = rows[a * n + i];
   d.b.resize(static_cast<Eigen::Index>(n));
   at<M>([c](auto... x) { M::contact_jacobian(c, x...); }, s.q.data(), s.t, p, d.b.data());
-  d.masses.resize(static_cast<Eigen::Index>(n));
-  M::masses(p, d.masses.data());
+  if constexpr (kGeneralized<M>) {
+    Eigen::Matrix<S, NE, NE, NE == 1 ? Eigen::ColMajor : Eigen::RowMajor> rows_of_m(
+        static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    at<M>([](auto... x) { M::mass_matrix(x...); }, s.q.data(), s.t, p, rows_of_m.data());
+    d.M = rows_of_m;
+    d.generalized = true;
+  } else {
+    d.masses.resize(static_cast<Eigen::Index>(n));
+    M::masses(p, d.masses.data());
+  }
   d.v0 = Eigen::Map<const Eigen::Matrix<S, NE, 1>>(s.v0.data(), static_cast<Eigen::Index>(n));
   d.offset = at<M>([c](auto... x) { return M::contact_offset(c, x...); }, s.q.data(), s.t, p);
   return d;
+}
+
+// generic_impact on the data: the masses overload (v1), the mass-matrix one (v2; for n = 1 the
+// 1 x 1 M is the mass)
+template <class S, int NE, int KE>
+impactgen::GenericImpact<S, NE, KE> generic_impact_of(const Data<S, NE, KE>& d) {
+  if (d.generalized) return impactgen::generic_impact<S, NE, KE>(d.G, d.b, d.M, d.v0, d.offset);
+  return impactgen::generic_impact<S, NE, KE>(d.G, d.b, d.masses, d.v0, d.offset);
+}
+
+// kkt_impact on the data, as generic_impact_of
+template <class S, int NE, int KE>
+impactgen::GenericImpact<S, NE, KE> kkt_impact_of(const Data<S, NE, KE>& d) {
+  if (d.generalized) return impactgen::kkt_impact<S, NE, KE>(d.G, d.b, d.M, d.v0, d.offset);
+  return impactgen::kkt_impact<S, NE, KE>(d.G, d.b, d.masses, d.v0, d.offset);
 }
 
 // the impact through the plain KKT matrix [[M, G^T, b], [G, 0, 0], [b^T, 0, 0]] and
@@ -151,9 +188,17 @@ struct Geometry {
   Eigen::VectorXd c;   // their offsets: admissible velocities satisfy C v + c = 0
   Eigen::MatrixXd B;   // contact gradients (p x n)
   Eigen::VectorXd b0;  // dphi_j/dt
-  Eigen::VectorXd masses;
-  Eigen::VectorXd e;  // restitutions
+  impactgen_test::MassMetric<double> metric;  // M(q): diag(masses) for v1
+  Eigen::VectorXd e;                          // restitutions
 };
+
+// multi_contact_impact (Lemke) on the geometry: the masses overload (v1) or the mass-matrix one
+inline impactgen::MultiContactImpact multi_contact_of(const Geometry& g,
+                                                      const Eigen::VectorXd& v0) {
+  if (g.metric.diagonal())
+    return impactgen::multi_contact_impact(g.C, g.c, g.B, g.b0, g.metric.masses(), v0, g.e);
+  return impactgen::multi_contact_impact(g.C, g.c, g.B, g.b0, g.metric.matrix(), v0, g.e);
+}
 
 // Dynamic-size numerics, compiled once in bench_support.cpp (they are costly to instantiate).
 
@@ -216,8 +261,15 @@ Geometry geometry(const std::vector<std::size_t>& contacts, const double* q, dou
     g.b0(j) = at<M>([c](auto... x) { return M::contact_offset(c, x...); }, q, t, p);
     g.e(j) = M::restitution(c, p);
   }
-  g.masses.resize(n);
-  M::masses(p, g.masses.data());
+  if constexpr (kGeneralized<M>) {
+    Eigen::Matrix<double, Dynamic, Dynamic, Eigen::RowMajor> mass_matrix(n, n);
+    at<M>([](auto... x) { M::mass_matrix(x...); }, q, t, p, mass_matrix.data());
+    g.metric = impactgen_test::MassMetric<double>::from_matrix(mass_matrix);
+  } else {
+    Eigen::VectorXd masses(n);
+    M::masses(p, masses.data());
+    g.metric = impactgen_test::MassMetric<double>::from_masses(masses);
+  }
   return g;
 }
 
@@ -283,16 +335,15 @@ std::vector<State<M::kNumCoordinates>> admissible_states(const std::vector<std::
     }
     if (penetrating) continue;
     const Geometry g = geometry<M>(contacts, s.q.data(), s.t);
-    const Eigen::VectorXd inv_sqrt_m = g.masses.cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixXd J = g.C * inv_sqrt_m.asDiagonal();
+    if (!g.metric.positive_definite()) continue;        // v2: M(q) singular here
+    const Eigen::MatrixXd J = g.metric.unit_rows(g.C);  // C M^-1/2 (C L^-T for v2)
     if (J.rows() > 0 && !(condition_number(J) <= 1e3)) continue;
     Eigen::VectorXd w(n);  // M^1/2 v
     for (std::size_t i = 0; i < n; ++i) w(static_cast<Eigen::Index>(i)) = normal(rng);
     if (J.rows() > 0) w -= min_norm_solve(J, J * w + g.c);
-    Eigen::VectorXd v = inv_sqrt_m.cwiseProduct(w);
+    Eigen::VectorXd v = g.metric.from_unit(w);
     Eigen::VectorXd gamma = g.B * v + g.b0;
-    const Eigen::VectorXd normal_scale =
-        (g.B * inv_sqrt_m.asDiagonal()).rowwise().norm() * w.norm();
+    const Eigen::VectorXd normal_scale = g.metric.unit_rows(g.B).rowwise().norm() * w.norm();
     if (g.c.isZero(0) && g.b0.isZero(0) && (gamma + 0.05 * normal_scale).minCoeff() >= 0) {
       v = -v;
       gamma = -gamma;
@@ -358,10 +409,10 @@ void bench_generic(benchmark::State& st, std::vector<StateAs<S, M::kNumCoordinat
   cycle(st, states.size(), [&](std::size_t i) {
     const Data<S, NE, KE> d = model_data<M, NE, KE>(0, states[i], p);
     if constexpr (method == Generic::qr) {
-      const auto r = impactgen::generic_impact<S, NE, KE>(d.G, d.b, d.masses, d.v0, d.offset);
+      const auto r = generic_impact_of(d);
       benchmark::DoNotOptimize(r);
     } else if constexpr (method == Generic::kkt) {
-      const auto r = impactgen::kkt_impact<S, NE, KE>(d.G, d.b, d.masses, d.v0, d.offset);
+      const auto r = kkt_impact_of(d);
       benchmark::DoNotOptimize(r);
     } else if constexpr (method == Generic::partial_lu) {
       const auto v = plain_kkt_partial_lu(d);
@@ -449,8 +500,8 @@ bool computable(const State<FirstOf<Models...>::kNumCoordinates>& s) {
   using impactgen::ImpactStatus;
   const bool generated_ok = ((generated_impact<Models>(as).status == ImpactStatus::ok) && ...);
   const auto d = model_data<Base, Dynamic, Dynamic>(0, as, {});
-  const auto generic = impactgen::generic_impact<double>(d.G, d.b, d.masses, d.v0, d.offset);
-  const auto kkt = impactgen::kkt_impact<double>(d.G, d.b, d.masses, d.v0, d.offset);
+  const auto generic = generic_impact_of(d);
+  const auto kkt = kkt_impact_of(d);
   return generated_ok && generic.status == ImpactStatus::ok && kkt.status == ImpactStatus::ok;
 }
 

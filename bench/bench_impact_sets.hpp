@@ -7,10 +7,12 @@
 namespace impactgen_bench {
 
 // The data of the two-phase law at one state (theory.md section 3), as the generated set
-// routine forms it: R_j = -P b_j, D = B P B^T, u_free, q1 = B u_free + b0, gamma0 = B v0 + b0.
+// routine forms it: R_j = -P b_j, D = B P B^T, u_free, q1 = B u_free + b0, gamma0 = B v0 + b0;
+// the energies from the masses (v1) or from M(q) (v2: generalized).
 template <std::size_t N, std::size_t P>
 struct LawData {
-  double u_free[N], R[P][N], D[P][P], q1[P], e[P], masses[N], gamma0[P], v0[N];
+  double u_free[N], R[P][N], D[P][P], q1[P], e[P], masses[N], M[N][N], gamma0[P], v0[N];
+  bool generalized = false;
 };
 
 template <std::size_t N, std::size_t P>
@@ -18,10 +20,13 @@ LawData<N, P> law_data(const Geometry& g, const double* v0) {
   const LawMatrices m =
       law_matrices(g, Eigen::Map<const Eigen::VectorXd>(v0, static_cast<Eigen::Index>(N)));
   LawData<N, P> d;
+  d.generalized = !g.metric.diagonal();
   for (std::size_t i = 0; i < N; ++i) {
     const auto ii = static_cast<Eigen::Index>(i);
     d.u_free[i] = m.u_free(ii);
-    d.masses[i] = g.masses(ii);
+    d.masses[i] = g.metric.masses()(ii);
+    for (std::size_t j = 0; j < N; ++j)
+      d.M[i][j] = g.metric.matrix()(ii, static_cast<Eigen::Index>(j));
     d.v0[i] = v0[i];
     for (std::size_t j = 0; j < P; ++j) d.R[j][i] = m.R(ii, static_cast<Eigen::Index>(j));
   }
@@ -85,9 +90,8 @@ void bench_set_generic(benchmark::State& st, std::vector<State<M::kNumCoordinate
   cycle(st, states.size(), [&](std::size_t i) {
     const auto& s = states[i];
     const Geometry g = geometry<M>(contacts, s.q.data(), s.t);
-    const auto r = impactgen::multi_contact_impact(
-        g.C, g.c, g.B, g.b0, g.masses,
-        Eigen::Map<const Eigen::VectorXd>(s.v0.data(), M::kNumCoordinates), g.e);
+    const auto r =
+        multi_contact_of(g, Eigen::Map<const Eigen::VectorXd>(s.v0.data(), M::kNumCoordinates));
     iterations += r.iterations;
     benchmark::DoNotOptimize(r);
   });
@@ -106,7 +110,10 @@ void bench_law(benchmark::State& st, bool lemke, std::vector<LawData<N, P>> data
       benchmark::DoNotOptimize(r);
     } else {
       const impactgen::ImpactStatus status =
-          impactgen::two_phase_law(d.u_free, d.R, d.D, d.q1, d.e, d.masses, d.gamma0, d.v0, &out);
+          d.generalized
+              ? impactgen::two_phase_law(d.u_free, d.R, d.D, d.q1, d.e, d.M, d.gamma0, d.v0, &out)
+              : impactgen::two_phase_law(d.u_free, d.R, d.D, d.q1, d.e, d.masses, d.gamma0, d.v0,
+                                         &out);
       benchmark::DoNotOptimize(status);
       benchmark::DoNotOptimize(out);
     }
@@ -136,8 +143,7 @@ void register_set(const std::string& stem) {
   // velocities
   auto accept = [&](const State<n>& s) {
     const Geometry g = geometry<Base>(contacts, s.q.data(), s.t);
-    const auto generic = impactgen::multi_contact_impact(
-        g.C, g.c, g.B, g.b0, g.masses, Eigen::Map<const Eigen::VectorXd>(s.v0.data(), n), g.e);
+    const auto generic = multi_contact_of(g, Eigen::Map<const Eigen::VectorXd>(s.v0.data(), n));
     const LemkeLaw lemke = lemke_law(law_data<n, p>(g, s.v0.data()));
     if (generic.status != impactgen::ImpactStatus::ok || lemke.v.size() == 0) return false;
     const double scale = 1e-9 * (1 + lemke.v.norm());

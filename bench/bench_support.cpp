@@ -10,7 +10,11 @@ Eigen::Matrix<S, Dynamic, 1> plain_kkt_partial_lu(const Data<S, Dynamic, Dynamic
   const S gamma0 = d.b.dot(d.v0) + d.offset;
   if (!(gamma0 < S(0))) return d.v0;
   Eigen::Matrix<S, Dynamic, Dynamic> kkt = Eigen::Matrix<S, Dynamic, Dynamic>::Zero(s, s);
-  kkt.topLeftCorner(n, n).diagonal() = d.masses;
+  if (d.generalized) {
+    kkt.topLeftCorner(n, n) = d.M;  // format v2: M(q)
+  } else {
+    kkt.topLeftCorner(n, n).diagonal() = d.masses;
+  }
   kkt.block(0, n, n, k) = d.G.transpose();
   kkt.block(n, 0, k, n) = d.G;
   kkt.col(n + k).head(n) = d.b;
@@ -37,14 +41,19 @@ double condition_number(const Eigen::MatrixXd& A) {
 }
 
 LawMatrices law_matrices(const Geometry& g, const Eigen::VectorXd& v0) {
-  const Eigen::VectorXd inv_m = g.masses.cwiseInverse();
-  Eigen::MatrixXd proj = inv_m.asDiagonal();  // P = M^-1 - M^-1 C^T a^+ C M^-1
+  const Eigen::Index n = g.metric.size();
+  // M^-1: 1 / m for v1, W W^T with W = L^-T for v2 (mass_metric.hpp)
+  const Eigen::MatrixXd inv_m =
+      g.metric.diagonal() ? Eigen::MatrixXd(g.metric.masses().cwiseInverse().asDiagonal())
+                          : Eigen::MatrixXd(g.metric.from_unit_columns(
+                                g.metric.unit_rows(Eigen::MatrixXd::Identity(n, n)).transpose()));
+  Eigen::MatrixXd proj = inv_m;  // P = M^-1 - M^-1 C^T a^+ C M^-1
   LawMatrices m;
   m.u_free = v0;
   if (g.C.rows() > 0) {
-    const Eigen::MatrixXd a = g.C * inv_m.asDiagonal() * g.C.transpose();
+    const Eigen::MatrixXd a = g.C * inv_m * g.C.transpose();
     const auto cod = a.completeOrthogonalDecomposition();
-    const Eigen::MatrixXd mc = inv_m.asDiagonal() * g.C.transpose();
+    const Eigen::MatrixXd mc = inv_m * g.C.transpose();
     proj -= mc * cod.solve(mc.transpose());
     m.u_free -= mc * cod.solve(g.C * v0 + g.c);
   }
