@@ -242,8 +242,11 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
   b.v0_m = std::max(m_norm(m, vec(s.v0)), m_norm(m, vec(s.v0) - s.v_star));
   b.e_norm = c.e_norm;
   b.inv_sigma = 1 / c.sigma_min;
-  b.delta_gen = (n + 3) * ((Set::kQr ? c.cond_j : c.cond_j * c.cond_j) + 1) * kU;
-  b.delta_generic = (n + 3) * (c.cond_j + 1) * kU;
+  // a v2 model's M(q) is factored (generated LDL^T, generic Cholesky): its rounding enters
+  // amplified by cond(D^-1/2 M D^-1/2) (0 for v1: M = diag(m) is exact)
+  const double mass_factor = m.diagonal() ? 0.0 : m.scaled_condition();
+  b.delta_gen = (n + 3) * ((Set::kQr ? c.cond_j : c.cond_j * c.cond_j) + 1 + mass_factor) * kU;
+  b.delta_generic = (n + 3) * (c.cond_j + 1 + mass_factor) * kU;
   const double rest = n * kU * sqrt_mr * rho + 3 * P * std::exp2(P - 1) * cond_d * kU +
                       (P + 1) * (1 + b.sqrt_p * rho) * kU;
   b.data_gen = 3 * b.sqrt_p * b.delta_gen * rho * rho + rest;
@@ -295,10 +298,10 @@ template <typename Set>
 std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   const SetData& d = s.data;
   const Eigen::MatrixXd J = d.metric.unit_rows(d.C);
-  double h = 1;
+  double h = d.metric.hadamard_ratio();  // det(M) / prod M_ii for a non-diagonal M (v2), else 1
   if (d.C.rows() > 1) {
     const Eigen::MatrixXd a = J * J.transpose();
-    h = a.determinant() / a.diagonal().prod();
+    h *= a.determinant() / a.diagonal().prod();
   }
   double nr = 1;
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J.transpose());

@@ -106,12 +106,19 @@ constexpr double unit_roundoff() {
   return static_cast<double>(std::numeric_limits<S>::epsilon()) / 2;
 }
 
-// the bounds' conditioning factors (file comment)
+// the bounds' conditioning factors (file comment); a v2 model adds mass_factor = cond(H),
+// H = D^-1/2 M D^-1/2: the factorization of M(q) (LDL^T in the generated code, Cholesky in the
+// generic path) is backward stable with |dH| <= gamma_{n+1} (Higham, ASNA Thm 10.3), and the
+// impact in the M metric moves by at most cond(H) times that relative perturbation of the metric
 double kappa_cof(const Conditioning& c) {
-  return (c.cond_j * c.cond_j + 1) / std::sqrt(c.normal_ratio);
+  return (c.cond_j * c.cond_j + 1) / std::sqrt(c.normal_ratio) + c.mass_factor;
 }
-double kappa_qr(const Conditioning& c) { return (c.cond_j + 1) / std::sqrt(c.normal_ratio); }
-double kappa_kkt(const Conditioning& c) { return c.cond_j * c.cond_j + 1 / c.normal_ratio; }
+double kappa_qr(const Conditioning& c) {
+  return (c.cond_j + 1) / std::sqrt(c.normal_ratio) + c.mass_factor;
+}
+double kappa_kkt(const Conditioning& c) {
+  return c.cond_j * c.cond_j + 1 / c.normal_ratio + c.mass_factor;
+}
 // the bound of the generated routine: its strategy's (header constant kStrategy)
 template <typename Model>
 double kappa_gen(const Conditioning& c) {
@@ -246,13 +253,16 @@ GenericResult<LD> accurate(const AdmissibleState<Model>& s) {
   return with_restitution<LD>(generic_impact_in(d.metric, d.C, d.b, v0, d.b0), v0, d.e);
 }
 
-// A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 without rows)
+// A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 without rows), times
+// det(M) / prod M_ii for a v2 model with a non-diagonal M (the generated det_ratio,
+// symbolic_impact.cpp)
 template <typename Model>
 double hadamard_ratio(const AdmissibleState<Model>& s) {
-  if (Model::kR == 0) return 1;
+  const double mass = s.data.metric.hadamard_ratio();
+  if (Model::kR == 0) return mass;
   const Eigen::MatrixXd J = s.data.metric.unit_rows(s.data.C);
   const Eigen::MatrixXd a = J * J.transpose();
-  return a.determinant() / a.diagonal().prod();
+  return a.determinant() / a.diagonal().prod() * mass;
 }
 
 // bound on |C_a v0 + c_a| at the state: the tolerance it was accepted with (admissible_states)

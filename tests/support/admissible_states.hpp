@@ -73,12 +73,15 @@ struct Conditioning {
   double cond_j = 1;        // cond2(J), J = C M^-1/2 (1 without bilateral rows); cond(a) = cond_j^2
   double normal_ratio = 1;  // |P b|_M^2 / (b^T M^-1 b): sin^2 of the angle between M^-1/2 b and
                             // the row space of J (1 without bilateral rows)
+  double mass_factor = 0;   // v2: cond(D^-1/2 M D^-1/2), what the factorization of M(q) amplifies
+                            // its rounding by (MassMetric::scaled_condition); 0 for v1 (exact)
 };
 
 // the conditioning of (C, b) in the metric M
 inline Conditioning conditioning(const Eigen::MatrixXd& C, const Eigen::VectorXd& b,
                                  const MassMetric<double>& metric) {
   Conditioning out;
+  if (!metric.diagonal()) out.mass_factor = metric.scaled_condition();
   const Eigen::VectorXd c = metric.unit_gradient(b);
   const Eigen::Index k = C.rows();
   if (k == 0) return out;

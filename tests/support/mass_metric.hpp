@@ -107,6 +107,28 @@ class MassMetric {
     }
     return sum;
   }
+  // det(M) / prod M_ii (1 for a diagonal M): the factor by which the generated routines of a v2
+  // model scale their Hadamard ratio of the Gram matrix (symbolic_impact.cpp, det_ratio)
+  double hadamard_ratio() const {
+    if (diagonal_) return 1;
+    const Eigen::VectorX<S> d = L_.diagonal();
+    double ratio = 1;
+    for (Eigen::Index i = 0; i < d.size(); ++i)
+      ratio *= static_cast<double>(d(i) * d(i) / matrix_(i, i));
+    return ratio;
+  }
+  // cond2(H), H = D^-1/2 M D^-1/2 with D = diag(M): the condition number that the rounding of a
+  // Cholesky or LDL^T factorization of M is amplified by (Higham, ASNA 2nd ed., Thm 10.7); 1 for
+  // a diagonal M
+  double scaled_condition() const {
+    if (diagonal_) return 1;
+    const Eigen::VectorX<S> inv_sqrt_d = matrix_.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixX<S> H = inv_sqrt_d.asDiagonal() * matrix_ * inv_sqrt_d.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixX<S>> eig(H, Eigen::EigenvaluesOnly);
+    const auto& ev = eig.eigenvalues();
+    return ev(0) > S(0) ? static_cast<double>(ev(ev.size() - 1) / ev(0))
+                        : std::numeric_limits<double>::infinity();
+  }
   // cond2(M): max m / min m for v1, the ratio of M's extreme eigenvalues for v2 (bounds
   // |C_a W| |W^-1 v| by sqrt(ratio) |C_a| |v|)
   double ratio() const {

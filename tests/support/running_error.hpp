@@ -24,6 +24,14 @@ class Bounded {
   explicit Bounded(double x) : value_(x) {}
   // an integer constant of the generated code (Scalar(2)): exact
   explicit Bounded(int x) : value_(x) {}
+  // a transcendental constant of the generated code, printed as a long double literal
+  // (Scalar(3.14159...L)): rounded to double as the double instantiation rounds it, with the
+  // error of that rounding plus the literal's own, at most the long double unit roundoff relative
+  explicit Bounded(long double x)
+      : value_(static_cast<double>(x)),
+        error_(static_cast<double>(std::abs(static_cast<long double>(value_) - x)) +
+               static_cast<double>(std::numeric_limits<long double>::epsilon() / 2) *
+                   std::abs(value_)) {}
   // a computed value with a known error bound
   static Bounded with_error(double value, double error) {
     Bounded b(value);
