@@ -1,0 +1,565 @@
+// @file test_v2_equivalence.cpp: format v2 (generalized coordinates, M(q)) against format v1 and
+// against textbook answers (issue 12). The same system written both ways gives the same impact:
+// the compass gait in leg angles (models/compass_gait_angles.toml) against
+// models/compass_gait.toml, the double pendulum in joint angles
+// (models/double_pendulum_angles.toml) against models/double_pendulum_wall.toml, the rod of
+// models/rod_floor.toml against two point masses with its mass, centre and inertia
+// (tests/models/scenes/rod_two_masses.toml). The v2 state is mapped to the v1 one by the kinematics
+// (positions p(q), velocities J_p(q) v), and the results are compared as Cartesian velocities in
+// the v1 kinetic metric. Closed forms: a uniform rod whose end strikes the floor (elastic and
+// inelastic), the rimless wheel's plastic strike (w+ = w- (I + m l^2 cos 2 alpha) / (I + m l^2)),
+// and the compass gait with a floating base whose swing heel is held by a plastic impact set
+// (Goswami, Thuilot, Espiau 1996): the angular momentum of the walker about the heel and that of
+// the trailing leg about the hip are conserved.
+//
+// Error bounds (docs/theory.md; tests/models/test_model_properties.cpp derives them). Errors are
+// measured in the kinetic metric |v|_M = sqrt(v^T M v) relative to V = |v0|_M. A one-contact
+// routine's result is within kC n kappa u of the exact impact (u = epsilon / 2, n its
+// coordinates), kappa = (cond(J) + 1) / sqrt(nr) for the orthogonal strategies and
+// (cond(J)^2 + 1) / sqrt(nr) for the cofactor form, J = C L^-T with M = L L^T, nr the normal
+// ratio, both from an SVD of this state (cond(J) = 1 and nr = 1 without bilateral rows). A v2
+// routine also factors M(q): a backward-stable factorisation (|dM| <= c n u |M|) moves M^-1 b by
+// at most c n u cond(M) in the M metric, so its kappa gains cond(M). Mapping a v2 velocity to
+// Cartesian (each entry a sum of at most n products of rounded sines and cosines) adds
+// (n + 3) u. A comparison of two methods uses the sum of their bounds. Impact sets are held to
+// the bound of docs/theory.md, "Error bounds of the impact-set tests", with no bilateral rows
+// (delta = 2 (n + 3) u, T = E = B L^-T; the mass ratio there is cond(M) here), for both phases.
+// A quantity linear in the velocities, h . v, is then within |h|_{M^-1} times the velocity bound,
+// plus the rounding of its own sum ((n + 3) u sum |h_i v_i|). kC = 16, as in the property tests.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <string_view>
+
+#include "compass_gait.hpp"
+#include "compass_gait_angles.hpp"
+#include "compass_gait_floating.hpp"
+#include "double_pendulum_angles.hpp"
+#include "double_pendulum_wall.hpp"
+#include "impactgen/impact_types.hpp"
+#include "rimless_wheel.hpp"
+#include "rod_floor.hpp"
+#include "rod_two_masses.hpp"
+
+namespace {
+
+using impactgen::ImpactStatus;
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+constexpr double kC = 16;  // see the file comment
+constexpr double kU = std::numeric_limits<double>::epsilon() / 2;
+
+// an Eigen copy of a generated routine's velocity array
+template <std::size_t N>
+Vec to_vec(const std::array<double, N>& a) {
+  return Eigen::Map<const Vec>(a.data(), static_cast<Eigen::Index>(N));
+}
+
+// M(q) of a v2 model from its generated mass_matrix routine (row-major n x n)
+template <std::size_t N, typename Params, typename Fn>
+Mat mass_matrix_at(Fn mass_matrix, const std::array<double, N>& q, const Params& params) {
+  std::array<double, N * N> m{};
+  mass_matrix(q.data(), params, m.data());
+  return Eigen::Map<const RowMajor>(m.data(), N, N);
+}
+
+// the diagonal M of a v1 model from its generated masses routine
+template <std::size_t N, typename Params, typename Fn>
+Mat diagonal_mass_matrix(Fn masses, const Params& params) {
+  std::array<double, N> m{};
+  masses(params, m.data());
+  return to_vec(m).asDiagonal();
+}
+
+// |v|_M
+double m_norm(const Mat& mass, const Vec& v) { return std::sqrt(v.dot(mass * v)); }
+
+// cond_2(M) of a symmetric positive definite M
+double condition_of(const Mat& mass) {
+  const Eigen::SelfAdjointEigenSolver<Mat> eig(mass);
+  return eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+}
+
+// rows C M^-1/2 (as C L^-T, M = L L^T): the rows in the kinetic metric
+Mat kinetic_rows(const Mat& mass, const Mat& rows) {
+  const Eigen::LLT<Mat> llt(mass);
+  return llt.matrixL().solve(rows.transpose()).transpose();
+}
+
+// the strategy's kappa at a state (file comment): C the bilateral rows, b the contact gradient
+double kappa_of(std::string_view strategy, const Mat& mass, const Mat& rows, const Vec& b) {
+  const Vec c = kinetic_rows(mass, b.transpose()).transpose();
+  if (rows.rows() == 0) return 2;  // cond(J) = 1, nr = 1
+  const Mat j = kinetic_rows(mass, rows);
+  const Eigen::JacobiSVD<Mat> svd(j, Eigen::ComputeThinV);
+  const double cond_j = svd.singularValues()(0) / svd.singularValues().tail(1)(0);
+  const Mat basis = svd.matrixV();  // orthonormal basis of the row space of J
+  const double nr = (c - basis * (basis.transpose() * c)).squaredNorm() / c.squaredNorm();
+  const double conditioning = strategy == "cofactor" ? cond_j * cond_j : cond_j;
+  return (conditioning + 1) / std::sqrt(nr);
+}
+
+// kC n kappa u: a one-contact routine's bound relative to V
+double one_contact_bound(std::size_t n, double kappa) {
+  return kC * static_cast<double>(n) * kappa * kU;
+}
+
+// the bound of a v2 routine: its strategy's kappa plus the factorisation of M (file comment)
+double v2_bound(std::string_view strategy, const Mat& mass, const Mat& rows, const Vec& b) {
+  const auto n = static_cast<std::size_t>(mass.rows());
+  return one_contact_bound(n, kappa_of(strategy, mass, rows, b) + condition_of(mass));
+}
+
+// the mapping of a v2 velocity to Cartesian velocities, (n + 3) u (file comment)
+double mapping_bound(std::size_t n) { return kC * static_cast<double>(n + 3) * kU; }
+
+// docs/theory.md's impact-set bound without bilateral rows, both phases, plus M's factorisation
+double set_bound(const Mat& mass, const Mat& normals) {
+  const auto n = static_cast<double>(mass.rows());
+  const auto p = static_cast<double>(normals.rows());
+  const Eigen::JacobiSVD<Mat> svd(kinetic_rows(mass, normals));
+  const double rho = svd.singularValues()(0) / svd.singularValues().tail(1)(0);  // = cond(T)
+  const double delta = 2 * (n + 3) * kU;
+  const double cond_m = condition_of(mass);
+  const double phase = 3 * std::sqrt(p) * delta * rho * rho + n * kU * std::sqrt(cond_m) * rho +
+                       3 * p * std::pow(2.0, p - 1) * rho * rho * kU +
+                       (p + 1) * (1 + std::sqrt(p) * rho) * kU;
+  return 2 * phase + kC * n * cond_m * kU;
+}
+
+// |h|_{M^-1}: how much an M-metric velocity error moves h . v
+double dual_norm(const Mat& mass, const Vec& h) { return std::sqrt(h.dot(mass.ldlt().solve(h))); }
+
+// the rounding of h . v itself
+double dot_rounding(const Vec& h, const Vec& v) {
+  return static_cast<double>(h.size() + 3) * kU * h.cwiseProduct(v).cwiseAbs().sum();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Compass gait: leg angles (v2) against Cartesian points pinned by constraints (v1).
+
+// compass_gait.toml's coordinates (xh, yh, xs, ys, xw, yw) at the leg angles, and their
+// Jacobian with respect to (th_st, th_sw) (compass_gait_angles.toml's positions)
+struct CompassCartesian {
+  std::array<double, 6> q{};
+  Mat jacobian = Mat::Zero(6, 2);
+};
+CompassCartesian compass_cartesian(double th_st, double th_sw, double l, double a) {
+  const double s1 = std::sin(th_st), c1 = std::cos(th_st);
+  const double s2 = std::sin(th_sw), c2 = std::cos(th_sw);
+  CompassCartesian k;
+  k.q = {-l * s1, l * c1, -a * s1, a * c1, -l * s1 + (l - a) * s2, l * c1 - (l - a) * c2};
+  k.jacobian << -l * c1, 0, -l * s1, 0, -a * c1, 0, -a * s1, 0, -l * c1, (l - a) * c2, -l * s1,
+      (l - a) * s2;
+  return k;
+}
+
+// the v1 constraint Jacobian of compass_gait at q, as an Eigen matrix
+Mat compass_constraint_rows(const std::array<double, 6>& q,
+                            const compass_gait::Parameters<double>& params) {
+  std::array<double, compass_gait::kNumConstraints * 6> g{};
+  compass_gait::constraint_jacobian(q.data(), params, g.data());
+  return Eigen::Map<const RowMajor>(g.data(), compass_gait::kNumConstraints, 6);
+}
+
+TEST(V2Equivalence, CompassGaitInLegAnglesMatchesPinnedCartesianPoints) {
+  const compass_gait_angles::Parameters<double> p2;
+  const compass_gait::Parameters<double> p1;
+  ASSERT_EQ(p1.l, p2.l);  // the same walker
+  ASSERT_EQ(p1.a, p2.a);
+  ASSERT_EQ(p1.m, p2.m);
+  ASSERT_EQ(p1.mh, p2.mh);
+  const Mat m1 = diagonal_mass_matrix<6>(compass_gait::masses<double>, p1);
+  int compared = 0;
+  for (double alpha : {0.15, 0.3, 0.45}) {
+    for (const auto& rates :
+         {std::array{-1.2, 0.4}, std::array{-0.5, -0.9}, std::array{-2.0, 1.5}}) {
+      SCOPED_TRACE("alpha " + std::to_string(alpha) + ", rates " + std::to_string(rates[0]) + " " +
+                   std::to_string(rates[1]));
+      // heel strike: the legs symmetric about the vertical, the swing foot ahead (+x)
+      const std::array<double, 2> q2{-alpha, alpha};
+      const CompassCartesian k = compass_cartesian(q2[0], q2[1], p2.l, p2.a);
+      const Vec v2 = Eigen::Map<const Vec>(rates.data(), 2);
+      const Vec v1 = k.jacobian * v2;
+      std::array<double, 6> v1_array{};
+      Eigen::Map<Vec>(v1_array.data(), 6) = v1;
+
+      compass_gait_angles::ImpactResult<double> out2{};
+      compass_gait::ImpactResult<double> out1{};
+      ASSERT_EQ(compass_gait_angles::impact_heel(q2.data(), rates.data(), p2, &out2),
+                ImpactStatus::ok);
+      ASSERT_EQ(compass_gait::impact_heel(k.q.data(), v1_array.data(), p1, &out1),
+                ImpactStatus::ok);
+
+      const Mat m2 = mass_matrix_at<2>(compass_gait_angles::mass_matrix<double>, q2, p2);
+      std::array<double, 2> b2{};
+      compass_gait_angles::contact_jacobian_heel(q2.data(), p2, b2.data());
+      std::array<double, 6> b1{};
+      compass_gait::contact_jacobian_heel(k.q.data(), p1, b1.data());
+      const double bound =
+          v2_bound(compass_gait_angles::kStrategy, m2, Mat(0, 2), to_vec(b2)) +
+          one_contact_bound(6, kappa_of(compass_gait::kStrategy, m1,
+                                        compass_constraint_rows(k.q, p1), to_vec(b1))) +
+          mapping_bound(2);
+      const double scale = m_norm(m1, v1);
+      // the same kinetic energy before: v1's T of the mapped velocities is v2's T
+      EXPECT_NEAR(m_norm(m2, v2), scale, bound * scale);
+      const Vec mapped = k.jacobian * to_vec(out2.velocities_after);
+      EXPECT_LE(m_norm(m1, mapped - to_vec(out1.velocities_after)), bound * scale)
+          << "v2 mapped: " << mapped.transpose()
+          << "\nv1: " << to_vec(out1.velocities_after).transpose();
+      // the same foot: phi_v1(p(q)) = phi_v2(q), so both normal velocities agree
+      EXPECT_NEAR(out2.normal_velocity_before, out1.normal_velocity_before,
+                  bound * scale * std::sqrt(to_vec(b2).dot(m2.ldlt().solve(to_vec(b2)))));
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Double pendulum: joint angles (v2) against Cartesian bobs on two rods (v1).
+
+// double_pendulum_wall's (x1, y1, x2, y2) at the angles and their Jacobian in (th1, th2)
+struct PendulumCartesian {
+  std::array<double, 4> q{};
+  Mat jacobian = Mat::Zero(4, 2);
+};
+PendulumCartesian pendulum_cartesian(double th1, double th2, double l1, double l2) {
+  const double s1 = std::sin(th1), c1 = std::cos(th1), s2 = std::sin(th2), c2 = std::cos(th2);
+  PendulumCartesian k;
+  k.q = {l1 * s1, -l1 * c1, l1 * s1 + l2 * s2, -l1 * c1 - l2 * c2};
+  k.jacobian << l1 * c1, 0, l1 * s1, 0, l1 * c1, l2 * c2, l1 * s1, l2 * s2;
+  return k;
+}
+
+TEST(V2Equivalence, DoublePendulumInJointAnglesMatchesCartesianBobs) {
+  const double_pendulum_angles::Parameters<double> p2;
+  const double_pendulum_wall::Parameters<double> p1;
+  ASSERT_EQ(p1.l1, p2.l1);
+  ASSERT_EQ(p1.l2, p2.l2);
+  ASSERT_EQ(p1.m1, p2.m1);
+  ASSERT_EQ(p1.m2, p2.m2);
+  ASSERT_EQ(p1.d, p2.d);
+  const Mat m1 = diagonal_mass_matrix<4>(double_pendulum_wall::masses<double>, p1);
+  int compared = 0;
+  for (double th1 : {0.3, 0.6, 0.9, 1.2}) {
+    // the lower bob on the wall: l1 sin(th1) + l2 sin(th2) = d, both branches of th2
+    const double s2 = (p2.d - p2.l1 * std::sin(th1)) / p2.l2;
+    for (double th2 : {std::asin(s2), std::numbers::pi - std::asin(s2)}) {
+      for (const auto& raw : {std::array{0.7, 1.1}, std::array{-1.3, 0.4}}) {
+        SCOPED_TRACE("th1 " + std::to_string(th1) + ", th2 " + std::to_string(th2));
+        const PendulumCartesian k = pendulum_cartesian(th1, th2, p2.l1, p2.l2);
+        // towards the wall: x2 increasing (flip the rates otherwise)
+        const double approach = k.jacobian.row(2).dot(Eigen::Map<const Vec>(raw.data(), 2));
+        ASSERT_NE(approach, 0);
+        const std::array<double, 2> rates =
+            approach > 0 ? raw : std::array<double, 2>{-raw[0], -raw[1]};
+        const std::array<double, 2> q2{th1, th2};
+        const Vec v2 = Eigen::Map<const Vec>(rates.data(), 2);
+        std::array<double, 4> v1{};
+        Eigen::Map<Vec>(v1.data(), 4) = k.jacobian * v2;
+
+        double_pendulum_angles::ImpactResult<double> out2{};
+        double_pendulum_wall::ImpactResult<double> out1{};
+        ASSERT_EQ(double_pendulum_angles::impact_wall(q2.data(), rates.data(), p2, &out2),
+                  ImpactStatus::ok);
+        ASSERT_EQ(double_pendulum_wall::impact_wall(k.q.data(), v1.data(), p1, &out1),
+                  ImpactStatus::ok);
+
+        const Mat m2 = mass_matrix_at<2>(double_pendulum_angles::mass_matrix<double>, q2, p2);
+        std::array<double, 2> b2{};
+        double_pendulum_angles::contact_jacobian_wall(q2.data(), p2, b2.data());
+        std::array<double, 4> b1{};
+        double_pendulum_wall::contact_jacobian_wall(k.q.data(), p1, b1.data());
+        std::array<double, 2 * 4> g{};
+        double_pendulum_wall::constraint_jacobian(k.q.data(), p1, g.data());
+        const Mat rows1 = Eigen::Map<const RowMajor>(g.data(), 2, 4);
+        const double bound =
+            v2_bound(double_pendulum_angles::kStrategy, m2, Mat(0, 2), to_vec(b2)) +
+            one_contact_bound(4, kappa_of(double_pendulum_wall::kStrategy, m1, rows1, to_vec(b1))) +
+            mapping_bound(2);
+        const double scale = m_norm(m2, v2);
+        const Vec mapped = k.jacobian * to_vec(out2.velocities_after);
+        EXPECT_LE(m_norm(m1, mapped - to_vec(out1.velocities_after)), bound * scale)
+            << "v2 mapped: " << mapped.transpose()
+            << "\nv1: " << to_vec(out1.velocities_after).transpose();
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rod: one planar body (v2) against two point masses with its mass, centre and inertia (v1).
+
+// rod_two_masses' (x1, y1, x2, y2) at the rod's (x, y, th) and their Jacobian: the masses at
+// h = l / (2 sqrt 3) either side of the centre along (cos th, sin th)
+struct RodCartesian {
+  std::array<double, 4> q{};
+  Mat jacobian = Mat::Zero(4, 3);
+};
+RodCartesian rod_cartesian(const std::array<double, 3>& q, double l) {
+  const double h = l / (2 * std::sqrt(3.0));
+  const double s = std::sin(q[2]), c = std::cos(q[2]);
+  RodCartesian k;
+  k.q = {q[0] - h * c, q[1] - h * s, q[0] + h * c, q[1] + h * s};
+  k.jacobian << 1, 0, h * s, 0, 1, -h * c, 1, 0, -h * s, 0, 1, h * c;
+  return k;
+}
+
+TEST(V2Equivalence, RodBodyMatchesTwoPointMassesOfItsInertia) {
+  int compared = 0;
+  for (double e : {1.0, 0.5, 0.0}) {
+    rod_floor::Parameters<double> p2;
+    rod_two_masses::Parameters<double> p1;
+    ASSERT_EQ(p1.m, p2.m);
+    ASSERT_EQ(p1.l, p2.l);
+    p1.e = p2.e = e;
+    const Mat m1 = diagonal_mass_matrix<4>(rod_two_masses::masses<double>, p1);
+    for (double th : {0.3, 0.8, 1.3, 2.2}) {
+      for (const auto& v :
+           {std::array{0.4, -1.0, 0.3}, std::array{-0.2, -0.5, -2.0}, std::array{1.5, 0.2, 3.0}}) {
+        SCOPED_TRACE("e " + std::to_string(e) + ", th " + std::to_string(th));
+        const std::array<double, 3> q2{0.2, p2.l / 2 * std::sin(th), th};  // end on the floor
+        std::array<double, 3> b2{};
+        rod_floor::contact_jacobian_lower_end(q2.data(), p2, b2.data());
+        const Vec v2 = Eigen::Map<const Vec>(v.data(), 3);
+        const double gamma0 = to_vec(b2).dot(v2);
+        if (!(gamma0 < 0)) continue;  // this velocity separates at this angle
+        const RodCartesian k = rod_cartesian(q2, p2.l);
+        std::array<double, 4> v1{};
+        Eigen::Map<Vec>(v1.data(), 4) = k.jacobian * v2;
+
+        rod_floor::ImpactResult<double> out2{};
+        rod_two_masses::ImpactResult<double> out1{};
+        ASSERT_EQ(rod_floor::impact_lower_end(q2.data(), v.data(), p2, &out2), ImpactStatus::ok);
+        ASSERT_EQ(rod_two_masses::impact_lower_end(k.q.data(), v1.data(), p1, &out1),
+                  ImpactStatus::ok);
+
+        const Mat m2 = mass_matrix_at<3>(rod_floor::mass_matrix<double>, q2, p2);
+        std::array<double, 4> b1{}, g{};
+        rod_two_masses::contact_jacobian_lower_end(k.q.data(), p1, b1.data());
+        rod_two_masses::constraint_jacobian(k.q.data(), p1, g.data());
+        const Mat rows1 = Eigen::Map<const RowMajor>(g.data(), 1, 4);
+        const double bound =
+            v2_bound(rod_floor::kStrategy, m2, Mat(0, 3), to_vec(b2)) +
+            one_contact_bound(4, kappa_of(rod_two_masses::kStrategy, m1, rows1, to_vec(b1))) +
+            mapping_bound(3);
+        const double scale = m_norm(m2, v2);
+        // the same kinetic energy: mass, centre and inertia agree
+        EXPECT_NEAR(m_norm(m1, k.jacobian * v2), scale, bound * scale);
+        const Vec mapped = k.jacobian * to_vec(out2.velocities_after);
+        EXPECT_LE(m_norm(m1, mapped - to_vec(out1.velocities_after)), bound * scale)
+            << "v2 mapped: " << mapped.transpose()
+            << "\nv1: " << to_vec(out1.velocities_after).transpose();
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 24);  // most of the 36 combinations approach
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed forms.
+
+// A uniform rod (mass m, length l, I = m l^2 / 12) at angle th falls with centre velocity
+// (0, -V) and no rotation; its lower end, at r = -l/2 (cos th, sin th) from the centre, hits the
+// frictionless floor. The impulse (0, P) gives m dvx = 0, m dvy = P, I dw = r_x P = -l/2 cos(th) P;
+// the end's normal velocity vy - l/2 cos(th) w goes from -V to e V:
+//   -V + P (1/m + l^2 cos^2(th) / (4 I)) = e V, so P = (1 + e) m V / (1 + 3 cos^2(th)),
+//   vx+ = 0, vy+ = -V + (1 + e) V / (1 + 3 cos^2(th)), w+ = -6 (1 + e) V cos(th) / (l (1 + 3 cos^2
+//   th)).
+TEST(V2ClosedForm, RodEndStrikingTheFloor) {
+  int compared = 0;
+  for (double e : {0.0, 1.0}) {
+    for (const auto& [m, l] : {std::array{1.0, 1.0}, std::array{2.0, 1.5}}) {
+      rod_floor::Parameters<double> params;
+      params.m = m;
+      params.l = l;
+      params.e = e;
+      for (double th : {0.2, 0.7, 1.2, 1.5, 2.0}) {
+        for (double speed : {1.0, 3.0}) {
+          SCOPED_TRACE("e " + std::to_string(e) + ", m " + std::to_string(m) + ", th " +
+                       std::to_string(th) + ", V " + std::to_string(speed));
+          const std::array<double, 3> q{0.0, l / 2 * std::sin(th), th};
+          const std::array<double, 3> v0{0.0, -speed, 0.0};
+          rod_floor::ImpactResult<double> out{};
+          ASSERT_EQ(rod_floor::impact_lower_end(q.data(), v0.data(), params, &out),
+                    ImpactStatus::ok);
+          const double c = std::cos(th), k = 1 + 3 * c * c;
+          const Vec expected =
+              (Vec(3) << 0.0, -speed + (1 + e) * speed / k, -6 * (1 + e) * speed * c / (l * k))
+                  .finished();
+          const Mat mass = mass_matrix_at<3>(rod_floor::mass_matrix<double>, q, params);
+          // the mass matrix of a planar body: diag(m, m, I)
+          EXPECT_NEAR(mass(2, 2), m * l * l / 12, 4 * kU * m * l * l);
+          std::array<double, 3> b{};
+          rod_floor::contact_jacobian_lower_end(q.data(), params, b.data());
+          // the closed form's own rounding (a few operations) is within mapping_bound(3)
+          const double bound =
+              v2_bound(rod_floor::kStrategy, mass, Mat(0, 3), to_vec(b)) + mapping_bound(3);
+          const double scale = m_norm(mass, to_vec(v0));
+          EXPECT_LE(m_norm(mass, to_vec(out.velocities_after) - expected), bound * scale)
+              << "generated: " << to_vec(out.velocities_after).transpose()
+              << "\nclosed form: " << expected.transpose();
+          // the end leaves at e V: |b . dv| <= |b|_{M^-1} |dv|_M, plus the rounding of b . v
+          EXPECT_NEAR(out.normal_velocity_after, e * speed,
+                      dual_norm(mass, to_vec(b)) * bound * scale +
+                          dot_rounding(to_vec(b), to_vec(out.velocities_after)));
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 40);
+}
+
+// The rimless wheel (a hub body of mass m, inertia I, spokes of length l, 2 alpha = 2 pi / n
+// apart) pivots about its stance spoke's tip at angular velocity w (w < 0: rolling towards +x).
+// The next spoke's tip strikes and sticks (plastic, no slip); the trailing tip is free. The
+// impulse acts at the new tip, so the angular momentum about it is conserved:
+//   before: I w + m (hub - new tip) x v_hub = (I + m l^2 cos 2 alpha) w,
+//   after:  (I + m l^2) w+   (pivoting about the new tip),
+// w+ = w (I + m l^2 cos 2 alpha) / (I + m l^2), the hub's velocity w+ z x (hub - new tip), and the
+// trailing tip rises at -2 w+ l sin(alpha).
+TEST(V2ClosedForm, RimlessWheelPlasticStrike) {
+  namespace wheel = rimless_wheel;
+  wheel::Parameters<double> params;
+  const double m = params.m, l = params.l, inertia = params.m * params.r_gyr * params.r_gyr;
+  const double alpha = std::numbers::pi / params.n;
+  // the stance tip at the origin: the stance spoke at th = -alpha, the hub at l (sin, cos) alpha
+  const std::array<double, 3> q{l * std::sin(alpha), l * std::cos(alpha), -alpha};
+  params.x_contact = 2 * l * std::sin(alpha);  // the new tip's x
+  int compared = 0;
+  for (double w : {-1.0, -0.3, -2.5}) {
+    SCOPED_TRACE("w " + std::to_string(w));
+    const std::array<double, 3> v0{-w * l * std::cos(alpha), w * l * std::sin(alpha), w};
+    wheel::MultiImpactResult_strike<double> out{};
+    ASSERT_EQ(wheel::impact_strike(q.data(), v0.data(), params, &out), ImpactStatus::ok);
+    ASSERT_TRUE(out.carried_impulse[0] && out.carried_impulse[1]) << "the tip must stick";
+    const double w_after = w * (inertia + m * l * l * std::cos(2 * alpha)) / (inertia + m * l * l);
+    const Vec expected =
+        (Vec(3) << -w_after * l * std::cos(alpha), -w_after * l * std::sin(alpha), w_after)
+            .finished();
+    const Mat mass = mass_matrix_at<3>(wheel::mass_matrix<double>, q, params);
+    Mat normals(2, 3);
+    std::array<double, 3> row{};
+    wheel::contact_jacobian_spoke(q.data(), params, row.data());
+    normals.row(0) = to_vec(row).transpose();
+    wheel::contact_jacobian_spoke_slip(q.data(), params, row.data());
+    normals.row(1) = to_vec(row).transpose();
+    const double bound = set_bound(mass, normals) + mapping_bound(3);
+    const double scale = m_norm(mass, to_vec(v0));
+    EXPECT_LE(m_norm(mass, to_vec(out.velocities_after) - expected), bound * scale)
+        << "generated: " << to_vec(out.velocities_after).transpose()
+        << "\nclosed form: " << expected.transpose();
+    // the trailing tip, at hub + l (sin, -cos)(-alpha), leaves the ground
+    const Vec v = to_vec(out.velocities_after);
+    EXPECT_GT(v(1) + l * std::sin(-alpha) * v(2), 0);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3);
+}
+
+// The floating-base compass gait's angular momenta as covectors h (H = h . v) at q =
+// (xh, yh, th_st, th_sw): masses at the hip and l - a from it on each leg.
+struct CompassMomenta {
+  Vec about_heel = Vec::Zero(4);          // the whole walker about the heel point
+  Vec trailing_about_hip = Vec::Zero(4);  // the trailing leg's mass about the hip
+};
+CompassMomenta compass_momenta(const std::array<double, 4>& q, double heel_x,
+                               const compass_gait_floating::Parameters<double>& p) {
+  const double d = p.l - p.a;
+  // position relative to the heel and the 2 x 4 velocity Jacobian of each mass
+  struct Mass {
+    double m;
+    Eigen::Vector2d r;
+    Mat j;
+  };
+  auto leg_mass = [&](double th, int column) {
+    Mat j = Mat::Zero(2, 4);
+    j << 1, 0, 0, 0, 0, 1, 0, 0;
+    j(0, column) = d * std::cos(th);
+    j(1, column) = d * std::sin(th);
+    return Mass{p.m, Eigen::Vector2d(q[0] + d * std::sin(th) - heel_x, q[1] - d * std::cos(th)), j};
+  };
+  Mat hip_j = Mat::Zero(2, 4);
+  hip_j << 1, 0, 0, 0, 0, 1, 0, 0;
+  const Mass masses[] = {
+      {p.mh, Eigen::Vector2d(q[0] - heel_x, q[1]), hip_j}, leg_mass(q[2], 2), leg_mass(q[3], 3)};
+  CompassMomenta h;
+  for (const Mass& mass : masses)  // m (r x J v) = m (r_x J_y - r_y J_x) v
+    h.about_heel += mass.m * (mass.r(0) * mass.j.row(1) - mass.r(1) * mass.j.row(0)).transpose();
+  // the trailing leg's mass relative to the hip, its absolute velocity
+  const Mass& trailing = masses[1];
+  const Eigen::Vector2d from_hip = trailing.r - masses[0].r;
+  h.trailing_about_hip =
+      trailing.m * (from_hip(0) * trailing.j.row(1) - from_hip(1) * trailing.j.row(0)).transpose();
+  return h;
+}
+
+// Goswami, Thuilot and Espiau (1996): at the heel strike of the compass gait (the trailing foot
+// leaving the ground), the impulse acts at the heel and, on the trailing leg, only at the hip, so
+// the walker's angular momentum about the heel and the trailing leg's about the hip are conserved.
+TEST(V2ClosedForm, FloatingCompassGaitConservesGoswamiMomenta) {
+  namespace walker = compass_gait_floating;
+  int compared = 0;
+  for (double alpha : {0.2, 0.3, 0.4}) {
+    for (const auto& rates :
+         {std::array{-1.2, 0.4}, std::array{-1.0, -0.2}, std::array{-0.6, 0.1}}) {
+      SCOPED_TRACE("alpha " + std::to_string(alpha) + ", rates " + std::to_string(rates[0]) + " " +
+                   std::to_string(rates[1]));
+      walker::Parameters<double> params;
+      const double l = params.l;
+      // the trailing foot at the origin, the legs at -alpha and alpha, the heel on the ground
+      const std::array<double, 4> q{l * std::sin(alpha), l * std::cos(alpha), -alpha, alpha};
+      params.x_contact = 2 * l * std::sin(alpha);
+      // before the strike the trailing foot is at rest: the hip turns about it
+      const double w_st = rates[0], w_sw = rates[1];
+      const std::array<double, 4> v0{-l * std::cos(-alpha) * w_st, -l * std::sin(-alpha) * w_st,
+                                     w_st, w_sw};
+      walker::MultiImpactResult_strike<double> out{};
+      ASSERT_EQ(walker::impact_strike(q.data(), v0.data(), params, &out), ImpactStatus::ok);
+      ASSERT_TRUE(out.carried_impulse[0] && out.carried_impulse[1]) << "the heel must stick";
+
+      const Mat mass = mass_matrix_at<4>(walker::mass_matrix<double>, q, params);
+      Mat normals(2, 4);
+      std::array<double, 4> row{};
+      walker::contact_jacobian_heel(q.data(), params, row.data());
+      normals.row(0) = to_vec(row).transpose();
+      walker::contact_jacobian_heel_slip(q.data(), params, row.data());
+      normals.row(1) = to_vec(row).transpose();
+      const double velocity_bound = set_bound(mass, normals) * m_norm(mass, to_vec(v0));
+      const Vec before = to_vec(v0), after = to_vec(out.velocities_after);
+      const CompassMomenta h = compass_momenta(q, params.x_contact, params);
+      for (const Vec* covector : {&h.about_heel, &h.trailing_about_hip}) {
+        const double bound = dual_norm(mass, *covector) * velocity_bound +
+                             dot_rounding(*covector, before) + dot_rounding(*covector, after);
+        EXPECT_NEAR(covector->dot(after), covector->dot(before), bound)
+            << (covector == &h.about_heel ? "about the heel" : "trailing leg about the hip");
+      }
+      // the heel is held: it stops (both gaps' rates 0)
+      for (std::size_t j = 0; j < 2; ++j)
+        EXPECT_NEAR(out.normal_velocity_after[j], 0,
+                    dual_norm(mass, normals.row(static_cast<Eigen::Index>(j)).transpose()) *
+                            velocity_bound +
+                        dot_rounding(normals.row(static_cast<Eigen::Index>(j)).transpose(), after));
+      // the trailing foot, at hip + l (sin, -cos)(th_st), leaves the ground
+      EXPECT_GT(after(1) + l * std::sin(-alpha) * after(2), 0);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 9);
+}
+
+}  // namespace
