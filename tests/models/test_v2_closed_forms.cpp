@@ -317,32 +317,42 @@ struct PlanarBody {
 Eigen::Vector2d leg_direction(double s) { return {std::sin(s), -std::cos(s)}; }
 Eigen::Vector2d leg_direction_rate(double s) { return {std::cos(s), std::sin(s)}; }
 
+// a body whose centre moves with the hip: the first two columns of its Jacobian are the identity
+PlanarBody hip_mounted(double mass, double inertia, const Eigen::Vector2d& centre,
+                       Eigen::Index angle) {
+  PlanarBody body{mass, inertia, centre, Mat::Zero(2, 7), angle};
+  body.jacobian.leftCols(2).setIdentity();
+  return body;
+}
+
 // the five links at q (x_hip, y_hip, th_torso, th_femur1, th_tibia1, th_femur2, th_tibia2)
 std::array<PlanarBody, 5> rabbit_bodies(const std::array<double, 7>& q,
                                         const rabbit_biped::Parameters<double>& p) {
   const Eigen::Vector2d hip(q[0], q[1]);
   std::array<PlanarBody, 5> bodies;
-  for (PlanarBody& body : bodies) body.jacobian.leftCols(2).setIdentity();
-  PlanarBody& torso = bodies[0];  // points up: -(leg direction)
-  torso = {p.m_torso, p.I_torso, hip - p.c_torso * leg_direction(q[2]), torso.jacobian, 2};
-  torso.jacobian.col(2) = -p.c_torso * leg_direction_rate(q[2]);
-  for (int leg = 0; leg < 2; ++leg) {
-    const Eigen::Index femur = 3 + 2 * leg, tibia = femur + 1;
-    const double f = q[static_cast<std::size_t>(femur)], t = q[static_cast<std::size_t>(tibia)];
-    PlanarBody& thigh = bodies[static_cast<std::size_t>(1 + 2 * leg)];
-    thigh = {p.m_femur, p.I_femur, hip + p.c_femur * leg_direction(f), thigh.jacobian, femur};
-    thigh.jacobian.col(femur) = p.c_femur * leg_direction_rate(f);
-    PlanarBody& shin = bodies[static_cast<std::size_t>(2 + 2 * leg)];
-    shin = {p.m_tibia, p.I_tibia, hip + p.l_femur * leg_direction(f) + p.c_tibia * leg_direction(t),
-            shin.jacobian, tibia};
-    shin.jacobian.col(femur) = p.l_femur * leg_direction_rate(f);
-    shin.jacobian.col(tibia) = p.c_tibia * leg_direction_rate(t);
+  // the torso points up: minus a leg link's direction
+  bodies[0] = hip_mounted(p.m_torso, p.I_torso, hip - p.c_torso * leg_direction(q[2]), 2);
+  bodies[0].jacobian.col(2) = -p.c_torso * leg_direction_rate(q[2]);
+  for (std::size_t leg = 0; leg < 2; ++leg) {
+    const std::size_t femur = 3 + 2 * leg, tibia = femur + 1;
+    const double f = q[femur], t = q[tibia];
+    const auto femur_column = static_cast<Eigen::Index>(femur);
+    const auto tibia_column = static_cast<Eigen::Index>(tibia);
+    PlanarBody& thigh = bodies[1 + 2 * leg];
+    thigh = hip_mounted(p.m_femur, p.I_femur, hip + p.c_femur * leg_direction(f), femur_column);
+    thigh.jacobian.col(femur_column) = p.c_femur * leg_direction_rate(f);
+    PlanarBody& shin = bodies[2 + 2 * leg];
+    shin = hip_mounted(p.m_tibia, p.I_tibia,
+                       hip + p.l_femur * leg_direction(f) + p.c_tibia * leg_direction(t),
+                       tibia_column);
+    shin.jacobian.col(femur_column) = p.l_femur * leg_direction_rate(f);
+    shin.jacobian.col(tibia_column) = p.c_tibia * leg_direction_rate(t);
   }
   return bodies;
 }
 
-// the covector h (H = h . v) of the bodies' angular momentum about a point with velocity
-// Jacobian `point_jacobian` (zero for a fixed point): I w + m (c - point) x (absolute dc/dt)
+// the covector h (H = h . v) of the bodies' angular momentum about a point (taken at rest, or
+// moving: the point's own velocity does not enter): sum of I w + m (c - point) x (absolute dc/dt)
 Vec angular_momentum(const std::vector<const PlanarBody*>& bodies, const Eigen::Vector2d& point) {
   Vec h = Vec::Zero(7);
   for (const PlanarBody* body : bodies) {

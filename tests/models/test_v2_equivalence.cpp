@@ -167,7 +167,7 @@ TEST(V2Equivalence, DoublePendulumInJointAnglesMatchesCartesianBobs) {
         double_pendulum_angles::contact_jacobian_wall(q2.data(), p2, b2.data());
         std::array<double, 4> b1{};
         double_pendulum_wall::contact_jacobian_wall(k.q.data(), p1, b1.data());
-        std::array<double, 2 * 4> g{};
+        std::array<double, std::size_t{2} * 4> g{};
         double_pendulum_wall::constraint_jacobian(k.q.data(), p1, g.data());
         const Mat rows1 = Eigen::Map<const RowMajor>(g.data(), 2, 4);
         const double bound =
