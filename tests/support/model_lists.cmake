@@ -9,6 +9,10 @@
 #   ExampleModelList   the same as an ::impactgen::TypeList<...>
 #   SetModels          ::impactgen::TypeList<...> of every model (the impact-set suites run over
 #                      their Model::ImpactSets)
+#   V2ModelList        ::impactgen::TypeList<...> of the format v2 models of both (a top-level
+#                      `coordinates` key): kept out of the three lists above until their typed
+#                      suites take M(q) instead of v1's `masses` (issue 12); test_random_inputs.cpp
+#                      runs them, tests/models/test_v2_*.cpp test them by name
 #   RestitutionScenes  ::impactgen::TypeList<ScenePair<scene, base>...>: every SCENES model
 #                      <base>_restitution whose <base> is listed too
 # The namespace of a model is its top-level `name`, read from the file (a file without one, or
@@ -34,6 +38,20 @@ function(_impactgen_test_model_name out file)
           "lists (tests/support/model_lists.cmake) use it as the generated namespace")
 endfunction()
 
+# sets <out> to TRUE when a model file is format v2: a top-level coordinates = [...] before its
+# first table
+function(_impactgen_test_model_is_v2 out file)
+  file(STRINGS "${file}" lines REGEX "^[ \t]*(coordinates[ \t]*=|\\[)")
+  set(${out} FALSE PARENT_SCOPE)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "^[ \t]*\\[")
+      return()  # the first table: the top-level keys are over
+    endif()
+    set(${out} TRUE PARENT_SCOPE)
+    return()
+  endforeach()
+endfunction()
+
 function(impactgen_test_model_lists header)
   cmake_parse_arguments(ARG "" "" "EXAMPLES;SCENES" ${ARGN})
   if(NOT ARG_EXAMPLES)
@@ -46,6 +64,7 @@ function(impactgen_test_model_lists header)
   set(all "")
   set(stems "")
   set(names "")
+  set(v2_models "")
   foreach(kind IN ITEMS EXAMPLES SCENES)
     foreach(file IN LISTS ARG_${kind})
       get_filename_component(stem "${file}" NAME_WE)
@@ -67,6 +86,11 @@ function(impactgen_test_model_lists header)
              "struct ModelInfo<::${name}::Model> {\n"
              "  static constexpr const char* kFile = \"${file}\";\n"
              "};\n\n")
+      _impactgen_test_model_is_v2(is_v2 "${file}")
+      if(is_v2)
+        list(APPEND v2_models "::${name}::Model")
+        continue()
+      endif()
       list(APPEND all "::${name}::Model")
       if(kind STREQUAL "EXAMPLES")
         list(APPEND examples "::${name}::Model")
@@ -83,6 +107,7 @@ function(impactgen_test_model_lists header)
   list(JOIN examples ",\n                                       " examples_text)
   list(JOIN all ",\n                                        " all_text)
   list(JOIN pairs ",\n    " pairs_text)
+  list(JOIN v2_models ",\n                                          " v2_text)
   # quoted arguments: the semicolons of the C++ text are not list separators here
   string(CONCAT text
       "// Generated at configure time by tests/support/model_lists.cmake from models/*.toml and\n"
@@ -104,6 +129,9 @@ function(impactgen_test_model_lists header)
       "using SetModels = ::impactgen::TypeList<${all_text}>;\n\n"
       "// every scene <base>_restitution.toml with its <base> model\n"
       "using RestitutionScenes = ::impactgen::TypeList<\n    ${pairs_text}>;\n\n"
+      "// the format v2 models (generalized coordinates): not in the lists above until their typed\n"
+      "// suites take M(q)\n"
+      "using V2ModelList = ::impactgen::TypeList<${v2_text}>;\n\n"
       "}  // namespace impactgen_test\n")
   file(CONFIGURE OUTPUT "${header}" CONTENT "${text}" @ONLY)
 endfunction()
