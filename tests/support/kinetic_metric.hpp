@@ -78,7 +78,7 @@ inline double kappa_of(std::string_view strategy, const Mat& mass, const Mat& ro
   const Mat j = kinetic_rows(mass, rows);
   const Eigen::JacobiSVD<Mat> svd(j, Eigen::ComputeThinV);
   const double cond_j = svd.singularValues()(0) / svd.singularValues().tail(1)(0);
-  const Mat basis = svd.matrixV();  // orthonormal basis of the row space of J
+  const Mat& basis = svd.matrixV();  // orthonormal basis of the row space of J
   const double nr = (c - basis * (basis.transpose() * c)).squaredNorm() / c.squaredNorm();
   const double conditioning = strategy == "cofactor" ? cond_j * cond_j : cond_j;
   return (conditioning + 1) / std::sqrt(nr);
