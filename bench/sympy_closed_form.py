@@ -208,6 +208,47 @@ def value_of(value, names):
     return sp.Integer(value) if isinstance(value, int) else value
 
 
+def expressions(values, names, count):
+    """an array of `count` (an allowed length, or a set of them) expressions"""
+    allowed = count if isinstance(count, set) else {count}
+    if not isinstance(values, list) or len(values) not in allowed:
+        raise SkipModel(f"expected an array of {sorted(allowed)} entries: {values!r}")
+    return [value_of(v, names) for v in values]
+
+
+def read_point(point, names):
+    """a v2 point: (mass, position)"""
+    return value_of(point["mass"], names), expressions(point["position"], names, {1, 2, 3})
+
+
+AXES = {"x", "y", "z"}
+
+
+def read_body(body, names):
+    """a v2 body: {mass, position, inertia, angle (planar) or rotation [(axis, angle)] (spatial)};
+    a spatial inertia is the 3x3 matrix in body axes"""
+    position = expressions(body["position"], names, {2, 3})
+    result = {"mass": value_of(body["mass"], names), "position": position}
+    if len(position) == 2:
+        result["inertia"] = value_of(body["inertia"], names)
+        result["angle"] = value_of(body["angle"], names)
+        return result
+    inertia = body["inertia"]
+    if isinstance(inertia, list) and all(isinstance(row, list) for row in inertia):
+        result["inertia"] = sp.Matrix([expressions(row, names, 3) for row in inertia])
+        if len(inertia) != 3:
+            raise SkipModel(f"a 3x3 inertia has 3 rows: {inertia!r}")
+    else:
+        result["inertia"] = sp.diag(*expressions(inertia, names, 3))
+    result["rotation"] = []
+    for entry in body["rotation"]:
+        axis, _, angle = str(entry).partition(":")
+        if axis.strip() not in AXES or not angle:
+            raise SkipModel(f"not a rotation 'axis:angle': {entry!r}")
+        result["rotation"].append((axis.strip(), Parser(angle, names).parse()))
+    return result
+
+
 class Model:
     """What the closed form needs of a model file, in model-file order."""
 
@@ -221,18 +262,27 @@ class Model:
         self.param_symbols = [sp.Symbol(f"params[{j}]") for j in range(len(self.parameters))]
         names = {name: s for (name, _), s in zip(self.parameters, self.param_symbols)}
         self.defaults = [value_of(v, {}) for _, v in self.parameters]
+        # format v2 (a top-level `coordinates`): generalized coordinates, points and bodies
+        # placed by expressions in them; v1: each point's Cartesian coordinates carry its mass
+        self.version = 2 if "coordinates" in doc else 1
         self.coordinates, self.masses = [], []
-        for point in doc["point"]:
-            mass = value_of(point["mass"], names)
-            for c in point["coordinates"]:
-                self.coordinates.append(c)
-                self.masses.append(mass)
+        if self.version == 1:
+            for point in doc["point"]:
+                mass = value_of(point["mass"], names)
+                for c in point["coordinates"]:
+                    self.coordinates.append(c)
+                    self.masses.append(mass)
+        else:
+            self.coordinates = list(doc["coordinates"])
         n = len(self.coordinates)
         self.q = [sp.Symbol(f"q[{i}]") for i in range(n)]
         self.v0 = [sp.Symbol(f"v0[{i}]") for i in range(n)]
         self.t = sp.Symbol("t")
         names.update(zip(self.coordinates, self.q))
         names["t"] = self.t
+        if self.version == 2:
+            self.points = [read_point(point, names) for point in doc.get("point", [])]
+            self.bodies = [read_body(body, names) for body in doc.get("body", [])]
         self.constraints = [(k, Parser(v, names).parse())
                             for k, v in doc.get("constraints", {}).items()]
         dots = {q: sp.Symbol(f"dot_{i}") for i, q in enumerate(self.q)}
@@ -254,15 +304,65 @@ class Model:
 # ---------------------------------------------------------------------------------------------
 # The closed form, as a sympy user writes it.
 
-def closed_form(model, contact):
-    """the n velocities after the impact on contact `contact` (index), sympy's defaults"""
+def axis_rotation(axis, angle):
+    """the rotation by angle about a body axis x, y or z (active: body to world)"""
+    c, s = sp.cos(angle), sp.sin(angle)
+    if axis == "x":
+        return sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def angular_velocity_jacobian(rotation, q):
+    """Jw with omega_b = Jw v: column i is vee(R^T dR/dq_i), R the product of the rotations;
+    each entry trigsimp'ed, the textbook step (R^T dR/dq_i is skew only after sin^2 + cos^2 = 1)"""
+    R = sp.eye(3)
+    for axis, angle in rotation:
+        R = R * axis_rotation(axis, angle)
+    columns = []
+    for qi in q:
+        S = R.T * R.diff(qi)
+        columns.append([S[2, 1], S[0, 2], S[1, 0]])
+    return sp.Matrix(columns).T.applyfunc(sp.trigsimp)
+
+
+def mass_matrix(model):
+    """M(q) = sum_points m Jp^T Jp + sum_bodies (m Jc^T Jc + Jw^T I Jw), Jp and Jc the
+    jacobians of the positions, Jw that of the angle (planar) or of omega_b (spatial)"""
     n = len(model.q)
+    M = sp.zeros(n, n)
+    for mass, position in model.points:
+        Jp = sp.Matrix(position).jacobian(model.q)
+        M += mass * Jp.T * Jp
+    for body in model.bodies:
+        Jc = sp.Matrix(body["position"]).jacobian(model.q)
+        M += body["mass"] * Jc.T * Jc
+        if "angle" in body:
+            Jw = sp.Matrix([body["angle"]]).jacobian(model.q)
+        else:
+            Jw = angular_velocity_jacobian(body["rotation"], model.q)
+        M += Jw.T * body["inertia"] * Jw
+    return M
+
+
+def bilateral_rows(model):
+    """the rows of C: constraint gradients, then the dot() coefficients of velocity constraints"""
     rows = [sp.Matrix([f]).jacobian(model.q) for _, f in model.constraints]
     for name, g in model.velocity_constraints:
         row = sp.Matrix([[sp.diff(g, d) for d in model.dot_symbols]])
         if any(x.has(*model.dot_symbols) for x in row):
             raise SkipModel(f"velocity constraint {name} is not linear in dot()")
         rows.append(row)
+    return rows
+
+
+def closed_form(model, contact):
+    """the n velocities after the impact on contact `contact` (index), sympy's defaults"""
+    if model.version == 2:
+        return closed_form_generalized(model, contact)
+    n = len(model.q)
+    rows = bilateral_rows(model)
     _, phi, e = model.contacts[contact]
     b = sp.Matrix([phi]).jacobian(model.q).T
     minv = sp.diag(*[1 / m for m in model.masses])
@@ -277,6 +377,30 @@ def closed_form(model, contact):
     else:
         R = -minv * b
     mu = (1 + e) * gamma0 / sum(m * r**2 for m, r in zip(model.masses, R))
+    return [v0[i] + mu * R[i] for i in range(n)]
+
+
+def closed_form_generalized(model, contact):
+    """the same in generalized coordinates (format v2): M(q) in place of the masses"""
+    n = len(model.q)
+    rows = bilateral_rows(model)
+    _, phi, e = model.contacts[contact]
+    b = sp.Matrix([phi]).jacobian(model.q).T
+    M = mass_matrix(model)
+    v0 = sp.Matrix(model.v0)
+    gamma0 = (b.T * v0)[0] + sp.diff(phi, model.t)
+    # M^-1 x as M.LUsolve(x), as sympy.physics.mechanics solves M(q) (KanesMethod.rhs and
+    # LagrangesMethod.rhs by default): M.inv() pivots by simplify() (Gauss-Jordan, dense
+    # trigonometric M) and exceeds the time limit on a 3x3 rotational block
+    minv_b = M.LUsolve(b)
+    if rows:
+        C = sp.Matrix.vstack(*rows)
+        minv_ct = M.LUsolve(C.T)
+        a = C * minv_ct
+        R = -(minv_b - minv_ct * a.adjugate() * (C * minv_b) / a.det())
+    else:
+        R = -minv_b
+    mu = (1 + e) * gamma0 / (R.T * M * R)[0]
     return [v0[i] + mu * R[i] for i in range(n)]
 
 
@@ -359,6 +483,23 @@ def c_string(text):
     return json.dumps(text)
 
 
+# how the closed form was built, for the header's banner (format v1, format v2)
+BANNER_POINTS = [
+    "// C = jacobian(constraints) (+ velocity-constraint rows), a = C M^-1 C^T,",
+    "// R = -M^-1 (b - C^T adj(a) C M^-1 b / det(a)), mu = (1 + e) gamma0 / sum m R^2,",
+    "// v = v0 + mu R; sympy.cse, then sympy's C++ printer (constants in Scalar, integer",
+    "// powers as products). No status, no conditioning.",
+]
+BANNER_GENERALIZED = [
+    "// in generalized coordinates, M(q) = sum m Jp^T Jp + sum (m Jc^T Jc + Jw^T I Jw) from",
+    "// jacobians (Jw of a spatial body: vee(R^T dR/dq_i), trigsimp'ed), M^-1 x = M.LUsolve(x),",
+    "// C = jacobian(constraints) (+ velocity-constraint rows), a = C M^-1 C^T,",
+    "// R = -M^-1 (b - C^T adj(a) C M^-1 b / det(a)), mu = (1 + e) gamma0 / R^T M R,",
+    "// v = v0 + mu R; sympy.cse, then sympy's C++ printer (constants in Scalar, integer",
+    "// powers as products). No status, no conditioning.",
+]
+
+
 def header(model, contact, source, body=None, ops=None, sympy_ops=None, reason=None):
     """the header text: impact_sympy with body (its lines), or the unavailability reason"""
     name, _, _ = model.contacts[contact]
@@ -368,10 +509,7 @@ def header(model, contact, source, body=None, ops=None, sympy_ops=None, reason=N
         f"// Generated by bench/sympy_closed_form.py from {source} with sympy {sp.__version__}."
         " DO NOT EDIT!",
         f"// The paper's closed form for contact '{name}' as a sympy user writes it:",
-        "// C = jacobian(constraints) (+ velocity-constraint rows), a = C M^-1 C^T,",
-        "// R = -M^-1 (b - C^T adj(a) C M^-1 b / det(a)), mu = (1 + e) gamma0 / sum m R^2,",
-        "// v = v0 + mu R; sympy.cse, then sympy's C++ printer (constants in Scalar, integer",
-        "// powers as products). No status, no conditioning.",
+    ] + (BANNER_POINTS if model.version == 1 else BANNER_GENERALIZED) + [
         "#pragma once",
         "",
         "#include <cmath>",
