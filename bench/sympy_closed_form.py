@@ -13,7 +13,23 @@ For the contact (the model's first, or --contact NAME) it builds, with sympy's d
   R     = -M^-1 (b - C^T adj(a) C M^-1 b / A),
   mu    = (1 + e) gamma0 / sum m R^2   (the paper's 2 gamma0 / sum m R^2 for e = 1),
   v     = v0 + mu R,
-then sympy.cse over the n velocities and sympy's C++ printer. The function
+then sympy.cse over the n velocities and sympy's C++ printer.
+
+A format v2 model (a top-level `coordinates`: generalized coordinates q, `[[point]]` placed by
+`position`, `[[body]]` planar with `angle` or spatial with `rotation`, docs/model-format.md) is
+built the same way in q, with the mass matrix in place of the masses:
+  M(q)  = sum over points m Jp^T Jp + sum over bodies (m Jc^T Jc + Jw^T I Jw), Jp and Jc the
+          jacobians of the positions, Jw that of the angle (planar) or, for a spatial body with
+          R = R_1 R_2 ... (the `rotation` entries, body to world), the matrix whose column i is
+          vee(R^T dR/dq_i), each entry passed through sympy.trigsimp (the textbook step: R^T dR/dq_i
+          is skew only after sin^2 + cos^2 = 1; unsimplified, the box's M has 1282 ops instead
+          of 116); nothing else is simplified,
+  M^-1 x = M.LUsolve(x) (for b and the columns of C^T), as sympy.physics.mechanics solves
+          M(q) x = f (KanesMethod.rhs, LagrangesMethod.rhs): sympy's default M.inv() is
+          Gauss-Jordan with simplify() in every pivot search, and exceeds the time limit on a
+          3x3 rotational block (box_corner) and on the 4x4 floating compass gait,
+  mu    = (1 + e) gamma0 / (R^T M R),
+and q, v0 of the function below are the generalized coordinates and their rates. The function
 
   template <typename Scalar>
   void impact_sympy(const Scalar* q, [Scalar t,] const Scalar* v0, const Scalar* params,
