@@ -87,7 +87,7 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 }
 
 // mass matrix M(q), symmetric, row-major (M[kNumCoordinates * kNumCoordinates])
-// Total ops: 66
+// Total ops: 57
 template <typename Scalar>
 inline void mass_matrix(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
     Scalar* M) noexcept {
@@ -114,69 +114,71 @@ inline void mass_matrix(const Scalar q[kNumCoordinates], const Parameters<Scalar
   M[19] = Scalar(0);
   M[20] = Scalar(0);
   const Scalar _tmp0 = params.b * params.b;
-  const Scalar _tmp1 = cos(q[4]);
-  const Scalar _tmp2 = _tmp1 * _tmp1;
-  const Scalar _tmp3 = cos(q[5]);
-  const Scalar _tmp4 = _tmp3 * _tmp3;
-  const Scalar _tmp5 = params.c * params.c;
-  const Scalar _tmp6 = (Scalar(1) / Scalar(12)) * params.m * _tmp5;
-  const Scalar _tmp7 = (Scalar(1) / Scalar(12)) * params.m * _tmp0;
-  const Scalar _tmp8 = params.a * params.a;
-  M[21] = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp4 * _tmp2 + _tmp6 + _tmp7
-      + (Scalar(1) / Scalar(12)) * _tmp8 * params.m * _tmp2
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp2 * _tmp5;
-  const Scalar _tmp9 = sin(q[5]);
-  const Scalar _tmp10 = -(Scalar(1) / Scalar(12)) * params.m * _tmp1 * _tmp9 * _tmp3 * _tmp0
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp1 * _tmp9 * _tmp3 * _tmp5;
-  M[22] = _tmp10;
-  const Scalar _tmp11 = sin(q[4]);
-  const Scalar _tmp12 = -(Scalar(1) / Scalar(12)) * params.m * _tmp11 * _tmp5
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp11 * _tmp0;
-  M[23] = _tmp12;
+  const Scalar _tmp1 = params.c * params.c;
+  const Scalar _tmp2 = _tmp0 + _tmp1;
+  const Scalar _tmp3 = (Scalar(1) / Scalar(12)) * params.m * _tmp2;
+  const Scalar _tmp4 = cos(q[4]);
+  const Scalar _tmp5 = _tmp4 * _tmp4;
+  const Scalar _tmp6 = params.a * params.a;
+  const Scalar _tmp7 = _tmp6 + _tmp0;
+  const Scalar _tmp8 = cos(q[5]);
+  const Scalar _tmp9 = _tmp8 * _tmp8;
+  const Scalar _tmp10 = _tmp6 + _tmp1;
+  M[21] = _tmp3 - (Scalar(1) / Scalar(12)) * params.m * _tmp5 * _tmp2
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp9 * _tmp5
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp9 * _tmp5
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp5;
+  const Scalar _tmp11 = sin(q[5]);
+  const Scalar _tmp12 = (Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp11 * _tmp8 * _tmp10
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp11 * _tmp7 * _tmp8;
+  M[22] = _tmp12;
+  const Scalar _tmp13 = -(Scalar(1) / Scalar(12)) * params.m * sin(q[4]) * _tmp2;
+  M[23] = _tmp13;
   M[24] = Scalar(0);
   M[25] = Scalar(0);
   M[26] = Scalar(0);
-  M[27] = _tmp10;
-  M[28] = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp4
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp5 + _tmp7
-      + (Scalar(1) / Scalar(12)) * _tmp8 * params.m;
+  M[27] = _tmp12;
+  M[28] = (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp9
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp7
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp9;
   M[29] = Scalar(0);
   M[30] = Scalar(0);
   M[31] = Scalar(0);
   M[32] = Scalar(0);
-  M[33] = _tmp12;
+  M[33] = _tmp13;
   M[34] = Scalar(0);
-  M[35] = _tmp6 + _tmp7;
+  M[35] = _tmp3;
 }
 
 // kinetic energy T = 1/2 v^T M(q) v
-// Total ops: 80
+// Total ops: 78
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
     const Parameters<Scalar>& params) noexcept {
   using std::cos; using std::sin;
-  const Scalar _tmp0 = params.c * params.c;
-  const Scalar _tmp1 = params.m * _tmp0;
-  const Scalar _tmp2 = params.b * params.b;
-  const Scalar _tmp3 = params.m * _tmp2;
-  const Scalar _tmp4 = params.a * params.a;
-  const Scalar _tmp5 = cos(q[4]);
-  const Scalar _tmp6 = _tmp5 * _tmp5;
-  const Scalar _tmp7 = cos(q[5]);
-  const Scalar _tmp8 = _tmp7 * _tmp7;
-  const Scalar _tmp9 = sin(q[5]);
-  const Scalar _tmp10 = sin(q[4]);
-  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1] + (Scalar(1) / Scalar(24)) * (_tmp1
-      + _tmp3) * v[5] * v[5] + (Scalar(1) / Scalar(24)) * v[3] * v[3] * (_tmp4 * params.m * _tmp6
-      - params.m * _tmp2 * _tmp6 + _tmp1 + _tmp3 + params.m * _tmp2 * _tmp8 * _tmp6
-      - params.m * _tmp8 * _tmp6 * _tmp0) + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2]
-      + (Scalar(1) / Scalar(12)) * v[4] * v[3] * (params.m * _tmp5 * _tmp9 * _tmp7 * _tmp0
-      - params.m * _tmp5 * _tmp9 * _tmp7 * _tmp2) + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0]
-      + (Scalar(1) / Scalar(24)) * v[4] * v[4] * (params.m * _tmp8 * _tmp0 + _tmp3
-      - params.m * _tmp2 * _tmp8 + _tmp4 * params.m)
-      - (Scalar(1) / Scalar(12)) * v[5] * v[3] * (params.m * _tmp10 * _tmp0
-      + params.m * _tmp10 * _tmp2);
+  const Scalar _tmp0 = cos(q[4]);
+  const Scalar _tmp1 = sin(q[5]);
+  const Scalar _tmp2 = cos(q[5]);
+  const Scalar _tmp3 = params.a * params.a;
+  const Scalar _tmp4 = params.c * params.c;
+  const Scalar _tmp5 = _tmp3 + _tmp4;
+  const Scalar _tmp6 = params.b * params.b;
+  const Scalar _tmp7 = _tmp3 + _tmp6;
+  const Scalar _tmp8 = _tmp0 * _tmp0;
+  const Scalar _tmp9 = _tmp2 * _tmp2;
+  const Scalar _tmp10 = _tmp6 + _tmp4;
+  return (Scalar(1) / Scalar(2)) * params.m * v[1] * v[1]
+      - (Scalar(1) / Scalar(12)) * v[4] * v[3] * (-params.m * _tmp0 * _tmp1 * _tmp2 * _tmp5
+      + params.m * _tmp0 * _tmp1 * _tmp7 * _tmp2)
+      + (Scalar(1) / Scalar(24)) * v[3] * v[3] * (params.m * _tmp5 * _tmp8
+      + params.m * _tmp7 * _tmp9 * _tmp8 - params.m * _tmp5 * _tmp9 * _tmp8
+      - params.m * _tmp8 * _tmp10 + params.m * _tmp10)
+      + (Scalar(1) / Scalar(2)) * params.m * v[2] * v[2]
+      + (Scalar(1) / Scalar(24)) * params.m * v[5] * v[5] * _tmp10
+      - (Scalar(1) / Scalar(12)) * params.m * v[5] * v[3] * sin(q[4]) * _tmp10
+      + (Scalar(1) / Scalar(2)) * params.m * v[0] * v[0]
+      + (Scalar(1) / Scalar(24)) * v[4] * v[4] * (params.m * _tmp7 - params.m * _tmp7 * _tmp9
+      + params.m * _tmp5 * _tmp9);
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
@@ -301,7 +303,7 @@ inline Scalar normal_velocity_corner(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 159
+// Total ops: 166
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -334,52 +336,57 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   }
   const Scalar v_after_0 = v0[0];
   const Scalar v_after_1 = v0[1];
-  const Scalar _tmp4 = params.b * params.b;
-  const Scalar _tmp5 = params.c * params.c;
-  const Scalar _tmp6 = (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp4
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp5;
-  const Scalar _tmp7 = (Scalar(1) / Scalar(12)) * params.m * _tmp3 * _tmp5
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp3 * _tmp4;
-  const Scalar _tmp8 = _tmp6 * _tmp6;
-  const Scalar _tmp9 = _tmp0 * _tmp0;
-  const Scalar _tmp10 = _tmp1 * _tmp1;
-  const Scalar _tmp11 = (Scalar(1) / Scalar(12)) * params.m * _tmp5;
-  const Scalar _tmp12 = (Scalar(1) / Scalar(12)) * params.m * _tmp4;
-  const Scalar _tmp13 = params.a * params.a;
-  const Scalar inv_D_yaw = Scalar(1) / (-(Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp9
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp10 * _tmp9 + _tmp11 + _tmp12
-      + (Scalar(1) / Scalar(12)) * _tmp13 * params.m * _tmp9
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp9 * _tmp5);
-  const Scalar M_pitch_pitch = -(Scalar(1) / Scalar(12)) * params.m * _tmp4 * _tmp10
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp5 + _tmp12
-      + (Scalar(1) / Scalar(12)) * _tmp13 * params.m;
-  const Scalar D_pitch = -_tmp8 * inv_D_yaw + M_pitch_pitch;
-  const Scalar inv_D_pitch = Scalar(1) / D_pitch;
-  const Scalar bu_corner_roll = b_corner_roll
-      + _tmp6 * _tmp7 * inv_D_pitch * b_corner_pitch * inv_D_yaw;
-  const Scalar M_roll_roll = _tmp11 + _tmp12;
-  const Scalar _tmp14 = _tmp7 * _tmp7;
-  const Scalar _tmp15 = -M_roll_roll + _tmp14 * inv_D_yaw
-      + _tmp14 * inv_D_pitch * _tmp8 * inv_D_yaw * inv_D_yaw;
-  const Scalar _tmp16 = Scalar(1) / _tmp15;
+  const Scalar _tmp4 = params.e + Scalar(1);
   const Scalar inv_D_z = Scalar(1) / params.m;
-  const Scalar _tmp17 = Scalar(1) / (-bu_corner_roll * bu_corner_roll * _tmp16
-      + b_corner_pitch * b_corner_pitch * inv_D_pitch + inv_D_z);
-  const Scalar _tmp18 = params.e + Scalar(1);
-  const Scalar _tmp19 = -_tmp17 * gamma0_corner * _tmp18 * inv_D_z;
-  const Scalar v_after_2 = v0[2] + _tmp19;
-  const Scalar Rv_corner_pitch = _tmp6 * _tmp7 * inv_D_pitch * bu_corner_roll * _tmp16 * inv_D_yaw
-      - inv_D_pitch * b_corner_pitch;
-  const Scalar v_after_3 = v0[3]
-      + _tmp17 * gamma0_corner * _tmp18 * (_tmp7 * bu_corner_roll * _tmp16 * inv_D_yaw
-      + _tmp6 * Rv_corner_pitch * inv_D_yaw);
-  const Scalar _tmp20 = v0[4] + _tmp17 * gamma0_corner * _tmp18 * Rv_corner_pitch;
-  const Scalar v_after_4 = _tmp20;
-  const Scalar _tmp21 = v0[5] + _tmp17 * gamma0_corner * _tmp18 * bu_corner_roll * _tmp16;
-  const Scalar v_after_5 = _tmp21;
-  const Scalar mu = _tmp17 * gamma0_corner * _tmp18;
-  const Scalar gamma_after = v0[2] + _tmp21 * b_corner_roll + _tmp20 * b_corner_pitch + _tmp19;
-  const Scalar det_ratio = -D_pitch * _tmp15 / (M_roll_roll * M_pitch_pitch);
+  const Scalar _tmp5 = params.a * params.a;
+  const Scalar _tmp6 = params.c * params.c;
+  const Scalar _tmp7 = _tmp5 + _tmp6;
+  const Scalar _tmp8 = _tmp1 * _tmp1;
+  const Scalar _tmp9 = params.b * params.b;
+  const Scalar _tmp10 = _tmp5 + _tmp9;
+  const Scalar M_pitch_pitch = (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp8
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp10
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp8;
+  const Scalar _tmp11 = _tmp9 + _tmp6;
+  const Scalar M_roll_roll = (Scalar(1) / Scalar(12)) * params.m * _tmp11;
+  const Scalar _tmp12 = _tmp0 * _tmp0;
+  const Scalar inv_D_yaw = Scalar(1) / (M_roll_roll
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp12 * _tmp11
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp8 * _tmp12
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp8 * _tmp12
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp12);
+  const Scalar _tmp13 = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp7
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp10 * _tmp1;
+  const Scalar _tmp14 = _tmp13 * _tmp13;
+  const Scalar _tmp15 = -M_pitch_pitch + inv_D_yaw * _tmp14;
+  const Scalar _tmp16 = Scalar(1) / _tmp15;
+  const Scalar _tmp17 = _tmp11 * _tmp11;
+  const Scalar _tmp18 = _tmp3 * _tmp3;
+  const Scalar _tmp19 = params.m * params.m;
+  const Scalar D_roll = M_roll_roll
+      + (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * inv_D_yaw * _tmp14 * _tmp18 * _tmp19
+      * _tmp16 - (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * _tmp18 * _tmp19;
+  const Scalar inv_D_roll = Scalar(1) / D_roll;
+  const Scalar _tmp20 = -b_corner_roll
+      + (Scalar(1) / Scalar(12)) * params.m * b_corner_pitch * _tmp3 * inv_D_yaw * _tmp13 * _tmp11
+      * _tmp16;
+  const Scalar _tmp21 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp16 + inv_D_z
+      + inv_D_roll * _tmp20 * _tmp20);
+  const Scalar _tmp22 = -gamma0_corner * _tmp4 * inv_D_z * _tmp21;
+  const Scalar v_after_2 = v0[2] + _tmp22;
+  const Scalar Rv_corner_pitch = b_corner_pitch * _tmp16
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * _tmp13 * inv_D_roll
+      * _tmp11 * _tmp16;
+  const Scalar v_after_3 = v0[3] + (Rv_corner_pitch * inv_D_yaw * _tmp13
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp11)
+      * gamma0_corner * _tmp4 * _tmp21;
+  const Scalar _tmp23 = Rv_corner_pitch * gamma0_corner * _tmp4 * _tmp21 + v0[4];
+  const Scalar v_after_4 = _tmp23;
+  const Scalar _tmp24 = v0[5] + gamma0_corner * _tmp20 * _tmp4 * inv_D_roll * _tmp21;
+  const Scalar v_after_5 = _tmp24;
+  const Scalar mu = gamma0_corner * _tmp4 * _tmp21;
+  const Scalar gamma_after = v0[2] + _tmp22 + b_corner_roll * _tmp24 + b_corner_pitch * _tmp23;
+  const Scalar det_ratio = -D_roll * _tmp15 / (M_roll_roll * M_pitch_pitch);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)

@@ -84,45 +84,34 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 }
 
 // mass matrix M(q), symmetric, row-major (M[kNumCoordinates * kNumCoordinates])
-// Total ops: 33
+// Total ops: 23
 template <typename Scalar>
 inline void mass_matrix(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
     Scalar* M) noexcept {
   using std::cos; using std::sin;
   const Scalar _tmp0 = params.l * params.l;
-  const Scalar _tmp1 = params.m * _tmp0;
-  const Scalar _tmp2 = params.a * params.a * params.m;
-  M[0] = _tmp1 + _tmp0 * params.mh + _tmp2;
-  const Scalar _tmp3 = cos(q[0]);
-  const Scalar _tmp4 = cos(q[1]);
-  const Scalar _tmp5 = sin(q[1]);
-  const Scalar _tmp6 = sin(q[0]);
-  const Scalar _tmp7 = params.a * params.l * params.m * _tmp3 * _tmp4
-      - params.m * _tmp5 * _tmp0 * _tmp6 - params.m * _tmp0 * _tmp3 * _tmp4
-      + params.a * params.l * params.m * _tmp5 * _tmp6;
-  M[1] = _tmp7;
-  M[2] = _tmp7;
-  M[3] = _tmp1 - Scalar(2) * params.a * params.l * params.m + _tmp2;
+  M[0] = params.m * _tmp0 + _tmp0 * params.mh + params.a * params.a * params.m;
+  const Scalar _tmp1 = params.a - params.l;
+  const Scalar _tmp2 = params.l * params.m * cos(q[0]) * cos(q[1]) * _tmp1
+      + params.l * params.m * sin(q[1]) * sin(q[0]) * _tmp1;
+  M[1] = _tmp2;
+  M[2] = _tmp2;
+  M[3] = _tmp1 * _tmp1 * params.m;
 }
 
 // kinetic energy T = 1/2 v^T M(q) v
-// Total ops: 43
+// Total ops: 33
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
     const Parameters<Scalar>& params) noexcept {
   using std::cos; using std::sin;
-  const Scalar _tmp0 = params.l * params.l;
-  const Scalar _tmp1 = params.m * _tmp0;
-  const Scalar _tmp2 = params.a * params.a * params.m;
-  const Scalar _tmp3 = cos(q[0]);
-  const Scalar _tmp4 = cos(q[1]);
-  const Scalar _tmp5 = sin(q[1]);
-  const Scalar _tmp6 = sin(q[0]);
-  return (Scalar(1) / Scalar(2)) * (_tmp1 - Scalar(2) * params.a * params.l * params.m
-      + _tmp2) * v[1] * v[1] + v[1] * v[0] * (params.a * params.l * params.m * _tmp3 * _tmp4
-      - params.m * _tmp5 * _tmp0 * _tmp6 - params.m * _tmp0 * _tmp3 * _tmp4
-      + params.a * params.l * params.m * _tmp5 * _tmp6) + (Scalar(1) / Scalar(2)) * (_tmp1
-      + _tmp0 * params.mh + _tmp2) * v[0] * v[0];
+  const Scalar _tmp0 = params.a - params.l;
+  const Scalar _tmp1 = params.l * params.l;
+  return v[1] * v[0] * (params.l * params.m * cos(q[0]) * cos(q[1]) * _tmp0
+      + params.l * params.m * sin(q[1]) * sin(q[0]) * _tmp0)
+      + (Scalar(1) / Scalar(2)) * (params.m * _tmp1 + _tmp1 * params.mh
+      + params.a * params.a * params.m) * v[0] * v[0]
+      + (Scalar(1) / Scalar(2)) * _tmp0 * _tmp0 * params.m * v[1] * v[1];
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
@@ -220,7 +209,7 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 80
+// Total ops: 70
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -244,30 +233,27 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp3 = params.l * params.l;
-  const Scalar _tmp4 = params.m * _tmp3;
-  const Scalar _tmp5 = params.a * params.a * params.m;
-  const Scalar inv_D_th_st = Scalar(1) / (_tmp4 + _tmp3 * params.mh + _tmp5);
-  const Scalar _tmp6 = cos(q[0]);
-  const Scalar _tmp7 = cos(q[1]);
-  const Scalar M_th_sw_th_st = params.a * params.l * params.m * _tmp6 * _tmp7
-      - params.m * _tmp0 * _tmp3 * _tmp1 - params.m * _tmp3 * _tmp6 * _tmp7
-      + params.a * params.l * params.m * _tmp0 * _tmp1;
-  const Scalar bu_heel_th_sw = params.l * _tmp0 + params.l * _tmp1 * M_th_sw_th_st * inv_D_th_st;
-  const Scalar M_th_sw_th_sw = _tmp4 - Scalar(2) * params.a * params.l * params.m + _tmp5;
-  const Scalar _tmp8 = M_th_sw_th_st * M_th_sw_th_st * inv_D_th_st - M_th_sw_th_sw;
-  const Scalar _tmp9 = Scalar(1) / _tmp8;
+  const Scalar _tmp3 = params.a - params.l;
+  const Scalar M_th_sw_th_sw = _tmp3 * _tmp3 * params.m;
+  const Scalar M_th_sw_th_st = params.l * params.m * cos(q[0]) * cos(q[1]) * _tmp3
+      + params.l * params.m * _tmp0 * _tmp1 * _tmp3;
+  const Scalar _tmp4 = params.l * params.l;
+  const Scalar inv_D_th_st = Scalar(1) / (params.m * _tmp4 + _tmp4 * params.mh
+      + params.a * params.a * params.m);
+  const Scalar D_th_sw = M_th_sw_th_sw - M_th_sw_th_st * M_th_sw_th_st * inv_D_th_st;
+  const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
+  const Scalar bu_heel_th_sw = params.l * _tmp1 * M_th_sw_th_st * inv_D_th_st + params.l * _tmp0;
   const Scalar b_heel_th_st = -params.l * _tmp1;
-  const Scalar _tmp10 = Scalar(1) / (_tmp9 * bu_heel_th_sw * bu_heel_th_sw
-      - b_heel_th_st * b_heel_th_st * inv_D_th_st);
-  const Scalar _tmp11 = v0[0] + _tmp2 * (params.l * _tmp1 * inv_D_th_st
-      - bu_heel_th_sw * M_th_sw_th_st * _tmp9 * inv_D_th_st) * _tmp10;
-  const Scalar v_after_0 = _tmp11;
-  const Scalar _tmp12 = v0[1] + bu_heel_th_sw * _tmp2 * _tmp9 * _tmp10;
-  const Scalar v_after_1 = _tmp12;
-  const Scalar mu = _tmp2 * _tmp10;
-  const Scalar gamma_after = -params.l * _tmp1 * _tmp11 + params.l * _tmp0 * _tmp12;
-  const Scalar det_ratio = -_tmp8 / M_th_sw_th_sw;
+  const Scalar _tmp5 = Scalar(1) / (inv_D_th_sw * bu_heel_th_sw * bu_heel_th_sw
+      + b_heel_th_st * b_heel_th_st * inv_D_th_st);
+  const Scalar _tmp6 = v0[0] - _tmp2 * _tmp5 * (params.l * _tmp1 * inv_D_th_st
+      + inv_D_th_sw * bu_heel_th_sw * M_th_sw_th_st * inv_D_th_st);
+  const Scalar v_after_0 = _tmp6;
+  const Scalar _tmp7 = v0[1] + inv_D_th_sw * _tmp2 * _tmp5 * bu_heel_th_sw;
+  const Scalar v_after_1 = _tmp7;
+  const Scalar mu = -_tmp2 * _tmp5;
+  const Scalar gamma_after = -_tmp6 * params.l * _tmp1 + params.l * _tmp0 * _tmp7;
+  const Scalar det_ratio = D_th_sw / M_th_sw_th_sw;
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)

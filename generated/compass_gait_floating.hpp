@@ -92,7 +92,7 @@ inline bool inputs_are_finite(const Scalar q[kNumCoordinates], const Scalar v[kN
 }
 
 // mass matrix M(q), symmetric, row-major (M[kNumCoordinates * kNumCoordinates])
-// Total ops: 37
+// Total ops: 21
 template <typename Scalar>
 inline void mass_matrix(const Scalar q[kNumCoordinates], const Parameters<Scalar>& params,
     Scalar* M) noexcept {
@@ -100,52 +100,42 @@ inline void mass_matrix(const Scalar q[kNumCoordinates], const Parameters<Scalar
   const Scalar _tmp0 = Scalar(2) * params.m + params.mh;
   M[0] = _tmp0;
   M[1] = Scalar(0);
-  const Scalar _tmp1 = cos(q[2]);
-  const Scalar _tmp2 = -params.a * params.m * _tmp1 + params.l * params.m * _tmp1;
+  const Scalar _tmp1 = params.a - params.l;
+  const Scalar _tmp2 = -params.m * _tmp1 * cos(q[2]);
   M[2] = _tmp2;
-  const Scalar _tmp3 = cos(q[3]);
-  const Scalar _tmp4 = params.l * params.m * _tmp3 - params.a * params.m * _tmp3;
-  M[3] = _tmp4;
+  const Scalar _tmp3 = -params.m * _tmp1 * cos(q[3]);
+  M[3] = _tmp3;
   M[4] = Scalar(0);
   M[5] = _tmp0;
-  const Scalar _tmp5 = sin(q[2]);
-  const Scalar _tmp6 = -params.a * params.m * _tmp5 + params.l * params.m * _tmp5;
-  M[6] = _tmp6;
-  const Scalar _tmp7 = sin(q[3]);
-  const Scalar _tmp8 = params.l * params.m * _tmp7 - params.a * params.m * _tmp7;
-  M[7] = _tmp8;
+  const Scalar _tmp4 = -params.m * _tmp1 * sin(q[2]);
+  M[6] = _tmp4;
+  const Scalar _tmp5 = -params.m * _tmp1 * sin(q[3]);
+  M[7] = _tmp5;
   M[8] = _tmp2;
-  M[9] = _tmp6;
-  const Scalar _tmp9 = params.m * params.l * params.l - Scalar(2) * params.a * params.l * params.m
-      + params.a * params.a * params.m;
-  M[10] = _tmp9;
+  M[9] = _tmp4;
+  const Scalar _tmp6 = _tmp1 * _tmp1 * params.m;
+  M[10] = _tmp6;
   M[11] = Scalar(0);
-  M[12] = _tmp4;
-  M[13] = _tmp8;
+  M[12] = _tmp3;
+  M[13] = _tmp5;
   M[14] = Scalar(0);
-  M[15] = _tmp9;
+  M[15] = _tmp6;
 }
 
 // kinetic energy T = 1/2 v^T M(q) v
-// Total ops: 65
+// Total ops: 46
 template <typename Scalar>
 inline Scalar kinetic_energy(const Scalar q[kNumCoordinates], const Scalar v[kNumCoordinates],
     const Parameters<Scalar>& params) noexcept {
   using std::cos; using std::sin;
-  const Scalar _tmp0 = cos(q[2]);
-  const Scalar _tmp1 = params.m * params.l * params.l - Scalar(2) * params.a * params.l * params.m
-      + params.a * params.a * params.m;
-  const Scalar _tmp2 = cos(q[3]);
-  const Scalar _tmp3 = sin(q[3]);
-  const Scalar _tmp4 = Scalar(2) * params.m + params.mh;
-  const Scalar _tmp5 = sin(q[2]);
-  return v[2] * v[0] * (-params.a * params.m * _tmp0 + params.l * params.m * _tmp0)
-      + (Scalar(1) / Scalar(2)) * _tmp1 * v[3] * v[3] + (params.l * params.m * _tmp2
-      - params.a * params.m * _tmp2) * v[3] * v[0] - (-params.l * params.m * _tmp3
-      + params.a * params.m * _tmp3) * v[3] * v[1] + (Scalar(1) / Scalar(2)) * _tmp4 * v[1] * v[1]
-      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * _tmp4
-      + (Scalar(1) / Scalar(2)) * _tmp1 * v[2] * v[2] + v[2] * v[1] * (-params.a * params.m * _tmp5
-      + params.l * params.m * _tmp5);
+  const Scalar _tmp0 = params.a - params.l;
+  const Scalar _tmp1 = _tmp0 * _tmp0;
+  const Scalar _tmp2 = Scalar(2) * params.m + params.mh;
+  return -params.m * v[3] * v[1] * _tmp0 * sin(q[3]) - params.m * v[2] * v[0] * _tmp0 * cos(q[2])
+      + (Scalar(1) / Scalar(2)) * _tmp1 * params.m * v[2] * v[2]
+      + (Scalar(1) / Scalar(2)) * _tmp1 * params.m * v[3] * v[3]
+      - params.m * v[3] * v[0] * _tmp0 * cos(q[3]) + (Scalar(1) / Scalar(2)) * _tmp2 * v[1] * v[1]
+      + (Scalar(1) / Scalar(2)) * v[0] * v[0] * _tmp2 - params.m * v[2] * v[1] * _tmp0 * sin(q[2]);
 }
 
 // constraint residuals f_a(q) (f[kNumConstraints])
@@ -246,7 +236,7 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 128
+// Total ops: 127
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -269,43 +259,41 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar _tmp1 = sin(q[2]);
-  const Scalar M_th_st_yh = -params.a * params.m * _tmp1 + params.l * params.m * _tmp1;
   const Scalar inv_D_xh = Scalar(1) / (Scalar(2) * params.m + params.mh);
-  const Scalar bu_heel_th_st = -M_th_st_yh * inv_D_xh;
-  const Scalar M_th_st_th_st = params.m * params.l * params.l
-      - Scalar(2) * params.a * params.l * params.m + params.a * params.a * params.m;
-  const Scalar _tmp2 = -M_th_st_th_st;
+  const Scalar _tmp1 = params.a - params.l;
+  const Scalar _tmp2 = _tmp1 * _tmp1;
   const Scalar _tmp3 = cos(q[2]);
-  const Scalar M_th_st_xh = -params.a * params.m * _tmp3 + params.l * params.m * _tmp3;
-  const Scalar _tmp4 = M_th_st_yh * M_th_st_yh * inv_D_xh + _tmp2
-      + M_th_st_xh * M_th_st_xh * inv_D_xh;
-  const Scalar _tmp5 = Scalar(1) / _tmp4;
-  const Scalar R_heel_yh = -inv_D_xh;
-  const Scalar _tmp6 = cos(q[3]);
-  const Scalar M_th_sw_xh = params.l * params.m * _tmp6 - params.a * params.m * _tmp6;
-  const Scalar _tmp7 = -params.l * params.m * _tmp0 + params.a * params.m * _tmp0;
-  const Scalar _tmp8 = M_th_sw_xh * inv_D_xh * M_th_st_xh - _tmp7 * M_th_st_yh * inv_D_xh;
-  const Scalar _tmp9 = -_tmp8 * _tmp8 * _tmp5 + inv_D_xh * M_th_sw_xh * M_th_sw_xh
-      + inv_D_xh * _tmp7 * _tmp7 + _tmp2;
-  const Scalar _tmp10 = Scalar(1) / _tmp9;
-  const Scalar bu_heel_th_sw = _tmp8 * M_th_st_yh * inv_D_xh * _tmp5 + _tmp7 * inv_D_xh
-      + params.l * _tmp0;
-  const Scalar _tmp11 = Scalar(1) / (bu_heel_th_st * bu_heel_th_st * _tmp5 + R_heel_yh
-      + _tmp10 * bu_heel_th_sw * bu_heel_th_sw);
-  const Scalar _tmp12 = M_th_st_yh * inv_D_xh * _tmp5 + _tmp8 * _tmp10 * bu_heel_th_sw * _tmp5;
-  const Scalar v_after_0 = v0[0] - _tmp11 * (inv_D_xh * M_th_st_xh * _tmp12
-      - M_th_sw_xh * _tmp10 * inv_D_xh * bu_heel_th_sw) * gamma0_heel;
-  const Scalar _tmp13 = _tmp11 * (M_th_st_yh * inv_D_xh * _tmp12
-      + _tmp10 * _tmp7 * inv_D_xh * bu_heel_th_sw + R_heel_yh) * gamma0_heel;
-  const Scalar v_after_1 = -_tmp13 + v0[1];
-  const Scalar v_after_2 = v0[2] + _tmp11 * gamma0_heel * _tmp12;
-  const Scalar _tmp14 = _tmp10 * _tmp11 * bu_heel_th_sw * gamma0_heel - v0[3];
-  const Scalar v_after_3 = -_tmp14;
-  const Scalar mu = -_tmp11 * gamma0_heel;
-  const Scalar gamma_after = -params.l * _tmp14 * _tmp0 - _tmp13 + v0[1];
-  const Scalar _tmp15 = Scalar(1) / M_th_st_th_st;
-  const Scalar det_ratio = _tmp9 * _tmp15 * _tmp15 * _tmp4;
+  const Scalar _tmp4 = params.m * params.m;
+  const Scalar _tmp5 = sin(q[2]);
+  const Scalar _tmp6 = -_tmp2 * params.m + _tmp3 * _tmp3 * _tmp2 * inv_D_xh * _tmp4
+      + _tmp2 * inv_D_xh * _tmp5 * _tmp5 * _tmp4;
+  const Scalar _tmp7 = Scalar(1) / _tmp6;
+  const Scalar _tmp8 = cos(q[3]);
+  const Scalar _tmp9 = _tmp2 * inv_D_xh * _tmp4 * _tmp0 * _tmp5
+      + _tmp2 * inv_D_xh * _tmp4 * _tmp8 * _tmp3;
+  const Scalar bu_heel_th_sw = params.l * _tmp0 + params.m * inv_D_xh * _tmp1 * _tmp0
+      - params.m * _tmp7 * inv_D_xh * _tmp1 * _tmp9 * _tmp5;
+  const Scalar M_th_st_th_st = _tmp2 * params.m;
+  const Scalar D_th_sw = _tmp9 * _tmp9 * _tmp7 - _tmp2 * _tmp8 * _tmp8 * inv_D_xh * _tmp4
+      + M_th_st_th_st - _tmp2 * _tmp0 * _tmp0 * inv_D_xh * _tmp4;
+  const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
+  const Scalar bu_heel_th_st = params.m * inv_D_xh * _tmp1 * _tmp5;
+  const Scalar _tmp10 = Scalar(1) / (inv_D_xh + bu_heel_th_sw * bu_heel_th_sw * inv_D_th_sw
+      - _tmp7 * bu_heel_th_st * bu_heel_th_st);
+  const Scalar Rv_heel_th_st = _tmp7 * bu_heel_th_sw * inv_D_th_sw * _tmp9
+      + params.m * _tmp7 * inv_D_xh * _tmp1 * _tmp5;
+  const Scalar v_after_0 = -_tmp10 * (params.m * bu_heel_th_sw * inv_D_xh * _tmp1 * _tmp8
+      * inv_D_th_sw - Rv_heel_th_st * params.m * inv_D_xh * _tmp1 * _tmp3) * gamma0_heel + v0[0];
+  const Scalar _tmp11 = inv_D_xh + params.m * bu_heel_th_sw * inv_D_xh * _tmp1 * inv_D_th_sw * _tmp0
+      - Rv_heel_th_st * params.m * inv_D_xh * _tmp1 * _tmp5;
+  const Scalar v_after_1 = -_tmp10 * _tmp11 * gamma0_heel + v0[1];
+  const Scalar v_after_2 = v0[2] + Rv_heel_th_st * _tmp10 * gamma0_heel;
+  const Scalar _tmp12 = v0[3] - bu_heel_th_sw * _tmp10 * gamma0_heel * inv_D_th_sw;
+  const Scalar v_after_3 = _tmp12;
+  const Scalar mu = _tmp10 * gamma0_heel;
+  const Scalar gamma_after = v0[1] + _tmp12 * params.l * _tmp0 - _tmp10 * _tmp11 * gamma0_heel;
+  const Scalar _tmp13 = Scalar(1) / M_th_st_th_st;
+  const Scalar det_ratio = -_tmp6 * D_th_sw * _tmp13 * _tmp13;
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -386,7 +374,7 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 126
+// Total ops: 130
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -410,41 +398,41 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar inv_D_xh = Scalar(1) / (Scalar(2) * params.m + params.mh);
-  const Scalar _tmp2 = cos(q[2]);
-  const Scalar M_th_st_xh = -params.a * params.m * _tmp2 + params.l * params.m * _tmp2;
-  const Scalar L_th_st_xh = inv_D_xh * M_th_st_xh;
-  const Scalar _tmp3 = sin(q[2]);
-  const Scalar M_th_st_yh = -params.a * params.m * _tmp3 + params.l * params.m * _tmp3;
-  const Scalar M_th_st_th_st = params.m * params.l * params.l
-      - Scalar(2) * params.a * params.l * params.m + params.a * params.a * params.m;
-  const Scalar _tmp4 = -M_th_st_th_st;
-  const Scalar _tmp5 = M_th_st_yh * M_th_st_yh * inv_D_xh + _tmp4
-      + M_th_st_xh * M_th_st_xh * inv_D_xh;
-  const Scalar _tmp6 = Scalar(1) / _tmp5;
-  const Scalar M_th_sw_xh = params.l * params.m * _tmp0 - params.a * params.m * _tmp0;
-  const Scalar _tmp7 = sin(q[3]);
-  const Scalar _tmp8 = -params.l * params.m * _tmp7 + params.a * params.m * _tmp7;
-  const Scalar _tmp9 = M_th_sw_xh * inv_D_xh * M_th_st_xh - _tmp8 * M_th_st_yh * inv_D_xh;
-  const Scalar _tmp10 = -_tmp9 * _tmp9 * _tmp6 + inv_D_xh * M_th_sw_xh * M_th_sw_xh
-      + inv_D_xh * _tmp8 * _tmp8 + _tmp4;
-  const Scalar _tmp11 = Scalar(1) / _tmp10;
-  const Scalar _tmp12 = -M_th_sw_xh * inv_D_xh + _tmp9 * inv_D_xh * M_th_st_xh * _tmp6
-      + params.l * _tmp0;
-  const Scalar _tmp13 = Scalar(1) / (L_th_st_xh * L_th_st_xh * _tmp6 - inv_D_xh
-      + _tmp11 * _tmp12 * _tmp12);
-  const Scalar Rv_heel_slip_th_st = _tmp9 * _tmp11 * _tmp12 * _tmp6 + inv_D_xh * M_th_st_xh * _tmp6;
-  const Scalar _tmp14 = _tmp13 * _tmp1 * (M_th_sw_xh * _tmp11 * inv_D_xh * _tmp12
-      - inv_D_xh * M_th_st_xh * Rv_heel_slip_th_st + inv_D_xh);
-  const Scalar v_after_0 = v0[0] + _tmp14;
-  const Scalar v_after_1 = v0[1] - _tmp13 * (M_th_st_yh * inv_D_xh * Rv_heel_slip_th_st
-      + _tmp11 * _tmp8 * inv_D_xh * _tmp12) * _tmp1;
-  const Scalar v_after_2 = v0[2] + _tmp13 * _tmp1 * Rv_heel_slip_th_st;
-  const Scalar _tmp15 = _tmp11 * _tmp13 * _tmp1 * _tmp12 - v0[3];
-  const Scalar v_after_3 = -_tmp15;
-  const Scalar mu = _tmp13 * _tmp1;
-  const Scalar gamma_after = -v0[0] - _tmp14 + _tmp15 * params.l * _tmp0;
-  const Scalar _tmp16 = Scalar(1) / M_th_st_th_st;
-  const Scalar det_ratio = _tmp10 * _tmp16 * _tmp16 * _tmp5;
+  const Scalar _tmp2 = params.a - params.l;
+  const Scalar _tmp3 = _tmp2 * _tmp2;
+  const Scalar _tmp4 = cos(q[2]);
+  const Scalar _tmp5 = params.m * params.m;
+  const Scalar _tmp6 = sin(q[2]);
+  const Scalar _tmp7 = -_tmp3 * params.m + _tmp4 * _tmp4 * _tmp3 * inv_D_xh * _tmp5
+      + _tmp3 * inv_D_xh * _tmp6 * _tmp6 * _tmp5;
+  const Scalar _tmp8 = Scalar(1) / _tmp7;
+  const Scalar _tmp9 = sin(q[3]);
+  const Scalar _tmp10 = _tmp3 * inv_D_xh * _tmp5 * _tmp9 * _tmp6
+      + _tmp3 * inv_D_xh * _tmp5 * _tmp0 * _tmp4;
+  const Scalar _tmp11 = -params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4 * _tmp10 + params.l * _tmp0
+      + params.m * inv_D_xh * _tmp2 * _tmp0;
+  const Scalar M_th_st_th_st = _tmp3 * params.m;
+  const Scalar D_th_sw = _tmp10 * _tmp10 * _tmp8 - _tmp3 * _tmp0 * _tmp0 * inv_D_xh * _tmp5
+      + M_th_st_th_st - _tmp3 * _tmp9 * _tmp9 * inv_D_xh * _tmp5;
+  const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
+  const Scalar _tmp12 = _tmp8 * _tmp11 * inv_D_th_sw * _tmp10
+      + params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar Rv_heel_slip_xh = inv_D_xh
+      + params.m * _tmp11 * inv_D_xh * _tmp2 * _tmp0 * inv_D_th_sw
+      - params.m * inv_D_xh * _tmp12 * _tmp2 * _tmp4;
+  const Scalar L_th_st_xh = -params.m * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar _tmp13 = Scalar(1) / (inv_D_th_sw * _tmp11 * _tmp11 + inv_D_xh
+      - _tmp8 * L_th_st_xh * L_th_st_xh);
+  const Scalar v_after_0 = v0[0] - Rv_heel_slip_xh * _tmp1 * _tmp13;
+  const Scalar v_after_1 = v0[1] - (params.m * _tmp11 * inv_D_xh * _tmp2 * inv_D_th_sw * _tmp9
+      - params.m * inv_D_xh * _tmp12 * _tmp2 * _tmp6) * _tmp1 * _tmp13;
+  const Scalar v_after_2 = v0[2] + _tmp1 * _tmp12 * _tmp13;
+  const Scalar _tmp14 = -_tmp11 * _tmp1 * inv_D_th_sw * _tmp13 + v0[3];
+  const Scalar v_after_3 = _tmp14;
+  const Scalar mu = -_tmp1 * _tmp13;
+  const Scalar gamma_after = Rv_heel_slip_xh * _tmp1 * _tmp13 - v0[0] - params.l * _tmp14 * _tmp0;
+  const Scalar _tmp15 = Scalar(1) / M_th_st_th_st;
+  const Scalar det_ratio = -_tmp7 * D_th_sw * _tmp15 * _tmp15;
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -551,7 +539,7 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 163
+// Total ops (before the LCP): 191
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -585,70 +573,69 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar u_free_3 = v0[3];
   const Scalar M_xh_xh = Scalar(2) * params.m + params.mh;
   const Scalar inv_D_xh = Scalar(1) / M_xh_xh;
-  const Scalar _tmp2 = cos(q[2]);
-  const Scalar M_th_st_xh = -params.a * params.m * _tmp2 + params.l * params.m * _tmp2;
-  const Scalar _tmp3 = sin(q[2]);
-  const Scalar M_th_st_yh = -params.a * params.m * _tmp3 + params.l * params.m * _tmp3;
-  const Scalar M_th_st_th_st = params.m * params.l * params.l
-      - Scalar(2) * params.a * params.l * params.m + params.a * params.a * params.m;
-  const Scalar _tmp4 = -M_th_st_th_st;
-  const Scalar _tmp5 = M_th_st_yh * M_th_st_yh * inv_D_xh + _tmp4
-      + M_th_st_xh * M_th_st_xh * inv_D_xh;
-  const Scalar _tmp6 = Scalar(1) / _tmp5;
-  const Scalar M_th_sw_xh = params.l * params.m * _tmp1 - params.a * params.m * _tmp1;
-  const Scalar _tmp7 = -params.l * params.m * _tmp0 + params.a * params.m * _tmp0;
-  const Scalar _tmp8 = M_th_sw_xh * inv_D_xh * M_th_st_xh - _tmp7 * M_th_st_yh * inv_D_xh;
-  const Scalar _tmp9 = -_tmp8 * _tmp8 * _tmp6 + inv_D_xh * M_th_sw_xh * M_th_sw_xh
-      + inv_D_xh * _tmp7 * _tmp7 + _tmp4;
-  const Scalar _tmp10 = Scalar(1) / _tmp9;
-  const Scalar bu_heel_th_sw = _tmp8 * M_th_st_yh * inv_D_xh * _tmp6 + _tmp7 * inv_D_xh
-      + params.l * _tmp0;
-  const Scalar _tmp11 = M_th_st_yh * inv_D_xh * _tmp6 + _tmp8 * _tmp10 * bu_heel_th_sw * _tmp6;
-  const Scalar R_0_0 = inv_D_xh * M_th_st_xh * _tmp11
-      - M_th_sw_xh * _tmp10 * inv_D_xh * bu_heel_th_sw;
-  const Scalar R_0_1 = M_th_st_yh * inv_D_xh * _tmp11 + _tmp10 * _tmp7 * inv_D_xh * bu_heel_th_sw
-      - inv_D_xh;
-  const Scalar R_0_2 = -_tmp11;
-  const Scalar R_heel_th_sw = _tmp10 * bu_heel_th_sw;
+  const Scalar _tmp2 = params.a - params.l;
+  const Scalar _tmp3 = _tmp2 * _tmp2;
+  const Scalar _tmp4 = cos(q[2]);
+  const Scalar _tmp5 = params.m * params.m;
+  const Scalar _tmp6 = sin(q[2]);
+  const Scalar _tmp7 = -_tmp3 * params.m + _tmp4 * _tmp4 * _tmp3 * inv_D_xh * _tmp5
+      + _tmp3 * inv_D_xh * _tmp6 * _tmp6 * _tmp5;
+  const Scalar _tmp8 = Scalar(1) / _tmp7;
+  const Scalar _tmp9 = _tmp3 * inv_D_xh * _tmp5 * _tmp0 * _tmp6
+      + _tmp3 * inv_D_xh * _tmp5 * _tmp1 * _tmp4;
+  const Scalar bu_heel_th_sw = params.l * _tmp0 + params.m * inv_D_xh * _tmp2 * _tmp0
+      - params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp9 * _tmp6;
+  const Scalar M_th_st_th_st = _tmp3 * params.m;
+  const Scalar D_th_sw = _tmp9 * _tmp9 * _tmp8 - _tmp3 * _tmp1 * _tmp1 * inv_D_xh * _tmp5
+      + M_th_st_th_st - _tmp3 * _tmp0 * _tmp0 * inv_D_xh * _tmp5;
+  const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
+  const Scalar R_heel_th_st = params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp6;
+  const Scalar Rv_heel_th_st = _tmp8 * bu_heel_th_sw * inv_D_th_sw * _tmp9 + R_heel_th_st;
+  const Scalar R_0_0 = -params.m * bu_heel_th_sw * inv_D_xh * _tmp2 * _tmp1 * inv_D_th_sw
+      + Rv_heel_th_st * params.m * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar R_0_1 = -inv_D_xh - params.m * bu_heel_th_sw * inv_D_xh * _tmp2 * inv_D_th_sw * _tmp0
+      + Rv_heel_th_st * params.m * inv_D_xh * _tmp2 * _tmp6;
+  const Scalar R_0_2 = Rv_heel_th_st;
+  const Scalar R_heel_th_sw = -bu_heel_th_sw * inv_D_th_sw;
   const Scalar R_0_3 = R_heel_th_sw;
-  const Scalar _tmp12 = -M_th_sw_xh * inv_D_xh + _tmp8 * inv_D_xh * M_th_st_xh * _tmp6
-      + params.l * _tmp1;
-  const Scalar R_heel_slip_th_st = inv_D_xh * M_th_st_xh * _tmp6;
-  const Scalar Rv_heel_slip_th_st = _tmp8 * _tmp10 * _tmp12 * _tmp6 + R_heel_slip_th_st;
-  const Scalar R_1_0 = M_th_sw_xh * _tmp10 * inv_D_xh * _tmp12
-      - inv_D_xh * M_th_st_xh * Rv_heel_slip_th_st + inv_D_xh;
-  const Scalar R_1_1 = -M_th_st_yh * inv_D_xh * Rv_heel_slip_th_st
-      - _tmp10 * _tmp7 * inv_D_xh * _tmp12;
-  const Scalar R_1_2 = Rv_heel_slip_th_st;
-  const Scalar R_heel_slip_th_sw = -_tmp10 * _tmp12;
+  const Scalar _tmp10 = -params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4 * _tmp9 + params.l * _tmp1
+      + params.m * inv_D_xh * _tmp2 * _tmp1;
+  const Scalar _tmp11 = _tmp8 * _tmp10 * inv_D_th_sw * _tmp9
+      + params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar R_1_0 = inv_D_xh + params.m * _tmp10 * inv_D_xh * _tmp2 * _tmp1 * inv_D_th_sw
+      - params.m * inv_D_xh * _tmp11 * _tmp2 * _tmp4;
+  const Scalar R_1_1 = params.m * _tmp10 * inv_D_xh * _tmp2 * inv_D_th_sw * _tmp0
+      - params.m * inv_D_xh * _tmp11 * _tmp2 * _tmp6;
+  const Scalar R_1_2 = -_tmp11;
+  const Scalar R_heel_slip_th_sw = _tmp10 * inv_D_th_sw;
   const Scalar R_1_3 = R_heel_slip_th_sw;
-  const Scalar _tmp13 = inv_D_xh * inv_D_xh;
-  const Scalar _tmp14 = -M_xh_xh * _tmp13;
-  const Scalar R_heel_th_st = -M_th_st_yh * inv_D_xh * _tmp6;
-  const Scalar D_0_0 = -_tmp9 * R_heel_th_sw * R_heel_th_sw - _tmp14
-      - R_heel_th_st * R_heel_th_st * _tmp5;
-  const Scalar D_0_1 = M_th_st_yh * M_th_st_xh * _tmp6 * _tmp6 * _tmp13 * _tmp5
-      + _tmp9 * _tmp12 * bu_heel_th_sw * _tmp10 * _tmp10;
-  const Scalar D_1_1 = -R_heel_slip_th_st * R_heel_slip_th_st * _tmp5 - _tmp14
-      - _tmp9 * R_heel_slip_th_sw * R_heel_slip_th_sw;
+  const Scalar _tmp12 = inv_D_xh * inv_D_xh;
+  const Scalar _tmp13 = M_xh_xh * _tmp12;
+  const Scalar D_0_0 = -_tmp7 * R_heel_th_st * R_heel_th_st + D_th_sw * R_heel_th_sw * R_heel_th_sw
+      + _tmp13;
+  const Scalar D_0_1 = -_tmp10 * bu_heel_th_sw * D_th_sw * inv_D_th_sw * inv_D_th_sw
+      + _tmp8 * _tmp8 * _tmp3 * _tmp7 * _tmp5 * _tmp12 * _tmp4 * _tmp6;
+  const Scalar R_heel_slip_th_st = -params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar D_1_1 = R_heel_slip_th_sw * R_heel_slip_th_sw * D_th_sw + _tmp13
+      - _tmp7 * R_heel_slip_th_st * R_heel_slip_th_st;
   const Scalar q1_0 = gamma0_heel;
   const Scalar e_0 = Scalar(0);
   const Scalar q1_1 = gamma0_heel_slip;
   const Scalar e_1 = Scalar(0);
   const Scalar M_0_0 = M_xh_xh;
   const Scalar M_0_1 = Scalar(0);
-  const Scalar M_0_2 = M_th_st_xh;
-  const Scalar M_0_3 = M_th_sw_xh;
+  const Scalar M_0_2 = -params.m * _tmp2 * _tmp4;
+  const Scalar M_0_3 = -params.m * _tmp2 * _tmp1;
   const Scalar M_1_1 = M_xh_xh;
-  const Scalar M_1_2 = M_th_st_yh;
-  const Scalar M_1_3 = -_tmp7;
+  const Scalar M_1_2 = -params.m * _tmp2 * _tmp6;
+  const Scalar M_1_3 = -params.m * _tmp2 * _tmp0;
   const Scalar M_2_2 = M_th_st_th_st;
   const Scalar M_2_3 = Scalar(0);
   const Scalar M_3_3 = M_th_st_th_st;
   const Scalar nr_0 = Scalar(1);
   const Scalar nr_1 = Scalar(1);
-  const Scalar _tmp15 = Scalar(1) / M_th_st_th_st;
-  const Scalar det_ratio = _tmp9 * _tmp15 * _tmp15 * _tmp5;
+  const Scalar _tmp14 = Scalar(1) / M_th_st_th_st;
+  const Scalar det_ratio = -_tmp7 * D_th_sw * _tmp14 * _tmp14;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;

@@ -273,10 +273,15 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
     // phase 2: q2 = B w + b0 also carries the phase-1 velocity errors
     if (k == 1) delta_q += c.e_norm * (1 + e_max) * (b.data_gen + b.data_generic) * b.v0_m;
     b.delta_q[k] = delta_q;
+    bool flagged = false;
     for (Eigen::Index j = 0; j < lambda[k].size(); ++j)
-      b.ambiguous[k] |= lambda[k](j) * c.sigma_min * c.sigma_min <= delta_q &&
-                        gap[k](j) <= delta_q * (1 + cond_d);
-    b.lcp[k] = b.ambiguous[k] ? shift / (c.sigma_min * b.v0_m) : 0.0;
+      flagged |= lambda[k](j) * c.sigma_min * c.sigma_min <= delta_q &&
+                 gap[k](j) <= delta_q * (1 + cond_d);
+    b.lcp[k] = flagged ? shift / (c.sigma_min * b.v0_m) : 0.0;
+    // A plastic set (every e = 0) releases nothing: q2 = g1 >= 0 up to rounding, so phase 2
+    // ends at lambda2 ~ 0 in both methods whichever active set each picks, and its ambiguity
+    // costs only the lcp term above; it is no ambiguity of the verdict.
+    b.ambiguous[k] = flagged && !(k == 1 && e_max == 0);
     phase_gen[k] = b.data_gen * size[k] / b.v0_m + b.lcp[k];
     phase_both[k] = (b.data_gen + b.data_generic) * size[k] / b.v0_m + b.lcp[k];
   }

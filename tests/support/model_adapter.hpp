@@ -22,6 +22,8 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "impactgen/impact_types.hpp"
@@ -29,6 +31,16 @@
 #include "parameters.hpp"
 
 namespace impactgen_test {
+
+// true for a format v2 model: it has mass_matrix(q, t, params, M) (C++17: the embedded state
+// generator includes this header too)
+template <typename M, typename = void>
+struct HasMassMatrix : std::false_type {};
+template <typename M>
+struct HasMassMatrix<M, std::void_t<decltype(M::mass_matrix(
+                            std::declval<const double*>(), 0.0,
+                            std::declval<const typename M::template Parameters<double>&>(),
+                            std::declval<double*>()))>> : std::true_type {};
 
 template <typename M>
 struct TestModel : M {
@@ -40,10 +52,7 @@ struct TestModel : M {
   static constexpr std::size_t kP = M::kNumParameters;
   static constexpr bool kQr = std::string_view(M::kStrategy) != "cofactor";  // orthogonal
   // format v2 (generalized coordinates, M(q)); v1 has masses(params, m) instead
-  static constexpr bool kGeneralized =
-      requires(const double* q, double* out, const typename M::template Parameters<double>& p) {
-    M::mass_matrix(q, 0.0, p, out);
-  };
+  static constexpr bool kGeneralized = HasMassMatrix<M>::value;
   template <typename S>
   using Result = typename M::template ImpactResult<S>;
 

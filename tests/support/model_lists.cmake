@@ -10,9 +10,8 @@
 #   SetModels          ::impactgen::TypeList<...> of every model (the impact-set suites run over
 #                      their Model::ImpactSets)
 #   V2ModelList        ::impactgen::TypeList<...> of the format v2 models of both (a top-level
-#                      `coordinates` key): kept out of the three lists above until their typed
-#                      suites take M(q) instead of v1's `masses` (issue 12); test_random_inputs.cpp
-#                      runs them, tests/models/test_v2_*.cpp test them by name
+#                      `coordinates` key), also in the lists above (the typed suites take M(q)
+#                      through TestModel, model_adapter.hpp), for suites about v2 alone
 #   RestitutionScenes  ::impactgen::TypeList<ScenePair<scene, base>...>: every SCENES model
 #                      <base>_restitution whose <base> is listed too
 # The namespace of a model is its top-level `name`, read from the file (a file without one, or
@@ -89,7 +88,6 @@ function(impactgen_test_model_lists header)
       _impactgen_test_model_is_v2(is_v2 "${file}")
       if(is_v2)
         list(APPEND v2_models "::${name}::Model")
-        continue()
       endif()
       list(APPEND all "::${name}::Model")
       if(kind STREQUAL "EXAMPLES")
@@ -129,8 +127,7 @@ function(impactgen_test_model_lists header)
       "using SetModels = ::impactgen::TypeList<${all_text}>;\n\n"
       "// every scene <base>_restitution.toml with its <base> model\n"
       "using RestitutionScenes = ::impactgen::TypeList<\n    ${pairs_text}>;\n\n"
-      "// the format v2 models (generalized coordinates): not in the lists above until their typed\n"
-      "// suites take M(q)\n"
+      "// the format v2 models (generalized coordinates), also in the lists above\n"
       "using V2ModelList = ::impactgen::TypeList<${v2_text}>;\n\n"
       "}  // namespace impactgen_test\n")
   file(CONFIGURE OUTPUT "${header}" CONTENT "${text}" @ONLY)

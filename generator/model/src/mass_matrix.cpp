@@ -60,12 +60,54 @@ Matrix body_angular_jacobian(const Body& body, const Model& model) {
   return Jw;
 }
 
-// e expanded with sin(a)^2 -> 1 - cos(a)^2 (also in higher even powers): exact, and it cancels
-// the sin^2 + cos^2 sums the kinematics produce
-ex simplified(const ex& e) {
+// Replaces every subexpression free of the coordinates (a parameter expression such as
+// m*(l - a)^2) by one opaque symbol, the same for equal subexpressions, so that expanding in the
+// coordinates' functions never multiplies it out: (l - a)^2 expanded to l^2 - 2 l a + a^2 would
+// cancel where a is close to l.
+class FreezeConstants : public GiNaC::map_function {
+ public:
+  explicit FreezeConstants(const Model& model) : model_(model) {}
+
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return e;
+    if (!depends_on_coordinates(e)) {
+      for (const auto& [symbol, value] : frozen_)
+        if (value.is_equal(e)) return symbol;
+      const GiNaC::symbol symbol("frozen_" + std::to_string(frozen_.size()));
+      frozen_.emplace_back(symbol, e);
+      return symbol;
+    }
+    return e.map(*this);
+  }
+
+  // the substitution back to the frozen subexpressions
+  GiNaC::exmap thawed() const {
+    GiNaC::exmap back;
+    for (const auto& [symbol, value] : frozen_) back[symbol] = value;
+    return back;
+  }
+
+ private:
+  bool depends_on_coordinates(const ex& e) const {
+    for (const Coordinate& c : model_.coordinates)
+      if (e.has(c.position)) return true;
+    return false;
+  }
+
+  const Model& model_;
+  std::vector<std::pair<ex, ex>> frozen_;
+};
+
+// e expanded in the coordinates' functions with sin(a)^2 -> 1 - cos(a)^2 (also in higher even
+// powers): exact, and it cancels the sin^2 + cos^2 sums the kinematics produce; parameter
+// subexpressions stay as written (FreezeConstants)
+ex simplified(const ex& e, const Model& model) {
+  FreezeConstants freeze(model);
+  const ex frozen = freeze(e);
   const GiNaC::wildcard a(0);
   const ex rule = GiNaC::pow(GiNaC::sin(a), 2) == 1 - GiNaC::pow(GiNaC::cos(a), 2);
-  return e.expand().subs(rule, GiNaC::subs_options::algebraic).expand();
+  const ex reduced = frozen.expand().subs(rule, GiNaC::subs_options::algebraic).expand();
+  return reduced.subs(freeze.thawed());
 }
 
 }  // namespace
@@ -101,7 +143,7 @@ Matrix generalized_mass_matrix(const Model& model) {
     }
   }
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i; j < n; ++j) M[j][i] = M[i][j] = simplified(M[i][j]);
+    for (std::size_t j = i; j < n; ++j) M[j][i] = M[i][j] = simplified(M[i][j], model);
   return M;
 }
 

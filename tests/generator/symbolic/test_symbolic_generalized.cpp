@@ -124,7 +124,9 @@ TEST_P(GeneralizedIdentities, HoldInTheMassMetricAndMatchTheReference) {
       const numeric before = value(contact.impact.normal_velocity_before, at);
       const numeric after = value(contact.impact.normal_velocity_after, at);
       const numeric e = value(contact.restitution, at);
-      if (before < 0) EXPECT_TRUE(small(after + e * before, before)) << contact.name;
+      if (before < 0) {
+        EXPECT_TRUE(small(after + e * before, before)) << contact.name;
+      }
       ++checked;
 
       const auto ref = impactgen::reference_impact(model, c, state, kDigits);

@@ -437,8 +437,8 @@ class TallyReport : public ::testing::Environment {
 };
 const ::testing::Environment* const kReport = ::testing::AddGlobalTestEnvironment(new TallyReport);
 
-// every model of models/ (v1, then v2), then the fixtures of this folder
-using RandomInputModels = typename Concat<ExampleModelList, V2ModelList, RandomInputFixtures>::type;
+// every model of models/, then the fixtures of this folder
+using RandomInputModels = typename Concat<ExampleModelList, RandomInputFixtures>::type;
 
 template <typename M>
 class RandomInputs : public ::testing::Test {};
