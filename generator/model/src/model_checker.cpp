@@ -424,9 +424,10 @@ class Checker {
           out.rotation.push_back({2, *angle});
       }
       for (const LocatedText& r : body.rotation) {
-        const int axis =
-            r.text.size() > 2 && r.text[1] == ':' ? std::string("xyz").find(r.text[0]) : -1;
-        if (axis < 0 || axis > 2) {
+        const std::size_t axis = r.text.size() > 2 && r.text[1] == ':'
+                                     ? std::string_view("xyz").find(r.text[0])
+                                     : std::string_view::npos;
+        if (axis > 2) {
           diags_.error(r.pos,
                        "rotation axis must be x, y or z, written \"axis:angle\" (e.g. "
                        "\"z:yaw\"), got '" +
@@ -434,7 +435,7 @@ class Checker {
           continue;
         }
         if (auto angle = placement(suffix_of(r, 2), "a rotation angle of " + subject, model))
-          out.rotation.push_back({axis, *angle});
+          out.rotation.push_back({static_cast<int>(axis), *angle});
       }
       model.bodies.push_back(std::move(out));
     }
