@@ -67,6 +67,7 @@ inline double condition_of(const Mat& mass) {
 
 // rows C M^-1/2 (as C L^-T, M = L L^T): the rows in the kinetic metric
 inline Mat kinetic_rows(const Mat& mass, const Mat& rows) {
+  if (rows.rows() == 0) return rows;  // Eigen's triangular solve binds a null reference on none
   const Eigen::LLT<Mat> llt(mass);
   return llt.matrixL().solve(rows.transpose()).transpose();
 }

@@ -65,6 +65,7 @@ class MassMetric {
   // W Z column by column
   Eigen::MatrixX<S> from_unit_columns(const Eigen::MatrixX<S>& Z) const {
     if (diagonal_) return inv_sqrt_m_.asDiagonal() * Z;
+    if (Z.cols() == 0) return Z;  // Eigen's triangular solve binds a null reference on none
     return L_.transpose().template triangularView<Eigen::Upper>().solve(Z);
   }
   // W^T b: a gradient in the unit metric (|W^T b| = |b|_{M^-1}, b.(W z) = (W^T b).z)
@@ -75,6 +76,7 @@ class MassMetric {
   // C W: rows in the unit metric (J = C M^-1/2 for v1)
   Eigen::MatrixX<S> unit_rows(const Eigen::MatrixX<S>& C) const {
     if (diagonal_) return C * inv_sqrt_m_.asDiagonal();
+    if (C.rows() == 0) return C;  // no rows (Eigen's triangular solve binds a null reference)
     return L_.template triangularView<Eigen::Lower>().solve(C.transpose()).transpose();
   }
   // M^-1 b

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <optional>
 
-#include "impactgen/cli/unit_metric.hpp"
 #include "impactgen/generic_impact.hpp"
+#include "impactgen/mass_matrix_impact.hpp"
 #include "impactgen/multi_contact.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 
@@ -26,10 +26,6 @@ Eigen::MatrixXd to_matrix(const std::vector<std::vector<GiNaC::numeric>>& rows, 
       out(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(i)) = rows[a][i].to_double();
   return out;
 }
-
-// the message of the generic path when M does not factor in double precision
-const char* const kNoCholesky =
-    "the mass matrix M rounded to double is not positive definite (no Cholesky factor)";
 
 // max |generic - reference| / max |v0|, when both computed an impact
 double relative_error(const Eigen::VectorXd& generic, const std::vector<GiNaC::numeric>& reference,
@@ -112,37 +108,32 @@ class EvalPrinter {
   }
 
   // the generic double path of one contact on the reference's data rounded to double (format
-  // v2: in the unit metric of M, unit_metric.hpp, and mapped back)
+  // v2: the runtime's mass-matrix overloads, mass_matrix_impact.hpp)
   nlohmann::ordered_json generic_single(const ReferenceImpact& ref) const {
-    Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
-    Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses), v = v0;
+    const Eigen::MatrixXd C = to_matrix(ref.constraint_jacobian, n);
+    const Eigen::VectorXd b = to_vector(ref.contact_gradient), m = to_vector(ref.masses);
+    const Eigen::MatrixXd M = to_matrix(ref.mass_matrix, n);
+    const double offset = ref.contact_offset.to_double();
     nlohmann::ordered_json g;
-    std::optional<UnitMetric> metric;  // format v2 only
-    if (model->generalized) {
-      metric.emplace(to_matrix(ref.mass_matrix, n));
-      if (!metric->positive_definite()) return {{"status", "degenerate"}, {"message", kNoCholesky}};
-      C = metric->rows(C);
-      b = metric->gradient(b);
-      m = metric->masses();
-      v = metric->to_unit(v0);
-    }
     Eigen::VectorXd velocities;
     ImpactStatus status;
     if (ref.restitution == 1) {
-      const auto generic = generic_impact<double>(C, b, m, v, ref.contact_offset.to_double());
+      const auto generic = model->generalized ? generic_impact<double>(C, b, M, v0, offset)
+                                              : generic_impact<double>(C, b, m, v0, offset);
       status = generic.status;
       velocities = generic.velocities_after;
       g["mu"] = generic.mu;
       g["cond_j"] = generic.cond_j;
     } else {
-      const auto generic =
-          multi_contact_impact(C, to_vector(ref.bilateral_offsets), b.transpose(),
-                               Eigen::VectorXd::Constant(1, ref.contact_offset.to_double()), m, v,
-                               ref.restitution.to_double());
+      const Eigen::VectorXd c = to_vector(ref.bilateral_offsets);
+      const Eigen::VectorXd b0 = Eigen::VectorXd::Constant(1, offset);
+      const double e = ref.restitution.to_double();
+      const auto generic = model->generalized
+                               ? multi_contact_impact(C, c, b.transpose(), b0, M, v0, e)
+                               : multi_contact_impact(C, c, b.transpose(), b0, m, v0, e);
       status = generic.status;
       velocities = generic.velocities_after;
     }
-    if (metric && velocities.size() == v.size()) velocities = metric->from_unit(velocities);
     g["status"] = to_string(status);
     if (status == ImpactStatus::ok || status == ImpactStatus::not_approaching) {
       nlohmann::ordered_json gv = nlohmann::ordered_json::object();
@@ -180,25 +171,17 @@ class EvalPrinter {
     out["generic"] = generic_simultaneous(ref);
   }
 
-  // the generic multi-contact solver on the reference's data rounded to double (format v2: in
-  // the unit metric of M, unit_metric.hpp, and mapped back)
+  // the generic multi-contact solver on the reference's data rounded to double (format v2: the
+  // runtime's mass-matrix overload, mass_matrix_impact.hpp)
   nlohmann::ordered_json generic_simultaneous(const ReferenceMultiImpact& ref) const {
-    Eigen::MatrixXd C = to_matrix(ref.bilateral_rows, n), B = to_matrix(ref.contact_gradients, n);
-    Eigen::VectorXd m = to_vector(ref.masses), v = v0;
-    std::optional<UnitMetric> metric;  // format v2 only
-    if (model->generalized) {
-      metric.emplace(to_matrix(ref.mass_matrix, n));
-      if (!metric->positive_definite()) return {{"status", "degenerate"}, {"message", kNoCholesky}};
-      C = metric->rows(C);
-      B = metric->rows(B);
-      m = metric->masses();
-      v = metric->to_unit(v0);
-    }
-    auto generic =
-        multi_contact_impact(C, to_vector(ref.bilateral_offsets), B, to_vector(ref.contact_offsets),
-                             m, v, to_vector(ref.restitution));
-    if (metric && generic.velocities_after.size() == v.size())
-      generic.velocities_after = metric->from_unit(generic.velocities_after);
+    const Eigen::MatrixXd C = to_matrix(ref.bilateral_rows, n);
+    const Eigen::MatrixXd B = to_matrix(ref.contact_gradients, n);
+    const Eigen::VectorXd c = to_vector(ref.bilateral_offsets), b0 = to_vector(ref.contact_offsets);
+    const Eigen::VectorXd e = to_vector(ref.restitution);
+    const Eigen::MatrixXd M = to_matrix(ref.mass_matrix, n);
+    const auto generic = model->generalized
+                             ? multi_contact_impact(C, c, B, b0, M, v0, e)
+                             : multi_contact_impact(C, c, B, b0, to_vector(ref.masses), v0, e);
     nlohmann::ordered_json g;
     g["status"] = to_string(generic.status);
     if (!generic.message.empty()) g["message"] = generic.message;
