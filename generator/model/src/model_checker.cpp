@@ -250,22 +250,9 @@ class Checker {
                      "point '" + out.name + "' must have 1 to 3 coordinates, got " +
                          std::to_string(point.coordinates.size()));
       }
-      for (const LocatedText& coordinate : point.coordinates) {
-        if (!check_name(coordinate, "coordinate")) {
-          if (is_identifier(coordinate.text)) poison(coordinate.text);
-          continue;
-        }
-        if (!claim(coordinate, "coordinate", "symbol", kSymbolRule)) {
-          poison(coordinate.text);
-          continue;
-        }
-        Coordinate c{coordinate.text, GiNaC::realsymbol(coordinate.text),
-                     GiNaC::realsymbol("v_" + coordinate.text), model.points.size(),
-                     coordinate.pos};
-        symbols_[c.name] = c.position;
-        out.coordinates.push_back(model.coordinates.size());
-        model.coordinates.push_back(c);
-      }
+      for (const LocatedText& coordinate : point.coordinates)
+        if (add_coordinate(coordinate, model.points.size(), model))
+          out.coordinates.push_back(model.coordinates.size() - 1);
       model.points.push_back(std::move(out));
     }
     for (std::size_t i = 0; i < parsed_.points.size(); ++i) {
@@ -279,13 +266,17 @@ class Checker {
   // a mass expression in parameters, positive at the default parameter values; `subject` is
   // "point 'name'" or "body 'name'"
   GiNaC::ex check_mass(const LocatedText& text, const std::string& subject, const Model& model) {
-    return check_parameter_quantity(text, "mass of " + subject, model, /*zero_allowed=*/false);
+    return check_parameter_quantity(text, "mass of " + subject, model, Sign::positive);
   }
 
-  // an expression in the parameters only, positive (or, when zero_allowed, not negative) at the
-  // default parameter values; `what` names it in messages ("mass of point 'p'")
+  // what check_parameter_quantity requires of the value at the default parameters
+  enum class Sign { positive, nonnegative, any };
+
+  // an expression in the parameters only, of the given sign at the default parameter values;
+  // `what` names it in messages ("mass of point 'p'")
   GiNaC::ex check_parameter_quantity(const LocatedText& text, const std::string& what,
-                                     const Model& model, bool zero_allowed) {
+                                     const Model& model, Sign required) {
+    const bool zero_allowed = required == Sign::nonnegative;
     auto mass = parse(text, symbols_);
     if (!mass) return 1;
     // the coordinate written first in the text
@@ -303,7 +294,7 @@ class Checker {
                        " may depend only on parameters");
       return 1;
     }
-    if (is_poisoned(*mass)) return *mass;
+    if (is_poisoned(*mass) || required == Sign::any) return *mass;
     const SignDecision sign = decide_sign(*mass, default_values(model));
     const bool is_number = GiNaC::is_a<GiNaC::numeric>(*mass);
     const std::string got =
@@ -330,20 +321,25 @@ class Checker {
       diags_.error(parsed_.coordinates_pos,
                    "'coordinates' is empty: a format v2 model needs at least one generalized "
                    "coordinate");
-    for (const LocatedText& coordinate : *parsed_.coordinates) {
-      if (!check_name(coordinate, "coordinate")) {
-        if (is_identifier(coordinate.text)) poison(coordinate.text);
-        continue;
-      }
-      if (!claim(coordinate, "coordinate", "symbol", kSymbolRule)) {
-        poison(coordinate.text);
-        continue;
-      }
-      Coordinate c{coordinate.text, GiNaC::realsymbol(coordinate.text),
-                   GiNaC::realsymbol("v_" + coordinate.text), 0, coordinate.pos};
-      symbols_[c.name] = c.position;
-      model.coordinates.push_back(c);
+    for (const LocatedText& coordinate : *parsed_.coordinates) add_coordinate(coordinate, 0, model);
+  }
+
+  // a coordinate (of point `point` in v1) checked and claimed as a symbol, appended to the
+  // model; false (after reporting, its name poisoned) when its name is unusable
+  bool add_coordinate(const LocatedText& coordinate, std::size_t point, Model& model) {
+    if (!check_name(coordinate, "coordinate")) {
+      if (is_identifier(coordinate.text)) poison(coordinate.text);
+      return false;
     }
+    if (!claim(coordinate, "coordinate", "symbol", kSymbolRule)) {
+      poison(coordinate.text);
+      return false;
+    }
+    Coordinate c{coordinate.text, GiNaC::realsymbol(coordinate.text),
+                 GiNaC::realsymbol("v_" + coordinate.text), point, coordinate.pos};
+    symbols_[c.name] = c.position;
+    model.coordinates.push_back(c);
+    return true;
   }
 
   // a name of a point or body (they share one scope: both name masses in the banner)
@@ -383,7 +379,7 @@ class Checker {
     return expr;
   }
 
-  // a position list of `allowed` sizes (checked by the reader too); empty after an error
+  // a position list (its size checked by the reader); empty after an error
   std::vector<GiNaC::ex> read_position(const std::vector<LocatedText>& texts,
                                        const std::string& subject, const Model& model) {
     std::vector<GiNaC::ex> out;
@@ -446,8 +442,7 @@ class Checker {
   std::vector<std::vector<GiNaC::ex>> read_inertia(const ParsedBody& body,
                                                    const std::string& subject, const Model& model) {
     const auto moment = [&](const LocatedText& text) {
-      return check_parameter_quantity(text, "the inertia of " + subject, model,
-                                      /*zero_allowed=*/true);
+      return check_parameter_quantity(text, "the inertia of " + subject, model, Sign::nonnegative);
     };
     switch (body.inertia_shape) {
       case InertiaShape::scalar:
@@ -462,11 +457,9 @@ class Checker {
         for (std::size_t r = 0; r < 3; ++r)
           for (std::size_t c = 0; c < 3; ++c) {
             const LocatedText& text = body.inertia.at(3 * r + c);
-            if (r == c) {
-              I[r][c] = moment(text);
-            } else if (auto e = parse(text, symbols_)) {
-              I[r][c] = *e;
-            }
+            I[r][c] = r == c ? moment(text)
+                             : check_parameter_quantity(text, "the inertia of " + subject, model,
+                                                        Sign::any);
           }
         for (std::size_t r = 0; r < 3; ++r)
           for (std::size_t c = r + 1; c < 3; ++c)
