@@ -6,6 +6,7 @@
 
 #include "impactgen/support/bounded_evalf.hpp"
 #include "impactgen/support/digits_guard.hpp"
+#include "impactgen/support/exact_linear_solve.hpp"
 
 namespace impactgen {
 namespace {
@@ -37,20 +38,6 @@ bool mass_matrix_at(const Model& model, const GiNaC::exmap& at,
   return true;
 }
 
-// the first j whose LDL^T pivot is <= 10^-kPivotDigits M_jj (or M_jj <= 0), or n
-std::size_t first_vanishing_pivot(std::vector<std::vector<numeric>> M) {
-  const std::size_t n = M.size();
-  const numeric tiny = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -kPivotDigits).evalf());
-  for (std::size_t j = 0; j < n; ++j) {
-    const numeric scale = M[j][j];
-    for (std::size_t k = 0; k < j; ++k) M[j][j] -= M[j][k] * M[j][k] / M[k][k];
-    if (!(scale > 0) || !(M[j][j] > tiny * scale)) return j;
-    for (std::size_t i = j + 1; i < n; ++i)
-      for (std::size_t k = 0; k < j; ++k) M[i][j] -= M[i][k] * M[j][k] / M[k][k];
-  }
-  return n;
-}
-
 }  // namespace
 
 std::optional<std::size_t> singular_mass_coordinate(const Model& model) {
@@ -61,6 +48,7 @@ std::optional<std::size_t> singular_mass_coordinate(const Model& model) {
   std::uniform_int_distribution<int> numerator(-160, 160);
   GiNaC::exmap at;
   for (const Parameter& p : model.parameters) at[p.symbol] = p.default_value;
+  const numeric tiny = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -kPivotDigits).evalf());
   int samples = 0;
   std::size_t first = n;  // the smallest index singular at every sample so far (n: none)
   for (int attempt = 0; attempt < kMaxAttempts && samples < kSamples; ++attempt) {
@@ -70,7 +58,7 @@ std::optional<std::size_t> singular_mass_coordinate(const Model& model) {
     }
     std::vector<std::vector<numeric>> M;
     if (!mass_matrix_at(model, at, M)) continue;
-    const std::size_t j = first_vanishing_pivot(M);
+    const std::size_t j = first_small_ldlt_pivot(M, 0, tiny);
     if (j == n) return std::nullopt;  // regular here: M is generically regular
     first = samples == 0 ? j : std::max(first, j);
     ++samples;

@@ -526,7 +526,7 @@ class HeaderWriter {
          << "// Total ops: " << r.op_count << "\n"
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << contact.name << "("
-         << all_parameters(routine_spec("impact"), false) << ") noexcept {\n"
+         << all_parameters(routine_spec("impact", format_), false) << ") noexcept {\n"
          << kUsings << input_check();
     body(r, 0);
     out_ << "  if (!(gamma0 < Scalar(0))) {\n"

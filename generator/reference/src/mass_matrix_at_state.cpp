@@ -21,17 +21,7 @@ NumericMatrix mass_matrix_at(const Model& model, const GiNaC::exmap& at, bool& e
 
 bool positive_definite(const NumericMatrix& M, bool exact, int digits) {
   const numeric floor = exact ? numeric(0) : relative_pivot_floor(M, digits);
-  NumericMatrix a = M;  // overwritten by the Schur complements of LDL^T
-  const std::size_t n = a.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!a[k][k].is_positive() || a[k][k] <= floor) return false;
-    for (std::size_t i = k + 1; i < n; ++i) {
-      if (a[i][k].is_zero()) continue;  // keeps exact zeros exact
-      const numeric factor = a[i][k] / a[k][k];
-      for (std::size_t j = k + 1; j < n; ++j) a[i][j] -= factor * a[k][j];
-    }
-  }
-  return true;
+  return first_small_ldlt_pivot(M, floor, 0) == M.size();
 }
 
 bool is_diagonal(const NumericMatrix& M) {

@@ -45,4 +45,19 @@ numeric relative_pivot_floor(const NumericMatrix& a, int digits) {
   return largest * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -(digits - 8)));
 }
 
+std::size_t first_small_ldlt_pivot(NumericMatrix m, const GiNaC::numeric& absolute_floor,
+                                   const GiNaC::numeric& relative_floor) {
+  const std::size_t n = m.size();  // m is overwritten by the Schur complements
+  for (std::size_t k = 0; k < n; ++k) {
+    const GiNaC::numeric scale = m[k][k];
+    for (std::size_t j = 0; j < k; ++j)
+      if (!m[k][j].is_zero()) m[k][k] -= m[k][j] * m[k][j] / m[j][j];
+    if (!m[k][k].is_positive() || m[k][k] <= absolute_floor + relative_floor * scale) return k;
+    for (std::size_t i = k + 1; i < n; ++i)
+      for (std::size_t j = 0; j < k; ++j)
+        if (!m[i][j].is_zero() && !m[k][j].is_zero()) m[i][k] -= m[i][j] * m[k][j] / m[j][j];
+  }
+  return n;
+}
+
 }  // namespace impactgen

@@ -228,7 +228,6 @@ SymbolicImpactSet symbolic_impact_set(const Model& model, const ImpactSet& set, 
 // order): masses, bilateral rows, the projection, contacts, then the impact sets.
 SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   SymbolicModel out;
-  out.generalized = model.generalized;
   mass_terms(model, out);
   const MassFactorization metric(model, out.definitions);
   bilateral_rows(model, out);

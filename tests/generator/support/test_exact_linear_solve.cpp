@@ -8,6 +8,7 @@
 namespace {
 
 using GiNaC::numeric;
+using impactgen::first_small_ldlt_pivot;
 using impactgen::NumericMatrix;
 using impactgen::NumericVector;
 using impactgen::relative_pivot_floor;
@@ -76,6 +77,24 @@ TEST(ExactLinearSolve, NearSingularFloatsRejectedOnlyWithAFloor) {
   const NumericMatrix well = {{one, 2 * one}, {3 * one, -one}};
   EXPECT_TRUE(
       solve_linear_system(well, {3 * one, 2 * one}, relative_pivot_floor(well, 30)).has_value());
+}
+
+// LDL^T pivots, exactly on rationals: the index of the first pivot that is not positive (or not
+// above the floors), the size when the matrix is positive definite
+TEST(ExactLinearSolve, FirstSmallLdltPivot) {
+  // pivots 2, 3/2, 4/3 (the tridiagonal [2 -1; -1 2 -1; -1 2]): positive definite
+  const NumericMatrix spd = {{2, -1, 0}, {-1, 2, -1}, {0, -1, 2}};
+  EXPECT_EQ(first_small_ldlt_pivot(spd, 0, 0), 3u);
+  // a relative floor above the last pivot's 4/3 / 2 = 2/3 catches it, one below does not
+  EXPECT_EQ(first_small_ldlt_pivot(spd, 0, numeric(7, 10)), 2u);
+  EXPECT_EQ(first_small_ldlt_pivot(spd, 0, numeric(6, 10)), 3u);
+  // two coordinates moving the same thing: the second pivot is exactly 0
+  EXPECT_EQ(first_small_ldlt_pivot({{1, 1}, {1, 1}}, 0, 0), 1u);
+  // indefinite: the second pivot is 1 - 4 = -3
+  EXPECT_EQ(first_small_ldlt_pivot({{1, 2}, {2, 1}}, 0, 0), 1u);
+  // an absolute floor
+  EXPECT_EQ(first_small_ldlt_pivot({{numeric(1, 100)}}, numeric(1, 10), 0), 0u);
+  EXPECT_EQ(first_small_ldlt_pivot({}, 0, 0), 0u);
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ inline constexpr RoutineSpec kRoutines[] = {
 };
 
 // the table's entry for `name` in a model of `format` (the emitter only asks for names it lists)
-const RoutineSpec& routine_spec(std::string_view name, ModelFormat format = kFormatV1);
+const RoutineSpec& routine_spec(std::string_view name, ModelFormat format);
 
 // the format flag of a model (generalized: v2)
 inline ModelFormat model_format(bool generalized) { return generalized ? kFormatV2 : kFormatV1; }

@@ -1,5 +1,6 @@
 // @file exact_linear_solve.hpp: a small dense linear solver over GiNaC::numeric (exact rationals
-// or CLN floats), shared by the rank check's Gauss-Newton steps and the reference impact.
+// or CLN floats), shared by the rank check's Gauss-Newton steps, the mass-matrix check and the
+// reference impact.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -18,6 +19,13 @@ using NumericMatrix = std::vector<NumericVector>;
 // b as long as a.
 std::optional<NumericVector> solve_linear_system(NumericMatrix a, NumericVector b,
                                                  const GiNaC::numeric& pivot_floor = 0);
+
+// The first k whose pivot d_k of the LDL^T factorization (no pivoting) of the symmetric m is not
+// positive or is <= absolute_floor + relative_floor * m_kk; m.size() when there is none (m is
+// then positive definite to that tolerance). Exact zeros stay exact (rationals: floors 0 give
+// the exact answer).
+std::size_t first_small_ldlt_pivot(NumericMatrix m, const GiNaC::numeric& absolute_floor,
+                                   const GiNaC::numeric& relative_floor);
 
 // largest |a_ij| * 10^-(digits - 8): a pivot floor for floats of `digits` digits that leaves
 // 8 digits of margin for the rounding of the elimination

@@ -71,7 +71,6 @@ struct SymbolicImpactSet {
 
 struct SymbolicModel {
   Strategy strategy = Strategy::cofactor;                   // how the projection is evaluated
-  bool generalized = false;                                 // format v2: M(q), no masses
   std::vector<GiNaC::ex> masses;                            // v1: m_i per coordinate
   std::vector<std::vector<GiNaC::ex>> mass_matrix;          // M(q), n x n
   std::vector<GiNaC::ex> constraint_residuals;              // f_a
