@@ -6,21 +6,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "check_helpers.hpp"
+
 namespace impactgen {
-namespace {
 
-// returns num / den, 0 when both are 0 (nothing to compare), +inf when only den is 0
-template <typename Scalar>
-Scalar ratio(Scalar num, Scalar den) {
-  if (den > Scalar(0)) return num / den;
-  return num == Scalar(0) ? Scalar(0) : std::numeric_limits<Scalar>::infinity();
-}
-
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(what);
-}
-
-}  // namespace
+using checks::ratio;
+using checks::require;
 
 template <typename Scalar>
 Scalar kinetic_energy(const Eigen::VectorX<Scalar>& masses, const Eigen::VectorX<Scalar>& v) {

@@ -6,22 +6,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include "check_helpers.hpp"
 #include "impactgen/impact_checks.hpp"
 
 namespace impactgen {
+
+using checks::ratio;
+using checks::require;
+
 namespace {
-
-// returns num / den, 0 when both are 0 (nothing to compare), +inf when only den is 0
-template <typename Scalar>
-Scalar ratio(Scalar num, Scalar den) {
-  if (den > Scalar(0)) return num / den;
-  return num == Scalar(0) ? Scalar(0) : std::numeric_limits<Scalar>::infinity();
-}
-
-// throws std::invalid_argument with the message what unless ok
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 // returns the Cholesky factor L of M = L L^T; throws unless M is positive definite
 template <typename Scalar>
