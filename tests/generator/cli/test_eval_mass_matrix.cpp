@@ -1,8 +1,8 @@
 // @file test_eval_mass_matrix.cpp: eval's JSON for format v2 models (a mass matrix M(q)), built
-// by hand (hand_v2_models.hpp) and passed to eval_report directly (the v2 reader does not exist
-// yet): velocities keyed by the generalized coordinates, M at the state, the generic double path
-// in the unit metric of M agreeing with the reference, and a singular M reported as degenerate
-// with its reason. v1 output has neither key (its bytes are the CLI tests').
+// by hand (hand_v2_models.hpp) and passed to eval_report directly: velocities keyed by the
+// generalized coordinates, M at the state, the generic double path (the runtime's mass-matrix
+// overloads, which work in w = L^T v) agreeing with the reference, and a singular M reported as
+// degenerate with its reason. v1 output has neither key (its bytes are the CLI tests').
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
