@@ -76,6 +76,30 @@ Scalar power_of_two_scale(Scalar diagonal) {
   return std::ldexp(Scalar(1), -half);
 }
 
+// Hager's estimate of ||H^-1||_1 for H = L L^T from its factor (a lower bound, usually within
+// a factor ~n of the truth; Higham, ASNA 2nd ed., Alg. 15.1, as Eigen's LLT::rcond). Written
+// here rather than calling rcond() because GCC 12 at -O2 warns (-Wmaybe-uninitialized, a false
+// positive in Eigen 3.4's estimator) for fixed sizes from 7, in every user's build.
+template <typename Scalar, int N>
+Scalar inverse_one_norm_estimate(const Eigen::LLT<Eigen::Matrix<Scalar, N, N>>& llt) {
+  const Eigen::Index n = llt.rows();
+  Eigen::Matrix<Scalar, N, 1> x = Eigen::Matrix<Scalar, N, 1>::Constant(n, Scalar(1) / Scalar(n));
+  Scalar estimate = Scalar(0);
+  for (int iteration = 0; iteration < 5; ++iteration) {
+    const Eigen::Matrix<Scalar, N, 1> y = llt.solve(x);  // H^-1 x
+    estimate = y.template lpNorm<1>();
+    const Eigen::Matrix<Scalar, N, 1> sign =
+        y.unaryExpr([](Scalar value) { return value < Scalar(0) ? Scalar(-1) : Scalar(1); });
+    const Eigen::Matrix<Scalar, N, 1> z = llt.solve(sign);  // H^-T sign, H symmetric
+    Eigen::Index largest = 0;
+    const Scalar z_max = z.cwiseAbs().maxCoeff(&largest);
+    if (!(z_max > z.dot(x))) break;
+    x.setZero();
+    x(largest) = Scalar(1);
+  }
+  return estimate;
+}
+
 // Factors M = L L^T through the Cholesky factor of S M S (see the file comment). Returns false
 // when M is not positive definite at working precision.
 template <typename Scalar, int N>
@@ -91,7 +115,9 @@ bool factor_mass_matrix(const Eigen::Matrix<Scalar, N, N>& M, Eigen::Matrix<Scal
   const Eigen::Matrix<Scalar, N, N> scaled = scale.asDiagonal() * M * scale.asDiagonal();
   const Eigen::LLT<Eigen::Matrix<Scalar, N, N>> llt(scaled);
   if (llt.info() != Eigen::Success) return false;
-  if (!(llt.rcond() > mass_matrix_threshold<Scalar>(n))) return false;
+  const Scalar one_norm = scaled.cwiseAbs().colwise().sum().maxCoeff();
+  const Scalar rcond = Scalar(1) / (one_norm * inverse_one_norm_estimate(llt));
+  if (!(rcond > mass_matrix_threshold<Scalar>(n))) return false;
   L = scale.cwiseInverse().asDiagonal() * Eigen::Matrix<Scalar, N, N>(llt.matrixL());
   return L.allFinite();
 }
