@@ -66,7 +66,7 @@ std::string shape_message(ShapeExcess::Kind kind) {
     case ShapeExcess::Kind::list_items:
       return "an array or inline table has more than " + std::to_string(limits::kMaxListItems) +
              " items (kMaxListItems, see Limits in docs/model-format.md); a model needs at most " +
-             std::to_string(limits::kMaxSimultaneousContacts);
+             std::to_string(limits::kMaxCoordinates) + " (format v2's coordinates)";
     default:
       return "arrays and inline tables are nested more than " + depth +
              " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); a model needs "

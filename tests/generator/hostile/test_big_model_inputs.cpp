@@ -94,7 +94,7 @@ TEST_F(BigModelInputs, ListsBeyondTheItemLimitAreRefusedBeforeToml11) {
                          std::to_string(limits::kMaxListItems) +
                          " items (kMaxListItems, see Limits in docs/model-format.md); a model "
                          "needs at most " +
-                         std::to_string(limits::kMaxSimultaneousContacts) + "\n");
+                         std::to_string(limits::kMaxCoordinates) + " (format v2's coordinates)\n");
   EXPECT_TRUE(nothing_written());
 }
 
