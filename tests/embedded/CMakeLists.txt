@@ -7,7 +7,8 @@ set(cortex_m4_dir "${PROJECT_SOURCE_DIR}/examples/cortex_m4")
 # The host side: the firmware's impact_cases.hpp in float and double. No contraction into fused
 # multiply-adds (as in the firmware), so that float results round as they do on the Cortex-M4F.
 add_executable(embedded_compare embedded_compare.cpp)
-target_include_directories(embedded_compare PRIVATE "${cortex_m4_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(embedded_compare PRIVATE "${cortex_m4_dir}" "${CMAKE_CURRENT_SOURCE_DIR}"
+                                                    "${PROJECT_SOURCE_DIR}/tests/support")
 target_link_libraries(embedded_compare PRIVATE impactgen_example_headers)
 target_compile_options(embedded_compare PRIVATE -ffp-contract=off)
 set_target_properties(embedded_compare PROPERTIES CXX_STANDARD 17)

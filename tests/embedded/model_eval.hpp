@@ -1,6 +1,7 @@
 // @file model_eval.hpp: double-precision evaluation of a generated model's configuration-level
-// routines through its `struct Model`, with or without time, and the admissibility residuals of
-// an impact state; shared by the state generator and the comparison of the embedded test.
+// routines through its `struct Model`, with or without time, the kinetic metric M(q) of a state
+// and the admissibility residuals of an impact state; shared by the state generator and the
+// comparison of the embedded test.
 #pragma once
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <cmath>
 #include <cstddef>
 #include <vector>
+
+#include "model_adapter.hpp"  // TestModel: M(q) of either format
 
 namespace embedded_test {
 
@@ -54,6 +57,13 @@ struct Eval {
     }
   }
 
+  // M(q, t) row-major: the mass matrix of a format v2 model, diag(masses) for format v1
+  static std::array<double, n * n> mass_matrix(const double* q, double t, const Params& p) {
+    std::array<double, n * n> M{};
+    impactgen_test::TestModel<Model>::mass_matrix_at(q, t, p, M.data());
+    return M;
+  }
+
   // the gradient b of contact j's phi and its offset dphi/dt
   static double gradient(std::size_t j, const double* q, double t, const Params& p, double* b) {
     if constexpr (Model::kUsesTime) {
@@ -73,6 +83,63 @@ inline double norm(const double* x, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) s += x[i] * x[i];
   return std::sqrt(s);
 }
+
+// The kinetic metric T = 1/2 v^T M v at one configuration, with its Cholesky factor M = L L^T:
+// the norms a float error of the velocities and of the normal velocities is measured in.
+template <std::size_t N>
+class Metric {
+ public:
+  // factors M (row-major, symmetric); positive_definite() tells whether it could
+  explicit Metric(const std::array<double, N * N>& M) : M_(M) {
+    for (std::size_t j = 0; j < N && positive_definite_; ++j) {
+      double pivot = M_[j * N + j];
+      for (std::size_t k = 0; k < j; ++k) pivot -= L_[j * N + k] * L_[j * N + k];
+      positive_definite_ = pivot > 0;
+      L_[j * N + j] = std::sqrt(std::max(pivot, 0.0));
+      for (std::size_t i = j + 1; i < N && positive_definite_; ++i) {
+        double s = M_[i * N + j];
+        for (std::size_t k = 0; k < j; ++k) s -= L_[i * N + k] * L_[j * N + k];
+        L_[i * N + j] = s / L_[j * N + j];
+      }
+    }
+  }
+
+  // whether M is positive definite (in double); the norms below need it
+  bool positive_definite() const { return positive_definite_; }
+
+  // |v|_M = sqrt(v^T M v), twice the square root of the kinetic energy
+  double norm(const double* v) const {
+    double s = 0;
+    for (std::size_t i = 0; i < N; ++i)
+      for (std::size_t j = 0; j < N; ++j) s += v[i] * M_[i * N + j] * v[j];
+    return std::sqrt(std::max(s, 0.0));
+  }
+
+  // |b|_{M^-1} = sqrt(b^T M^-1 b) = |L^-1 b|: the largest |b . v| over |v|_M = 1
+  double dual_norm(const double* b) const {
+    std::array<double, N> y{};
+    double s = 0;
+    for (std::size_t i = 0; i < N; ++i) {
+      double x = b[i];
+      for (std::size_t k = 0; k < i; ++k) x -= L_[i * N + k] * y[k];
+      y[i] = x / L_[i * N + i];
+      s += y[i] * y[i];
+    }
+    return std::sqrt(s);
+  }
+
+  // sqrt((M^-1)_ii) = |e_i|_{M^-1}: the largest |v_i| over |v|_M = 1
+  double coordinate_reach(std::size_t i) const {
+    std::array<double, N> e{};
+    e[i] = 1;
+    return dual_norm(e.data());
+  }
+
+ private:
+  std::array<double, N * N> M_;
+  std::array<double, N * N> L_{};
+  bool positive_definite_ = true;
+};
 
 // How far a state is from admissible, each as a relative residual, and how it approaches.
 struct Admissibility {
