@@ -12,7 +12,7 @@ namespace cortex_m4 {
 // (models that use it), velocities v0, and the ImpactStatus value it must return. Random
 // states are admissible up to the rounding to float (relative residuals <= FLT_EPSILON).
 struct State {
-  float params[8];
+  float params[12];
   float q[8];
   float t;
   float v0[8];
@@ -241,6 +241,129 @@ inline constexpr State kStates_paddle_ball[] = {
      0x1.caf35cp-2f,
      {-0x1.03494ep-2f, -0x1.f0f4ecp-1f},
      0},
+};
+
+// compass_gait_angles (format v2: M(q)), contact heel: params mh m l a; q th_st th_sw
+inline constexpr State kStates_compass_gait_angles[] = {
+    // ok, default parameters
+    {{0x1.4p+3f, 0x1.4p+2f, 0x1p+0f, 0x1p-1f},
+     {-0x1.a07caap-2f, 0x1.a07caap-2f},
+     0x0p+0f,
+     {-0x1.11fe5cp+0f, 0x1.656dfcp-2f},
+     0},
+    // ok, perturbed parameters
+    {{0x1.e654e8p+3f, 0x1.51a02p+0f, 0x1.03cf6cp+0f, 0x1.ff8a4ap-2f},
+     {-0x1.b7c45ep-3f, 0x1.b7c45ep-3f},
+     0x0p+0f,
+     {-0x1.1f3692p+0f, 0x1.9a6418p-4f},
+     0},
+    // ok, default parameters
+    {{0x1.4p+3f, 0x1.4p+2f, 0x1p+0f, 0x1p-1f},
+     {-0x1.0f63dp-2f, 0x1.0f63dp-2f},
+     0x0p+0f,
+     {-0x1.0a4dcap+0f, -0x1.bf9fb8p-3f},
+     0},
+    // ok, perturbed parameters
+    {{0x1.4944ep+2f, 0x1.388e6ep+2f, 0x1.f679f2p-1f, 0x1.fde058p-2f},
+     {-0x1.5d76b2p-2f, 0x1.5d76b2p-2f},
+     0x0p+0f,
+     {0x1.b11452p-4f, -0x1.97bd6ep-2f},
+     0},
+    // ok, default parameters
+    {{0x1.4p+3f, 0x1.4p+2f, 0x1p+0f, 0x1p-1f},
+     {-0x1.cfaf52p-3f, 0x1.cfaf52p-3f},
+     0x0p+0f,
+     {0x1.0d430ap-3f, -0x1.7e9c96p-1f},
+     0},
+    // ok, perturbed parameters
+    {{0x1.027198p+3f, 0x1.11401cp+1f, 0x1.00b3e2p+0f, 0x1.043ec4p-1f},
+     {-0x1.3d239p-2f, 0x1.3d239p-2f},
+     0x0p+0f,
+     {-0x1.03c5aep+0f, -0x1.48be5p+1f},
+     0},
+    // ok, a symmetric heel strike at default parameters
+    {{0x1.4p+3f, 0x1.4p+2f, 0x1p+0f, 0x1p-1f},
+     {-0x1.333334p-2f, 0x1.333334p-2f},
+     0x0p+0f,
+     {-0x1.333334p+0f, -0x1p-1f},
+     0},
+    // not_approaching: state 0 with -v0
+    {{0x1.4p+3f, 0x1.4p+2f, 0x1p+0f, 0x1p-1f},
+     {-0x1.a07caap-2f, 0x1.a07caap-2f},
+     0x0p+0f,
+     {0x1.11fe5cp+0f, -0x1.656dfcp-2f},
+     1},
+};
+
+// rabbit_biped (format v2: M(q)), impact set strike (heel heel_slip): params
+// m_torso m_femur m_tibia l_femur l_tibia c_torso c_femur c_tibia I_torso I_femur I_tibia
+// x_contact; q x_hip y_hip th_torso th_femur1 th_tibia1 th_femur2 th_tibia2
+inline constexpr State kStates_rabbit_biped[] = {
+    // ok, default parameters
+    {{0x1.8p+3f, 0x1.b33334p+2f, 0x1.99999ap+1f, 0x1.99999ap-2f, 0x1.99999ap-2f, 0x1.eb851ep-3f,
+      0x1.c28f5cp-4f, 0x1.eb851ep-3f, 0x1.547ae2p+0f, 0x1.e147aep-2f, 0x1.99999ap-3f, 0x0p+0f},
+     {-0x1.7a20cep-3f, 0x1.8e0888p-1f, -0x1.89e4dep-5f, -0x1.2c2a02p-3f, -0x1.7636e2p-2f,
+      0x1.21205cp-2f, 0x1.78d7d8p-3f},
+     0x0p+0f,
+     {0x1.a75542p+0f, 0x1.087daep+2f, -0x1.1d404cp+0f, 0x1.8e844cp+0f, 0x1.720c3ep-2f,
+      -0x1.95f66cp-1f, -0x1.bc887ap-1f},
+     0},
+    // ok, perturbed parameters
+    {{0x1.1cbc7cp+4f, 0x1.b34758p+2f, 0x1.ae5628p-1f, 0x1.95d87cp-2f, 0x1.9ced6cp-2f,
+      0x1.ea3894p-3f, 0x1.c9c2d8p-4f, 0x1.eed99p-3f, 0x1.71af5ep-1f, 0x1.784aecp-3f, 0x1.c31c4ap-2f,
+      -0x1.d2c67ap-7f},
+     {-0x1.0617a6p-2f, 0x1.8576bp-1f, -0x1.4df15ap-3f, -0x1.513aa2p-2f, -0x1.0d177ep-2f,
+      0x1.78eb6ap-2f, 0x1.fc7882p-3f},
+     0x0p+0f,
+     {0x1.0fcbcp-1f, 0x1.23027ap-2f, 0x1.60cbeep-5f, -0x1.3511a6p-3f, 0x1.012c42p-3f,
+      0x1.9fabbap-2f, 0x1.35e8acp-1f},
+     0},
+    // ok, default parameters
+    {{0x1.8p+3f, 0x1.b33334p+2f, 0x1.99999ap+1f, 0x1.99999ap-2f, 0x1.99999ap-2f, 0x1.eb851ep-3f,
+      0x1.c28f5cp-4f, 0x1.eb851ep-3f, 0x1.547ae2p+0f, 0x1.e147aep-2f, 0x1.99999ap-3f, 0x0p+0f},
+     {-0x1.2e1a7p-2f, 0x1.7c9662p-1f, -0x1.6659ecp-3f, -0x1.2db05cp-2f, -0x1.20b254p-2f,
+      0x1.68d02cp-2f, 0x1.9cf7f6p-2f},
+     0x0p+0f,
+     {0x1.8c687ep+0f, 0x1.49b94ap-4f, 0x1.eac65p-2f, 0x1.7f3dd8p-1f, -0x1.1e3edp-3f, 0x1.fbe0dcp-3f,
+      -0x1.cb48eap+0f},
+     0},
+    // ok, perturbed parameters
+    {{0x1.dc4a0ap+1f, 0x1.eef77cp+0f, 0x1.a296dep-1f, 0x1.9f170ap-2f, 0x1.9b3902p-2f,
+      0x1.e91076p-3f, 0x1.b9b84ap-4f, 0x1.f4e116p-3f, 0x1.6b5512p-1f, 0x1.55aa78p-2f,
+      0x1.17d182p-4f, 0x1.3fd35ap-6f},
+     {-0x1.002482p-2f, 0x1.8456c2p-1f, -0x1.e741c4p-3f, -0x1.18ffccp-2f, -0x1.978388p-2f,
+      0x1.a4ded8p-2f, 0x1.160a6ep-2f},
+     0x0p+0f,
+     {0x1.8482a6p+0f, -0x1.7cc216p-1f, -0x1.002a2ep-2f, 0x1.6ef01cp+0f, -0x1.46faa4p-1f,
+      0x1.067f58p+0f, 0x1.33a9acp-2f},
+     0},
+    // ok, default parameters
+    {{0x1.8p+3f, 0x1.b33334p+2f, 0x1.99999ap+1f, 0x1.99999ap-2f, 0x1.99999ap-2f, 0x1.eb851ep-3f,
+      0x1.c28f5cp-4f, 0x1.eb851ep-3f, 0x1.547ae2p+0f, 0x1.e147aep-2f, 0x1.99999ap-3f, 0x0p+0f},
+     {-0x1.f1a08ap-3f, 0x1.85eacp-1f, 0x1.801b12p-5f, -0x1.557128p-2f, -0x1.abcc36p-3f,
+      0x1.64926cp-2f, 0x1.13f3c6p-2f},
+     0x0p+0f,
+     {-0x1.06a1f6p+1f, -0x1.156c68p+1f, -0x1.a3b70cp+0f, 0x1.64433cp+1f, 0x1.9c9d78p+1f,
+      0x1.0d6778p-2f, -0x1.a01a9p-2f},
+     0},
+    // ok, perturbed parameters
+    {{0x1.af1afp+3f, 0x1.2ce29cp+4f, 0x1.326eb6p+2f, 0x1.940d42p-2f, 0x1.96ca6p-2f, 0x1.e5077ep-3f,
+      0x1.c8a3eep-4f, 0x1.ed22f2p-3f, 0x1.16bfecp+2f, 0x1.045044p-1f, 0x1.8f8536p-1f,
+      0x1.0f9734p-6f},
+     {-0x1.d95c6cp-3f, 0x1.7abc0ep-1f, -0x1.0bd768p-3f, -0x1.269464p-2f, -0x1.01a43cp-2f,
+      0x1.fc1b8ap-2f, 0x1.35c0dcp-3f},
+     0x0p+0f,
+     {0x1.d1d7fp-2f, 0x1.ba3586p-1f, -0x1.161c3ep+0f, 0x1.bd85fcp-1f, -0x1.e4de02p-3f,
+      -0x1.f63bap-2f, 0x1.ce3e6cp-3f},
+     0},
+    // not_approaching: state 0's configuration, the hip rising and moving back
+    {{0x1.8p+3f, 0x1.b33334p+2f, 0x1.99999ap+1f, 0x1.99999ap-2f, 0x1.99999ap-2f, 0x1.eb851ep-3f,
+      0x1.c28f5cp-4f, 0x1.eb851ep-3f, 0x1.547ae2p+0f, 0x1.e147aep-2f, 0x1.99999ap-3f, 0x0p+0f},
+     {-0x1.7a20cep-3f, 0x1.8e0888p-1f, -0x1.89e4dep-5f, -0x1.2c2a02p-3f, -0x1.7636e2p-2f,
+      0x1.21205cp-2f, 0x1.78d7d8p-3f},
+     0x0p+0f,
+     {-0x1p-1f, 0x1p+0f, 0x0p+0f, 0x0p+0f, 0x0p+0f, 0x0p+0f, 0x0p+0f},
+     1},
 };
 
 }  // namespace cortex_m4

@@ -3,11 +3,15 @@
 //
 // Each random state is built in double from the generated model and then rounded to float:
 // parameters near the defaults (rounded first, so the rest is built for the float values);
-// positions by minimum-norm Gauss-Newton steps onto {f = 0, phi_j = 0 for the closed contacts};
-// velocities projected onto {C v + c = 0} at the rounded positions and, for one contact, shifted
-// along the projected contact normal until the contact approaches. Rounding leaves relative
+// positions (anywhere, or around a walking posture for the bipeds) by minimum-norm
+// Gauss-Newton steps onto {f = 0, phi_j = 0 for the closed contacts}; velocities projected onto
+// {C v + c = 0} at the rounded positions and, for one contact, shifted along the projected
+// contact normal until the contact approaches. Rounding leaves relative
 // residuals of about FLT_EPSILON / 2, which embedded_compare checks. A few hand-made states add
-// the other statuses (not_approaching, non_finite_input, degenerate) and the README's cradle.
+// the other statuses (not_approaching, non_finite_input, degenerate), the README's cradle and a
+// symmetric heel strike of the compass gait. Which parameters are masses (scaled by up to 4, the
+// others moved by 2 %) is listed per routine and checked against the masses, or for a model in
+// generalized coordinates (format v2) against M(q): see check_mass_parameters.
 //
 // Usage: embedded_make_states > examples/cortex_m4/states.hpp
 #include <Eigen/Dense>
@@ -22,19 +26,22 @@
 #include <string>
 #include <vector>
 
+#include "compass_gait_angles.hpp"
 #include "double_pendulum_wall.hpp"
-#include "model_adapter.hpp"  // for_each_parameter
+#include "model_adapter.hpp"  // for_each_parameter, mass_parameters
 #include "model_eval.hpp"
 #include "newtons_cradle.hpp"
 #include "paddle_ball.hpp"
 #include "pendulum_slanted_wall.hpp"
+#include "rabbit_biped.hpp"
 #include "skate_wall.hpp"
 
 namespace {
 
 using embedded_test::Eval;
 
-constexpr std::size_t kMaxSlots = 8;  // the array sizes of cortex_m4::State
+// the array sizes of cortex_m4::State: parameters (rabbit_biped has 12), coordinates
+constexpr std::size_t kMaxParameters = 12, kMaxCoordinates = 8;
 constexpr float kFloatEps = std::numeric_limits<float>::epsilon();
 
 // ImpactStatus values (the firmware compares the int)
@@ -121,7 +128,7 @@ bool project_positions(const std::vector<std::size_t>& contacts, Eigen::VectorXd
   return false;
 }
 
-// One model's routine: which contacts it closes and which parameters are masses.
+// One model's routine: which contacts it closes and which parameters are masses (or inertias).
 struct Spec {
   const char* array;  // the name of its states array
   const char* title;  // comment over the array
@@ -129,11 +136,30 @@ struct Spec {
   std::vector<std::size_t> mass_parameters;
   std::uint64_t seed;
   std::size_t count;  // random admissible states
+  // the positions are drawn around `posture` (0 where empty) with this standard deviation
+  std::vector<double> posture = {};
+  double spread = 1.5;
 };
+
+// exits unless every parameter that `spec` lists as a mass is one by the typed suites' test
+// (model_adapter.hpp, mass_parameters): it changes masses(params), or for a format v2 model
+// M(q), and none of the constraints and contacts. The list may leave out a length that the test
+// counts (compass_gait_angles' a, rabbit_biped's c_*: they place masses only, the contacts do
+// not see them): such lengths are moved by 2 % like the others, not scaled like masses.
+template <typename Model>
+void check_mass_parameters(const Spec& spec) {
+  const auto is_mass = impactgen_test::mass_parameters<impactgen_test::TestModel<Model>>();
+  for (const std::size_t j : spec.mass_parameters) {
+    if (j < is_mass.size() && is_mass[j]) continue;
+    std::fprintf(stderr, "%s: parameter %zu is not a mass of the model\n", spec.array, j);
+    std::exit(1);
+  }
+}
 
 // `spec.count` random admissible states of the model (see the file comment)
 template <typename Model>
 std::vector<FloatState> random_states(const Spec& spec) {
+  check_mass_parameters<Model>(spec);
   using E = Eval<Model>;
   constexpr std::size_t n = E::n, rows = E::rows;
   Random rng(spec.seed);
@@ -157,7 +183,9 @@ std::vector<FloatState> random_states(const Spec& spec) {
     s.t = static_cast<float>(t);
     // positions
     Eigen::VectorXd q(n);
-    for (std::size_t i = 0; i < n; ++i) q(static_cast<Eigen::Index>(i)) = 1.5 * rng.normal();
+    for (std::size_t i = 0; i < n; ++i)
+      q(static_cast<Eigen::Index>(i)) =
+          (i < spec.posture.size() ? spec.posture[i] : 0) + spec.spread * rng.normal();
     if (!project_positions<Model>(spec.contacts, q, t, p)) continue;
     for (auto& x : q) x = to_float(x);
     bool penetrating = false;  // another contact of the model must not be violated
@@ -240,18 +268,34 @@ std::string literal(float x) {
   return text;
 }
 
-// "{a, b, ...}" of the values
+// "{a, b, ...}" of the values, packed as clang-format packs them (ColumnLimit 100): the list
+// opens at column 5 of print_array's lines, its values wrap greedily to column 6 (12 parameters
+// do not fit one line), and a list ends with "},"
 std::string list(const std::vector<float>& values) {
+  constexpr std::size_t kColumnLimit = 100, kFirstColumn = 6;
   std::string s = "{";
-  for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + literal(values[i]);
+  std::size_t column = kFirstColumn;  // where the next character goes
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string item = literal(values[i]);
+    const std::size_t trail = i + 1 < values.size() ? 1 : 2;  // "," or "},"
+    if (i > 0 && column + 2 + item.size() + trail > kColumnLimit) {
+      s += ",\n" + std::string(kFirstColumn, ' ');
+      column = kFirstColumn;
+    } else if (i > 0) {
+      s += ", ";
+      column += 2;
+    }
+    s += item;
+    column += item.size();
+  }
   return s + "}";
 }
 
-// prints one states array
+// prints one states array (a title of several lines holds "\n// " between them)
 void print_array(const Spec& spec, const std::vector<FloatState>& states) {
   std::printf("\n// %s\ninline constexpr State %s[] = {\n", spec.title, spec.array);
   for (const FloatState& s : states) {
-    if (s.params.size() > kMaxSlots || s.q.size() > kMaxSlots) std::exit(1);
+    if (s.params.size() > kMaxParameters || s.q.size() > kMaxCoordinates) std::exit(1);
     std::printf("    // %s\n    {%s,\n     %s,\n     %s,\n     %s,\n     %d},\n", s.note.c_str(),
                 list(s.params).c_str(), list(s.q).c_str(), literal(s.t).c_str(), list(s.v0).c_str(),
                 s.expected);
@@ -287,6 +331,28 @@ const Spec kSkate{"kStates_skate_wall",
                   6};
 const Spec kPaddle{
     "kStates_paddle_ball", "paddle_ball, contact paddle: params m h0 w; q x y; t", {0}, {0}, 5, 6};
+const Spec kCompassGait{
+    "kStates_compass_gait_angles",
+    "compass_gait_angles (format v2: M(q)), contact heel: params mh m l a; q th_st th_sw",
+    {0},
+    {0, 1},
+    6,
+    6,
+    {-0.3, 0.3},  // the stance leg behind the hip, the swing leg ahead
+    0.1};
+const Spec kRabbit{"kStates_rabbit_biped",
+                   "rabbit_biped (format v2: M(q)), impact set strike (heel heel_slip): params\n"
+                   "// m_torso m_femur m_tibia l_femur l_tibia c_torso c_femur c_tibia I_torso "
+                   "I_femur I_tibia\n// x_contact; q x_hip y_hip th_torso th_femur1 th_tibia1 "
+                   "th_femur2 th_tibia2",
+                   {0, 1},
+                   {0, 1, 2, 8, 9, 10},
+                   7,
+                   6,
+                   // the torso leaning forward, the stance leg (1) behind the hip, the swing
+                   // foot (2) ahead of it at x = x_hip + 0.27 on the ground
+                   {-0.27, 0.75, -0.1, -0.3, -0.35, 0.45, 0.25},
+                   0.1};
 
 }  // namespace
 
@@ -301,8 +367,9 @@ int main() {
       "// One input of a routine: its model's parameters (model-file order), positions q, time t\n"
       "// (models that use it), velocities v0, and the ImpactStatus value it must return. Random\n"
       "// states are admissible up to the rounding to float (relative residuals <= FLT_EPSILON).\n"
-      "struct State {\n  float params[8];\n  float q[8];\n  float t;\n  float v0[8];\n"
-      "  int expected;\n};\n");
+      "struct State {\n  float params[%zu];\n  float q[%zu];\n  float t;\n  float v0[%zu];\n"
+      "  int expected;\n};\n",
+      kMaxParameters, kMaxCoordinates, kMaxCoordinates);
 
   // double pendulum: random states, then the other statuses
   std::vector<FloatState> states = random_states<double_pendulum_wall::Model>(kDoublePendulum);
@@ -345,6 +412,32 @@ int main() {
 
   print_array(kSkate, random_states<skate_wall::Model>(kSkate));
   print_array(kPaddle, random_states<paddle_ball::Model>(kPaddle));
+
+  // the compass gait: random states, a symmetric heel strike (th_sw = -th_st: phi = 0 exactly;
+  // the hip moving forward, th_st decreasing, and the swing leg retracting), and state 0
+  // separating
+  states = random_states<compass_gait_angles::Model>(kCompassGait);
+  FloatState strike;
+  strike.params = default_parameters<compass_gait_angles::Model>();
+  strike.q = {-0.3f, 0.3f};
+  strike.v0 = {-1.2f, -0.5f};
+  strike.note = "ok, a symmetric heel strike at default parameters";
+  states.push_back(strike);
+  s = states[0];
+  for (float& x : s.v0) x = -x;
+  s.expected = kNotApproaching;
+  s.note = "not_approaching: state 0 with -v0";
+  states.push_back(s);
+  print_array(kCompassGait, states);
+
+  // RABBIT: random states, then both contacts separating (the hip rising and moving back)
+  states = random_states<rabbit_biped::Model>(kRabbit);
+  s = states[0];
+  s.v0 = {-0.5f, 1, 0, 0, 0, 0, 0};
+  s.expected = kNotApproaching;
+  s.note = "not_approaching: state 0's configuration, the hip rising and moving back";
+  states.push_back(s);
+  print_array(kRabbit, states);
   std::printf("\n}  // namespace cortex_m4\n");
   return 0;
 }
