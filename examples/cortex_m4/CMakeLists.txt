@@ -21,7 +21,8 @@ set(IMPACTGEN_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../models"
     CACHE PATH "The models/ folder of the impactgen source tree")
 
 # One model per kind of generated routine: qr with several bilateral rows, cofactor, an impact
-# set (the two-phase law), a velocity constraint, a moving contact.
+# set (the two-phase law), a velocity constraint, a moving contact; and format v2 (generalized
+# coordinates, a mass matrix M(q)): a one-contact routine and a legged robot's impact set.
 impactgen_generate(cortex_m4_models
   MODELS
     "${IMPACTGEN_MODELS_DIR}/double_pendulum_wall.toml"
@@ -29,6 +30,8 @@ impactgen_generate(cortex_m4_models
     "${IMPACTGEN_MODELS_DIR}/newtons_cradle.toml"
     "${IMPACTGEN_MODELS_DIR}/skate_wall.toml"
     "${IMPACTGEN_MODELS_DIR}/paddle_ball.toml"
+    "${IMPACTGEN_MODELS_DIR}/compass_gait_angles.toml"
+    "${IMPACTGEN_MODELS_DIR}/rabbit_biped.toml"
   OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
 
 set(CMAKE_CXX_STANDARD 17)

@@ -6,10 +6,12 @@
 #include <cstddef>
 #include <utility>
 
+#include "compass_gait_angles.hpp"    // format v2: leg angles, M(q) with sin and cos
 #include "double_pendulum_wall.hpp"   // qr: two bilateral rows
 #include "newtons_cradle.hpp"         // an impact set: the two-phase law (small_lcp.hpp)
 #include "paddle_ball.hpp"            // a moving contact: routines take t
 #include "pendulum_slanted_wall.hpp"  // cofactor: one bilateral row
+#include "rabbit_biped.hpp"           // format v2: a floating-base biped's plastic heel strike
 #include "skate_wall.hpp"             // a velocity (nonholonomic) constraint
 #include "states.hpp"
 
@@ -155,6 +157,23 @@ int run_paddle_ball(const State& s, Values<Scalar>* out) {
   });
 }
 
+// the compass gait in leg angles (format v2: the mass matrix M(q)) at heel strike
+template <typename Scalar>
+int run_compass_gait_angles(const State& s, Values<Scalar>* out) {
+  namespace m = compass_gait_angles;
+  return run<m::Model, m::ImpactResult<Scalar>>(
+      s, out, [](const auto& in, auto* r) { return m::impact_heel(in.q, in.v0, in.params, r); });
+}
+
+// the five-link biped RABBIT (format v2, floating base): the swing foot strikes and sticks,
+// impact set strike (heel and heel_slip, the two-phase law with restitution 0)
+template <typename Scalar>
+int run_rabbit_biped(const State& s, Values<Scalar>* out) {
+  namespace m = rabbit_biped;
+  return run<m::Model, m::MultiImpactResult_strike<Scalar>>(
+      s, out, [](const auto& in, auto* r) { return m::impact_strike(in.q, in.v0, in.params, r); });
+}
+
 // One routine: its name, how to run it, its states and its model's number of coordinates.
 template <typename Scalar>
 struct RoutineCase {
@@ -165,7 +184,7 @@ struct RoutineCase {
   std::size_t num_coordinates;
 };
 
-constexpr std::size_t kNumRoutines = 5;
+constexpr std::size_t kNumRoutines = 7;
 
 // routine number `i` (< kNumRoutines)
 template <typename Scalar>
@@ -187,9 +206,15 @@ RoutineCase<Scalar> routine_case(std::size_t i) {
     case 3:
       return make("skate_wall.wall", run_skate_wall<Scalar>, kStates_skate_wall,
                   skate_wall::kNumCoordinates);
-    default:
+    case 4:
       return make("paddle_ball.paddle", run_paddle_ball<Scalar>, kStates_paddle_ball,
                   paddle_ball::kNumCoordinates);
+    case 5:
+      return make("compass_gait_angles.heel", run_compass_gait_angles<Scalar>,
+                  kStates_compass_gait_angles, compass_gait_angles::kNumCoordinates);
+    default:
+      return make("rabbit_biped.strike", run_rabbit_biped<Scalar>, kStates_rabbit_biped,
+                  rabbit_biped::kNumCoordinates);
   }
 }
 

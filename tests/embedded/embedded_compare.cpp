@@ -8,11 +8,14 @@
 //      instead agree within twice the float error bound below;
 //   3. float agrees with double within kFactor * n * conditioning * FLT_EPSILON, relative to
 //      the scale of each group of values (impact_cases.hpp's Group), where n is the model's
-//      number of coordinates and conditioning the float routine's own estimate.
+//      number of coordinates and conditioning the float routine's own estimate; for a model in
+//      generalized coordinates (format v2) velocities and normal velocities are measured in the
+//      norms of its mass matrix M(q) (state_scales).
 //
 // Usage: embedded_compare <firmware log> [--inexact <routine>]... [--verbose]
 //        embedded_compare --print     (the host float results in the firmware's line format)
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cinttypes>
 #include <cmath>
@@ -46,7 +49,8 @@ using cortex_m4::Values;
 // not a strict bound: v = v0 + mu R adds a correction up to 2 |v0| whose relative error is
 // conditioning * epsilon times the few roundings of R and mu, and the other groups (multipliers,
 // impulses, energies) take a few more operations. Measured: at most 1.4 (the cofactor pendulum's
-// velocities); 4 leaves a margin of about 3 and still catches any real defect, which costs
+// velocities; the format v2 routines, with M(q)'s norms for their velocities: 0.55, the compass
+// gait's mu); 4 leaves a margin of about 3 and still catches any real defect, which costs
 // digits (10^3 times the bound and more), not a last bit.
 constexpr double kFactor = 4;
 constexpr double kFloatEps = std::numeric_limits<float>::epsilon();
@@ -101,19 +105,19 @@ std::map<std::pair<std::string, std::size_t>, FirmwareResult> parse_log(const ch
   return out;
 }
 
-// the admissibility residuals of state `s` of the routine called `name`
-embedded_test::Admissibility admissibility(const std::string& name, const cortex_m4::State& s) {
-  auto of = [&](auto model, std::vector<std::size_t> contacts) {
-    using Model = decltype(model);
-    const cortex_m4::Inputs<Model, double> in(s);
-    return embedded_test::admissibility<Model>(contacts, in.q, in.t, in.v0, in.params);
-  };
-  if (name == "double_pendulum_wall.wall") return of(double_pendulum_wall::Model{}, {0});
-  if (name == "pendulum_slanted_wall.wall") return of(pendulum_slanted_wall::Model{}, {0});
-  if (name == "newtons_cradle.cradle") return of(newtons_cradle::Model{}, {0, 1, 2, 3});
-  if (name == "skate_wall.wall") return of(skate_wall::Model{}, {0});
-  if (name == "paddle_ball.paddle") return of(paddle_ball::Model{}, {0});
-  std::fprintf(stderr, "embedded_compare: no admissibility check for %s\n", name.c_str());
+// calls f(model, contacts) with the generated `struct Model` of the routine called `name` and
+// the contacts its states close
+template <typename F>
+auto with_model(const std::string& name, F f) {
+  using Contacts = std::vector<std::size_t>;
+  if (name == "double_pendulum_wall.wall") return f(double_pendulum_wall::Model{}, Contacts{0});
+  if (name == "pendulum_slanted_wall.wall") return f(pendulum_slanted_wall::Model{}, Contacts{0});
+  if (name == "newtons_cradle.cradle") return f(newtons_cradle::Model{}, Contacts{0, 1, 2, 3});
+  if (name == "skate_wall.wall") return f(skate_wall::Model{}, Contacts{0});
+  if (name == "paddle_ball.paddle") return f(paddle_ball::Model{}, Contacts{0});
+  if (name == "compass_gait_angles.heel") return f(compass_gait_angles::Model{}, Contacts{0});
+  if (name == "rabbit_biped.strike") return f(rabbit_biped::Model{}, Contacts{0, 1});
+  std::fprintf(stderr, "embedded_compare: no model for %s\n", name.c_str());
   std::exit(1);
 }
 
@@ -136,6 +140,68 @@ std::vector<double> group_scales(const Values<double>& d, const cortex_m4::State
   auto& normal = scale[static_cast<std::size_t>(Group::normal_velocity)];
   normal = std::max(normal, normal_norm * v_norm);
   return scale;
+}
+
+// What one state's float errors are measured against.
+struct StateScales {
+  embedded_test::Admissibility admissibility;  // of the state's inputs (in double)
+  std::vector<double> value;                   // the scale of each recorded value, in order
+};
+
+// the admissibility of state `s` of the routine called `name` and the scale of each value of
+// `d`, the double results on it: its group's scale (group_scales), except, for a format v2
+// model, the velocities and normal velocities (see below)
+StateScales state_scales(const std::string& name, const cortex_m4::State& s,
+                         const Values<double>& d) {
+  return with_model(name, [&](auto model, const std::vector<std::size_t>& contacts) {
+    using Model = decltype(model);
+    using E = embedded_test::Eval<Model>;
+    constexpr std::size_t n = Model::kNumCoordinates;
+    const cortex_m4::Inputs<Model, double> in(s);
+    StateScales out;
+    out.admissibility = embedded_test::admissibility<Model>(contacts, in.q, in.t, in.v0, in.params);
+    const std::vector<double> group = group_scales(d, s, n, out.admissibility.normal_norm);
+    for (std::size_t i = 0; i < d.count; ++i)
+      out.value.push_back(group[static_cast<std::size_t>(d.group[i])]);
+    if constexpr (impactgen_test::HasMassMatrix<Model>::value) {
+      // Format v2: the routine is backward stable in the metric of M(q) (docs/generated-api.md,
+      // format v2), so its bound n c u is on |v_float - v_double|_M relative to the largest
+      // |v|_M of v0 and the results (twice the square root of a kinetic energy). Velocity i
+      // takes that through |x_i| <= sqrt((M^-1)_ii) |x|_M (Cauchy-Schwarz): its scale is
+      // sqrt((M^-1)_ii) max |v|_M, which also bounds every |v_i| of those vectors. Format v1's
+      // componentwise max |v| would instead need the spread of M's eigenvalues in the bound
+      // (RABBIT's hip position against its link angles). A normal velocity b . v errs by
+      // |b . dv| <= |b|_{M^-1} |dv|_M besides the rounding of the dot product (v1's
+      // |b| max |v|), so its scale also counts max_j |b_j|_{M^-1} max |v|_M. An M that is not
+      // positive definite in double makes every such scale NaN, and the check fails.
+      const embedded_test::Metric<n> metric(E::mass_matrix(in.q, in.t, in.params));
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      double v_metric = metric.norm(in.v0);
+      std::vector<std::size_t> velocities;  // the indices of the velocity values: whole vectors
+      for (std::size_t i = 0; i < d.count; ++i)
+        if (d.group[i] == Group::velocity) velocities.push_back(i);
+      for (std::size_t first = 0; first + n <= velocities.size(); first += n) {
+        std::array<double, n> v{};
+        for (std::size_t i = 0; i < n; ++i) v[i] = d.value[velocities[first + i]];
+        v_metric = std::max(v_metric, metric.norm(v.data()));
+      }
+      for (std::size_t k = 0; k < velocities.size(); ++k)
+        out.value[velocities[k]] =
+            metric.positive_definite() ? metric.coordinate_reach(k % n) * v_metric : nan;
+      double dual_normal_norm = 0;
+      for (const std::size_t j : contacts) {
+        std::array<double, n> b{};
+        E::gradient(j, in.q, in.t, in.params, b.data());
+        dual_normal_norm = std::max(dual_normal_norm, metric.dual_norm(b.data()));
+      }
+      for (std::size_t i = 0; i < d.count; ++i)
+        if (d.group[i] == Group::normal_velocity)
+          out.value[i] = metric.positive_definite()
+                             ? std::max(out.value[i], dual_normal_norm * v_metric)
+                             : nan;
+    }
+    return out;
+  });
 }
 
 // The outcome of one routine over its states.
@@ -166,7 +232,8 @@ Summary check_routine(std::size_t r,
     if (status_f != state.expected) fail(s, ("host float status " + status_name(status_f)).c_str());
     if (status_d != state.expected)
       fail(s, ("host double status " + status_name(status_d)).c_str());
-    const embedded_test::Admissibility a = admissibility(cf.name, state);
+    const StateScales scales = state_scales(cf.name, state, vd);
+    const embedded_test::Admissibility& a = scales.admissibility;
     if (state.expected == 0 &&
         (!(a.positions <= 2 * kFloatEps) || !(a.velocities <= 2 * kFloatEps) || !(a.approach < 0)))
       fail(s, "the state is not admissible");
@@ -184,12 +251,11 @@ Summary check_routine(std::size_t r,
     }
     const double bound = kFactor * static_cast<double>(cf.num_coordinates) *
                          static_cast<double>(vf.conditioning) * kFloatEps;
-    const std::vector<double> scale = group_scales(vd, state, cf.num_coordinates, a.normal_norm);
+    const std::vector<double>& scale = scales.value;
     for (std::size_t i = 0; i < vf.count; ++i) {
       ++sum.values;
       const bool same = fw.bits[i] == bits(vf.value[i]);
       sum.identical += same ? 1 : 0;
-      const auto g = static_cast<std::size_t>(vf.group[i]);
       if (exact && !same) {
         std::printf("FAIL %s state %zu value %zu: firmware %08" PRIx32 " host %08" PRIx32 "\n",
                     cf.name, s, i, fw.bits[i], bits(vf.value[i]));
@@ -197,9 +263,9 @@ Summary check_routine(std::size_t r,
       } else if (!exact && !same) {
         const double diff =
             std::abs(static_cast<double>(from_bits(fw.bits[i])) - static_cast<double>(vf.value[i]));
-        if (!(diff <= 2 * bound * scale[g])) {
+        if (!(diff <= 2 * bound * scale[i])) {
           std::printf("FAIL %s state %zu value %zu: firmware and host differ by %g > %g\n", cf.name,
-                      s, i, diff, 2 * bound * scale[g]);
+                      s, i, diff, 2 * bound * scale[i]);
           ++sum.failures;
         }
       }
@@ -211,7 +277,7 @@ Summary check_routine(std::size_t r,
       const double f = static_cast<double>(vf.value[i]), d = vd.value[i];
       const double err = g == static_cast<std::size_t>(Group::conditioning)
                              ? std::abs(f - d) / std::abs(d)
-                             : std::abs(f - d) / (scale[g] > 0 ? scale[g] : 1.0);
+                             : std::abs(f - d) / (scale[i] > 0 ? scale[i] : 1.0);
       if (g == static_cast<std::size_t>(Group::flag) ? f != d : !(err <= bound)) {
         std::printf("FAIL %s state %zu value %zu (%s): float %.9g double %.17g, error %g > %g\n",
                     cf.name, s, i, kGroupNames[g], f, d, err, bound);
@@ -275,7 +341,7 @@ int main(int argc, char** argv) {
   const auto log = parse_log(log_path, &complete);
   std::size_t failures = complete ? 0 : 1;
   if (!complete) std::printf("FAIL the firmware log has no end line (crashed or cut short)\n");
-  std::printf("%-27s  %6s  %-24s  %s\n", "routine", "states", "firmware vs host float",
+  std::printf("%-27s  %6s  %-27s  %s\n", "routine", "states", "firmware vs host float",
               "float vs double: worst e / (n c u)");
   for (std::size_t r = 0; r < cortex_m4::kNumRoutines; ++r) {
     const char* name = cortex_m4::routine_case<float>(r).name;
@@ -285,7 +351,7 @@ int main(int argc, char** argv) {
     std::snprintf(identical, sizeof identical, "%zu/%zu identical%s", s.identical, s.values,
                   exact ? "" : " (bound)");
     std::snprintf(worst, sizeof worst, "%.2f (%s)", s.worst_ratio, s.worst_group.c_str());
-    std::printf("%-27s  %6zu  %-24s  %s\n", name, s.states, identical, worst);
+    std::printf("%-27s  %6zu  %-27s  %s\n", name, s.states, identical, worst);
     failures += s.failures;
   }
   std::printf(
