@@ -492,8 +492,9 @@ Generated headers are C++17 without heap, exceptions or RTTI, and take any scala
 measures what they cost on a Cortex-M4F (single-precision FPU) in float, and answers what embedded
 users ask. The test \`embedded_cortex_m4\` (tests/embedded) runs
 [examples/cortex_m4](../examples/cortex_m4) under QEMU on every test run: its float results are
-bit-identical to an x86-64 float build of the same code, and within the float error bound of
-double (see [below](#the-firmware-example-and-its-test)).
+bit-identical to an x86-64 float build of the same code (within the float error bound where a
+model calls sinf and cosf, which newlib and glibc round differently), and within the float error
+bound of double (see [below](#the-firmware-example-and-its-test)).
 
 Measured with $(arm-none-eabi-g++ --version | head -1), newlib $newlib,
 $(qemu-system-arm --version | head -1); sources git $revision; $(date -u +%Y-%m-%d);
@@ -637,12 +638,15 @@ mps2-an386 (Cortex-M4F): toolchain file \`arm-none-eabi.cmake\`, startup code (v
 reset handler copying .data, zeroing .bss, enabling the FPU, calling main, exiting through
 semihosting with main's status), linker script, and \`impacts.cpp\`, the only translation unit
 with generated code (Scalar = float). It runs double_pendulum_wall (qr), pendulum_slanted_wall
-(cofactor), newtons_cradle (an impact set, the two-phase law), skate_wall (a velocity constraint)
-and paddle_ball (a moving contact) on states embedded as exact float constants (states.hpp,
-written by tests/embedded/embedded_make_states), and prints every result through semihosting with
-its bit pattern. The build fails if \`arm-none-eabi-nm -u\` finds heap (\`malloc\`, \`_Znwj\`,
-\`_Zdl*\`), exception (\`__cxa_*\`, \`_Unwind_*\`) or double-precision (\`__aeabi_d*\`) symbols in
-the impact object. Build and run it:
+(cofactor), newtons_cradle (an impact set, the two-phase law), skate_wall (a velocity constraint),
+paddle_ball (a moving contact) and two models in generalized coordinates (format v2, a mass matrix
+M(q) with sin and cos): compass_gait_angles (the heel strike in leg angles) and rabbit_biped
+(RABBIT's plastic heel strike, impact set \`strike\`: a floating base, 7 coordinates). It runs them
+on states embedded as exact float constants (states.hpp, written by
+tests/embedded/embedded_make_states; the bipeds' states are drawn around a walking posture), and
+prints every result through semihosting with its bit pattern. The build fails if \`arm-none-eabi-nm -u\` finds
+heap (\`malloc\`, \`_Znwj\`, \`_Zdl*\`), exception (\`__cxa_*\`, \`_Unwind_*\`) or double-precision
+(\`__aeabi_d*\`) symbols in the impact object. Build and run it:
 
 \`\`\`sh
 scripts/install_dependencies.sh --embedded   # gcc-arm-none-eabi, newlib, libstdc++, qemu-system-arm
@@ -661,9 +665,12 @@ embedded_cortex_m4 --output-on-failure\` (skipped, naming \`scripts/install_depe
 to its rounding to float, that each routine returns the status its state was built for, that the
 firmware's floats equal an x86-64 float build of the same code (\`-ffp-contract=off\` on both) bit
 for bit, and that float is within \`4 n conditioning FLT_EPSILON\` of double, relative to the scale
-of each group of values. Every routine of models/ uses only + - * / and sqrt, which IEEE 754
-rounds correctly on both targets; a routine whose model calls sinf, cosf, ... (newlib and glibc
-may differ in the last bit) is compared within twice that bound instead.
+of each group of values. For a format v2 model the velocities and normal velocities are measured
+in the norms of M(q), in which its routines are backward stable: velocity i against
+\`sqrt((M^-1)_ii) max |v|_M\`, a normal velocity \`b . v\` also against \`|b|_(M^-1) max |v|_M\`. The
+format v1 routines use only + - * / and sqrt, which IEEE 754 rounds correctly on both targets; a
+routine whose model calls sinf, cosf, ... (both format v2 models: newlib and glibc may differ in
+the last bit) is compared within twice that bound instead.
 
 ## Cross-compiling with a host generator
 
