@@ -80,6 +80,7 @@ void bench_generate(benchmark::State& st, std::string path, impactgen::StrategyC
   const std::size_t rows = model->constraints.size() + model->velocity_constraints.size();
   st.counters["coordinates"] = static_cast<double>(model->coordinates.size());
   st.counters["bilateral_rows"] = static_cast<double>(rows);
+  st.counters["generalized"] = model->generalized;  // format v2: M(q) in place of masses
   st.counters["is_default"] = is_default;
 }
 

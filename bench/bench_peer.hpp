@@ -13,11 +13,29 @@ namespace impactgen_bench {
 // (tests/models/test_hard_cases.cpp), hence 16.
 constexpr double kPeerCheckFactor = 16;
 
-// |x|_M with the masses m (n values)
-inline double m_norm(const double* x, const double* m, std::size_t n) {
+// the kinetic metric at the state, row-major n x n: diag(masses) (format v1) or M(q) (v2), at
+// the default parameters
+template <class M>
+std::vector<double> metric_at(const StateAs<double, M::kNumCoordinates>& s) {
+  constexpr std::size_t n = M::kNumCoordinates;
+  const typename M::template Parameters<double> p{};
+  std::vector<double> metric(n * n, 0.0);
+  if constexpr (kGeneralized<M>) {
+    at<M>([](auto... x) { M::mass_matrix(x...); }, s.q.data(), s.t, p, metric.data());
+  } else {
+    std::array<double, n> m{};
+    M::masses(p, m.data());
+    for (std::size_t i = 0; i < n; ++i) metric[i * n + i] = m[i];
+  }
+  return metric;
+}
+
+// |x|_M = sqrt(x^T M x) with the metric of metric_at
+inline double m_norm(const double* x, const std::vector<double>& metric, std::size_t n) {
   double s = 0;
-  for (std::size_t i = 0; i < n; ++i) s += m[i] * x[i] * x[i];
-  return std::sqrt(s);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) s += x[i] * metric[i * n + j] * x[j];
+  return std::sqrt(std::max(s, 0.0));
 }
 
 // What check_peer found over the states (counters of the sympy benchmarks).
@@ -46,11 +64,10 @@ PeerCheck check_peer(const std::string& stem, const std::string& default_strateg
   Peer::default_parameters(params.data());
   std::array<Bounded, p + 1> bounded_params{};
   for (std::size_t j = 0; j < p; ++j) bounded_params[j] = Bounded(params[j]);
-  std::array<double, n> m{};
-  Base::masses(typename Base::template Parameters<double>{}, m.data());
   PeerCheck check;
   for (std::size_t s = 0; s < states.size(); ++s) {
     const auto as = convert<double>(std::vector<State<n>>{states[s]})[0];
+    const std::vector<double> m = metric_at<Base>(as);
     const GeneratedImpact<n> def = default_impact<Models...>(default_strategy, as);
     const std::array<double, n>& v_default = def.velocities;
     const double cond_default = def.conditioning;
@@ -66,11 +83,11 @@ PeerCheck check_peer(const std::string& stem, const std::string& default_strateg
       diff[i] = v[i] - v_default[i];
       bound[i] = bv[i].error();
     }
-    const double scale = m_norm(as.v0.data(), m.data(), n) + m_norm(v_default.data(), m.data(), n);
-    const double peer_bound = m_norm(bound.data(), m.data(), n);
+    const double scale = m_norm(as.v0.data(), m, n) + m_norm(v_default.data(), m, n);
+    const double peer_bound = m_norm(bound.data(), m, n);
     const double tolerance =
         peer_bound + kPeerCheckFactor * static_cast<double>(n) * cond_default * eps * scale;
-    const double ratio = m_norm(diff.data(), m.data(), n) / tolerance;
+    const double ratio = m_norm(diff.data(), m, n) / tolerance;
     if (!(ratio <= 1) || !std::isfinite(tolerance)) {
       char line[240];
       std::snprintf(line, sizeof line,

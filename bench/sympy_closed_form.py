@@ -274,10 +274,6 @@ class Model:
             # a TOML float is read from its text, so 2.2 is exactly 11/5 as in impactgen
             doc = tomllib.load(f, parse_float=rational)
         self.name = doc["name"]
-        if "coordinates" in doc:  # format v2: positions are functions of generalized coordinates
-            raise SkipModel("format v2 (generalized coordinates, M(q)): this peer is the paper's "
-                            "closed form with constant Cartesian point masses, 1/m_i on the "
-                            "diagonal of M^-1; it does not build or invert M(q)")
         self.parameters = list(doc.get("parameters", {}).items())
         self.param_symbols = [sp.Symbol(f"params[{j}]") for j in range(len(self.parameters))]
         names = {name: s for (name, _), s in zip(self.parameters, self.param_symbols)}

@@ -42,7 +42,8 @@ std::string machine_section(const Report& r) {
       "constraint manifold with the contact closed, velocities with C v + c = 0, approaching), "
       "at the model's default parameters. The generated routines take (q, [t,] v0, parameters). "
       "The generic and dense paths take the same inputs: their times include evaluating C, b, "
-      "the masses and dphi/dt with the generated routines and copying them into Eigen objects "
+      "the masses (format v2: M(q)) and dphi/dt with the generated routines and copying them into "
+      "Eigen objects "
       "(the `C, b, m` column times that part alone). Errors come from the hard-case sweep "
       "(`impactgen_error_sweep`): rel_error = |v - v_ref|_M / |v0|_M against a reference at 50+ "
       "digits, over the cases whose status is ok; u is the unit roundoff of the scalar "
@@ -70,7 +71,9 @@ std::string peer_intro(const Report& r) {
       "rotational block) and mu = (1 + e) gamma0 / R^T M R; `sympy.cse`, "
       "sympy's C++ printer with constants in Scalar and integer powers as products; velocities "
       "only, no status, no conditioning), or Eigen with dynamic sizes (`generic_impact` on "
-      "`Eigen::MatrixX`: Householder QR, with C, b and the masses from the generated routines). "
+      "`Eigen::MatrixX`: Householder QR, with C, b and the masses from the generated routines; "
+      "for a format v2 model the mass-matrix overload with M(q): Cholesky (LLT) of the "
+      "diagonally scaled M, the same QR in w = L^T v). "
       "All timed in the same run on the same states (double). Before timing, every state's "
       "sympy velocities were checked against the default routine's: within the running-error "
       "bound of the sympy evaluation plus 16 n conditioning eps of the default "
@@ -334,14 +337,14 @@ std::string sets_section(const Report& r) {
 
 }  // namespace
 
-// the models with hard cases (and kSpeedModel): default time, peers, errors
+// the models with hard cases, kSpeedModel and the format v2 models: default time, peers, errors
 std::string headline_table(const Report& r) {
   std::string out =
       table_head({"model", "default strategy", "time per impact", "speed-up vs dynamic generic",
                   "sympy closed form", "default / sympy", "worst error / (kappa u), hard cases",
                   "sympy: worst error / (kappa u)"});
   for (const auto& [model, info] : r.models.models) {
-    if (!r.has_hard_cases(model) && model != kSpeedModel) continue;
+    if (!r.has_hard_cases(model) && model != kSpeedModel && !info.generalized) continue;
     const double def = r.models.impact_ns(model, "generated_default", "double");
     const double sympy = r.models.impact_ns(model, "sympy", "double");
     out += row({r.model_cell(model), info.default_strategy, fmt_ns(def),
@@ -354,7 +357,8 @@ std::string headline_table(const Report& r) {
       "Double precision; the error columns cover the hard cases with kappa = %s <= %s "
       "(target: <= %.0f), the amplification of the documented error bound n kappa eps of the "
       "generated routines (nr: the normal ratio, docs/theory.md); (hard/) marks the hard-case "
-      "models of models/hard/. The sympy closed "
+      "models of models/hard/, (v2) the models of format v2 (generalized coordinates and rigid "
+      "bodies, M(q); no hard cases yet). The sympy closed "
       "form is the paper's formula as a sympy user writes it (`bench/sympy_closed_form.py`): "
       "velocities only, no status, no conditioning; default / sympy below 1 means the "
       "default routine is faster.\n",

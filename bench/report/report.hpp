@@ -137,6 +137,7 @@ struct ModelInfo {
   std::string contact;           // the benchmarked (first) contact
   std::string default_strategy;  // what auto chooses
   double coordinates = kNaN, bilateral_rows = kNaN;
+  bool generalized = false;  // format v2: generalized coordinates, M(q)
   std::vector<std::string> sets;
 };
 
@@ -176,7 +177,8 @@ struct Report {
   std::map<std::string, SympyRecord> sympy;          // the peer's records, by model
   std::map<std::string, SympyRecord> scaling_sympy;  // ... of the scaling families
 
-  // the model's name, marked when it is a hard-case model (models/hard/<model>.toml)
+  // the model's name, marked when it is of format v2 (generalized coordinates) and when it is a
+  // hard-case model (models/hard/<model>.toml)
   std::string model_cell(const std::string& model) const;
   // the sweep statistics of the model's default generated routine
   const ErrorStats* default_stats(const std::string& model, const std::string& scalar) const;

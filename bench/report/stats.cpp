@@ -98,18 +98,22 @@ Timings collect_timings(Bench bench) {
       if (t.generation(model, strategy, "is_default") == 1) info.default_strategy = strategy;
       info.coordinates = t.generation(model, strategy, "coordinates");
       info.bilateral_rows = t.generation(model, strategy, "bilateral_rows");
+      info.generalized = t.generation(model, strategy, "generalized") == 1;
     }
   return t;
 }
 
-// the model name, with " (hard/)" for a model of models/hard/
+// the model name, with " (v2)" for a model of format v2 and " (hard/)" for one of models/hard/
 std::string Report::model_cell(const std::string& model) const {
-  if (models_dir.empty()) return model;
+  const auto info = models.models.find(model);
+  const std::string name =
+      info != models.models.end() && info->second.generalized ? model + " (v2)" : model;
+  if (models_dir.empty()) return name;
   const std::filesystem::path dir(models_dir);
   return std::filesystem::exists(dir / (model + ".toml")) ||
                  !std::filesystem::exists(dir / "hard" / (model + ".toml"))
-             ? model
-             : model + " (hard/)";
+             ? name
+             : name + " (hard/)";
 }
 
 // the sweep statistics of the default routine of the model

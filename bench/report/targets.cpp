@@ -75,7 +75,8 @@ void eigen_case(Verdict& v, const Timings& t, const std::string& model, const st
   const double ops = t.generation(model, info.default_strategy, "ops_impact");
   v.add(eigen / def >= kEigenTarget,
         format("%s: Eigen / default %.1fx; Eigen takes %s, of which %s evaluate C, b and the "
-               "masses; the default (%s, %s ops) takes %s where %.0fx asks for %s (%.0f ps per op)",
+               "masses (or M(q)); the default (%s, %s ops) takes %s where %.0fx asks for %s (%.0f "
+               "ps per op)",
                name.c_str(), eigen / def, fmt_ns(eigen).c_str(), fmt_ns(data).c_str(),
                info.default_strategy.c_str(), fmt_count(ops).c_str(), fmt_ns(def).c_str(),
                kEigenTarget, fmt_ns(eigen / kEigenTarget).c_str(),
