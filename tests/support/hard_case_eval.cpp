@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "hard_cases.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/generic_impact.hpp"
+#include "impactgen/mass_matrix_impact.hpp"
 #include "impactgen/model/diagnostics.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/reference/reference_impact.hpp"
@@ -19,9 +21,12 @@
 #include "parameters.hpp"  // for_each_parameter
 
 // The models of the families, each in four strategies: auto (no suffix), cofactor, qr,
-// householder. The auto
-// headers of models/*.toml come from the example headers, those of models/hard/*.toml and the
-// suffixed ones from tests/support/hard_cases.cmake.
+// householder. The auto headers of models/*.toml come from the example headers, those of
+// models/hard/*.toml and the suffixed ones from tests/support/hard_cases.cmake.
+#include "double_pendulum_angles.hpp"
+#include "double_pendulum_angles_cofactor.hpp"
+#include "double_pendulum_angles_householder.hpp"
+#include "double_pendulum_angles_qr.hpp"
 #include "double_pendulum_wall.hpp"
 #include "double_pendulum_wall_cofactor.hpp"
 #include "double_pendulum_wall_householder.hpp"
@@ -117,20 +122,19 @@ void eigen_decomposition(Matrix a, std::vector<numeric>& lambda, Matrix& V) {
   for (std::size_t p = 0; p < k; ++p) lambda.push_back(a[p][p]);
 }
 
+// x^T M^-1 y in the reference's metric
+using InverseMetric =
+    std::function<numeric(const std::vector<numeric>&, const std::vector<numeric>&)>;
+
 // cond(a), cond(J), the normal ratio and the Hadamard ratio from the exact data, through the
 // eigen-decomposition of a at kEigenDigits digits (a counts as singular when its smallest
-// eigenvalue is below 1e-70 times its largest: cond(J) = inf)
-void conditioning(const impactgen::ReferenceImpact& ref, CaseEvaluation& e) {
+// eigenvalue is below 1e-70 times its largest: cond(J) = inf); inner(x, y) = x^T M^-1 y
+void conditioning(const impactgen::ReferenceImpact& ref, const InverseMetric& inner,
+                  CaseEvaluation& e) {
   const auto& C = ref.constraint_jacobian;
   const auto& b = ref.contact_gradient;
-  const auto& m = ref.masses;
-  const std::size_t k = C.size(), n = m.size();
+  const std::size_t k = C.size();
   if (k == 0) return;
-  auto inner = [&](const std::vector<numeric>& x, const std::vector<numeric>& y) {
-    numeric s = 0;
-    for (std::size_t i = 0; i < n; ++i) s += x[i] * y[i] / m[i];
-    return s;
-  };
   Matrix a(k, std::vector<numeric>(k));
   std::vector<numeric> ab(k);
   numeric diag = 1;
@@ -163,6 +167,59 @@ void conditioning(const impactgen::ReferenceImpact& ref, CaseEvaluation& e) {
   e.cond_a = singular ? std::numeric_limits<double>::infinity() : (hi / lo).to_double();
   e.cond_j = std::sqrt(e.cond_a);
   e.normal_ratio = singular ? kNaN : ((bmb - along) / bmb).to_double();
+  GiNaC::Digits = saved;
+}
+
+// M^-1 of the reference's symmetric positive definite M by Gauss-Jordan elimination without
+// pivoting, at kEigenDigits digits (exact where M is rational)
+Matrix inverse_mass_matrix(const Matrix& M) {
+  const std::size_t n = M.size();
+  const long saved = GiNaC::Digits;
+  GiNaC::Digits = kEigenDigits;
+  Matrix a = M, inv(n, std::vector<numeric>(n, 0));
+  for (std::size_t i = 0; i < n; ++i) inv[i][i] = 1;
+  for (std::size_t p = 0; p < n; ++p) {
+    const numeric pivot = a[p][p];
+    if (pivot.is_zero()) throw std::runtime_error("hard cases: M(q) is singular at the state");
+    for (std::size_t j = 0; j < n; ++j) {
+      a[p][j] /= pivot;
+      inv[p][j] /= pivot;
+    }
+    for (std::size_t r = 0; r < n; ++r) {
+      if (r == p || a[r][p].is_zero()) continue;
+      const numeric factor = a[r][p];
+      for (std::size_t j = 0; j < n; ++j) {
+        a[r][j] -= factor * a[p][j];
+        inv[r][j] -= factor * inv[p][j];
+      }
+    }
+  }
+  GiNaC::Digits = saved;
+  return inv;
+}
+
+// cond2(H) and det(H) = det M / prod M_ii of H = D^-1/2 M D^-1/2, D = diag(M), from the
+// eigenvalues of H at kEigenDigits digits (format v2)
+void mass_matrix_conditioning(const Matrix& M, CaseEvaluation& e) {
+  const std::size_t n = M.size();
+  const long saved = GiNaC::Digits;
+  GiNaC::Digits = kEigenDigits;
+  Matrix H(n, std::vector<numeric>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      H[i][j] = GiNaC::ex_to<numeric>((M[i][j] / GiNaC::sqrt(M[i][i] * M[j][j])).evalf());
+  std::vector<numeric> lambda;
+  Matrix V;
+  eigen_decomposition(H, lambda, V);
+  numeric lo = lambda[0], hi = lambda[0], det = 1;
+  for (const numeric& x : lambda) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    det *= x;
+  }
+  e.mass_matrix = true;
+  e.cond_h = lo > 0 ? (hi / lo).to_double() : std::numeric_limits<double>::infinity();
+  e.mass_det_ratio = det.to_double();
   GiNaC::Digits = saved;
 }
 
@@ -234,14 +291,21 @@ Outcome outcome_of(const Result& r) {
   return o;
 }
 
-// the generic runtime routines on the data (C, b, m) evaluated by the generated model in S
+// true for a format v1 model (per-coordinate masses), false for v2 (M(q): mass_matrix)
+template <typename Model, typename S>
+constexpr bool kHasMasses = requires(const typename Model::template Parameters<S>& p, S* m) {
+  Model::masses(p, m);
+};
+
+// the generic runtime routines on the data (C, b, and the masses or M(q)) evaluated by the
+// generated model in S: the masses overloads (v1) or the mass-matrix overloads (v2)
 template <typename Model, typename S>
 Outcome run_generic(Method method, std::size_t contact, const std::vector<double>& q,
                     const std::vector<double>& v0, const std::vector<double>& values) {
   constexpr int n = static_cast<int>(Model::kNumCoordinates);
   constexpr int k = static_cast<int>(Model::kNumBilateralRows);
-  std::array<S, n> qs{}, b{}, m{};
-  std::array<S, static_cast<std::size_t>(k * n)> C{};
+  std::array<S, n> qs{}, b{};
+  std::array<S, static_cast<std::size_t>(k * n + 1)> C{};  // + 1: never a zero-size array
   Eigen::Matrix<S, n, 1> v0s;
   for (int i = 0; i < n; ++i) {
     qs[i] = static_cast<S>(q[i]);
@@ -251,22 +315,37 @@ Outcome run_generic(Method method, std::size_t contact, const std::vector<double
   Model::bilateral_rows(qs.data(), params, C.data());
   Model::contact_jacobian(static_cast<typename Model::Contact>(contact), qs.data(), params,
                           b.data());
-  Model::masses(params, m.data());
-  const Eigen::Matrix<S, k, n> G =
-      Eigen::Map<const Eigen::Matrix<S, k, n, Eigen::RowMajor>>(C.data());
+  Eigen::Matrix<S, k, n> G;
+  for (int a = 0; a < k; ++a)
+    for (int i = 0; i < n; ++i) G(a, i) = C[static_cast<std::size_t>(a * n + i)];
   const Eigen::Matrix<S, n, 1> bv = Eigen::Map<const Eigen::Matrix<S, n, 1>>(b.data());
-  const Eigen::Matrix<S, n, 1> mv = Eigen::Map<const Eigen::Matrix<S, n, 1>>(m.data());
   using MatX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-  switch (method) {
-    case Method::generic_qr_fixed:
-      return outcome_of(impactgen::generic_impact(G, bv, mv, v0s));
-    case Method::generic_qr_dynamic:
-      return outcome_of(impactgen::generic_impact(MatX(G), VecX(bv), VecX(mv), VecX(v0s)));
-    case Method::dense_kkt_lu:
-      return outcome_of(impactgen::kkt_impact(MatX(G), VecX(bv), VecX(mv), VecX(v0s)));
-    default:
-      throw std::logic_error("run_generic: not a generic method");
+  // the masses (v1) or M(q) (v2): the runtime's overloads on either
+  auto run_with = [&](const auto& mass_data, const auto& mass_data_dynamic) {
+    switch (method) {
+      case Method::generic_qr_fixed:
+        return outcome_of(impactgen::generic_impact(G, bv, mass_data, v0s));
+      case Method::generic_qr_dynamic:
+        return outcome_of(
+            impactgen::generic_impact(MatX(G), VecX(bv), mass_data_dynamic, VecX(v0s)));
+      case Method::dense_kkt_lu:
+        return outcome_of(impactgen::kkt_impact(MatX(G), VecX(bv), mass_data_dynamic, VecX(v0s)));
+      default:
+        throw std::logic_error("run_generic: not a generic method");
+    }
+  };
+  if constexpr (kHasMasses<Model, S>) {
+    std::array<S, n> m{};
+    Model::masses(params, m.data());
+    const Eigen::Matrix<S, n, 1> mv = Eigen::Map<const Eigen::Matrix<S, n, 1>>(m.data());
+    return run_with(mv, VecX(mv));
+  } else {
+    std::array<S, static_cast<std::size_t>(n * n)> mm{};
+    Model::mass_matrix(qs.data(), params, mm.data());
+    const Eigen::Matrix<S, n, n> M =
+        Eigen::Map<const Eigen::Matrix<S, n, n, Eigen::RowMajor>>(mm.data());
+    return run_with(M, MatX(M));
   }
 }
 
@@ -362,10 +441,10 @@ ModelRunner make_runner() {
 
 const std::map<std::string, ModelRunner>& runners() {
   static const std::map<std::string, ModelRunner> map = {
-      IMPACTGEN_HARD_MODEL(double_pendulum_wall),  IMPACTGEN_HARD_MODEL(offset_pendulum),
-      IMPACTGEN_HARD_MODEL(pendulum_slanted_wall), IMPACTGEN_HARD_MODEL(point_two_spheres),
-      IMPACTGEN_HARD_MODEL(rigid_triangle),        IMPACTGEN_HARD_MODEL(sphere_point_plane),
-      IMPACTGEN_HARD_MODEL(triple_pendulum_wall)};
+      IMPACTGEN_HARD_MODEL(double_pendulum_angles), IMPACTGEN_HARD_MODEL(double_pendulum_wall),
+      IMPACTGEN_HARD_MODEL(offset_pendulum),        IMPACTGEN_HARD_MODEL(pendulum_slanted_wall),
+      IMPACTGEN_HARD_MODEL(point_two_spheres),      IMPACTGEN_HARD_MODEL(rigid_triangle),
+      IMPACTGEN_HARD_MODEL(sphere_point_plane),     IMPACTGEN_HARD_MODEL(triple_pendulum_wall)};
   return map;
 }
 
@@ -384,10 +463,12 @@ const impactgen::Model& model_ir(const std::string& stem) {
   return *it->second;
 }
 
-// |x|_M^2 = sum m x^2
-numeric m_norm2(const std::vector<numeric>& m, const std::vector<numeric>& x) {
+// |x|_M^2 = x^T M x (exact zeros of M skipped: v1's diagonal M gives sum m_i x_i^2)
+numeric m_norm2(const Matrix& M, const std::vector<numeric>& x) {
   numeric s = 0;
-  for (std::size_t i = 0; i < m.size(); ++i) s += m[i] * x[i] * x[i];
+  for (std::size_t i = 0; i < M.size(); ++i)
+    for (std::size_t j = 0; j < M.size(); ++j)
+      if (!M[i][j].is_zero()) s += M[i][j] * x[i] * x[j];
   return s;
 }
 
@@ -446,23 +527,35 @@ CaseEvaluation evaluate(const HardCase& hard_case) {
   for (double x : values) exact.parameters.push_back(impactgen::exact_value_of(x));
   const impactgen::ReferenceImpact ref =
       impactgen::reference_impact(ir, contact, exact, kReferenceDigits);
-  // the measures below use the per-coordinate masses (M^-1 = diag(1/m)): format v1 only
-  if (ref.masses.size() != e.n)
-    throw std::runtime_error("hard cases: " + hard_case.model +
-                             " is not a format v1 model (no per-coordinate masses)");
+  // the metric: M^-1 = diag(1/m) exactly (v1), or M(q)^-1 at kEigenDigits digits (v2)
+  const Matrix& M = ref.mass_matrix;
+  if (M.size() != e.n)
+    throw std::runtime_error("hard cases: the reference of " + hard_case.model + " has no M");
+  const bool v1 = ref.masses.size() == e.n;
+  const Matrix inverse = v1 ? Matrix{} : inverse_mass_matrix(M);
+  const InverseMetric inner = [&](const std::vector<numeric>& x, const std::vector<numeric>& y) {
+    numeric s = 0;
+    for (std::size_t i = 0; i < e.n; ++i) {
+      if (v1) {
+        s += x[i] * y[i] / ref.masses[i];
+        continue;
+      }
+      for (std::size_t j = 0; j < e.n; ++j) s += x[i] * inverse[i][j] * y[j];
+    }
+    return s;
+  };
   e.reference_status = ref.status;
-  conditioning(ref, e);
+  conditioning(ref, inner, e);
+  if (!v1) mass_matrix_conditioning(M, e);
   e.manifold_residual = runner.manifold_residual(contact, q, values);
   const std::vector<numeric>& b = ref.contact_gradient;
-  const std::vector<numeric>& m = ref.masses;
   const std::vector<numeric>& v0x = exact.velocities;
-  const numeric v0_2 = dot(v0x, v0x), v0_m2 = m_norm2(m, v0x);
+  const numeric v0_2 = dot(v0x, v0x), v0_m2 = m_norm2(M, v0x);
   e.approach_ratio = ratio_sqrt(dot(b, v0x) * dot(b, v0x), dot(b, b) * v0_2);
   for (const auto& row : ref.constraint_jacobian)
     e.tangency_residual = std::max(e.tangency_residual,
                                    ratio_sqrt(dot(row, v0x) * dot(row, v0x), dot(row, row) * v0_2));
-  numeric c_norm2 = 0;  // |M^-1/2 b|^2
-  for (std::size_t i = 0; i < e.n; ++i) c_norm2 += b[i] * b[i] / m[i];
+  const numeric c_norm2 = inner(b, b);  // |M^-1/2 b|^2
 
   const std::vector<Outcome> outcomes =
       single ? runner.run_float(contact, q, v0, values) : runner.run_double(contact, q, v0, values);
@@ -489,7 +582,7 @@ CaseEvaluation evaluate(const HardCase& hard_case) {
     std::vector<numeric> diff;
     for (std::size_t i = 0; i < e.n; ++i)
       diff.push_back(impactgen::exact_value_of(o.v[i]) - ref.velocities_after[i]);
-    r.rel_error = ratio_sqrt(m_norm2(m, diff), v0_m2);
+    r.rel_error = ratio_sqrt(m_norm2(M, diff), v0_m2);
     r.mu_rel_error =
         ref.mu.is_zero()
             ? kNaN

@@ -15,7 +15,7 @@ set(hard_case_dir "${impactgen_BINARY_DIR}/generated_hard")
 file(GLOB hard_case_models CONFIGURE_DEPENDS "${impactgen_SOURCE_DIR}/models/hard/*.toml")
 set(hard_case_all_models ${hard_case_models})
 foreach(stem IN ITEMS double_pendulum_wall triple_pendulum_wall pendulum_slanted_wall
-                      sphere_point_plane)
+                      sphere_point_plane double_pendulum_angles)
   list(APPEND hard_case_all_models "${impactgen_SOURCE_DIR}/models/${stem}.toml")
 endforeach()
 

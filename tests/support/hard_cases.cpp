@@ -211,6 +211,36 @@ HardCase mass_ratio_double(double ratio, Precision precision, bool straight) {
   return h;
 }
 
+// The double pendulum in joint angles (format v2, no bilateral rows) at th1 = 0.4,
+// th2 = 0.4 + second (both rounded), rates (1, 0.7) (approaching: b.v0 = -(l1 cos th1 +
+// 0.7 l2 cos th2) < 0 for both families), m1 = 1, m2 = m2, l1 = 1, l2 = 2 and the wall offset
+// d = l1 sin th1 + l2 sin th2 of the rounded angles, rounded.
+HardCase double_pendulum_angles(const char* family, double parameter, Precision precision,
+                                LD second, LD m2) {
+  const Rounder round{precision};
+  HardCase h = start("double_pendulum_angles", family, parameter, precision, "wall");
+  const LD th1 = round(0.4L), th2 = round(0.4L + second);
+  h.q = {static_cast<double>(th1), static_cast<double>(th2)};
+  h.v0 = {round(1), round(0.7L)};
+  h.parameters = {{"m1", round(1)},
+                  {"m2", round(m2)},
+                  {"l1", round(1)},
+                  {"l2", round(2)},
+                  {"d", round(std::sin(th1) + 2 * std::sin(th2))}};
+  return h;
+}
+
+// The v2 twin of nearly_straight_double (m2/m1 = 1e16, bent by `bend`): no bilateral rows, M
+// itself becomes singular, its Hadamard ratio (m1 + m2 sin^2(bend)) / (m1 + m2) -> 1e-16 + bend^2.
+HardCase nearly_straight_angles(double bend, Precision precision) {
+  return double_pendulum_angles("nearly_straight", bend, precision, bend, 1e16L);
+}
+
+// The v2 twin of mass_ratio_double at a right angle (th2 = th1 + pi/2): nothing singular.
+HardCase mass_ratio_angles(double ratio, Precision precision) {
+  return double_pendulum_angles("mass_ratio", ratio, precision, kPi / 2, ratio);
+}
+
 // The double pendulum (angles 0.4, 1.1) moving almost parallel to the wall x = x2: the rates
 // are (1, w2) with w2 solved so that the lower bob's x velocity is `ratio` |v0|; that
 // component is then set to round(ratio |v0|) exactly (a change of the order of its rounding,
@@ -353,6 +383,10 @@ const std::vector<HardFamily>& hard_families() {
     f.push_back({"double_pendulum_wall", "mass_ratio_dependent", "m2/m1 (straight)",
                  log_sweep(-8, 8, 2),
                  [](double r, Precision p) { return mass_ratio_double(r, p, true); }});
+    f.push_back({"double_pendulum_angles", "nearly_straight", "bend (rad), m2/m1 = 1e16",
+                 log_sweep(0, -10, 2), nearly_straight_angles});
+    f.push_back({"double_pendulum_angles", "mass_ratio", "m2/m1 (rods at a right angle)",
+                 log_sweep(-8, 8, 2), mass_ratio_angles});
     f.push_back({"double_pendulum_wall", "grazing", "|b.v0| / (|b| |v0|)", log_sweep(-2, -16, 2),
                  grazing_double});
     f.push_back({"sphere_point_plane", "grazing", "|b.v0| / (|b| |v0|)", log_sweep(-2, -16, 2),

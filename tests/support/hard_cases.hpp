@@ -10,11 +10,18 @@
 //   triple_pendulum_wall   nearly_straight         bends 1..1e-10 rad     the rod rows (1e-8:1:1e8)
 //   double_pendulum_wall   mass_ratio              m2/m1 1e-8..1e8        nothing (right angle)
 //   double_pendulum_wall   mass_ratio_dependent    m2/m1 1e-8..1e8        the rod rows (straight)
-//   double_pendulum_wall   grazing                 |b.v0|/(|b||v0|) ..1e-16  b.v0 (wall normal =
-//   e_x2) sphere_point_plane     grazing                 |b.v0|/(|b||v0|) ..1e-16  b.v0 (slanted
-//   normal) pendulum_slanted_wall  normal_in_span          angle 1..1e-16 rad     the contact
-//   normal offset_pendulum        large_offset            pivot offset 1..1e12   nothing (rounding
-//   of q)
+//   double_pendulum_angles nearly_straight         bend 1..1e-10 rad      M(q) (m2/m1=1e16; v2)
+//   double_pendulum_angles mass_ratio              m2/m1 1e-8..1e8        nothing (right angle; v2)
+//   double_pendulum_wall   grazing                 |b.v0|/(|b||v0|) ..1e-16  b.v0 (normal e_x2)
+//   sphere_point_plane     grazing                 |b.v0|/(|b||v0|) ..1e-16  b.v0 (slanted normal)
+//   pendulum_slanted_wall  normal_in_span          angle 1..1e-16 rad     the contact normal
+//   offset_pendulum        large_offset            pivot offset 1..1e12   nothing (rounding of q)
+//
+// double_pendulum_angles is format v2 (generalized coordinates, dense M(q), no bilateral rows):
+// the twins of double_pendulum_wall's nearly_straight and mass_ratio, with the same angles,
+// masses and rates; in nearly_straight what becomes singular is M itself, its Hadamard ratio
+// det M / prod M_ii = (m1 + m2 sin^2(bend)) / (m1 + m2) -> 1e-16 + bend^2. Every v0 is
+// admissible there (no bilateral rows).
 //
 // Every case exists in double and in float. Its inputs (q, v0, the parameters it sets) are
 // exactly representable in its precision and form an admissible state there: q is built from an
@@ -28,7 +35,9 @@
 // evaluate() runs every method on a case and measures it against the reference
 // (impactgen::reference_impact at 50 digits, exact for these polynomial models) fed with the
 // exact rational value of every input; cond(J), cond(a), the normal ratio and the Hadamard ratio
-// come from the reference's exact data (eigenvalues of a = C M^-1 C^T at 60 digits).
+// come from the reference's exact data (eigenvalues of a = C M^-1 C^T at 80 digits), and for a
+// format v2 model also cond(H) and det(H), H = D^-1/2 M D^-1/2 with D = diag(M), from the
+// reference's M(q) (60 digits where M is transcendental in q).
 #pragma once
 
 #include <cstddef>
@@ -98,7 +107,7 @@ struct MethodRun {
   Method method = Method::generated_default;
   impactgen::ImpactStatus status = impactgen::ImpactStatus::degenerate;
   bool outputs_finite = true;        // every output finite (checked when the status is ok)
-  double rel_error = 0;              // |v - v_ref|_M / |v0|_M
+  double rel_error = 0;              // |v - v_ref|_M / |v0|_M (M = M(q) from the reference)
   double mu_rel_error = 0;           // |mu - mu_ref| / |mu_ref| (ok results of an approaching case)
   double gamma_after_error = 0;      // |gamma+ - gamma+_ref| / (|M^-1/2 b| |v0|_M)
   double gamma_after_rel_error = 0;  // |gamma+ - gamma+_ref| / |gamma+_ref|
@@ -115,6 +124,9 @@ struct CaseEvaluation {
   double cond_a = 1;             // cond2(a) = cond(J)^2, a = C M^-1 C^T
   double normal_ratio = 1;       // |P b|_M^2 / (b^T M^-1 b) (sin^2 of b's angle to span C)
   double det_ratio = 1;          // det(a) / prod a_aa (Hadamard ratio, 1 for orthogonal rows)
+  bool mass_matrix = false;      // format v2: M(q) dense (else v1: M = diag(m), H = I below)
+  double cond_h = 1;             // cond2(H), H = D^-1/2 M D^-1/2, D = diag(M) (1 for v1)
+  double mass_det_ratio = 1;     // det(H) = det M / prod M_ii (M's Hadamard ratio, 1 for v1)
   double approach_ratio = 0;     // |b.v0| / (|b| |v0|)
   double manifold_residual = 0;  // max |f_a(q)|, |phi(q)| over |grad| max(|q|, 1)
   double tangency_residual = 0;  // max |C_a v0| / (|C_a| |v0|)
