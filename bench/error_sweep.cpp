@@ -7,12 +7,14 @@
 //
 // writes JSON, {"rows": [...]} with one object per case, method and scalar:
 //   {"model", "family", "parameter", "method", "scalar", "cond_j", "cond_a", "normal_ratio",
-//    "det_ratio", "rel_error", "status"}
+//    "det_ratio", "cond_h", "mass_det_ratio", "rel_error", "status"}
 // (a number that is not finite is the string "nan", "inf" or "-inf": JSON has no literal for
 // it) with cond_j = cond2(C M^-1/2), cond_a = cond2(C M^-1 C^T), normal_ratio = |P b|_M^2 /
-// (b^T M^-1 b) and det_ratio = det(a) / prod a_aa from the reference's exact data, rel_error = |v -
-// v_ref|_M / |v0|_M (v = v0 for a not_approaching result; nan when the method or the reference
-// returned degenerate) and status the method's ImpactStatus. The methods are generated_cofactor,
+// (b^T M^-1 b) and det_ratio = det(a) / prod a_aa from the reference's exact data, cond_h =
+// cond2(H) and mass_det_ratio = det(H) of H = D^-1/2 M D^-1/2, D = diag(M) (1 for format v1,
+// M(q) from the reference for v2), rel_error = |v - v_ref|_M / |v0|_M (v = v0 for a
+// not_approaching result; nan when the method or the reference returned degenerate) and status
+// the method's ImpactStatus. The methods are generated_cofactor,
 // generated_qr, generic_qr_dynamic, generic_qr_fixed and dense_kkt_lu (the default generated
 // routine is one of the first two: cofactor for at most one bilateral row, else qr; its rows are
 // written as generated_default only when its strategy has no method of its own), and sympy, the
@@ -20,9 +22,9 @@
 // contact: it has no status, so its status is ok when its velocities are finite and non_finite
 // otherwise, measured against the same reference (recomputed here: the evaluation of hard_cases.hpp
 // does not return it). A summary, max rel_error / (kappa u) per family, method and scalar over the
-// ok results with kappa <= 1e6, goes to stdout, where kappa = cond_j / sqrt(normal_ratio) is the
-// amplification of the generated routines' documented error bound (the relative error of v is about
-// n conditioning eps).
+// ok results with kappa <= 1e6, goes to stdout, where kappa = cond_h cond_j / sqrt(normal_ratio) is
+// the amplification of the generated routines' documented error bound (the relative error of v is
+// about n conditioning eps; cond_h, the conditioning of M's factorization, is 1 for format v1).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -197,9 +199,11 @@ struct Sweep {
                     {"cond_a", number(e.cond_a)},
                     {"normal_ratio", number(e.normal_ratio)},
                     {"det_ratio", number(e.det_ratio)},
+                    {"cond_h", number(e.cond_h)},
+                    {"mass_det_ratio", number(e.mass_det_ratio)},
                     {"rel_error", number(rel_error)},
                     {"status", status}});
-    const double kappa = e.cond_j / std::sqrt(e.normal_ratio);
+    const double kappa = e.cond_h * e.cond_j / std::sqrt(e.normal_ratio);
     if (status == "ok" && kappa <= 1e6) {
       double& w =
           worst[{family.model + "/" + family.family, method, impactgen_hard::to_string(precision)}];
@@ -235,8 +239,9 @@ struct Sweep {
   // the summary on stdout (without the table when quiet)
   void print_summary(bool quiet) const {
     if (!quiet) {
-      std::printf("%-44s %-20s %-7s %s\n", "model/family", "method", "scalar",
-                  "max rel_error/(kappa u), ok and kappa = cond_j/sqrt(normal_ratio) <= 1e6");
+      std::printf(
+          "%-44s %-20s %-7s %s\n", "model/family", "method", "scalar",
+          "max rel_error/(kappa u), ok and kappa = cond_h cond_j/sqrt(normal_ratio) <= 1e6");
       for (const auto& [key, value] : worst)
         std::printf("%-44s %-20s %-7s %.3g\n", std::get<0>(key).c_str(), std::get<1>(key).c_str(),
                     std::get<2>(key).c_str(), value);

@@ -143,6 +143,7 @@ std::vector<SweepRow> read_sweep(const std::string& path) {
     row.cond_a = sweep_number(r.at("cond_a"));
     row.normal_ratio = sweep_number(r.at("normal_ratio"));
     row.det_ratio = sweep_number(r.at("det_ratio"));
+    if (r.contains("cond_h")) row.cond_h = sweep_number(r.at("cond_h"));  // absent before v2
     row.rel_error = sweep_number(r.at("rel_error"));
     rows.push_back(row);
   }

@@ -32,8 +32,9 @@ namespace impactgen_report {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBoundLimit = 1e6;  // the accuracy target covers hard cases with kappa <= this
 constexpr const char* kBoundLimitText = "1e6";
-constexpr double kErrorTarget = 10;                   // ... and asks for rel_error <= 10 kappa u
-constexpr const char* kKappa = "cond(J) / sqrt(nr)";  // the documented bound's amplification
+constexpr double kErrorTarget = 10;  // ... and asks for rel_error <= 10 kappa u
+// the documented bound's amplification (cond(H) = 1 for format v1)
+constexpr const char* kKappa = "cond(H) cond(J) / sqrt(nr)";
 constexpr double kSpeedTarget = 10;  // default generated >= 10x the dynamic generic path
 constexpr const char* kSpeedModel = "double_pendulum_wall";
 constexpr double kEigenTarget = 20;      // issue 9: default >= 20x Eigen with dynamic sizes
@@ -78,8 +79,10 @@ struct SweepRow {
   std::string model, family, method, scalar, status;
   double parameter = kNaN, cond_j = kNaN, cond_a = kNaN, normal_ratio = kNaN, det_ratio = kNaN,
          rel_error = kNaN;
+  double cond_h = 1;  // cond2(D^-1/2 M D^-1/2), D = diag(M): 1 for format v1 (and older sweeps)
 
-  double kappa() const { return cond_j / std::sqrt(normal_ratio); }  // the bound's amplification
+  // the bound's amplification
+  double kappa() const { return cond_h * cond_j / std::sqrt(normal_ratio); }
 };
 
 // The generation record of one model's sympy peer (<stem>_sympy.json).
