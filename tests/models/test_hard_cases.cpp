@@ -58,16 +58,15 @@
 //   dense KKT (kkt_impact: Cholesky, then FullPivLU of the unit-mass KKT)
 //                                 kappa = cond(H) (cond(a) + 1 / nr)
 // with the same C = 16: tol = 16 n cond(H) kappa_v1 u (for k = 0, kappa_v1 = 2 for all: tol =
-// 64 cond(H) u). A first-order bound: it says nothing where cond(H) u ~ 1, and it is a worst
-// case over the direction of b (E's large part lies along H's smallest eigenvector; a b whose
-// M^-1 b avoids it sees less, ~ sqrt(cond(H)) u in nearly_straight: the wall's gradient is
-// along the heavy bob's motion, M's stiff direction). For v1 models H = I: cond(H) = 1 and the
-// bounds above are used unchanged. The target uses cond = cond(H) max(cond(J),
-// 1 / sqrt(nr)) for v2 (the same factor). Status: the generated d includes M's Hadamard ratio
-// det(H) = prod D_i / M_ii, so the exact conditioning of the status check uses
-// d = det(a) / prod a_aa * det(H), for cofactor 1 / (d sqrt(nr)) and for qr, householder
-// 1 / sqrt(d nr); the band rule (degenerate for x >= 4, ok with the estimate within a factor 2
-// for x <= 1/4) is held unchanged.
+// 64 cond(H) u). A first-order bound: it says nothing where cond(H) u ~ 1. It is sharp in
+// nearly_straight: every method measures err = 0.04 .. 1.1 cond(H) u over the sweep (double,
+// down to err 0.23 at cond(H) = 3.6e15), i.e. err / tol <= 0.018. For v1 models H = I:
+// cond(H) = 1 and the bounds above are used unchanged. The target uses
+// cond = cond(H) max(cond(J), 1 / sqrt(nr)) for v2 (the same factor). Status: the generated d
+// includes M's Hadamard ratio det(H) = prod D_i / M_ii, so the exact conditioning of the status
+// check uses d = det(a) / prod a_aa * det(H), for cofactor 1 / (d sqrt(nr)) and for qr,
+// householder 1 / sqrt(d nr); the band rule (degenerate for x >= 4, ok with the estimate within
+// a factor 2 for x <= 1/4) is held unchanged.
 //
 // Finding (v2, the orthogonal strategies qr and householder): the status rule fails on
 // double_pendulum_angles/nearly_straight, and the estimate is what is wrong, not the bound. Their
@@ -79,13 +78,17 @@
 // Measured: double, bend 1e-8 .. 1e-10 (h = 2e-16 .. 1.0001e-16, x = 3e-8 .. 4.4e-8, demanded
 // ok): degenerate (the computed h <= 0); float, bend 1e-4 .. 1e-6 (h = 1e-8 .. 9.7e-13, x =
 // 0.0024 .. 0.24, demanded ok): degenerate; float, bend <= 1e-8 (h = 1e-16, x = 24, demanded
-// degenerate): ok, conditioning 2158 (a computed h = 2.1e-7, pure rounding). The velocities stay
-// within the bound there (err 1.0e-7 in float: b is along M's stiff direction). What the derived
-// kappa asks of the estimate is cond(H) kappa_qr ~ (cond(J) + 1) / (h sqrt(nr)) (cond(H) is in
-// [1 / h, 4 / h] for n = 2): h outside the root, 1 / (h sqrt(d_a nr)), as cofactor's d already
-// has it. With that estimate x = n eps / h is 2.2 (band), 4.0, 4.4, 4.4, 4.4 for the double
-// cases above and >= 24 for the float ones (degenerate, as returned), and the float case that
-// returned ok would compute n eps / h = 1.1 from its h = 2.1e-7 and return degenerate. The
+// degenerate): ok, conditioning 2158 (a computed h = 2.1e-7, pure rounding; err 1.0e-7 there).
+// Where it answers ok it understates the error by ~ 1 / sqrt(h): float, bend 3.16e-4 (h = 1e-7,
+// cond(H) 4e7): qr ok, x = 7.5e-4 from the exact h (the rule passes), err 0.38, where cofactor
+// is degenerate; double, bend 3.16e-8 (h = 1.1e-15): qr ok, x = 1.3e-8, err 0.23, where
+// cofactor's x = 0.4 (ok, and honest). What the derived kappa asks of the estimate is
+// cond(H) kappa_qr ~ (cond(J) + 1) / (h sqrt(nr)) (cond(H) is in [1 / h, 4 / h] for n = 2): h
+// outside the root, 1 / (h sqrt(d_a nr)), as cofactor's d already has it. With that estimate
+// x = n eps / h is 2.2 (band), 4.0, 4.4, 4.4, 4.4 for the double cases above that returned
+// degenerate and >= 24 for the float ones (degenerate, as returned); the float cases that
+// returned ok would compute n eps / h = 1.1 from their h = 2.1e-7 and return degenerate, and
+// the two that understate would report x = 2.4 (float) and 0.4 (double). The
 // check of these runs is the DISABLED_ test below (reported as disabled on every run), not a
 // looser one; the fix belongs in the generator (the qr and householder conditioning).
 //
