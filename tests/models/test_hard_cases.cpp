@@ -63,34 +63,21 @@
 // down to err 0.23 at cond(H) = 3.6e15), i.e. err / tol <= 0.018. For v1 models H = I:
 // cond(H) = 1 and the bounds above are used unchanged. The target uses
 // cond = cond(H) max(cond(J), 1 / sqrt(nr)) for v2 (the same factor). Status: the generated d
-// includes M's Hadamard ratio det(H) = prod D_i / M_ii, so the exact conditioning of the status
-// check uses d = det(a) / prod a_aa * det(H), for cofactor 1 / (d sqrt(nr)) and for qr,
-// householder 1 / sqrt(d nr); the band rule (degenerate for x >= 4, ok with the estimate within
-// a factor 2 for x <= 1/4) is held unchanged.
+// includes M's Hadamard ratio h = det(H) = prod D_i / M_ii, once for cofactor and squared for
+// qr and householder, so the exact conditioning of the status check is 1 / (d_a h sqrt(nr))
+// (cofactor) and 1 / (h sqrt(d_a nr)) (qr, householder), d_a = det(a) / prod a_aa: 1 / h,
+// about cond(H) (in [1 / h, 4 / h] for n = 2), outside the root, as the bound has it. The band
+// rule (degenerate for x >= 4, ok with the estimate within a factor 2 for x <= 1/4) is held
+// unchanged.
 //
-// Finding (v2, the orthogonal strategies qr and householder): the status rule fails on
-// double_pendulum_angles/nearly_straight, and the estimate is what is wrong, not the bound. Their
-// conditioning 1 / sqrt(d nr) puts M's Hadamard ratio h = det(H) under the square root. The
-// Gram ratios of d (MGS / Householder) are products of ratios in (0, 1] without cancellation,
-// but h = prod D_i / M_ii comes from LDL^T's Schur complements (here D_2 = M_22 - M_21^2 / M_11),
-// which cancel: the computed h has an absolute error of a few u, so it is resolved only for
-// h >> u, while the check n eps / sqrt(h) >= 1 needs h <= (n eps)^2 ~ 2e-31 (double) to fire.
-// Measured: double, bend 1e-8 .. 1e-10 (h = 2e-16 .. 1.0001e-16, x = 3e-8 .. 4.4e-8, demanded
-// ok): degenerate (the computed h <= 0); float, bend 1e-4 .. 1e-6 (h = 1e-8 .. 9.7e-13, x =
-// 0.0024 .. 0.24, demanded ok): degenerate; float, bend <= 1e-8 (h = 1e-16, x = 24, demanded
-// degenerate): ok, conditioning 2158 (a computed h = 2.1e-7, pure rounding; err 1.0e-7 there).
-// Where it answers ok it understates the error by ~ 1 / sqrt(h): float, bend 3.16e-4 (h = 1e-7,
-// cond(H) 4e7): qr ok, x = 7.5e-4 from the exact h (the rule passes), err 0.38, where cofactor
-// is degenerate; double, bend 3.16e-8 (h = 1.1e-15): qr ok, x = 1.3e-8, err 0.23, where
-// cofactor's x = 0.4 (ok, and honest). What the derived kappa asks of the estimate is
-// cond(H) kappa_qr ~ (cond(J) + 1) / (h sqrt(nr)) (cond(H) is in [1 / h, 4 / h] for n = 2): h
-// outside the root, 1 / (h sqrt(d_a nr)), as cofactor's d already has it. With that estimate
-// x = n eps / h is 2.2 (band), 4.0, 4.4, 4.4, 4.4 for the double cases above that returned
-// degenerate and >= 24 for the float ones (degenerate, as returned); the float cases that
-// returned ok would compute n eps / h = 1.1 from their h = 2.1e-7 and return degenerate, and
-// the two that understate would report x = 2.4 (float) and 0.4 (double). The
-// check of these runs is the DISABLED_ test below (reported as disabled on every run), not a
-// looser one; the fix belongs in the generator (the qr and householder conditioning).
+// Finding (v2, fixed in the generator): the orthogonal strategies first had h once in d, under
+// the root of 1 / sqrt(d nr). Since h comes from LDL^T's Schur complements (here D_2 = M_22 -
+// M_21^2 / M_11), which cancel, the computed h has an absolute error of a few u: their check
+// n eps / sqrt(h) >= 1 needed h <= (n eps)^2 to fire, so for h ~ u the status was rounding
+// (double, bend 1e-8 .. 1e-10: degenerate where x = 3e-8 demanded ok; float, bend <= 1e-8: ok
+// with conditioning 2158 from a computed h = 2.1e-7 of pure rounding), and where they answered
+// ok they understated the error by ~ 1 / sqrt(h) (float, bend 3.16e-4, h = 1e-7: ok at
+// n conditioning eps = 7.5e-4 with err 0.38; double, bend 3.16e-8: x = 1.3e-8, err 0.23).
 //
 // IMPACTGEN_TEST_VERBOSE=1 prints, per family, method and precision: the worst err / tol, the
 // worst err / (cond(J) u) and err / (cond u) over ok results with cond(J) <= 1e6.
@@ -100,7 +87,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -146,12 +132,13 @@ double tolerance(const CaseEvaluation& e, Method m) {
   return kC * static_cast<double>(e.n) * kappa * unit_roundoff(e.input.precision);
 }
 
-// the conditioning a generated routine should report, from the exact ratios (v2: d includes
-// M's Hadamard ratio det(H), as the generated d does)
+// the conditioning a generated routine should report, from the exact ratios (v2: 1 / det(H)
+// outside the root, as the generated d has det(H) for cofactor and det(H)^2 for qr, householder)
 double exact_conditioning(const CaseEvaluation& e, Method m) {
-  const double d = e.mass_matrix ? e.det_ratio * e.mass_det_ratio : e.det_ratio;
+  const double h = e.mass_matrix ? e.mass_det_ratio : 1;
   const double nr = e.normal_ratio;
-  return uses_cofactor(e, m) ? 1 / (d * std::sqrt(nr)) : 1 / std::sqrt(d * nr);
+  return uses_cofactor(e, m) ? 1 / (e.det_ratio * h * std::sqrt(nr))
+                             : 1 / (h * std::sqrt(e.det_ratio * nr));
 }
 
 // max(cond(J), 1 / sqrt(nr)): the conditioning of the projection of b (v2: times cond(H))
@@ -300,26 +287,15 @@ TEST_P(HardCaseFamily, DefaultWithinTargetUpToCondOneMillion) {
                 cases().front().default_strategy.c_str(), by_cond_j.ratio, by_cond.ratio, checked);
 }
 
-// true for a generated orthogonal strategy (qr, householder; default when auto chose one) on a
-// format v2 model: the status rule misses there (the file comment, "Finding"), so its check is
-// the DISABLED_ test below instead of GeneratedStatusFiresWhereTheEstimateReachesOne
-bool orthogonal_on_mass_matrix(const CaseEvaluation& e, Method m) {
-  return e.mass_matrix && is_generated(m) && !uses_cofactor(e, m);
-}
-
-// The status rule on the generated runs of the family that `selected` picks: degenerate where
+// The status rule on the generated runs of the family: degenerate where
 // x = n * conditioning * eps >= 4 (exact conditioning), ok with the returned conditioning within
 // a factor 2 of the exact one where x <= 1/4. Returns the number of ok results checked.
-int check_status_band(const std::vector<CaseEvaluation>& cases,
-                      const std::function<bool(const CaseEvaluation&, Method)>& selected,
-                      int& degenerate) {
+int check_status_band(const std::vector<CaseEvaluation>& cases, int& degenerate) {
   int ok = 0;
   for (const CaseEvaluation& e : cases) {
     if (e.reference_status != ImpactStatus::ok) continue;
     for (const MethodRun& r : e.runs) {
-      if (!is_generated(r.method) || r.status == ImpactStatus::not_approaching ||
-          !selected(e, r.method))
-        continue;
+      if (!is_generated(r.method) || r.status == ImpactStatus::not_approaching) continue;
       const double cond = exact_conditioning(e, r.method);
       const double x = static_cast<double>(e.n) * cond * epsilon(e.input.precision);
       if (x >= kBand) {
@@ -342,27 +318,13 @@ int check_status_band(const std::vector<CaseEvaluation>& cases,
 }
 
 // Generated routines: degenerate exactly where n * conditioning * eps >= 1 (up to the band),
-// and an accurate conditioning estimate where the result is trustworthy (every generated run
-// but the orthogonal strategies on v2 models: see the DISABLED_ test below).
+// and an accurate conditioning estimate where the result is trustworthy.
 TEST_P(HardCaseFamily, GeneratedStatusFiresWhereTheEstimateReachesOne) {
   int degenerate = 0;
-  const int ok = check_status_band(
-      cases(), [](const CaseEvaluation& e, Method m) { return !orthogonal_on_mass_matrix(e, m); },
-      degenerate);
+  const int ok = check_status_band(cases(), degenerate);
   EXPECT_GT(ok, 0);
   if (verbose())
     std::printf("  %-44s generated: %d ok, %d degenerate outside the band\n",
-                (family().model + "/" + family().family).c_str(), ok, degenerate);
-}
-
-// The same rule for the orthogonal strategies on v2 models. Disabled, not loosened: it fails on
-// double_pendulum_angles/nearly_straight (the file comment, "Finding"); gtest reports it as
-// disabled on every run, --gtest_also_run_disabled_tests runs it.
-TEST_P(HardCaseFamily, DISABLED_GeneratedOrthogonalStatusOnMassMatrix) {
-  int degenerate = 0;
-  const int ok = check_status_band(cases(), orthogonal_on_mass_matrix, degenerate);
-  if (verbose())
-    std::printf("  %-44s generated qr, householder (v2): %d ok, %d degenerate outside the band\n",
                 (family().model + "/" + family().family).c_str(), ok, degenerate);
 }
 

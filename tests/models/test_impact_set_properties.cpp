@@ -303,7 +303,10 @@ template <typename Set>
 std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   const SetData& d = s.data;
   const Eigen::MatrixXd J = d.metric.unit_rows(d.C);
-  double h = d.metric.hadamard_ratio();  // det(M) / prod M_ii for a non-diagonal M (v2), else 1
+  // h = det(M) / prod M_ii for a non-diagonal M (v2), else 1; the generated d has h^2 for the
+  // orthogonal strategies (symbolic_impact.cpp)
+  double h = d.metric.hadamard_ratio();
+  if (Set::kQr) h *= h;
   if (d.C.rows() > 1) {
     const Eigen::MatrixXd a = J * J.transpose();
     h *= a.determinant() / a.diagonal().prod();

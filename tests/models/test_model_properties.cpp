@@ -254,11 +254,12 @@ GenericResult<LD> accurate(const AdmissibleState<Model>& s) {
 }
 
 // A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 without rows), times
-// det(M) / prod M_ii for a v2 model with a non-diagonal M (the generated det_ratio,
-// symbolic_impact.cpp)
+// h = det(M) / prod M_ii for a v2 model with a non-diagonal M, h^2 for the orthogonal strategies
+// (the generated det_ratio, symbolic_impact.cpp)
 template <typename Model>
 double hadamard_ratio(const AdmissibleState<Model>& s) {
-  const double mass = s.data.metric.hadamard_ratio();
+  const double h = s.data.metric.hadamard_ratio();
+  const double mass = Model::kQr ? h * h : h;
   if (Model::kR == 0) return mass;
   const Eigen::MatrixXd J = s.data.metric.unit_rows(s.data.C);
   const Eigen::MatrixXd a = J * J.transpose();
