@@ -245,8 +245,8 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   // cofactor, h^2 for the orthogonal strategies: the error bound carries cond(H) ~ 1 / h outside
   // any root (docs/theory.md), and their conditioning 1 / sqrt(d nr) would otherwise put it
   // under one (1 / (h sqrt(d_a nr)) as cofactor's 1 / (d sqrt(nr)) already has it).
-  const ex mass_factor = is_orthogonal(strategy) ? GiNaC::pow(metric.hadamard_ratio(), 2)
-                                                 : metric.hadamard_ratio();
+  const ex mass_factor =
+      is_orthogonal(strategy) ? GiNaC::pow(metric.hadamard_ratio(), 2) : metric.hadamard_ratio();
   const ex det_ratio =
       metric.is_diagonal()
           ? projection->det_ratio()
