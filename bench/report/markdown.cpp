@@ -356,9 +356,9 @@ std::string headline_table(const Report& r) {
   out += format(
       "Double precision; the error columns cover the hard cases with kappa = %s <= %s "
       "(target: <= %.0f), the amplification of the documented error bound n kappa eps of the "
-      "generated routines (nr: the normal ratio, docs/theory.md); (hard/) marks the hard-case "
-      "models of models/hard/, (v2) the models of format v2 (generalized coordinates and rigid "
-      "bodies, M(q); no hard cases yet). The sympy closed "
+      "generated routines (nr: the normal ratio; H: M(q) in its diagonal scaling, cond(H) = 1 for "
+      "format v1; docs/theory.md); (hard/) marks the hard-case models of models/hard/, (v2) the "
+      "models of format v2 (generalized coordinates and rigid bodies, M(q)). The sympy closed "
       "form is the paper's formula as a sympy user writes it (`bench/sympy_closed_form.py`): "
       "velocities only, no status, no conditioning; default / sympy below 1 means the "
       "default routine is faster.\n",
