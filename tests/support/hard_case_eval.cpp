@@ -317,7 +317,9 @@ Outcome run_generic(Method method, std::size_t contact, const std::vector<double
                           b.data());
   Eigen::Matrix<S, k, n> G;
   for (int a = 0; a < k; ++a)
-    for (int i = 0; i < n; ++i) G(a, i) = C[static_cast<std::size_t>(a * n + i)];
+    for (int i = 0; i < n; ++i)
+      G(a, i) = C[static_cast<std::size_t>(a) * static_cast<std::size_t>(n) +
+                  static_cast<std::size_t>(i)];
   const Eigen::Matrix<S, n, 1> bv = Eigen::Map<const Eigen::Matrix<S, n, 1>>(b.data());
   using MatX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
@@ -476,6 +478,41 @@ double ratio_sqrt(const numeric& num2, const numeric& den2) {
   return num2.is_zero() ? 0.0 : std::sqrt((num2 / den2).to_double());
 }
 
+// One method's outcome against the reference (comparable: the reference has a result): the
+// errors in M's norm relative to |v0|_M^2 = v0_m2, gamma+ against |M^-1/2 b|^2 = c_norm2
+MethodRun measure_run(Method method, const Outcome& o, const impactgen::ReferenceImpact& ref,
+                      bool comparable, const numeric& v0_m2, const numeric& c_norm2) {
+  MethodRun r;
+  r.method = method;
+  r.status = o.status;
+  r.conditioning = o.conditioning;
+  const bool has_result = o.status == ImpactStatus::ok || o.status == ImpactStatus::not_approaching;
+  if (o.status == ImpactStatus::ok)
+    r.outputs_finite = all_finite(o.v) && all_finite(o.lambda) && std::isfinite(o.mu) &&
+                       std::isfinite(o.gamma_after) &&
+                       (!is_generated(r.method) || std::isfinite(o.conditioning));
+  if (!has_result || !comparable || o.v.size() != ref.velocities_after.size() || !all_finite(o.v) ||
+      !std::isfinite(o.mu) || !std::isfinite(o.gamma_after)) {
+    r.rel_error = r.mu_rel_error = r.gamma_after_error = r.gamma_after_rel_error = kNaN;
+    return r;
+  }
+  std::vector<numeric> diff;
+  for (std::size_t i = 0; i < o.v.size(); ++i)
+    diff.push_back(impactgen::exact_value_of(o.v[i]) - ref.velocities_after[i]);
+  r.rel_error = ratio_sqrt(m_norm2(ref.mass_matrix, diff), v0_m2);
+  r.mu_rel_error =
+      ref.mu.is_zero()
+          ? kNaN
+          : std::abs(((impactgen::exact_value_of(o.mu) - ref.mu) / ref.mu).to_double());
+  const numeric dg = impactgen::exact_value_of(o.gamma_after) - ref.normal_velocity_after;
+  r.gamma_after_error = ratio_sqrt(dg * dg, c_norm2 * v0_m2);
+  r.gamma_after_rel_error =
+      ref.normal_velocity_after.is_zero()
+          ? kNaN
+          : ratio_sqrt(dg * dg, ref.normal_velocity_after * ref.normal_velocity_after);
+  return r;
+}
+
 }  // namespace
 
 const MethodRun& CaseEvaluation::run(Method method) const {
@@ -561,40 +598,8 @@ CaseEvaluation evaluate(const HardCase& hard_case) {
       single ? runner.run_float(contact, q, v0, values) : runner.run_double(contact, q, v0, values);
   const bool comparable =
       ref.status == ImpactStatus::ok || ref.status == ImpactStatus::not_approaching;
-  for (std::size_t j = 0; j < outcomes.size(); ++j) {
-    const Outcome& o = outcomes[j];
-    MethodRun r;
-    r.method = kMethods[j];
-    r.status = o.status;
-    r.conditioning = o.conditioning;
-    const bool has_result =
-        o.status == ImpactStatus::ok || o.status == ImpactStatus::not_approaching;
-    if (o.status == ImpactStatus::ok)
-      r.outputs_finite = all_finite(o.v) && all_finite(o.lambda) && std::isfinite(o.mu) &&
-                         std::isfinite(o.gamma_after) &&
-                         (!is_generated(r.method) || std::isfinite(o.conditioning));
-    if (!has_result || !comparable || !all_finite(o.v) || !std::isfinite(o.mu) ||
-        !std::isfinite(o.gamma_after)) {
-      r.rel_error = r.mu_rel_error = r.gamma_after_error = r.gamma_after_rel_error = kNaN;
-      e.runs.push_back(r);
-      continue;
-    }
-    std::vector<numeric> diff;
-    for (std::size_t i = 0; i < e.n; ++i)
-      diff.push_back(impactgen::exact_value_of(o.v[i]) - ref.velocities_after[i]);
-    r.rel_error = ratio_sqrt(m_norm2(M, diff), v0_m2);
-    r.mu_rel_error =
-        ref.mu.is_zero()
-            ? kNaN
-            : std::abs(((impactgen::exact_value_of(o.mu) - ref.mu) / ref.mu).to_double());
-    const numeric dg = impactgen::exact_value_of(o.gamma_after) - ref.normal_velocity_after;
-    r.gamma_after_error = ratio_sqrt(dg * dg, c_norm2 * v0_m2);
-    r.gamma_after_rel_error =
-        ref.normal_velocity_after.is_zero()
-            ? kNaN
-            : ratio_sqrt(dg * dg, ref.normal_velocity_after * ref.normal_velocity_after);
-    e.runs.push_back(r);
-  }
+  for (std::size_t j = 0; j < outcomes.size(); ++j)
+    e.runs.push_back(measure_run(kMethods[j], outcomes[j], ref, comparable, v0_m2, c_norm2));
   return e;
 }
 
