@@ -399,7 +399,10 @@ class Printer {
         coefficient *= child.value;
       } else if (child.kind == NodeKind::power && temp_names_[c].empty() &&
                  child.value.is_negative()) {
-        denominator.push_back(power_text(child.children[0], -child.value, kProduct));
+        // every factor of every negative power goes under one pair of parentheses: a / (b * b),
+        // never a / b * b, which C++ reads as (a / b) * b
+        for (std::string& f : power_factors(child.children[0], -child.value))
+          denominator.push_back(std::move(f));
       } else {
         numerator.push_back(wrap(c, kProduct));
       }
@@ -446,18 +449,33 @@ class Printer {
     if (exponent.is_negative()) {
       precedence = kProduct;
       ++ops;
-      return "Scalar(1) / " + power_text(node.children[0], -exponent, kProduct + 1);
+      const std::vector<std::string> factors = power_factors(node.children[0], -exponent);
+      const std::string den = joined_product(factors);
+      return "Scalar(1) / " + (factors.size() > 1 ? "(" + den + ")" : den);
     }
-    std::string out = power_text(node.children[0], exponent, 0);
-    precedence = exponent == 1 || exponent == numeric(1, 2) ? kAtom : kProduct;
+    const std::vector<std::string> factors = power_factors(node.children[0], exponent);
+    precedence = factors.size() == 1 ? kAtom : kProduct;
+    return joined_product(factors);
+  }
+
+  // the factors joined by " * ", each multiplication counted
+  std::string joined_product(const std::vector<std::string>& factors) {
+    std::string out;
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+      if (i) {
+        out += " * ";
+        ++ops;
+      }
+      out += factors[i];
+    }
     return out;
   }
 
-  // base^exponent for a positive rational exponent, with integer parts as multiplications
-  std::string power_text(NodeId base, const numeric& exponent, int needed) {
-    const numeric twice = exponent * 2;
+  // the factors of base^exponent for a positive rational exponent: integer parts as repeated
+  // factors, a half as sqrt, any other exponent as one pow
+  std::vector<std::string> power_factors(NodeId base, const numeric& exponent) {
     std::vector<std::string> factors;
-    if (twice.is_integer()) {
+    if ((exponent * 2).is_integer()) {
       const long whole = (exponent.is_integer() ? exponent : (exponent - numeric(1, 2))).to_long();
       const std::string b = wrap(base, kAtom);
       for (long i = 0; i < whole; ++i) factors.push_back(b);
@@ -469,15 +487,7 @@ class Printer {
       factors.push_back("pow(" + print(base) + ", " + scalar_literal(exponent) + ")");
       ++ops;
     }
-    std::string out;
-    for (std::size_t i = 0; i < factors.size(); ++i) {
-      if (i) {
-        out += " * ";
-        ++ops;
-      }
-      out += factors[i];
-    }
-    return factors.size() > 1 && needed > kProduct ? "(" + out + ")" : out;
+    return factors;
   }
 
   const std::vector<Node>& nodes_;

@@ -52,6 +52,17 @@ TEST(ExpressionDag, HalfPowersAreSqrtAndNegativePowersDivide) {
   EXPECT_EQ(code.find("pow("), std::string::npos) << code;
 }
 
+// a product in a denominator keeps its parentheses: `a / b * b` is (a / b) * b in C++ (issue 20:
+// the gradient of y - l/x, l/x^2, was printed as l / x * x)
+TEST(ExpressionDag, ProductDenominatorsAreParenthesised) {
+  Fixture f;
+  EXPECT_EQ(f.text(f.y / GiNaC::pow(f.x, 2)), "r = q[1] / (q[0] * q[0]);\n");
+  EXPECT_EQ(f.text(2 / GiNaC::pow(f.x, 3)), "r = Scalar(2) / (q[0] * q[0] * q[0]);\n");
+  EXPECT_EQ(f.text(f.y * GiNaC::pow(f.x, numeric(-3, 2))), "r = q[1] / (q[0] * sqrt(q[0]));\n");
+  EXPECT_EQ(f.text(GiNaC::pow(f.x, numeric(-3, 2))), "r = Scalar(1) / (q[0] * sqrt(q[0]));\n");
+  EXPECT_EQ(f.text(f.z / (f.x * GiNaC::pow(f.y, 2))), "r = q[2] / (q[0] * q[1] * q[1]);\n");
+}
+
 TEST(ExpressionDag, RationalCoefficientsAreOneFoldedConstant) {
   Fixture f;
   // x/10 multiplies by the constant (Scalar(1) / Scalar(10)), which the compiler folds into
