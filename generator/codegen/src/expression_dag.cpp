@@ -415,24 +415,10 @@ class Printer {
     const numeric magnitude = GiNaC::abs(coefficient);
     if (magnitude != 1 || numerator.empty())
       numerator.insert(numerator.begin(), scalar_literal(magnitude));
-    std::string out;
-    for (std::size_t i = 0; i < numerator.size(); ++i) {
-      if (i) {
-        out += " * ";
-        ++ops;
-      }
-      out += numerator[i];
-    }
+    std::string out = joined_product(numerator);
     if (!denominator.empty()) {
       ++ops;
-      std::string den;
-      for (std::size_t i = 0; i < denominator.size(); ++i) {
-        if (i) {
-          den += " * ";
-          ++ops;
-        }
-        den += denominator[i];
-      }
+      const std::string den = joined_product(denominator);
       out += " / " + (denominator.size() > 1 ? "(" + den + ")" : den);
     }
     precedence = kProduct;
