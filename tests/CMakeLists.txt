@@ -44,6 +44,8 @@ impactgen_generator_tests(analysis)
 # the reference's exact KKT solution, through the strategy choice and the emitter that use them
 impactgen_generator_tests(symbolic impactgen::analysis impactgen::codegen impactgen::reference)
 impactgen_generator_tests(codegen)
+# the printer oracle: printed random expressions against the 50-digit reference
+include("${CMAKE_CURRENT_SOURCE_DIR}/generator/codegen/printer_oracle/printer_oracle.cmake")
 # the reference on models loaded (and rank-checked) by the front end
 impactgen_generator_tests(reference impactgen::analysis)
 impactgen_generator_tests(cli)
