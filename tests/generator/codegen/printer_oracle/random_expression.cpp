@@ -13,6 +13,9 @@ std::uint64_t SplitMix::next() {
   return z ^ (z >> 31);
 }
 
+// an expression of at most `depth` levels; `top`: the whole expression, never a bare leaf
+std::string random_subexpression(SplitMix& rng, int depth, bool top);
+
 namespace {
 
 // one of the given words, uniformly
@@ -73,13 +76,14 @@ std::string call(SplitMix& rng, int depth) {
       "sqrt", "sin",  "cos", "tan", "asin", "acos",  "atan",  "sinh",
       "cosh", "tanh", "exp", "log", "abs",  "atan2", "hypot", "pow"};
   const std::string f = pick(rng, kFunctions);
-  std::string a = random_expression(rng, depth - 1);
+  std::string a = random_subexpression(rng, depth - 1, false);
   const bool safe = rng.chance(3, 4);
   if (f == "atan2" || f == "hypot")
-    return f + "(" + a + ", " + random_expression(rng, depth - 1) + ")";
+    return f + "(" + a + ", " + random_subexpression(rng, depth - 1, false) + ")";
   if (f == "pow") {
     const std::string base = safe ? domain_argument(rng, f, a) : a;
-    const std::string power = rng.chance(1, 2) ? exponent(rng) : random_expression(rng, 1);
+    const std::string power =
+        rng.chance(1, 2) ? exponent(rng) : random_subexpression(rng, 1, false);
     return "pow(" + base + ", " + power + ")";
   }
   return f + "(" + (safe ? domain_argument(rng, f, a) : a) + ")";
@@ -88,20 +92,25 @@ std::string call(SplitMix& rng, int depth) {
 }  // namespace
 
 std::string random_expression(SplitMix& rng, int depth) {
-  if (depth <= 0 || rng.chance(1, 5)) return leaf(rng);
-  const std::string a = random_expression(rng, depth - 1);
+  return random_subexpression(rng, depth, /*top=*/true);
+}
+
+std::string random_subexpression(SplitMix& rng, int depth, bool top) {
+  // the whole expression is never a bare leaf; below it, one in six ends early
+  if (depth <= 0 || (!top && rng.chance(1, 6))) return leaf(rng);
+  const std::string a = random_subexpression(rng, depth - 1, false);
   switch (rng.below(12)) {
     case 0:
     case 1:
-      return a + " + " + random_expression(rng, depth - 1);
+      return a + " + " + random_subexpression(rng, depth - 1, false);
     case 2:
-      return a + " - (" + random_expression(rng, depth - 1) + ")";
+      return a + " - (" + random_subexpression(rng, depth - 1, false) + ")";
     case 3:
-      return "(" + a + ")*(" + random_expression(rng, depth - 1) + ")";
+      return "(" + a + ")*(" + random_subexpression(rng, depth - 1, false) + ")";
     case 4:  // quotients, nested ones through the recursion: a/(b*c), a/(b/c), (a/b)/c
-      return "(" + a + ")/(" + random_expression(rng, depth - 1) + ")";
+      return "(" + a + ")/(" + random_subexpression(rng, depth - 1, false) + ")";
     case 5:
-      return "(" + a + ")/(" + random_expression(rng, depth - 1) + ")^" + exponent(rng);
+      return "(" + a + ")/(" + random_subexpression(rng, depth - 1, false) + ")^" + exponent(rng);
     case 6:
       return "-(" + a + ")";
     case 7:

@@ -19,6 +19,9 @@ using GiNaC::numeric;
 struct NotAdmissible {};
 
 constexpr double kHuge = 1e12;  // larger values are refused (the bounds would be meaningless)
+// smaller non-zero values too: their products could leave the normal range of double, where a
+// rounding is no longer relative (and their 50-digit value may be a cancelled zero)
+constexpr double kTiny = 1e-100;
 constexpr long kExactInteger = 1L << 24;  // scalar_literal's exact integers
 
 // |v| in double
@@ -28,7 +31,9 @@ double magnitude(const numeric& v) { return std::abs(v.to_double()); }
 numeric admissible(const numeric& v) {
   if (!v.is_real()) throw NotAdmissible{};
   const double d = v.to_double();
-  if (!std::isfinite(d) || std::abs(d) > kHuge) throw NotAdmissible{};
+  static const numeric tiny(kTiny);
+  if (!std::isfinite(d) || std::abs(d) > kHuge || (!v.is_zero() && GiNaC::abs(v) < tiny))
+    throw NotAdmissible{};
   return v;
 }
 

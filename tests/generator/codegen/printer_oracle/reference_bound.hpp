@@ -58,7 +58,8 @@ class ReferenceEvaluator {
   ReferenceEvaluator(const GiNaC::exmap& point, const GiNaC::exmap& definitions)
       : point_(point), definitions_(definitions) {}
   // nullopt when the point is not admissible for `e`: a value is not real or not finite, huge
-  // (above 1e12), or an operand is within twice its error bound of a pole or branch cut
+  // (above 1e12) or tiny (non-zero below 1e-100), or an operand is within twice its error bound of
+  // a pole or branch cut
   std::optional<BoundedValue> evaluate(const GiNaC::ex& e);
 
  private:

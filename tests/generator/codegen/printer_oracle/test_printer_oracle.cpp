@@ -4,8 +4,10 @@
 // case that fails is appended to the regression file, which every run replays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -45,8 +47,13 @@ std::string point_text(const printer_oracle::Point& at) {
   return s.str();
 }
 
+// the largest |difference| / bound met, per precision (how sharp the bound is; printed)
+struct Sharpness {
+  long double largest[2] = {0, 0};
+};
+
 // every output of a case outside its bound, as messages (NaN fails: !(diff <= bound))
-std::vector<std::string> failures_of(const Case& c) {
+std::vector<std::string> failures_of(const Case& c, Sharpness& sharpness) {
   std::vector<std::string> failures;
   for (std::size_t p = 0; p < c.points; ++p) {
     const std::vector<double> in_double = run(c, p, c.in_double);
@@ -58,6 +65,8 @@ std::vector<std::string> failures_of(const Case& c) {
       const char* const precisions[] = {"double", "long double"};
       for (std::size_t k = 0; k < 2; ++k) {
         const long double difference = std::abs(computed[k] - e.reference);
+        if (bounds[k] > 0)
+          sharpness.largest[k] = std::max(sharpness.largest[k], difference / bounds[k]);
         if (difference <= bounds[k]) continue;
         std::ostringstream s;
         s.precision(21);
@@ -89,6 +98,7 @@ void save_regression(const Case& c) {
 void check_cases(bool random) {
   constexpr std::size_t kShown = 10, kSaved = 20;
   std::size_t cases = 0, checks = 0, saved = 0;
+  Sharpness sharpness;
   std::vector<std::string> failures;
   const printer_oracle::CaseIndex& index = printer_oracle::case_index();
   for (std::size_t k = 0; k < index.count; ++k) {
@@ -102,12 +112,15 @@ void check_cases(bool random) {
         continue;
       }
       checks += 2 * c.points * c.outputs;
-      const std::vector<std::string> found = failures_of(c);
+      const std::vector<std::string> found = failures_of(c, sharpness);
       failures.insert(failures.end(), found.begin(), found.end());
       if (random && !found.empty() && saved++ < kSaved) save_regression(c);
     }
   }
-  std::cout << cases << " cases, " << checks << " comparisons (outputs x points x 2 precisions)\n";
+  std::cout << cases << " cases, " << checks
+            << " comparisons (outputs x points x 2 precisions); largest |difference| / bound: "
+            << static_cast<double>(sharpness.largest[0]) << " in double, "
+            << static_cast<double>(sharpness.largest[1]) << " in long double\n";
   std::string shown;
   for (std::size_t i = 0; i < failures.size() && i < kShown; ++i) shown += failures[i] + "\n";
   EXPECT_TRUE(failures.empty())

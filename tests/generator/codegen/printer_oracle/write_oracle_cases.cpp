@@ -50,7 +50,7 @@ using printer_oracle::SplitMix;
 constexpr double kSafetyFactor = 2;
 constexpr std::size_t kRandomPoints = 3, kRegressionPoints = 8;  // admissible points kept
 constexpr int kRandomTries = 16, kRegressionTries = 200;         // points drawn at most
-constexpr int kDepth = 3;                                        // of a random expression
+constexpr int kDepth = 4;                                        // of a random expression
 constexpr std::size_t kAttemptsPerCase = 20;                     // random texts per case asked
 // a point is refused where an output's double bound exceeds this relative to 1 + |value|
 // (a meaningless comparison) or an output exceeds kMaxValue
@@ -250,15 +250,22 @@ std::optional<WrittenCase> make_case(const std::string& text, const std::string&
     error = impactgen::Diagnostics::format(diags.items().front());
     return std::nullopt;
   }
-  const RoutineSpec routine = build_routine(*phi, s, with_definitions, rng);
-  for (const ex& e : routine.outputs) {
-    GiNaC::ex expanded = e.subs(routine.definitions).subs(routine.definitions);
-    const std::string obstacle = impactgen::code_generation_obstacle(expanded);
-    if (!obstacle.empty()) {
-      error = file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) +
-              ": error: the checker refuses it: its routine " + obstacle;
-      return std::nullopt;
+  const std::string where =
+      file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": error: ";
+  RoutineSpec routine;
+  try {
+    routine = build_routine(*phi, s, with_definitions, rng);
+    for (const ex& e : routine.outputs) {
+      const ex expanded = e.subs(routine.definitions).subs(routine.definitions);
+      const std::string obstacle = impactgen::code_generation_obstacle(expanded);
+      if (!obstacle.empty()) {
+        error = where + "the checker refuses it: its routine " + obstacle;
+        return std::nullopt;
+      }
     }
+  } catch (const std::exception& x) {  // a derivative with a pole everywhere: refused too
+    error = where + "the checker refuses it: its derivatives " + x.what();
+    return std::nullopt;
   }
   WrittenCase out{text, origin, "", routine.output_names, {}};
   for (int t = 0; t < tries && out.points.size() < wanted; ++t)
