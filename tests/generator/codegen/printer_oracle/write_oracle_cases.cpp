@@ -15,6 +15,7 @@
 #include <ginac/ginac.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -205,11 +206,16 @@ std::string long_double_literal(const numeric& value) {
   return impactgen::decimal_literal(numeric(cln::cl_N(cln::rational(real))), 30) + "L";
 }
 
-// a bound as a long double literal, rounded up in its 17th digit
+// a bound as a long double literal, rounded up to 4 significant digits: the bound's last bits
+// follow GiNaC's term order (which sums its double arithmetic adds first), 4 digits do not, so
+// the written file is the same on every run (the 1e-9 below the grid is far below the safety
+// factor)
 std::string bound_literal(double bound) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17eL", bound * (1 + 1e-15));
-  return text;
+  if (bound == 0) return "0.0L";
+  const int exponent = static_cast<int>(std::floor(std::log10(bound))) - 3;
+  const double scaled = bound / std::pow(10.0, exponent);
+  const long long digits = static_cast<long long>(std::ceil(scaled - 1e-9));
+  return std::to_string(digits) + "e" + std::to_string(exponent) + "L";
 }
 
 // one case ready to write
@@ -377,7 +383,9 @@ int main(int argc, char** argv) {
   }
   const Symbols symbols;
   std::vector<WrittenCase> cases;
-  SplitMix rng(args->seed);
+  // the random cases draw from their own generator: a line added to the regression file does
+  // not change them ("random case N (seed S)" stays reproducible)
+  SplitMix regression_rng(args->seed ^ 0x5eed5eed5eed5eedULL), rng(args->seed);
   // the regression file: every line an expression (# comments); each must parse and be
   // admissible somewhere
   std::ifstream regressions(args->regressions);
@@ -394,8 +402,9 @@ int main(int argc, char** argv) {
     ++regressions_read;
     std::string error;
     const std::string origin = file_name + ":" + std::to_string(number);
-    auto c = make_case(line, origin, args->regressions, {number, 1}, symbols,
-                       regressions_read % 2 == 0, kRegressionPoints, kRegressionTries, rng, error);
+    auto c =
+        make_case(line, origin, args->regressions, {number, 1}, symbols, regressions_read % 2 == 0,
+                  kRegressionPoints, kRegressionTries, regression_rng, error);
     if (!c && !error.empty()) {
       std::cerr << error << "\n";
       return 1;
