@@ -367,6 +367,108 @@ std::optional<Arguments> parse_arguments(int argc, char** argv) {
   return a;
 }
 
+// the counts the index reports
+struct Counts {
+  std::size_t regressions_read = 0, regressions_written = 0;
+  std::size_t random_written = 0, refused = 0, inadmissible = 0;
+};
+
+// the cases of the regression file: every line an expression (# comments); each must parse
+// (else false, the error printed); one without an admissible point is kept without points, and
+// the test fails on it
+bool add_regression_cases(const Arguments& args, const Symbols& symbols, SplitMix& rng,
+                          std::vector<WrittenCase>& cases, Counts& counts) {
+  std::ifstream regressions(args.regressions);
+  if (!regressions) {
+    std::cerr << args.regressions << ": error: cannot read the regression file\n";
+    return false;
+  }
+  std::string line;
+  const std::string file_name = args.regressions.substr(args.regressions.rfind('/') + 1);
+  for (std::uint32_t number = 1; std::getline(regressions, line); ++number) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] == '#') continue;
+    ++counts.regressions_read;
+    std::string error;
+    const std::string origin = file_name + ":" + std::to_string(number);
+    auto c = make_case(line, origin, args.regressions, {number, 1}, symbols,
+                       counts.regressions_read % 2 == 0, kRegressionPoints, kRegressionTries, rng,
+                       error);
+    if (!c && !error.empty()) {
+      std::cerr << error << "\n";
+      return false;
+    }
+    if (!c) {
+      std::cerr << args.regressions << ":" << number << ":1: warning: no admissible point found\n";
+      c = WrittenCase{line, origin, "", {}, {}};
+    }
+    cases.push_back(std::move(*c));
+  }
+  counts.regressions_written = cases.size();
+  return true;
+}
+
+// random cases until args.cases have an admissible point (at most kAttemptsPerCase texts each)
+void add_random_cases(const Arguments& args, const Symbols& symbols, SplitMix& rng,
+                      std::vector<WrittenCase>& cases, Counts& counts) {
+  for (std::size_t attempt = 0;
+       counts.random_written < args.cases && attempt < kAttemptsPerCase * args.cases; ++attempt) {
+    const std::string text = printer_oracle::random_expression(rng, kDepth);
+    std::string error;
+    auto c = make_case(
+        text,
+        "random case " + std::to_string(attempt) + " (seed " + std::to_string(args.seed) + ")",
+        "random", {1, 1}, symbols, attempt % 2 == 1, kRandomPoints, kRandomTries, rng, error);
+    if (!c) {
+      ++(error.empty() ? counts.inadmissible : counts.refused);
+      continue;
+    }
+    cases.push_back(std::move(*c));
+    ++counts.random_written;
+  }
+}
+
+// writes the chunks (cases dealt round-robin) and the index; false when a file cannot be written
+bool write_cases(const Arguments& args, const std::vector<WrittenCase>& cases,
+                 const Counts& counts) {
+  std::vector<std::string> chunks(args.chunks), entries(args.chunks);
+  std::vector<std::size_t> sizes(args.chunks, 0);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::size_t k = i % args.chunks;
+    if (cases[i].points.empty()) {
+      entries[k] += "    {" + cxx_string(cases[i].text) + ", " + cxx_string(cases[i].origin) +
+                    ", \"\", nullptr, nullptr, 0, nullptr, 0, nullptr, nullptr},\n";
+    } else {
+      chunks[k] += case_text(cases[i], i);
+      entries[k] += case_entry(cases[i], i);
+    }
+    ++sizes[k];
+  }
+  std::string index =
+      std::string(kBanner) + "#include \"oracle_case.hpp\"\n\nnamespace printer_oracle {\n";
+  std::string table;
+  for (std::size_t k = 0; k < args.chunks; ++k) {
+    const std::string name = "kChunk" + std::to_string(k);
+    const std::string text = std::string(kBanner) +
+                             "#include <cmath>\n\n#include \"oracle_case.hpp\"\n\n"
+                             "namespace printer_oracle {\nnamespace {\n\n" +
+                             chunks[k] + "}  // namespace\n\nextern const Case " + name + "[];\n" +
+                             "const Case " + name + "[] = {\n" + entries[k] +
+                             (sizes[k] ? "" : "    {},\n") + "};\n}  // namespace printer_oracle\n";
+    if (!write_file(args.out + "/printer_oracle_chunk" + std::to_string(k) + ".cpp", text))
+      return false;
+    index += "extern const Case " + name + "[];\n";
+    table += "      {" + name + ", " + std::to_string(sizes[k]) + "},\n";
+  }
+  index += "\nconst CaseIndex& case_index() {\n  static const CaseChunk chunks[] = {\n" + table +
+           "  };\n  static const CaseIndex index{chunks, " + std::to_string(args.chunks) + ", " +
+           std::to_string(args.cases) + ", " + std::to_string(counts.random_written) + ", " +
+           std::to_string(counts.regressions_read) + ", " +
+           std::to_string(counts.regressions_written) + ", " + std::to_string(args.seed) +
+           "ULL};\n  return index;\n}\n\n}  // namespace printer_oracle\n";
+  return write_file(args.out + "/printer_oracle_index.cpp", index);
+}
+
 }  // namespace
 
 // writes the chunks and the index (see the file comment); 1 on bad arguments or input
@@ -383,100 +485,19 @@ int main(int argc, char** argv) {
   }
   const Symbols symbols;
   std::vector<WrittenCase> cases;
+  Counts counts;
   // the random cases draw from their own generator: a line added to the regression file does
   // not change them ("random case N (seed S)" stays reproducible)
   SplitMix regression_rng(args->seed ^ 0x5eed5eed5eed5eedULL), rng(args->seed);
-  // the regression file: every line an expression (# comments); each must parse and be
-  // admissible somewhere
-  std::ifstream regressions(args->regressions);
-  if (!regressions) {
-    std::cerr << args->regressions << ": error: cannot read the regression file\n";
+  if (!add_regression_cases(*args, symbols, regression_rng, cases, counts)) return 1;
+  add_random_cases(*args, symbols, rng, cases, counts);
+  if (!write_cases(*args, cases, counts)) {
+    std::cerr << args->out << ": error: cannot write the cases\n";
     return 1;
   }
-  std::size_t regressions_read = 0;
-  std::string line;
-  const std::string file_name = args->regressions.substr(args->regressions.rfind('/') + 1);
-  for (std::uint32_t number = 1; std::getline(regressions, line); ++number) {
-    const std::size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line[start] == '#') continue;
-    ++regressions_read;
-    std::string error;
-    const std::string origin = file_name + ":" + std::to_string(number);
-    auto c =
-        make_case(line, origin, args->regressions, {number, 1}, symbols, regressions_read % 2 == 0,
-                  kRegressionPoints, kRegressionTries, regression_rng, error);
-    if (!c && !error.empty()) {
-      std::cerr << error << "\n";
-      return 1;
-    }
-    if (!c) {  // kept with no point: the test fails on it, naming it
-      std::cerr << args->regressions << ":" << number << ":1: warning: no admissible point found\n";
-      c = WrittenCase{line, origin, "", {}, {}};
-    }
-    cases.push_back(std::move(*c));
-  }
-  const std::size_t regressions_written = cases.size();
-  std::size_t random_written = 0, refused = 0, inadmissible = 0;
-  for (std::size_t attempt = 0;
-       random_written < args->cases && attempt < kAttemptsPerCase * args->cases; ++attempt) {
-    const std::string text = printer_oracle::random_expression(rng, kDepth);
-    std::string error;
-    auto c = make_case(
-        text,
-        "random case " + std::to_string(attempt) + " (seed " + std::to_string(args->seed) + ")",
-        "random", {1, 1}, symbols, attempt % 2 == 1, kRandomPoints, kRandomTries, rng, error);
-    if (!c) {
-      ++(error.empty() ? inadmissible : refused);
-      continue;
-    }
-    cases.push_back(std::move(*c));
-    ++random_written;
-  }
-  std::vector<std::string> chunks(args->chunks);
-  std::vector<std::string> entries(args->chunks);
-  std::vector<std::size_t> counts(args->chunks, 0);
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const std::size_t k = i % args->chunks;
-    if (cases[i].points.empty()) {
-      entries[k] += "    {" + cxx_string(cases[i].text) + ", " + cxx_string(cases[i].origin) +
-                    ", \"\", nullptr, nullptr, 0, nullptr, 0, nullptr, nullptr},\n";
-    } else {
-      chunks[k] += case_text(cases[i], i);
-      entries[k] += case_entry(cases[i], i);
-    }
-    ++counts[k];
-  }
-  std::string index =
-      std::string(kBanner) + "#include \"oracle_case.hpp\"\n\nnamespace printer_oracle {\n";
-  std::string table;
-  for (std::size_t k = 0; k < args->chunks; ++k) {
-    const std::string name = "kChunk" + std::to_string(k);
-    std::string text = std::string(kBanner) +
-                       "#include <cmath>\n\n#include \"oracle_case.hpp\"\n\n"
-                       "namespace printer_oracle {\nnamespace {\n\n" +
-                       chunks[k] + "}  // namespace\n\nextern const Case " + name + "[];\n" +
-                       "const Case " + name + "[] = {\n" + entries[k] +
-                       (counts[k] ? "" : "    {},\n") + "};\n}  // namespace printer_oracle\n";
-    if (!write_file(args->out + "/printer_oracle_chunk" + std::to_string(k) + ".cpp", text)) {
-      std::cerr << args->out << ": error: cannot write the cases\n";
-      return 1;
-    }
-    index += "extern const Case " + name + "[];\n";
-    table += "      {" + name + ", " + std::to_string(counts[k]) + "},\n";
-  }
-  index += "\nconst CaseIndex& case_index() {\n  static const CaseChunk chunks[] = {\n" + table +
-           "  };\n  static const CaseIndex index{chunks, " + std::to_string(args->chunks) + ", " +
-           std::to_string(args->cases) + ", " + std::to_string(random_written) + ", " +
-           std::to_string(regressions_read) + ", " + std::to_string(regressions_written) + ", " +
-           std::to_string(args->seed) +
-           "ULL};\n  return index;\n}\n\n}  // namespace "
-           "printer_oracle\n";
-  if (!write_file(args->out + "/printer_oracle_index.cpp", index)) {
-    std::cerr << args->out << ": error: cannot write the index\n";
-    return 1;
-  }
-  std::cout << "printer oracle: " << random_written << " random cases (seed " << args->seed << "; "
-            << refused << " texts refused by the parser or checker, " << inadmissible
-            << " without an admissible point), " << regressions_written << " regression cases\n";
+  std::cout << "printer oracle: " << counts.random_written << " random cases (seed " << args->seed
+            << "; " << counts.refused << " texts refused by the parser or checker, "
+            << counts.inadmissible << " without an admissible point), "
+            << counts.regressions_written << " regression cases\n";
   return 0;
 }
