@@ -419,7 +419,7 @@ using MultiImpactResult_corner = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 18
+// Total ops (before the LCP): 17
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -453,9 +453,8 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   const Scalar R_1_0 = Scalar(0);
   const Scalar R_1_1 = -inv_m_ball;
   const Scalar D_0_0 = params.m * R_slope_x * R_slope_x + params.m * R_slope_y * R_slope_y;
-  const Scalar _tmp0 = inv_m_ball * inv_m_ball;
-  const Scalar D_0_1 = params.m * _tmp0 * params.ny;
-  const Scalar D_1_1 = params.m * _tmp0;
+  const Scalar D_0_1 = params.ny * inv_m_ball;
+  const Scalar D_1_1 = params.m * inv_m_ball * inv_m_ball;
   const Scalar q1_0 = gamma0_slope;
   const Scalar e_0 = Scalar(1);
   const Scalar q1_1 = v0[1];

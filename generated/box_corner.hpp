@@ -303,7 +303,7 @@ inline Scalar normal_velocity_corner(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 166
+// Total ops: 170
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -336,57 +336,57 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   }
   const Scalar v_after_0 = v0[0];
   const Scalar v_after_1 = v0[1];
-  const Scalar _tmp4 = params.e + Scalar(1);
+  const Scalar _tmp4 = params.a * params.a;
+  const Scalar _tmp5 = params.c * params.c;
+  const Scalar _tmp6 = _tmp4 + _tmp5;
+  const Scalar _tmp7 = _tmp1 * _tmp1;
+  const Scalar _tmp8 = params.b * params.b;
+  const Scalar _tmp9 = _tmp4 + _tmp8;
+  const Scalar M_pitch_pitch = (Scalar(1) / Scalar(12)) * params.m * _tmp6 * _tmp7
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp9
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp9 * _tmp7;
+  const Scalar _tmp10 = _tmp8 + _tmp5;
+  const Scalar M_roll_roll = (Scalar(1) / Scalar(12)) * params.m * _tmp10;
+  const Scalar _tmp11 = _tmp0 * _tmp0;
+  const Scalar M_yaw_yaw = M_roll_roll - (Scalar(1) / Scalar(12)) * params.m * _tmp11 * _tmp10
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp9 * _tmp7 * _tmp11
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp6 * _tmp7 * _tmp11
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp6 * _tmp11;
+  const Scalar inv_D_yaw = Scalar(1) / M_yaw_yaw;
+  const Scalar _tmp12 = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp6
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp9 * _tmp1;
+  const Scalar _tmp13 = _tmp12 * _tmp12;
+  const Scalar _tmp14 = -M_pitch_pitch + inv_D_yaw * _tmp13;
+  const Scalar _tmp15 = Scalar(1) / _tmp14;
   const Scalar inv_D_z = Scalar(1) / params.m;
-  const Scalar _tmp5 = params.a * params.a;
-  const Scalar _tmp6 = params.c * params.c;
-  const Scalar _tmp7 = _tmp5 + _tmp6;
-  const Scalar _tmp8 = _tmp1 * _tmp1;
-  const Scalar _tmp9 = params.b * params.b;
-  const Scalar _tmp10 = _tmp5 + _tmp9;
-  const Scalar M_pitch_pitch = (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp8
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp10
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp8;
-  const Scalar _tmp11 = _tmp9 + _tmp6;
-  const Scalar M_roll_roll = (Scalar(1) / Scalar(12)) * params.m * _tmp11;
-  const Scalar _tmp12 = _tmp0 * _tmp0;
-  const Scalar inv_D_yaw = Scalar(1) / (M_roll_roll
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp12 * _tmp11
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp8 * _tmp12
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp8 * _tmp12
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp12);
-  const Scalar _tmp13 = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp7
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp10 * _tmp1;
-  const Scalar _tmp14 = _tmp13 * _tmp13;
-  const Scalar _tmp15 = -M_pitch_pitch + inv_D_yaw * _tmp14;
-  const Scalar _tmp16 = Scalar(1) / _tmp15;
-  const Scalar _tmp17 = _tmp11 * _tmp11;
-  const Scalar _tmp18 = _tmp3 * _tmp3;
-  const Scalar _tmp19 = params.m * params.m;
+  const Scalar _tmp16 = _tmp10 * _tmp10;
+  const Scalar _tmp17 = _tmp3 * _tmp3;
+  const Scalar _tmp18 = params.m * params.m;
   const Scalar D_roll = M_roll_roll
-      + (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * inv_D_yaw * _tmp14 * _tmp18 * _tmp19
-      * _tmp16 - (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * _tmp18 * _tmp19;
+      + (Scalar(1) / Scalar(144)) * _tmp16 * _tmp13 * _tmp17 * _tmp18 * _tmp15 / (M_yaw_yaw
+      * M_yaw_yaw) - (Scalar(1) / Scalar(144)) * _tmp16 * inv_D_yaw * _tmp17 * _tmp18;
   const Scalar inv_D_roll = Scalar(1) / D_roll;
-  const Scalar _tmp20 = -b_corner_roll
-      + (Scalar(1) / Scalar(12)) * params.m * b_corner_pitch * _tmp3 * inv_D_yaw * _tmp13 * _tmp11
-      * _tmp16;
-  const Scalar _tmp21 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp16 + inv_D_z
-      + inv_D_roll * _tmp20 * _tmp20);
-  const Scalar _tmp22 = -gamma0_corner * _tmp4 * inv_D_z * _tmp21;
+  const Scalar _tmp19 = -b_corner_roll
+      + (Scalar(1) / Scalar(12)) * params.m * b_corner_pitch * _tmp3 * inv_D_yaw * _tmp12 * _tmp10
+      * _tmp15;
+  const Scalar _tmp20 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp15 + inv_D_z
+      + inv_D_roll * _tmp19 * _tmp19);
+  const Scalar _tmp21 = params.e + Scalar(1);
+  const Scalar _tmp22 = -_tmp20 * gamma0_corner * _tmp21 * inv_D_z;
   const Scalar v_after_2 = v0[2] + _tmp22;
-  const Scalar Rv_corner_pitch = b_corner_pitch * _tmp16
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * _tmp13 * inv_D_roll
-      * _tmp11 * _tmp16;
-  const Scalar v_after_3 = v0[3] + (Rv_corner_pitch * inv_D_yaw * _tmp13
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp11)
-      * gamma0_corner * _tmp4 * _tmp21;
-  const Scalar _tmp23 = Rv_corner_pitch * gamma0_corner * _tmp4 * _tmp21 + v0[4];
-  const Scalar v_after_4 = _tmp23;
-  const Scalar _tmp24 = v0[5] + gamma0_corner * _tmp20 * _tmp4 * inv_D_roll * _tmp21;
-  const Scalar v_after_5 = _tmp24;
-  const Scalar mu = gamma0_corner * _tmp4 * _tmp21;
-  const Scalar gamma_after = v0[2] + _tmp22 + b_corner_roll * _tmp24 + b_corner_pitch * _tmp23;
-  const Scalar det_ratio = -D_roll * _tmp15 / (M_roll_roll * M_pitch_pitch);
+  const Scalar _tmp23 = -b_corner_pitch * _tmp15
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp19 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp12
+      * _tmp10 * _tmp15;
+  const Scalar v_after_3 = v0[3]
+      - (-(Scalar(1) / Scalar(12)) * params.m * _tmp19 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp10
+      + _tmp23 * inv_D_yaw * _tmp12) * _tmp20 * gamma0_corner * _tmp21;
+  const Scalar _tmp24 = -v0[4] + _tmp20 * gamma0_corner * _tmp23 * _tmp21;
+  const Scalar v_after_4 = -_tmp24;
+  const Scalar _tmp25 = v0[5] + _tmp20 * gamma0_corner * _tmp19 * _tmp21 * inv_D_roll;
+  const Scalar v_after_5 = _tmp25;
+  const Scalar mu = _tmp20 * gamma0_corner * _tmp21;
+  const Scalar gamma_after = _tmp25 * b_corner_roll + v0[2] + _tmp22 - b_corner_pitch * _tmp24;
+  const Scalar det_ratio = -_tmp14 * D_roll / (M_roll_roll * M_pitch_pitch);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)

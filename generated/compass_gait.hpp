@@ -256,7 +256,7 @@ inline Scalar normal_velocity_heel([[maybe_unused]] const Scalar q[kNumCoordinat
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 368
+// Total ops: 367
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -374,10 +374,9 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = _tmp21 * b_heel_yh - params.l * _tmp22 * _tmp0;
   const Scalar _tmp24 = G_swing_mass_xw * G_swing_mass_xw;
   const Scalar _tmp25 = G_swing_mass_yh * G_swing_mass_yh;
-  const Scalar _tmp26 = Scalar(1) / (params.a * params.a * inv_m_hip
-      + params.l * params.l * inv_m_stance_leg);
-  const Scalar det_ratio = d_3 * _tmp26 * _tmp26 * d_2 * d_1 / (_tmp24 * inv_m_hip
-      + _tmp24 * inv_m_stance_leg + _tmp25 * inv_m_stance_leg + _tmp25 * inv_m_hip);
+  const Scalar C_norm2_1 = params.a * params.a * inv_m_hip + params.l * params.l * inv_m_stance_leg;
+  const Scalar det_ratio = d_3 * d_2 * d_1 / ((_tmp24 * inv_m_hip + _tmp24 * inv_m_stance_leg
+      + _tmp25 * inv_m_stance_leg + _tmp25 * inv_m_hip) * C_norm2_1 * C_norm2_1);
   const Scalar normal_ratio = sum_m_R2_heel / (inv_m_hip * b_heel_yh * b_heel_yh
       + inv_m_stance_leg * b_heel_yw * b_heel_yw);
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;

@@ -236,7 +236,7 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 127
+// Total ops: 126
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -292,8 +292,7 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar v_after_3 = _tmp12;
   const Scalar mu = _tmp10 * gamma0_heel;
   const Scalar gamma_after = v0[1] + _tmp12 * params.l * _tmp0 - _tmp10 * _tmp11 * gamma0_heel;
-  const Scalar _tmp13 = Scalar(1) / M_th_st_th_st;
-  const Scalar det_ratio = -_tmp6 * D_th_sw * _tmp13 * _tmp13;
+  const Scalar det_ratio = -_tmp6 * D_th_sw / (M_th_st_th_st * M_th_st_th_st);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -374,7 +373,7 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 130
+// Total ops: 129
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -431,8 +430,7 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   const Scalar v_after_3 = _tmp14;
   const Scalar mu = -_tmp1 * _tmp13;
   const Scalar gamma_after = Rv_heel_slip_xh * _tmp1 * _tmp13 - v0[0] - params.l * _tmp14 * _tmp0;
-  const Scalar _tmp15 = Scalar(1) / M_th_st_th_st;
-  const Scalar det_ratio = -_tmp7 * D_th_sw * _tmp15 * _tmp15;
+  const Scalar det_ratio = -_tmp7 * D_th_sw / (M_th_st_th_st * M_th_st_th_st);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -539,7 +537,7 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 191
+// Total ops (before the LCP): 187
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -609,14 +607,13 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar R_1_2 = -_tmp11;
   const Scalar R_heel_slip_th_sw = _tmp10 * inv_D_th_sw;
   const Scalar R_1_3 = R_heel_slip_th_sw;
-  const Scalar _tmp12 = inv_D_xh * inv_D_xh;
-  const Scalar _tmp13 = M_xh_xh * _tmp12;
+  const Scalar _tmp12 = M_xh_xh * inv_D_xh * inv_D_xh;
   const Scalar D_0_0 = -_tmp7 * R_heel_th_st * R_heel_th_st + D_th_sw * R_heel_th_sw * R_heel_th_sw
-      + _tmp13;
-  const Scalar D_0_1 = -_tmp10 * bu_heel_th_sw * D_th_sw * inv_D_th_sw * inv_D_th_sw
-      + _tmp8 * _tmp8 * _tmp3 * _tmp7 * _tmp5 * _tmp12 * _tmp4 * _tmp6;
+      + _tmp12;
+  const Scalar D_0_1 = -_tmp10 * bu_heel_th_sw * inv_D_th_sw
+      + _tmp3 * _tmp8 * _tmp5 * _tmp4 * _tmp6 / (M_xh_xh * M_xh_xh);
   const Scalar R_heel_slip_th_st = -params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4;
-  const Scalar D_1_1 = R_heel_slip_th_sw * R_heel_slip_th_sw * D_th_sw + _tmp13
+  const Scalar D_1_1 = R_heel_slip_th_sw * R_heel_slip_th_sw * D_th_sw + _tmp12
       - _tmp7 * R_heel_slip_th_st * R_heel_slip_th_st;
   const Scalar q1_0 = gamma0_heel;
   const Scalar e_0 = Scalar(0);
@@ -634,8 +631,7 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar M_3_3 = M_th_st_th_st;
   const Scalar nr_0 = Scalar(1);
   const Scalar nr_1 = Scalar(1);
-  const Scalar _tmp14 = Scalar(1) / M_th_st_th_st;
-  const Scalar det_ratio = -_tmp7 * D_th_sw * _tmp14 * _tmp14;
+  const Scalar det_ratio = -_tmp7 * D_th_sw / (M_th_st_th_st * M_th_st_th_st);
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;

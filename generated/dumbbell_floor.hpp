@@ -241,7 +241,7 @@ inline ::impactgen::ImpactStatus impact_floor1(const Scalar q[kNumCoordinates],
       + inv_m_end2 * t_floor1_y2 * t_floor1_y2 + inv_m_end1 * t_floor1_x1 * t_floor1_x1;
   const Scalar _tmp3 = Scalar(1) / sum_m_R2_floor1;
   const Scalar v_after_0 = v0[0]
-      - Scalar(2) * v0[1] * inv_det_a * inv_m_end1 * inv_m_end1 * _tmp3 * G_rod_y1 * G_rod_x2;
+      - Scalar(2) * v0[1] * inv_det_a * _tmp3 * G_rod_y1 * G_rod_x2 / (params.m1 * params.m1);
   const Scalar _tmp4 = v0[1] + Scalar(2) * v0[1] * _tmp2 * _tmp3 * inv_m_end1;
   const Scalar v_after_1 = _tmp4;
   const Scalar v_after_2 = v0[2]
@@ -330,7 +330,7 @@ inline Scalar normal_velocity_floor2([[maybe_unused]] const Scalar q[kNumCoordin
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 80
+// Total ops: 81
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -370,8 +370,8 @@ inline ::impactgen::ImpactStatus impact_floor2(const Scalar q[kNumCoordinates],
       + Scalar(2) * v0[3] * inv_det_a * inv_m_end2 * inv_m_end1 * G_rod_y1 * _tmp2 * G_rod_x2;
   const Scalar v_after_1 = v0[1]
       - Scalar(2) * v0[3] * inv_det_a * inv_m_end2 * inv_m_end1 * _tmp2 * _tmp0;
-  const Scalar v_after_2 = v0[2]
-      - Scalar(2) * v0[3] * inv_m_end2 * inv_m_end2 * inv_det_a * G_rod_y1 * _tmp2 * G_rod_x2;
+  const Scalar v_after_2 = -Scalar(2) * v0[3] * inv_det_a * G_rod_y1 * _tmp2 * G_rod_x2 / (params.m2
+      * params.m2) + v0[2];
   const Scalar _tmp3 = v0[3] - Scalar(2) * v0[3] * t_floor2_y2 * inv_m_end2 * _tmp2;
   const Scalar v_after_3 = _tmp3;
   const Scalar lambda_0 = Scalar(2) * v0[3] * inv_det_a * inv_m_end2 * G_rod_y1 * _tmp2;

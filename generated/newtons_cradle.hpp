@@ -679,7 +679,7 @@ using MultiImpactResult_cradle = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 14
+// Total ops (before the LCP): 12
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -719,30 +719,28 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
   const Scalar u_free_4 = v0[4];
   const Scalar inv_m_ball0 = Scalar(1) / params.m;
   const Scalar R_0_0 = inv_m_ball0;
-  const Scalar R_c01_x1 = -inv_m_ball0;
-  const Scalar R_0_1 = R_c01_x1;
+  const Scalar D_c01_c12 = -inv_m_ball0;
+  const Scalar R_0_1 = D_c01_c12;
   const Scalar R_0_2 = Scalar(0);
   const Scalar R_0_3 = Scalar(0);
   const Scalar R_0_4 = Scalar(0);
   const Scalar R_1_0 = Scalar(0);
   const Scalar R_1_1 = inv_m_ball0;
-  const Scalar R_1_2 = R_c01_x1;
+  const Scalar R_1_2 = D_c01_c12;
   const Scalar R_1_3 = Scalar(0);
   const Scalar R_1_4 = Scalar(0);
   const Scalar R_2_0 = Scalar(0);
   const Scalar R_2_1 = Scalar(0);
   const Scalar R_2_2 = inv_m_ball0;
-  const Scalar R_2_3 = R_c01_x1;
+  const Scalar R_2_3 = D_c01_c12;
   const Scalar R_2_4 = Scalar(0);
   const Scalar R_3_0 = Scalar(0);
   const Scalar R_3_1 = Scalar(0);
   const Scalar R_3_2 = Scalar(0);
   const Scalar R_3_3 = inv_m_ball0;
-  const Scalar R_3_4 = R_c01_x1;
-  const Scalar _tmp0 = inv_m_ball0 * inv_m_ball0;
-  const Scalar D_c01_c01 = Scalar(2) * params.m * _tmp0;
+  const Scalar R_3_4 = D_c01_c12;
+  const Scalar D_c01_c01 = Scalar(2) * params.m * inv_m_ball0 * inv_m_ball0;
   const Scalar D_0_0 = D_c01_c01;
-  const Scalar D_c01_c12 = -params.m * _tmp0;
   const Scalar D_0_1 = D_c01_c12;
   const Scalar D_0_2 = Scalar(0);
   const Scalar D_0_3 = Scalar(0);

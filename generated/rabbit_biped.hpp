@@ -346,7 +346,7 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 490
+// Total ops: 488
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -511,10 +511,9 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar mu = gamma0_heel * _tmp28;
   const Scalar gamma_after = params.l_femur * _tmp1 * _tmp30 - _tmp31 * _tmp0 * params.l_tibia
       + v0[1] - _tmp29;
-  const Scalar _tmp32 = Scalar(1) / M_th_tibia1_th_tibia1;
-  const Scalar _tmp33 = Scalar(1) / M_th_femur1_th_femur1;
-  const Scalar det_ratio = -_tmp14 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp7 * _tmp32 * _tmp32
-      * _tmp33 * _tmp33 / M_th_torso_th_torso;
+  const Scalar det_ratio = -_tmp14 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp7
+      / (M_th_femur1_th_femur1 * M_th_femur1_th_femur1 * M_th_tibia1_th_tibia1
+      * M_th_tibia1_th_tibia1 * M_th_torso_th_torso);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -603,7 +602,7 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 495
+// Total ops: 493
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -768,10 +767,9 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   const Scalar mu = _tmp33 * _tmp2;
   const Scalar gamma_after = -v0[0] - _tmp0 * _tmp36 * params.l_tibia - _tmp34
       + _tmp35 * params.l_femur * _tmp1;
-  const Scalar _tmp37 = Scalar(1) / M_th_tibia1_th_tibia1;
-  const Scalar _tmp38 = Scalar(1) / M_th_femur1_th_femur1;
-  const Scalar det_ratio = -_tmp16 * D_th_tibia1 * D_th_tibia2 * _tmp22 * _tmp9 * _tmp37 * _tmp37
-      * _tmp38 * _tmp38 / M_th_torso_th_torso;
+  const Scalar det_ratio = -_tmp16 * D_th_tibia1 * D_th_tibia2 * _tmp22 * _tmp9
+      / (M_th_femur1_th_femur1 * M_th_femur1_th_femur1 * M_th_tibia1_th_tibia1
+      * M_th_tibia1_th_tibia1 * M_th_torso_th_torso);
   const Scalar normal_ratio = Scalar(1);
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -882,7 +880,7 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 677
+// Total ops (before the LCP): 666
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -1098,11 +1096,9 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
       - R_heel_th_femur2 * R_heel_th_femur2 * _tmp24 - _tmp8 * R_heel_th_torso * R_heel_th_torso
       + D_th_tibia2 * R_heel_th_tibia2 * R_heel_th_tibia2
       - _tmp15 * R_heel_th_femur1 * R_heel_th_femur1 + M_x_hip_x_hip * _tmp34;
-  const Scalar D_0_1 = _tmp28 * D_th_tibia1 * inv_D_th_tibia1 * inv_D_th_tibia1 * _tmp21
-      - _tmp15 * bu_heel_th_femur1 * _tmp16 * _tmp16 * bu_heel_slip_th_femur1
-      - _tmp25 * _tmp25 * _tmp24 * _tmp26 * _tmp29
-      - D_th_tibia2 * bu_heel_th_tibia2 * _tmp30 * inv_D_th_tibia2 * inv_D_th_tibia2
-      + _tmp9 * _tmp9 * _tmp4 * _tmp5 * _tmp8 * _tmp34 * _tmp7 * _tmp6;
+  const Scalar D_0_1 = _tmp4 * _tmp5 * _tmp9 * _tmp7 * _tmp6 / (M_x_hip_x_hip * M_x_hip_x_hip)
+      - bu_heel_th_femur1 * _tmp16 * bu_heel_slip_th_femur1 + _tmp28 * inv_D_th_tibia1 * _tmp21
+      - bu_heel_th_tibia2 * _tmp30 * inv_D_th_tibia2 - _tmp25 * _tmp26 * _tmp29;
   const Scalar R_heel_slip_th_femur2 = -_tmp25 * _tmp29;
   const Scalar R_heel_slip_th_torso = -params.c_torso * inv_D_x_hip * params.m_torso * _tmp9
       * _tmp7;
@@ -1146,10 +1142,9 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar M_6_6 = M_th_tibia1_th_tibia1;
   const Scalar nr_0 = Scalar(1);
   const Scalar nr_1 = Scalar(1);
-  const Scalar _tmp35 = Scalar(1) / M_th_tibia1_th_tibia1;
-  const Scalar _tmp36 = Scalar(1) / M_th_femur1_th_femur1;
-  const Scalar det_ratio = -_tmp15 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp8 * _tmp35 * _tmp35
-      * _tmp36 * _tmp36 / M_th_torso_th_torso;
+  const Scalar det_ratio = -_tmp15 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp8
+      / (M_th_femur1_th_femur1 * M_th_femur1_th_femur1 * M_th_tibia1_th_tibia1
+      * M_th_tibia1_th_tibia1 * M_th_torso_th_torso);
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;

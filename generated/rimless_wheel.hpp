@@ -523,8 +523,7 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar R_1_2 = R_spoke_slip_th;
   const Scalar _tmp4 = params.m * inv_m_x * inv_m_x;
   const Scalar D_0_0 = params.m * R_spoke_th * R_spoke_th * _tmp3 + _tmp4;
-  const Scalar D_0_1 = -_tmp1 * inv_m_th * inv_m_th * params.m * params.l * params.l * _tmp3
-      * _tmp2;
+  const Scalar D_0_1 = -_tmp1 * params.m * params.l * params.l * _tmp3 * _tmp2 / (m_th * m_th);
   const Scalar D_1_1 = R_spoke_slip_th * R_spoke_slip_th * params.m * _tmp3 + _tmp4;
   const Scalar q1_0 = gamma0_spoke;
   const Scalar e_0 = Scalar(0);

@@ -245,8 +245,7 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates],
       + inv_m_left_end * t_left_x1 * t_left_x1;
   const Scalar _tmp3 = Scalar(1) / sum_m_R2_left;
   const Scalar v_after_0 = v0[0]
-      - Scalar(2) * v0[1] * inv_det_a * inv_m_left_end * inv_m_left_end * _tmp3 * G_rod_y1
-      * G_rod_x2;
+      - Scalar(2) * v0[1] * inv_det_a * _tmp3 * G_rod_y1 * G_rod_x2 / (params.m1 * params.m1);
   const Scalar _tmp4 = v0[1] + Scalar(2) * v0[1] * _tmp2 * _tmp3 * inv_m_left_end;
   const Scalar v_after_1 = _tmp4;
   const Scalar v_after_2 = v0[2]
@@ -336,7 +335,7 @@ inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordina
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 80
+// Total ops: 81
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -377,9 +376,8 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
       * G_rod_x2;
   const Scalar v_after_1 = v0[1]
       - Scalar(2) * v0[3] * inv_det_a * inv_m_right_end * inv_m_left_end * _tmp2 * _tmp0;
-  const Scalar v_after_2 = v0[2]
-      - Scalar(2) * v0[3] * inv_m_right_end * inv_m_right_end * inv_det_a * G_rod_y1 * _tmp2
-      * G_rod_x2;
+  const Scalar v_after_2 = -Scalar(2) * v0[3] * inv_det_a * G_rod_y1 * _tmp2 * G_rod_x2 / (params.m2
+      * params.m2) + v0[2];
   const Scalar _tmp3 = v0[3] - Scalar(2) * v0[3] * t_right_y2 * inv_m_right_end * _tmp2;
   const Scalar v_after_3 = _tmp3;
   const Scalar lambda_0 = Scalar(2) * v0[3] * inv_det_a * inv_m_right_end * G_rod_y1 * _tmp2;
@@ -493,7 +491,7 @@ using MultiImpactResult_flat = ::impactgen::MultiImpactResult<Scalar, kNumCoordi
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 158
+// Total ops (before the LCP): 154
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -523,16 +521,17 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
   const Scalar _tmp0 = G_rod_y1 * G_rod_y1;
   const Scalar inv_m_left_end = Scalar(1) / params.m1;
   const Scalar _tmp1 = G_rod_x2 * G_rod_x2;
-  const Scalar inv_det_a = Scalar(1) / (inv_m_right_end * _tmp0 + inv_m_left_end * _tmp0
-      + inv_m_right_end * _tmp1 + inv_m_left_end * _tmp1);
+  const Scalar a_0_0 = inv_m_right_end * _tmp0 + inv_m_left_end * _tmp0 + inv_m_right_end * _tmp1
+      + inv_m_left_end * _tmp1;
+  const Scalar inv_det_a = Scalar(1) / a_0_0;
   const Scalar u_free_0 = v0[0] + r_0 * inv_det_a * inv_m_left_end * G_rod_x2;
   const Scalar u_free_y1 = -r_0 * inv_det_a * inv_m_left_end * G_rod_y1 + v0[1];
   const Scalar u_free_1 = u_free_y1;
   const Scalar u_free_2 = v0[2] - r_0 * inv_det_a * inv_m_right_end * G_rod_x2;
   const Scalar u_free_y2 = r_0 * inv_det_a * inv_m_right_end * G_rod_y1 + v0[3];
   const Scalar u_free_3 = u_free_y2;
-  const Scalar _tmp2 = inv_m_left_end * inv_m_left_end;
-  const Scalar R_left_x1 = -inv_det_a * _tmp2 * G_rod_y1 * G_rod_x2;
+  const Scalar _tmp2 = Scalar(1) / (params.m1 * params.m1);
+  const Scalar R_left_x1 = -inv_det_a * G_rod_y1 * G_rod_x2 * _tmp2;
   const Scalar R_0_0 = R_left_x1;
   const Scalar t_left_y2 = inv_det_a * inv_m_left_end * _tmp0;
   const Scalar _tmp3 = t_left_y2 - Scalar(1);
@@ -544,8 +543,8 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
   const Scalar R_0_3 = R_left_y2;
   const Scalar R_1_0 = R_left_x2;
   const Scalar R_1_1 = R_left_y2;
-  const Scalar _tmp4 = inv_m_right_end * inv_m_right_end;
-  const Scalar R_right_x2 = -_tmp4 * inv_det_a * G_rod_y1 * G_rod_x2;
+  const Scalar _tmp4 = Scalar(1) / (params.m2 * params.m2);
+  const Scalar R_right_x2 = -inv_det_a * _tmp4 * G_rod_y1 * G_rod_x2;
   const Scalar R_1_2 = R_right_x2;
   const Scalar t_right_y2 = -inv_det_a * inv_m_right_end * _tmp0 + Scalar(1);
   const Scalar R_right_y2 = -t_right_y2 * inv_m_right_end;
@@ -553,13 +552,13 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
   const Scalar _tmp5 = R_left_y2 * R_left_y2;
   const Scalar _tmp6 = R_left_x2 * R_left_x2;
   const Scalar D_0_0 = params.m2 * _tmp5 + params.m1 * R_left_y1 * R_left_y1
-      + R_left_x1 * R_left_x1 * params.m1 + _tmp6 * params.m2;
-  const Scalar _tmp7 = inv_det_a * inv_det_a;
-  const Scalar D_0_1 = -_tmp4 * inv_m_right_end * params.m2 * inv_m_left_end * _tmp1 * _tmp7 * _tmp0
-      - _tmp2 * inv_m_right_end * params.m1 * inv_m_left_end * _tmp1 * _tmp7 * _tmp0
-      + t_right_y2 * _tmp4 * inv_det_a * params.m2 * inv_m_left_end * _tmp0
-      - _tmp3 * inv_det_a * _tmp2 * inv_m_right_end * params.m1 * _tmp0;
-  const Scalar D_1_1 = params.m1 * _tmp5 + R_right_x2 * R_right_x2 * params.m2 + _tmp6 * params.m1
+      + params.m1 * R_left_x1 * R_left_x1 + _tmp6 * params.m2;
+  const Scalar _tmp7 = Scalar(1) / (a_0_0 * a_0_0);
+  const Scalar D_0_1 = t_right_y2 * inv_det_a * inv_m_right_end * inv_m_left_end * _tmp0
+      - _tmp3 * inv_det_a * inv_m_right_end * inv_m_left_end * _tmp0
+      - inv_m_right_end * _tmp1 * _tmp7 * _tmp2 * _tmp0
+      - _tmp4 * inv_m_left_end * _tmp1 * _tmp7 * _tmp0;
+  const Scalar D_1_1 = params.m1 * _tmp5 + _tmp6 * params.m1 + params.m2 * R_right_x2 * R_right_x2
       + params.m2 * R_right_y2 * R_right_y2;
   const Scalar q1_0 = u_free_y1;
   const Scalar e_0 = Scalar(1);

@@ -2,6 +2,7 @@
 #include "impactgen/codegen/expression_dag.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -190,23 +191,28 @@ class DagBuilder {
       }
     }
     if (kind == NodeKind::mul && constant.is_zero()) return make_number(0);
-    // equal children: x + x -> 2 x, x x -> x^2 (definitions inlined side by side produce them)
-    std::sort(flat.begin(), flat.end());
-    std::vector<NodeId> merged;
-    for (std::size_t i = 0; i < flat.size();) {
-      std::size_t j = i;
-      while (j < flat.size() && flat[j] == flat[i]) ++j;
-      const long count = static_cast<long>(j - i);
-      if (count == 1) {
-        merged.push_back(flat[i]);
-      } else if (kind == NodeKind::add) {
-        merged.push_back(make_commutative(NodeKind::mul, {make_number(count), flat[i]}));
-      } else {
-        merged.push_back(make_power(flat[i], count));
+    if (kind == NodeKind::mul) {
+      bool changed = false;
+      flat = merged_powers(flat, constant, changed);
+      // a merged power that became a product ((x y)^(1/2) (x y)^(1/2)) is flattened again
+      if (changed) {
+        flat.push_back(make_number(constant));
+        return make_commutative(kind, flat);
       }
-      i = j;
+    } else {
+      // equal terms: x + x -> 2 x (definitions inlined side by side produce them)
+      std::sort(flat.begin(), flat.end());
+      std::vector<NodeId> merged;
+      for (std::size_t i = 0; i < flat.size();) {
+        std::size_t j = i;
+        while (j < flat.size() && flat[j] == flat[i]) ++j;
+        const long count = static_cast<long>(j - i);
+        merged.push_back(
+            count == 1 ? flat[i] : make_commutative(NodeKind::mul, {make_number(count), flat[i]}));
+        i = j;
+      }
+      flat = std::move(merged);
     }
-    flat = std::move(merged);
     if ((kind == NodeKind::add && !constant.is_zero()) ||
         (kind == NodeKind::mul && constant != 1) || flat.empty())
       flat.push_back(make_number(constant));
@@ -225,6 +231,59 @@ class DagBuilder {
     if (minus_sum < minus_negated || (minus_sum == minus_negated && !less(negated_sum, sum)))
       return sum;
     return make(NodeKind::mul, "", 0, sorted({make_number(-1), negated_sum}));
+  }
+
+  // The factors of a product with the powers of each base merged, x x -> x^2, x^a x^b ->
+  // x^(a+b), also where GiNaC wrote the base once as S and once as -S, as its hash-seeded term
+  // order picks ((y - x)^(-1/2) (x - y)^(-1) one run, (y - x)^(-3/2) another): S^k = (-1)^k (-S)^k
+  // for an integer k, so they merge in the orientation of the non-integer powers, the sign going
+  // to `constant`. `regrouped` is set when a merged power is itself a product.
+  std::vector<NodeId> merged_powers(const std::vector<NodeId>& factors, numeric& constant,
+                                    bool& regrouped) {
+    // the powers of one base S: exponents summed per orientation, S (index 0) and -S (index 1)
+    struct BaseGroup {
+      std::array<std::optional<NodeId>, 2> base;
+      std::array<numeric, 2> exponent{0, 0};
+      std::array<bool, 2> fractional{false, false};
+    };
+    std::map<NodeId, BaseGroup> groups;
+    std::vector<NodeId> keys;
+    for (NodeId c : factors) {
+      const bool is_power = nodes[c].kind == NodeKind::power;
+      const NodeId base = is_power ? nodes[c].children[0] : c;
+      const numeric exponent = is_power ? nodes[c].value : numeric(1);
+      const std::optional<NodeId> inner = sign_wrapped(base);
+      const NodeId key = inner ? *inner : base;
+      const std::size_t side = inner ? 1 : 0;
+      auto [slot, inserted] = groups.try_emplace(key);
+      if (inserted) keys.push_back(key);
+      slot->second.base[side] = base;
+      slot->second.exponent[side] += exponent;
+      slot->second.fractional[side] = slot->second.fractional[side] || !exponent.is_integer();
+    }
+    std::vector<NodeId> merged;
+    for (NodeId key : keys) {
+      BaseGroup& g = groups.at(key);
+      if (g.base[0] && g.base[1] && !(g.fractional[0] && g.fractional[1])) {
+        // the integer side joins the other: (+-S)^k = (-1)^k (-+S)^k
+        const std::size_t from = g.fractional[1] ? 0 : 1, to = 1 - from;
+        if (!g.exponent[from].is_even()) constant = -constant;
+        g.exponent[to] += g.exponent[from];
+        g.base[from].reset();
+      }
+      for (std::size_t side = 0; side < 2; ++side) {
+        if (!g.base[side] || g.exponent[side].is_zero()) continue;
+        const NodeId p = make_power(*g.base[side], g.exponent[side]);
+        if (auto inner = sign_wrapped(p)) {
+          constant = -constant;
+          merged.push_back(*inner);
+        } else {
+          regrouped = regrouped || nodes[p].kind == NodeKind::mul;
+          merged.push_back(p);
+        }
+      }
+    }
+    return merged;
   }
 
   // number of terms of a sum with a negative coefficient

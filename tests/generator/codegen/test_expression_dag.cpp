@@ -63,6 +63,23 @@ TEST(ExpressionDag, ProductDenominatorsAreParenthesised) {
   EXPECT_EQ(f.text(f.z / (f.x * GiNaC::pow(f.y, 2))), "r = q[2] / (q[0] * q[1] * q[1]);\n");
 }
 
+// GiNaC writes the powers of one base as (y - x)^(-3/2) in one run and, by its hash-seeded term
+// order, as -(y - x)^(-1/2) (x - y)^(-1) in another: both print the same (issue 20, found by the
+// printer oracle)
+TEST(ExpressionDag, PowersOfOneBaseMergeWhateverItsSign) {
+  Fixture f;
+  const ex merged = GiNaC::pow(f.y - f.x, numeric(-3, 2));
+  const ex split = -GiNaC::pow(f.y - f.x, numeric(-1, 2)) * GiNaC::pow(f.x - f.y, -1);
+  EXPECT_EQ(f.text(split), f.text(merged));
+  EXPECT_EQ(f.text(GiNaC::pow(f.x - f.y, 3) * GiNaC::pow(f.y - f.x, -1)),
+            f.text(-GiNaC::pow(f.x - f.y, 2)));
+  EXPECT_EQ(f.text(f.z * GiNaC::pow(f.y - f.x, numeric(1, 2)) * GiNaC::pow(f.x - f.y, 2)),
+            f.text(f.z * GiNaC::pow(f.y - f.x, numeric(5, 2))));
+  // two fractional powers of S and -S are never both real but at S = 0: left apart
+  EXPECT_NE(f.text(GiNaC::pow(f.x - f.y, numeric(1, 2)) * GiNaC::pow(f.y - f.x, numeric(1, 2))),
+            f.text(GiNaC::pow(f.x - f.y, 1)));
+}
+
 TEST(ExpressionDag, RationalCoefficientsAreOneFoldedConstant) {
   Fixture f;
   // x/10 multiplies by the constant (Scalar(1) / Scalar(10)), which the compiler folds into
