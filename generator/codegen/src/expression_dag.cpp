@@ -143,6 +143,11 @@ class DagBuilder {
       return exponent.is_even() ? p : make_commutative(NodeKind::mul, {make_number(-1), p});
     }
     if (exponent == 1) return base;
+    // a number to an integer power is folded (a definition that is 0, squared, printed
+    // Scalar(0) * Scalar(0)); 0 to a negative power stays, to be printed as the pole it is
+    if (is_rational_number(base) && exponent.is_integer() &&
+        !(nodes[base].value.is_zero() && exponent.is_negative()))
+      return make_number(GiNaC::pow(nodes[base].value, exponent));
     return make(NodeKind::power, rational_text(exponent), exponent, {base});
   }
 

@@ -80,6 +80,17 @@ TEST(ExpressionDag, PowersOfOneBaseMergeWhateverItsSign) {
             f.text(GiNaC::pow(f.x - f.y, 1)));
 }
 
+// a definition that is a number, raised to an integer power, is folded: no Scalar(0) * Scalar(0)
+TEST(ExpressionDag, NumbersToIntegerPowersAreFolded) {
+  Fixture f;
+  const realsymbol zero("zero"), three("three");
+  const GiNaC::exmap defs = {{zero, 0}, {three, 3}};
+  const impactgen::CompiledRoutine r =
+      f.compile(f.x + GiNaC::pow(zero, 2) + GiNaC::pow(three, -2) * f.y, defs);
+  ASSERT_EQ(r.phases[0].size(), 1u);
+  EXPECT_EQ(r.phases[0][0].rhs, "q[0] + (Scalar(1) / Scalar(9)) * q[1]");
+}
+
 TEST(ExpressionDag, RationalCoefficientsAreOneFoldedConstant) {
   Fixture f;
   // x/10 multiplies by the constant (Scalar(1) / Scalar(10)), which the compiler folds into
