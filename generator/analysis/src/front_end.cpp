@@ -29,9 +29,13 @@ std::optional<Model> load_model(const std::string& path, Diagnostics& diags,
   const ReadStatus status =
       !size_error && size > limits::kMaxModelFileBytes
           ? ReadStatus::too_large
-          : read_bounded(path, limits::kMaxModelFileBytes, text);  // /dev/zero, pipes
+          : read_bounded(path, limits::kMaxModelFileBytes, text);  // a file that grows
   if (status == ReadStatus::cannot_open) {
     diags.error({}, "cannot open the model file");
+    return std::nullopt;
+  }
+  if (status == ReadStatus::not_regular) {
+    diags.error({}, not_regular_message("the model file"));
     return std::nullopt;
   }
   if (status == ReadStatus::too_large) {

@@ -67,7 +67,7 @@ std::optional<ExactState> read_state_file(const std::string& state_path, const M
   const ReadStatus status = !size_error && state_size > limits::kMaxStateFileBytes
                                 ? ReadStatus::too_large
                                 : read_bounded(state_path, limits::kMaxStateFileBytes,
-                                               state_text);  // /dev/zero, pipes
+                                               state_text);  // a file that grows
   if (status == ReadStatus::too_large) {
     const std::string limit = std::to_string(limits::kMaxStateFileBytes);
     std::cerr << state_path << ": error: the state file has "
@@ -79,6 +79,10 @@ std::optional<ExactState> read_state_file(const std::string& state_path, const M
   }
   if (status == ReadStatus::cannot_open) {
     std::cerr << state_path << ": error: cannot open the state file\n";
+    return std::nullopt;
+  }
+  if (status == ReadStatus::not_regular) {
+    std::cerr << state_path << ": error: " << not_regular_message("the state file") << "\n";
     return std::nullopt;
   }
   auto state = read_state(state_text, model, error);

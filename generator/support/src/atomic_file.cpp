@@ -3,6 +3,7 @@
 #include "impactgen/support/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 
 namespace impactgen {
@@ -42,14 +44,53 @@ std::string output_key(const std::string& path) {
   return ((ec ? dir.lexically_normal() : canonical) / p.filename()).string();
 }
 
-// a random name beside `path`: <path>.<tag>.<16 hex digits>
+// the prefix of every temporary and backup a run makes: ".impactgen.<pid>.<16 hex>.<tag>"
+constexpr const char* kScratchPrefix = ".impactgen.";
+
+// a random name in the directory of `path`, short whatever the name of `path` (a 255-byte header
+// name has room for no suffix): DIR/.impactgen.<pid>.<16 hex digits>.<tag>. The pid lets a
+// later run tell the leftovers of a killed run from the files of a running one.
 std::string random_name(const std::string& path, const char* tag) {
   static std::mt19937_64 random(
       std::random_device{}() ^ (static_cast<std::uint64_t>(::getpid()) << 32) ^
       static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  char suffix[20];
-  std::snprintf(suffix, sizeof suffix, "%016llx", static_cast<unsigned long long>(random()));
-  return path + "." + tag + "." + suffix;
+  char name[64];
+  std::snprintf(name, sizeof name, "%s%lld.%016llx.%s", kScratchPrefix,
+                static_cast<long long>(::getpid()), static_cast<unsigned long long>(random()), tag);
+  return (fs::path(path).parent_path() / name).string();
+}
+
+// the pid of a scratch name of this scheme (".impactgen.<pid>.<16 hex>.tmp" or ".old"), or 0
+long long scratch_owner(const std::string& name) {
+  const std::size_t prefix = std::strlen(kScratchPrefix);
+  if (name.compare(0, prefix, kScratchPrefix) != 0) return 0;
+  long long pid = 0;
+  unsigned long long random = 0;
+  char tag[4] = {};
+  int consumed = 0;
+  if (std::sscanf(name.c_str() + prefix, "%lld.%16llx.%3s%n", &pid, &random, tag, &consumed) != 3 ||
+      name.size() != prefix + static_cast<std::size_t>(consumed) ||
+      (std::strcmp(tag, "tmp") != 0 && std::strcmp(tag, "old") != 0))
+    return 0;
+  return pid > 0 ? pid : 0;
+}
+
+// removes, in every output directory, the temporaries and backups of runs that were killed
+// before they could (their pid is no process now); those of a running process are kept
+void remove_leftovers(const std::vector<OutputFile>& files) {
+  std::set<std::string> directories;
+  for (const OutputFile& file : files) {
+    const fs::path dir = fs::path(file.path).parent_path();
+    directories.insert(dir.empty() ? "." : dir.string());
+  }
+  for (const std::string& dir : directories) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const long long pid = scratch_owner(it->path().filename().string());
+      if (pid != 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+        ::unlink(it->path().c_str());
+    }
+  }
 }
 
 // the refusal for output i, or "" when its place is usable (checked before anything is written)
@@ -190,7 +231,7 @@ std::string stage(const std::string& target, const std::string& contents, WriteE
   error = {target,
            "cannot create a temporary beside it: 64 random names were all taken; remove "
            "stale files named " +
-               fs::path(target).filename().string() + ".tmp.* there"};
+               std::string(kScratchPrefix) + "*.tmp there"};
   return "";
 }
 
@@ -293,6 +334,7 @@ int open_new_file(const std::string& path) {
 bool write_files_atomically(const std::vector<OutputFile>& files, WriteError& error,
                             const CommitCalls& calls) {
   if (!check_targets(files, error)) return false;
+  remove_leftovers(files);
   std::vector<fs::path> created;
   if (!create_directories(files, created, error)) {
     remove_directories(created);

@@ -124,14 +124,14 @@ TEST_F(BigModelInputs, FiftyMegabyteDescriptionIsRefusedUnread) {
   EXPECT_TRUE(nothing_written());
 }
 
-TEST_F(BigModelInputs, EndlessModelFileIsReadOnlyUpToTheLimit) {
-  // /dev/zero has no size: reading it to its end never ended
+TEST_F(BigModelInputs, EndlessModelFileIsRefusedUnread) {
+  // /dev/zero has no size: reading it to its end never ended; it is no regular file
   const RunResult run = run_impactgen("generate /dev/zero -o out", dir_, dir_);
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "/dev/zero:1:1: error: the model file has more than the limit of " +
-                         std::to_string(limits::kMaxModelFileBytes) +
-                         " bytes (kMaxModelFileBytes, see Limits in docs/model-format.md); a "
-                         "model needs a few kilobytes\n");
+  EXPECT_EQ(run.err,
+            "/dev/zero: error: the model file is not a regular file (a FIFO, a device "
+            "or a directory is refused unread: it could block or never end); give a "
+            "file\n");
   EXPECT_TRUE(nothing_written());
 }
 

@@ -187,13 +187,14 @@ TEST_F(EvalInputs, ExponentialTowerAtAStateIsRefusedInSeconds) {
                 " (kMaxEvaluationArgument, see Limits in docs/model-format.md)\n");
 }
 
-TEST_F(EvalInputs, EndlessStateFileIsReadOnlyUpToTheLimit) {
+TEST_F(EvalInputs, EndlessStateFileIsRefusedUnread) {
   write_bytes(dir_ / "m.toml", eval_model());
   const RunResult run = run_impactgen("eval m.toml --contact c01 --state /dev/zero", dir_, dir_);
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "/dev/zero: error: the state file has more than the limit of " +
-                         std::to_string(limits::kMaxStateFileBytes) +
-                         " bytes (kMaxStateFileBytes, see Limits in docs/model-format.md)\n");
+  EXPECT_EQ(run.err,
+            "/dev/zero: error: the state file is not a regular file (a FIFO, a device "
+            "or a directory is refused unread: it could block or never end); give a "
+            "file\n");
 }
 
 TEST_F(EvalInputs, ParametersOutsideTheirDomainAreRefused) {

@@ -32,11 +32,13 @@ struct CommitCalls {
 // run, a directory or other non-regular file in an output's place and an unusable output
 // directory.
 // Then it creates missing directories, writes each changed file to a fresh temporary beside it
-// (O_CREAT | O_EXCL | O_NOFOLLOW under a random name: a planted file or link is never followed)
-// and renames them over the targets; if a rename fails, the targets already replaced get their
+// (O_CREAT | O_EXCL | O_NOFOLLOW under a short random name, .impactgen.<pid>.<hex>.tmp: a
+// planted file or link is never followed, and a 255-byte output name still fits) and renames
+// them over the targets; if a rename fails, the targets already replaced get their
 // previous files back (kept as hard links, or as copies where the file system has none). A file
 // whose content is unchanged is left alone (its mtime too). On failure `error` says why and
-// nothing of the run is left: no temporary, no new directory.
+// nothing of the run is left: no temporary, no new directory. The temporaries and backups that a
+// killed run left in an output directory (their pid is no process any more) are removed first.
 bool write_files_atomically(const std::vector<OutputFile>& files, WriteError& error,
                             const CommitCalls& calls = {});
 
