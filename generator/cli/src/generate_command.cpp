@@ -41,7 +41,9 @@ int run_generate(const std::vector<std::string>& models, const std::string& out_
   for (const std::string& path : models) {
     Diagnostics diags(path);
     std::string header;
-    if (!compile_model(path, options, header, diags)) {
+    const bool compiled = compile_model(path, options, header, diags);
+    std::cerr << diags.warnings_text();
+    if (!compiled) {
       report_diagnostics(diags);
       ok = false;
       continue;

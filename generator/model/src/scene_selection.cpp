@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <set>
 
+#include "impactgen/model/decimal_literal.hpp"
 #include "impactgen/model/expression_parser.hpp"
 
 namespace impactgen {
@@ -25,6 +26,52 @@ std::optional<GiNaC::numeric> exact_number(const std::string& text) {
   const GiNaC::numeric number = GiNaC::ex_to<GiNaC::numeric>(*value);
   if (!number.is_rational()) return std::nullopt;
   return number;
+}
+
+// true when a nonzero rational is outside the normal range of double, [2^-1022, DBL_MAX]: a
+// frozen constant the double routines would overflow to inf or flush towards 0
+bool outside_double_range(const GiNaC::numeric& x) {
+  static const GiNaC::numeric largest =
+      GiNaC::numeric(2).power(1024) - GiNaC::numeric(2).power(1024 - 53);  // DBL_MAX
+  static const GiNaC::numeric smallest = GiNaC::numeric(2).power(-1022);   // DBL_MIN
+  if (!x.is_rational() || x.is_zero()) return false;
+  const GiNaC::numeric magnitude = GiNaC::abs(x);
+  return magnitude > largest || magnitude < smallest;
+}
+
+// Substitutes the frozen values into one expression of the model (`what`: "contact 'wall'") and
+// holds the result to the limits the parser holds the file's expressions to (k^5 at k = 1e1000
+// is refused, as 1e1000^5 in the file is). A constant outside double's range (m = 1e400) is
+// valid in long double: it is warned about, once a run (`warned`). False after an error.
+bool freeze_expression(GiNaC::ex& e, const GiNaC::exmap& values, const SceneSelection& scene,
+                       const std::string& what, bool& warned, Diagnostics& diags) {
+  std::string options;  // the --freeze options of the parameters this expression has
+  for (const auto& [symbol, value] : values) {
+    if (!e.has(symbol)) continue;
+    for (const FrozenParameter& f : scene.frozen)
+      if (f.name == GiNaC::ex_to<GiNaC::symbol>(symbol).get_name())
+        options += (options.empty() ? "--freeze " : ", --freeze ") + f.name +
+                   (f.value ? "=" + *f.value : "");
+  }
+  if (options.empty()) return true;
+  e = e.subs(values);
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (!GiNaC::is_a<GiNaC::numeric>(*it)) continue;
+    const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(*it);
+    if (!within_exact_size(x)) {
+      diags.error({}, options + ": " +
+                          exact_size_message("a constant of " + what + " at the frozen value"));
+      return false;
+    }
+    if (!warned && outside_double_range(x)) {
+      diags.warning({}, options + ": " + what +
+                            " has a constant outside the range of double (magnitude above "
+                            "DBL_MAX or below DBL_MIN): its routines in double or float will "
+                            "overflow or lose it; only long double holds it");
+      warned = true;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -141,26 +188,35 @@ bool select_scene(Model& model, const SceneSelection& scene, Diagnostics& diags)
   }
   if (values.empty()) return true;
   model.parameters = std::move(parameters);
+  bool warned = false;  // of a constant outside double's range: the first one says it
+  auto freeze = [&](GiNaC::ex& e, const std::string& what) {
+    ok = freeze_expression(e, values, scene, what, warned, diags) && ok;
+  };
   for (Point& point : model.points) {
-    point.mass = point.mass.subs(values);
-    for (GiNaC::ex& x : point.position) x = x.subs(values);
+    freeze(point.mass, "the mass of point '" + point.name + "'");
+    for (GiNaC::ex& x : point.position) freeze(x, "the position of point '" + point.name + "'");
   }
   for (Body& body : model.bodies) {
-    body.mass = body.mass.subs(values);
+    const std::string of_body = " of body '" + body.name + "'";
+    freeze(body.mass, "the mass" + of_body);
     for (auto& row : body.inertia)
-      for (GiNaC::ex& x : row) x = x.subs(values);
-    for (GiNaC::ex& x : body.position) x = x.subs(values);
-    for (AxisRotation& r : body.rotation) r.angle = r.angle.subs(values);
+      for (GiNaC::ex& x : row) freeze(x, "the inertia" + of_body);
+    for (GiNaC::ex& x : body.position) freeze(x, "the position" + of_body);
+    for (AxisRotation& r : body.rotation) freeze(r.angle, "the rotation" + of_body);
   }
   for (auto& row : model.mass_matrix)
-    for (GiNaC::ex& x : row) x = x.subs(values);
-  for (auto* table : {&model.constraints, &model.contacts})
-    for (ConstraintExpr& c : *table) {
-      c.expr = c.expr.subs(values);
-      c.restitution = c.restitution.subs(values);
-    }
-  for (VelocityConstraint& h : model.velocity_constraints) h.expr = h.expr.subs(values);
-  return true;
+    for (GiNaC::ex& x : row) freeze(x, "the mass matrix");
+  for (ConstraintExpr& c : model.constraints) {
+    freeze(c.expr, "constraint '" + c.name + "'");
+    freeze(c.restitution, "the restitution of constraint '" + c.name + "'");
+  }
+  for (ConstraintExpr& c : model.contacts) {
+    freeze(c.expr, "contact '" + c.name + "'");
+    freeze(c.restitution, "the restitution of contact '" + c.name + "'");
+  }
+  for (VelocityConstraint& h : model.velocity_constraints)
+    freeze(h.expr, "velocity constraint '" + h.name + "'");
+  return ok;
 }
 
 }  // namespace impactgen

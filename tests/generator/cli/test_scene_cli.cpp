@@ -78,6 +78,56 @@ TEST_F(SceneCli, FrozenValuesAreChecked) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+// A point under the contact k^5 y >= 0 and of mass m: the frozen values are checked as the
+// file's own constants are (issue 20, finding 11).
+constexpr const char* kPowerModel = R"(name = "power"
+
+[parameters]
+k = 2
+m = 1
+
+[[point]]
+name = "p"
+mass = "m"
+coordinates = ["x", "y"]
+
+[contacts]
+c = "k^5*y"
+)";
+
+TEST_F(SceneCli, FrozenValuesAreHeldToTheLimitsOfTheFile) {
+  impactgen_test::write_bytes(dir_ / "power.toml", kPowerModel);
+  const std::string generate = "generate " +
+                               impactgen_test::quoted((dir_ / "power.toml").string()) + " -o " +
+                               impactgen_test::quoted((dir_ / "out").string());
+  // 1e1000^5 in the file is refused; k^5 at k = 1e1000 wrote Scalar(1e5000L), beyond long double
+  const RunResult huge = impactgen(generate + " --freeze k=1e1000");
+  EXPECT_EQ(huge.exit_code, 1);
+  const std::string file = (dir_ / "power.toml").string();
+  EXPECT_EQ(
+      huge.err,
+      file +
+          ": error: --freeze k=1e1000: a constant of contact 'c' at the frozen value "
+          "is too large to compute exactly (a numerator or denominator of more than 4096 bits, "
+          "about 1233 decimal digits: kMaxExactNumberBits, see Limits in docs/model-format.md); "
+          "write the model in other units\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  // a mass of 1e400 is valid (long double holds it) but overflows double: said, not silent
+  const RunResult heavy = impactgen(generate + " --freeze m=1e400");
+  EXPECT_EQ(heavy.exit_code, 0) << heavy.err;
+  EXPECT_EQ(heavy.err,
+            file +
+                ": warning: --freeze m=1e400: the mass of point 'p' has a constant outside "
+                "the range of double (magnitude above DBL_MAX or below DBL_MIN): its routines in "
+                "double or float will overflow or lose it; only long double holds it\n");
+  const RunResult light = impactgen(generate + " --freeze k=1e-100");
+  EXPECT_EQ(light.exit_code, 0) << light.err;
+  EXPECT_NE(light.err.find("warning: --freeze k=1e-100: contact 'c' has a constant outside"),
+            std::string::npos)
+      << light.err;  // k^5 = 1e-500
+  EXPECT_EQ(impactgen(generate + " --freeze k=10").err, "");
+}
+
 TEST_F(SceneCli, ErrorsNameTheOption) {
   const std::string out = " -o " + (dir_ / "out").string();
   RunResult run = impactgen("generate double_pendulum_wall.toml" + out + " --contact floor");

@@ -15,8 +15,8 @@ struct SourcePos {
   std::uint32_t column = 0;
 };
 
-// An error in a model file (the generator reports errors only: a doubtful model is refused, not
-// warned about, so that a build step never succeeds on one).
+// An error in a model file (a doubtful model is refused, not warned about, so that a build step
+// never succeeds on one; the one warning is of a valid constant that only long double holds).
 struct Diagnostic {
   std::string file;
   SourcePos pos;
@@ -41,19 +41,31 @@ class Diagnostics {
                             " errors; the rest are not reported (kMaxReportedErrors)"});
     }
   }
+  // records a warning (printed, the run goes on), once per text
+  void warning(SourcePos pos, std::string message) {
+    for (const Diagnostic& w : warnings_)
+      if (w.message == message) return;
+    warnings_.push_back({file_, pos, std::move(message)});
+  }
+  // the warnings as "file: warning: message" lines
+  std::string warnings_text() const {
+    std::string out;
+    for (const Diagnostic& w : warnings_) out += format(w, "warning") + "\n";
+    return out;
+  }
   // true when at least one error was recorded
   bool has_errors() const { return errors_ > 0; }
   const std::vector<Diagnostic>& items() const { return items_; }
   const std::string& file() const { return file_; }
 
-  // formats one diagnostic as "file:line:col: error: message"
-  static std::string format(const Diagnostic& d) {
+  // formats one diagnostic as "file:line:col: error: message" (or `kind` for "error")
+  static std::string format(const Diagnostic& d, const char* kind = "error") {
     std::string out = d.file;
     if (d.pos.line != 0) {
       out += ":" + std::to_string(d.pos.line);
       if (d.pos.column != 0) out += ":" + std::to_string(d.pos.column);
     }
-    out += ": error: " + d.message;
+    out += std::string(": ") + kind + ": " + d.message;
     return out;
   }
   // all diagnostics, one per line, in the order they were recorded
@@ -66,6 +78,7 @@ class Diagnostics {
  private:
   std::string file_;
   std::vector<Diagnostic> items_;
+  std::vector<Diagnostic> warnings_;
   std::size_t errors_ = 0;  // errors recorded, reported or not
 };
 
