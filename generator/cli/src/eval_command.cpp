@@ -13,6 +13,7 @@
 #include "impactgen/reference/state_check.hpp"
 #include "impactgen/reference/state_file.hpp"
 #include "impactgen/support/bounded_read.hpp"
+#include "impactgen/support/decimal_text.hpp"
 #include "impactgen/support/input_limits.hpp"
 
 namespace impactgen {
@@ -97,7 +98,10 @@ int run_eval(const std::string& model_path, std::vector<std::string> contact_nam
   const std::string& state_path = options.state_path;
   const int digits = options.digits;
   Diagnostics diags(model_path);
-  auto model = load_model(model_path, diags);
+  SceneSelection frozen_only;  // the contacts struck are chosen below, not by the scene
+  frozen_only.frozen = options.frozen;
+  auto model = load_model(model_path, diags, frozen_only);
+  std::cerr << diags.warnings_text();
   if (!model) return report_diagnostics(diags);
   std::vector<std::size_t> contacts;
   if (!struck_contacts(*model, model_path, impact_name, contact_names, contacts)) return 1;
@@ -121,6 +125,11 @@ int run_eval(const std::string& model_path, std::vector<std::string> contact_nam
   nlohmann::ordered_json out;
   out["model"] = model->name;
   out["digits"] = digits;
+  if (!model->frozen.empty()) {  // --freeze: the values the whole evaluation used
+    nlohmann::ordered_json frozen = nlohmann::ordered_json::object();
+    for (const FrozenValue& f : model->frozen) frozen[f.name] = rational_text(f.value);
+    out["frozen"] = frozen;
+  }
   const EvalInputs inputs{&*model, contacts, contact_names, impact_name, &*state, digits};
   try {
     if (contacts.size() == 1 && impact_name.empty())

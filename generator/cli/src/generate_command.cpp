@@ -7,6 +7,7 @@
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/cli/usage.hpp"
 #include "impactgen/codegen/header_emitter.hpp"
+#include "impactgen/model/model_checker.hpp"
 #include "impactgen/support/atomic_file.hpp"
 
 namespace impactgen {
@@ -16,6 +17,13 @@ bool compile_model(const std::string& path, const GenerateOptions& options, std:
                    Diagnostics& diags) {
   auto model = load_model(path, diags, options.scene);
   if (!model) return false;
+  // the namespace is the model's name plus the suffix: checked as the name itself was
+  const std::string name_space = model->name + options.suffix;
+  std::string why;
+  if (!options.suffix.empty() && is_reserved_name(name_space, &why, NameScope::model_namespace)) {
+    diags.error({}, "--suffix " + options.suffix + ": the namespace '" + name_space + "' " + why);
+    return false;
+  }
   try {
     const SymbolicModel symbolic = choose_symbolic_model(*model, options.strategy);
     header = emit_header(

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "impactgen/model/scene_selection.hpp"
+
 namespace impactgen {
 
 // what `eval` was asked for beyond the model and the contacts
@@ -13,6 +15,7 @@ struct EvalOptions {
   int digits = 50;
   double state_tolerance = 1e-9;
   bool check_state = true;
+  std::vector<FrozenParameter> frozen;  // evaluated at these values, as the frozen header is
 };
 
 // evaluates the impact of the named contacts (or of the impact set) of the model at the state
