@@ -23,6 +23,10 @@
 //   0: corner = z + a/2*sin(pitch) - b/2*cos(pitch)*sin(roll) - c/2*cos(pitch)*cos(roll)
 #pragma once
 
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "box_corner.toml: compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks are removed and the status contract does not hold: compile without them (docs/generated-api.md)"
+#endif
+
 #include <cmath>
 #include <cstddef>
 #include <limits>

@@ -20,6 +20,10 @@
 //   0: wall = d - (l1*sin(th1) + l2*sin(th2))
 #pragma once
 
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "double_pendulum_angles.toml: compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks are removed and the status contract does not hold: compile without them (docs/generated-api.md)"
+#endif
+
 #include <cmath>
 #include <cstddef>
 #include <limits>

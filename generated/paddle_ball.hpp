@@ -15,6 +15,10 @@
 // Moving constraints: routines take the impact instant t.
 #pragma once
 
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "paddle_ball.toml: compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks are removed and the status contract does not hold: compile without them (docs/generated-api.md)"
+#endif
+
 #include <cmath>
 #include <cstddef>
 #include <limits>

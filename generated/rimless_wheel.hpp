@@ -25,6 +25,10 @@
 //   strike: spoke spoke_slip
 #pragma once
 
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "rimless_wheel.toml: compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks are removed and the status contract does not hold: compile without them (docs/generated-api.md)"
+#endif
+
 #include <cmath>
 #include <cstddef>
 #include <limits>

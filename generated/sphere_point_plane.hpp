@@ -15,6 +15,10 @@
 //   0: plane = nx*x + ny*y + nz*z - h
 #pragma once
 
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "sphere_point_plane.toml: compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks are removed and the status contract does not hold: compile without them (docs/generated-api.md)"
+#endif
+
 #include <cmath>
 #include <cstddef>
 #include <limits>

@@ -146,7 +146,16 @@ class HeaderWriter {
       out_ << "\n";
     }
     if (model_.uses_time) out_ << "// Moving constraints: routines take the impact instant t.\n";
-    out_ << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n#include <limits>\n\n"
+    // -ffast-math lets the compiler assume no NaN and no inf: the checks that give
+    // non_finite_input and degenerate would be folded away (docs/generated-api.md)
+    out_ << "#pragma once\n\n"
+         << "#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__\n"
+         << "#error \"" << string_literal_safe(model_.source_name)
+         << ": compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks "
+            "are removed and the status contract does not hold: compile without them "
+            "(docs/generated-api.md)\"\n"
+         << "#endif\n\n"
+         << "#include <cmath>\n#include <cstddef>\n#include <limits>\n\n"
          << "#include \"impactgen/impact_types.hpp\"\n"
          << (model_.impacts.empty() ? "" : "#include \"impactgen/small_lcp.hpp\"\n") << "\n"
          << "#if !defined(IMPACTGEN_RUNTIME_VERSION) || IMPACTGEN_RUNTIME_VERSION != "

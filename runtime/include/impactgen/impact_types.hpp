@@ -7,6 +7,13 @@
 #include <cstddef>
 #include <limits>
 
+// The status contract (non_finite_input, degenerate) rests on NaN and inf checks, which
+// -ffast-math and -ffinite-math-only remove (docs/generated-api.md).
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error \
+    "impactgen: compiled with -ffast-math or -ffinite-math-only, under which NaN and inf checks are removed and the status contract does not hold: compile without them (docs/generated-api.md)"
+#endif
+
 // The generator stamps this number into every header it writes; a mismatch fails the build.
 #define IMPACTGEN_RUNTIME_VERSION 300  // 0.3.0 -> 300
 
