@@ -1,15 +1,8 @@
 // Compiles and calls a header whose model uses the generated code's own words as names
-// (tests/names/Model.toml), after the C headers a controller typically includes.
-#include <cassert>
-#include <cerrno>
-#include <cfloat>
-#include <climits>
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-
+// (tests/names/Model.toml), after the C, C++ and POSIX headers a controller includes
+// (tests/names/headers.txt, as controller_headers.hpp).
 #include "Model.hpp"
+#include "controller_headers.hpp"
 
 // the impact of the pendulum on 'Model' and of the set 'status' through struct Model
 int main() {

@@ -2,8 +2,10 @@
 // keywords, reserved forms, header macros (checked against the compilers installed here) and,
 // for the namespace, global C names are refused with a message naming the clash.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -14,14 +16,31 @@
 
 namespace {
 
-// the object-like macros without a leading '_' that `compiler` defines after the C/C++ headers
-// a controller includes; empty when the compiler cannot run
+// true when `compiler` with `flags` has the header (newlib has no <pthread.h>, no <thread>...)
+bool has_header(const std::string& compiler, const std::string& flags, const std::string& header) {
+  const std::string command = "echo '#include <" + header + ">' | " + compiler + " " + flags +
+                              " -x c++ -E - -o /dev/null 2>/dev/null";
+  return std::system(command.c_str()) == 0;
+}
+
+// the headers of tests/names/headers.txt (those generated code and controllers include), as
+// the #include lines of those `compiler` has
+std::string controller_includes(const std::string& compiler, const std::string& flags) {
+  std::ifstream list(std::string(IMPACTGEN_SOURCE_DIR) + "/tests/names/headers.txt");
+  std::string includes;
+  for (std::string line; std::getline(list, line);)
+    if (!line.empty() && line[0] != '#' && has_header(compiler, flags, line))
+      includes += "#include <" + line + ">\n";
+  return includes;
+}
+
+// the object-like macros without a leading '_' that `compiler` defines after the C/C++ and
+// POSIX headers a controller includes; empty when the compiler cannot run
 std::set<std::string> header_macros(const std::string& compiler, const std::string& flags) {
-  const std::string source = ::testing::TempDir() + "impactgen_names_headers.cpp";
-  std::ofstream(source) << "#include <cmath>\n#include <cstddef>\n#include <limits>\n"
-                           "#include <array>\n#include <cstdio>\n#include <cstdlib>\n"
-                           "#include <cerrno>\n#include <cstdint>\n#include <climits>\n"
-                           "#include <cfloat>\n#include <cassert>\n#include <cstring>\n";
+  // one file per process: ctest runs the three compilers' tests at once
+  const std::string source =
+      ::testing::TempDir() + "impactgen_names_headers." + std::to_string(::getpid()) + ".cpp";
+  std::ofstream(source) << controller_includes(compiler, flags);
   const std::string command = compiler + " " + flags + " -dM -E " + source + " 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::set<std::string> macros;
@@ -35,6 +54,7 @@ std::set<std::string> header_macros(const std::string& compiler, const std::stri
     if (name.find('(') != std::string::npos) continue;  // function-like: harmless
     macros.insert(name);
   }
+  std::remove(source.c_str());
   return macros;
 }
 
@@ -116,6 +136,17 @@ TEST(Names, ClashesAreNamed) {
   EXPECT_TRUE(impactgen::is_reserved_name("_x", &why));
   EXPECT_TRUE(impactgen::is_reserved_name("a__b", &why));
   EXPECT_TRUE(impactgen::is_reserved_name("namespace", &why));
+}
+
+TEST(Names, NamesOfTheHeadersAControllerIncludesAreRefused) {
+  // <iostream>, <thread>, <chrono> and <csignal> bring <time.h>, <signal.h>, <locale.h> and
+  // <wchar.h>: these names broke a header included after them (issue 20, finding 10)
+  using impactgen::NameScope;
+  for (const char* macro :
+       {"CLOCKS_PER_SEC", "TIME_UTC", "WEOF", "CLOCK_REALTIME", "SIGINT", "LC_ALL"})
+    EXPECT_TRUE(impactgen::is_reserved_name(macro, nullptr, NameScope::other)) << macro;
+  for (const char* global : {"clock", "time", "localtime", "signal", "sleep", "pthread_create"})
+    EXPECT_TRUE(impactgen::is_reserved_name(global, nullptr, NameScope::model_namespace)) << global;
 }
 
 }  // namespace
