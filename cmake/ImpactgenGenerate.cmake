@@ -1,5 +1,5 @@
 # impactgen_generate(<target> MODELS <model.toml>... [OUTPUT_DIR <dir>]
-#                    [STRATEGY auto|cofactor|qr] [SUFFIX <suffix>]
+#                    [STRATEGY auto|cofactor|qr|householder] [SUFFIX <suffix>]
 #                    [CONTACTS <contact>...] [IMPACTS <set>...] [FREEZE <param>[=<value>]...])
 #
 # Runs impactgen at build time on each model file and exposes the generated headers through the
@@ -83,7 +83,8 @@ function(impactgen_generate target)
   set(stems "")
   foreach(model IN LISTS ARG_MODELS)
     get_filename_component(model_path "${model}" ABSOLUTE)
-    get_filename_component(stem "${model}" NAME_WE)
+    # the last extension only: robot.v2.toml gives robot.v2.hpp, as impactgen names it
+    get_filename_component(stem "${model}" NAME_WLE)
     if(stem IN_LIST stems)
       message(FATAL_ERROR "impactgen_generate(${target}): two models named ${stem} would write "
                           "the same header ${stem}${ARG_SUFFIX}.hpp")
@@ -99,7 +100,7 @@ function(impactgen_generate target)
     add_custom_command(
       OUTPUT "${stamp}"
       BYPRODUCTS "${header}"
-      COMMAND "${generator}" generate "${model_path}" -o "${ARG_OUTPUT_DIR}" ${options}
+      COMMAND "${generator}" generate -o "${ARG_OUTPUT_DIR}" ${options} -- "${model_path}"
       COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
       DEPENDS "${model_path}" "${options_file}" ${generator_depends}
       COMMENT "impactgen: generating ${stem}${ARG_SUFFIX}.hpp"
