@@ -11,7 +11,7 @@ const char* usage_text() {
                      [--contact NAME]... [--impact SET]... [--freeze PARAM[=VALUE]]...
                                              compile model files into DIR/<model file stem>X.hpp
   impactgen eval MODEL.toml (--contact NAME... | --impact SET) --state STATE.json [--digits N]
-                 [--state-tolerance TOL | --no-state-check]
+                 [--state-tolerance TOL | --no-state-check] [--freeze PARAM[=VALUE]]...
                                              print the impact at STATE as JSON: the reference
                                              (exact or CLN, N digits, default 50) and the generic
                                              double-precision path; several contacts use the
@@ -26,14 +26,16 @@ Options:
                                  qr (unrolled MGS, error ~ cond(J) u) or householder
                                  (Householder QR following the sparsity, error ~ cond(J) u)
   --suffix X                     appended to the file stem and the namespace (generate), to
-                                 include several strategies of one model in one program
+                                 include several strategies of one model in one program; the
+                                 namespace is checked as a model name is
   --contact NAME                 generate: emit only this contact's routines (repeatable);
                                  eval: a contact struck, repeat it for simultaneous contacts
   --impact SET                   generate: emit only this [impacts] set's routine and its
                                  contacts' (repeatable); eval: the contacts of that set
   --freeze PARAM[=VALUE]         generate: fold the parameter into the code as an exact
                                  constant, its default or VALUE (2, 0.1, 3/5); it leaves
-                                 Parameters and the code is simplified with it
+                                 Parameters and the code is simplified with it; eval:
+                                 evaluate at that value, as the frozen header does
   --state-tolerance TOL          eval: the largest relative state residual accepted
                                  (constraints, velocity constraints, struck contacts' gaps;
                                  default 1e-9, see docs/generated-api.md)
@@ -41,6 +43,9 @@ Options:
   --state FILE                   JSON: {"positions": {...}, "velocities": {...},
                                  "parameters": {...}, "t": ...} (parameters and t optional)
   --digits N                     significant digits of the reference (eval), 10..1000
+  --                             ends the options: every later argument is a model file
+
+Each command refuses the options of the other; an option that takes one value is given once.
 
 Errors are reported as FILE:LINE:COL: error: MESSAGE; on any error nothing is written.
 )";

@@ -4,6 +4,8 @@
 // checked as a model name is.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -170,6 +172,52 @@ TEST_F(CliOptions, SuffixedNamespaceIsCheckedAsAModelName) {
   const RunResult fine = generate_named("M_", "PIX");
   ASSERT_EQ(fine.exit_code, 0) << fine.err;
   EXPECT_NE(read_bytes(dir_ / "out" / "nPIX.hpp").find("namespace M_PIX {"), std::string::npos);
+}
+
+// the alternatives of every "<flag> a|b|c" in `text` (e.g. "--strategy auto|cofactor|qr")
+std::vector<std::set<std::string>> listed_alternatives(const std::string& text,
+                                                       const std::string& flag) {
+  std::vector<std::set<std::string>> lists;
+  for (std::size_t at = text.find(flag + " "); at != std::string::npos;
+       at = text.find(flag + " ", at + 1)) {
+    std::size_t begin = at + flag.size() + 1, end = begin;
+    while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) ||
+                                 text[end] == '|' || text[end] == '_'))
+      ++end;
+    const std::string words = text.substr(begin, end - begin);
+    if (words.find('|') == std::string::npos) continue;  // "--strategy qr": not a list
+    std::set<std::string> list;
+    for (std::size_t from = 0; from <= words.size();) {
+      const std::size_t bar = std::min(words.find('|', from), words.size());
+      list.insert(words.substr(from, bar - from));
+      from = bar + 1;
+    }
+    lists.push_back(list);
+  }
+  return lists;
+}
+
+TEST_F(CliOptions, DocumentedStrategiesAreTheToolsOwn) {
+  // generated-api.md and the CMake function listed auto|cofactor|qr, without householder
+  // (issue 20, finding 19)
+  const std::set<std::string> strategies = {"auto", "cofactor", "qr", "householder"};
+  for (const std::string& name : strategies)
+    EXPECT_EQ(impactgen("generate m.toml -o out_" + name + " --strategy " + name).exit_code, 0)
+        << name;
+  const fs::path source = IMPACTGEN_SOURCE_DIR;
+  std::size_t lists = 0;
+  for (const char* file : {"docs/generated-api.md", "README.md", "cmake/ImpactgenGenerate.cmake"}) {
+    const std::string text = read_bytes(source / file);
+    for (const char* flag : {"--strategy", "STRATEGY"})
+      for (const std::set<std::string>& list : listed_alternatives(text, flag)) {
+        EXPECT_EQ(list, strategies) << file << ": " << flag;
+        ++lists;
+      }
+  }
+  EXPECT_GE(lists, 3u);  // the synopsis, the CMake section, the function's comment
+  // theory.md once called householder the default for two or more rows: auto decides by cost
+  const std::string theory = read_bytes(source / "docs/theory.md");
+  EXPECT_EQ(theory.find("the default for two or more"), std::string::npos);
 }
 
 }  // namespace
