@@ -65,9 +65,15 @@ TEST_F(InputAndOutputFiles, LeftoversOfAKilledRunAreRemovedByTheNext) {
   const std::string alive = ".impactgen." + std::to_string(::getpid()) + ".0123456789abcdef";
   for (const std::string& name : {dead + ".tmp", dead + ".old", alive + ".tmp", dead + ".txt"})
     write_bytes(dir_ / "out" / name, "left over");
+  // a link planted under a leftover's name is removed, never followed
+  write_bytes(dir_ / "victim", "precious\n");
+  const std::string planted =
+      ".impactgen." + std::to_string(finished_pid()) + ".fedcba9876543210.old";
+  std::filesystem::create_symlink("../victim", dir_ / "out" / planted);
   const RunResult run = generate(kPointModel + "[contacts]\nc = \"y\"\n");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  // the dead run's temporary and backup go; a live process's and any other file stay
+  EXPECT_EQ(read_bytes(dir_ / "victim"), "precious\n");
+  // the dead runs' temporaries and backups go; a live process's and any other file stay
   EXPECT_EQ(listing(dir_ / "out"), (std::set<std::string>{alive + ".tmp", dead + ".txt", "m.hpp"}));
 }
 
