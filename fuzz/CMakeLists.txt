@@ -1,13 +1,15 @@
-# Fuzzing of the model reader, the checker and eval's state reader (fuzz_entry.cpp), and the
-# replay of its corpora as ordinary tests. docs/reliability.md, "Fuzzing", says how to run it.
+# Fuzzing of the model reader, the checker, the generate path (fuzz_generate.cpp) and eval's
+# state reader (fuzz_entry.cpp), and the replay of its corpora as ordinary tests. docs/reliability.md, "Fuzzing", says how to run it.
 #
 # - Every build with tests: impactgen_fuzz_replay (any compiler) feeds the seed corpus and each
 #   saved crash or timeout (regressions/) to the entry point: tests fuzz_seed_corpus and
-#   fuzz_regression_<file>.
+#   fuzz_regression_<file>; fuzz_seed_headers_compile compiles the headers of the accepted seeds
+#   (compile_headers.sh).
 # - IMPACTGEN_FUZZ=ON (clang only): impactgen_fuzz, libFuzzer over the same entry point, with the
 #   generator and the runtime compiled -fsanitize=fuzzer-no-link,address,undefined. Its tests
 #   replay regressions/ with the fuzzer itself (-runs=0) and run a bounded fuzzing session
-#   (fuzz_bounded, fuzz/run_fuzz.sh) that writes fuzz_stats.json into the build directory.
+#   (fuzz_bounded, fuzz/run_fuzz.sh) that writes fuzz_stats.json into the build directory and
+#   then compiles the last headers the session generated.
 
 # The per-input limits of the fuzzer and of the replay, the refusal bounds of docs/model-format.md
 # ("Limits") with room for the sanitizers' slowdown (about 3x): bad input must end within
@@ -33,7 +35,7 @@ if(IMPACTGEN_FUZZ)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,${sanitizers}
                                              -fno-sanitize-recover=all -fno-omit-frame-pointer)
   endforeach()
-  add_executable(impactgen_fuzz fuzz_entry.cpp)
+  add_executable(impactgen_fuzz fuzz_entry.cpp fuzz_generate.cpp)
   target_compile_options(impactgen_fuzz PRIVATE -fsanitize=fuzzer,${sanitizers}
                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(impactgen_fuzz PRIVATE -fsanitize=fuzzer,${sanitizers})
@@ -51,13 +53,24 @@ if(IMPACTGEN_FUZZ)
   # alone on the cores: the executions per second it reports are then comparable across runs
   set_tests_properties(fuzz_bounded PROPERTIES TIMEOUT ${bounded_timeout} RUN_SERIAL TRUE)
 elseif(IMPACTGEN_BUILD_TESTS)
-  add_executable(impactgen_fuzz_replay replay_main.cpp fuzz_entry.cpp)
+  add_executable(impactgen_fuzz_replay replay_main.cpp fuzz_entry.cpp fuzz_generate.cpp)
   set_target_properties(impactgen_fuzz_replay PROPERTIES CXX_EXTENSIONS OFF)
   target_link_libraries(impactgen_fuzz_replay PRIVATE impactgen::generator impactgen_warnings)
   set(limits --timeout ${IMPACTGEN_FUZZ_TIMEOUT} --rss-limit-mb ${IMPACTGEN_FUZZ_RSS_LIMIT_MB})
   # ctest's own bound, in case the driver's alarm cannot fire (it does, with a clearer message)
   math(EXPR replay_timeout "2 * ${IMPACTGEN_FUZZ_TIMEOUT} + 30")
   add_test(NAME fuzz_seed_corpus COMMAND impactgen_fuzz_replay ${limits} "${corpus_dir}")
+  # the headers of the accepted seeds (fuzz_generate.cpp), each compiled as a user would
+  set(seed_headers "${CMAKE_CURRENT_BINARY_DIR}/seed_headers")
+  add_test(NAME fuzz_seed_headers_clean COMMAND "${CMAKE_COMMAND}" -E rm -rf "${seed_headers}")
+  add_test(NAME fuzz_seed_headers_compile
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.sh" "${CMAKE_CXX_COMPILER}"
+                   "${PROJECT_SOURCE_DIR}/runtime/include" "${seed_headers}")
+  set_tests_properties(fuzz_seed_headers_clean PROPERTIES FIXTURES_SETUP fuzz_seed_headers_clean)
+  set_tests_properties(fuzz_seed_corpus PROPERTIES
+                       ENVIRONMENT "IMPACTGEN_FUZZ_HEADERS=${seed_headers}"
+                       FIXTURES_REQUIRED fuzz_seed_headers_clean FIXTURES_SETUP fuzz_seed_headers)
+  set_tests_properties(fuzz_seed_headers_compile PROPERTIES FIXTURES_REQUIRED fuzz_seed_headers)
   foreach(file IN LISTS regression_files)
     get_filename_component(name "${file}" NAME)
     add_test(NAME fuzz_regression_${name} COMMAND impactgen_fuzz_replay ${limits} "${file}")

@@ -1,9 +1,10 @@
-// @file fuzz_entry.cpp: one fuzz input through the model reader, the checker and eval's state
-// reader, with the contracts the project promises checked after each stage (docs/reliability.md,
-// "Fuzzing"): nothing crashes or throws where the command line would not catch it, a refusal
-// carries at least one `FILE:LINE:COL: error:`, an acceptance carries none, an accepted model
-// is consistent (indices in range, masses positive and restitutions in [0, 1] at the defaults),
-// and a read state fits its model with no NaN among its relative residuals.
+// @file fuzz_entry.cpp: one fuzz input through the model reader, the checker, the generate path
+// (fuzz_generate.cpp) and eval's state reader, with the contracts the project promises checked
+// after each stage (docs/reliability.md, "Fuzzing"): nothing crashes or throws where the command
+// line would not catch it, a refusal carries at least one `FILE:LINE:COL: error:`, an acceptance
+// carries none, an accepted model is consistent (indices in range, masses positive and
+// restitutions in [0, 1] at the defaults) and gives a header, and a read state fits its model
+// with no NaN among its relative residuals, its refusal with a LINE:COL.
 #include "fuzz_entry.hpp"
 
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_generate.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/model/model_reader.hpp"
@@ -125,10 +127,13 @@ std::vector<std::size_t> struck_contacts(const impactgen::Model& model) {
 // reports as errors), the JSON of the residuals and the state check (which eval does not guard)
 void run_state(const impactgen::Model& model, const std::string& state_text) {
   std::string error;
+  impactgen::SourcePos at;
   const std::optional<impactgen::ExactState> state =
-      impactgen::read_state(state_text, model, error);
+      impactgen::read_state(state_text, model, error, &at);
   if (!state) {
     if (error.empty()) contract_broken("read_state refused the state without an error", state_text);
+    if (at.line == 0 || at.column == 0)
+      contract_broken("read_state refused the state without LINE:COL: " + error, state_text);
     return;
   }
   if (!error.empty()) contract_broken("read_state accepted the state with an error: " + error, "");
@@ -167,6 +172,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_diagnostics("check_model", model.has_value(), diags);
   if (!model) return 0;
   check_model_ir(*model, model_text);
+  impactgen_fuzz::check_generate_path(*model, model_text);
   if (split != std::string::npos)
     run_state(*model, input.substr(split + impactgen_fuzz::kStateSeparator.size()));
   return 0;

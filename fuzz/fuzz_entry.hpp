@@ -1,7 +1,8 @@
 // @file fuzz_entry.hpp: the one entry point of the fuzzer and of its replay driver. An input is a
 // model file, optionally followed by a line `#%state` and a state file (eval's --state JSON); the
-// entry point runs what `impactgen generate` and `impactgen eval` do with them up to the symbolic
-// stage (read_model, check_model, read_state, state_residuals) and aborts on a broken contract.
+// entry point runs what `impactgen generate` and `impactgen eval` do with them (read_model,
+// check_model, the symbolic stage and emit_header, read_state, state_residuals) and aborts on a
+// broken contract.
 #pragma once
 
 #include <cstddef>

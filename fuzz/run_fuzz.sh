@@ -9,14 +9,21 @@
 # flags (e.g. "-fork=2 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1" for long runs);
 # IMPACTGEN_FUZZ_SEED sets libFuzzer's seed (default 1, so that the test command's session
 # mutates the same way on every run; 0 lets libFuzzer pick one, as long runs should).
+# After the session, the IMPACTGEN_FUZZ_COMPILE_SAMPLE (default 12) headers the session generated
+# last are compiled with IMPACTGEN_FUZZ_CXX (default g++) by compile_headers.sh; one that does not
+# compile is a finding (result header_does_not_compile), its model named.
 set -uo pipefail
+compile_sample=${IMPACTGEN_FUZZ_COMPILE_SAMPLE:-12}
 fuzzer=$1 source_dir=$2 build=$3 seconds=${IMPACTGEN_FUZZ_SECONDS:-$4} timeout=$5 rss=$6 max_len=$7
 work="$build/fuzz_corpus"          # grows from run to run: each session starts where the last ended
 artifacts="$build/fuzz_artifacts"  # crash-*, timeout-*, oom-*, leak-* inputs
 log="$build/fuzz_log.txt"
 stats="$build/fuzz_stats.json"
+headers="$build/fuzz_headers"      # the last distinct headers the session generated, to compile
 mkdir -p "$work" "$artifacts"
 rm -f "$stats"
+rm -rf "$headers"
+export IMPACTGEN_FUZZ_HEADERS="$headers" IMPACTGEN_FUZZ_HEADERS_RING=64
 before=$(find "$artifacts" -type f | sort)
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}:suppressions=$source_dir/lsan.supp:print_suppressions=0"
@@ -46,10 +53,21 @@ if [ -n "$found" ] || [ $status -ne 0 ]; then
     *) result=crash ;;
   esac
 fi
+# a sample of the headers the session generated, compiled as a user would (g++ by default)
+compiled=0
+if [ "$result" = ok ]; then
+  compiled=$(find "$headers" -name '*.hpp' 2>/dev/null | wc -l)
+  [ "$compiled" -gt "$compile_sample" ] && compiled=$compile_sample
+  if ! bash "$source_dir/compile_headers.sh" "${IMPACTGEN_FUZZ_CXX:-g++}" \
+    "$source_dir/../runtime/include" "$headers" "$compile_sample" >"$build/fuzz_compile_log.txt" 2>&1; then
+    result=header_does_not_compile
+    found=$(sed 's/\.hpp$/.toml/' "$headers/failed.txt")
+  fi
+fi
 artifact_json=$(printf '%s\n' "$found" | awk 'NF { printf "%s\"%s\"", (n++ ? ", " : ""), $0 }')
 cat >"$stats" <<EOF
 {
-  "target": "impactgen_fuzz (read_model, check_model, read_state, state_residuals)",
+  "target": "impactgen_fuzz (read_model, check_model, symbolic stage, emit_header, read_state, state_residuals)",
   "sanitizers": "address,undefined",
   "result": "$result",
   "seconds_requested": $seconds,
@@ -61,11 +79,17 @@ cat >"$stats" <<EOF
   "new_units_added": $(stat new_units_added),
   "peak_rss_mb": $(stat peak_rss_mb),
   "limits": {"timeout_s": $timeout, "rss_limit_mb": $rss, "max_len": $max_len},
+  "headers_compiled": $compiled,
   "artifacts": [$artifact_json]
 }
 EOF
 echo "fuzz_bounded: $result, $executions executions in $elapsed s; numbers in $stats"
 if [ "$result" = ok ]; then exit 0; fi
+if [ "$result" = header_does_not_compile ]; then
+  echo "fuzz_bounded: FOUND A BUG: a generated header does not compile:"
+  head -60 "$build/fuzz_compile_log.txt"
+  exit 1
+fi
 echo "fuzz_bounded: FOUND A BUG ($result, libFuzzer exit $status). The report (from $log):"
 # from the first line of the report (an uncaught exception, a sanitizer, a broken contract, the
 # time or memory limit) on, without libFuzzer's dumps of the input

@@ -26,12 +26,7 @@ bool mass_matrix_at(const Model& model, const GiNaC::exmap& at,
   out.assign(n, std::vector<numeric>(n, 0));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      std::optional<numeric> value;
-      try {
-        value = bounded_evalf(model.mass_matrix[i][j].subs(at));
-      } catch (const std::exception&) {
-        return false;
-      }
+      const std::optional<numeric> value = bounded_value_at(model.mass_matrix[i][j], at);
       if (!value || !value->is_real()) return false;
       out[i][j] = *value;
     }

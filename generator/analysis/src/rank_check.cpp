@@ -87,12 +87,7 @@ class Rows {
   // the value of e at a point, false when it is not a finite real number there (or not within
   // the bounds of bounded_evalf)
   static bool value_of(const ex& e, const GiNaC::exmap& point, numeric& out) {
-    std::optional<numeric> value;
-    try {
-      value = bounded_evalf(e.subs(point));
-    } catch (const std::exception&) {
-      return false;
-    }
+    const std::optional<numeric> value = bounded_value_at(e, point);
     if (!value || !value->is_real()) return false;
     out = *value;
     return true;

@@ -70,7 +70,7 @@ std::optional<ExactState> read_state_file(const std::string& state_path, const M
                                                state_text);  // /dev/zero, pipes
   if (status == ReadStatus::too_large) {
     const std::string limit = std::to_string(limits::kMaxStateFileBytes);
-    std::cerr << state_path << ": error: the state file has "
+    std::cerr << state_path << ":1:1: error: the state file has "
               << (size_error
                       ? "more than the limit of " + limit + " bytes"
                       : std::to_string(state_size) + " bytes, more than the limit of " + limit)
@@ -81,8 +81,10 @@ std::optional<ExactState> read_state_file(const std::string& state_path, const M
     std::cerr << state_path << ": error: cannot open the state file\n";
     return std::nullopt;
   }
-  auto state = read_state(state_text, model, error);
-  if (!state) std::cerr << state_path << ": error: " << error << "\n";
+  SourcePos at;
+  auto state = read_state(state_text, model, error, &at);
+  if (!state)
+    std::cerr << state_path << ":" << at.line << ":" << at.column << ": error: " << error << "\n";
   return state;
 }
 

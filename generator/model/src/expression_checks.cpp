@@ -9,6 +9,7 @@
 #include "impactgen/support/bounded_evalf.hpp"
 #include "impactgen/support/digits_guard.hpp"
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/pole_free_subs.hpp"
 
 namespace impactgen {
 namespace {
@@ -52,14 +53,10 @@ std::string shown_complex(const numeric& z) {
 
 // the value at one sampled point; false when undefined there
 bool sample_value(const ex& e, const GiNaC::exmap& point, numeric& out) {
-  try {
-    const auto value = bounded_evalf(e.subs(point));
-    if (!value) return false;
-    out = *value;
-    return true;
-  } catch (const std::exception&) {
-    return false;  // a pole met by the substitution
-  }
+  const auto value = bounded_value_at(e, point);
+  if (!value) return false;
+  out = *value;
+  return true;
 }
 
 }  // namespace
@@ -76,6 +73,9 @@ std::string code_generation_obstacle(const ex& e) {
       return "has more than " + std::to_string(limits::kMaxExpressionNodes) +
              " nodes (kMaxExpressionNodes, see Limits in docs/model-format.md); simplify it or "
              "split it";
+    if (GiNaC::is_a<GiNaC::power>(*it) && it->op(0).is_zero())  // before diff throws on it
+      return "raises 0 to a power that is not a number (0^f), which has no derivative: write "
+             "it without the power of zero";
     if (GiNaC::is_a<GiNaC::fderivative>(*it))
       return "has no closed form (the derivative of a function in it)";
     if (GiNaC::is_a<GiNaC::function>(*it)) {
@@ -88,12 +88,10 @@ std::string code_generation_obstacle(const ex& e) {
 }
 
 std::string real_somewhere(const ex& e, const SampleSpace& space) {
-  ex at_defaults;
-  try {
-    at_defaults = e.subs(space.defaults);
-  } catch (const std::exception& x) {
-    return std::string("cannot be evaluated with the default parameters: ") + x.what();
-  }
+  const PoleFreeSubs substituted = substitute_pole_free(e, space.defaults);
+  if (!substituted.value)
+    return "has a pole " + space.values_phrase + ": " + substituted.describe(space.defaults);
+  const ex at_defaults = *substituted.value;
   const DigitsGuard digits(kSampleDigits);
   std::mt19937 rng(20261216);  // fixed seed: the same samples on every run
   std::uniform_int_distribution<int> numerator(1, 160), scale(-3, 3), sign(0, 1);
@@ -121,12 +119,13 @@ std::string real_somewhere(const ex& e, const SampleSpace& space) {
   }
   if (!any_defined)
     return "cannot be evaluated at any of " + std::to_string(kSamples) +
-           " sampled configurations with the default parameters: it is undefined there, or an "
+           " sampled configurations " + space.values_phrase +
+           ": it is undefined there, or an "
            "argument of exp, sinh, cosh, sin, cos or tan (or the logarithm of a power) exceeds " +
            std::to_string(limits::kMaxEvaluationArgument) +
            " (kMaxEvaluationArgument, see Limits in docs/model-format.md)";
-  return "is not a real number at any of " + std::to_string(kSamples) +
-         " sampled configurations with the default parameters (at " +
+  return "is not a real number at any of " + std::to_string(kSamples) + " sampled configurations " +
+         space.values_phrase + " (at " +
          (first_point.empty() ? std::string("the defaults") : first_point) + " it is " +
          shown_complex(first_value) + "); the generated routines would return NaN";
 }

@@ -17,6 +17,7 @@
 
 #include "impactgen/model/decimal_literal.hpp"
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/pole_free_subs.hpp"
 
 namespace impactgen {
 namespace {
@@ -533,6 +534,9 @@ class Parser {
                                           (builtin->arity == 1 ? " argument" : " arguments") +
                                           ", got " + std::to_string(args.size())};
       if (builtin->name == "pow") return make_power(args[0], args[1], name.offset, "'pow'");
+      // GiNaC would throw from its eval (and leak the half-built node): refuse first
+      const std::string pole = function_pole(std::string(builtin->name), args);
+      if (!pole.empty()) throw ParseError{name.offset, "cannot evaluate: " + pole};
       ex result = evaluate(name.offset, [&] { return builtin->build(args); });
       bool args_real = true;
       for (const ex& a : args) args_real = args_real && !has_nonreal(a);

@@ -12,6 +12,7 @@
 #include "impactgen/model/expression_checks.hpp"
 #include "impactgen/model/expression_parser.hpp"
 #include "impactgen/model/mass_matrix.hpp"
+#include "impactgen/model/velocity_linearity.hpp"
 #include "impactgen/support/bounded_read.hpp"
 #include "impactgen/support/cxx_names.hpp"
 #include "impactgen/support/exact_sign.hpp"
@@ -298,7 +299,7 @@ class Checker {
     const SignDecision sign = decide_sign(*mass, default_values(model));
     const bool is_number = GiNaC::is_a<GiNaC::numeric>(*mass);
     const std::string got =
-        is_number ? "got " + text.text : "with the default parameters it is " + sign.shown;
+        is_number ? "got " + text.text : values_phrase(*mass, model) + " it is " + sign.shown;
     if (!sign.real) {
       diags_.error(text.pos, what + " must be a " + (zero_allowed ? "nonnegative" : "positive") +
                                  " real number; " + got);
@@ -542,6 +543,23 @@ class Checker {
     return defaults;
   }
 
+  // how a message names the values `e` was checked at: "with the frozen value of 'd'
+  // (--freeze d=2)" when --freeze set one of its parameters, else "with the default parameters"
+  std::string values_phrase(const GiNaC::ex& e, const Model& model) const {
+    std::string frozen;
+    std::size_t count = 0;
+    for (const Parameter& p : model.parameters) {
+      const auto& names = parsed_.frozen_parameters;
+      if (!e.has(p.symbol) || std::find(names.begin(), names.end(), p.name) == names.end())
+        continue;
+      frozen += (frozen.empty() ? "" : ", ") +
+                ("'" + p.name + "' (--freeze " + p.name + "=" + shown(p.default_value) + ")");
+      ++count;
+    }
+    if (count == 0) return "with the default parameters";
+    return (count == 1 ? "with the frozen value of " : "with the frozen values of ") + frozen;
+  }
+
   // Refuses an expression whose code cannot be generated (its derivatives in `variables` too
   // large or using a function without a spelling), or which is not real anywhere (not defined
   // at the default parameters, or not real at any sampled configuration, e.g. sqrt(-1 - x^2)).
@@ -563,7 +581,8 @@ class Checker {
     }
     std::vector<GiNaC::ex> sampled = position_variables(model);
     for (const Coordinate& c : model.coordinates) sampled.push_back(c.velocity);
-    const std::string unreal = real_somewhere(expr, {sampled, default_values(model)});
+    const std::string unreal =
+        real_somewhere(expr, {sampled, default_values(model), values_phrase(expr, model)});
     if (!unreal.empty()) {
       diags_.error(pos, subject + " " + unreal);
       return false;
@@ -593,23 +612,12 @@ class Checker {
     const SignDecision low = decide_sign(*e, defaults), high = decide_sign(1 - *e, defaults);
     if (low.sign < 0 || high.sign < 0 || !low.decided || !high.decided || !low.real || !high.real) {
       const std::string why = !low.decided ? low.why : !high.decided ? high.why : "";
-      diags_.error(text.pos, "restitution of contact '" + contact +
-                                 "' must lie in [0, 1]; with the default parameters it is " +
-                                 low.shown + (why.empty() ? "" : " (" + why + ")"));
+      diags_.error(text.pos, "restitution of contact '" + contact + "' must lie in [0, 1]; " +
+                                 values_phrase(*e, model) + " it is " + low.shown +
+                                 (why.empty() ? "" : " (" + why + ")"));
       return std::nullopt;
     }
     return e;
-  }
-
-  // true when a second derivative is 0: structurally, or after normal() when it is small
-  // enough for normal() to be cheap (a large one is taken as nonzero)
-  static bool vanishes(const GiNaC::ex& e) {
-    if (e.is_zero()) return true;
-    constexpr std::size_t kMaxNormalNodes = 500;
-    std::size_t nodes = 0;
-    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-      if (++nodes > kMaxNormalNodes) return false;
-    return e.normal().is_zero();
   }
 
   // [velocity_constraints]: expressions linear in dot(x), meaning expression = 0
@@ -631,16 +639,8 @@ class Checker {
       if (!expr || !name_ok || is_poisoned(*expr)) continue;
       std::vector<GiNaC::ex> variables;
       for (const Coordinate& c : model.coordinates) variables.push_back(c.velocity);
-      if (!check_generable("velocity constraint '" + entry.key.text + "'", entry.value.pos, *expr,
-                           variables, model))
-        continue;
-      bool uses_velocity = false, linear = true;
-      for (const Coordinate& c : model.coordinates) {
-        const GiNaC::ex coefficient = expr->diff(c.velocity);
-        if (!coefficient.is_zero()) uses_velocity = true;
-        for (const Coordinate& d : model.coordinates)
-          if (!vanishes(coefficient.diff(d.velocity))) linear = false;
-      }
+      const bool uses_velocity = std::any_of(variables.begin(), variables.end(),
+                                             [&](const GiNaC::ex& v) { return expr->has(v); });
       if (!uses_velocity) {
         diags_.error(entry.value.pos,
                      "velocity constraint '" + entry.key.text +
@@ -648,14 +648,27 @@ class Checker {
                          "(a position constraint belongs in [constraints])");
         continue;
       }
-      if (!linear) {
-        diags_.error(entry.value.pos, "velocity constraint '" + entry.key.text +
-                                          "' must be linear in the velocities dot(...)");
+      // before anything evaluates it: a rate under abs or in a denominator may be undefined
+      if (!is_affine_in(*expr, variables)) {
+        diags_.error(entry.value.pos,
+                     "velocity constraint '" + entry.key.text +
+                         "' must be linear in the velocities dot(...): a sum of terms "
+                         "coefficient*dot(x) and a term free of them, with no dot(...) inside a "
+                         "function, a root or a denominator");
         continue;
       }
+      if (!check_generable("velocity constraint '" + entry.key.text + "'", entry.value.pos, *expr,
+                           variables, model))
+        continue;
       model.velocity_constraints.push_back(
           {entry.key.text, entry.value.text, *expr, entry.key.pos});
     }
+  }
+
+  // true when [contacts] declares `name`, whether or not the contact was accepted
+  bool declared_contact(const std::string& name) const {
+    return std::any_of(parsed_.contacts.begin(), parsed_.contacts.end(),
+                       [&](const ParsedEntry& entry) { return entry.key.text == name; });
   }
 
   // [impacts]: named sets of contacts closed at once
@@ -673,8 +686,10 @@ class Checker {
         for (std::size_t c = 0; c < model.contacts.size(); ++c)
           if (model.contacts[c].name == name.text) index = c;
         if (index == model.contacts.size()) {
-          diags_.error(name.pos, "impact set '" + set.name.text + "' names '" + name.text +
-                                     "', which is not a contact of this model");
+          // a contact refused already has its error: the set is dropped without another one
+          if (!declared_contact(name.text))
+            diags_.error(name.pos, "impact set '" + set.name.text + "' names '" + name.text +
+                                       "', which is not a contact of this model");
           ok = false;
         } else if (std::find(out.contacts.begin(), out.contacts.end(), index) !=
                    out.contacts.end()) {

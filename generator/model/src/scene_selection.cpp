@@ -75,6 +75,7 @@ bool apply_frozen_values(ParsedModel& parsed, const SceneSelection& scene, Diagn
     }
     entry->value.text = *frozen.value;  // checked like a default from here on
     entry->value.byte_pos.clear();
+    parsed.frozen_parameters.push_back(frozen.name);
   }
   return ok;
 }

@@ -14,6 +14,7 @@
 #include "impactgen/support/digits_guard.hpp"
 #include "impactgen/support/exact_linear_solve.hpp"
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/pole_free_subs.hpp"
 
 namespace impactgen {
 namespace {
@@ -160,7 +161,10 @@ bool contact_projection(const NumericSystem& sys, const std::vector<numeric>& ta
 }  // namespace
 
 numeric evaluate_at(const ex& e, const GiNaC::exmap& at, bool& exact) {
-  ex value = e.subs(at);
+  const PoleFreeSubs substituted = substitute_pole_free(e, at);  // GiNaC never throws on a pole
+  if (!substituted.value)
+    throw std::runtime_error("the model has a pole at this state: " + substituted.describe(at));
+  const ex value = *substituted.value;
   if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational())
     return GiNaC::ex_to<numeric>(value);
   exact = false;

@@ -9,8 +9,10 @@
 #include <string_view>
 
 #include "impactgen/model/decimal_literal.hpp"
+#include "impactgen/reference/json_positions.hpp"
 #include "impactgen/support/exact_sign.hpp"
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/text_escape.hpp"
 
 namespace impactgen {
 namespace {
@@ -67,9 +69,12 @@ GiNaC::numeric exact_value_of(double value) {
 
 namespace {
 
-// Thrown by the JSON parser's callback: a duplicate key or too deep a nesting.
+// Thrown by the JSON parser's callback: a duplicate key or too deep a nesting, and where
+// (a path with a duplicate key, or the depth of the first container too deep)
 struct StateFileError {
   std::string message;
+  std::vector<std::string> duplicate_path;
+  std::size_t depth = 0;
 };
 
 // the path of the keys open at a point of the parse, for messages ("velocities")
@@ -89,9 +94,11 @@ nlohmann::json parse_json_strictly(const std::string& text) {
     if (event == Event::object_start || event == Event::array_start) {
       if (depth >= limits::kMaxNestingDepth)
         throw StateFileError{"arrays and objects are nested more than " +
-                             std::to_string(limits::kMaxNestingDepth) +
-                             " levels deep (kMaxNestingDepth, see Limits in "
-                             "docs/model-format.md); a state needs 2"};
+                                 std::to_string(limits::kMaxNestingDepth) +
+                                 " levels deep (kMaxNestingDepth, see Limits in "
+                                 "docs/model-format.md); a state needs 2",
+                             {},
+                             static_cast<std::size_t>(depth)};
       if (depth > 0) path.push_back(last_key);
       seen.emplace_back();
     } else if (event == Event::object_end || event == Event::array_end) {
@@ -99,9 +106,13 @@ nlohmann::json parse_json_strictly(const std::string& text) {
       if (!path.empty() && depth > 0) path.pop_back();
     } else if (event == Event::key) {
       last_key = parsed.get<std::string>();
-      if (!seen.empty() && !seen.back().insert(last_key).second)
+      if (!seen.empty() && !seen.back().insert(last_key).second) {
+        std::vector<std::string> duplicate = path;
+        duplicate.push_back(last_key);
         throw StateFileError{"duplicate key \"" + last_key + "\" in " + key_path(path) +
-                             " (each key may appear once)"};
+                                 " (each key may appear once)",
+                             duplicate, 0};
+      }
     }
     return true;
   };
@@ -130,29 +141,36 @@ std::string bad_number(const std::string& where, const std::string& why) {
   return where + " must be a finite number or a string holding a decimal or a fraction";
 }
 
-// fills `out` from the object `section`, keyed by the given names
+// an error of a state file: its message and the byte offset it points at
+struct LocatedError {
+  std::string message;
+  std::size_t offset = 0;
+};
+
+// fills `out` from the object `section`, keyed by the given names; `at` places the errors
 bool read_section(const nlohmann::json& root, const std::string& section,
                   const std::vector<std::string>& names, bool required,
-                  std::vector<GiNaC::numeric>& out, std::string& error) {
+                  std::vector<GiNaC::numeric>& out, const JsonPositions& at, LocatedError& error) {
   if (!root.contains(section)) {
-    if (required) error = "missing \"" + section + "\"";
+    if (required) error = {"missing \"" + section + "\"", at.offset({})};
     return !required;
   }
   const auto& table = root[section];
   if (!table.is_object()) {
-    error = "\"" + section + "\" must be an object keyed by name";
+    error = {"\"" + section + "\" must be an object keyed by name", at.offset({section})};
     return false;
   }
   for (const auto& [key, value] : table.items()) {
     auto it = std::find(names.begin(), names.end(), key);
     if (it == names.end()) {
-      error = "\"" + section + "\" has unknown name \"" + key + "\"";
+      error = {"\"" + section + "\" has unknown name \"" + key + "\"",
+               at.offset({section, key}, true)};
       return false;
     }
     std::string why;
     auto exact = exact_from_json(value, why);
     if (!exact) {
-      error = bad_number("\"" + section + "\".\"" + key + "\"", why);
+      error = {bad_number("\"" + section + "\".\"" + key + "\"", why), at.offset({section, key})};
       return false;
     }
     out[static_cast<std::size_t>(it - names.begin())] = *exact;
@@ -160,7 +178,7 @@ bool read_section(const nlohmann::json& root, const std::string& section,
   if (required) {
     for (const std::string& name : names) {
       if (!table.contains(name)) {
-        error = "\"" + section + "\" is missing \"" + name + "\"";
+        error = {"\"" + section + "\" is missing \"" + name + "\"", at.offset({section})};
         return false;
       }
     }
@@ -210,32 +228,42 @@ std::string parameter_domain_error(const Model& model, const ExactState& state) 
 
 }  // namespace
 
-std::optional<ExactState> read_state(const std::string& json_text, const Model& model,
-                                     std::string& error) {
+namespace {
+
+// read_state with the error's offset (see the header)
+std::optional<ExactState> read_located_state(const std::string& json_text, const Model& model,
+                                             LocatedError& error) {
   if (json_text.size() > limits::kMaxStateFileBytes) {
-    error = "the state file has " + std::to_string(json_text.size()) +
-            " bytes, more than the limit of " + std::to_string(limits::kMaxStateFileBytes) +
-            " (kMaxStateFileBytes, see Limits in docs/model-format.md)";
+    error = {"the state file has " + std::to_string(json_text.size()) +
+                 " bytes, more than the limit of " + std::to_string(limits::kMaxStateFileBytes) +
+                 " (kMaxStateFileBytes, see Limits in docs/model-format.md)",
+             0};
     return std::nullopt;
   }
+  const JsonPositions at(json_text);
   nlohmann::json root;
   try {
     root = parse_json_strictly(json_text);
   } catch (const StateFileError& e) {
-    error = e.message;
+    error = {e.message, e.duplicate_path.empty() ? at.first_at_depth(e.depth)
+                                                 : at.duplicate(e.duplicate_path)};
+    return std::nullopt;
+  } catch (const nlohmann::json::parse_error& e) {
+    error = {std::string("invalid JSON: ") + e.what(), e.byte == 0 ? 0 : e.byte - 1};
     return std::nullopt;
   } catch (const std::exception& e) {
-    error = std::string("invalid JSON: ") + e.what();
+    error = {std::string("invalid JSON: ") + e.what(), at.offset({})};
     return std::nullopt;
   }
   if (!root.is_object()) {
-    error = "the state must be a JSON object";
+    error = {"the state must be a JSON object", at.offset({})};
     return std::nullopt;
   }
   for (const auto& [key, value] : root.items()) {
     (void)value;
     if (key != "positions" && key != "velocities" && key != "parameters" && key != "t") {
-      error = "unknown key \"" + key + "\" (expected positions, velocities, parameters, t)";
+      error = {"unknown key \"" + key + "\" (expected positions, velocities, parameters, t)",
+               at.offset({key}, true)};
       return std::nullopt;
     }
   }
@@ -248,21 +276,32 @@ std::optional<ExactState> read_state(const std::string& json_text, const Model& 
     parameters.push_back(p.name);
     state.parameters.push_back(p.default_value);
   }
-  if (!read_section(root, "positions", coordinates, true, state.positions, error) ||
-      !read_section(root, "velocities", coordinates, true, state.velocities, error) ||
-      !read_section(root, "parameters", parameters, false, state.parameters, error))
+  if (!read_section(root, "positions", coordinates, true, state.positions, at, error) ||
+      !read_section(root, "velocities", coordinates, true, state.velocities, at, error) ||
+      !read_section(root, "parameters", parameters, false, state.parameters, at, error))
     return std::nullopt;
   if (root.contains("t")) {
     std::string why;
     auto t = exact_from_json(root["t"], why);
     if (!t) {
-      error = bad_number("\"t\"", why);
+      error = {bad_number("\"t\"", why), at.offset({"t"})};
       return std::nullopt;
     }
     state.time = *t;
   }
-  error = parameter_domain_error(model, state);
-  if (!error.empty()) return std::nullopt;
+  error = {parameter_domain_error(model, state), at.offset({"parameters"})};
+  if (!error.message.empty()) return std::nullopt;
+  return state;
+}
+
+}  // namespace
+
+std::optional<ExactState> read_state(const std::string& json_text, const Model& model,
+                                     std::string& error, SourcePos* error_pos) {
+  LocatedError located;
+  std::optional<ExactState> state = read_located_state(json_text, model, located);
+  error = message_safe(located.message);
+  if (error_pos) *error_pos = JsonPositions(json_text).position(located.offset);
   return state;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/pole_free_subs.hpp"
 
 namespace impactgen {
 namespace {
@@ -47,6 +48,7 @@ numeric evaluate(const ex& e) {
   }
   if (GiNaC::is_a<GiNaC::power>(e)) {
     const numeric base = evaluate(e.op(0)), exponent = evaluate(e.op(1));
+    if (!evaluation_pole(e, {base, exponent}).empty()) throw Unbounded{};  // before GiNaC throws
     if (base.is_zero()) return as_number(GiNaC::pow(base, exponent).evalf());
     // |log of the result| = |exponent * log(base)|
     require_bounded(exponent * GiNaC::log(GiNaC::abs(base)));
@@ -60,12 +62,19 @@ numeric evaluate(const ex& e) {
       if (is_growing(f.get_name())) require_bounded(x);
       args.push_back(x);
     }
+    if (!evaluation_pole(e, args).empty()) throw Unbounded{};  // log(0.0): before GiNaC throws
     return as_number(GiNaC::function(f.get_serial(), args).evalf());
   }
   throw Unbounded{};  // a symbol or anything else not a constant
 }
 
 }  // namespace
+
+std::optional<numeric> bounded_value_at(const ex& e, const GiNaC::exmap& point) {
+  const PoleFreeSubs at_point = substitute_pole_free(e, point);
+  if (!at_point.value) return std::nullopt;
+  return bounded_evalf(*at_point.value);
+}
 
 std::optional<numeric> bounded_evalf(const ex& e) {
   try {

@@ -6,6 +6,7 @@
 #include "impactgen/support/bounded_evalf.hpp"
 #include "impactgen/support/digits_guard.hpp"
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/pole_free_subs.hpp"
 
 namespace impactgen {
 namespace {
@@ -37,8 +38,11 @@ bool evaluated(const ex& value, long digits, numeric& out) {
 
 SignDecision decide_sign(const ex& e, const GiNaC::exmap& at) {
   SignDecision out;
+  const PoleFreeSubs substituted = substitute_pole_free(e, at);
+  if (!substituted.value)
+    return {0, false, true, "undefined", "it has a pole: " + substituted.describe(at)};
   try {
-    const ex value = e.subs(at);
+    const ex value = *substituted.value;
     if (GiNaC::is_a<numeric>(value) && GiNaC::ex_to<numeric>(value).is_rational()) {
       const numeric& x = GiNaC::ex_to<numeric>(value);
       out = {x.is_zero() ? 0 : x.is_positive() ? 1 : -1, true, true, shown(x), {}};

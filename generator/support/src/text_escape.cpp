@@ -1,4 +1,4 @@
-// @file text_escape.cpp: escaping of user text copied into generated headers.
+// @file text_escape.cpp: escaping of user text copied into generated headers and diagnostics.
 #include "impactgen/support/text_escape.hpp"
 
 #include <cstdio>
@@ -33,6 +33,19 @@ std::string comment_safe(const std::string& text) {
       out += "\\134";
     else
       out += static_cast<char>(c);
+  }
+  return out;
+}
+
+std::string message_safe(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  for (const char byte : text) {
+    const auto c = static_cast<unsigned char>(byte);
+    if (is_control(c))
+      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 0xF];
+    else
+      out += byte;
   }
   return out;
 }

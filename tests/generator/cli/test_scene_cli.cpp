@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli_support.hpp"
@@ -102,6 +103,27 @@ TEST_F(SceneCli, ErrorsNameTheOption) {
             "double_pendulum_wall.toml: error: --freeze m1: the parameter is frozen twice\n");
   run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze =2");
   EXPECT_EQ(run.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// an error caused by a value of --freeze says so, and a pole names its expression and the
+// value (issue 20, finding 15): not GiNaC's "power::eval(): division by zero"
+TEST_F(SceneCli, FrozenValueErrorsSayFrozen) {
+  const std::string out = " -o " + (dir_ / "out").string();
+  RunResult run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze m1=0");
+  EXPECT_EQ(run.err,
+            "double_pendulum_wall.toml:18:8: error: mass of point 'upper' must be positive; with "
+            "the frozen value of 'm1' (--freeze m1=0) it is 0\n");
+  {
+    std::ofstream model(dir_ / "pole.toml");
+    model << "name = \"pole\"\n[parameters]\nd = 3\n[[point]]\nname = \"p\"\nmass = 1\n"
+             "coordinates = [\"x\", \"y\"]\n[contacts]\nwall = \"y - x/(d - 2)\"\n";
+  }
+  run = impactgen_test::run_impactgen("generate pole.toml" + out + " --freeze d=2", dir_, dir_);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err,
+            "pole.toml:10:8: error: contact 'wall' has a pole with the frozen value of 'd' "
+            "(--freeze d=2): 1/(-2+d) is a division by zero at d = 2\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/text_escape.hpp"
 
 namespace impactgen {
 
@@ -28,12 +29,13 @@ class Diagnostics {
  public:
   explicit Diagnostics(std::string file = {}) : file_(std::move(file)) {}
 
-  // records an error at pos in the current file; after limits::kMaxReportedErrors errors, one
-  // more says so and the rest are dropped (a file of 90,000 unknown tables)
-  void error(SourcePos pos, std::string message) {
+  // records an error at pos in the current file, its control characters escaped (a key
+  // holding a newline cannot forge a line of its own); after limits::kMaxReportedErrors errors,
+  // one more says so and the rest are dropped (a file of 90,000 unknown tables)
+  void error(SourcePos pos, const std::string& message) {
     ++errors_;
     if (errors_ <= limits::kMaxReportedErrors) {
-      items_.push_back({file_, pos, std::move(message)});
+      items_.push_back({file_, pos, message_safe(message)});
     } else if (errors_ == limits::kMaxReportedErrors + 1) {
       items_.push_back({file_,
                         {},

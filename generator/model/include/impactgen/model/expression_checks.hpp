@@ -16,7 +16,8 @@ namespace impactgen {
 GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& s);
 
 // Why code cannot be generated for `e`, "" when it can: more than limits::kMaxExpressionNodes
-// nodes, a function the code generator has no spelling for, an unevaluated derivative.
+// nodes, a function the code generator has no spelling for, an unevaluated derivative, a power
+// of zero (0^x: GiNaC would throw differentiating it).
 std::string code_generation_obstacle(const GiNaC::ex& e);
 
 // Where an expression is sampled: the variables it may depend on (coordinates, velocities,
@@ -24,12 +25,16 @@ std::string code_generation_obstacle(const GiNaC::ex& e);
 struct SampleSpace {
   std::vector<GiNaC::ex> variables;  // symbols (realsymbols: kept as ex, not sliced)
   GiNaC::exmap defaults;
+  // how the messages name those values: "with the frozen value of 'd' (--freeze)" when a value
+  // comes from --freeze
+  std::string values_phrase = "with the default parameters";
 };
 
 // "" when `e` is defined and real at the default parameters for at least one of a fixed set of
 // sampled values of the variables (random rationals of magnitudes 10^-6 to 10^6, all at one
-// scale in every other sample, drawn the same way on every run); else why not: "cannot be
-// evaluated with the default parameters: ...", "cannot be evaluated at any of the N sampled
+// scale in every other sample, drawn the same way on every run); else why not: "has a pole with
+// the default parameters: log(d - 2) is log(0) at d = 2" (found without GiNaC throwing,
+// pole_free_subs.hpp), "cannot be evaluated at any of the N sampled
 // configurations ..." (bounded_evalf.hpp) or "is not a real number at any of the N sampled
 // configurations (...)".
 std::string real_somewhere(const GiNaC::ex& e, const SampleSpace& space);

@@ -80,6 +80,9 @@ struct ParsedModel {
   std::optional<std::vector<LocatedText>> coordinates;
   SourcePos coordinates_pos;  // the '[' of the top-level coordinates array
   std::vector<ParsedEntry> parameters;
+  // the parameters whose value --freeze NAME=VALUE set (apply_frozen_values), so that an error
+  // the value causes says so
+  std::vector<std::string> frozen_parameters;
   std::vector<ParsedPoint> points;
   std::vector<ParsedBody> bodies;  // format v2 only
   std::vector<ParsedEntry> constraints;

@@ -36,8 +36,9 @@ GiNaC::numeric exact_value_of(double value);
 // JSON numbers are doubles converted exactly, strings are exact decimals or fractions; refuses
 // (nullopt, `error` set) duplicate keys at any depth, the limits of input_limits.hpp, and
 // parameters outside their domain (a point's or body's mass not positive, a restitution outside
-// [0, 1])
+// [0, 1]); `error_pos`, when given, receives the LINE:COL the error points at (the key or
+// value at fault, else the top-level value); `error` has its control characters escaped
 std::optional<ExactState> read_state(const std::string& json_text, const Model& model,
-                                     std::string& error);
+                                     std::string& error, SourcePos* error_pos = nullptr);
 
 }  // namespace impactgen

@@ -15,4 +15,8 @@ namespace impactgen {
 // magnitude. Never throws.
 std::optional<GiNaC::numeric> bounded_evalf(const GiNaC::ex& e);
 
+// bounded_evalf of `e` with `point` substituted without GiNaC evaluating a pole
+// (pole_free_subs.hpp): nullopt at a pole too. Never throws.
+std::optional<GiNaC::numeric> bounded_value_at(const GiNaC::ex& e, const GiNaC::exmap& point);
+
 }  // namespace impactgen
