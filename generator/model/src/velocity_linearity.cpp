@@ -54,15 +54,18 @@ std::optional<long> rate_degree(const ex& e, const std::vector<ex>& rates) {
   return std::nullopt;  // a function of a rate, or any other node holding one
 }
 
-// Replaces every largest subexpression free of the rates (a number excepted) by a symbol of its
-// own, the same one for equal subexpressions: what is zero as a polynomial in the rates and
-// these independent symbols is zero for any values of them, and the expansion never enters them.
+// Replaces every sum and function free of the rates by a symbol of its own, the same one for
+// equal subexpressions (symbols, numbers, and products and powers of them stay, so that sin(q)^2
+// and sin(q)*sin(q) agree): what is zero as a polynomial in the rates and these independent
+// symbols is zero for any values of them, and the expansion never enters a sum free of the
+// rates ((q1 + ... + q9)^16 stays one power).
 class RateFreeAtoms : public GiNaC::map_function {
  public:
   explicit RateFreeAtoms(const std::vector<ex>& rates) : rates_(rates) {}
   ex operator()(const ex& e) override {
-    if (GiNaC::is_a<GiNaC::numeric>(e)) return e;
-    if (has_rate(e, rates_)) return e.map(*this);
+    if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return e;
+    if (has_rate(e, rates_) || GiNaC::is_a<GiNaC::mul>(e) || GiNaC::is_a<GiNaC::power>(e))
+      return e.map(*this);
     auto it = atoms_.find(e);
     if (it == atoms_.end()) it = atoms_.emplace(e, GiNaC::symbol()).first;
     return it->second;
