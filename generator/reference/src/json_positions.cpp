@@ -11,15 +11,71 @@ namespace {
 // true for JSON's insignificant whitespace
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-// the offset after the string literal opening at `i` (a quote), its decoded-enough text in
-// `out` (escapes kept as written: keys are compared with what nlohmann decoded only when they
-// hold none, which is every key a state file needs); npos when it does not close
+// the value of the 4 hex digits at `i`, or -1
+long hex4(const std::string& text, std::size_t i) {
+  if (i + 4 > text.size()) return -1;
+  long value = 0;
+  for (std::size_t k = i; k < i + 4; ++k) {
+    const char c = text[k];
+    const int digit = c >= '0' && c <= '9'   ? c - '0'
+                      : c >= 'a' && c <= 'f' ? c - 'a' + 10
+                      : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                             : -1;
+    if (digit < 0) return -1;
+    value = value * 16 + digit;
+  }
+  return value;
+}
+
+// appends the UTF-8 encoding of the code point `c`
+void append_utf8(long c, std::string& out) {
+  if (c < 0x80) {
+    out += static_cast<char>(c);
+  } else if (c < 0x800) {
+    out += static_cast<char>(0xC0 | (c >> 6));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += static_cast<char>(0xE0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (c >> 18));
+    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  }
+}
+
+// the offset after the string literal opening at `i` (a quote), decoded as JSON decodes it into
+// `out` (escapes, \u of the BMP and surrogate pairs), so that a key compares equal to the parser's;
+// npos when it does not close
 std::size_t end_of_string(const std::string& text, std::size_t i, std::string& out) {
   out.clear();
   for (++i; i < text.size(); ++i) {
-    if (text[i] == '"') return i + 1;
-    if (text[i] == '\\' && i + 1 < text.size()) out += text[i++];
-    out += text[i];
+    const char c = text[i];
+    if (c == '"') return i + 1;
+    if (c != '\\' || i + 1 >= text.size()) {
+      out += c;
+      continue;
+    }
+    const char e = text[++i];
+    const std::string simple = "\"\\/bfnrt", decoded = "\"\\/\b\f\n\r\t";
+    if (const std::size_t k = simple.find(e); k != std::string::npos) {
+      out += decoded[k];
+    } else if (e == 'u') {
+      long code = hex4(text, i + 1);
+      if (code < 0) return std::string::npos;
+      i += 4;
+      if (code >= 0xD800 && code < 0xDC00 && i + 2 < text.size() && text[i + 1] == '\\' &&
+          text[i + 2] == 'u') {
+        const long low = hex4(text, i + 3);
+        if (low >= 0xDC00 && low < 0xE000) {
+          code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+          i += 6;
+        }
+      }
+      append_utf8(code, out);
+    }
   }
   return std::string::npos;
 }

@@ -326,7 +326,7 @@ TEST_F(CliEval, GoodState) {
 TEST_F(CliEval, UnknownCoordinate) {
   const RunResult run = eval(R"({"positions": {"x": 0, "z": 0}, "velocities": {"x": 1, "y": -2}})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "state.json: error: \"positions\" has unknown name \"z\"\n");
+  EXPECT_EQ(run.err, "state.json:1:24: error: \"positions\" has unknown name \"z\"\n");
   EXPECT_EQ(run.out, "");
 }
 
@@ -334,34 +334,35 @@ TEST_F(CliEval, MalformedNumber) {
   const RunResult run =
       eval(R"({"positions": {"x": "1.2.3", "y": 0}, "velocities": {"x": 1, "y": -2}})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err,
-            "state.json: error: \"positions\".\"x\" must be a finite number or a string holding "
-            "a decimal or a fraction\n");
+  EXPECT_EQ(
+      run.err,
+      "state.json:1:21: error: \"positions\".\"x\" must be a finite number or a string holding "
+      "a decimal or a fraction\n");
 }
 
 TEST_F(CliEval, MissingVelocity) {
   const RunResult run = eval(R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 1}})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "state.json: error: \"velocities\" is missing \"y\"\n");
+  EXPECT_EQ(run.err, "state.json:1:47: error: \"velocities\" is missing \"y\"\n");
 }
 
 TEST_F(CliEval, MissingSection) {
   const RunResult run = eval(R"({"positions": {"x": 0, "y": 0}})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "state.json: error: missing \"velocities\"\n");
+  EXPECT_EQ(run.err, "state.json:1:1: error: missing \"velocities\"\n");
 }
 
 TEST_F(CliEval, UnknownParameter) {
   const RunResult run = eval(
       R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 1, "y": -2}, "parameters": {"k": 1}})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "state.json: error: \"parameters\" has unknown name \"k\"\n");
+  EXPECT_EQ(run.err, "state.json:1:81: error: \"parameters\" has unknown name \"k\"\n");
 }
 
 TEST_F(CliEval, InvalidJson) {
   const RunResult run = eval(R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 1, "y": -2})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err.rfind("state.json: error: invalid JSON: ", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.rfind("state.json:1:64: error: invalid JSON: ", 0), 0u) << run.err;
 }
 
 TEST_F(CliEval, MissingStateFile) {

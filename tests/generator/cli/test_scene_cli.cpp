@@ -112,7 +112,7 @@ TEST_F(SceneCli, FrozenValueErrorsSayFrozen) {
   const std::string out = " -o " + (dir_ / "out").string();
   RunResult run = impactgen("generate double_pendulum_wall.toml" + out + " --freeze m1=0");
   EXPECT_EQ(run.err,
-            "double_pendulum_wall.toml:18:8: error: mass of point 'upper' must be positive; with "
+            "double_pendulum_wall.toml:13:9: error: mass of point 'upper' must be positive; with "
             "the frozen value of 'm1' (--freeze m1=0) it is 0\n");
   {
     std::ofstream model(dir_ / "pole.toml");
@@ -122,7 +122,7 @@ TEST_F(SceneCli, FrozenValueErrorsSayFrozen) {
   run = impactgen_test::run_impactgen("generate pole.toml" + out + " --freeze d=2", dir_, dir_);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err,
-            "pole.toml:10:8: error: contact 'wall' has a pole with the frozen value of 'd' "
+            "pole.toml:9:9: error: contact 'wall' has a pole with the frozen value of 'd' "
             "(--freeze d=2): 1/(-2+d) is a division by zero at d = 2\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }

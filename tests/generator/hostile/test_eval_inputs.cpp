@@ -48,7 +48,7 @@ class EvalInputs : public TempDirTest {
 
 // the error message of a velocity x out of range for `why`
 std::string out_of_range(const std::string& why) {
-  return "s.json: error: \"velocities\".\"x\" is out of range: " + why + "\n";
+  return "s.json:1:53: error: \"velocities\".\"x\" is out of range: " + why + "\n";  // at the value
 }
 
 // the reader's reason for an exponent beyond the limit
@@ -124,20 +124,41 @@ TEST_F(EvalInputs, DuplicateKeysAreRefusedAtAnyDepth) {
       eval(R"({"positions": {"x": 0, "y": 0, "x": 1}, "velocities": {"x": 0, "y": -1}})");
   EXPECT_EQ(nested.exit_code, 1);
   EXPECT_EQ(nested.err,
-            "s.json: error: duplicate key \"x\" in \"positions\" (each key may appear once)\n");
+            "s.json:1:32: error: duplicate key \"x\" in \"positions\" (each key may appear "
+            "once)\n");  // at the second "x"
   const RunResult top =
       eval(R"({"positions": {"x": 0, "y": 0}, "velocities": {"x": 0, "y": -1}, "positions": {}})");
   EXPECT_EQ(top.exit_code, 1);
   EXPECT_EQ(top.err,
-            "s.json: error: duplicate key \"positions\" in the top level (each key may appear "
-            "once)\n");
+            "s.json:1:66: error: duplicate key \"positions\" in the top level (each key may "
+            "appear once)\n");
+}
+
+// a state file's errors carry LINE:COL, and a key's control characters are escaped, so that a
+// key cannot forge a line (issue 20, finding 16)
+TEST_F(EvalInputs, StateErrorsArePlacedAndEscaped) {
+  const RunResult run = eval(
+      "{\"positions\": {\"x\": 0, \"y\": 0},\n  \"velocities\": {\"x\": 0, \"y\": -1},\n"
+      "  \"p\\u001b[31m\\nm.toml:1:1: error: forged\": {}}");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err,
+            "s.json:3:3: error: unknown key \"p\\x1b[31m\\x0am.toml:1:1: error: forged\" "
+            "(expected positions, velocities, parameters, t)\n");
+  const RunResult value = eval(
+      "{\"positions\": {\"x\": 0, \"y\": 0},\n \"velocities\": {\"x\": "
+      "true, \"y\": -1}}");
+  EXPECT_EQ(value.err,
+            "s.json:2:22: error: \"velocities\".\"x\" must be a finite number or a string "
+            "holding a decimal or a fraction\n");
 }
 
 TEST_F(EvalInputs, DeepNestingIsRefused) {
   const RunResult run =
       eval(R"({"positions": )" + std::string(100000, '[') + std::string(100000, ']') + "}");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "s.json: error: arrays and objects are nested more than " +
+  // at the first container too deep: the 32nd '[' (the object is the first level)
+  EXPECT_EQ(run.err, "s.json:1:" + std::to_string(15 + limits::kMaxNestingDepth - 1) +
+                         ": error: arrays and objects are nested more than " +
                          std::to_string(limits::kMaxNestingDepth) +
                          " levels deep (kMaxNestingDepth, see Limits in docs/model-format.md); "
                          "a state needs 2\n");
@@ -147,7 +168,7 @@ TEST_F(EvalInputs, StateFileBeyondTheSizeLimitIsRefusedUnread) {
   const std::string state = state_with_vx("0") + std::string(limits::kMaxStateFileBytes, ' ');
   const RunResult run = eval(state);
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "s.json: error: the state file has " + std::to_string(state.size()) +
+  EXPECT_EQ(run.err, "s.json:1:1: error: the state file has " + std::to_string(state.size()) +
                          " bytes, more than the limit of " +
                          std::to_string(limits::kMaxStateFileBytes) +
                          " (kMaxStateFileBytes, see Limits in docs/model-format.md)\n");
@@ -191,7 +212,7 @@ TEST_F(EvalInputs, EndlessStateFileIsReadOnlyUpToTheLimit) {
   write_bytes(dir_ / "m.toml", eval_model());
   const RunResult run = run_impactgen("eval m.toml --contact c01 --state /dev/zero", dir_, dir_);
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err, "/dev/zero: error: the state file has more than the limit of " +
+  EXPECT_EQ(run.err, "/dev/zero:1:1: error: the state file has more than the limit of " +
                          std::to_string(limits::kMaxStateFileBytes) +
                          " bytes (kMaxStateFileBytes, see Limits in docs/model-format.md)\n");
 }
@@ -203,13 +224,13 @@ TEST_F(EvalInputs, ParametersOutsideTheirDomainAreRefused) {
     const RunResult run = eval(base + R"("parameters": {"mp": )" + mass + "}}");
     EXPECT_EQ(run.exit_code, 1);
     const std::string shown = std::string(mass) == "\"-1/3\"" ? "-1/3" : mass;
-    EXPECT_EQ(run.err, "s.json: error: the \"parameters\" give point 'p' the mass " + shown +
+    EXPECT_EQ(run.err, "s.json:1:80: error: the \"parameters\" give point 'p' the mass " + shown +
                            ": masses must be positive (see the [parameters] of the model)\n");
   }
   const RunResult restitution = eval(base + R"("parameters": {"e": 2}})");
   EXPECT_EQ(restitution.exit_code, 1);
   EXPECT_EQ(restitution.err,
-            "s.json: error: the \"parameters\" give contact 'c01' the restitution 2: a "
+            "s.json:1:80: error: the \"parameters\" give contact 'c01' the restitution 2: a "
             "restitution must lie in [0, 1]\n");
   const RunResult fine = eval(base + R"("parameters": {"mp": "1/3", "e": 0}})");
   EXPECT_EQ(fine.exit_code, 0) << fine.err;
