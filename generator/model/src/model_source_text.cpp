@@ -3,31 +3,9 @@
 
 #include <cctype>
 
+#include "impactgen/support/utf8.hpp"
+
 namespace impactgen {
-namespace {
-
-// encodes a code point as UTF-8
-std::string utf8(std::uint32_t cp) {
-  std::string out;
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-  return out;
-}
-
-}  // namespace
 
 // Decodes the TOML string literal that starts at `pos` (its opening quote) and records the
 // position of every decoded byte. Returns false when the literal is not recognised.
@@ -130,7 +108,7 @@ std::optional<std::string> SourceText::unicode_escape(std::size_t first, std::si
                                         ? h - '0'
                                         : std::tolower(static_cast<unsigned char>(h)) - 'a' + 10);
   }
-  return utf8(cp);
+  return utf8_encoding(cp);
 }
 
 // Decodes the escape sequence at the cursor (a backslash); every decoded byte is attributed to

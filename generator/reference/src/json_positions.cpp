@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "impactgen/support/input_limits.hpp"
+#include "impactgen/support/utf8.hpp"
 
 namespace impactgen {
 namespace {
@@ -25,25 +26,6 @@ long hex4(const std::string& text, std::size_t i) {
     value = value * 16 + digit;
   }
   return value;
-}
-
-// appends the UTF-8 encoding of the code point `c`
-void append_utf8(long c, std::string& out) {
-  if (c < 0x80) {
-    out += static_cast<char>(c);
-  } else if (c < 0x800) {
-    out += static_cast<char>(0xC0 | (c >> 6));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    out += static_cast<char>(0xE0 | (c >> 12));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (c >> 18));
-    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
 }
 
 // the offset after the string literal opening at `i` (a quote), decoded as JSON decodes it into
@@ -74,7 +56,7 @@ std::size_t end_of_string(const std::string& text, std::size_t i, std::string& o
           i += 6;
         }
       }
-      append_utf8(code, out);
+      out += utf8_encoding(static_cast<std::uint32_t>(code));
     }
   }
   return std::string::npos;

@@ -288,12 +288,14 @@ TEST_F(ExpressionParserTest, WrongArity) {
   EXPECT_EQ(error("sin()"), "model.toml:7:12: error: function 'sin' takes 1 argument, got 0\n");
 }
 
-TEST_F(ExpressionParserTest, GinacExceptionsAreReported) {
-  EXPECT_EQ(error("x + log(0)"), "model.toml:7:16: error: cannot evaluate: log_eval(): log(0)\n");
-  EXPECT_EQ(error("tan(pi/2)"),
-            "model.toml:7:12: error: cannot evaluate: tan_eval(): simple pole\n");
+// a pole of a constant is refused before GiNaC throws, without GiNaC's message (issue 20,
+// finding 15: "log_eval(): log(0)", "tan_eval(): simple pole")
+TEST_F(ExpressionParserTest, PolesAreReportedBeforeGinacThrows) {
+  EXPECT_EQ(error("x + log(0)"), "model.toml:7:16: error: cannot evaluate: log(0)\n");
+  EXPECT_EQ(error("tan(pi/2)"), "model.toml:7:12: error: cannot evaluate: tan at a pole\n");
   EXPECT_EQ(error("x*asin(1)^0 + 1/tan(pi/2)"),
-            "model.toml:7:28: error: cannot evaluate: tan_eval(): simple pole\n");
+            "model.toml:7:28: error: cannot evaluate: tan at a pole\n");
+  EXPECT_EQ(error("x + atan2(0, 1 - 1)"), "model.toml:7:16: error: cannot evaluate: atan2(0, 0)\n");
 }
 
 TEST_F(ExpressionParserTest, NonRealResults) {
