@@ -13,7 +13,9 @@ mapfile -t headers < <(ls -t "$dir"/*.hpp 2>/dev/null)
 [ "$max" -gt 0 ] && headers=("${headers[@]:0:$max}")
 failed="$dir/failed.txt"
 rm -f "$failed"
-# compiles one header; on failure records it and prints the compiler's output
+# compiles one header; on failure records it and prints the compiler's output (called through
+# xargs, which shellcheck cannot follow)
+# shellcheck disable=SC2317
 compile_one() {
   local header=$1
   if ! out=$(printf '#include "%s"\n' "$header" |
@@ -24,6 +26,7 @@ compile_one() {
 }
 export -f compile_one
 export cxx include failed
+# shellcheck disable=SC2016  # $1 is the inner shell's argument
 printf '%s\n' "${headers[@]}" | grep -v '^$' | xargs -P 2 -I{} bash -c 'compile_one "$1"' _ {}
 echo "compile_headers: ${#headers[@]} headers compiled with $cxx -std=c++17 -Wall -Wextra -Werror"
 [ -f "$failed" ] || exit 0

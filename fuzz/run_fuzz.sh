@@ -61,7 +61,11 @@ if [ "$result" = ok ]; then
   if ! bash "$source_dir/compile_headers.sh" "${IMPACTGEN_FUZZ_CXX:-g++}" \
     "$source_dir/../runtime/include" "$headers" "$compile_sample" >"$build/fuzz_compile_log.txt" 2>&1; then
     result=header_does_not_compile
-    found=$(sed 's/\.hpp$/.toml/' "$headers/failed.txt")
+    found=""
+    while read -r header; do  # kept with the artifacts: the next session empties $headers
+      kept="$artifacts/header-$(basename "${header%.hpp}").toml"
+      cp "${header%.hpp}.toml" "$kept" && found+="$kept"$'\n'
+    done <"$headers/failed.txt"
   fi
 fi
 artifact_json=$(printf '%s\n' "$found" | awk 'NF { printf "%s\"%s\"", (n++ ? ", " : ""), $0 }')
@@ -88,6 +92,8 @@ if [ "$result" = ok ]; then exit 0; fi
 if [ "$result" = header_does_not_compile ]; then
   echo "fuzz_bounded: FOUND A BUG: a generated header does not compile:"
   head -60 "$build/fuzz_compile_log.txt"
+  # shellcheck disable=SC2086  # one line per kept model
+  printf 'fuzz_bounded: its model kept as %s\n' $found
   exit 1
 fi
 echo "fuzz_bounded: FOUND A BUG ($result, libFuzzer exit $status). The report (from $log):"
