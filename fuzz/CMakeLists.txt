@@ -60,17 +60,21 @@ elseif(IMPACTGEN_BUILD_TESTS)
   # ctest's own bound, in case the driver's alarm cannot fire (it does, with a clearer message)
   math(EXPR replay_timeout "2 * ${IMPACTGEN_FUZZ_TIMEOUT} + 30")
   add_test(NAME fuzz_seed_corpus COMMAND impactgen_fuzz_replay ${limits} "${corpus_dir}")
-  # the headers of the accepted seeds (fuzz_generate.cpp), each compiled as a user would
-  set(seed_headers "${CMAKE_CURRENT_BINARY_DIR}/seed_headers")
-  add_test(NAME fuzz_seed_headers_clean COMMAND "${CMAKE_COMMAND}" -E rm -rf "${seed_headers}")
-  add_test(NAME fuzz_seed_headers_compile
-           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.sh" "${CMAKE_CXX_COMPILER}"
-                   "${PROJECT_SOURCE_DIR}/runtime/include" "${seed_headers}")
-  set_tests_properties(fuzz_seed_headers_clean PROPERTIES FIXTURES_SETUP fuzz_seed_headers_clean)
-  set_tests_properties(fuzz_seed_corpus PROPERTIES
-                       ENVIRONMENT "IMPACTGEN_FUZZ_HEADERS=${seed_headers}"
-                       FIXTURES_REQUIRED fuzz_seed_headers_clean FIXTURES_SETUP fuzz_seed_headers)
-  set_tests_properties(fuzz_seed_headers_compile PROPERTIES FIXTURES_REQUIRED fuzz_seed_headers)
+  # the headers of the accepted seeds (fuzz_generate.cpp), each compiled as a user would; not in
+  # the sanitizer build, whose generator writes the same bytes (the Release run compiles them)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set(seed_headers "${CMAKE_CURRENT_BINARY_DIR}/seed_headers")
+    add_test(NAME fuzz_seed_headers_clean COMMAND "${CMAKE_COMMAND}" -E rm -rf "${seed_headers}")
+    add_test(NAME fuzz_seed_headers_compile
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.sh" "${CMAKE_CXX_COMPILER}"
+                     "${PROJECT_SOURCE_DIR}/runtime/include" "${seed_headers}")
+    set_tests_properties(fuzz_seed_headers_clean PROPERTIES FIXTURES_SETUP
+                                                            fuzz_seed_headers_clean)
+    set_tests_properties(fuzz_seed_corpus PROPERTIES
+                         ENVIRONMENT "IMPACTGEN_FUZZ_HEADERS=${seed_headers}"
+                         FIXTURES_REQUIRED fuzz_seed_headers_clean FIXTURES_SETUP fuzz_seed_headers)
+    set_tests_properties(fuzz_seed_headers_compile PROPERTIES FIXTURES_REQUIRED fuzz_seed_headers)
+  endif()
   foreach(file IN LISTS regression_files)
     get_filename_component(name "${file}" NAME)
     add_test(NAME fuzz_regression_${name} COMMAND impactgen_fuzz_replay ${limits} "${file}")
