@@ -299,11 +299,13 @@ inline Scalar normal_velocity_corner(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 166
+// Total ops: 218
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -337,7 +339,7 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   const Scalar v_after_0 = v0[0];
   const Scalar v_after_1 = v0[1];
   const Scalar _tmp4 = params.e + Scalar(1);
-  const Scalar inv_D_z = Scalar(1) / params.m;
+  const Scalar inv_D_y = Scalar(1) / params.m;
   const Scalar _tmp5 = params.a * params.a;
   const Scalar _tmp6 = params.c * params.c;
   const Scalar _tmp7 = _tmp5 + _tmp6;
@@ -350,51 +352,78 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   const Scalar _tmp11 = _tmp9 + _tmp6;
   const Scalar M_roll_roll = (Scalar(1) / Scalar(12)) * params.m * _tmp11;
   const Scalar _tmp12 = _tmp0 * _tmp0;
-  const Scalar inv_D_yaw = Scalar(1) / (M_roll_roll
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp12 * _tmp11
+  const Scalar M_yaw_yaw = M_roll_roll - (Scalar(1) / Scalar(12)) * params.m * _tmp12 * _tmp11
       + (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp8 * _tmp12
       - (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp8 * _tmp12
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp12);
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp12;
+  const Scalar inv_D_yaw = Scalar(1) / M_yaw_yaw;
   const Scalar _tmp13 = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp7
       + (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp10 * _tmp1;
   const Scalar _tmp14 = _tmp13 * _tmp13;
   const Scalar _tmp15 = -M_pitch_pitch + inv_D_yaw * _tmp14;
   const Scalar _tmp16 = Scalar(1) / _tmp15;
   const Scalar _tmp17 = _tmp11 * _tmp11;
-  const Scalar _tmp18 = _tmp3 * _tmp3;
-  const Scalar _tmp19 = params.m * params.m;
+  const Scalar _tmp18 = inv_D_yaw * inv_D_yaw;
+  const Scalar _tmp19 = _tmp3 * _tmp3;
+  const Scalar _tmp20 = params.m * params.m;
   const Scalar D_roll = M_roll_roll
-      + (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * inv_D_yaw * _tmp14 * _tmp18 * _tmp19
-      * _tmp16 - (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * _tmp18 * _tmp19;
+      + (Scalar(1) / Scalar(144)) * _tmp17 * _tmp18 * _tmp14 * _tmp19 * _tmp20 * _tmp16
+      - (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * _tmp19 * _tmp20;
   const Scalar inv_D_roll = Scalar(1) / D_roll;
-  const Scalar _tmp20 = -b_corner_roll
+  const Scalar _tmp21 = -b_corner_roll
       + (Scalar(1) / Scalar(12)) * params.m * b_corner_pitch * _tmp3 * inv_D_yaw * _tmp13 * _tmp11
       * _tmp16;
-  const Scalar _tmp21 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp16 + inv_D_z
-      + inv_D_roll * _tmp20 * _tmp20);
-  const Scalar _tmp22 = -gamma0_corner * _tmp4 * inv_D_z * _tmp21;
-  const Scalar v_after_2 = v0[2] + _tmp22;
+  const Scalar _tmp22 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp16 + inv_D_y
+      + inv_D_roll * _tmp21 * _tmp21);
+  const Scalar _tmp23 = -gamma0_corner * _tmp4 * inv_D_y * _tmp22;
+  const Scalar v_after_2 = v0[2] + _tmp23;
   const Scalar Rv_corner_pitch = b_corner_pitch * _tmp16
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * _tmp13 * inv_D_roll
+      - (Scalar(1) / Scalar(12)) * params.m * _tmp21 * _tmp3 * inv_D_yaw * _tmp13 * inv_D_roll
       * _tmp11 * _tmp16;
   const Scalar v_after_3 = v0[3] + (Rv_corner_pitch * inv_D_yaw * _tmp13
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp11)
-      * gamma0_corner * _tmp4 * _tmp21;
-  const Scalar _tmp23 = Rv_corner_pitch * gamma0_corner * _tmp4 * _tmp21 + v0[4];
-  const Scalar v_after_4 = _tmp23;
-  const Scalar _tmp24 = v0[5] + gamma0_corner * _tmp20 * _tmp4 * inv_D_roll * _tmp21;
-  const Scalar v_after_5 = _tmp24;
-  const Scalar mu = gamma0_corner * _tmp4 * _tmp21;
-  const Scalar gamma_after = v0[2] + _tmp22 + b_corner_roll * _tmp24 + b_corner_pitch * _tmp23;
-  const Scalar det_ratio = -D_roll * _tmp15 / (M_roll_roll * M_pitch_pitch);
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp21 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp11)
+      * gamma0_corner * _tmp4 * _tmp22;
+  const Scalar _tmp24 = Rv_corner_pitch * gamma0_corner * _tmp4 * _tmp22 + v0[4];
+  const Scalar v_after_4 = _tmp24;
+  const Scalar _tmp25 = v0[5] + gamma0_corner * _tmp21 * _tmp4 * inv_D_roll * _tmp22;
+  const Scalar v_after_5 = _tmp25;
+  const Scalar mu = gamma0_corner * _tmp4 * _tmp22;
+  const Scalar gamma_after = v0[2] + _tmp23 + b_corner_roll * _tmp25 + b_corner_pitch * _tmp24;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar Linv_pitch_yaw = inv_D_yaw * _tmp13;
+  const Scalar _tmp26 = -(Scalar(1) / Scalar(12)) * params.m * _tmp3 * inv_D_yaw * _tmp11
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp3 * _tmp18 * _tmp14 * _tmp11 * _tmp16;
+  const Scalar Linv_roll_pitch = -(Scalar(1) / Scalar(12)) * params.m * _tmp3 * inv_D_yaw * _tmp13
+      * _tmp11 * _tmp16;
+  const Scalar H_inverse_trace = -(M_yaw_yaw * Linv_pitch_yaw * Linv_pitch_yaw
+      + M_pitch_pitch) * _tmp16 + inv_D_roll * (M_roll_roll + M_yaw_yaw * _tmp26 * _tmp26
+      + Linv_roll_pitch * Linv_roll_pitch * M_pitch_pitch) + Scalar(2) * params.m * inv_D_y
+      + M_yaw_yaw * inv_D_yaw + Scalar(1);
+  const Scalar M_roll_yaw = -(Scalar(1) / Scalar(12)) * params.m * _tmp3 * _tmp11;
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / (H_inverse_trace * H_inverse_trace
+      * (Scalar(2) * inv_D_yaw * _tmp14 / M_pitch_pitch
+      + Scalar(2) * M_roll_yaw * M_roll_yaw * inv_D_yaw / M_roll_roll + Scalar(6)));
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = params.m;
+  const Scalar mass_pivot_2 = params.m;
+  const Scalar mass_pivot_3 = M_yaw_yaw;
+  const Scalar mass_pivot_4 = -_tmp15;
+  const Scalar mass_pivot_5 = D_roll;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0)
       + v_after_5 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
+      !(mass_pivot_4 > Scalar(0)) ||
+      !(mass_pivot_5 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {

@@ -205,11 +205,13 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 70
+// Total ops: 83
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -237,29 +239,41 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar M_th_sw_th_sw = _tmp3 * _tmp3 * params.m;
   const Scalar M_th_sw_th_st = params.l * params.m * cos(q[0]) * cos(q[1]) * _tmp3
       + params.l * params.m * _tmp0 * _tmp1 * _tmp3;
-  const Scalar _tmp4 = params.l * params.l;
-  const Scalar inv_D_th_st = Scalar(1) / (params.m * _tmp4 + _tmp4 * params.mh
-      + params.a * params.a * params.m);
-  const Scalar D_th_sw = M_th_sw_th_sw - M_th_sw_th_st * M_th_sw_th_st * inv_D_th_st;
+  const Scalar _tmp4 = M_th_sw_th_st * M_th_sw_th_st;
+  const Scalar _tmp5 = params.l * params.l;
+  const Scalar M_th_st_th_st = params.m * _tmp5 + _tmp5 * params.mh
+      + params.a * params.a * params.m;
+  const Scalar inv_D_th_st = Scalar(1) / M_th_st_th_st;
+  const Scalar D_th_sw = M_th_sw_th_sw - _tmp4 * inv_D_th_st;
   const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
   const Scalar bu_heel_th_sw = params.l * _tmp1 * M_th_sw_th_st * inv_D_th_st + params.l * _tmp0;
   const Scalar b_heel_th_st = -params.l * _tmp1;
-  const Scalar _tmp5 = Scalar(1) / (inv_D_th_sw * bu_heel_th_sw * bu_heel_th_sw
+  const Scalar _tmp6 = Scalar(1) / (inv_D_th_sw * bu_heel_th_sw * bu_heel_th_sw
       + b_heel_th_st * b_heel_th_st * inv_D_th_st);
-  const Scalar _tmp6 = v0[0] - _tmp2 * _tmp5 * (params.l * _tmp1 * inv_D_th_st
+  const Scalar _tmp7 = v0[0] - _tmp2 * _tmp6 * (params.l * _tmp1 * inv_D_th_st
       + inv_D_th_sw * bu_heel_th_sw * M_th_sw_th_st * inv_D_th_st);
-  const Scalar v_after_0 = _tmp6;
-  const Scalar _tmp7 = v0[1] + inv_D_th_sw * _tmp2 * _tmp5 * bu_heel_th_sw;
-  const Scalar v_after_1 = _tmp7;
-  const Scalar mu = -_tmp2 * _tmp5;
-  const Scalar gamma_after = -_tmp6 * params.l * _tmp1 + params.l * _tmp0 * _tmp7;
-  const Scalar det_ratio = D_th_sw / M_th_sw_th_sw;
+  const Scalar v_after_0 = _tmp7;
+  const Scalar _tmp8 = v0[1] + inv_D_th_sw * _tmp2 * _tmp6 * bu_heel_th_sw;
+  const Scalar v_after_1 = _tmp8;
+  const Scalar mu = -_tmp2 * _tmp6;
+  const Scalar gamma_after = -_tmp7 * params.l * _tmp1 + params.l * _tmp0 * _tmp8;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar Linv_th_sw_th_st = -M_th_sw_th_st * inv_D_th_st;
+  const Scalar H_inverse_trace = inv_D_th_sw * (M_th_st_th_st * Linv_th_sw_th_st * Linv_th_sw_th_st
+      + M_th_sw_th_sw) + Scalar(1);
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / ((Scalar(2) * _tmp4 * inv_D_th_st
+      / M_th_sw_th_sw + Scalar(2)) * H_inverse_trace * H_inverse_trace);
+  const Scalar mass_pivot_0 = M_th_st_th_st;
+  const Scalar mass_pivot_1 = D_th_sw;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {

@@ -202,11 +202,13 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 72
+// Total ops: 86
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -231,29 +233,42 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp3 = params.l1 * params.l1;
-  const Scalar inv_D_th1 = Scalar(1) / (params.m1 * _tmp3 + params.m2 * _tmp3);
+  const Scalar M_th1_th1 = params.m1 * _tmp3 + params.m2 * _tmp3;
+  const Scalar inv_D_th1 = Scalar(1) / M_th1_th1;
   const Scalar _tmp4 = params.l2 * params.l2;
   const Scalar M_th2_th1 = sin(q[1]) * params.l1 * params.l2 * params.m2 * sin(q[0])
       + _tmp0 * params.l1 * params.l2 * params.m2 * _tmp1;
-  const Scalar _tmp5 = -params.m2 * _tmp4 + inv_D_th1 * M_th2_th1 * M_th2_th1;
-  const Scalar _tmp6 = Scalar(1) / _tmp5;
-  const Scalar _tmp7 = -M_th2_th1 * _tmp0 * params.l1 * inv_D_th1 + params.l2 * _tmp1;
+  const Scalar _tmp5 = M_th2_th1 * M_th2_th1;
+  const Scalar _tmp6 = -params.m2 * _tmp4 + inv_D_th1 * _tmp5;
+  const Scalar _tmp7 = Scalar(1) / _tmp6;
+  const Scalar _tmp8 = -M_th2_th1 * _tmp0 * params.l1 * inv_D_th1 + params.l2 * _tmp1;
   const Scalar b_wall_th1 = -_tmp0 * params.l1;
-  const Scalar _tmp8 = Scalar(1) / (-b_wall_th1 * b_wall_th1 * inv_D_th1 + _tmp6 * _tmp7 * _tmp7);
-  const Scalar _tmp9 = v0[0] + Scalar(2) * (_tmp0 * params.l1 * inv_D_th1
-      + _tmp6 * M_th2_th1 * _tmp7 * inv_D_th1) * _tmp2 * _tmp8;
-  const Scalar v_after_0 = _tmp9;
-  const Scalar _tmp10 = v0[1] - Scalar(2) * _tmp6 * _tmp2 * _tmp7 * _tmp8;
-  const Scalar v_after_1 = _tmp10;
-  const Scalar mu = Scalar(2) * _tmp2 * _tmp8;
-  const Scalar gamma_after = -_tmp10 * params.l2 * _tmp1 - _tmp9 * _tmp0 * params.l1;
-  const Scalar det_ratio = -_tmp5 / (params.m2 * _tmp4);
+  const Scalar _tmp9 = Scalar(1) / (-b_wall_th1 * b_wall_th1 * inv_D_th1 + _tmp7 * _tmp8 * _tmp8);
+  const Scalar _tmp10 = v0[0] + Scalar(2) * (_tmp0 * params.l1 * inv_D_th1
+      + _tmp7 * M_th2_th1 * _tmp8 * inv_D_th1) * _tmp2 * _tmp9;
+  const Scalar v_after_0 = _tmp10;
+  const Scalar _tmp11 = v0[1] - Scalar(2) * _tmp7 * _tmp2 * _tmp8 * _tmp9;
+  const Scalar v_after_1 = _tmp11;
+  const Scalar mu = Scalar(2) * _tmp2 * _tmp9;
+  const Scalar gamma_after = -_tmp11 * params.l2 * _tmp1 - _tmp10 * _tmp0 * params.l1;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar M_th2_th2 = params.m2 * _tmp4;
+  const Scalar Linv_th2_th1 = -M_th2_th1 * inv_D_th1;
+  const Scalar H_inverse_trace = -_tmp7 * (M_th2_th2 + M_th1_th1 * Linv_th2_th1 * Linv_th2_th1)
+      + Scalar(1);
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / (H_inverse_trace * H_inverse_trace
+      * (Scalar(2) * inv_D_th1 * _tmp5 / M_th2_th2 + Scalar(2)));
+  const Scalar mass_pivot_0 = M_th1_th1;
+  const Scalar mass_pivot_1 = -_tmp6;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {

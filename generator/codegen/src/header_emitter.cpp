@@ -256,20 +256,43 @@ class HeaderWriter {
     }
     return "cofactor form";
   }
+  // true when M is dense: the impact routines factor it and its conditioning joins theirs
+  bool dense_mass() const { return !sym_.mass_pivots.empty(); }
   // the error amplification of the strategy, from the Hadamard ratio d = A / prod a_aa and
-  // the normal ratio nr (as the bounds kappa = cond(J) / sqrt(nr), cond(a) / sqrt(nr))
+  // the normal ratio nr (as the bounds kappa = cond(J) / sqrt(nr), cond(a) / sqrt(nr)), times
+  // kappa_M >= cond(H) for a dense M (docs/theory.md, "Format v2 (dense M)")
   std::string conditioning_text() const {
-    return is_orthogonal(sym_.strategy) ? "1 / sqrt(d nr)" : "1 / (d sqrt(nr))";
+    const std::string mass = dense_mass() ? "kappa_M" : "1";
+    return is_orthogonal(sym_.strategy) ? mass + " / sqrt(d nr)" : mass + " / (d sqrt(nr))";
   }
-  // 1 / conditioning^2 from d and nr: no square root, no division
+  // the comment lines defining kappa_M, for a dense M, ending in `end`
+  std::string mass_conditioning_comment(const char* end) const {
+    if (!dense_mass()) return "";
+    return std::string(
+               "// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 ") +
+           "M diag(M)^-1/2,\n// from M = L D L^T (degenerate unless every pivot D_i > 0)" + end +
+           "\n";
+  }
+  // M's share of a routine's values: 1 / kappa_M^2 and the pivots of its LDL^T (dense M only)
+  void mass_conditioning_outputs(std::vector<NamedOutput>& outputs) const {
+    if (!dense_mass()) return;
+    outputs.push_back({"inverse_mass_conditioning_squared", sym_.mass_inverse_condition_squared});
+    for (std::size_t i = 0; i < sym_.mass_pivots.size(); ++i)
+      outputs.push_back({"mass_pivot_" + std::to_string(i), sym_.mass_pivots[i]});
+  }
+  // 1 / conditioning^2 from d and nr (and 1 / kappa_M^2): no square root, no division
   std::string inverse_conditioning_squared_of(const std::string& d, const std::string& nr) const {
-    return is_orthogonal(sym_.strategy) ? d + " * " + nr : d + " * " + d + " * " + nr;
+    const std::string mass = dense_mass() ? " * inverse_mass_conditioning_squared" : "";
+    return (is_orthogonal(sym_.strategy) ? d + " * " + nr : d + " * " + d + " * " + nr) + mass;
   }
-  // the degenerate test of an impact routine: ratios rounded to <= 0 (cancellation in A) or a
-  // conditioning beyond the precision
-  static std::string degenerate_test() {
-    return "!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
-           "      !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(\n"
+  // the degenerate test of an impact routine: ratios rounded to <= 0 (cancellation in A), a
+  // pivot of M's LDL^T that is not positive, or a conditioning beyond the precision
+  std::string degenerate_test() const {
+    std::string pivots;
+    for (std::size_t i = 0; i < sym_.mass_pivots.size(); ++i)
+      pivots += "!(mass_pivot_" + std::to_string(i) + " > Scalar(0)) ||\n      ";
+    return "!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n      " + pivots +
+           "!::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(\n"
            "          inverse_conditioning_squared)";
   }
 
@@ -494,6 +517,7 @@ class HeaderWriter {
     after.push_back({"gamma_after", imp.normal_velocity_after});
     after.push_back({"det_ratio", imp.det_ratio});
     after.push_back({"normal_ratio", imp.normal_ratio});
+    mass_conditioning_outputs(after);
     const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
                                               sym_.definitions.by_symbol, sym_.definitions.grouped);
     out_ << "// Absolutely elastic impact on contact '" << contact.name
@@ -520,7 +544,9 @@ class HeaderWriter {
             "gamma0 too) and\n"
          << "// non_finite_input leave *out untouched. conditioning = " << conditioning_text()
          << " with\n// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] "
-            "(degenerate unless > 0);\n// the relative error of v is about kNumCoordinates * "
+            "(degenerate unless > 0);\n"
+         << mass_conditioning_comment(";")
+         << "// the relative error of v is about kNumCoordinates * "
             "conditioning * epsilon. The result holds\n// 1 / conditioning^2 (no square root "
             "here); out->conditioning() takes the root.\n"
          << "// Total ops: " << r.op_count << "\n"
@@ -616,6 +642,7 @@ class HeaderWriter {
     for (std::size_t j = 0; j < p; ++j)
       after.push_back({"nr_" + std::to_string(j), set.normal_ratios[j]});
     after.push_back({"det_ratio", set.det_ratio});
+    mass_conditioning_outputs(after);
     return compile_routine({before, after}, input_names(model_, "v0"), sym_.definitions.by_symbol,
                            sym_.definitions.grouped);
   }
@@ -643,7 +670,8 @@ class HeaderWriter {
          << " with\n// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no "
             "active set solves\n// the LCP; or a NaN or overflow in any output, energies and "
             "normal velocities too) and\n// non_finite_input leave *out untouched.\n"
-         << "// Total ops (before the LCP): " << r.op_count << "\n"
+         << mass_conditioning_comment(".") << "// Total ops (before the LCP): " << r.op_count
+         << "\n"
          << "template <typename Scalar>\n"
          << "inline ::impactgen::ImpactStatus impact_" << set.name << "(" << q_in << ", " << v0_in
          << ", " << p_in << ", MultiImpactResult_" << set.name << "<Scalar>* out) noexcept {\n"

@@ -45,7 +45,6 @@ void MassFactorization::factor(const Model& model) {
     const ex dj = M[j][j] - sum_over(j, [&](std::size_t k) { return E[j][k] * L_[j][k]; });
     d_[j] = defs_.define("D_" + names_[j], dj);
     inv_d_[j] = defs_.define("inv_D_" + names_[j], 1 / d_[j]);
-    if (j > 0) hadamard_ratio_ *= d_[j] / M[j][j];  // D_0 = M_00
     for (std::size_t i = j + 1; i < n; ++i) {
       const ex e = M[i][j] - sum_over(j, [&](std::size_t k) { return E[i][k] * L_[j][k]; });
       if (e.is_zero()) continue;  // structural zero: no fill here
@@ -53,7 +52,44 @@ void MassFactorization::factor(const Model& model) {
       L_[i][j] = defs_.define("L_" + names_[i] + "_" + names_[j], E[i][j] * inv_d_[j]);
     }
   }
-  hadamard_ratio_ = defs_.define("M_ratio", hadamard_ratio_);
+  pivots_ = d_;
+  inverse_condition_squared_ = defs_.define("M_inverse_condition_squared", condition_bound(M));
+}
+
+// kappa = |H|_F tr(H^-1): lambda_max(H) <= |H|_F <= sqrt(n) lambda_max(H) and lambda_max(H^-1)
+// <= tr(H^-1) <= n lambda_max(H^-1) (H is positive definite), so cond2(H) <= kappa <= n^1.5
+// cond2(H). |H|_F^2 = n + 2 sum_{i>j} M_ij^2 / (M_ii M_jj); tr(H^-1) = sum_i M_ii (M^-1)_ii
+// = sum_k (1 / D_k) sum_{i<=k} M_ii X_ki^2 with X = L^-1 (unit lower triangular: O(n^3 / 6),
+// the order of the factorization itself). Every term is positive: no cancellation.
+ex MassFactorization::condition_bound(const std::vector<std::vector<ex>>& M) const {
+  const std::size_t n = M.size();
+  std::vector<ex> inv_diagonal(n);
+  inv_diagonal[0] = inv_d_[0];  // D_0 = M_00
+  for (std::size_t i = 1; i < n; ++i)
+    inv_diagonal[i] = defs_.define("inv_M_" + names_[i] + "_" + names_[i], 1 / M[i][i]);
+  ex frobenius2 = static_cast<int>(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (!M[i][j].is_zero())
+        frobenius2 += 2 * (M[i][j] * inv_diagonal[i]) * (M[i][j] * inv_diagonal[j]);
+  // X = L^-1 by rows: X_ki = -(L_ki + sum_{i<j<k} L_kj X_ji), structural zeros skipped
+  std::vector<std::vector<ex>> X(n, std::vector<ex>(n, 0));
+  ex trace = 1;  // k = 0: M_00 / D_0
+  for (std::size_t k = 1; k < n; ++k) {
+    ex weight = M[k][k];
+    for (std::size_t i = k; i-- > 0;) {
+      ex x = L_[k][i];
+      for (std::size_t j = i + 1; j < k; ++j)
+        if (!L_[k][j].is_zero() && !X[j][i].is_zero()) x += L_[k][j] * X[j][i];
+      if (x.is_zero()) continue;
+      X[k][i] = defs_.define("Linv_" + names_[k] + "_" + names_[i], -x);
+      weight += M[i][i] * GiNaC::pow(X[k][i], 2);
+    }
+    trace += inv_d_[k] * weight;
+  }
+  const ex frobenius2_name = defs_.define("H_frobenius2", frobenius2);
+  const ex trace_name = defs_.define("H_inverse_trace", trace);
+  return 1 / (frobenius2_name * GiNaC::pow(trace_name, 2));
 }
 
 std::vector<ex> MassFactorization::to_metric(const std::vector<ex>& x,

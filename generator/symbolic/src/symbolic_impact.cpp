@@ -241,16 +241,12 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   out.strategy = strategy;
   const auto projection = make_projection(
       out.strategy, {metric_rows, metric.inv_d(), metric.d(), coordinate_names}, out.definitions);
-  // d = A / prod a_aa of J = C M^-1/2, times M's own Hadamard ratio h (1 for a diagonal M) for
-  // cofactor, h^2 for the orthogonal strategies: the error bound carries cond(H) ~ 1 / h outside
-  // any root (docs/theory.md), and their conditioning 1 / sqrt(d nr) would otherwise put it
-  // under one (1 / (h sqrt(d_a nr)) as cofactor's 1 / (d sqrt(nr)) already has it).
-  const ex mass_factor =
-      is_orthogonal(strategy) ? GiNaC::pow(metric.hadamard_ratio(), 2) : metric.hadamard_ratio();
-  const ex det_ratio =
-      metric.is_diagonal()
-          ? projection->det_ratio()
-          : out.definitions.define("det_ratio", projection->det_ratio() * mass_factor);
+  // d = A / prod a_aa of J = C M^-1/2; M's own conditioning joins the estimate as a factor of
+  // its own (codegen multiplies 1 / conditioning^2 by it), with the pivots that decide whether
+  // M is positive definite at all
+  const ex det_ratio = projection->det_ratio();
+  out.mass_inverse_condition_squared = metric.inverse_condition_bound_squared();
+  out.mass_pivots = metric.pivots();
 
   std::vector<ProjectedGradient> projected;       // per contact, in u
   std::vector<std::vector<ex>> metric_gradients;  // per contact, L^-1 b

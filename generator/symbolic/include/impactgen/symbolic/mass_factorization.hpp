@@ -26,10 +26,13 @@ class MassFactorization {
   bool is_diagonal() const { return L_.empty(); }
   const std::vector<GiNaC::ex>& d() const { return d_; }          // D_i ("masses" in u)
   const std::vector<GiNaC::ex>& inv_d() const { return inv_d_; }  // 1 / D_i
-  // det M / prod M_ii = prod D_i / M_ii in (0, 1]: M's Hadamard ratio, 1 when diagonal, 0 when
-  // M is singular (a pivot vanishes); it joins the strategies' A / prod a_aa, so a nearly
-  // singular M counts in the conditioning estimate and a singular one is `degenerate`
-  const GiNaC::ex& hadamard_ratio() const { return hadamard_ratio_; }
+  // 1 / kappa^2 with kappa = |H|_F tr(H^-1) >= cond2(H), H = diag(M)^-1/2 M diag(M)^-1/2 (and
+  // kappa <= n^1.5 cond2(H)): the factor M's rounding adds to the error bound, 1 when M is
+  // diagonal. Not det(H) = prod D_i / M_ii, which shrinks exponentially with a chain's length
+  // while cond(H) does not (docs/theory.md, "Format v2 (dense M)")
+  const GiNaC::ex& inverse_condition_bound_squared() const { return inverse_condition_squared_; }
+  // the pivots D_i of LDL^T (empty when diagonal): M is positive definite iff all are > 0
+  const std::vector<GiNaC::ex>& pivots() const { return pivots_; }
   // L^-1 x (forward substitution), intermediates named `name`_<coordinate>; x when diagonal
   std::vector<GiNaC::ex> to_metric(const std::vector<GiNaC::ex>& x, const std::string& name) const;
   // L^-T y (back substitution): a velocity in u back to v; y when diagonal
@@ -38,11 +41,13 @@ class MassFactorization {
 
  private:
   void factor(const Model& model);
+  // 1 / (|H|_F tr(H^-1))^2 from M's entries and the factors (inverse_condition_bound_squared)
+  GiNaC::ex condition_bound(const std::vector<std::vector<GiNaC::ex>>& M) const;
 
   Definitions& defs_;
   std::vector<std::string> names_;  // the coordinates' names
-  std::vector<GiNaC::ex> d_, inv_d_;
-  GiNaC::ex hadamard_ratio_ = 1;
+  std::vector<GiNaC::ex> d_, inv_d_, pivots_;
+  GiNaC::ex inverse_condition_squared_ = 1;
   std::vector<std::vector<GiNaC::ex>> L_;  // strictly lower part; empty: L = I
 };
 

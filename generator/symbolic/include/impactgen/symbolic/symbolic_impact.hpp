@@ -80,6 +80,10 @@ struct SymbolicModel {
   std::vector<std::vector<GiNaC::ex>> bilateral_rows;
   std::vector<GiNaC::ex> bilateral_offsets;
   GiNaC::ex kinetic_energy;  // 1/2 v^T M v (v1: 1/2 sum m_i v_i^2)
+  // 1 / kappa^2, kappa >= cond2(H) the bound of mass_factorization.hpp (1 for a diagonal M): a
+  // factor of every impact routine's 1 / conditioning^2
+  GiNaC::ex mass_inverse_condition_squared = 1;
+  std::vector<GiNaC::ex> mass_pivots;  // the pivots D_i of M = L D L^T (empty: M diagonal)
   std::vector<SymbolicContact> contacts;
   std::vector<SymbolicImpactSet> impact_sets;
   Definitions definitions;  // shared intermediates (gradients, Gram entries, minors, ...)
