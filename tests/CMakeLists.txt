@@ -85,6 +85,9 @@ impactgen_generate(impactgen_test_scene_headers MODELS ${scene_models}
                    OUTPUT_DIR "${PROJECT_BINARY_DIR}/generated_scenes")
 # The hard-case families (test_hard_cases.cpp; also used by bench/error_sweep.cpp).
 include("${CMAKE_CURRENT_SOURCE_DIR}/support/hard_cases.cmake")
+# The pendulum chains to 30 links (issue 20, 7): the generated conditioning estimate of a dense
+# M(q) against the 80-digit cond(H) (models/chains/).
+include("${CMAKE_CURRENT_SOURCE_DIR}/models/chains/pendulum_chains.cmake")
 # The typed suites' model lists, from the folders: model_lists.hpp (support/model_lists.cmake).
 include("${CMAKE_CURRENT_SOURCE_DIR}/support/model_lists.cmake")
 impactgen_test_model_lists("${CMAKE_CURRENT_BINARY_DIR}/model_lists/model_lists.hpp"

@@ -18,6 +18,7 @@
 #include "impactgen/model/model_checker.hpp"
 #include "impactgen/reference/reference_impact.hpp"
 #include "impactgen/reference/state_file.hpp"
+#include "jacobi_eigen.hpp"
 #include "parameters.hpp"  // for_each_parameter
 
 // The models of the families, each in four strategies: auto (no suffix), cofactor, qr,
@@ -61,7 +62,7 @@ namespace {
 
 using GiNaC::numeric;
 using impactgen::ImpactStatus;
-using Matrix = std::vector<std::vector<numeric>>;
+using Matrix = JacobiMatrix;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kReferenceDigits = 50;
@@ -73,53 +74,6 @@ numeric dot(const std::vector<numeric>& x, const std::vector<numeric>& y) {
   numeric s = 0;
   for (std::size_t i = 0; i < x.size(); ++i) s += x[i] * y[i];
   return s;
-}
-
-// a = V diag(lambda) V^T for the symmetric matrix a, by cyclic Jacobi rotations at the current
-// Digits (V's columns are the eigenvectors)
-void eigen_decomposition(Matrix a, std::vector<numeric>& lambda, Matrix& V) {
-  const std::size_t k = a.size();
-  V.assign(k, std::vector<numeric>(k, 0));
-  for (std::size_t p = 0; p < k; ++p) V[p][p] = 1;
-  for (auto& row : a)
-    for (numeric& x : row) x = GiNaC::ex_to<numeric>(x.evalf());
-  const numeric tiny = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -2 * kEigenDigits + 10));
-  // applies the rotation (c, s) to columns p, q of x
-  auto rotate_columns = [k](Matrix& x, std::size_t p, std::size_t q, const numeric& c,
-                            const numeric& s) {
-    for (std::size_t r = 0; r < k; ++r) {
-      const numeric xp = x[r][p], xq = x[r][q];
-      x[r][p] = c * xp - s * xq;
-      x[r][q] = s * xp + c * xq;
-    }
-  };
-  for (int sweep = 0; sweep < 100; ++sweep) {
-    numeric off = 0, diag = 0;
-    for (std::size_t p = 0; p < k; ++p) {
-      diag += a[p][p] * a[p][p];
-      for (std::size_t q = p + 1; q < k; ++q) off += a[p][q] * a[p][q];
-    }
-    if (off <= tiny * diag) break;
-    for (std::size_t p = 0; p < k; ++p) {
-      for (std::size_t q = p + 1; q < k; ++q) {
-        if (a[p][q].is_zero()) continue;
-        const numeric theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
-        const numeric t = (theta >= 0 ? numeric(1) : numeric(-1)) /
-                          (GiNaC::abs(theta) + GiNaC::sqrt(theta * theta + 1));
-        const numeric c = 1 / GiNaC::sqrt(t * t + 1), s = t * c;
-        rotate_columns(a, p, q, c, s);  // a <- R^T a R, R the rotation in the (p, q) plane
-        for (std::size_t r = 0; r < k; ++r) {
-          const numeric ap = a[p][r], aq = a[q][r];
-          a[p][r] = c * ap - s * aq;
-          a[q][r] = s * ap + c * aq;
-        }
-        a[p][q] = a[q][p] = 0;
-        rotate_columns(V, p, q, c, s);
-      }
-    }
-  }
-  lambda.clear();
-  for (std::size_t p = 0; p < k; ++p) lambda.push_back(a[p][p]);
 }
 
 // x^T M^-1 y in the reference's metric
@@ -198,29 +152,14 @@ Matrix inverse_mass_matrix(const Matrix& M) {
   return inv;
 }
 
-// cond2(H) and det(H) = det M / prod M_ii of H = D^-1/2 M D^-1/2, D = diag(M), from the
-// eigenvalues of H at kEigenDigits digits (format v2)
+// cond2(H), det(H) = det M / prod M_ii and the generated bound kappa_M = |H|_F tr(H^-1) of
+// H = D^-1/2 M D^-1/2, D = diag(M), from the eigenvalues of H at kEigenDigits digits (format v2)
 void mass_matrix_conditioning(const Matrix& M, CaseEvaluation& e) {
-  const std::size_t n = M.size();
-  const long saved = GiNaC::Digits;
-  GiNaC::Digits = kEigenDigits;
-  Matrix H(n, std::vector<numeric>(n));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      H[i][j] = GiNaC::ex_to<numeric>((M[i][j] / GiNaC::sqrt(M[i][i] * M[j][j])).evalf());
-  std::vector<numeric> lambda;
-  Matrix V;
-  eigen_decomposition(H, lambda, V);
-  numeric lo = lambda[0], hi = lambda[0], det = 1;
-  for (const numeric& x : lambda) {
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-    det *= x;
-  }
+  const ScaledMassConditioning c = scaled_mass_conditioning(M, kEigenDigits);
   e.mass_matrix = true;
-  e.cond_h = lo > 0 ? (hi / lo).to_double() : std::numeric_limits<double>::infinity();
-  e.mass_det_ratio = det.to_double();
-  GiNaC::Digits = saved;
+  e.cond_h = c.cond_h;
+  e.mass_det_ratio = c.det_h;
+  e.mass_condition_bound = c.kappa;
 }
 
 // --- the methods -----------------------------------------------------------------------------

@@ -29,7 +29,8 @@ impactgen_generate(impactgen_hard_headers_householder MODELS ${hard_case_all_mod
                    OUTPUT_DIR "${hard_case_dir}" STRATEGY householder SUFFIX _householder)
 
 add_library(impactgen_hard_cases STATIC "${CMAKE_CURRENT_LIST_DIR}/hard_cases.cpp"
-                                        "${CMAKE_CURRENT_LIST_DIR}/hard_case_eval.cpp")
+                                        "${CMAKE_CURRENT_LIST_DIR}/hard_case_eval.cpp"
+                                        "${CMAKE_CURRENT_LIST_DIR}/jacobi_eigen.cpp")
 target_include_directories(impactgen_hard_cases PUBLIC "${CMAKE_CURRENT_LIST_DIR}")
 target_link_libraries(impactgen_hard_cases
                       PUBLIC impactgen::generator impactgen::runtime

@@ -36,8 +36,8 @@
 // (impactgen::reference_impact at 50 digits, exact for these polynomial models) fed with the
 // exact rational value of every input; cond(J), cond(a), the normal ratio and the Hadamard ratio
 // come from the reference's exact data (eigenvalues of a = C M^-1 C^T at 80 digits), and for a
-// format v2 model also cond(H) and det(H), H = D^-1/2 M D^-1/2 with D = diag(M), from the
-// reference's M(q) (60 digits where M is transcendental in q).
+// format v2 model also cond(H), det(H) and kappa_M = |H|_F tr(H^-1), H = D^-1/2 M D^-1/2 with
+// D = diag(M), from the reference's M(q) (60 digits where M is transcendental in q).
 #pragma once
 
 #include <cstddef>
@@ -120,17 +120,19 @@ struct CaseEvaluation {
   std::size_t n = 0, k = 0;      // coordinates, bilateral rows
   std::string default_strategy;  // "cofactor" or "qr": what auto chose for this model
   impactgen::ImpactStatus reference_status = impactgen::ImpactStatus::ok;
-  double cond_j = 1;             // cond2(J), J = C M^-1/2 (inf when a is singular)
-  double cond_a = 1;             // cond2(a) = cond(J)^2, a = C M^-1 C^T
-  double normal_ratio = 1;       // |P b|_M^2 / (b^T M^-1 b) (sin^2 of b's angle to span C)
-  double det_ratio = 1;          // det(a) / prod a_aa (Hadamard ratio, 1 for orthogonal rows)
-  bool mass_matrix = false;      // format v2: M(q) dense (else v1: M = diag(m), H = I below)
-  double cond_h = 1;             // cond2(H), H = D^-1/2 M D^-1/2, D = diag(M) (1 for v1)
-  double mass_det_ratio = 1;     // det(H) = det M / prod M_ii (M's Hadamard ratio, 1 for v1)
-  double approach_ratio = 0;     // |b.v0| / (|b| |v0|)
-  double manifold_residual = 0;  // max |f_a(q)|, |phi(q)| over |grad| max(|q|, 1)
-  double tangency_residual = 0;  // max |C_a v0| / (|C_a| |v0|)
-  std::vector<MethodRun> runs;   // one per entry of kMethods
+  double cond_j = 1;                // cond2(J), J = C M^-1/2 (inf when a is singular)
+  double cond_a = 1;                // cond2(a) = cond(J)^2, a = C M^-1 C^T
+  double normal_ratio = 1;          // |P b|_M^2 / (b^T M^-1 b) (sin^2 of b's angle to span C)
+  double det_ratio = 1;             // det(a) / prod a_aa (Hadamard ratio, 1 for orthogonal rows)
+  bool mass_matrix = false;         // format v2: M(q) dense (else v1: M = diag(m), H = I below)
+  double cond_h = 1;                // cond2(H), H = D^-1/2 M D^-1/2, D = diag(M) (1 for v1)
+  double mass_det_ratio = 1;        // det(H) = det M / prod M_ii (M's Hadamard ratio, 1 for v1)
+  double mass_condition_bound = 1;  // kappa_M = |H|_F tr(H^-1) >= cond(H), the generated
+                                    // routines' estimate of it (1 for v1)
+  double approach_ratio = 0;        // |b.v0| / (|b| |v0|)
+  double manifold_residual = 0;     // max |f_a(q)|, |phi(q)| over |grad| max(|q|, 1)
+  double tangency_residual = 0;     // max |C_a v0| / (|C_a| |v0|)
+  std::vector<MethodRun> runs;      // one per entry of kMethods
 
   const MethodRun& run(Method method) const;
 };
