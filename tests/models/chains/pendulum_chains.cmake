@@ -52,4 +52,8 @@ target_include_directories(test_chain_conditioning PRIVATE "${CMAKE_CURRENT_SOUR
 target_link_libraries(test_chain_conditioning PRIVATE impactgen_pendulum_chain_headers
                                                       impactgen_hard_cases impactgen::generator
                                                       impactgen::runtime GTest::gtest_main)
+# -O1: the 30-link impact routine (~80,000 ops) compiles about 5x faster than at -O3 (30 s of
+# CPU instead of 140 s for the whole test); the test measures estimates, not speed, and the
+# rounding is the same at every level (IEEE operations, no -ffast-math)
+target_compile_options(test_chain_conditioning PRIVATE -O1)
 gtest_discover_tests(test_chain_conditioning DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
