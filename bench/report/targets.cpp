@@ -240,7 +240,8 @@ std::string targets_section(const Report& r) {
       "R^2 / (b^T M^-1 b) is sin^2 of the angle between the contact normal and the span of the "
       "constraint normals (metric M^-1): the relative error the generated routines document is "
       "about n conditioning eps, conditioning = 1 / (d sqrt(nr)) (cofactor) or 1 / sqrt(d nr) "
-      "(qr), d the Hadamard ratio of the Gram matrix (docs/theory.md).\n\n",
+      "(qr), d the Hadamard ratio of the Gram matrix, times kappa_M = |H|_F tr(H^-1) >= cond(H) "
+      "for a dense M (docs/theory.md).\n\n",
       kKappa, kBoundLimitText);
   return out + family_table(r);
 }

@@ -62,13 +62,20 @@
 // nearly_straight: every method measures err = 0.04 .. 1.1 cond(H) u over the sweep (double,
 // down to err 0.23 at cond(H) = 3.6e15), i.e. err / tol <= 0.018. For v1 models H = I:
 // cond(H) = 1 and the bounds above are used unchanged. The issue's target uses
-// cond = cond(H) max(cond(J), 1 / sqrt(nr)) for v2 (the same factor). Status: the generated d
-// includes M's Hadamard ratio h = det(H) = prod D_i / M_ii, once for cofactor and squared for
-// qr and householder, so the exact conditioning of the status check is 1 / (d_a h sqrt(nr))
-// (cofactor) and 1 / (h sqrt(d_a nr)) (qr, householder), d_a = det(a) / prod a_aa: 1 / h,
-// about cond(H) (in [1 / h, 4 / h] for n = 2), outside the root, as the bound has it. The band
-// rule (degenerate for x >= 4, ok with the estimate within a factor 2 for x <= 1/4) is held
-// unchanged.
+// cond = cond(H) max(cond(J), 1 / sqrt(nr)) for v2 (the same factor). Status: the generated
+// conditioning has M's factor kappa_M = |H|_F tr(H^-1) outside any root, so the exact
+// conditioning of the status check is kappa_M / (d_a sqrt(nr)) (cofactor) and
+// kappa_M / sqrt(d_a nr) (qr, householder), d_a = det(a) / prod a_aa; cond(H) <= kappa_M <=
+// n^1.5 cond(H) (docs/theory.md), as the bound has it. The band rule (degenerate for x >= 4, ok
+// with the estimate within a factor 2 for x <= 1/4) is held unchanged, and the test
+// MassConditioningWithinAModestFactor holds the returned conditioning of every ok v2 result to
+// [1/2, 2 n^1.5] times cond(H) d-part (the factor 2: the band rule's rounding allowance).
+//
+// Finding (issue 20, 7): the generated M factor was 1 / det(H) = prod M_ii / D_i, a product of n
+// pivot ratios, which grows exponentially with a chain's length while cond(H) does not (a
+// 20-link chain at cond(H) ~ 500 degenerate at a third of its states in double, float never ok
+// from 12 links up: tests/models/chains/test_chain_conditioning.cpp). For n = 2, 1 / det(H) is
+// within [1, 4] of cond(H), which is why these families did not show it.
 //
 // Finding (v2, fixed in the generator): the orthogonal strategies first had h once in d, under
 // the root of 1 / sqrt(d nr). Since h comes from LDL^T's Schur complements (here D_2 = M_22 -
@@ -132,13 +139,18 @@ double tolerance(const CaseEvaluation& e, Method m) {
   return kC * static_cast<double>(e.n) * kappa * unit_roundoff(e.input.precision);
 }
 
-// the conditioning a generated routine should report, from the exact ratios (v2: 1 / det(H)
-// outside the root, as the generated d has det(H) for cofactor and det(H)^2 for qr, householder)
-double exact_conditioning(const CaseEvaluation& e, Method m) {
-  const double h = e.mass_matrix ? e.mass_det_ratio : 1;
+// the strategy's part of the conditioning a generated routine should report, from the exact
+// ratios: 1 / (d sqrt(nr)) (cofactor) or 1 / sqrt(d nr)
+double exact_projection_conditioning(const CaseEvaluation& e, Method m) {
   const double nr = e.normal_ratio;
-  return uses_cofactor(e, m) ? 1 / (e.det_ratio * h * std::sqrt(nr))
-                             : 1 / (h * std::sqrt(e.det_ratio * nr));
+  return uses_cofactor(e, m) ? 1 / (e.det_ratio * std::sqrt(nr)) : 1 / std::sqrt(e.det_ratio * nr);
+}
+
+// the conditioning a generated routine should report, from the exact ratios (v2: times
+// kappa_M = |H|_F tr(H^-1), outside the root)
+double exact_conditioning(const CaseEvaluation& e, Method m) {
+  const double mass = e.mass_matrix ? e.mass_condition_bound : 1;
+  return mass * exact_projection_conditioning(e, m);
 }
 
 // max(cond(J), 1 / sqrt(nr)): the conditioning of the projection of b (v2: times cond(H))
@@ -326,6 +338,36 @@ TEST_P(HardCaseFamily, GeneratedStatusFiresWhereTheEstimateReachesOne) {
   if (verbose())
     std::printf("  %-44s generated: %d ok, %d degenerate outside the band\n",
                 (family().model + "/" + family().family).c_str(), ok, degenerate);
+}
+
+// Format v2: M's share of the returned conditioning is within a modest factor of the true
+// cond(H): conditioning / (cond(H) x the strategy's exact part) in [1/2, 2 n^1.5] for every ok
+// generated result (cond(H) <= kappa_M <= n^1.5 cond(H), and the band rule's factor 2 for the
+// rounding of the computed ratios); kappa_M itself within [1, n^1.5] of cond(H) exactly.
+TEST_P(HardCaseFamily, MassConditioningWithinAModestFactor) {
+  if (!cases().front().mass_matrix) GTEST_SKIP() << "format v1: M is diagonal";
+  double worst = 0;
+  int checked = 0;
+  for (const CaseEvaluation& e : cases()) {
+    if (e.reference_status != ImpactStatus::ok) continue;
+    const double spread = std::pow(static_cast<double>(e.n), 1.5);
+    // (both rounded to double once: 2 eps apart at most)
+    EXPECT_GE(e.mass_condition_bound, e.cond_h * (1 - 2 * std::numeric_limits<double>::epsilon()))
+        << describe(e);
+    EXPECT_LE(e.mass_condition_bound, spread * e.cond_h) << describe(e);
+    for (const MethodRun& r : e.runs) {
+      if (!is_generated(r.method) || r.status != ImpactStatus::ok) continue;
+      const double truth = e.cond_h * exact_projection_conditioning(e, r.method);
+      ++checked;
+      EXPECT_GE(r.conditioning, truth / 2) << describe(e, r);
+      EXPECT_LE(r.conditioning, 2 * spread * truth) << describe(e, r);
+      worst = std::max(worst, r.conditioning / truth);
+    }
+  }
+  EXPECT_GT(checked, 0);
+  if (verbose())
+    std::printf("  %-44s generated conditioning / truth <= %.3g over %d ok results\n",
+                (family().model + "/" + family().family).c_str(), worst, checked);
 }
 
 // Grazing: v within its bound at every approach ratio (also asserted, with gamma+ in absolute

@@ -292,24 +292,24 @@ Bounds bounds(const SetState<Set>& s, const Outcome<Set>& o) {
   return b;
 }
 
-// The conditioning a set routine reports: 1 / (h sqrt(nr)) (cofactor) or 1 / sqrt(h nr) (qr)
-// with h = A / prod a_aa (1 without bilateral rows and for one row) and nr the least normal
-// ratio b_j^T P b_j / b_j^T M^-1 b_j of the set's contacts; and the bound on its relative error:
-// each factor of h (one per row) carries a relative error <= (n + 3) (cond(a) + 1) u, and nr one
+// The conditioning a set routine reports: kappa_M / (h sqrt(nr)) (cofactor) or
+// kappa_M / sqrt(h nr) (qr) with h = A / prod a_aa (1 without bilateral rows and for one row), nr
+// the least normal ratio b_j^T P b_j / b_j^T M^-1 b_j of the set's contacts and kappa_M =
+// |H|_F tr(H^-1) for a non-diagonal M (v2), else 1; and the bound on its relative error: each
+// factor of h (one per row) carries a relative error <= (n + 3) (cond(a) + 1) u, nr one
 // <= (n + 3) (cond(a) + 1) u / sqrt(nr) (the tangent part of c = M^-1/2 b_j has that relative
-// error, squared in nr, square-rooted in the conditioning), in the routine and in this
-// evaluation (LU of a, Householder QR of J^T).
+// error, squared in nr, square-rooted in the conditioning), and kappa_M one <= n gamma_{n+1}
+// (1 + cond(H)) ~ 2 n (n + 1) cond(H) u (from LDL^T's factors, exact for H + dH with |dH|_2 <=
+// n gamma_{n+1}: |H|_F moves by that, tr(H^-1) by that times cond(H), relative), in the
+// routine and in this evaluation (LU of a, Householder QR of J^T, eigenvalues of H).
 template <typename Set>
 std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   const SetData& d = s.data;
   const Eigen::MatrixXd J = d.metric.unit_rows(d.C);
-  // h = det(M) / prod M_ii for a non-diagonal M (v2), else 1; the generated d has h^2 for the
-  // orthogonal strategies (symbolic_impact.cpp)
-  double h = d.metric.hadamard_ratio();
-  if (Set::kQr) h *= h;
+  double h = 1;
   if (d.C.rows() > 1) {
     const Eigen::MatrixXd a = J * J.transpose();
-    h *= a.determinant() / a.diagonal().prod();
+    h = a.determinant() / a.diagonal().prod();
   }
   double nr = 1;
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J.transpose());
@@ -322,8 +322,11 @@ std::pair<double, double> expected_conditioning(const SetState<Set>& s) {
   }
   const double cond_a = s.geometry.cond.cond_j * s.geometry.cond.cond_j;
   const double per_factor = (Set::kN + 3) * (cond_a + 1) * kU;
-  return {Set::kQr ? 1 / std::sqrt(h * nr) : 1 / (h * std::sqrt(nr)),
-          2 * (static_cast<double>(d.C.rows()) * per_factor + per_factor / std::sqrt(nr))};
+  const double mass = d.metric.condition_bound();
+  const double mass_error = 2.0 * Set::kN * (Set::kN + 1) * d.metric.scaled_condition() * kU;
+  return {
+      mass * (Set::kQr ? 1 / std::sqrt(h * nr) : 1 / (h * std::sqrt(nr))),
+      2 * (static_cast<double>(d.C.rows()) * per_factor + per_factor / std::sqrt(nr) + mass_error)};
 }
 
 // counts of statuses (and of ambiguous states), printed with IMPACTGEN_TEST_VERBOSE

@@ -253,17 +253,20 @@ GenericResult<LD> accurate(const AdmissibleState<Model>& s) {
   return with_restitution<LD>(generic_impact_in(d.metric, d.C, d.b, v0, d.b0), v0, d.e);
 }
 
-// A / prod a_aa = det(a) / prod a_aa (Hadamard ratio of the Gram matrix, 1 without rows), times
-// h = det(M) / prod M_ii for a v2 model with a non-diagonal M, h^2 for the orthogonal strategies
-// (the generated det_ratio, symbolic_impact.cpp)
+// The conditioning the generated routine reports, from the state's data: kappa_M / (d sqrt(nr))
+// (cofactor) or kappa_M / sqrt(d nr) (qr, householder), d = A / prod a_aa = det(a) / prod a_aa
+// (Hadamard ratio of the Gram matrix, 1 without rows), nr the normal ratio and kappa_M =
+// |H|_F tr(H^-1) for a v2 model with a non-diagonal M, else 1 (symbolic_impact.cpp)
 template <typename Model>
-double hadamard_ratio(const AdmissibleState<Model>& s) {
-  const double h = s.data.metric.hadamard_ratio();
-  const double mass = Model::kQr ? h * h : h;
-  if (Model::kR == 0) return mass;
-  const Eigen::MatrixXd J = s.data.metric.unit_rows(s.data.C);
-  const Eigen::MatrixXd a = J * J.transpose();
-  return a.determinant() / a.diagonal().prod() * mass;
+double expected_conditioning(const AdmissibleState<Model>& s) {
+  const double mass = s.data.metric.condition_bound(), nr = s.cond.normal_ratio;
+  double d = 1;
+  if (Model::kR > 0) {
+    const Eigen::MatrixXd J = s.data.metric.unit_rows(s.data.C);
+    const Eigen::MatrixXd a = J * J.transpose();
+    d = a.determinant() / a.diagonal().prod();
+  }
+  return mass * (Model::kQr ? 1 / std::sqrt(d * nr) : 1 / (d * std::sqrt(nr)));
 }
 
 // bound on |C_a v0 + c_a| at the state: the tolerance it was accepted with (admissible_states)
@@ -462,8 +465,7 @@ TYPED_TEST(ModelProperties, GeneratedMatchesGenericPath) {
       // mu = (1 + e) gamma0 / |t|^2: relative error 2 |dt| / |t|, half the velocity bound
       mu.add(std::abs(g.result.mu - gen.mu) / std::abs(gen.mu), bound, s, i);
       // each factor of the estimate carries a relative error <= the cofactor bound
-      const double d = hadamard_ratio(s), nr = s.cond.normal_ratio;
-      const double expected = Model::kQr ? 1 / std::sqrt(d * nr) : 1 / (d * std::sqrt(nr));
+      const double expected = expected_conditioning(s);
       conditioning.add(std::abs(g.result.conditioning() - expected) / expected,
                        tol(kappa_gen<Model>(s.cond), n, u) + tol(kappa_qr(s.cond), n, u), s, i);
       // against the long double generic path: the cofactor bound alone (+ the reference's own)
@@ -886,8 +888,9 @@ TYPED_TEST(ModelProperties, FloatAndLongDoubleInstantiations) {
       ASSERT_EQ(gd.status, ImpactStatus::ok) << describe(s, i);
       ASSERT_EQ(gl.status, ImpactStatus::ok) << describe(s, i);
       const bool float_expected_ok =
-          std::min(hadamard_ratio(s), s.cond.normal_ratio) >
-          8 * n * static_cast<double>(std::numeric_limits<float>::epsilon());
+          8 * n * expected_conditioning(s) *
+              static_cast<double>(std::numeric_limits<float>::epsilon()) <
+          1;
       if (float_expected_ok) {
         EXPECT_EQ(gf.status, ImpactStatus::ok) << describe(s, i);
       } else {

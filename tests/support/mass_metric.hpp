@@ -109,25 +109,27 @@ class MassMetric {
     }
     return sum;
   }
-  // det(M) / prod M_ii (1 for a diagonal M): the factor by which the generated routines of a v2
-  // model scale their Hadamard ratio of the Gram matrix (symbolic_impact.cpp, det_ratio)
-  double hadamard_ratio() const {
+  // kappa_M = |H|_F tr(H^-1) (1 for a diagonal M), H = D^-1/2 M D^-1/2, D = diag(M): the
+  // factor by which the generated routines of a v2 model multiply their conditioning estimate
+  // (mass_factorization.hpp), from H's eigenvalues (|H|_F^2 = sum lambda^2, tr(H^-1) = sum
+  // 1 / lambda); +inf when H is not positive definite. 1 also for a v2 M whose off-diagonal
+  // entries are all 0 at the state: the generator gives a structurally diagonal M the v1 code (a
+  // structurally dense one has nonzero off-diagonal entries at the tests' random states)
+  double condition_bound() const {
     if (diagonal_) return 1;
-    const Eigen::VectorX<S> d = L_.diagonal();
-    double ratio = 1;
-    for (Eigen::Index i = 0; i < d.size(); ++i)
-      ratio *= static_cast<double>(d(i) * d(i) / matrix_(i, i));
-    return ratio;
+    const Eigen::MatrixX<S> off_diagonal =
+        matrix_ - Eigen::MatrixX<S>(matrix_.diagonal().asDiagonal());
+    if (off_diagonal.cwiseAbs().maxCoeff() == S(0)) return 1;
+    const Eigen::VectorX<S> ev = scaled_eigenvalues();
+    if (!(ev(0) > S(0))) return std::numeric_limits<double>::infinity();
+    return static_cast<double>(ev.norm() * ev.cwiseInverse().sum());
   }
   // cond2(H), H = D^-1/2 M D^-1/2 with D = diag(M): the condition number that the rounding of a
   // Cholesky or LDL^T factorization of M is amplified by (Higham, ASNA 2nd ed., Thm 10.7); 1 for
   // a diagonal M
   double scaled_condition() const {
     if (diagonal_) return 1;
-    const Eigen::VectorX<S> inv_sqrt_d = matrix_.diagonal().cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixX<S> H = inv_sqrt_d.asDiagonal() * matrix_ * inv_sqrt_d.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixX<S>> eig(H, Eigen::EigenvaluesOnly);
-    const auto& ev = eig.eigenvalues();
+    const Eigen::VectorX<S> ev = scaled_eigenvalues();
     return ev(0) > S(0) ? static_cast<double>(ev(ev.size() - 1) / ev(0))
                         : std::numeric_limits<double>::infinity();
   }
@@ -142,6 +144,13 @@ class MassMetric {
   }
 
  private:
+  // the eigenvalues of H = D^-1/2 M D^-1/2, D = diag(M), ascending (a non-diagonal M only)
+  Eigen::VectorX<S> scaled_eigenvalues() const {
+    const Eigen::VectorX<S> inv_sqrt_d = matrix_.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixX<S> H = inv_sqrt_d.asDiagonal() * matrix_ * inv_sqrt_d.asDiagonal();
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixX<S>>(H, Eigen::EigenvaluesOnly)
+        .eigenvalues();
+  }
   bool diagonal_ = true;
   bool positive_ = false;
   Eigen::VectorX<S> masses_, inv_sqrt_m_;

@@ -56,17 +56,25 @@ TEST(MassFactorization, LdltReproducesTheMassMatrixExactly) {
   }
 }
 
-TEST(MassFactorization, HadamardRatioIsDetOverDiagonalProduct) {
+// 1 / kappa^2 = 1 / (|H|_F^2 tr(H^-1)^2), H = diag(M)^-1/2 M diag(M)^-1/2, exactly: |H|_F^2 =
+// sum M_ij^2 / (M_ii M_jj) and tr(H^-1) = sum M_ii (M^-1)_ii, from GiNaC's own inverse of M
+TEST(MassFactorization, ConditionBoundIsFrobeniusTimesInverseTrace) {
   const auto M = symbolic_mass_matrix();
   impactgen::Definitions defs;
   const impactgen::MassFactorization f(model_with(M), defs);
   GiNaC::matrix m(4, 4);
-  ex diagonal = 1;
-  for (unsigned i = 0; i < 4; ++i) {
-    diagonal *= M[i][i];
+  for (unsigned i = 0; i < 4; ++i)
     for (unsigned j = 0; j < 4; ++j) m(i, j) = M[i][j];
+  const GiNaC::matrix inverse = m.inverse();
+  ex frobenius2 = 0, trace = 0;
+  for (unsigned i = 0; i < 4; ++i) {
+    trace += M[i][i] * inverse(i, i);
+    for (unsigned j = 0; j < 4; ++j) frobenius2 += GiNaC::pow(M[i][j], 2) / (M[i][i] * M[j][j]);
   }
-  EXPECT_TRUE((resolved(defs, f.hadamard_ratio()) - m.determinant() / diagonal).normal().is_zero());
+  const ex expected = 1 / (frobenius2 * GiNaC::pow(trace, 2));
+  EXPECT_TRUE((resolved(defs, f.inverse_condition_bound_squared()) - expected).normal().is_zero());
+  ASSERT_EQ(f.pivots().size(), 4u);
+  EXPECT_EQ(f.pivots()[0], f.d()[0]);
 }
 
 TEST(MassFactorization, StructuralZerosWithoutFillStayOutOfTheCode) {
@@ -96,7 +104,8 @@ TEST(MassFactorization, DiagonalMassMatrixNeedsNoTriangularFactor) {
   EXPECT_TRUE(f.is_diagonal());
   EXPECT_EQ(resolved(defs, f.inv_d()[1]), 1 / ex(m1));
   EXPECT_EQ(f.to_metric({m0, m1}, "x")[0], ex(m0));  // identity: no definitions
-  EXPECT_EQ(f.hadamard_ratio(), ex(1));
+  EXPECT_EQ(f.inverse_condition_bound_squared(), ex(1));
+  EXPECT_TRUE(f.pivots().empty());
 }
 
 }  // namespace
