@@ -90,12 +90,14 @@ lint() {
   return "$status"
 }
 
-# the suite under ASan + UBSan, g++ (the project's compiler), -O1 with line tables
+# the suite under ASan + UBSan, g++ (the project's compiler), -O1 with line tables; 4 random
+# models instead of the Release build's 16 (each is a translation unit to build: the Release run
+# checks the values, this one the memory)
 asan() {
   local flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   cmake -S "$root" -B "$asan_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
-    -DIMPACTGEN_BUILD_TESTS=ON "${launcher[@]}" || return 1
+    -DIMPACTGEN_BUILD_TESTS=ON -DIMPACTGEN_RANDOM_MODEL_COUNT=4 "${launcher[@]}" || return 1
   env "${sanitizer_env[@]}" cmake --build "$asan_build" -j"$jobs" || return 1
   env "${sanitizer_env[@]}" ctest --test-dir "$asan_build" --output-on-failure -j"$jobs" \
     -E '^(package_|embedded_)'

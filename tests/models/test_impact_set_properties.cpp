@@ -31,11 +31,14 @@
 #include "admissible_states.hpp"
 #include "fixture.hpp"
 #include "impact_set_states.hpp"
+#include "impactgen/analysis/front_end.hpp"
 #include "impactgen/multi_contact.hpp"
+#include "impactgen/reference/reference_impact.hpp"
 #include "mass_metric.hpp"
 #include "metric_paths.hpp"
 #include "model_adapter.hpp"
 #include "model_lists.hpp"
+#include "plain_routine_reference.hpp"
 #include "running_error.hpp"
 #include "seeds.hpp"
 #include "type_lists.hpp"
@@ -689,6 +692,84 @@ TYPED_TEST(ImpactSetProperties, GeneratedMatchesGenericPath) {
       before.expect_ok(static_cast<int>(kStates * (Set::kSetSize + 1)));
       energy_after.expect_ok(static_cast<int>(kStates));
       conditioning.expect_ok(static_cast<int>(kStates));
+    }
+  }
+}
+
+// The generated routine against the high-precision reference (reference_multi_impact: every
+// active set of each phase tried with the KKT system solved exactly, or with CLN at 50 digits, at
+// the exact rational values of the double inputs), on the first kReferenceStates states of each
+// family: v+ within v_gen and u within u_gen (generated vs exact, file comment), the impulses of
+// both phases within impulse(phase, generated only), the normal velocities after to |E_j| times
+// the v+ bound plus their rounding, and gamma0 to its rounding. A phase whose active set is
+// ambiguous at the state (its bound does not decide it) is not compared.
+TYPED_TEST(ImpactSetProperties, MatchesHighPrecisionReference) {
+  if constexpr (kNoTypes<TypeParam>) {
+    GTEST_SKIP() << "no [impacts] set in the model folders";
+  } else {
+    using Set = TypeParam;
+    constexpr std::size_t n = Set::kN, p = Set::kSetSize;
+    constexpr std::size_t kReferenceStates = 4;
+    impactgen::Diagnostics diags(Set::name());
+    const auto model = impactgen::load_model(Set::file(), diags);
+    ASSERT_TRUE(model) << diags.to_string();
+    std::vector<std::size_t> contacts;
+    for (std::size_t j = 0; j < p; ++j) contacts.push_back(Set::contact(j));
+    for (const Family family : kFamilies) {
+      Worst after(label<Set>(family, "reference: |v+_gen - v+_ref|_M / V"));
+      Worst inelastic(label<Set>(family, "reference: |u_gen - u_ref|_M / V"));
+      Worst impulses(label<Set>(family, "reference: |lambda_k,gen - lambda_k,ref|"));
+      Worst gammas(label<Set>(family, "reference: normal velocities before and after"));
+      const auto& states = states_of<Set>(family).states;
+      for (std::size_t i = 0; i < std::min(kReferenceStates, states.size()); ++i) {
+        const SetState<Set>& s = states[i];
+        const Outcome<Set> o = run(s, s.params);
+        ASSERT_EQ(o.status, ImpactStatus::ok) << describe(s, i);
+        const Bounds b = bounds(s, o);
+        const impactgen::ReferenceMultiImpact ref =
+            impactgen::reference_multi_impact(*model, contacts, exact_state<Set>(s), 50);
+        ASSERT_EQ(ref.status, ImpactStatus::ok) << ref.reason << " at " << describe(s, i);
+        const MassMetric<double>& m = s.data.metric;
+        auto to_vector = [](const std::vector<GiNaC::numeric>& x) {
+          Eigen::VectorXd out(static_cast<Eigen::Index>(x.size()));
+          for (std::size_t t = 0; t < x.size(); ++t)
+            out(static_cast<Eigen::Index>(t)) = x[t].to_double();
+          return out;
+        };
+        if (!b.ambiguous[0]) {
+          inelastic.add(m_norm(m, o.u - to_vector(ref.velocities_inelastic)) / b.v0_m, b.u_gen, s,
+                        i);
+          impulses.add((vec(o.out.lambda_phase1) - to_vector(ref.lambda_phase1)).norm(),
+                       b.impulse(0, false), s, i);
+        }
+        if (!b.ambiguous[0] && !b.ambiguous[1]) {
+          const Eigen::VectorXd v_ref = to_vector(ref.velocities_after);
+          after.add(m_norm(m, o.v - v_ref) / b.v0_m, b.v_gen, s, i);
+          impulses.add((vec(o.out.lambda_phase2) - to_vector(ref.lambda_phase2)).norm(),
+                       b.impulse(1, false), s, i);
+          for (std::size_t j = 0; j < p; ++j) {
+            const Eigen::Index ji = static_cast<Eigen::Index>(j);
+            // gamma+ = b_j . v+ + b0_j: |b_j . dv| <= |E_j| |dv|_M, plus its rounding
+            const double rounding =
+                n * kU * (s.data.B.row(ji).norm() * o.v.norm() + std::abs(s.data.b0(ji)));
+            gammas.add(
+                std::abs(o.out.normal_velocity_after[j] - ref.normal_velocity_after[j].to_double()),
+                m.inverse_norm(s.data.B.row(ji).transpose()) * b.v_gen * b.v0_m + rounding, s, i);
+          }
+        }
+        for (std::size_t j = 0; j < p; ++j) {
+          const Eigen::Index ji = static_cast<Eigen::Index>(j);
+          gammas.add(
+              std::abs(o.out.normal_velocity_before[j] - ref.normal_velocity_before[j].to_double()),
+              n * kU * (s.data.B.row(ji).norm() * vec(s.v0).norm() + std::abs(s.data.b0(ji))) +
+                  kU * std::abs(ref.normal_velocity_before[j].to_double()),
+              s, i);
+        }
+      }
+      after.expect_ok(0);
+      inelastic.expect_ok(0);
+      impulses.expect_ok(0);
+      gammas.expect_ok(static_cast<int>(std::min(kReferenceStates, states.size()) * p));
     }
   }
 }

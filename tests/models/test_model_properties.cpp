@@ -69,6 +69,8 @@
 
 #include "admissible_states.hpp"
 #include "fixture.hpp"
+#include "impact_bounds.hpp"
+#include "impact_reference.hpp"
 #include "impactgen/analysis/front_end.hpp"
 #include "impactgen/generic_impact.hpp"
 #include "impactgen/impact_checks.hpp"
@@ -80,6 +82,7 @@
 #include "metric_paths.hpp"
 #include "model_adapter.hpp"
 #include "model_lists.hpp"
+#include "plain_routine_reference.hpp"
 #include "reference_metric.hpp"
 #include "running_error.hpp"
 #include "seeds.hpp"
@@ -98,37 +101,6 @@ constexpr double kStressMassFactor = 1e3;       // mass parameters scaled within
 constexpr std::size_t kStatusStates = 16;       // states used for the status properties
 constexpr std::size_t kReferenceStates = 6;     // states compared with the exact reference
 constexpr int kCompetitorsPerState = 8;
-constexpr double kC = 16;  // see the file comment
-
-// epsilon / 2 of S
-template <typename S>
-constexpr double unit_roundoff() {
-  return static_cast<double>(std::numeric_limits<S>::epsilon()) / 2;
-}
-
-// the bounds' conditioning factors (file comment); a v2 model adds mass_factor = cond(H),
-// H = D^-1/2 M D^-1/2: the factorization of M(q) (LDL^T in the generated code, Cholesky in the
-// generic path) is backward stable with |dH| <= gamma_{n+1} (Higham, ASNA Thm 10.3), and the
-// impact in the M metric moves by at most cond(H) times that relative perturbation of the metric
-double kappa_cof(const Conditioning& c) {
-  return (c.cond_j * c.cond_j + 1) / std::sqrt(c.normal_ratio) + c.mass_factor;
-}
-double kappa_qr(const Conditioning& c) {
-  return (c.cond_j + 1) / std::sqrt(c.normal_ratio) + c.mass_factor;
-}
-double kappa_kkt(const Conditioning& c) {
-  return c.cond_j * c.cond_j + 1 / c.normal_ratio + c.mass_factor;
-}
-// the bound of the generated routine: its strategy's (header constant kStrategy)
-template <typename Model>
-double kappa_gen(const Conditioning& c) {
-  return Model::kQr ? kappa_qr(c) : kappa_cof(c);
-}
-
-// C n kappa u
-double tol(double kappa, std::size_t n, double u) {
-  return kC * static_cast<double>(n) * kappa * u;
-}
 
 // ---------------------------------------------------------------------------------------------
 // States, cached per model.
@@ -1100,9 +1072,10 @@ bool rational_model(const impactgen::Model& model) {
 }
 
 // (11) the generated double and long double results against the exact reference
-// (reference_impact on the exact rational values of the double inputs, t included): v within
-// tol_gen of each precision, mu relative within tol_gen, the impulse C^T lambda within tol_gen in
-// the kkt_residual scale; the reference's data (M: the masses for v1, C, c, b, b0, e) equals the
+// (reference_impact on the exact rational values of the double inputs, t included): every output
+// (impact_reference.hpp: v within tol_gen of each precision, mu relative within tol_gen, the
+// impulse C^T lambda within tol_gen in the kkt_residual scale, the normal velocities); the
+// reference's data (M: the masses for v1, C, c, b, b0, e) equals the
 // generated data within the running error bound of its evaluation (running_error.hpp) plus the
 // rounding of the reference to double (this also checks that Parameters<> is in model-file order).
 TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
@@ -1127,43 +1100,19 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
         << model->parameters[j].name;
   for (std::size_t i = 0; i < n; ++i)
     EXPECT_EQ(Model::coordinate_name(i), model->coordinates[i].name);
-  // exact value of a long double (64-bit significand split in two 32-bit halves)
-  auto exact_ld = [](LD x) {
-    int e = 0;
-    const LD m = std::frexp(x, &e);  // |m| in [0.5, 1)
-    const LD scaled = std::ldexp(m, 64);
-    const LD hi = std::trunc(std::ldexp(scaled, -32));
-    const LD lo = scaled - std::ldexp(hi, 32);
-    const numeric value =
-        numeric(static_cast<long>(hi)) * numeric(4294967296L) + numeric(static_cast<long>(lo));
-    return value * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(2), e - 64));
-  };
   const double u = unit_roundoff<double>();
   for (std::size_t c = 0; c < Model::kContacts; ++c) {
     Worst data(label<Model>(c, "reference data vs generated data"));
-    Worst vd(label<Model>(c, "double: |v - v_ref|_M / V"));
-    Worst vl(label<Model>(c, "long double: |v - v_ref|_M / V"));
-    Worst mu(label<Model>(c, "double: |mu - mu_ref| / |mu_ref|"));
-    Worst impulse(label<Model>(c, "double: bilateral impulse vs reference"));
+    ImpactReferenceWorst worst_double(label<Model>(c, "double"));
+    ImpactReferenceWorst worst_long_double(label<Model>(c, "long double"));
     const auto& states = state_sets<Model>()[c].states;
     for (std::size_t i = 0; i < kReferenceStates; ++i) {
       const AdmissibleState<Model>& s = states[i];
-      impactgen::ExactState exact;
-      for (std::size_t t = 0; t < n; ++t) {
-        exact.positions.push_back(impactgen::exact_value_of(s.q[t]));
-        exact.velocities.push_back(impactgen::exact_value_of(s.v0[t]));
-      }
-      for (double p : parameter_values<Model, double>(s.params))
-        exact.parameters.push_back(impactgen::exact_value_of(p));
-      exact.time = impactgen::exact_value_of(s.t);
-      const impactgen::ReferenceImpact ref = impactgen::reference_impact(*model, c, exact, 50);
+      const impactgen::ReferenceImpact ref =
+          impactgen::reference_impact(*model, c, exact_state<Model>(s), 50);
       ASSERT_EQ(ref.status, ImpactStatus::ok) << describe(s, i);
       EXPECT_EQ(ref.exact, rational);
       const std::vector<std::vector<numeric>> ref_M = reference_mass_matrix(ref);
-      const Generated<Model, double> gd = generated<Model, double>(s);
-      const Generated<Model, LD> gl = generated<Model, LD>(s);
-      ASSERT_EQ(gd.status, ImpactStatus::ok);
-      ASSERT_EQ(gl.status, ImpactStatus::ok);
       // data: the generated routines in Bounded arithmetic, each entry within its running error
       // bound of the exact value (and the reference rounded to double within u of it)
       {
@@ -1195,44 +1144,12 @@ TYPED_TEST(ModelProperties, MatchesHighPrecisionReference) {
         check(ref.contact_offset, Model::contact_offset(c, q.data(), t, params));
         check(ref.restitution, Model::restitution(c, params));
       }
-      // velocities, differences exact, in the exact metric
-      std::vector<numeric> dd(n), dl(n);
-      for (std::size_t t = 0; t < n; ++t) {
-        dd[t] = impactgen::exact_value_of(gd.result.velocities_after[t]) - ref.velocities_after[t];
-        dl[t] = exact_ld(gl.result.velocities_after[t]) - ref.velocities_after[t];
-      }
-      const numeric err_d2 = exact_quadratic_form(ref_M, dd);
-      const numeric err_l2 = exact_quadratic_form(ref_M, dl);
-      vd.add(std::sqrt(err_d2.to_double()) / s.scale, tol(kappa_gen<Model>(s.cond), n, u), s, i);
-      vl.add(std::sqrt(err_l2.to_double()) / s.scale,
-             tol(kappa_gen<Model>(s.cond), n, unit_roundoff<LD>()), s, i);
-      const double mu_ref = ref.mu.to_double();
-      mu.add(std::abs((impactgen::exact_value_of(gd.result.mu) - ref.mu).to_double()) /
-                 std::abs(mu_ref),
-             tol(kappa_gen<Model>(s.cond), n, u), s, i);
-      // |C^T (lambda - lambda_ref)|_{M^-1} against the kkt_residual scale
-      ASSERT_EQ(ref.multipliers.size(), r);
-      Eigen::VectorXd lam_diff(static_cast<Eigen::Index>(r));
-      Eigen::VectorXd v_ref(static_cast<Eigen::Index>(n));
-      for (std::size_t t = 0; t < n; ++t)
-        v_ref(static_cast<Eigen::Index>(t)) = ref.velocities_after[t].to_double();
-      double scale = s.v0_m + static_cast<double>(m_norm(s.data.metric, v_ref)) +
-                     std::abs(mu_ref) * inv_m_norm(s.data.metric, s.data.b);
-      for (std::size_t a = 0; a < r; ++a) {
-        lam_diff(static_cast<Eigen::Index>(a)) =
-            (impactgen::exact_value_of(gd.result.multipliers[a]) - ref.multipliers[a]).to_double();
-        scale += std::abs(ref.multipliers[a].to_double()) *
-                 inv_m_norm(s.data.metric, s.data.C.row(static_cast<Eigen::Index>(a)).transpose());
-      }
-      const Eigen::VectorXd imp = s.data.C.transpose() * lam_diff;
-      impulse.add(inv_m_norm(s.data.metric, imp) / scale, tol(kappa_gen<Model>(s.cond), n, u), s,
-                  i);
+      compare_impact_in<Model, double>(s, ref, describe(s, i), worst_double);
+      compare_impact_in<Model, LD>(s, ref, describe(s, i), worst_long_double);
     }
     data.expect_ok();
-    vd.expect_ok(static_cast<int>(kReferenceStates));
-    vl.expect_ok(static_cast<int>(kReferenceStates));
-    mu.expect_ok(static_cast<int>(kReferenceStates));
-    impulse.expect_ok(static_cast<int>(kReferenceStates));
+    worst_double.expect_ok(static_cast<int>(kReferenceStates));
+    worst_long_double.expect_ok(static_cast<int>(kReferenceStates));
   }
 }
 
