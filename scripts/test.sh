@@ -91,8 +91,8 @@ lint() {
 }
 
 # the suite under ASan + UBSan, g++ (the project's compiler), -O1 with line tables; 4 random
-# models instead of the Release build's 16 (each is a translation unit to build: the Release run
-# checks the values, this one the memory)
+# models instead of the Release build's 12 (their checks are built and run in this build too: the
+# Release run checks the values, this one the memory)
 asan() {
   local flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   cmake -S "$root" -B "$asan_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -17,6 +17,7 @@
 // a branch cut or the edge of its domain gets an infinite bound.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -186,20 +187,25 @@ RunningError<T> tan(const RunningError<T>& x) {
   return running_error_detail::monotone(x, [](T y) { return std::tan(y); });
 }
 
-// asin and acos are monotone on [-1, 1]; an interval beyond it has no bound
+namespace running_error_detail {
+
+// f monotone on [-1, 1] (asin, acos): an interval beyond it has no bound
+template <typename T, typename F>
+RunningError<T> on_unit_interval(const RunningError<T>& x, F f) {
+  if (!(lower(x) >= -1) || !(upper(x) <= 1)) return unbounded(f(x.value()));
+  return monotone(x, f);
+}
+
+}  // namespace running_error_detail
+
+// asin and acos are monotone on [-1, 1]
 template <typename T>
 RunningError<T> asin(const RunningError<T>& x) {
-  using running_error_detail::lower, running_error_detail::upper;
-  if (!(lower(x) >= -1) || !(upper(x) <= 1))
-    return running_error_detail::unbounded(std::asin(x.value()));
-  return running_error_detail::monotone(x, [](T y) { return std::asin(y); });
+  return running_error_detail::on_unit_interval(x, [](T y) { return std::asin(y); });
 }
 template <typename T>
 RunningError<T> acos(const RunningError<T>& x) {
-  using running_error_detail::lower, running_error_detail::upper;
-  if (!(lower(x) >= -1) || !(upper(x) <= 1))
-    return running_error_detail::unbounded(std::acos(x.value()));
-  return running_error_detail::monotone(x, [](T y) { return std::acos(y); });
+  return running_error_detail::on_unit_interval(x, [](T y) { return std::acos(y); });
 }
 
 // atan, sinh and tanh are increasing everywhere

@@ -126,7 +126,7 @@ std::string term(Choices& rng, const std::vector<std::string>& vars, int depth) 
     case 18:
       return "hypot(" + x + ", a)";
     default:
-      return "cosh(" + x + "/2)/(" + "a + (" + y + ")^2)";
+      return "cosh(sin(" + x + "))/(" + "a + (" + y + ")^2)";  // bounded: M(q) stays finite
   }
 }
 
