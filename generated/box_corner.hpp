@@ -303,11 +303,13 @@ inline Scalar normal_velocity_corner(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 170
+// Total ops: 218
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -362,43 +364,69 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   const Scalar _tmp13 = _tmp12 * _tmp12;
   const Scalar _tmp14 = -M_pitch_pitch + inv_D_yaw * _tmp13;
   const Scalar _tmp15 = Scalar(1) / _tmp14;
-  const Scalar inv_D_z = Scalar(1) / params.m;
-  const Scalar _tmp16 = _tmp10 * _tmp10;
-  const Scalar _tmp17 = _tmp3 * _tmp3;
-  const Scalar _tmp18 = params.m * params.m;
+  const Scalar inv_D_y = Scalar(1) / params.m;
+  const Scalar _tmp16 = Scalar(1) / (M_yaw_yaw * M_yaw_yaw);
+  const Scalar _tmp17 = _tmp10 * _tmp10;
+  const Scalar _tmp18 = _tmp3 * _tmp3;
+  const Scalar _tmp19 = params.m * params.m;
   const Scalar D_roll = M_roll_roll
-      + (Scalar(1) / Scalar(144)) * _tmp16 * _tmp13 * _tmp17 * _tmp18 * _tmp15 / (M_yaw_yaw
-      * M_yaw_yaw) - (Scalar(1) / Scalar(144)) * _tmp16 * inv_D_yaw * _tmp17 * _tmp18;
+      + (Scalar(1) / Scalar(144)) * _tmp16 * _tmp17 * _tmp13 * _tmp18 * _tmp19 * _tmp15
+      - (Scalar(1) / Scalar(144)) * _tmp17 * inv_D_yaw * _tmp18 * _tmp19;
   const Scalar inv_D_roll = Scalar(1) / D_roll;
-  const Scalar _tmp19 = -b_corner_roll
+  const Scalar _tmp20 = -b_corner_roll
       + (Scalar(1) / Scalar(12)) * params.m * b_corner_pitch * _tmp3 * inv_D_yaw * _tmp12 * _tmp10
       * _tmp15;
-  const Scalar _tmp20 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp15 + inv_D_z
-      + inv_D_roll * _tmp19 * _tmp19);
-  const Scalar _tmp21 = params.e + Scalar(1);
-  const Scalar _tmp22 = -_tmp20 * gamma0_corner * _tmp21 * inv_D_z;
-  const Scalar v_after_2 = v0[2] + _tmp22;
-  const Scalar _tmp23 = -b_corner_pitch * _tmp15
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp19 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp12
+  const Scalar _tmp21 = Scalar(1) / (-b_corner_pitch * b_corner_pitch * _tmp15 + inv_D_y
+      + inv_D_roll * _tmp20 * _tmp20);
+  const Scalar _tmp22 = params.e + Scalar(1);
+  const Scalar _tmp23 = -_tmp21 * gamma0_corner * _tmp22 * inv_D_y;
+  const Scalar v_after_2 = v0[2] + _tmp23;
+  const Scalar _tmp24 = -b_corner_pitch * _tmp15
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp12
       * _tmp10 * _tmp15;
   const Scalar v_after_3 = v0[3]
-      - (-(Scalar(1) / Scalar(12)) * params.m * _tmp19 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp10
-      + _tmp23 * inv_D_yaw * _tmp12) * _tmp20 * gamma0_corner * _tmp21;
-  const Scalar _tmp24 = -v0[4] + _tmp20 * gamma0_corner * _tmp23 * _tmp21;
-  const Scalar v_after_4 = -_tmp24;
-  const Scalar _tmp25 = v0[5] + _tmp20 * gamma0_corner * _tmp19 * _tmp21 * inv_D_roll;
-  const Scalar v_after_5 = _tmp25;
-  const Scalar mu = _tmp20 * gamma0_corner * _tmp21;
-  const Scalar gamma_after = _tmp25 * b_corner_roll + v0[2] + _tmp22 - b_corner_pitch * _tmp24;
-  const Scalar det_ratio = -_tmp14 * D_roll / (M_roll_roll * M_pitch_pitch);
+      - (-(Scalar(1) / Scalar(12)) * params.m * _tmp20 * _tmp3 * inv_D_yaw * inv_D_roll * _tmp10
+      + _tmp24 * inv_D_yaw * _tmp12) * _tmp21 * gamma0_corner * _tmp22;
+  const Scalar _tmp25 = -v0[4] + _tmp21 * gamma0_corner * _tmp24 * _tmp22;
+  const Scalar v_after_4 = -_tmp25;
+  const Scalar _tmp26 = v0[5] + _tmp21 * gamma0_corner * _tmp20 * _tmp22 * inv_D_roll;
+  const Scalar v_after_5 = _tmp26;
+  const Scalar mu = _tmp21 * gamma0_corner * _tmp22;
+  const Scalar gamma_after = _tmp26 * b_corner_roll + v0[2] + _tmp23 - b_corner_pitch * _tmp25;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar M_roll_yaw = -(Scalar(1) / Scalar(12)) * params.m * _tmp3 * _tmp10;
+  const Scalar Linv_pitch_yaw = inv_D_yaw * _tmp12;
+  const Scalar Linv_roll_pitch = -(Scalar(1) / Scalar(12)) * params.m * _tmp3 * inv_D_yaw * _tmp12
+      * _tmp10 * _tmp15;
+  const Scalar Linv_roll_yaw = -(Scalar(1) / Scalar(12)) * params.m * _tmp16 * _tmp3 * _tmp13
+      * _tmp10 * _tmp15 + (Scalar(1) / Scalar(12)) * params.m * _tmp3 * inv_D_yaw * _tmp10;
+  const Scalar H_inverse_trace = -(M_yaw_yaw * Linv_pitch_yaw * Linv_pitch_yaw
+      + M_pitch_pitch) * _tmp15 + (M_roll_roll + Linv_roll_pitch * Linv_roll_pitch * M_pitch_pitch
+      + M_yaw_yaw * Linv_roll_yaw * Linv_roll_yaw) * inv_D_roll + Scalar(4);
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / ((Scalar(2) * inv_D_yaw * _tmp13
+      / M_pitch_pitch + Scalar(2) * M_roll_yaw * M_roll_yaw * inv_D_yaw / M_roll_roll
+      + Scalar(6)) * H_inverse_trace * H_inverse_trace);
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = params.m;
+  const Scalar mass_pivot_2 = params.m;
+  const Scalar mass_pivot_3 = M_yaw_yaw;
+  const Scalar mass_pivot_4 = -_tmp14;
+  const Scalar mass_pivot_5 = D_roll;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0)
       + v_after_5 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
+      !(mass_pivot_4 > Scalar(0)) ||
+      !(mass_pivot_5 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {

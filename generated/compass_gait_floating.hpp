@@ -236,11 +236,13 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 126
+// Total ops: 203
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -263,7 +265,8 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar inv_D_xh = Scalar(1) / (Scalar(2) * params.m + params.mh);
+  const Scalar M_xh_xh = Scalar(2) * params.m + params.mh;
+  const Scalar inv_D_xh = Scalar(1) / M_xh_xh;
   const Scalar _tmp1 = params.a - params.l;
   const Scalar _tmp2 = _tmp1 * _tmp1;
   const Scalar _tmp3 = cos(q[2]);
@@ -281,29 +284,60 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar D_th_sw = _tmp9 * _tmp9 * _tmp7 - _tmp2 * _tmp8 * _tmp8 * inv_D_xh * _tmp4
       + M_th_st_th_st - _tmp2 * _tmp0 * _tmp0 * inv_D_xh * _tmp4;
   const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
-  const Scalar bu_heel_th_st = params.m * inv_D_xh * _tmp1 * _tmp5;
-  const Scalar _tmp10 = Scalar(1) / (inv_D_xh + bu_heel_th_sw * bu_heel_th_sw * inv_D_th_sw
-      - _tmp7 * bu_heel_th_st * bu_heel_th_st);
+  const Scalar Linv_th_st_yh = params.m * inv_D_xh * _tmp1 * _tmp5;
+  const Scalar _tmp10 = Linv_th_st_yh * Linv_th_st_yh;
+  const Scalar _tmp11 = Scalar(1) / (inv_D_xh + bu_heel_th_sw * bu_heel_th_sw * inv_D_th_sw
+      - _tmp7 * _tmp10);
   const Scalar Rv_heel_th_st = _tmp7 * bu_heel_th_sw * inv_D_th_sw * _tmp9
       + params.m * _tmp7 * inv_D_xh * _tmp1 * _tmp5;
-  const Scalar v_after_0 = -_tmp10 * (params.m * bu_heel_th_sw * inv_D_xh * _tmp1 * _tmp8
+  const Scalar v_after_0 = -_tmp11 * (params.m * bu_heel_th_sw * inv_D_xh * _tmp1 * _tmp8
       * inv_D_th_sw - Rv_heel_th_st * params.m * inv_D_xh * _tmp1 * _tmp3) * gamma0_heel + v0[0];
-  const Scalar _tmp11 = inv_D_xh + params.m * bu_heel_th_sw * inv_D_xh * _tmp1 * inv_D_th_sw * _tmp0
+  const Scalar _tmp12 = inv_D_xh + params.m * bu_heel_th_sw * inv_D_xh * _tmp1 * inv_D_th_sw * _tmp0
       - Rv_heel_th_st * params.m * inv_D_xh * _tmp1 * _tmp5;
-  const Scalar v_after_1 = -_tmp10 * _tmp11 * gamma0_heel + v0[1];
-  const Scalar v_after_2 = v0[2] + Rv_heel_th_st * _tmp10 * gamma0_heel;
-  const Scalar _tmp12 = v0[3] - bu_heel_th_sw * _tmp10 * gamma0_heel * inv_D_th_sw;
-  const Scalar v_after_3 = _tmp12;
-  const Scalar mu = _tmp10 * gamma0_heel;
-  const Scalar gamma_after = v0[1] + _tmp12 * params.l * _tmp0 - _tmp10 * _tmp11 * gamma0_heel;
-  const Scalar det_ratio = -_tmp6 * D_th_sw / (M_th_st_th_st * M_th_st_th_st);
+  const Scalar v_after_1 = -_tmp11 * _tmp12 * gamma0_heel + v0[1];
+  const Scalar v_after_2 = v0[2] + Rv_heel_th_st * _tmp11 * gamma0_heel;
+  const Scalar _tmp13 = v0[3] - bu_heel_th_sw * _tmp11 * gamma0_heel * inv_D_th_sw;
+  const Scalar v_after_3 = _tmp13;
+  const Scalar mu = _tmp11 * gamma0_heel;
+  const Scalar gamma_after = v0[1] + _tmp13 * params.l * _tmp0 - _tmp11 * _tmp12 * gamma0_heel;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar M_th_sw_yh = -params.m * _tmp1 * _tmp0;
+  const Scalar inv_M_th_st_th_st = Scalar(1) / M_th_st_th_st;
+  const Scalar M_th_st_yh = -params.m * _tmp1 * _tmp5;
+  const Scalar M_th_sw_xh = -params.m * _tmp1 * _tmp8;
+  const Scalar M_th_st_xh = -params.m * _tmp1 * _tmp3;
+  const Scalar Linv_th_st_xh = params.m * inv_D_xh * _tmp1 * _tmp3;
+  const Scalar Linv_th_sw_th_st = -_tmp7 * _tmp9;
+  const Scalar _tmp14 = -params.m * inv_D_xh * _tmp1 * _tmp0
+      + params.m * _tmp7 * inv_D_xh * _tmp1 * _tmp9 * _tmp5;
+  const Scalar _tmp15 = params.m * _tmp7 * inv_D_xh * _tmp1 * _tmp3 * _tmp9
+      - params.m * inv_D_xh * _tmp1 * _tmp8;
+  const Scalar H_inverse_trace = -(M_xh_xh * _tmp10 + M_th_st_th_st
+      + M_xh_xh * Linv_th_st_xh * Linv_th_st_xh) * _tmp7
+      + (_tmp2 * params.m * Linv_th_sw_th_st * Linv_th_sw_th_st + M_xh_xh * _tmp14 * _tmp14
+      + M_th_st_th_st + _tmp15 * _tmp15 * M_xh_xh) * inv_D_th_sw + Scalar(2);
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / ((Scalar(2) * inv_D_xh * M_th_sw_yh
+      * M_th_sw_yh * inv_M_th_st_th_st
+      + Scalar(2) * M_th_st_yh * M_th_st_yh * inv_D_xh * inv_M_th_st_th_st
+      + Scalar(2) * inv_D_xh * M_th_sw_xh * M_th_sw_xh * inv_M_th_st_th_st
+      + Scalar(2) * inv_D_xh * M_th_st_xh * M_th_st_xh * inv_M_th_st_th_st
+      + Scalar(4)) * H_inverse_trace * H_inverse_trace);
+  const Scalar mass_pivot_0 = M_xh_xh;
+  const Scalar mass_pivot_1 = M_xh_xh;
+  const Scalar mass_pivot_2 = -_tmp6;
+  const Scalar mass_pivot_3 = D_th_sw;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {
@@ -373,11 +407,13 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 129
+// Total ops: 210
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -400,7 +436,8 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar inv_D_xh = Scalar(1) / (Scalar(2) * params.m + params.mh);
+  const Scalar M_xh_xh = Scalar(2) * params.m + params.mh;
+  const Scalar inv_D_xh = Scalar(1) / M_xh_xh;
   const Scalar _tmp2 = params.a - params.l;
   const Scalar _tmp3 = _tmp2 * _tmp2;
   const Scalar _tmp4 = cos(q[2]);
@@ -434,14 +471,45 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   const Scalar v_after_3 = _tmp14;
   const Scalar mu = -_tmp1 * _tmp13;
   const Scalar gamma_after = Rv_heel_slip_xh * _tmp1 * _tmp13 - v0[0] - params.l * _tmp14 * _tmp0;
-  const Scalar det_ratio = -_tmp7 * D_th_sw / (M_th_st_th_st * M_th_st_th_st);
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar M_th_sw_yh = -params.m * _tmp2 * _tmp9;
+  const Scalar inv_M_th_st_th_st = Scalar(1) / M_th_st_th_st;
+  const Scalar M_th_st_yh = -params.m * _tmp2 * _tmp6;
+  const Scalar M_th_sw_xh = -params.m * _tmp2 * _tmp0;
+  const Scalar M_th_st_xh = -params.m * _tmp2 * _tmp4;
+  const Scalar Linv_th_st_yh = params.m * inv_D_xh * _tmp2 * _tmp6;
+  const Scalar Linv_th_st_xh = params.m * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar Linv_th_sw_th_st = -_tmp8 * _tmp10;
+  const Scalar _tmp15 = -params.m * inv_D_xh * _tmp2 * _tmp9
+      + params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp10 * _tmp6;
+  const Scalar _tmp16 = params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4 * _tmp10
+      - params.m * inv_D_xh * _tmp2 * _tmp0;
+  const Scalar H_inverse_trace = -(M_xh_xh * Linv_th_st_yh * Linv_th_st_yh + M_th_st_th_st
+      + M_xh_xh * Linv_th_st_xh * Linv_th_st_xh) * _tmp8
+      + (_tmp3 * params.m * Linv_th_sw_th_st * Linv_th_sw_th_st + M_xh_xh * _tmp15 * _tmp15
+      + M_th_st_th_st + _tmp16 * _tmp16 * M_xh_xh) * inv_D_th_sw + Scalar(2);
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / ((Scalar(2) * inv_D_xh * M_th_sw_yh
+      * M_th_sw_yh * inv_M_th_st_th_st
+      + Scalar(2) * M_th_st_yh * M_th_st_yh * inv_D_xh * inv_M_th_st_th_st
+      + Scalar(2) * inv_D_xh * M_th_sw_xh * M_th_sw_xh * inv_M_th_st_th_st
+      + Scalar(2) * inv_D_xh * M_th_st_xh * M_th_st_xh * inv_M_th_st_th_st
+      + Scalar(4)) * H_inverse_trace * H_inverse_trace);
+  const Scalar mass_pivot_0 = M_xh_xh;
+  const Scalar mass_pivot_1 = M_xh_xh;
+  const Scalar mass_pivot_2 = -_tmp7;
+  const Scalar mass_pivot_3 = D_th_sw;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {
@@ -537,11 +605,13 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 //   active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 187
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0).
+// Total ops (before the LCP): 256
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -625,21 +695,52 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar e_1 = Scalar(0);
   const Scalar M_0_0 = M_xh_xh;
   const Scalar M_0_1 = Scalar(0);
-  const Scalar M_0_2 = -params.m * _tmp2 * _tmp4;
-  const Scalar M_0_3 = -params.m * _tmp2 * _tmp1;
+  const Scalar M_th_st_xh = -params.m * _tmp2 * _tmp4;
+  const Scalar M_0_2 = M_th_st_xh;
+  const Scalar M_th_sw_xh = -params.m * _tmp2 * _tmp1;
+  const Scalar M_0_3 = M_th_sw_xh;
   const Scalar M_1_1 = M_xh_xh;
-  const Scalar M_1_2 = -params.m * _tmp2 * _tmp6;
-  const Scalar M_1_3 = -params.m * _tmp2 * _tmp0;
+  const Scalar M_th_st_yh = -params.m * _tmp2 * _tmp6;
+  const Scalar M_1_2 = M_th_st_yh;
+  const Scalar M_th_sw_yh = -params.m * _tmp2 * _tmp0;
+  const Scalar M_1_3 = M_th_sw_yh;
   const Scalar M_2_2 = M_th_st_th_st;
   const Scalar M_2_3 = Scalar(0);
   const Scalar M_3_3 = M_th_st_th_st;
   const Scalar nr_0 = Scalar(1);
   const Scalar nr_1 = Scalar(1);
-  const Scalar det_ratio = -_tmp7 * D_th_sw / (M_th_st_th_st * M_th_st_th_st);
+  const Scalar det_ratio = Scalar(1);
+  const Scalar inv_M_th_st_th_st = Scalar(1) / M_th_st_th_st;
+  const Scalar Linv_th_st_yh = params.m * inv_D_xh * _tmp2 * _tmp6;
+  const Scalar Linv_th_st_xh = params.m * inv_D_xh * _tmp2 * _tmp4;
+  const Scalar Linv_th_sw_th_st = -_tmp8 * _tmp9;
+  const Scalar _tmp13 = -params.m * inv_D_xh * _tmp2 * _tmp0
+      + params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp9 * _tmp6;
+  const Scalar _tmp14 = params.m * _tmp8 * inv_D_xh * _tmp2 * _tmp4 * _tmp9
+      - params.m * inv_D_xh * _tmp2 * _tmp1;
+  const Scalar H_inverse_trace = -(M_xh_xh * Linv_th_st_yh * Linv_th_st_yh + M_th_st_th_st
+      + M_xh_xh * Linv_th_st_xh * Linv_th_st_xh) * _tmp8
+      + (_tmp3 * params.m * Linv_th_sw_th_st * Linv_th_sw_th_st + M_xh_xh * _tmp13 * _tmp13
+      + M_th_st_th_st + _tmp14 * _tmp14 * M_xh_xh) * inv_D_th_sw + Scalar(2);
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / ((Scalar(2) * inv_D_xh * M_th_sw_yh
+      * M_th_sw_yh * inv_M_th_st_th_st
+      + Scalar(2) * M_th_st_yh * M_th_st_yh * inv_D_xh * inv_M_th_st_th_st
+      + Scalar(2) * inv_D_xh * M_th_sw_xh * M_th_sw_xh * inv_M_th_st_th_st
+      + Scalar(2) * inv_D_xh * M_th_st_xh * M_th_st_xh * inv_M_th_st_th_st
+      + Scalar(4)) * H_inverse_trace * H_inverse_trace);
+  const Scalar mass_pivot_0 = M_xh_xh;
+  const Scalar mass_pivot_1 = M_xh_xh;
+  const Scalar mass_pivot_2 = -_tmp7;
+  const Scalar mass_pivot_3 = D_th_sw;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared)) {
     return ::impactgen::ImpactStatus::degenerate;

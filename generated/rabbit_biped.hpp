@@ -346,11 +346,13 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 488
+// Total ops: 752
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -376,8 +378,9 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp2 = cos(q[6]);
-  const Scalar inv_D_x_hip = Scalar(1) / (Scalar(2) * params.m_femur + params.m_torso
-      + Scalar(2) * params.m_tibia);
+  const Scalar M_x_hip_x_hip = Scalar(2) * params.m_femur + params.m_torso
+      + Scalar(2) * params.m_tibia;
+  const Scalar inv_D_x_hip = Scalar(1) / M_x_hip_x_hip;
   const Scalar _tmp3 = params.m_torso * params.m_torso;
   const Scalar _tmp4 = params.c_torso * params.c_torso;
   const Scalar _tmp5 = sin(q[2]);
@@ -399,133 +402,234 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar _tmp11 = cos(q[3]);
   const Scalar M_th_femur1_x_hip = params.c_femur * params.m_femur * _tmp11
       + params.l_femur * params.m_tibia * _tmp11;
-  const Scalar _tmp12 = sin(q[3]);
-  const Scalar M_th_femur1_y_hip = params.c_femur * params.m_femur * _tmp12
-      + params.l_femur * params.m_tibia * _tmp12;
+  const Scalar _tmp12 = M_th_femur1_x_hip * M_th_femur1_x_hip;
+  const Scalar _tmp13 = sin(q[3]);
+  const Scalar M_th_femur1_y_hip = params.c_femur * params.m_femur * _tmp13
+      + params.l_femur * params.m_tibia * _tmp13;
+  const Scalar _tmp14 = M_th_femur1_y_hip * M_th_femur1_y_hip;
   const Scalar E_th_femur1_th_torso = params.c_torso * inv_D_x_hip * params.m_torso
       * M_th_femur1_y_hip * _tmp5
       + params.c_torso * inv_D_x_hip * M_th_femur1_x_hip * params.m_torso * _tmp6;
   const Scalar M_th_femur1_th_femur1 = params.m_femur * params.c_femur * params.c_femur
       + params.I_femur + params.l_femur * params.l_femur * params.m_tibia;
-  const Scalar _tmp13 = -M_th_femur1_th_femur1;
-  const Scalar _tmp14 = inv_D_x_hip * M_th_femur1_x_hip * M_th_femur1_x_hip
-      + M_th_femur1_y_hip * M_th_femur1_y_hip * inv_D_x_hip
-      - E_th_femur1_th_torso * E_th_femur1_th_torso * _tmp8 + _tmp13;
-  const Scalar _tmp15 = Scalar(1) / _tmp14;
-  const Scalar _tmp16 = -(params.c_tibia * params.l_femur * _tmp9 * params.m_tibia * _tmp12
-      + params.c_tibia * params.l_femur * _tmp10 * params.m_tibia * _tmp11)
+  const Scalar _tmp15 = -M_th_femur1_th_femur1;
+  const Scalar _tmp16 = inv_D_x_hip * _tmp12 + _tmp14 * inv_D_x_hip
+      - E_th_femur1_th_torso * E_th_femur1_th_torso * _tmp8 + _tmp15;
+  const Scalar _tmp17 = Scalar(1) / _tmp16;
+  const Scalar M_th_tibia1_th_femur1 = params.c_tibia * params.l_femur * _tmp9 * params.m_tibia
+      * _tmp13 + params.c_tibia * params.l_femur * _tmp10 * params.m_tibia * _tmp11;
+  const Scalar _tmp18 = -M_th_tibia1_th_femur1
       + params.c_tibia * _tmp9 * inv_D_x_hip * params.m_tibia * M_th_femur1_y_hip
       - E_th_tibia1_th_torso * _tmp8 * E_th_femur1_th_torso
       + params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip;
-  const Scalar _tmp17 = params.m_tibia * params.m_tibia;
-  const Scalar _tmp18 = params.c_tibia * params.c_tibia;
-  const Scalar M_th_tibia1_th_tibia1 = params.m_tibia * _tmp18 + params.I_tibia;
+  const Scalar _tmp19 = params.m_tibia * params.m_tibia;
+  const Scalar _tmp20 = params.c_tibia * params.c_tibia;
+  const Scalar M_th_tibia1_th_tibia1 = params.m_tibia * _tmp20 + params.I_tibia;
   const Scalar D_th_tibia1 = E_th_tibia1_th_torso * E_th_tibia1_th_torso * _tmp8
-      + _tmp15 * _tmp16 * _tmp16 - inv_D_x_hip * _tmp9 * _tmp9 * _tmp17 * _tmp18
-      - inv_D_x_hip * _tmp10 * _tmp10 * _tmp17 * _tmp18 + M_th_tibia1_th_tibia1;
+      + _tmp17 * _tmp18 * _tmp18 - inv_D_x_hip * _tmp9 * _tmp9 * _tmp19 * _tmp20
+      - inv_D_x_hip * _tmp10 * _tmp10 * _tmp19 * _tmp20 + M_th_tibia1_th_tibia1;
   const Scalar inv_D_th_tibia1 = Scalar(1) / D_th_tibia1;
-  const Scalar _tmp19 = params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip
+  const Scalar _tmp21 = params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip
       - _tmp8 * E_th_tibia2_th_torso * E_th_femur1_th_torso
       + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0 * M_th_femur1_y_hip;
-  const Scalar E_th_tibia2_th_tibia1 = -_tmp10 * _tmp2 * inv_D_x_hip * _tmp17 * _tmp18
-      - _tmp9 * inv_D_x_hip * _tmp0 * _tmp17 * _tmp18
-      + E_th_tibia1_th_torso * _tmp8 * E_th_tibia2_th_torso + _tmp16 * _tmp15 * _tmp19;
-  const Scalar bu_heel_th_femur1 = params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp5
+  const Scalar E_th_tibia2_th_tibia1 = -_tmp10 * _tmp2 * inv_D_x_hip * _tmp19 * _tmp20
+      - _tmp9 * inv_D_x_hip * _tmp0 * _tmp19 * _tmp20
+      + E_th_tibia1_th_torso * _tmp8 * E_th_tibia2_th_torso + _tmp18 * _tmp17 * _tmp21;
+  const Scalar Linv_th_femur1_y_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp5
       * E_th_femur1_th_torso - inv_D_x_hip * M_th_femur1_y_hip;
-  const Scalar _tmp20 = -E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso
-      * _tmp8 * _tmp5 + _tmp16 * bu_heel_th_femur1 * _tmp15
+  const Scalar _tmp22 = -E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso
+      * _tmp8 * _tmp5 + _tmp18 * Linv_th_femur1_y_hip * _tmp17
       + params.c_tibia * _tmp9 * inv_D_x_hip * params.m_tibia;
-  const Scalar _tmp21 = cos(q[5]);
-  const Scalar M_th_femur2_x_hip = params.l_femur * _tmp21 * params.m_tibia
-      + params.c_femur * _tmp21 * params.m_femur;
+  const Scalar _tmp23 = cos(q[5]);
+  const Scalar M_th_femur2_x_hip = params.l_femur * _tmp23 * params.m_tibia
+      + params.c_femur * _tmp23 * params.m_femur;
   const Scalar M_th_femur2_y_hip = params.l_femur * _tmp1 * params.m_tibia
       + _tmp1 * params.c_femur * params.m_femur;
   const Scalar E_th_femur2_th_torso = params.c_torso * inv_D_x_hip * params.m_torso
       * M_th_femur2_y_hip * _tmp5
       + params.c_torso * inv_D_x_hip * M_th_femur2_x_hip * params.m_torso * _tmp6;
-  const Scalar _tmp22 = inv_D_x_hip * M_th_femur2_y_hip * M_th_femur1_y_hip
+  const Scalar _tmp24 = inv_D_x_hip * M_th_femur2_y_hip * M_th_femur1_y_hip
       + inv_D_x_hip * M_th_femur1_x_hip * M_th_femur2_x_hip
       - _tmp8 * E_th_femur2_th_torso * E_th_femur1_th_torso;
-  const Scalar _tmp23 = -E_th_tibia1_th_torso * _tmp8 * E_th_femur2_th_torso
-      - _tmp16 * _tmp15 * _tmp22
+  const Scalar _tmp25 = -E_th_tibia1_th_torso * _tmp8 * E_th_femur2_th_torso
+      - _tmp18 * _tmp17 * _tmp24
       + params.c_tibia * _tmp9 * inv_D_x_hip * params.m_tibia * M_th_femur2_y_hip
       + params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia * M_th_femur2_x_hip;
+  const Scalar M_th_tibia2_th_femur2 = params.c_tibia * params.l_femur * _tmp2 * _tmp23
+      * params.m_tibia + params.c_tibia * params.l_femur * _tmp1 * params.m_tibia * _tmp0;
   const Scalar E_th_tibia2_th_femur2 = -params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia
       * M_th_femur2_x_hip + _tmp8 * E_th_femur2_th_torso * E_th_tibia2_th_torso
-      + _tmp23 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1
-      + params.c_tibia * params.l_femur * _tmp2 * _tmp21 * params.m_tibia
-      + params.c_tibia * params.l_femur * _tmp1 * params.m_tibia * _tmp0
+      + _tmp25 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia2_th_femur2
       - params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0 * M_th_femur2_y_hip
-      + _tmp15 * _tmp19 * _tmp22;
-  const Scalar _tmp24 = _tmp23 * _tmp23 * inv_D_th_tibia1 + _tmp13
-      + inv_D_x_hip * M_th_femur2_x_hip * M_th_femur2_x_hip
-      - E_th_femur2_th_torso * E_th_femur2_th_torso * _tmp8 - _tmp15 * _tmp22 * _tmp22
-      + M_th_femur2_y_hip * M_th_femur2_y_hip * inv_D_x_hip;
-  const Scalar _tmp25 = Scalar(1) / _tmp24;
-  const Scalar _tmp26 = inv_D_x_hip * M_th_femur2_y_hip + _tmp23 * inv_D_th_tibia1 * _tmp20
-      - params.l_femur * _tmp1
-      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * E_th_femur2_th_torso * _tmp5
-      + bu_heel_th_femur1 * _tmp15 * _tmp22;
+      + _tmp17 * _tmp21 * _tmp24;
+  const Scalar _tmp26 = M_th_femur2_x_hip * M_th_femur2_x_hip;
+  const Scalar _tmp27 = M_th_femur2_y_hip * M_th_femur2_y_hip;
+  const Scalar _tmp28 = _tmp25 * _tmp25 * inv_D_th_tibia1 + _tmp15 + inv_D_x_hip * _tmp26
+      - E_th_femur2_th_torso * E_th_femur2_th_torso * _tmp8 - _tmp17 * _tmp24 * _tmp24
+      + _tmp27 * inv_D_x_hip;
+  const Scalar _tmp29 = Scalar(1) / _tmp28;
+  const Scalar L_th_femur2_y_hip = inv_D_x_hip * M_th_femur2_y_hip;
+  const Scalar _tmp30 = _tmp25 * inv_D_th_tibia1 * _tmp22;
+  const Scalar _tmp31 = -params.c_torso * inv_D_x_hip * params.m_torso * _tmp8
+      * E_th_femur2_th_torso * _tmp5;
+  const Scalar _tmp32 = Linv_th_femur1_y_hip * _tmp17 * _tmp24;
+  const Scalar _tmp33 = L_th_femur2_y_hip + _tmp30 - params.l_femur * _tmp1 + _tmp31 + _tmp32;
   const Scalar bu_heel_th_tibia2 = -params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0
       + params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp5 * E_th_tibia2_th_torso
-      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp20 + _tmp0 * params.l_tibia
-      - bu_heel_th_femur1 * _tmp15 * _tmp19 - E_th_tibia2_th_femur2 * _tmp25 * _tmp26;
-  const Scalar D_th_tibia2 = _tmp25 * E_th_tibia2_th_femur2 * E_th_tibia2_th_femur2
-      + _tmp15 * _tmp19 * _tmp19 + E_th_tibia2_th_torso * E_th_tibia2_th_torso * _tmp8
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp22 + _tmp0 * params.l_tibia
+      - Linv_th_femur1_y_hip * _tmp17 * _tmp21 - E_th_tibia2_th_femur2 * _tmp29 * _tmp33;
+  const Scalar D_th_tibia2 = _tmp29 * E_th_tibia2_th_femur2 * E_th_tibia2_th_femur2
+      + _tmp17 * _tmp21 * _tmp21 + E_th_tibia2_th_torso * E_th_tibia2_th_torso * _tmp8
       - inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia1_th_tibia1
-      - inv_D_x_hip * _tmp2 * _tmp2 * _tmp17 * _tmp18
-      - _tmp0 * _tmp0 * inv_D_x_hip * _tmp17 * _tmp18;
+      - inv_D_x_hip * _tmp2 * _tmp2 * _tmp19 * _tmp20
+      - _tmp0 * _tmp0 * inv_D_x_hip * _tmp19 * _tmp20;
   const Scalar inv_D_th_tibia2 = Scalar(1) / D_th_tibia2;
-  const Scalar _tmp27 = _tmp25 * _tmp26
-      + E_th_tibia2_th_femur2 * bu_heel_th_tibia2 * _tmp25 * inv_D_th_tibia2;
-  const Scalar Rv_heel_th_tibia1 = -_tmp23 * inv_D_th_tibia1 * _tmp27 + inv_D_th_tibia1 * _tmp20
+  const Scalar _tmp34 = _tmp29 * _tmp33
+      + E_th_tibia2_th_femur2 * bu_heel_th_tibia2 * _tmp29 * inv_D_th_tibia2;
+  const Scalar Rv_heel_th_tibia1 = -_tmp25 * inv_D_th_tibia1 * _tmp34 + inv_D_th_tibia1 * _tmp22
       + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * bu_heel_th_tibia2 * inv_D_th_tibia2;
-  const Scalar Rv_heel_th_femur1 = -Rv_heel_th_tibia1 * _tmp16 * _tmp15 + _tmp15 * _tmp27 * _tmp22
-      + _tmp15 * bu_heel_th_tibia2 * _tmp19 * inv_D_th_tibia2 + bu_heel_th_femur1 * _tmp15;
+  const Scalar Rv_heel_th_femur1 = -Rv_heel_th_tibia1 * _tmp18 * _tmp17 + _tmp17 * _tmp34 * _tmp24
+      + _tmp17 * bu_heel_th_tibia2 * _tmp21 * inv_D_th_tibia2 + Linv_th_femur1_y_hip * _tmp17;
   const Scalar Rv_heel_th_torso = -bu_heel_th_tibia2 * _tmp8 * inv_D_th_tibia2
       * E_th_tibia2_th_torso + Rv_heel_th_femur1 * _tmp8 * E_th_femur1_th_torso
       + Rv_heel_th_tibia1 * E_th_tibia1_th_torso * _tmp8
       + params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp5
-      - _tmp27 * _tmp8 * E_th_femur2_th_torso;
-  const Scalar bu_heel_th_torso = params.c_torso * inv_D_x_hip * params.m_torso * _tmp5;
-  const Scalar _tmp28 = Scalar(1) / (-_tmp26 * _tmp26 * _tmp25 + inv_D_th_tibia1 * _tmp20 * _tmp20
-      + inv_D_x_hip + bu_heel_th_tibia2 * bu_heel_th_tibia2 * inv_D_th_tibia2
-      - bu_heel_th_femur1 * bu_heel_th_femur1 * _tmp15
-      - bu_heel_th_torso * bu_heel_th_torso * _tmp8);
+      - _tmp34 * _tmp8 * E_th_femur2_th_torso;
+  const Scalar _tmp35 = _tmp22 * _tmp22;
+  const Scalar _tmp36 = Linv_th_femur1_y_hip * Linv_th_femur1_y_hip;
+  const Scalar Linv_th_torso_y_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp5;
+  const Scalar _tmp37 = Linv_th_torso_y_hip * Linv_th_torso_y_hip;
+  const Scalar _tmp38 = Scalar(1) / (-_tmp33 * _tmp33 * _tmp29 + inv_D_th_tibia1 * _tmp35
+      + inv_D_x_hip + bu_heel_th_tibia2 * bu_heel_th_tibia2 * inv_D_th_tibia2 - _tmp36 * _tmp17
+      - _tmp37 * _tmp8);
   const Scalar v_after_0 = v0[0]
       + gamma0_heel * (params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * bu_heel_th_tibia2
       * inv_D_th_tibia2 - inv_D_x_hip * M_th_femur1_x_hip * Rv_heel_th_femur1
-      + inv_D_x_hip * M_th_femur2_x_hip * _tmp27
+      + inv_D_x_hip * M_th_femur2_x_hip * _tmp34
       + Rv_heel_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp6
-      - Rv_heel_th_tibia1 * params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia) * _tmp28;
-  const Scalar _tmp29 = (-inv_D_x_hip * _tmp27 * M_th_femur2_y_hip
+      - Rv_heel_th_tibia1 * params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia) * _tmp38;
+  const Scalar _tmp39 = (-inv_D_x_hip * _tmp34 * M_th_femur2_y_hip
       - params.c_tibia * inv_D_x_hip * params.m_tibia * bu_heel_th_tibia2 * _tmp0 * inv_D_th_tibia2
       + inv_D_x_hip + inv_D_x_hip * Rv_heel_th_femur1 * M_th_femur1_y_hip
       - Rv_heel_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp5
       + Rv_heel_th_tibia1 * params.c_tibia * _tmp9 * inv_D_x_hip * params.m_tibia) * gamma0_heel
-      * _tmp28;
-  const Scalar v_after_1 = v0[1] - _tmp29;
-  const Scalar v_after_2 = v0[2] + Rv_heel_th_torso * gamma0_heel * _tmp28;
-  const Scalar v_after_3 = v0[3] + gamma0_heel * Rv_heel_th_femur1 * _tmp28;
-  const Scalar v_after_4 = v0[4] + Rv_heel_th_tibia1 * gamma0_heel * _tmp28;
-  const Scalar _tmp30 = -gamma0_heel * _tmp27 * _tmp28 + v0[5];
-  const Scalar v_after_5 = _tmp30;
-  const Scalar _tmp31 = -v0[6] + gamma0_heel * bu_heel_th_tibia2 * inv_D_th_tibia2 * _tmp28;
-  const Scalar v_after_6 = -_tmp31;
-  const Scalar mu = gamma0_heel * _tmp28;
-  const Scalar gamma_after = params.l_femur * _tmp1 * _tmp30 - _tmp31 * _tmp0 * params.l_tibia
-      + v0[1] - _tmp29;
-  const Scalar det_ratio = -_tmp14 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp7
-      / (M_th_femur1_th_femur1 * M_th_femur1_th_femur1 * M_th_tibia1_th_tibia1
-      * M_th_tibia1_th_tibia1 * M_th_torso_th_torso);
+      * _tmp38;
+  const Scalar v_after_1 = v0[1] - _tmp39;
+  const Scalar v_after_2 = v0[2] + Rv_heel_th_torso * gamma0_heel * _tmp38;
+  const Scalar v_after_3 = v0[3] + gamma0_heel * Rv_heel_th_femur1 * _tmp38;
+  const Scalar v_after_4 = v0[4] + Rv_heel_th_tibia1 * gamma0_heel * _tmp38;
+  const Scalar _tmp40 = -gamma0_heel * _tmp34 * _tmp38 + v0[5];
+  const Scalar v_after_5 = _tmp40;
+  const Scalar _tmp41 = -v0[6] + gamma0_heel * bu_heel_th_tibia2 * inv_D_th_tibia2 * _tmp38;
+  const Scalar v_after_6 = -_tmp41;
+  const Scalar mu = gamma0_heel * _tmp38;
+  const Scalar gamma_after = params.l_femur * _tmp1 * _tmp40 - _tmp41 * _tmp0 * params.l_tibia
+      + v0[1] - _tmp39;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar Linv_th_torso_x_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp6;
+  const Scalar Linv_th_tibia2_th_femur2 = E_th_tibia2_th_femur2 * _tmp29;
+  const Scalar Linv_th_tibia2_th_tibia1 = -inv_D_th_tibia1 * E_th_tibia2_th_tibia1
+      + _tmp25 * inv_D_th_tibia1 * E_th_tibia2_th_femur2 * _tmp29;
+  const Scalar Linv_th_tibia1_th_torso = E_th_tibia1_th_torso * _tmp8
+      - _tmp18 * _tmp17 * _tmp8 * E_th_femur1_th_torso;
+  const Scalar Linv_th_femur2_th_torso = _tmp8 * E_th_femur2_th_torso
+      - _tmp17 * _tmp8 * _tmp24 * E_th_femur1_th_torso
+      + _tmp25 * inv_D_th_tibia1 * Linv_th_tibia1_th_torso;
+  const Scalar _tmp42 = -E_th_tibia2_th_femur2 * _tmp29 * Linv_th_femur2_th_torso
+      - _tmp8 * E_th_tibia2_th_torso + _tmp17 * _tmp8 * _tmp21 * E_th_femur1_th_torso
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * Linv_th_tibia1_th_torso;
+  const Scalar _tmp43 = L_th_femur2_y_hip + _tmp30 + _tmp31 + _tmp32;
+  const Scalar _tmp44 = Linv_th_femur1_y_hip * _tmp17 * _tmp21
+      - inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp22
+      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp5 * E_th_tibia2_th_torso
+      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0
+      + E_th_tibia2_th_femur2 * _tmp29 * _tmp43;
+  const Scalar _tmp45 = inv_D_x_hip * M_th_femur1_x_hip
+      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp6 * E_th_femur1_th_torso;
+  const Scalar Linv_th_tibia1_x_hip = -params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia
+      + E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp6
+      + _tmp18 * _tmp17 * _tmp45;
+  const Scalar Linv_th_femur2_x_hip = _tmp25 * Linv_th_tibia1_x_hip * inv_D_th_tibia1
+      - inv_D_x_hip * M_th_femur2_x_hip
+      + params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * E_th_femur2_th_torso * _tmp6
+      + _tmp17 * _tmp24 * _tmp45;
+  const Scalar Linv_th_tibia2_x_hip = -Linv_th_tibia1_x_hip * inv_D_th_tibia1
+      * E_th_tibia2_th_tibia1 - params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia
+      + _tmp17 * _tmp21 * _tmp45 + E_th_tibia2_th_femur2 * Linv_th_femur2_x_hip * _tmp29
+      + params.c_torso * inv_D_x_hip * params.m_torso * _tmp8 * _tmp6 * E_th_tibia2_th_torso;
+  const Scalar _tmp46 = _tmp25 * _tmp18 * _tmp17 * inv_D_th_tibia1 + _tmp17 * _tmp24;
+  const Scalar _tmp47 = -_tmp18 * _tmp17 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + _tmp17 * _tmp21
+      + E_th_tibia2_th_femur2 * _tmp46 * _tmp29;
+  const Scalar Linv_th_femur1_th_torso = _tmp8 * E_th_femur1_th_torso;
+  const Scalar Linv_th_femur2_th_tibia1 = _tmp25 * inv_D_th_tibia1;
+  const Scalar Linv_th_tibia1_th_femur1 = -_tmp18 * _tmp17;
+  const Scalar H_inverse_trace = -(M_x_hip_x_hip * _tmp37
+      + M_x_hip_x_hip * Linv_th_torso_x_hip * Linv_th_torso_x_hip + M_th_torso_th_torso) * _tmp8
+      + inv_D_th_tibia2 * (M_th_femur1_th_femur1 * Linv_th_tibia2_th_femur2
+      * Linv_th_tibia2_th_femur2
+      + Linv_th_tibia2_th_tibia1 * Linv_th_tibia2_th_tibia1 * M_th_tibia1_th_tibia1
+      + _tmp42 * _tmp42 * M_th_torso_th_torso + M_x_hip_x_hip * _tmp44 * _tmp44
+      + M_x_hip_x_hip * Linv_th_tibia2_x_hip * Linv_th_tibia2_x_hip + M_th_tibia1_th_tibia1
+      + M_th_femur1_th_femur1 * _tmp47 * _tmp47) - _tmp17 * (M_x_hip_x_hip * _tmp45 * _tmp45
+      + M_th_femur1_th_femur1
+      + Linv_th_femur1_th_torso * Linv_th_femur1_th_torso * M_th_torso_th_torso
+      + _tmp36 * M_x_hip_x_hip)
+      - (Linv_th_femur2_th_torso * Linv_th_femur2_th_torso * M_th_torso_th_torso
+      + M_th_femur1_th_femur1 + M_x_hip_x_hip * Linv_th_femur2_x_hip * Linv_th_femur2_x_hip
+      + _tmp46 * _tmp46 * M_th_femur1_th_femur1 + M_x_hip_x_hip * _tmp43 * _tmp43
+      + Linv_th_femur2_th_tibia1 * Linv_th_femur2_th_tibia1 * M_th_tibia1_th_tibia1) * _tmp29
+      + inv_D_th_tibia1 * (M_x_hip_x_hip * Linv_th_tibia1_x_hip * Linv_th_tibia1_x_hip
+      + M_x_hip_x_hip * _tmp35
+      + M_th_femur1_th_femur1 * Linv_th_tibia1_th_femur1 * Linv_th_tibia1_th_femur1
+      + M_th_tibia1_th_tibia1
+      + Linv_th_tibia1_th_torso * Linv_th_tibia1_th_torso * M_th_torso_th_torso) + Scalar(2);
+  const Scalar inv_M_th_femur1_th_femur1 = Scalar(1) / M_th_femur1_th_femur1;
+  const Scalar inv_M_th_tibia1_th_tibia1 = Scalar(1) / M_th_tibia1_th_tibia1;
+  const Scalar M_th_tibia1_x_hip = params.c_tibia * _tmp10 * params.m_tibia;
+  const Scalar M_th_tibia1_y_hip = params.c_tibia * _tmp9 * params.m_tibia;
+  const Scalar M_th_tibia2_x_hip = params.c_tibia * _tmp2 * params.m_tibia;
+  const Scalar M_th_tibia2_y_hip = params.c_tibia * params.m_tibia * _tmp0;
+  const Scalar M_th_torso_y_hip = -params.c_torso * params.m_torso * _tmp5;
+  const Scalar inv_M_th_torso_th_torso = Scalar(1) / M_th_torso_th_torso;
+  const Scalar M_th_torso_x_hip = -params.c_torso * params.m_torso * _tmp6;
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / (H_inverse_trace * H_inverse_trace
+      * (Scalar(2) * inv_M_th_femur1_th_femur1 * inv_M_th_tibia1_th_tibia1 * M_th_tibia2_th_femur2
+      * M_th_tibia2_th_femur2
+      + Scalar(2) * inv_D_x_hip * inv_M_th_tibia1_th_tibia1 * M_th_tibia1_x_hip * M_th_tibia1_x_hip
+      + Scalar(2) * M_th_tibia1_y_hip * M_th_tibia1_y_hip * inv_D_x_hip * inv_M_th_tibia1_th_tibia1
+      + Scalar(2) * inv_D_x_hip * inv_M_th_tibia1_th_tibia1 * M_th_tibia2_x_hip * M_th_tibia2_x_hip
+      + Scalar(2) * _tmp14 * inv_M_th_femur1_th_femur1 * inv_D_x_hip
+      + Scalar(2) * M_th_tibia2_y_hip * M_th_tibia2_y_hip * inv_D_x_hip * inv_M_th_tibia1_th_tibia1
+      + Scalar(2) * _tmp27 * inv_M_th_femur1_th_femur1 * inv_D_x_hip
+      + Scalar(2) * inv_D_x_hip * M_th_torso_y_hip * M_th_torso_y_hip * inv_M_th_torso_th_torso
+      + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_D_x_hip * _tmp26
+      + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_M_th_tibia1_th_tibia1 * M_th_tibia1_th_femur1
+      * M_th_tibia1_th_femur1
+      + Scalar(2) * M_th_torso_x_hip * M_th_torso_x_hip * inv_D_x_hip * inv_M_th_torso_th_torso
+      + Scalar(7) + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_D_x_hip * _tmp12));
+  const Scalar mass_pivot_0 = M_x_hip_x_hip;
+  const Scalar mass_pivot_1 = M_x_hip_x_hip;
+  const Scalar mass_pivot_2 = -_tmp7;
+  const Scalar mass_pivot_3 = -_tmp16;
+  const Scalar mass_pivot_4 = D_th_tibia1;
+  const Scalar mass_pivot_5 = -_tmp28;
+  const Scalar mass_pivot_6 = D_th_tibia2;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0)
       + v_after_5 * Scalar(0) + v_after_6 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
+      !(mass_pivot_4 > Scalar(0)) ||
+      !(mass_pivot_5 > Scalar(0)) ||
+      !(mass_pivot_6 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {
@@ -602,11 +706,13 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
 // degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
-// non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
+// non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 493
+// Total ops: 749
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -631,8 +737,9 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp3 = cos(q[4]);
-  const Scalar inv_D_x_hip = Scalar(1) / (Scalar(2) * params.m_femur + params.m_torso
-      + Scalar(2) * params.m_tibia);
+  const Scalar M_x_hip_x_hip = Scalar(2) * params.m_femur + params.m_torso
+      + Scalar(2) * params.m_tibia;
+  const Scalar inv_D_x_hip = Scalar(1) / M_x_hip_x_hip;
   const Scalar _tmp4 = sin(q[4]);
   const Scalar _tmp5 = sin(q[2]);
   const Scalar _tmp6 = cos(q[2]);
@@ -656,6 +763,8 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
       + params.c_torso * inv_D_x_hip * M_th_femur2_x_hip * params.m_torso * _tmp6;
   const Scalar _tmp12 = sin(q[3]);
   const Scalar _tmp13 = cos(q[3]);
+  const Scalar M_th_tibia1_th_femur1 = params.c_tibia * params.l_femur * _tmp4 * params.m_tibia
+      * _tmp12 + params.c_tibia * params.l_femur * _tmp3 * params.m_tibia * _tmp13;
   const Scalar M_th_femur1_y_hip = params.c_femur * params.m_femur * _tmp12
       + params.l_femur * params.m_tibia * _tmp12;
   const Scalar M_th_femur1_x_hip = params.c_femur * params.m_femur * _tmp13
@@ -663,125 +772,222 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   const Scalar E_th_femur1_th_torso = params.c_torso * inv_D_x_hip * params.m_torso
       * M_th_femur1_y_hip * _tmp5
       + params.c_torso * inv_D_x_hip * M_th_femur1_x_hip * params.m_torso * _tmp6;
-  const Scalar _tmp14 = -(params.c_tibia * params.l_femur * _tmp4 * params.m_tibia * _tmp12
-      + params.c_tibia * params.l_femur * _tmp3 * params.m_tibia * _tmp13)
+  const Scalar _tmp14 = -M_th_tibia1_th_femur1
       + params.c_tibia * _tmp4 * inv_D_x_hip * params.m_tibia * M_th_femur1_y_hip
       - E_th_tibia1_th_torso * _tmp10 * E_th_femur1_th_torso
       + params.c_tibia * _tmp3 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip;
+  const Scalar _tmp15 = M_th_femur1_x_hip * M_th_femur1_x_hip;
+  const Scalar _tmp16 = M_th_femur1_y_hip * M_th_femur1_y_hip;
   const Scalar M_th_femur1_th_femur1 = params.m_femur * params.c_femur * params.c_femur
       + params.I_femur + params.l_femur * params.l_femur * params.m_tibia;
-  const Scalar _tmp15 = -M_th_femur1_th_femur1;
-  const Scalar _tmp16 = inv_D_x_hip * M_th_femur1_x_hip * M_th_femur1_x_hip
-      + M_th_femur1_y_hip * M_th_femur1_y_hip * inv_D_x_hip
-      - E_th_femur1_th_torso * E_th_femur1_th_torso * _tmp10 + _tmp15;
-  const Scalar _tmp17 = Scalar(1) / _tmp16;
-  const Scalar _tmp18 = inv_D_x_hip * M_th_femur2_y_hip * M_th_femur1_y_hip
+  const Scalar _tmp17 = -M_th_femur1_th_femur1;
+  const Scalar _tmp18 = inv_D_x_hip * _tmp15 + _tmp16 * inv_D_x_hip
+      - E_th_femur1_th_torso * E_th_femur1_th_torso * _tmp10 + _tmp17;
+  const Scalar _tmp19 = Scalar(1) / _tmp18;
+  const Scalar _tmp20 = inv_D_x_hip * M_th_femur2_y_hip * M_th_femur1_y_hip
       + inv_D_x_hip * M_th_femur1_x_hip * M_th_femur2_x_hip
       - _tmp10 * E_th_femur2_th_torso * E_th_femur1_th_torso;
-  const Scalar _tmp19 = -E_th_tibia1_th_torso * _tmp10 * E_th_femur2_th_torso
-      - _tmp14 * _tmp17 * _tmp18
+  const Scalar _tmp21 = -E_th_tibia1_th_torso * _tmp10 * E_th_femur2_th_torso
+      - _tmp14 * _tmp19 * _tmp20
       + params.c_tibia * _tmp4 * inv_D_x_hip * params.m_tibia * M_th_femur2_y_hip
       + params.c_tibia * _tmp3 * inv_D_x_hip * params.m_tibia * M_th_femur2_x_hip;
-  const Scalar _tmp20 = params.m_tibia * params.m_tibia;
-  const Scalar _tmp21 = params.c_tibia * params.c_tibia;
-  const Scalar M_th_tibia1_th_tibia1 = params.m_tibia * _tmp21 + params.I_tibia;
+  const Scalar _tmp22 = params.m_tibia * params.m_tibia;
+  const Scalar _tmp23 = params.c_tibia * params.c_tibia;
+  const Scalar M_th_tibia1_th_tibia1 = params.m_tibia * _tmp23 + params.I_tibia;
   const Scalar D_th_tibia1 = E_th_tibia1_th_torso * E_th_tibia1_th_torso * _tmp10
-      + _tmp17 * _tmp14 * _tmp14 - inv_D_x_hip * _tmp4 * _tmp4 * _tmp20 * _tmp21
-      - inv_D_x_hip * _tmp3 * _tmp3 * _tmp20 * _tmp21 + M_th_tibia1_th_tibia1;
+      + _tmp19 * _tmp14 * _tmp14 - inv_D_x_hip * _tmp4 * _tmp4 * _tmp22 * _tmp23
+      - inv_D_x_hip * _tmp3 * _tmp3 * _tmp22 * _tmp23 + M_th_tibia1_th_tibia1;
   const Scalar inv_D_th_tibia1 = Scalar(1) / D_th_tibia1;
-  const Scalar _tmp22 = _tmp19 * _tmp19 * inv_D_th_tibia1 + _tmp15
-      + inv_D_x_hip * M_th_femur2_x_hip * M_th_femur2_x_hip
-      - E_th_femur2_th_torso * E_th_femur2_th_torso * _tmp10 - _tmp17 * _tmp18 * _tmp18
-      + M_th_femur2_y_hip * M_th_femur2_y_hip * inv_D_x_hip;
-  const Scalar _tmp23 = Scalar(1) / _tmp22;
+  const Scalar _tmp24 = M_th_femur2_x_hip * M_th_femur2_x_hip;
+  const Scalar _tmp25 = M_th_femur2_y_hip * M_th_femur2_y_hip;
+  const Scalar _tmp26 = _tmp21 * _tmp21 * inv_D_th_tibia1 + _tmp17 + inv_D_x_hip * _tmp24
+      - E_th_femur2_th_torso * E_th_femur2_th_torso * _tmp10 - _tmp19 * _tmp20 * _tmp20
+      + _tmp25 * inv_D_x_hip;
+  const Scalar _tmp27 = Scalar(1) / _tmp26;
   const Scalar bu_heel_slip_th_femur1 = inv_D_x_hip * M_th_femur1_x_hip
       - params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp6 * E_th_femur1_th_torso;
-  const Scalar _tmp24 = -params.c_tibia * _tmp3 * inv_D_x_hip * params.m_tibia
+  const Scalar Linv_th_tibia1_x_hip = -params.c_tibia * _tmp3 * inv_D_x_hip * params.m_tibia
       + E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp6
-      + _tmp14 * _tmp17 * bu_heel_slip_th_femur1;
-  const Scalar _tmp25 = _tmp19 * _tmp24 * inv_D_th_tibia1 - inv_D_x_hip * M_th_femur2_x_hip
-      + params.l_femur * _tmp1
-      + params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * E_th_femur2_th_torso * _tmp6
-      + _tmp17 * _tmp18 * bu_heel_slip_th_femur1;
-  const Scalar _tmp26 = sin(q[6]);
+      + _tmp14 * _tmp19 * bu_heel_slip_th_femur1;
+  const Scalar _tmp28 = _tmp21 * Linv_th_tibia1_x_hip * inv_D_th_tibia1;
+  const Scalar _tmp29 = -inv_D_x_hip * M_th_femur2_x_hip;
+  const Scalar _tmp30 = params.c_torso * inv_D_x_hip * params.m_torso * _tmp10
+      * E_th_femur2_th_torso * _tmp6;
+  const Scalar _tmp31 = _tmp19 * _tmp20 * bu_heel_slip_th_femur1;
+  const Scalar _tmp32 = _tmp28 + _tmp29 + params.l_femur * _tmp1 + _tmp30 + _tmp31;
+  const Scalar _tmp33 = sin(q[6]);
   const Scalar E_th_tibia2_th_torso = params.c_tibia * _tmp0 * params.c_torso * inv_D_x_hip
       * params.m_tibia * params.m_torso * _tmp6
-      + params.c_tibia * params.c_torso * inv_D_x_hip * params.m_tibia * params.m_torso * _tmp26
+      + params.c_tibia * params.c_torso * inv_D_x_hip * params.m_tibia * params.m_torso * _tmp33
       * _tmp5;
-  const Scalar _tmp27 = params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip
+  const Scalar _tmp34 = params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip
       - _tmp10 * E_th_tibia2_th_torso * E_th_femur1_th_torso
-      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp26 * M_th_femur1_y_hip;
-  const Scalar E_th_tibia2_th_tibia1 = -_tmp3 * _tmp0 * inv_D_x_hip * _tmp20 * _tmp21
-      - _tmp4 * inv_D_x_hip * _tmp26 * _tmp20 * _tmp21
-      + E_th_tibia1_th_torso * _tmp10 * E_th_tibia2_th_torso + _tmp14 * _tmp17 * _tmp27;
+      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp33 * M_th_femur1_y_hip;
+  const Scalar E_th_tibia2_th_tibia1 = -_tmp3 * _tmp0 * inv_D_x_hip * _tmp22 * _tmp23
+      - _tmp4 * inv_D_x_hip * _tmp33 * _tmp22 * _tmp23
+      + E_th_tibia1_th_torso * _tmp10 * E_th_tibia2_th_torso + _tmp14 * _tmp19 * _tmp34;
+  const Scalar M_th_tibia2_th_femur2 = params.c_tibia * params.l_femur * _tmp0 * _tmp1
+      * params.m_tibia + params.c_tibia * params.l_femur * _tmp11 * params.m_tibia * _tmp33;
   const Scalar E_th_tibia2_th_femur2 = -params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia
       * M_th_femur2_x_hip + _tmp10 * E_th_femur2_th_torso * E_th_tibia2_th_torso
-      + _tmp19 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1
-      + params.c_tibia * params.l_femur * _tmp0 * _tmp1 * params.m_tibia
-      + params.c_tibia * params.l_femur * _tmp11 * params.m_tibia * _tmp26
-      - params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp26 * M_th_femur2_y_hip
-      + _tmp17 * _tmp27 * _tmp18;
-  const Scalar _tmp28 = -_tmp24 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1
-      - params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia
-      + E_th_tibia2_th_femur2 * _tmp23 * _tmp25 + _tmp17 * _tmp27 * bu_heel_slip_th_femur1
-      + _tmp0 * params.l_tibia
-      + params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp6 * E_th_tibia2_th_torso;
-  const Scalar D_th_tibia2 = _tmp23 * E_th_tibia2_th_femur2 * E_th_tibia2_th_femur2
-      + _tmp17 * _tmp27 * _tmp27 + E_th_tibia2_th_torso * E_th_tibia2_th_torso * _tmp10
+      + _tmp21 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia2_th_femur2
+      - params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp33 * M_th_femur2_y_hip
+      + _tmp19 * _tmp34 * _tmp20;
+  const Scalar _tmp35 = -Linv_th_tibia1_x_hip * inv_D_th_tibia1 * E_th_tibia2_th_tibia1;
+  const Scalar _tmp36 = -params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia;
+  const Scalar _tmp37 = _tmp19 * _tmp34 * bu_heel_slip_th_femur1;
+  const Scalar _tmp38 = params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp6
+      * E_th_tibia2_th_torso;
+  const Scalar _tmp39 = _tmp35 + _tmp36 + E_th_tibia2_th_femur2 * _tmp27 * _tmp32 + _tmp37
+      + _tmp0 * params.l_tibia + _tmp38;
+  const Scalar D_th_tibia2 = _tmp27 * E_th_tibia2_th_femur2 * E_th_tibia2_th_femur2
+      + _tmp19 * _tmp34 * _tmp34 + E_th_tibia2_th_torso * E_th_tibia2_th_torso * _tmp10
       - inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia1_th_tibia1
-      - inv_D_x_hip * _tmp0 * _tmp0 * _tmp20 * _tmp21
-      - _tmp26 * _tmp26 * inv_D_x_hip * _tmp20 * _tmp21;
+      - inv_D_x_hip * _tmp0 * _tmp0 * _tmp22 * _tmp23
+      - _tmp33 * _tmp33 * inv_D_x_hip * _tmp22 * _tmp23;
   const Scalar inv_D_th_tibia2 = Scalar(1) / D_th_tibia2;
-  const Scalar _tmp29 = _tmp23 * _tmp25 - E_th_tibia2_th_femur2 * _tmp23 * _tmp28 * inv_D_th_tibia2;
-  const Scalar _tmp30 = _tmp19 * inv_D_th_tibia1 * _tmp29
-      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp28 * inv_D_th_tibia2
-      - _tmp24 * inv_D_th_tibia1;
-  const Scalar Rv_heel_slip_th_femur1 = -_tmp17 * _tmp27 * _tmp28 * inv_D_th_tibia2
-      + _tmp14 * _tmp17 * _tmp30 + _tmp17 * _tmp29 * _tmp18 + _tmp17 * bu_heel_slip_th_femur1;
-  const Scalar _tmp31 = -inv_D_x_hip;
-  const Scalar _tmp32 = -_tmp10 * _tmp28 * inv_D_th_tibia2 * E_th_tibia2_th_torso
+  const Scalar _tmp40 = _tmp27 * _tmp32 - E_th_tibia2_th_femur2 * _tmp27 * _tmp39 * inv_D_th_tibia2;
+  const Scalar _tmp41 = _tmp21 * inv_D_th_tibia1 * _tmp40
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp39 * inv_D_th_tibia2
+      - Linv_th_tibia1_x_hip * inv_D_th_tibia1;
+  const Scalar Rv_heel_slip_th_femur1 = -_tmp19 * _tmp34 * _tmp39 * inv_D_th_tibia2
+      + _tmp14 * _tmp19 * _tmp41 + _tmp19 * _tmp40 * _tmp20 + _tmp19 * bu_heel_slip_th_femur1;
+  const Scalar _tmp42 = -inv_D_x_hip;
+  const Scalar _tmp43 = -_tmp10 * _tmp39 * inv_D_th_tibia2 * E_th_tibia2_th_torso
       - Rv_heel_slip_th_femur1 * _tmp10 * E_th_femur1_th_torso
       + params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp6
-      + _tmp29 * _tmp10 * E_th_femur2_th_torso + E_th_tibia1_th_torso * _tmp30 * _tmp10;
+      + _tmp40 * _tmp10 * E_th_femur2_th_torso + E_th_tibia1_th_torso * _tmp41 * _tmp10;
+  const Scalar _tmp44 = Linv_th_tibia1_x_hip * Linv_th_tibia1_x_hip;
+  const Scalar _tmp45 = bu_heel_slip_th_femur1 * bu_heel_slip_th_femur1;
   const Scalar L_th_torso_x_hip = -params.c_torso * inv_D_x_hip * params.m_torso * _tmp6;
-  const Scalar _tmp33 = Scalar(1) / (-inv_D_th_tibia1 * _tmp24 * _tmp24
-      - _tmp28 * _tmp28 * inv_D_th_tibia2 + _tmp31
-      + _tmp17 * bu_heel_slip_th_femur1 * bu_heel_slip_th_femur1 + _tmp25 * _tmp25 * _tmp23
+  const Scalar _tmp46 = Scalar(1) / (-inv_D_th_tibia1 * _tmp44 - _tmp39 * _tmp39 * inv_D_th_tibia2
+      + _tmp42 + _tmp19 * _tmp45 + _tmp32 * _tmp32 * _tmp27
       + _tmp10 * L_th_torso_x_hip * L_th_torso_x_hip);
-  const Scalar _tmp34 = -(-params.c_tibia * _tmp3 * inv_D_x_hip * _tmp30 * params.m_tibia
-      + inv_D_x_hip * Rv_heel_slip_th_femur1 * M_th_femur1_x_hip + _tmp31
-      + params.c_torso * inv_D_x_hip * _tmp32 * params.m_torso * _tmp6
-      - _tmp29 * inv_D_x_hip * M_th_femur2_x_hip
-      + params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia * _tmp28 * inv_D_th_tibia2) * _tmp33
+  const Scalar _tmp47 = -(-params.c_tibia * _tmp3 * inv_D_x_hip * _tmp41 * params.m_tibia
+      + inv_D_x_hip * Rv_heel_slip_th_femur1 * M_th_femur1_x_hip + _tmp42
+      + params.c_torso * inv_D_x_hip * _tmp43 * params.m_torso * _tmp6
+      - _tmp40 * inv_D_x_hip * M_th_femur2_x_hip
+      + params.c_tibia * _tmp0 * inv_D_x_hip * params.m_tibia * _tmp39 * inv_D_th_tibia2) * _tmp46
       * _tmp2;
-  const Scalar v_after_0 = v0[0] + _tmp34;
-  const Scalar v_after_1 = -(-_tmp29 * inv_D_x_hip * M_th_femur2_y_hip
-      - params.c_tibia * _tmp4 * inv_D_x_hip * _tmp30 * params.m_tibia
-      + params.c_torso * inv_D_x_hip * _tmp32 * params.m_torso * _tmp5
+  const Scalar v_after_0 = v0[0] + _tmp47;
+  const Scalar v_after_1 = -(-_tmp40 * inv_D_x_hip * M_th_femur2_y_hip
+      - params.c_tibia * _tmp4 * inv_D_x_hip * _tmp41 * params.m_tibia
+      + params.c_torso * inv_D_x_hip * _tmp43 * params.m_torso * _tmp5
       + inv_D_x_hip * Rv_heel_slip_th_femur1 * M_th_femur1_y_hip
-      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp26 * _tmp28 * inv_D_th_tibia2) * _tmp33
+      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp33 * _tmp39 * inv_D_th_tibia2) * _tmp46
       * _tmp2 + v0[1];
-  const Scalar v_after_2 = v0[2] - _tmp32 * _tmp33 * _tmp2;
-  const Scalar v_after_3 = v0[3] + Rv_heel_slip_th_femur1 * _tmp33 * _tmp2;
-  const Scalar v_after_4 = -_tmp30 * _tmp33 * _tmp2 + v0[4];
-  const Scalar _tmp35 = _tmp29 * _tmp33 * _tmp2 - v0[5];
-  const Scalar v_after_5 = -_tmp35;
-  const Scalar _tmp36 = _tmp33 * _tmp2 * _tmp28 * inv_D_th_tibia2 + v0[6];
-  const Scalar v_after_6 = _tmp36;
-  const Scalar mu = _tmp33 * _tmp2;
-  const Scalar gamma_after = -v0[0] - _tmp0 * _tmp36 * params.l_tibia - _tmp34
-      + _tmp35 * params.l_femur * _tmp1;
-  const Scalar det_ratio = -_tmp16 * D_th_tibia1 * D_th_tibia2 * _tmp22 * _tmp9
-      / (M_th_femur1_th_femur1 * M_th_femur1_th_femur1 * M_th_tibia1_th_tibia1
-      * M_th_tibia1_th_tibia1 * M_th_torso_th_torso);
+  const Scalar v_after_2 = v0[2] - _tmp43 * _tmp46 * _tmp2;
+  const Scalar v_after_3 = v0[3] + Rv_heel_slip_th_femur1 * _tmp46 * _tmp2;
+  const Scalar v_after_4 = -_tmp41 * _tmp46 * _tmp2 + v0[4];
+  const Scalar _tmp48 = _tmp40 * _tmp46 * _tmp2 - v0[5];
+  const Scalar v_after_5 = -_tmp48;
+  const Scalar _tmp49 = _tmp46 * _tmp2 * _tmp39 * inv_D_th_tibia2 + v0[6];
+  const Scalar v_after_6 = _tmp49;
+  const Scalar mu = _tmp46 * _tmp2;
+  const Scalar gamma_after = -v0[0] - _tmp0 * _tmp49 * params.l_tibia - _tmp47
+      + _tmp48 * params.l_femur * _tmp1;
+  const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar Linv_th_torso_y_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp5;
+  const Scalar Linv_th_torso_x_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp6;
+  const Scalar Linv_th_tibia2_th_femur2 = E_th_tibia2_th_femur2 * _tmp27;
+  const Scalar Linv_th_tibia2_th_tibia1 = -inv_D_th_tibia1 * E_th_tibia2_th_tibia1
+      + _tmp21 * inv_D_th_tibia1 * E_th_tibia2_th_femur2 * _tmp27;
+  const Scalar Linv_th_tibia1_th_torso = E_th_tibia1_th_torso * _tmp10
+      - _tmp14 * _tmp19 * _tmp10 * E_th_femur1_th_torso;
+  const Scalar Linv_th_femur2_th_torso = _tmp10 * E_th_femur2_th_torso
+      - _tmp19 * _tmp10 * _tmp20 * E_th_femur1_th_torso
+      + _tmp21 * inv_D_th_tibia1 * Linv_th_tibia1_th_torso;
+  const Scalar _tmp50 = -E_th_tibia2_th_femur2 * _tmp27 * Linv_th_femur2_th_torso
+      - _tmp10 * E_th_tibia2_th_torso + _tmp19 * _tmp10 * _tmp34 * E_th_femur1_th_torso
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * Linv_th_tibia1_th_torso;
+  const Scalar Linv_th_femur1_y_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp5
+      * E_th_femur1_th_torso - inv_D_x_hip * M_th_femur1_y_hip;
+  const Scalar _tmp51 = -E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso
+      * _tmp10 * _tmp5 + _tmp14 * Linv_th_femur1_y_hip * _tmp19
+      + params.c_tibia * _tmp4 * inv_D_x_hip * params.m_tibia;
+  const Scalar _tmp52 = inv_D_x_hip * M_th_femur2_y_hip + _tmp21 * inv_D_th_tibia1 * _tmp51
+      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * E_th_femur2_th_torso * _tmp5
+      + Linv_th_femur1_y_hip * _tmp19 * _tmp20;
+  const Scalar _tmp53 = Linv_th_femur1_y_hip * _tmp19 * _tmp34
+      - inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp51
+      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp10 * _tmp5 * E_th_tibia2_th_torso
+      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp33
+      + E_th_tibia2_th_femur2 * _tmp27 * _tmp52;
+  const Scalar Linv_th_femur2_x_hip = _tmp28 + _tmp29 + _tmp30 + _tmp31;
+  const Scalar Linv_th_tibia2_x_hip = _tmp35 + _tmp36 + _tmp37
+      + E_th_tibia2_th_femur2 * Linv_th_femur2_x_hip * _tmp27 + _tmp38;
+  const Scalar _tmp54 = _tmp21 * _tmp14 * _tmp19 * inv_D_th_tibia1 + _tmp19 * _tmp20;
+  const Scalar _tmp55 = -_tmp14 * _tmp19 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + _tmp19 * _tmp34
+      + E_th_tibia2_th_femur2 * _tmp54 * _tmp27;
+  const Scalar Linv_th_femur1_th_torso = _tmp10 * E_th_femur1_th_torso;
+  const Scalar Linv_th_femur2_th_tibia1 = _tmp21 * inv_D_th_tibia1;
+  const Scalar Linv_th_tibia1_th_femur1 = -_tmp14 * _tmp19;
+  const Scalar H_inverse_trace = -(M_x_hip_x_hip * Linv_th_torso_y_hip * Linv_th_torso_y_hip
+      + M_x_hip_x_hip * Linv_th_torso_x_hip * Linv_th_torso_x_hip + M_th_torso_th_torso) * _tmp10
+      + inv_D_th_tibia2 * (M_th_femur1_th_femur1 * Linv_th_tibia2_th_femur2
+      * Linv_th_tibia2_th_femur2
+      + Linv_th_tibia2_th_tibia1 * Linv_th_tibia2_th_tibia1 * M_th_tibia1_th_tibia1
+      + _tmp50 * _tmp50 * M_th_torso_th_torso + M_x_hip_x_hip * _tmp53 * _tmp53
+      + M_x_hip_x_hip * Linv_th_tibia2_x_hip * Linv_th_tibia2_x_hip + M_th_tibia1_th_tibia1
+      + M_th_femur1_th_femur1 * _tmp55 * _tmp55) - _tmp19 * (M_x_hip_x_hip * _tmp45
+      + M_th_femur1_th_femur1
+      + Linv_th_femur1_th_torso * Linv_th_femur1_th_torso * M_th_torso_th_torso
+      + Linv_th_femur1_y_hip * Linv_th_femur1_y_hip * M_x_hip_x_hip)
+      - (Linv_th_femur2_th_torso * Linv_th_femur2_th_torso * M_th_torso_th_torso
+      + M_th_femur1_th_femur1 + M_x_hip_x_hip * Linv_th_femur2_x_hip * Linv_th_femur2_x_hip
+      + _tmp54 * _tmp54 * M_th_femur1_th_femur1 + M_x_hip_x_hip * _tmp52 * _tmp52
+      + Linv_th_femur2_th_tibia1 * Linv_th_femur2_th_tibia1 * M_th_tibia1_th_tibia1) * _tmp27
+      + inv_D_th_tibia1 * (M_x_hip_x_hip * _tmp44 + M_x_hip_x_hip * _tmp51 * _tmp51
+      + M_th_femur1_th_femur1 * Linv_th_tibia1_th_femur1 * Linv_th_tibia1_th_femur1
+      + M_th_tibia1_th_tibia1
+      + Linv_th_tibia1_th_torso * Linv_th_tibia1_th_torso * M_th_torso_th_torso) + Scalar(2);
+  const Scalar inv_M_th_femur1_th_femur1 = Scalar(1) / M_th_femur1_th_femur1;
+  const Scalar inv_M_th_tibia1_th_tibia1 = Scalar(1) / M_th_tibia1_th_tibia1;
+  const Scalar M_th_tibia1_x_hip = params.c_tibia * _tmp3 * params.m_tibia;
+  const Scalar M_th_tibia1_y_hip = params.c_tibia * _tmp4 * params.m_tibia;
+  const Scalar M_th_tibia2_x_hip = params.c_tibia * _tmp0 * params.m_tibia;
+  const Scalar M_th_tibia2_y_hip = params.c_tibia * params.m_tibia * _tmp33;
+  const Scalar M_th_torso_y_hip = -params.c_torso * params.m_torso * _tmp5;
+  const Scalar inv_M_th_torso_th_torso = Scalar(1) / M_th_torso_th_torso;
+  const Scalar M_th_torso_x_hip = -params.c_torso * params.m_torso * _tmp6;
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / (H_inverse_trace * H_inverse_trace
+      * (Scalar(2) * inv_M_th_femur1_th_femur1 * inv_M_th_tibia1_th_tibia1 * M_th_tibia2_th_femur2
+      * M_th_tibia2_th_femur2
+      + Scalar(2) * inv_D_x_hip * inv_M_th_tibia1_th_tibia1 * M_th_tibia1_x_hip * M_th_tibia1_x_hip
+      + Scalar(2) * M_th_tibia1_y_hip * M_th_tibia1_y_hip * inv_D_x_hip * inv_M_th_tibia1_th_tibia1
+      + Scalar(2) * inv_D_x_hip * inv_M_th_tibia1_th_tibia1 * M_th_tibia2_x_hip * M_th_tibia2_x_hip
+      + Scalar(2) * _tmp16 * inv_M_th_femur1_th_femur1 * inv_D_x_hip
+      + Scalar(2) * M_th_tibia2_y_hip * M_th_tibia2_y_hip * inv_D_x_hip * inv_M_th_tibia1_th_tibia1
+      + Scalar(2) * _tmp25 * inv_M_th_femur1_th_femur1 * inv_D_x_hip
+      + Scalar(2) * inv_D_x_hip * M_th_torso_y_hip * M_th_torso_y_hip * inv_M_th_torso_th_torso
+      + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_D_x_hip * _tmp24
+      + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_M_th_tibia1_th_tibia1 * M_th_tibia1_th_femur1
+      * M_th_tibia1_th_femur1
+      + Scalar(2) * M_th_torso_x_hip * M_th_torso_x_hip * inv_D_x_hip * inv_M_th_torso_th_torso
+      + Scalar(7) + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_D_x_hip * _tmp15));
+  const Scalar mass_pivot_0 = M_x_hip_x_hip;
+  const Scalar mass_pivot_1 = M_x_hip_x_hip;
+  const Scalar mass_pivot_2 = -_tmp9;
+  const Scalar mass_pivot_3 = -_tmp18;
+  const Scalar mass_pivot_4 = D_th_tibia1;
+  const Scalar mass_pivot_5 = -_tmp26;
+  const Scalar mass_pivot_6 = D_th_tibia2;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0)
       + v_after_5 * Scalar(0) + v_after_6 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
+      !(mass_pivot_4 > Scalar(0)) ||
+      !(mass_pivot_5 > Scalar(0)) ||
+      !(mass_pivot_6 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
       !(overflow_probe == Scalar(0))) {
@@ -880,11 +1086,13 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 //   active-set
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
-// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
+// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
 // the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 666
+// kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
+// from M = L D L^T (degenerate unless every pivot D_i > 0).
+// Total ops (before the LCP): 881
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -947,42 +1155,43 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar _tmp12 = cos(q[3]);
   const Scalar M_th_femur1_x_hip = params.c_femur * params.m_femur * _tmp12
       + params.l_femur * params.m_tibia * _tmp12;
-  const Scalar _tmp13 = sin(q[3]);
-  const Scalar M_th_femur1_y_hip = params.c_femur * params.m_femur * _tmp13
-      + params.l_femur * params.m_tibia * _tmp13;
+  const Scalar _tmp13 = M_th_femur1_x_hip * M_th_femur1_x_hip;
+  const Scalar _tmp14 = sin(q[3]);
+  const Scalar M_th_femur1_y_hip = params.c_femur * params.m_femur * _tmp14
+      + params.l_femur * params.m_tibia * _tmp14;
+  const Scalar _tmp15 = M_th_femur1_y_hip * M_th_femur1_y_hip;
   const Scalar E_th_femur1_th_torso = params.c_torso * inv_D_x_hip * params.m_torso
       * M_th_femur1_y_hip * _tmp6
       + params.c_torso * inv_D_x_hip * M_th_femur1_x_hip * params.m_torso * _tmp7;
   const Scalar M_th_femur1_th_femur1 = params.m_femur * params.c_femur * params.c_femur
       + params.I_femur + params.l_femur * params.l_femur * params.m_tibia;
-  const Scalar _tmp14 = -M_th_femur1_th_femur1;
-  const Scalar _tmp15 = inv_D_x_hip * M_th_femur1_x_hip * M_th_femur1_x_hip
-      + M_th_femur1_y_hip * M_th_femur1_y_hip * inv_D_x_hip
-      - E_th_femur1_th_torso * E_th_femur1_th_torso * _tmp9 + _tmp14;
-  const Scalar _tmp16 = Scalar(1) / _tmp15;
+  const Scalar _tmp16 = -M_th_femur1_th_femur1;
+  const Scalar _tmp17 = inv_D_x_hip * _tmp13 + _tmp15 * inv_D_x_hip
+      - E_th_femur1_th_torso * E_th_femur1_th_torso * _tmp9 + _tmp16;
+  const Scalar _tmp18 = Scalar(1) / _tmp17;
   const Scalar M_th_tibia1_th_femur1 = params.c_tibia * params.l_femur * _tmp10 * params.m_tibia
-      * _tmp13 + params.c_tibia * params.l_femur * _tmp11 * params.m_tibia * _tmp12;
-  const Scalar _tmp17 = -M_th_tibia1_th_femur1
+      * _tmp14 + params.c_tibia * params.l_femur * _tmp11 * params.m_tibia * _tmp12;
+  const Scalar _tmp19 = -M_th_tibia1_th_femur1
       + params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia * M_th_femur1_y_hip
       - E_th_tibia1_th_torso * _tmp9 * E_th_femur1_th_torso
       + params.c_tibia * _tmp11 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip;
-  const Scalar _tmp18 = params.m_tibia * params.m_tibia;
-  const Scalar _tmp19 = params.c_tibia * params.c_tibia;
-  const Scalar M_th_tibia1_th_tibia1 = params.m_tibia * _tmp19 + params.I_tibia;
+  const Scalar _tmp20 = params.m_tibia * params.m_tibia;
+  const Scalar _tmp21 = params.c_tibia * params.c_tibia;
+  const Scalar M_th_tibia1_th_tibia1 = params.m_tibia * _tmp21 + params.I_tibia;
   const Scalar D_th_tibia1 = E_th_tibia1_th_torso * E_th_tibia1_th_torso * _tmp9
-      + _tmp16 * _tmp17 * _tmp17 - inv_D_x_hip * _tmp10 * _tmp10 * _tmp18 * _tmp19
-      - inv_D_x_hip * _tmp11 * _tmp11 * _tmp18 * _tmp19 + M_th_tibia1_th_tibia1;
+      + _tmp18 * _tmp19 * _tmp19 - inv_D_x_hip * _tmp10 * _tmp10 * _tmp20 * _tmp21
+      - inv_D_x_hip * _tmp11 * _tmp11 * _tmp20 * _tmp21 + M_th_tibia1_th_tibia1;
   const Scalar inv_D_th_tibia1 = Scalar(1) / D_th_tibia1;
-  const Scalar _tmp20 = params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip
+  const Scalar _tmp22 = params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * M_th_femur1_x_hip
       - _tmp9 * E_th_tibia2_th_torso * E_th_femur1_th_torso
       + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0 * M_th_femur1_y_hip;
-  const Scalar E_th_tibia2_th_tibia1 = -_tmp11 * _tmp2 * inv_D_x_hip * _tmp18 * _tmp19
-      - _tmp10 * inv_D_x_hip * _tmp0 * _tmp18 * _tmp19
-      + E_th_tibia1_th_torso * _tmp9 * E_th_tibia2_th_torso + _tmp17 * _tmp16 * _tmp20;
-  const Scalar bu_heel_th_femur1 = params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp6
+  const Scalar E_th_tibia2_th_tibia1 = -_tmp11 * _tmp2 * inv_D_x_hip * _tmp20 * _tmp21
+      - _tmp10 * inv_D_x_hip * _tmp0 * _tmp20 * _tmp21
+      + E_th_tibia1_th_torso * _tmp9 * E_th_tibia2_th_torso + _tmp19 * _tmp18 * _tmp22;
+  const Scalar Linv_th_femur1_y_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp6
       * E_th_femur1_th_torso - inv_D_x_hip * M_th_femur1_y_hip;
-  const Scalar _tmp21 = -E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso
-      * _tmp9 * _tmp6 + _tmp17 * bu_heel_th_femur1 * _tmp16
+  const Scalar _tmp23 = -E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso
+      * _tmp9 * _tmp6 + _tmp19 * Linv_th_femur1_y_hip * _tmp18
       + params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia;
   const Scalar M_th_femur2_x_hip = params.l_femur * _tmp3 * params.m_tibia
       + params.c_femur * _tmp3 * params.m_femur;
@@ -991,58 +1200,61 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar E_th_femur2_th_torso = params.c_torso * inv_D_x_hip * params.m_torso
       * M_th_femur2_y_hip * _tmp6
       + params.c_torso * inv_D_x_hip * M_th_femur2_x_hip * params.m_torso * _tmp7;
-  const Scalar _tmp22 = inv_D_x_hip * M_th_femur2_y_hip * M_th_femur1_y_hip
+  const Scalar _tmp24 = inv_D_x_hip * M_th_femur2_y_hip * M_th_femur1_y_hip
       + inv_D_x_hip * M_th_femur1_x_hip * M_th_femur2_x_hip
       - _tmp9 * E_th_femur2_th_torso * E_th_femur1_th_torso;
-  const Scalar _tmp23 = -E_th_tibia1_th_torso * _tmp9 * E_th_femur2_th_torso
-      - _tmp17 * _tmp16 * _tmp22
+  const Scalar _tmp25 = -E_th_tibia1_th_torso * _tmp9 * E_th_femur2_th_torso
+      - _tmp19 * _tmp18 * _tmp24
       + params.c_tibia * _tmp10 * inv_D_x_hip * params.m_tibia * M_th_femur2_y_hip
       + params.c_tibia * _tmp11 * inv_D_x_hip * params.m_tibia * M_th_femur2_x_hip;
   const Scalar M_th_tibia2_th_femur2 = params.c_tibia * params.l_femur * _tmp2 * _tmp3
       * params.m_tibia + params.c_tibia * params.l_femur * _tmp1 * params.m_tibia * _tmp0;
   const Scalar E_th_tibia2_th_femur2 = -params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia
       * M_th_femur2_x_hip + _tmp9 * E_th_femur2_th_torso * E_th_tibia2_th_torso
-      + _tmp23 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia2_th_femur2
+      + _tmp25 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia2_th_femur2
       - params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0 * M_th_femur2_y_hip
-      + _tmp16 * _tmp20 * _tmp22;
-  const Scalar _tmp24 = _tmp23 * _tmp23 * inv_D_th_tibia1 + _tmp14
-      + inv_D_x_hip * M_th_femur2_x_hip * M_th_femur2_x_hip
-      - E_th_femur2_th_torso * E_th_femur2_th_torso * _tmp9 - _tmp16 * _tmp22 * _tmp22
-      + M_th_femur2_y_hip * M_th_femur2_y_hip * inv_D_x_hip;
-  const Scalar _tmp25 = Scalar(1) / _tmp24;
-  const Scalar _tmp26 = inv_D_x_hip * M_th_femur2_y_hip + _tmp23 * inv_D_th_tibia1 * _tmp21
-      - params.l_femur * _tmp1
-      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * E_th_femur2_th_torso * _tmp6
-      + bu_heel_th_femur1 * _tmp16 * _tmp22;
+      + _tmp18 * _tmp22 * _tmp24;
+  const Scalar _tmp26 = M_th_femur2_x_hip * M_th_femur2_x_hip;
+  const Scalar _tmp27 = M_th_femur2_y_hip * M_th_femur2_y_hip;
+  const Scalar _tmp28 = _tmp25 * _tmp25 * inv_D_th_tibia1 + _tmp16 + inv_D_x_hip * _tmp26
+      - E_th_femur2_th_torso * E_th_femur2_th_torso * _tmp9 - _tmp18 * _tmp24 * _tmp24
+      + _tmp27 * inv_D_x_hip;
+  const Scalar _tmp29 = Scalar(1) / _tmp28;
+  const Scalar L_th_femur2_y_hip = inv_D_x_hip * M_th_femur2_y_hip;
+  const Scalar _tmp30 = _tmp25 * inv_D_th_tibia1 * _tmp23;
+  const Scalar _tmp31 = -params.c_torso * inv_D_x_hip * params.m_torso * _tmp9
+      * E_th_femur2_th_torso * _tmp6;
+  const Scalar _tmp32 = Linv_th_femur1_y_hip * _tmp18 * _tmp24;
+  const Scalar _tmp33 = L_th_femur2_y_hip + _tmp30 - params.l_femur * _tmp1 + _tmp31 + _tmp32;
   const Scalar bu_heel_th_tibia2 = -params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0
       + params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp6 * E_th_tibia2_th_torso
-      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp21 + _tmp0 * params.l_tibia
-      - bu_heel_th_femur1 * _tmp16 * _tmp20 - E_th_tibia2_th_femur2 * _tmp25 * _tmp26;
-  const Scalar D_th_tibia2 = _tmp25 * E_th_tibia2_th_femur2 * E_th_tibia2_th_femur2
-      + _tmp16 * _tmp20 * _tmp20 + E_th_tibia2_th_torso * E_th_tibia2_th_torso * _tmp9
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp23 + _tmp0 * params.l_tibia
+      - Linv_th_femur1_y_hip * _tmp18 * _tmp22 - E_th_tibia2_th_femur2 * _tmp29 * _tmp33;
+  const Scalar D_th_tibia2 = _tmp29 * E_th_tibia2_th_femur2 * E_th_tibia2_th_femur2
+      + _tmp18 * _tmp22 * _tmp22 + E_th_tibia2_th_torso * E_th_tibia2_th_torso * _tmp9
       - inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * E_th_tibia2_th_tibia1 + M_th_tibia1_th_tibia1
-      - inv_D_x_hip * _tmp2 * _tmp2 * _tmp18 * _tmp19
-      - _tmp0 * _tmp0 * inv_D_x_hip * _tmp18 * _tmp19;
+      - inv_D_x_hip * _tmp2 * _tmp2 * _tmp20 * _tmp21
+      - _tmp0 * _tmp0 * inv_D_x_hip * _tmp20 * _tmp21;
   const Scalar inv_D_th_tibia2 = Scalar(1) / D_th_tibia2;
-  const Scalar _tmp27 = _tmp25 * _tmp26
-      + E_th_tibia2_th_femur2 * bu_heel_th_tibia2 * _tmp25 * inv_D_th_tibia2;
-  const Scalar R_heel_th_tibia1 = inv_D_th_tibia1 * _tmp21;
-  const Scalar Rv_heel_th_tibia1 = -_tmp23 * inv_D_th_tibia1 * _tmp27 + R_heel_th_tibia1
+  const Scalar _tmp34 = _tmp29 * _tmp33
+      + E_th_tibia2_th_femur2 * bu_heel_th_tibia2 * _tmp29 * inv_D_th_tibia2;
+  const Scalar R_heel_th_tibia1 = inv_D_th_tibia1 * _tmp23;
+  const Scalar Rv_heel_th_tibia1 = -_tmp25 * inv_D_th_tibia1 * _tmp34 + R_heel_th_tibia1
       + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * bu_heel_th_tibia2 * inv_D_th_tibia2;
-  const Scalar R_heel_th_femur1 = bu_heel_th_femur1 * _tmp16;
-  const Scalar Rv_heel_th_femur1 = -Rv_heel_th_tibia1 * _tmp17 * _tmp16 + _tmp16 * _tmp27 * _tmp22
-      + _tmp16 * bu_heel_th_tibia2 * _tmp20 * inv_D_th_tibia2 + R_heel_th_femur1;
+  const Scalar R_heel_th_femur1 = Linv_th_femur1_y_hip * _tmp18;
+  const Scalar Rv_heel_th_femur1 = -Rv_heel_th_tibia1 * _tmp19 * _tmp18 + _tmp18 * _tmp34 * _tmp24
+      + _tmp18 * bu_heel_th_tibia2 * _tmp22 * inv_D_th_tibia2 + R_heel_th_femur1;
   const Scalar R_heel_th_torso = params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp6;
   const Scalar Rv_heel_th_torso = -bu_heel_th_tibia2 * _tmp9 * inv_D_th_tibia2
       * E_th_tibia2_th_torso + Rv_heel_th_femur1 * _tmp9 * E_th_femur1_th_torso
       + Rv_heel_th_tibia1 * E_th_tibia1_th_torso * _tmp9 + R_heel_th_torso
-      - _tmp27 * _tmp9 * E_th_femur2_th_torso;
+      - _tmp34 * _tmp9 * E_th_femur2_th_torso;
   const Scalar R_0_0 = params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * bu_heel_th_tibia2
       * inv_D_th_tibia2 - inv_D_x_hip * M_th_femur1_x_hip * Rv_heel_th_femur1
-      + inv_D_x_hip * M_th_femur2_x_hip * _tmp27
+      + inv_D_x_hip * M_th_femur2_x_hip * _tmp34
       + Rv_heel_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp7
       - Rv_heel_th_tibia1 * params.c_tibia * _tmp11 * inv_D_x_hip * params.m_tibia;
-  const Scalar R_0_1 = inv_D_x_hip * _tmp27 * M_th_femur2_y_hip
+  const Scalar R_0_1 = inv_D_x_hip * _tmp34 * M_th_femur2_y_hip
       + params.c_tibia * inv_D_x_hip * params.m_tibia * bu_heel_th_tibia2 * _tmp0 * inv_D_th_tibia2
       - inv_D_x_hip - inv_D_x_hip * Rv_heel_th_femur1 * M_th_femur1_y_hip
       + Rv_heel_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp6
@@ -1050,67 +1262,72 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar R_0_2 = Rv_heel_th_torso;
   const Scalar R_0_3 = Rv_heel_th_femur1;
   const Scalar R_0_4 = Rv_heel_th_tibia1;
-  const Scalar R_0_5 = -_tmp27;
+  const Scalar R_0_5 = -_tmp34;
   const Scalar R_heel_th_tibia2 = -bu_heel_th_tibia2 * inv_D_th_tibia2;
   const Scalar R_0_6 = R_heel_th_tibia2;
   const Scalar bu_heel_slip_th_femur1 = inv_D_x_hip * M_th_femur1_x_hip
       - params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp7 * E_th_femur1_th_torso;
-  const Scalar _tmp28 = -params.c_tibia * _tmp11 * inv_D_x_hip * params.m_tibia
+  const Scalar Linv_th_tibia1_x_hip = -params.c_tibia * _tmp11 * inv_D_x_hip * params.m_tibia
       + E_th_tibia1_th_torso * params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp7
-      + _tmp17 * _tmp16 * bu_heel_slip_th_femur1;
-  const Scalar _tmp29 = _tmp23 * _tmp28 * inv_D_th_tibia1 - inv_D_x_hip * M_th_femur2_x_hip
-      + params.l_femur * _tmp3
-      + params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * E_th_femur2_th_torso * _tmp7
-      + _tmp16 * _tmp22 * bu_heel_slip_th_femur1;
-  const Scalar _tmp30 = -_tmp28 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1
-      - params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia
-      + E_th_tibia2_th_femur2 * _tmp25 * _tmp29 + _tmp16 * _tmp20 * bu_heel_slip_th_femur1
-      + _tmp2 * params.l_tibia
-      + params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp7 * E_th_tibia2_th_torso;
-  const Scalar _tmp31 = _tmp25 * _tmp29 - E_th_tibia2_th_femur2 * _tmp25 * _tmp30 * inv_D_th_tibia2;
-  const Scalar _tmp32 = _tmp23 * inv_D_th_tibia1 * _tmp31
-      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp30 * inv_D_th_tibia2
-      - _tmp28 * inv_D_th_tibia1;
-  const Scalar R_heel_slip_th_femur1 = _tmp16 * bu_heel_slip_th_femur1;
-  const Scalar Rv_heel_slip_th_femur1 = -_tmp16 * _tmp20 * _tmp30 * inv_D_th_tibia2
-      + _tmp17 * _tmp16 * _tmp32 + _tmp16 * _tmp31 * _tmp22 + R_heel_slip_th_femur1;
-  const Scalar _tmp33 = -_tmp9 * _tmp30 * inv_D_th_tibia2 * E_th_tibia2_th_torso
+      + _tmp19 * _tmp18 * bu_heel_slip_th_femur1;
+  const Scalar _tmp35 = _tmp25 * Linv_th_tibia1_x_hip * inv_D_th_tibia1;
+  const Scalar _tmp36 = -inv_D_x_hip * M_th_femur2_x_hip;
+  const Scalar _tmp37 = params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * E_th_femur2_th_torso
+      * _tmp7;
+  const Scalar _tmp38 = _tmp18 * _tmp24 * bu_heel_slip_th_femur1;
+  const Scalar _tmp39 = _tmp35 + _tmp36 + params.l_femur * _tmp3 + _tmp37 + _tmp38;
+  const Scalar _tmp40 = -Linv_th_tibia1_x_hip * inv_D_th_tibia1 * E_th_tibia2_th_tibia1;
+  const Scalar _tmp41 = -params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia;
+  const Scalar _tmp42 = _tmp18 * _tmp22 * bu_heel_slip_th_femur1;
+  const Scalar _tmp43 = params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp7
+      * E_th_tibia2_th_torso;
+  const Scalar _tmp44 = _tmp40 + _tmp41 + E_th_tibia2_th_femur2 * _tmp29 * _tmp39 + _tmp42
+      + _tmp2 * params.l_tibia + _tmp43;
+  const Scalar _tmp45 = _tmp29 * _tmp39 - E_th_tibia2_th_femur2 * _tmp29 * _tmp44 * inv_D_th_tibia2;
+  const Scalar _tmp46 = _tmp25 * inv_D_th_tibia1 * _tmp45
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp44 * inv_D_th_tibia2
+      - Linv_th_tibia1_x_hip * inv_D_th_tibia1;
+  const Scalar R_heel_slip_th_femur1 = _tmp18 * bu_heel_slip_th_femur1;
+  const Scalar Rv_heel_slip_th_femur1 = -_tmp18 * _tmp22 * _tmp44 * inv_D_th_tibia2
+      + _tmp19 * _tmp18 * _tmp46 + _tmp18 * _tmp45 * _tmp24 + R_heel_slip_th_femur1;
+  const Scalar _tmp47 = -_tmp9 * _tmp44 * inv_D_th_tibia2 * E_th_tibia2_th_torso
       - Rv_heel_slip_th_femur1 * _tmp9 * E_th_femur1_th_torso
       + params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp7
-      + _tmp31 * _tmp9 * E_th_femur2_th_torso + E_th_tibia1_th_torso * _tmp32 * _tmp9;
-  const Scalar R_1_0 = params.c_tibia * _tmp11 * inv_D_x_hip * _tmp32 * params.m_tibia
+      + _tmp45 * _tmp9 * E_th_femur2_th_torso + E_th_tibia1_th_torso * _tmp46 * _tmp9;
+  const Scalar R_1_0 = params.c_tibia * _tmp11 * inv_D_x_hip * _tmp46 * params.m_tibia
       - inv_D_x_hip * Rv_heel_slip_th_femur1 * M_th_femur1_x_hip + inv_D_x_hip
-      - params.c_torso * inv_D_x_hip * _tmp33 * params.m_torso * _tmp7
-      + _tmp31 * inv_D_x_hip * M_th_femur2_x_hip
-      - params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * _tmp30 * inv_D_th_tibia2;
-  const Scalar R_1_1 = _tmp31 * inv_D_x_hip * M_th_femur2_y_hip
-      + params.c_tibia * _tmp10 * inv_D_x_hip * _tmp32 * params.m_tibia
-      - params.c_torso * inv_D_x_hip * _tmp33 * params.m_torso * _tmp6
+      - params.c_torso * inv_D_x_hip * _tmp47 * params.m_torso * _tmp7
+      + _tmp45 * inv_D_x_hip * M_th_femur2_x_hip
+      - params.c_tibia * _tmp2 * inv_D_x_hip * params.m_tibia * _tmp44 * inv_D_th_tibia2;
+  const Scalar R_1_1 = _tmp45 * inv_D_x_hip * M_th_femur2_y_hip
+      + params.c_tibia * _tmp10 * inv_D_x_hip * _tmp46 * params.m_tibia
+      - params.c_torso * inv_D_x_hip * _tmp47 * params.m_torso * _tmp6
       - inv_D_x_hip * Rv_heel_slip_th_femur1 * M_th_femur1_y_hip
-      - params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0 * _tmp30 * inv_D_th_tibia2;
-  const Scalar R_1_2 = -_tmp33;
+      - params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0 * _tmp44 * inv_D_th_tibia2;
+  const Scalar R_1_2 = -_tmp47;
   const Scalar R_1_3 = Rv_heel_slip_th_femur1;
-  const Scalar R_1_4 = -_tmp32;
-  const Scalar R_1_5 = -_tmp31;
-  const Scalar R_heel_slip_th_tibia2 = _tmp30 * inv_D_th_tibia2;
+  const Scalar R_1_4 = -_tmp46;
+  const Scalar R_1_5 = -_tmp45;
+  const Scalar R_heel_slip_th_tibia2 = _tmp44 * inv_D_th_tibia2;
   const Scalar R_1_6 = R_heel_slip_th_tibia2;
-  const Scalar R_heel_th_femur2 = -_tmp25 * _tmp26;
-  const Scalar _tmp34 = inv_D_x_hip * inv_D_x_hip;
+  const Scalar R_heel_th_femur2 = -_tmp29 * _tmp33;
+  const Scalar _tmp48 = inv_D_x_hip * inv_D_x_hip;
   const Scalar D_0_0 = D_th_tibia1 * R_heel_th_tibia1 * R_heel_th_tibia1
-      - R_heel_th_femur2 * R_heel_th_femur2 * _tmp24 - _tmp8 * R_heel_th_torso * R_heel_th_torso
+      - R_heel_th_femur2 * R_heel_th_femur2 * _tmp28 - _tmp8 * R_heel_th_torso * R_heel_th_torso
       + D_th_tibia2 * R_heel_th_tibia2 * R_heel_th_tibia2
-      - _tmp15 * R_heel_th_femur1 * R_heel_th_femur1 + M_x_hip_x_hip * _tmp34;
+      - _tmp17 * R_heel_th_femur1 * R_heel_th_femur1 + M_x_hip_x_hip * _tmp48;
   const Scalar D_0_1 = _tmp4 * _tmp5 * _tmp9 * _tmp7 * _tmp6 / (M_x_hip_x_hip * M_x_hip_x_hip)
-      - bu_heel_th_femur1 * _tmp16 * bu_heel_slip_th_femur1 + _tmp28 * inv_D_th_tibia1 * _tmp21
-      - bu_heel_th_tibia2 * _tmp30 * inv_D_th_tibia2 - _tmp25 * _tmp26 * _tmp29;
-  const Scalar R_heel_slip_th_femur2 = -_tmp25 * _tmp29;
+      - Linv_th_femur1_y_hip * _tmp18 * bu_heel_slip_th_femur1
+      + Linv_th_tibia1_x_hip * inv_D_th_tibia1 * _tmp23
+      - bu_heel_th_tibia2 * _tmp44 * inv_D_th_tibia2 - _tmp29 * _tmp33 * _tmp39;
+  const Scalar R_heel_slip_th_femur2 = -_tmp29 * _tmp39;
   const Scalar R_heel_slip_th_torso = -params.c_torso * inv_D_x_hip * params.m_torso * _tmp9
       * _tmp7;
-  const Scalar R_heel_slip_th_tibia1 = _tmp28 * inv_D_th_tibia1;
-  const Scalar D_1_1 = -R_heel_slip_th_femur2 * R_heel_slip_th_femur2 * _tmp24
+  const Scalar R_heel_slip_th_tibia1 = Linv_th_tibia1_x_hip * inv_D_th_tibia1;
+  const Scalar D_1_1 = -R_heel_slip_th_femur2 * R_heel_slip_th_femur2 * _tmp28
       - _tmp8 * R_heel_slip_th_torso * R_heel_slip_th_torso
-      + D_th_tibia1 * R_heel_slip_th_tibia1 * R_heel_slip_th_tibia1 + M_x_hip_x_hip * _tmp34
-      - _tmp15 * R_heel_slip_th_femur1 * R_heel_slip_th_femur1
+      + D_th_tibia1 * R_heel_slip_th_tibia1 * R_heel_slip_th_tibia1 + M_x_hip_x_hip * _tmp48
+      - _tmp17 * R_heel_slip_th_femur1 * R_heel_slip_th_femur1
       + R_heel_slip_th_tibia2 * R_heel_slip_th_tibia2 * D_th_tibia2;
   const Scalar q1_0 = gamma0_heel;
   const Scalar e_0 = Scalar(0);
@@ -1118,17 +1335,23 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar e_1 = Scalar(0);
   const Scalar M_0_0 = M_x_hip_x_hip;
   const Scalar M_0_1 = Scalar(0);
-  const Scalar M_0_2 = -params.c_torso * params.m_torso * _tmp7;
+  const Scalar M_th_torso_x_hip = -params.c_torso * params.m_torso * _tmp7;
+  const Scalar M_0_2 = M_th_torso_x_hip;
   const Scalar M_0_3 = M_th_femur1_x_hip;
-  const Scalar M_0_4 = params.c_tibia * _tmp11 * params.m_tibia;
+  const Scalar M_th_tibia1_x_hip = params.c_tibia * _tmp11 * params.m_tibia;
+  const Scalar M_0_4 = M_th_tibia1_x_hip;
   const Scalar M_0_5 = M_th_femur2_x_hip;
-  const Scalar M_0_6 = params.c_tibia * _tmp2 * params.m_tibia;
+  const Scalar M_th_tibia2_x_hip = params.c_tibia * _tmp2 * params.m_tibia;
+  const Scalar M_0_6 = M_th_tibia2_x_hip;
   const Scalar M_1_1 = M_x_hip_x_hip;
-  const Scalar M_1_2 = -params.c_torso * params.m_torso * _tmp6;
+  const Scalar M_th_torso_y_hip = -params.c_torso * params.m_torso * _tmp6;
+  const Scalar M_1_2 = M_th_torso_y_hip;
   const Scalar M_1_3 = M_th_femur1_y_hip;
-  const Scalar M_1_4 = params.c_tibia * _tmp10 * params.m_tibia;
+  const Scalar M_th_tibia1_y_hip = params.c_tibia * _tmp10 * params.m_tibia;
+  const Scalar M_1_4 = M_th_tibia1_y_hip;
   const Scalar M_1_5 = M_th_femur2_y_hip;
-  const Scalar M_1_6 = params.c_tibia * params.m_tibia * _tmp0;
+  const Scalar M_th_tibia2_y_hip = params.c_tibia * params.m_tibia * _tmp0;
+  const Scalar M_1_6 = M_th_tibia2_y_hip;
   const Scalar M_2_2 = M_th_torso_th_torso;
   const Scalar M_2_3 = Scalar(0);
   const Scalar M_2_4 = Scalar(0);
@@ -1146,13 +1369,93 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar M_6_6 = M_th_tibia1_th_tibia1;
   const Scalar nr_0 = Scalar(1);
   const Scalar nr_1 = Scalar(1);
-  const Scalar det_ratio = -_tmp15 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp8
-      / (M_th_femur1_th_femur1 * M_th_femur1_th_femur1 * M_th_tibia1_th_tibia1
-      * M_th_tibia1_th_tibia1 * M_th_torso_th_torso);
+  const Scalar det_ratio = Scalar(1);
+  const Scalar Linv_th_torso_y_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp6;
+  const Scalar Linv_th_torso_x_hip = params.c_torso * inv_D_x_hip * params.m_torso * _tmp7;
+  const Scalar Linv_th_tibia2_th_femur2 = E_th_tibia2_th_femur2 * _tmp29;
+  const Scalar Linv_th_tibia2_th_tibia1 = -inv_D_th_tibia1 * E_th_tibia2_th_tibia1
+      + _tmp25 * inv_D_th_tibia1 * E_th_tibia2_th_femur2 * _tmp29;
+  const Scalar Linv_th_tibia1_th_torso = E_th_tibia1_th_torso * _tmp9
+      - _tmp19 * _tmp18 * _tmp9 * E_th_femur1_th_torso;
+  const Scalar Linv_th_femur2_th_torso = _tmp9 * E_th_femur2_th_torso
+      - _tmp18 * _tmp9 * _tmp24 * E_th_femur1_th_torso
+      + _tmp25 * inv_D_th_tibia1 * Linv_th_tibia1_th_torso;
+  const Scalar _tmp49 = -E_th_tibia2_th_femur2 * _tmp29 * Linv_th_femur2_th_torso
+      - _tmp9 * E_th_tibia2_th_torso + _tmp18 * _tmp9 * _tmp22 * E_th_femur1_th_torso
+      + inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * Linv_th_tibia1_th_torso;
+  const Scalar _tmp50 = L_th_femur2_y_hip + _tmp30 + _tmp31 + _tmp32;
+  const Scalar _tmp51 = Linv_th_femur1_y_hip * _tmp18 * _tmp22
+      - inv_D_th_tibia1 * E_th_tibia2_th_tibia1 * _tmp23
+      - params.c_torso * inv_D_x_hip * params.m_torso * _tmp9 * _tmp6 * E_th_tibia2_th_torso
+      + params.c_tibia * inv_D_x_hip * params.m_tibia * _tmp0
+      + E_th_tibia2_th_femur2 * _tmp29 * _tmp50;
+  const Scalar Linv_th_femur2_x_hip = _tmp35 + _tmp36 + _tmp37 + _tmp38;
+  const Scalar Linv_th_tibia2_x_hip = _tmp40 + _tmp41 + _tmp42
+      + E_th_tibia2_th_femur2 * Linv_th_femur2_x_hip * _tmp29 + _tmp43;
+  const Scalar _tmp52 = _tmp25 * _tmp19 * _tmp18 * inv_D_th_tibia1 + _tmp18 * _tmp24;
+  const Scalar _tmp53 = -_tmp19 * _tmp18 * inv_D_th_tibia1 * E_th_tibia2_th_tibia1 + _tmp18 * _tmp22
+      + E_th_tibia2_th_femur2 * _tmp52 * _tmp29;
+  const Scalar Linv_th_femur1_th_torso = _tmp9 * E_th_femur1_th_torso;
+  const Scalar Linv_th_femur2_th_tibia1 = _tmp25 * inv_D_th_tibia1;
+  const Scalar Linv_th_tibia1_th_femur1 = -_tmp19 * _tmp18;
+  const Scalar H_inverse_trace = -(M_x_hip_x_hip * Linv_th_torso_y_hip * Linv_th_torso_y_hip
+      + M_x_hip_x_hip * Linv_th_torso_x_hip * Linv_th_torso_x_hip + M_th_torso_th_torso) * _tmp9
+      + inv_D_th_tibia2 * (M_th_femur1_th_femur1 * Linv_th_tibia2_th_femur2
+      * Linv_th_tibia2_th_femur2
+      + Linv_th_tibia2_th_tibia1 * Linv_th_tibia2_th_tibia1 * M_th_tibia1_th_tibia1
+      + _tmp49 * _tmp49 * M_th_torso_th_torso + M_x_hip_x_hip * _tmp51 * _tmp51
+      + M_x_hip_x_hip * Linv_th_tibia2_x_hip * Linv_th_tibia2_x_hip + M_th_tibia1_th_tibia1
+      + M_th_femur1_th_femur1 * _tmp53 * _tmp53)
+      - _tmp18 * (M_x_hip_x_hip * bu_heel_slip_th_femur1 * bu_heel_slip_th_femur1
+      + M_th_femur1_th_femur1
+      + Linv_th_femur1_th_torso * Linv_th_femur1_th_torso * M_th_torso_th_torso
+      + Linv_th_femur1_y_hip * Linv_th_femur1_y_hip * M_x_hip_x_hip)
+      - (Linv_th_femur2_th_torso * Linv_th_femur2_th_torso * M_th_torso_th_torso
+      + M_th_femur1_th_femur1 + M_x_hip_x_hip * Linv_th_femur2_x_hip * Linv_th_femur2_x_hip
+      + _tmp52 * _tmp52 * M_th_femur1_th_femur1 + M_x_hip_x_hip * _tmp50 * _tmp50
+      + Linv_th_femur2_th_tibia1 * Linv_th_femur2_th_tibia1 * M_th_tibia1_th_tibia1) * _tmp29
+      + inv_D_th_tibia1 * (M_x_hip_x_hip * Linv_th_tibia1_x_hip * Linv_th_tibia1_x_hip
+      + M_x_hip_x_hip * _tmp23 * _tmp23
+      + M_th_femur1_th_femur1 * Linv_th_tibia1_th_femur1 * Linv_th_tibia1_th_femur1
+      + M_th_tibia1_th_tibia1
+      + Linv_th_tibia1_th_torso * Linv_th_tibia1_th_torso * M_th_torso_th_torso) + Scalar(2);
+  const Scalar inv_M_th_femur1_th_femur1 = Scalar(1) / M_th_femur1_th_femur1;
+  const Scalar inv_M_th_tibia1_th_tibia1 = Scalar(1) / M_th_tibia1_th_tibia1;
+  const Scalar inv_M_th_torso_th_torso = Scalar(1) / M_th_torso_th_torso;
+  const Scalar inverse_mass_conditioning_squared = Scalar(1) / (H_inverse_trace * H_inverse_trace
+      * (Scalar(2) * inv_M_th_femur1_th_femur1 * inv_M_th_tibia1_th_tibia1 * M_th_tibia2_th_femur2
+      * M_th_tibia2_th_femur2
+      + Scalar(2) * inv_D_x_hip * inv_M_th_tibia1_th_tibia1 * M_th_tibia1_x_hip * M_th_tibia1_x_hip
+      + Scalar(2) * M_th_tibia1_y_hip * M_th_tibia1_y_hip * inv_D_x_hip * inv_M_th_tibia1_th_tibia1
+      + Scalar(2) * inv_D_x_hip * inv_M_th_tibia1_th_tibia1 * M_th_tibia2_x_hip * M_th_tibia2_x_hip
+      + Scalar(2) * _tmp15 * inv_M_th_femur1_th_femur1 * inv_D_x_hip
+      + Scalar(2) * M_th_tibia2_y_hip * M_th_tibia2_y_hip * inv_D_x_hip * inv_M_th_tibia1_th_tibia1
+      + Scalar(2) * _tmp27 * inv_M_th_femur1_th_femur1 * inv_D_x_hip
+      + Scalar(2) * inv_D_x_hip * M_th_torso_y_hip * M_th_torso_y_hip * inv_M_th_torso_th_torso
+      + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_D_x_hip * _tmp26
+      + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_M_th_tibia1_th_tibia1 * M_th_tibia1_th_femur1
+      * M_th_tibia1_th_femur1
+      + Scalar(2) * M_th_torso_x_hip * M_th_torso_x_hip * inv_D_x_hip * inv_M_th_torso_th_torso
+      + Scalar(7) + Scalar(2) * inv_M_th_femur1_th_femur1 * inv_D_x_hip * _tmp13));
+  const Scalar mass_pivot_0 = M_x_hip_x_hip;
+  const Scalar mass_pivot_1 = M_x_hip_x_hip;
+  const Scalar mass_pivot_2 = -_tmp8;
+  const Scalar mass_pivot_3 = -_tmp17;
+  const Scalar mass_pivot_4 = D_th_tibia1;
+  const Scalar mass_pivot_5 = -_tmp28;
+  const Scalar mass_pivot_6 = D_th_tibia2;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
-  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
+  const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
+      * inverse_mass_conditioning_squared;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
+      !(mass_pivot_0 > Scalar(0)) ||
+      !(mass_pivot_1 > Scalar(0)) ||
+      !(mass_pivot_2 > Scalar(0)) ||
+      !(mass_pivot_3 > Scalar(0)) ||
+      !(mass_pivot_4 > Scalar(0)) ||
+      !(mass_pivot_5 > Scalar(0)) ||
+      !(mass_pivot_6 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared)) {
     return ::impactgen::ImpactStatus::degenerate;
