@@ -118,8 +118,11 @@ class Checker {
     if (!model.generalized) {
       diagonal_mass_matrix(model);
     } else {
-      model.mass_matrix = generalized_mass_matrix(model);
+      auto mass_matrix = generalized_mass_matrix(model, diags_);
+      if (!mass_matrix) return std::nullopt;
+      model.mass_matrix = std::move(*mass_matrix);
       if (!check_every_coordinate_moves_mass(model)) return std::nullopt;
+      if (!check_metric_work(model)) return std::nullopt;
     }
     return model;
   }
@@ -493,6 +496,26 @@ class Checker {
       ok = false;
     }
     return ok;
+  }
+
+  // The impact formulas in a non-diagonal M metric carry every contact and bilateral row
+  // through M's unrolled LDL^T: their work is bounded (kMaxMetricWork).
+  bool check_metric_work(const Model& model) {
+    if (model.mass_matrix_is_diagonal()) return true;
+    std::size_t weight =
+        4 + model.contacts.size() + model.constraints.size() + model.velocity_constraints.size();
+    for (const ImpactSet& set : model.impacts) weight += set.contacts.size();
+    const std::size_t operations = ldlt_operations(model.mass_matrix);
+    if (operations <= limits::kMaxMetricWork / weight) return true;
+    diags_.error(parsed_.coordinates_pos,
+                 "the impact formulas in the metric of the mass matrix take about " +
+                     std::to_string(operations) + " x " + std::to_string(weight) +
+                     " operations (its LDL^T x (4 + contacts + bilateral rows + contacts of "
+                     "impact sets)), more than the limit of " +
+                     std::to_string(limits::kMaxMetricWork) +
+                     " (kMaxMetricWork, see Limits in docs/model-format.md); use fewer "
+                     "coordinates coupled in the mass matrix, or fewer contacts");
+    return false;
   }
 
   void read_constraint_table(const std::vector<ParsedEntry>& entries, const std::string& what,

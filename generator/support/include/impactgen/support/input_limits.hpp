@@ -54,6 +54,20 @@ inline constexpr long kMaxIntegerExponent = 100;
 // Nodes of an expression and of each of its first derivatives (the gradients the impact
 // formulas are built from), counting shared subexpressions once per use.
 inline constexpr std::size_t kMaxExpressionNodes = 50000;
+// Nodes GiNaC's expansions of a format v2 mass matrix M(q) may form, before like terms combine
+// (every product of the entries' sums, with its factors), bounded before each expansion
+// (expansion_bound.hpp): they grow exponentially with the rotations of a body about
+// independent angles and with the coordinates times the points or bodies that depend on them.
+inline constexpr std::size_t kMaxMassMatrixExpansion = 20000000;
+// Nodes of the finished entries of M(q), on and above the diagonal together: what the checks
+// evaluate and the generator compiles.
+inline constexpr std::size_t kMaxMassMatrixNodes = 300000;
+// Work of the impact formulas in the metric of a non-diagonal M(q) (format v2), estimated as
+// (4 + contacts + bilateral rows + contacts of the impact sets) x the operations of M's
+// unrolled LDL^T (dense: about n^3 / 3 for n coordinates): each contact and row is carried
+// through the factorization. 2,000,000 is a dense M of 40 coordinates with 100 contacts or of
+// 100 coordinates with 2, about 13 s of generation.
+inline constexpr std::size_t kMaxMetricWork = 2000000;
 // Contacts one impact closes at once (an [impacts] set, eval's repeated --contact): the
 // two-phase law examines up to 2^12 active sets.
 inline constexpr std::size_t kMaxSimultaneousContacts = 12;
