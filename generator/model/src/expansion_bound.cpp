@@ -35,7 +35,7 @@ class NodeBound {
   // the size of e expanded; the largest inner expansion is kept in work_
   ExpandedSize size(const GiNaC::ex& e) {
     if (GiNaC::is_exactly_a<GiNaC::add>(e)) {
-      ExpandedSize sum{0, 0};
+      ExpandedSize sum{0, 1};  // the sum's own node
       for (const GiNaC::ex& op : e) {
         const ExpandedSize s = size(op);
         sum = {count_.add(sum.terms, s.terms), count_.add(sum.nodes, s.nodes)};

@@ -6,7 +6,10 @@
 // model here took more than 30 s before the limits (10 rotations: 3.3 s, 14 to 40: past 30 s).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
+#include <utility>
 
 #include "hostile_support.hpp"
 #include "impactgen/support/input_limits.hpp"
@@ -57,17 +60,27 @@ TEST_F(MassMatrixLimits, RotationsWithinTheLimitsGenerate) {
   }
 }
 
-TEST_F(MassMatrixLimits, RotationsAboutIndependentAnglesBeyondTheLimitsAreRefusedAtTheBody) {
+TEST_F(MassMatrixLimits, RotationsAboutIndependentAnglesBeyondTheLimitsAreRefused) {
   // 11 rotations: M has more than kMaxMassMatrixNodes nodes (10: 145,000); 14 to 40 ran past
   // 30 s
   for (const int rotations : {11, 14, 40}) {
     SCOPED_TRACE(rotations);
+    std::filesystem::remove_all(dir_ / "out");  // what the case before may have written
     std::size_t body = 0;
     const std::string text = rotating_body_model(rotations, true, body);
     const RunResult run = generate(text);
     EXPECT_EQ(run.exit_code, 1);
-    EXPECT_EQ(run.err.rfind("m.toml:" + position_of(text, body) + ": error: ", 0), 0) << run.err;
-    EXPECT_NE(run.err.find("body 'b' reaching the limit"), std::string::npos) << run.err;
+    // 11: M's nodes, counted as its entries are finished (at the coordinate of the entry);
+    // 14 and 40: the expansions, bounded before they run (at the body)
+    const std::string at =
+        rotations == 11 ? position_of(text, text.find("\"a0\"") + 1) : position_of(text, body);
+    EXPECT_EQ(run.err.rfind("m.toml:" + at + ": error: ", 0), 0) << run.err;
+    EXPECT_NE(
+        run.err.find(rotations == 11 ? "(kMaxMassMatrixNodes, see Limits"
+                                     : "body 'b' reaching the limit (kMaxMassMatrixExpansion"),
+        std::string::npos)
+        << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
     EXPECT_TRUE(nothing_written());
   }
 }

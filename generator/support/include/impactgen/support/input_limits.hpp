@@ -61,7 +61,7 @@ inline constexpr std::size_t kMaxExpressionNodes = 50000;
 inline constexpr std::size_t kMaxMassMatrixExpansion = 20000000;
 // Nodes of the finished entries of M(q), on and above the diagonal together: what the checks
 // evaluate and the generator compiles.
-inline constexpr std::size_t kMaxMassMatrixNodes = 300000;
+inline constexpr std::size_t kMaxMassMatrixNodes = 200000;
 // Work of the impact formulas in the metric of a non-diagonal M(q) (format v2), estimated as
 // (4 + contacts + bilateral rows + contacts of the impact sets) x the operations of M's
 // unrolled LDL^T (dense: about n^3 / 3 for n coordinates): each contact and row is carried
