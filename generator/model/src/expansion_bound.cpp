@@ -57,10 +57,12 @@ class NodeBound {
   std::size_t work() const { return work_; }
 
  private:
-  // every term of a times every term of b, each with the factors of both
+  // every term of a times every term of b, each with the factors of both; a factor of b equal
+  // to one of a becomes a power, two nodes more (a * a is a^2)
   ExpandedSize times(const ExpandedSize& a, const ExpandedSize& b) const {
     return {count_.multiply(a.terms, b.terms),
-            count_.add(count_.multiply(a.nodes, b.terms), count_.multiply(b.nodes, a.terms))};
+            count_.add(count_.multiply(a.nodes, b.terms),
+                       count_.multiply(count_.add(b.nodes, 2), a.terms))};
   }
 
   // (base)^k for a positive integer k multiplies the expanded base out k times (k - 1

@@ -86,7 +86,8 @@ TEST_F(MassMatrixLimits, RotationsAboutIndependentAnglesBeyondTheLimitsAreRefuse
 }
 
 TEST_F(MassMatrixLimits, ManyRotationsAboutThreeAnglesAreRefusedAtTheBody) {
-  // the expansions of 16 rotations about yaw, pitch and roll form more than 20,000,000 nodes
+  // the expansions of 40 rotations about yaw, pitch and roll form more than 20,000,000 nodes
+  // (12 generate, 15 do not)
   std::size_t body = 0;
   const std::string text = rotating_body_model(40, false, body);
   const RunResult run = generate(text);
