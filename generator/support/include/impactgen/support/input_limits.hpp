@@ -64,9 +64,9 @@ inline constexpr std::size_t kMaxMassMatrixExpansion = 20000000;
 inline constexpr std::size_t kMaxMassMatrixNodes = 200000;
 // Work of the impact formulas in the metric of a non-diagonal M(q) (format v2), estimated as
 // (4 + contacts + bilateral rows + contacts of the impact sets) x the operations of M's
-// unrolled LDL^T (dense: about n^3 / 3 for n coordinates): each contact and row is carried
-// through the factorization. 2,000,000 is a dense M of 40 coordinates with 100 contacts or of
-// 100 coordinates with 2, about 13 s of generation.
+// unrolled LDL^T (dense: about n^3 / 6 for n coordinates): each contact and row is carried
+// through the factorization. 2,000,000 admits a dense M of about 48 coordinates with 100
+// contacts or 120 with 2 (measured: 40 with 100 contacts, 12 s; 100 with 1, 8 s).
 inline constexpr std::size_t kMaxMetricWork = 2000000;
 // Contacts one impact closes at once (an [impacts] set, eval's repeated --contact): the
 // two-phase law examines up to 2^12 active sets.
