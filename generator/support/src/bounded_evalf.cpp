@@ -46,7 +46,13 @@ numeric evaluate(const ex& e) {
     return out;
   }
   if (GiNaC::is_a<GiNaC::power>(e)) {
-    const numeric base = evaluate(e.op(0)), exponent = evaluate(e.op(1));
+    // an exact rational exponent stays exact: a negative base to the float 2.0 is complex in
+    // CLN (exp(2 log(b)), a tiny imaginary part), to the integer 2 it is real
+    const ex& written = e.op(1);
+    const bool rational =
+        GiNaC::is_a<numeric>(written) && GiNaC::ex_to<numeric>(written).is_rational();
+    const numeric base = evaluate(e.op(0));
+    const numeric exponent = rational ? GiNaC::ex_to<numeric>(written) : evaluate(written);
     if (base.is_zero()) return as_number(GiNaC::pow(base, exponent).evalf());
     // |log of the result| = |exponent * log(base)|
     require_bounded(exponent * GiNaC::log(GiNaC::abs(base)));

@@ -12,7 +12,8 @@ namespace impactgen {
 // The value of `e` (numbers, pi, +, *, ^ and the built-in functions only) at GiNaC::Digits,
 // or nullopt when it is undefined (a pole, a symbol left) or when an argument of exp, sinh,
 // cosh, sin, cos or tan, or the logarithm of a power, exceeds limits::kMaxEvaluationArgument in
-// magnitude. Never throws.
+// magnitude. An exact rational exponent stays exact, so an integer power of a negative real is
+// real. Never throws.
 std::optional<GiNaC::numeric> bounded_evalf(const GiNaC::ex& e);
 
 }  // namespace impactgen
