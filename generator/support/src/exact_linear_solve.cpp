@@ -60,4 +60,37 @@ std::size_t first_small_ldlt_pivot(NumericMatrix m, const GiNaC::numeric& absolu
   return n;
 }
 
+std::vector<std::size_t> dependent_ldlt_columns(NumericMatrix low, NumericMatrix high,
+                                                const GiNaC::numeric& relative_floor,
+                                                const GiNaC::numeric& noise_ratio) {
+  const std::size_t n = low.size();  // both are overwritten by their Schur complements
+  std::vector<bool> dependent(n, false);
+  std::vector<std::size_t> out;
+  // pivot k of m, the columns marked dependent skipped; true when it is not small
+  const auto pivot = [&](NumericMatrix& m, std::size_t k) {
+    const GiNaC::numeric scale = m[k][k];
+    for (std::size_t j = 0; j < k; ++j)
+      if (!dependent[j] && !m[k][j].is_zero()) m[k][k] -= m[k][j] * m[k][j] / m[j][j];
+    return m[k][k].is_positive() && m[k][k] > relative_floor * scale;
+  };
+  // column k of m's Schur complement below the pivot
+  const auto eliminate = [&](NumericMatrix& m, std::size_t k) {
+    for (std::size_t i = k + 1; i < n; ++i)
+      for (std::size_t j = 0; j < k; ++j)
+        if (!dependent[j] && !m[i][j].is_zero() && !m[k][j].is_zero())
+          m[i][k] -= m[i][j] * m[k][j] / m[j][j];
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool low_large = pivot(low, k), high_large = pivot(high, k);
+    if (!low_large || !high_large || high[k][k] <= noise_ratio * low[k][k]) {
+      dependent[k] = true;  // its Schur column is negligible too (|s_ik|^2 <= s_ii s_kk)
+      out.push_back(k);
+      continue;
+    }
+    eliminate(low, k);
+    eliminate(high, k);
+  }
+  return out;
+}
+
 }  // namespace impactgen

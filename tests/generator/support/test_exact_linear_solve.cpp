@@ -8,6 +8,7 @@
 namespace {
 
 using GiNaC::numeric;
+using impactgen::dependent_ldlt_columns;
 using impactgen::first_small_ldlt_pivot;
 using impactgen::NumericMatrix;
 using impactgen::NumericVector;
@@ -95,6 +96,28 @@ TEST(ExactLinearSolve, FirstSmallLdltPivot) {
   // an absolute floor
   EXPECT_EQ(first_small_ldlt_pivot({{numeric(1, 100)}}, numeric(1, 10), 0), 0u);
   EXPECT_EQ(first_small_ldlt_pivot({}, 0, 0), 0u);
+}
+
+// The dependent columns of a positive semidefinite matrix, skipped so that those after them are
+// still judged: exactly on rationals, and a pivot that shrinks with the precision is noise
+TEST(ExactLinearSolve, DependentLdltColumns) {
+  using Columns = std::vector<std::size_t>;
+  // columns 1 and 3 repeat column 0 (M = J^T J, J = [1 1 0 1; 0 0 1 0]): rank 2
+  const NumericMatrix rank_two = {{1, 1, 0, 1}, {1, 1, 0, 1}, {0, 0, 1, 0}, {1, 1, 0, 1}};
+  EXPECT_EQ(dependent_ldlt_columns(rank_two, rank_two, 0, 0), (Columns{1, 3}));
+  const NumericMatrix spd = {{2, -1, 0}, {-1, 2, -1}, {0, -1, 2}};
+  EXPECT_EQ(dependent_ldlt_columns(spd, spd, 0, 0), Columns{});
+  // a zero column is dependent, the one after it is not
+  EXPECT_EQ(dependent_ldlt_columns({{0, 0}, {0, 3}}, {{0, 0}, {0, 3}}, 0, 0), Columns{0});
+  // diag(1, s^2) with s the noise 10^-40 at one precision and 10^-80 at twice it: dependent,
+  // while a genuine 10^-80 (the same at both precisions) is not
+  const numeric noise_low = numeric(1, 10) * GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -79));
+  const numeric noise_high = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -160));
+  const numeric ratio = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -20));
+  EXPECT_EQ(dependent_ldlt_columns({{1, 0}, {0, noise_low}}, {{1, 0}, {0, noise_high}}, 0, ratio),
+            Columns{1});
+  EXPECT_EQ(dependent_ldlt_columns({{1, 0}, {0, noise_low}}, {{1, 0}, {0, noise_low}}, 0, ratio),
+            Columns{});
 }
 
 }  // namespace
