@@ -298,12 +298,13 @@ inline Scalar normal_velocity_corner(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 166
+// Total ops: 167
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -350,11 +351,11 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   const Scalar _tmp11 = _tmp9 + _tmp6;
   const Scalar M_roll_roll = (Scalar(1) / Scalar(12)) * params.m * _tmp11;
   const Scalar _tmp12 = _tmp0 * _tmp0;
-  const Scalar inv_D_yaw = Scalar(1) / (M_roll_roll
-      - (Scalar(1) / Scalar(12)) * params.m * _tmp12 * _tmp11
+  const Scalar M_yaw_yaw = M_roll_roll - (Scalar(1) / Scalar(12)) * params.m * _tmp12 * _tmp11
       + (Scalar(1) / Scalar(12)) * params.m * _tmp10 * _tmp8 * _tmp12
       - (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp8 * _tmp12
-      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp12);
+      + (Scalar(1) / Scalar(12)) * params.m * _tmp7 * _tmp12;
+  const Scalar inv_D_yaw = Scalar(1) / M_yaw_yaw;
   const Scalar _tmp13 = -(Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp1 * _tmp7
       + (Scalar(1) / Scalar(12)) * params.m * _tmp0 * _tmp2 * _tmp10 * _tmp1;
   const Scalar _tmp14 = _tmp13 * _tmp13;
@@ -388,6 +389,10 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = v0[2] + _tmp22 + b_corner_roll * _tmp24 + b_corner_pitch * _tmp23;
   const Scalar det_ratio = -D_roll * _tmp15 / (M_roll_roll * M_pitch_pitch);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = M_yaw_yaw;
+  const Scalar mass_pivot_2 = -_tmp15;
+  const Scalar mass_pivot_3 = D_roll;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -397,6 +402,8 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

@@ -204,7 +204,8 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -238,8 +239,9 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar M_th_sw_th_st = params.l * params.m * cos(q[0]) * cos(q[1]) * _tmp3
       + params.l * params.m * _tmp0 * _tmp1 * _tmp3;
   const Scalar _tmp4 = params.l * params.l;
-  const Scalar inv_D_th_st = Scalar(1) / (params.m * _tmp4 + _tmp4 * params.mh
-      + params.a * params.a * params.m);
+  const Scalar M_th_st_th_st = params.m * _tmp4 + _tmp4 * params.mh
+      + params.a * params.a * params.m;
+  const Scalar inv_D_th_st = Scalar(1) / M_th_st_th_st;
   const Scalar D_th_sw = M_th_sw_th_sw - M_th_sw_th_st * M_th_sw_th_st * inv_D_th_st;
   const Scalar inv_D_th_sw = Scalar(1) / D_th_sw;
   const Scalar bu_heel_th_sw = params.l * _tmp1 * M_th_sw_th_st * inv_D_th_st + params.l * _tmp0;
@@ -255,6 +257,8 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = -_tmp6 * params.l * _tmp1 + params.l * _tmp0 * _tmp7;
   const Scalar det_ratio = D_th_sw / M_th_sw_th_sw;
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = M_th_st_th_st;
+  const Scalar mass_pivot_1 = D_th_sw;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -262,6 +266,7 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

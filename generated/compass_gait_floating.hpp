@@ -231,12 +231,13 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 127
+// Total ops: 128
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -259,7 +260,8 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar inv_D_xh = Scalar(1) / (Scalar(2) * params.m + params.mh);
+  const Scalar M_xh_xh = Scalar(2) * params.m + params.mh;
+  const Scalar inv_D_xh = Scalar(1) / M_xh_xh;
   const Scalar _tmp1 = params.a - params.l;
   const Scalar _tmp2 = _tmp1 * _tmp1;
   const Scalar _tmp3 = cos(q[2]);
@@ -295,6 +297,10 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar _tmp13 = Scalar(1) / M_th_st_th_st;
   const Scalar det_ratio = -_tmp6 * D_th_sw * _tmp13 * _tmp13;
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = M_xh_xh;
+  const Scalar mass_pivot_1 = M_xh_xh;
+  const Scalar mass_pivot_2 = -_tmp6;
+  const Scalar mass_pivot_3 = D_th_sw;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -303,6 +309,8 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -369,12 +377,13 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 130
+// Total ops: 131
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -397,7 +406,8 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
     out->inverse_conditioning_squared = Scalar(1);
     return ::impactgen::ImpactStatus::not_approaching;
   }
-  const Scalar inv_D_xh = Scalar(1) / (Scalar(2) * params.m + params.mh);
+  const Scalar M_xh_xh = Scalar(2) * params.m + params.mh;
+  const Scalar inv_D_xh = Scalar(1) / M_xh_xh;
   const Scalar _tmp2 = params.a - params.l;
   const Scalar _tmp3 = _tmp2 * _tmp2;
   const Scalar _tmp4 = cos(q[2]);
@@ -434,6 +444,10 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   const Scalar _tmp15 = Scalar(1) / M_th_st_th_st;
   const Scalar det_ratio = -_tmp7 * D_th_sw * _tmp15 * _tmp15;
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = M_xh_xh;
+  const Scalar mass_pivot_1 = M_xh_xh;
+  const Scalar mass_pivot_2 = -_tmp7;
+  const Scalar mass_pivot_3 = D_th_sw;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -442,6 +456,8 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -536,10 +552,11 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
 // (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
-// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
-// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M not positive
+// definite (a mass or pivot of M not positive and finite); no active set solves the LCP;
+// or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 191
+// Total ops (before the LCP): 192
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -636,12 +653,18 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar nr_1 = Scalar(1);
   const Scalar _tmp14 = Scalar(1) / M_th_st_th_st;
   const Scalar det_ratio = -_tmp7 * D_th_sw * _tmp14 * _tmp14;
+  const Scalar mass_pivot_0 = M_xh_xh;
+  const Scalar mass_pivot_1 = M_xh_xh;
+  const Scalar mass_pivot_2 = -_tmp7;
+  const Scalar mass_pivot_3 = D_th_sw;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
-          inverse_conditioning_squared)) {
+          inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3)) {
     return ::impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3};

@@ -201,12 +201,13 @@ inline Scalar normal_velocity_wall(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 72
+// Total ops: 73
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -231,7 +232,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp3 = params.l1 * params.l1;
-  const Scalar inv_D_th1 = Scalar(1) / (params.m1 * _tmp3 + params.m2 * _tmp3);
+  const Scalar M_th1_th1 = params.m1 * _tmp3 + params.m2 * _tmp3;
+  const Scalar inv_D_th1 = Scalar(1) / M_th1_th1;
   const Scalar _tmp4 = params.l2 * params.l2;
   const Scalar M_th2_th1 = sin(q[1]) * params.l1 * params.l2 * params.m2 * sin(q[0])
       + _tmp0 * params.l1 * params.l2 * params.m2 * _tmp1;
@@ -249,6 +251,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = -_tmp10 * params.l2 * _tmp1 - _tmp9 * _tmp0 * params.l1;
   const Scalar det_ratio = -_tmp5 / (params.m2 * _tmp4);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = M_th1_th1;
+  const Scalar mass_pivot_1 = -_tmp5;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -256,6 +260,7 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

@@ -194,7 +194,8 @@ inline Scalar normal_velocity_c01([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -232,6 +233,7 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = -v0[0] + v0[1] + Scalar(4) * _tmp0 * inv_m_ball0 * _tmp1;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -240,6 +242,7 @@ inline ::impactgen::ImpactStatus impact_c01(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -304,7 +307,8 @@ inline Scalar normal_velocity_c12([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -341,6 +345,7 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = v0[2] + Scalar(4) * _tmp0 * inv_m_ball1 * _tmp1 - v0[1];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -349,6 +354,7 @@ inline ::impactgen::ImpactStatus impact_c12(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -413,7 +419,8 @@ inline Scalar normal_velocity_c23([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -451,6 +458,7 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = v0[3] + Scalar(4) * _tmp0 * inv_m_ball2 * _tmp1 - v0[2];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -459,6 +467,7 @@ inline ::impactgen::ImpactStatus impact_c23(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -523,7 +532,8 @@ inline Scalar normal_velocity_c34([[maybe_unused]] const Scalar q[kNumCoordinate
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -561,6 +571,7 @@ inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = -Scalar(4) * gamma0_c34 * inv_m_ball3 * _tmp0 - v0[3] + v0[4];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -569,6 +580,7 @@ inline ::impactgen::ImpactStatus impact_c34(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -676,8 +688,9 @@ using MultiImpactResult_cradle = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // enumeration (2^4 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
 // (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
-// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
-// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M not positive
+// definite (a mass or pivot of M not positive and finite); no active set solves the LCP;
+// or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 14
 template <typename Scalar>
@@ -770,6 +783,7 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
   const Scalar nr_2 = Scalar(1);
   const Scalar nr_3 = Scalar(1);
   const Scalar det_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   if (!(nr_2 >= normal_ratio)) normal_ratio = nr_2;  // NaN too
@@ -777,7 +791,8 @@ inline ::impactgen::ImpactStatus impact_cradle(const Scalar q[kNumCoordinates],
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
-          inverse_conditioning_squared)) {
+          inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0)) {
     return ::impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3, u_free_4};

@@ -341,12 +341,13 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 490
+// Total ops: 493
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -372,8 +373,9 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp2 = cos(q[6]);
-  const Scalar inv_D_x_hip = Scalar(1) / (Scalar(2) * params.m_femur + params.m_torso
-      + Scalar(2) * params.m_tibia);
+  const Scalar M_x_hip_x_hip = Scalar(2) * params.m_femur + params.m_torso
+      + Scalar(2) * params.m_tibia;
+  const Scalar inv_D_x_hip = Scalar(1) / M_x_hip_x_hip;
   const Scalar _tmp3 = params.m_torso * params.m_torso;
   const Scalar _tmp4 = params.c_torso * params.c_torso;
   const Scalar _tmp5 = sin(q[2]);
@@ -516,6 +518,13 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   const Scalar det_ratio = -_tmp14 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp7 * _tmp32 * _tmp32
       * _tmp33 * _tmp33 / M_th_torso_th_torso;
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = M_x_hip_x_hip;
+  const Scalar mass_pivot_1 = M_x_hip_x_hip;
+  const Scalar mass_pivot_2 = -_tmp7;
+  const Scalar mass_pivot_3 = -_tmp14;
+  const Scalar mass_pivot_4 = D_th_tibia1;
+  const Scalar mass_pivot_5 = -_tmp24;
+  const Scalar mass_pivot_6 = D_th_tibia2;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -525,6 +534,8 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2, mass_pivot_3,
+          mass_pivot_4, mass_pivot_5, mass_pivot_6) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -598,12 +609,13 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
 // 1 / conditioning^2 (no square root here); out->conditioning() takes the root.
-// Total ops: 495
+// Total ops: 498
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -628,8 +640,9 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar _tmp3 = cos(q[4]);
-  const Scalar inv_D_x_hip = Scalar(1) / (Scalar(2) * params.m_femur + params.m_torso
-      + Scalar(2) * params.m_tibia);
+  const Scalar M_x_hip_x_hip = Scalar(2) * params.m_femur + params.m_torso
+      + Scalar(2) * params.m_tibia;
+  const Scalar inv_D_x_hip = Scalar(1) / M_x_hip_x_hip;
   const Scalar _tmp4 = sin(q[4]);
   const Scalar _tmp5 = sin(q[2]);
   const Scalar _tmp6 = cos(q[2]);
@@ -773,6 +786,13 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   const Scalar det_ratio = -_tmp16 * D_th_tibia1 * D_th_tibia2 * _tmp22 * _tmp9 * _tmp37 * _tmp37
       * _tmp38 * _tmp38 / M_th_torso_th_torso;
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = M_x_hip_x_hip;
+  const Scalar mass_pivot_1 = M_x_hip_x_hip;
+  const Scalar mass_pivot_2 = -_tmp9;
+  const Scalar mass_pivot_3 = -_tmp16;
+  const Scalar mass_pivot_4 = D_th_tibia1;
+  const Scalar mass_pivot_5 = -_tmp22;
+  const Scalar mass_pivot_6 = D_th_tibia2;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -782,6 +802,8 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2, mass_pivot_3,
+          mass_pivot_4, mass_pivot_5, mass_pivot_6) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -879,10 +901,11 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
 // (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
-// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
-// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M not positive
+// definite (a mass or pivot of M not positive and finite); no active set solves the LCP;
+// or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
-// Total ops (before the LCP): 677
+// Total ops (before the LCP): 680
 template <typename Scalar>
 inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
     const Scalar v0[kNumCoordinates], const Parameters<Scalar>& params,
@@ -1150,12 +1173,21 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar _tmp36 = Scalar(1) / M_th_femur1_th_femur1;
   const Scalar det_ratio = -_tmp15 * D_th_tibia1 * D_th_tibia2 * _tmp24 * _tmp8 * _tmp35 * _tmp35
       * _tmp36 * _tmp36 / M_th_torso_th_torso;
+  const Scalar mass_pivot_0 = M_x_hip_x_hip;
+  const Scalar mass_pivot_1 = M_x_hip_x_hip;
+  const Scalar mass_pivot_2 = -_tmp8;
+  const Scalar mass_pivot_3 = -_tmp15;
+  const Scalar mass_pivot_4 = D_th_tibia1;
+  const Scalar mass_pivot_5 = -_tmp24;
+  const Scalar mass_pivot_6 = D_th_tibia2;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
-          inverse_conditioning_squared)) {
+          inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2, mass_pivot_3,
+          mass_pivot_4, mass_pivot_5, mass_pivot_6)) {
     return ::impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3, u_free_4,

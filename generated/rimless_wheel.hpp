@@ -213,7 +213,8 @@ inline Scalar normal_velocity_spoke(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -244,7 +245,8 @@ inline ::impactgen::ImpactStatus impact_spoke(const Scalar q[kNumCoordinates],
   }
   const Scalar v_after_0 = v0[0];
   const Scalar b_spoke_th = _tmp0 * params.l;
-  const Scalar inv_m_th = Scalar(1) / (params.m * params.r_gyr * params.r_gyr);
+  const Scalar m_th = params.m * params.r_gyr * params.r_gyr;
+  const Scalar inv_m_th = Scalar(1) / m_th;
   const Scalar inv_m_y = Scalar(1) / params.m;
   const Scalar _tmp1 = Scalar(1) / (b_spoke_th * b_spoke_th * inv_m_th + inv_m_y);
   const Scalar _tmp2 = -gamma0_spoke * _tmp1 * inv_m_y;
@@ -255,6 +257,8 @@ inline ::impactgen::ImpactStatus impact_spoke(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = v0[1] + _tmp2 + _tmp0 * params.l * _tmp3;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = m_th;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -263,6 +267,7 @@ inline ::impactgen::ImpactStatus impact_spoke(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -331,7 +336,8 @@ inline Scalar normal_velocity_spoke_slip(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -361,7 +367,8 @@ inline ::impactgen::ImpactStatus impact_spoke_slip(const Scalar q[kNumCoordinate
     return ::impactgen::ImpactStatus::not_approaching;
   }
   const Scalar inv_m_x = Scalar(1) / params.m;
-  const Scalar inv_m_th = Scalar(1) / (params.m * params.r_gyr * params.r_gyr);
+  const Scalar m_th = params.m * params.r_gyr * params.r_gyr;
+  const Scalar inv_m_th = Scalar(1) / m_th;
   const Scalar b_spoke_slip_th = -params.l * _tmp0;
   const Scalar _tmp2 = Scalar(1) / (inv_m_th * b_spoke_slip_th * b_spoke_slip_th + inv_m_x);
   const Scalar v_after_0 = -inv_m_x * _tmp2 * _tmp1 + v0[0];
@@ -372,6 +379,8 @@ inline ::impactgen::ImpactStatus impact_spoke_slip(const Scalar q[kNumCoordinate
   const Scalar gamma_after = -_tmp3 * params.l * _tmp0 - v0[0] + inv_m_x * _tmp2 * _tmp1;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = m_th;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -380,6 +389,7 @@ inline ::impactgen::ImpactStatus impact_spoke_slip(const Scalar q[kNumCoordinate
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -473,8 +483,9 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
 // (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
-// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
-// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M not positive
+// definite (a mass or pivot of M not positive and finite); no active set solves the LCP;
+// or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 40
 template <typename Scalar>
@@ -539,12 +550,15 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar nr_0 = Scalar(1);
   const Scalar nr_1 = Scalar(1);
   const Scalar det_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = m_th;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
-          inverse_conditioning_squared)) {
+          inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1)) {
     return ::impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2};

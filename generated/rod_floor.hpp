@@ -195,7 +195,8 @@ inline Scalar normal_velocity_lower_end(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -226,7 +227,8 @@ inline ::impactgen::ImpactStatus impact_lower_end(const Scalar q[kNumCoordinates
   const Scalar v_after_0 = v0[0];
   const Scalar _tmp1 = params.e + Scalar(1);
   const Scalar inv_m_y = Scalar(1) / params.m;
-  const Scalar inv_m_th = Scalar(1) / ((Scalar(1) / Scalar(12)) * params.m * params.l * params.l);
+  const Scalar m_th = (Scalar(1) / Scalar(12)) * params.m * params.l * params.l;
+  const Scalar inv_m_th = Scalar(1) / m_th;
   const Scalar b_lower_end_th = -(Scalar(1) / Scalar(2)) * params.l * _tmp0;
   const Scalar _tmp2 = Scalar(1) / (inv_m_th * b_lower_end_th * b_lower_end_th + inv_m_y);
   const Scalar v_after_1 = v0[1] - _tmp1 * inv_m_y * gamma0_lower_end * _tmp2;
@@ -238,6 +240,8 @@ inline ::impactgen::ImpactStatus impact_lower_end(const Scalar q[kNumCoordinates
       - (Scalar(1) / Scalar(2)) * params.l * _tmp3 * _tmp0 + v0[1];
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m;
+  const Scalar mass_pivot_1 = m_th;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -246,6 +250,7 @@ inline ::impactgen::ImpactStatus impact_lower_end(const Scalar q[kNumCoordinates
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

@@ -203,7 +203,8 @@ inline Scalar normal_velocity_left([[maybe_unused]] const Scalar q[kNumCoordinat
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -259,6 +260,8 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = _tmp4;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = sum_m_R2_left / inv_m_left_end;
+  const Scalar mass_pivot_0 = params.m1;
+  const Scalar mass_pivot_1 = params.m2;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -267,6 +270,7 @@ inline ::impactgen::ImpactStatus impact_left(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -331,7 +335,8 @@ inline Scalar normal_velocity_right([[maybe_unused]] const Scalar q[kNumCoordina
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -387,6 +392,8 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
   const Scalar gamma_after = _tmp3;
   const Scalar det_ratio = Scalar(1);
   const Scalar normal_ratio = sum_m_R2_right / inv_m_right_end;
+  const Scalar mass_pivot_0 = params.m1;
+  const Scalar mass_pivot_1 = params.m2;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -395,6 +402,7 @@ inline ::impactgen::ImpactStatus impact_right(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -490,8 +498,9 @@ using MultiImpactResult_flat = ::impactgen::MultiImpactResult<Scalar, kNumCoordi
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
 // (kNumCoordinates * conditioning * epsilon >= 1, conditioning = 1 / (d sqrt(nr)) with
-// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
-// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M not positive
+// definite (a mass or pivot of M not positive and finite); no active set solves the LCP;
+// or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
 // Total ops (before the LCP): 158
 template <typename Scalar>
@@ -581,12 +590,15 @@ inline ::impactgen::ImpactStatus impact_flat(const Scalar q[kNumCoordinates],
       + inv_m_right_end * t_right_y2 * t_right_y2 + inv_m_left_end * t_right_x1 * t_right_x1
       + t_right_y1 * t_right_y1 * inv_m_left_end) / inv_m_right_end;
   const Scalar det_ratio = Scalar(1);
+  const Scalar mass_pivot_0 = params.m1;
+  const Scalar mass_pivot_1 = params.m2;
   Scalar normal_ratio = nr_0;
   if (!(nr_1 >= normal_ratio)) normal_ratio = nr_1;  // NaN too
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
-          inverse_conditioning_squared)) {
+          inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1)) {
     return ::impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3};

@@ -215,7 +215,8 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 //   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
 //   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -288,6 +289,8 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   const Scalar det_ratio = d_1 / (inv_m_rear * C_knife_edge_y1 * C_knife_edge_y1
       + inv_m_rear * _tmp0 * _tmp0);
   const Scalar normal_ratio = sum_m_R2_wall / inv_m_front;
+  const Scalar mass_pivot_0 = params.m1;
+  const Scalar mass_pivot_1 = params.m2;
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -296,6 +299,7 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

@@ -250,7 +250,8 @@ inline Scalar normal_velocity_wall([[maybe_unused]] const Scalar q[kNumCoordinat
 //   R = -M^-1 t, mu = (1 + e) gamma0 / <t, t>, v = v0 + mu R, lambda = -mu U^-T c, c_a = <W_a, b> /
 //   d_a.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = 1 / sqrt(d nr) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // the relative error of v is about kNumCoordinates * conditioning * epsilon. The result holds
@@ -340,6 +341,9 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
       + inv_m_second * _tmp9 + inv_m_first * _tmp9) * (inv_m_second * _tmp10 + inv_m_second * _tmp11
       + _tmp11 * inv_m_third + _tmp10 * inv_m_third));
   const Scalar normal_ratio = sum_m_R2_wall / inv_m_third;
+  const Scalar mass_pivot_0 = params.m1;
+  const Scalar mass_pivot_1 = params.m2;
+  const Scalar mass_pivot_2 = params.m3;
   const Scalar inverse_conditioning_squared = det_ratio * normal_ratio;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
   const Scalar overflow_probe = gamma0 * Scalar(0) + mu * Scalar(0) + gamma_after * Scalar(0)
@@ -349,6 +353,7 @@ inline ::impactgen::ImpactStatus impact_wall(const Scalar q[kNumCoordinates],
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

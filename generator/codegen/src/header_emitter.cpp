@@ -265,12 +265,25 @@ class HeaderWriter {
   std::string inverse_conditioning_squared_of(const std::string& d, const std::string& nr) const {
     return is_orthogonal(sym_.strategy) ? d + " * " + nr : d + " * " + d + " * " + nr;
   }
-  // the degenerate test of an impact routine: ratios rounded to <= 0 (cancellation in A) or a
-  // conditioning beyond the precision
-  static std::string degenerate_test() {
+  // the degenerate test of an impact routine: ratios rounded to <= 0 (cancellation in A), a
+  // conditioning beyond the precision, or M not positive definite at the state (a pivot D_i, a
+  // mass when M is diagonal, not positive or not finite: mass_pivot_outputs)
+  std::string degenerate_test() const {
+    std::string pivots;
+    for (std::size_t k = 0; k < sym_.mass_pivots.size(); ++k)
+      pivots += (k ? ", " : "") + mass_pivot_name(k);
     return "!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
            "      !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(\n"
-           "          inverse_conditioning_squared)";
+           "          inverse_conditioning_squared) ||\n"
+           "      !::impactgen::pivots_positive_finite(" +
+           pivots + ")";
+  }
+  static std::string mass_pivot_name(std::size_t k) { return "mass_pivot_" + std::to_string(k); }
+  // the pivots of M as named outputs of an impact routine, for degenerate_test (shared with the
+  // computation: no arithmetic of their own where the routine divides by them)
+  void mass_pivot_outputs(std::vector<NamedOutput>& outputs) const {
+    for (std::size_t k = 0; k < sym_.mass_pivots.size(); ++k)
+      outputs.push_back({mass_pivot_name(k), sym_.mass_pivots[k]});
   }
 
   // prints a routine's header comment, signature and the compiled body up to the outputs
@@ -494,6 +507,7 @@ class HeaderWriter {
     after.push_back({"gamma_after", imp.normal_velocity_after});
     after.push_back({"det_ratio", imp.det_ratio});
     after.push_back({"normal_ratio", imp.normal_ratio});
+    mass_pivot_outputs(after);
     const CompiledRoutine r = compile_routine({before, after}, input_names(model_, "v0"),
                                               sym_.definitions.by_symbol, sym_.definitions.grouped);
     out_ << "// Absolutely elastic impact on contact '" << contact.name
@@ -516,8 +530,9 @@ class HeaderWriter {
            << "//   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,\n"
            << "//   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.\n";
     out_ << "// Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);\n"
-         << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, "
-            "gamma0 too) and\n"
+         << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite "
+            "(a mass\n// or pivot of M not positive and finite), or a NaN or overflow, gamma0 "
+            "too) and\n"
          << "// non_finite_input leave *out untouched. conditioning = " << conditioning_text()
          << " with\n// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] "
             "(degenerate unless > 0);\n// the relative error of v is about kNumCoordinates * "
@@ -616,6 +631,7 @@ class HeaderWriter {
     for (std::size_t j = 0; j < p; ++j)
       after.push_back({"nr_" + std::to_string(j), set.normal_ratios[j]});
     after.push_back({"det_ratio", set.det_ratio});
+    mass_pivot_outputs(after);
     return compile_routine({before, after}, input_names(model_, "v0"), sym_.definitions.by_symbol,
                            sym_.definitions.grouped);
   }
@@ -640,8 +656,9 @@ class HeaderWriter {
          << ".\n// Status: ok; not_approaching (no contact approaches: velocities unchanged); "
             "degenerate\n// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = "
          << conditioning_text()
-         << " with\n// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no "
-            "active set solves\n// the LCP; or a NaN or overflow in any output, energies and "
+         << " with\n// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M "
+            "not positive\n// definite (a mass or pivot of M not positive and finite); no active "
+            "set solves the LCP;\n// or a NaN or overflow in any output, energies and "
             "normal velocities too) and\n// non_finite_input leave *out untouched.\n"
          << "// Total ops (before the LCP): " << r.op_count << "\n"
          << "template <typename Scalar>\n"

@@ -1,6 +1,7 @@
 // @file symbolic_impact.cpp: gradients, the projection by strategy and the impact formulas.
 #include "impactgen/symbolic/symbolic_impact.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "impactgen/model/expression_checks.hpp"
@@ -230,6 +231,10 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   SymbolicModel out;
   mass_terms(model, out);
   const MassFactorization metric(model, out.definitions);
+  for (const ex& d : metric.d())
+    if (std::none_of(out.mass_pivots.begin(), out.mass_pivots.end(),
+                     [&](const ex& seen) { return seen.is_equal(d); }))
+      out.mass_pivots.push_back(d);
   bilateral_rows(model, out);
 
   std::vector<std::string> coordinate_names;

@@ -63,6 +63,15 @@ inline bool conditioning_within_precision(const Scalar& inverse_conditioning_squ
   return inverse_conditioning_squared > tolerance * tolerance;
 }
 
+// true when every pivot D_i of M = L D L^T (the masses when M is diagonal) is positive and
+// finite, i.e. M is positive definite at the state, as the reference requires: comparisons
+// only, a NaN fails
+template <typename Scalar, typename... Rest>
+inline bool pivots_positive_finite(const Scalar& first, const Rest&... rest) noexcept {
+  const Scalar largest = std::numeric_limits<Scalar>::max();
+  return first > Scalar(0) && first <= largest && ((rest > Scalar(0) && rest <= largest) && ...);
+}
+
 // A list of types, as generated headers list their impact sets (Model::ImpactSets).
 template <typename... Types>
 struct TypeList {

@@ -70,9 +70,12 @@ struct SymbolicImpactSet {
 };
 
 struct SymbolicModel {
-  Strategy strategy = Strategy::cofactor;                   // how the projection is evaluated
-  std::vector<GiNaC::ex> masses;                            // v1: m_i per coordinate
-  std::vector<std::vector<GiNaC::ex>> mass_matrix;          // M(q), n x n
+  Strategy strategy = Strategy::cofactor;           // how the projection is evaluated
+  std::vector<GiNaC::ex> masses;                    // v1: m_i per coordinate
+  std::vector<std::vector<GiNaC::ex>> mass_matrix;  // M(q), n x n
+  // the pivots D_i of M = L D L^T, each distinct one once (v1 and a diagonal M: the masses):
+  // all positive and finite exactly where M is positive definite
+  std::vector<GiNaC::ex> mass_pivots;
   std::vector<GiNaC::ex> constraint_residuals;              // f_a
   std::vector<std::vector<GiNaC::ex>> constraint_jacobian;  // G_ai = df_a/dx_i
   // every bilateral row at velocity level, C v + c = 0: holonomic rows (G, c = df/dt), then
