@@ -9,8 +9,10 @@
 #include <set>
 #include <sstream>
 
+#include "impactgen/model/double_margin.hpp"
 #include "impactgen/model/expression_checks.hpp"
 #include "impactgen/model/expression_parser.hpp"
+#include "impactgen/model/inertia_rule.hpp"
 #include "impactgen/model/mass_matrix.hpp"
 #include "impactgen/support/bounded_read.hpp"
 #include "impactgen/support/cxx_names.hpp"
@@ -308,6 +310,12 @@ class Checker {
     } else if (sign.sign != 1 && !(zero_allowed && sign.sign == 0)) {
       diags_.error(text.pos, what + " must be " + (zero_allowed ? "nonnegative" : "positive") +
                                  (is_number ? ", " : "; ") + got);
+    } else if (const std::string why = double_margin_violation(*mass, default_values(model));
+               sign.sign == 1 && !why.empty()) {
+      diags_.error(text.pos, what +
+                                 " must be a positive normal double with margin at the "
+                                 "default parameters; " +
+                                 why);
     }
     return *mass;
   }
@@ -444,13 +452,14 @@ class Checker {
     const auto moment = [&](const LocatedText& text) {
       return check_parameter_quantity(text, "the inertia of " + subject, model, Sign::nonnegative);
     };
+    const std::size_t errors_before = diags_.error_count();
     switch (body.inertia_shape) {
       case InertiaShape::scalar:
         return {{moment(body.inertia.at(0))}};
       case InertiaShape::principal: {
         std::vector<std::vector<GiNaC::ex>> I(3, std::vector<GiNaC::ex>(3, 0));
         for (std::size_t k = 0; k < 3; ++k) I[k][k] = moment(body.inertia.at(k));
-        return I;
+        return check_rigid_inertia(I, body, subject, model, errors_before);
       }
       case InertiaShape::matrix: {
         std::vector<std::vector<GiNaC::ex>> I(3, std::vector<GiNaC::ex>(3, 0));
@@ -469,12 +478,27 @@ class Checker {
                                std::to_string(c + 1) + ", " + std::to_string(r + 1) +
                                ") differs from entry (" + std::to_string(r + 1) + ", " +
                                std::to_string(c + 1) + ")");
-        return I;
+        return check_rigid_inertia(I, body, subject, model, errors_before);
       }
       case InertiaShape::absent:
         break;
     }
     return {};
+  }
+
+  // I, after reporting at its first entry when it is not the inertia of a rigid body at the
+  // defaults (inertia_rule.hpp); not judged when an entry was refused already
+  std::vector<std::vector<GiNaC::ex>> check_rigid_inertia(std::vector<std::vector<GiNaC::ex>> I,
+                                                          const ParsedBody& body,
+                                                          const std::string& subject,
+                                                          const Model& model,
+                                                          std::size_t errors_before) {
+    if (diags_.error_count() != errors_before) return I;
+    const std::string why = inertia_violation(I, default_values(model));
+    if (!why.empty())
+      diags_.error(body.inertia.at(0).pos,
+                   "the inertia of " + subject + " is not that of a rigid body: " + why);
+    return I;
   }
 
   // A coordinate no point or body position or orientation depends on moves no mass: its row of

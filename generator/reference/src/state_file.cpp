@@ -9,6 +9,8 @@
 #include <string_view>
 
 #include "impactgen/model/decimal_literal.hpp"
+#include "impactgen/model/double_margin.hpp"
+#include "impactgen/model/inertia_rule.hpp"
 #include "impactgen/support/exact_sign.hpp"
 #include "impactgen/support/input_limits.hpp"
 
@@ -180,14 +182,19 @@ GiNaC::exmap parameter_values(const Model& model, const ExactState& state) {
 std::string mass_domain_error(const std::string& what, const GiNaC::ex& mass,
                               const GiNaC::exmap& at) {
   const SignDecision sign = decide_sign(mass, at);
-  if (sign.sign == 1) return {};
+  if (sign.sign == 1) {
+    const std::string why = double_margin_violation(mass, at);
+    if (why.empty()) return {};
+    return "the \"parameters\" give " + what + " a mass that is not a positive normal double " +
+           "with margin: " + why;
+  }
   return "the \"parameters\" give " + what + " the mass " + sign.shown +
          (sign.decided ? "" : " (" + sign.why + ")") +
          ": masses must be positive (see the [parameters] of the model)";
 }
 
-// the parameters keep every mass (of points, and of bodies in format v2) positive and every
-// restitution in [0, 1]; else the error
+// the parameters keep every mass (of points, and of bodies in format v2) positive, every inertia
+// that of a rigid body and every restitution in [0, 1]; else the error
 std::string parameter_domain_error(const Model& model, const ExactState& state) {
   const GiNaC::exmap at = parameter_values(model, state);
   for (const Point& point : model.points) {
@@ -197,6 +204,11 @@ std::string parameter_domain_error(const Model& model, const ExactState& state) 
   for (const Body& body : model.bodies) {
     std::string error = mass_domain_error("body '" + body.name + "'", body.mass, at);
     if (!error.empty()) return error;
+    const std::string why = inertia_violation(body.inertia, at);
+    if (!why.empty())
+      return "the \"parameters\" give body '" + body.name +
+             "' an inertia that is not that of a rigid body: " + why +
+             " (see the [parameters] of the model)";
   }
   for (const ConstraintExpr& contact : model.contacts) {
     const SignDecision low = decide_sign(contact.restitution, at);

@@ -1,7 +1,9 @@
 // @file test_unusual_valid_models.cpp: models the checker must accept, though they once failed
 // or were refused (abs of asin, acos and log; an expression real on part of the space only; tiny
-// positive masses; integers beyond 64 bits): they generate a header that compiles, and the real
-// derivative behind abs(...) is the derivative of the real function.
+// positive masses, written without cancellation: 1 - cos(1/10^13) rounds to 0 in double and is
+// refused, tests/data/diagnostics/mass_that_rounds_to_zero.toml; integers beyond 64 bits): they
+// generate a header that compiles, and the real derivative behind abs(...) is the derivative of the
+// real function.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -21,7 +23,7 @@ TEST_F(UnusualValidModels, GenerateAndCompile) {
       "name = \"m\"\n"
       "[parameters]\n"
       "big = 99999999999999999999\n"  // beyond 64 bits: read exactly, mass b is 1
-      "[[point]]\nname = \"a\"\nmass = \"1 - cos(1/10^13)\"\ncoordinates = [\"x\", \"y\"]\n"
+      "[[point]]\nname = \"a\"\nmass = \"2*sin(1/(2*10^13))^2\"\ncoordinates = [\"x\", \"y\"]\n"
       "[[point]]\nname = \"b\"\nmass = \"big - 99999999999999999998\"\ncoordinates = [\"z\"]\n"
       "[[point]]\nname = \"c\"\nmass = 6.7e-27\ncoordinates = [\"w\"]\n"
       "[contacts]\n"

@@ -43,6 +43,8 @@ class Diagnostics {
   }
   // true when at least one error was recorded
   bool has_errors() const { return errors_ > 0; }
+  // errors recorded so far, reported or not: a check can tell whether its parts added any
+  std::size_t error_count() const { return errors_; }
   const std::vector<Diagnostic>& items() const { return items_; }
   const std::string& file() const { return file_; }
 
