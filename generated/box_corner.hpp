@@ -302,7 +302,8 @@ inline Scalar normal_velocity_corner(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
@@ -408,11 +409,9 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
       / M_pitch_pitch + Scalar(2) * M_roll_yaw * M_roll_yaw * inv_D_yaw / M_roll_roll
       + Scalar(6)) * H_inverse_trace * H_inverse_trace);
   const Scalar mass_pivot_0 = params.m;
-  const Scalar mass_pivot_1 = params.m;
-  const Scalar mass_pivot_2 = params.m;
-  const Scalar mass_pivot_3 = M_yaw_yaw;
-  const Scalar mass_pivot_4 = -_tmp14;
-  const Scalar mass_pivot_5 = D_roll;
+  const Scalar mass_pivot_1 = M_yaw_yaw;
+  const Scalar mass_pivot_2 = -_tmp14;
+  const Scalar mass_pivot_3 = D_roll;
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
       * inverse_mass_conditioning_squared;
   // an output that overflowed makes the sum NaN (x * 0 is 0 only for a finite x)
@@ -421,14 +420,10 @@ inline ::impactgen::ImpactStatus impact_corner(const Scalar q[kNumCoordinates],
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0) + v_after_4 * Scalar(0)
       + v_after_5 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
-      !(mass_pivot_0 > Scalar(0)) ||
-      !(mass_pivot_1 > Scalar(0)) ||
-      !(mass_pivot_2 > Scalar(0)) ||
-      !(mass_pivot_3 > Scalar(0)) ||
-      !(mass_pivot_4 > Scalar(0)) ||
-      !(mass_pivot_5 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }

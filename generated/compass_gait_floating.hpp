@@ -235,7 +235,8 @@ inline Scalar normal_velocity_heel(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
@@ -334,12 +335,10 @@ inline ::impactgen::ImpactStatus impact_heel(const Scalar q[kNumCoordinates],
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
-      !(mass_pivot_0 > Scalar(0)) ||
-      !(mass_pivot_1 > Scalar(0)) ||
-      !(mass_pivot_2 > Scalar(0)) ||
-      !(mass_pivot_3 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -406,7 +405,8 @@ inline Scalar normal_velocity_heel_slip(const Scalar q[kNumCoordinates],
 //   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,
 //   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.
 // Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);
-// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, gamma0 too) and
+// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite (a mass
+// or pivot of M not positive and finite), or a NaN or overflow, gamma0 too) and
 // non_finite_input leave *out untouched. conditioning = kappa_M / (d sqrt(nr)) with
 // d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] (degenerate unless > 0);
 // kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
@@ -506,12 +506,10 @@ inline ::impactgen::ImpactStatus impact_heel_slip(const Scalar q[kNumCoordinates
       + inverse_conditioning_squared * Scalar(0) + v_after_0 * Scalar(0) + v_after_1 * Scalar(0)
       + v_after_2 * Scalar(0) + v_after_3 * Scalar(0);
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
-      !(mass_pivot_0 > Scalar(0)) ||
-      !(mass_pivot_1 > Scalar(0)) ||
-      !(mass_pivot_2 > Scalar(0)) ||
-      !(mass_pivot_3 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
           inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3) ||
       !(overflow_probe == Scalar(0))) {
     return ::impactgen::ImpactStatus::degenerate;
   }
@@ -606,8 +604,9 @@ using MultiImpactResult_strike = ::impactgen::MultiImpactResult<Scalar, kNumCoor
 // enumeration (2^2 sets, bounded time); projection: cofactor form.
 // Status: ok; not_approaching (no contact approaches: velocities unchanged); degenerate
 // (kNumCoordinates * conditioning * epsilon >= 1, conditioning = kappa_M / (d sqrt(nr)) with
-// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no active set solves
-// the LCP; or a NaN or overflow in any output, energies and normal velocities too) and
+// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M not positive
+// definite (a mass or pivot of M not positive and finite); no active set solves the LCP;
+// or a NaN or overflow in any output, energies and normal velocities too) and
 // non_finite_input leave *out untouched.
 // kappa_M = |H|_F tr(H^-1), in [cond(H), n^1.5 cond(H)] for H = diag(M)^-1/2 M diag(M)^-1/2,
 // from M = L D L^T (degenerate unless every pivot D_i > 0).
@@ -737,12 +736,10 @@ inline ::impactgen::ImpactStatus impact_strike(const Scalar q[kNumCoordinates],
   const Scalar inverse_conditioning_squared = det_ratio * det_ratio * normal_ratio
       * inverse_mass_conditioning_squared;
   if (!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||
-      !(mass_pivot_0 > Scalar(0)) ||
-      !(mass_pivot_1 > Scalar(0)) ||
-      !(mass_pivot_2 > Scalar(0)) ||
-      !(mass_pivot_3 > Scalar(0)) ||
       !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(
-          inverse_conditioning_squared)) {
+          inverse_conditioning_squared) ||
+      !::impactgen::pivots_positive_finite(mass_pivot_0, mass_pivot_1, mass_pivot_2,
+          mass_pivot_3)) {
     return ::impactgen::ImpactStatus::degenerate;
   }
   const Scalar u_free[kNumCoordinates] = {u_free_0, u_free_1, u_free_2, u_free_3};

@@ -266,7 +266,7 @@ class HeaderWriter {
     return "cofactor form";
   }
   // true when M is dense: the impact routines factor it and its conditioning joins theirs
-  bool dense_mass() const { return !sym_.mass_pivots.empty(); }
+  bool dense_mass() const { return sym_.dense_mass; }
   // the error amplification of the strategy, from the Hadamard ratio d = A / prod a_aa and
   // the normal ratio nr (as the bounds kappa = cond(J) / sqrt(nr), cond(a) / sqrt(nr)), times
   // kappa_M >= cond(H) for a dense M (docs/theory.md, "Format v2 (dense M)")
@@ -282,12 +282,12 @@ class HeaderWriter {
            "M diag(M)^-1/2,\n// from M = L D L^T (degenerate unless every pivot D_i > 0)" + end +
            "\n";
   }
-  // M's share of a routine's values: 1 / kappa_M^2 and the pivots of its LDL^T (dense M only)
+  // M's share of a routine's values: 1 / kappa_M^2 (dense M only), and the pivots of M (the
+  // masses when M is diagonal) for degenerate_test
   void mass_conditioning_outputs(std::vector<NamedOutput>& outputs) const {
-    if (!dense_mass()) return;
-    outputs.push_back({"inverse_mass_conditioning_squared", sym_.mass_inverse_condition_squared});
-    for (std::size_t i = 0; i < sym_.mass_pivots.size(); ++i)
-      outputs.push_back({"mass_pivot_" + std::to_string(i), sym_.mass_pivots[i]});
+    if (dense_mass())
+      outputs.push_back({"inverse_mass_conditioning_squared", sym_.mass_inverse_condition_squared});
+    mass_pivot_outputs(outputs);
   }
   // 1 / conditioning^2 from d and nr (and 1 / kappa_M^2): no square root, no division
   std::string inverse_conditioning_squared_of(const std::string& d, const std::string& nr) const {
@@ -295,14 +295,24 @@ class HeaderWriter {
     return (is_orthogonal(sym_.strategy) ? d + " * " + nr : d + " * " + d + " * " + nr) + mass;
   }
   // the degenerate test of an impact routine: ratios rounded to <= 0 (cancellation in A), a
-  // pivot of M's LDL^T that is not positive, or a conditioning beyond the precision
+  // conditioning beyond the precision, or M not positive definite at the state (a pivot D_i, a
+  // mass when M is diagonal, not positive or not finite: mass_pivot_outputs)
   std::string degenerate_test() const {
     std::string pivots;
-    for (std::size_t i = 0; i < sym_.mass_pivots.size(); ++i)
-      pivots += "!(mass_pivot_" + std::to_string(i) + " > Scalar(0)) ||\n      ";
-    return "!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n      " + pivots +
-           "!::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(\n"
-           "          inverse_conditioning_squared)";
+    for (std::size_t k = 0; k < sym_.mass_pivots.size(); ++k)
+      pivots += (k ? ", " : "") + mass_pivot_name(k);
+    return "!(det_ratio > Scalar(0)) || !(normal_ratio > Scalar(0)) ||\n"
+           "      !::impactgen::conditioning_within_precision<Scalar, kNumCoordinates>(\n"
+           "          inverse_conditioning_squared) ||\n"
+           "      !::impactgen::pivots_positive_finite(" +
+           pivots + ")";
+  }
+  static std::string mass_pivot_name(std::size_t k) { return "mass_pivot_" + std::to_string(k); }
+  // the pivots of M as named outputs of an impact routine, for degenerate_test (shared with the
+  // computation: no arithmetic of their own where the routine divides by them)
+  void mass_pivot_outputs(std::vector<NamedOutput>& outputs) const {
+    for (std::size_t k = 0; k < sym_.mass_pivots.size(); ++k)
+      outputs.push_back({mass_pivot_name(k), sym_.mass_pivots[k]});
   }
 
   // prints a routine's header comment, signature and the compiled body up to the outputs
@@ -549,8 +559,9 @@ class HeaderWriter {
            << "//   R_i = (sum A_ba/A G_ai a_b - b_i) / m_i, mu = (1 + e) gamma0 / sum m_i R_i^2,\n"
            << "//   v = v0 + mu R, lambda_a = -mu sum A_ba/A a_b.\n";
     out_ << "// Status: ok; not_approaching (gamma0 >= 0: velocities unchanged, mu = 0);\n"
-         << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, or a NaN or overflow, "
-            "gamma0 too) and\n"
+         << "// degenerate (kNumCoordinates * conditioning * epsilon >= 1, M not positive definite "
+            "(a mass\n// or pivot of M not positive and finite), or a NaN or overflow, gamma0 "
+            "too) and\n"
          << "// non_finite_input leave *out untouched. conditioning = " << conditioning_text()
          << " with\n// d = A / prod a_aa and nr = sum m R^2 / (b M^-1 b), both in [0, 1] "
             "(degenerate unless > 0);\n"
@@ -676,8 +687,9 @@ class HeaderWriter {
          << ".\n// Status: ok; not_approaching (no contact approaches: velocities unchanged); "
             "degenerate\n// (kNumCoordinates * conditioning * epsilon >= 1, conditioning = "
          << conditioning_text()
-         << " with\n// d = A / prod a_aa and nr the least normal ratio of the set's contacts; no "
-            "active set solves\n// the LCP; or a NaN or overflow in any output, energies and "
+         << " with\n// d = A / prod a_aa and nr the least normal ratio of the set's contacts; M "
+            "not positive\n// definite (a mass or pivot of M not positive and finite); no active "
+            "set solves the LCP;\n// or a NaN or overflow in any output, energies and "
             "normal velocities too) and\n// non_finite_input leave *out untouched.\n"
          << mass_conditioning_comment(".") << "// Total ops (before the LCP): " << r.op_count
          << "\n"

@@ -1,6 +1,7 @@
 // @file symbolic_impact.cpp: gradients, the projection by strategy and the impact formulas.
 #include "impactgen/symbolic/symbolic_impact.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "impactgen/model/expression_checks.hpp"
@@ -230,6 +231,10 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   SymbolicModel out;
   mass_terms(model, out);
   const MassFactorization metric(model, out.definitions);
+  for (const ex& d : metric.d())
+    if (std::none_of(out.mass_pivots.begin(), out.mass_pivots.end(),
+                     [&](const ex& seen) { return seen.is_equal(d); }))
+      out.mass_pivots.push_back(d);
   bilateral_rows(model, out);
 
   std::vector<std::string> coordinate_names;
@@ -242,11 +247,11 @@ SymbolicModel build_symbolic_model(const Model& model, Strategy strategy) {
   const auto projection = make_projection(
       out.strategy, {metric_rows, metric.inv_d(), metric.d(), coordinate_names}, out.definitions);
   // d = A / prod a_aa of J = C M^-1/2; M's own conditioning joins the estimate as a factor of
-  // its own (codegen multiplies 1 / conditioning^2 by it), with the pivots that decide whether
-  // M is positive definite at all
+  // its own (codegen multiplies 1 / conditioning^2 by it); mass_pivots decide whether M is
+  // positive definite at all
   const ex det_ratio = projection->det_ratio();
   out.mass_inverse_condition_squared = metric.inverse_condition_bound_squared();
-  out.mass_pivots = metric.pivots();
+  out.dense_mass = !metric.is_diagonal();
 
   std::vector<ProjectedGradient> projected;       // per contact, in u
   std::vector<std::vector<ex>> metric_gradients;  // per contact, L^-1 b

@@ -70,9 +70,12 @@ struct SymbolicImpactSet {
 };
 
 struct SymbolicModel {
-  Strategy strategy = Strategy::cofactor;                   // how the projection is evaluated
-  std::vector<GiNaC::ex> masses;                            // v1: m_i per coordinate
-  std::vector<std::vector<GiNaC::ex>> mass_matrix;          // M(q), n x n
+  Strategy strategy = Strategy::cofactor;           // how the projection is evaluated
+  std::vector<GiNaC::ex> masses;                    // v1: m_i per coordinate
+  std::vector<std::vector<GiNaC::ex>> mass_matrix;  // M(q), n x n
+  // the pivots D_i of M = L D L^T, each distinct one once (v1 and a diagonal M: the masses):
+  // all positive and finite exactly where M is positive definite
+  std::vector<GiNaC::ex> mass_pivots;
   std::vector<GiNaC::ex> constraint_residuals;              // f_a
   std::vector<std::vector<GiNaC::ex>> constraint_jacobian;  // G_ai = df_a/dx_i
   // every bilateral row at velocity level, C v + c = 0: holonomic rows (G, c = df/dt), then
@@ -83,7 +86,7 @@ struct SymbolicModel {
   // 1 / kappa^2, kappa >= cond2(H) the bound of mass_factorization.hpp (1 for a diagonal M): a
   // factor of every impact routine's 1 / conditioning^2
   GiNaC::ex mass_inverse_condition_squared = 1;
-  std::vector<GiNaC::ex> mass_pivots;  // the pivots D_i of M = L D L^T (empty: M diagonal)
+  bool dense_mass = false;  // M is not diagonal: factored as L D L^T, kappa_M in the estimate
   std::vector<SymbolicContact> contacts;
   std::vector<SymbolicImpactSet> impact_sets;
   Definitions definitions;  // shared intermediates (gradients, Gram entries, minors, ...)
