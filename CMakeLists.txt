@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(impactgen VERSION 0.3.0 LANGUAGES CXX)
+project(impactgen VERSION 0.4.0 LANGUAGES CXX)
 
 # Built on its own, impactgen builds everything; as a subproject (add_subdirectory or
 # FetchContent) it adds only the generator, the runtime and impactgen_generate(): no build type,

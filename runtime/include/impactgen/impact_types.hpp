@@ -15,7 +15,7 @@
 #endif
 
 // The generator stamps this number into every header it writes; a mismatch fails the build.
-#define IMPACTGEN_RUNTIME_VERSION 300  // 0.3.0 -> 300
+#define IMPACTGEN_RUNTIME_VERSION 400  // 0.4.0 -> 400
 
 namespace impactgen {
 
