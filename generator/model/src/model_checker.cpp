@@ -17,6 +17,7 @@
 #include "impactgen/model/velocity_linearity.hpp"
 #include "impactgen/support/bounded_read.hpp"
 #include "impactgen/support/cxx_names.hpp"
+#include "impactgen/support/decimal_text.hpp"
 #include "impactgen/support/exact_sign.hpp"
 #include "impactgen/support/input_limits.hpp"
 
@@ -75,6 +76,18 @@ std::string shown(const GiNaC::ex& e) {
   std::ostringstream out;
   out << e;
   return out.str();
+}
+
+// a value for a message: exact when short ("2", "3/5"), else 17 significant digits ("1e400")
+std::string shown_value(const GiNaC::numeric& value) {
+  const std::string exact = shown(value);
+  if (exact.size() <= 24) return exact;
+  std::string text = decimal_literal(value, 17);  // "1.0000000000000000e400"
+  const std::size_t e = text.find('e');
+  std::size_t end = e == std::string::npos ? text.size() : e;
+  while (end > 0 && text[end - 1] == '0') --end;
+  if (end > 0 && text[end - 1] == '.') --end;
+  return text.substr(0, end) + (e == std::string::npos ? "" : text.substr(e));
 }
 
 class Checker {
@@ -316,10 +329,10 @@ class Checker {
                                  (is_number ? ", " : "; ") + got);
     } else if (const std::string why = double_margin_violation(*mass, default_values(model));
                sign.sign == 1 && !why.empty()) {
-      diags_.error(text.pos, what +
-                                 " must be a positive normal double with margin at the "
-                                 "default parameters; " +
-                                 why);
+      // "at the default parameters", or "at the frozen value of 'm' (--freeze m=1e400)"
+      const std::string values = "at" + values_phrase(*mass, model).substr(4);
+      diags_.error(text.pos,
+                   what + " must be a positive normal double with margin " + values + "; " + why);
     }
     return *mass;
   }
@@ -600,7 +613,7 @@ class Checker {
       if (!e.has(p.symbol) || std::find(names.begin(), names.end(), p.name) == names.end())
         continue;
       frozen += (frozen.empty() ? "" : ", ") +
-                ("'" + p.name + "' (--freeze " + p.name + "=" + shown(p.default_value) + ")");
+                ("'" + p.name + "' (--freeze " + p.name + "=" + shown_value(p.default_value) + ")");
       ++count;
     }
     if (count == 0) return "with the default parameters";

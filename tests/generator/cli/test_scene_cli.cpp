@@ -113,14 +113,15 @@ TEST_F(SceneCli, FrozenValuesAreHeldToTheLimitsOfTheFile) {
           "about 1233 decimal digits: kMaxExactNumberBits, see Limits in docs/model-format.md); "
           "write the model in other units\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
-  // a mass of 1e400 is valid (long double holds it) but overflows double: said, not silent
+  // a mass of 1e400 overflows double: refused by the mass rule (a positive normal double with
+  // margin, docs/model-format.md), as the same value in the file is, naming the --freeze
   const RunResult heavy = impactgen(generate + " --freeze m=1e400");
-  EXPECT_EQ(heavy.exit_code, 0) << heavy.err;
-  EXPECT_EQ(heavy.err,
-            file +
-                ": warning: --freeze m=1e400: the mass of point 'p' has a constant outside "
-                "the range of double (magnitude above DBL_MAX or below DBL_MIN): its routines in "
-                "double or float will overflow or lose it; only long double holds it\n");
+  EXPECT_EQ(heavy.exit_code, 1);
+  EXPECT_NE(heavy.err.find("power.toml:9:9: error: mass of point 'p' must be a positive normal "
+                           "double with margin at the frozen value of 'm' (--freeze m=1e400); "),
+            std::string::npos)
+      << heavy.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
   const RunResult light = impactgen(generate + " --freeze k=1e-100");
   EXPECT_EQ(light.exit_code, 0) << light.err;
   EXPECT_NE(light.err.find("warning: --freeze k=1e-100: contact 'c' has a constant outside"),

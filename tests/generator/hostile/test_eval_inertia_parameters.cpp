@@ -38,10 +38,11 @@ class EvalInertiaParameters : public TempDirTest {
 TEST_F(EvalInertiaParameters, NegativeMomentIsRefused) {
   const RunResult run = eval(R"({"I": -1})");
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(run.err,
-            "s.json: error: the \"parameters\" give body 'rod' an inertia that is not that of a "
-            "rigid body: its moment is -1: a moment of inertia must be nonnegative (see the "
-            "[parameters] of the model)\n");
+  EXPECT_EQ(
+      run.err,
+      "s.json:1:180: error: the \"parameters\" give body 'rod' an inertia that is not that of a "
+      "rigid body: its moment is -1: a moment of inertia must be nonnegative (see the "
+      "[parameters] of the model)\n");
 }
 
 TEST_F(EvalInertiaParameters, TriangleInequalityIsChecked) {

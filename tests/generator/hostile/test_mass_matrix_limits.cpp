@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -109,13 +110,18 @@ std::string dense_model(int coordinates, int points, int contacts, std::size_t& 
   for (int i = 0; i < coordinates; ++i)
     text += std::string(i == 0 ? "[" : ", ") + "\"q" + std::to_string(i) + "\"";
   text += "]\n";
+  // pseudo-random coefficients 1..9 (an LCG): coefficients periodic in the coordinate index
+  // made M's generic rank 14 of 24, and the rank check rightly refused the model
+  std::uint32_t state = 1;
   for (int p = 0; p < points; ++p) {
     text += "[[point]]\nname = \"p" + std::to_string(p) + "\"\nmass = 1\nposition = [";
     for (int d = 0; d < 3; ++d) {
       text += d == 0 ? "\"" : ", \"";
-      for (int i = 0; i < coordinates; ++i)
-        text += std::string(i == 0 ? "" : " + ") + std::to_string((3 * p + d + i) % 7 + 1) +
+      for (int i = 0; i < coordinates; ++i) {
+        state = state * 1103515245u + 12345u;
+        text += std::string(i == 0 ? "" : " + ") + std::to_string((state >> 16) % 9 + 1) +
                 (d == 1 ? "*cos(q" : "*sin(q") + std::to_string(i) + ")";
+      }
       text += "\"";
     }
     text += "]\n";
