@@ -80,7 +80,7 @@ std::string shown(const GiNaC::ex& e) {
 
 // a value for a message: exact when short ("2", "3/5"), else 17 significant digits ("1e400")
 std::string shown_value(const GiNaC::numeric& value) {
-  const std::string exact = shown(value);
+  std::string exact = shown(value);
   if (exact.size() <= 24) return exact;
   std::string text = decimal_literal(value, 17);  // "1.0000000000000000e400"
   const std::size_t e = text.find('e');
