@@ -239,8 +239,15 @@ BoundedValue ReferenceEvaluator::power(const ex& e) {
     positive = integer_power(base, a.to_long());
   } else if ((a * 2).is_integer()) {
     const long whole = (a - numeric(1, 2)).to_long();
-    positive =
-        whole == 0 ? square_root(base) : product({integer_power(base, whole), square_root(base)});
+    // if/else, not ?: with a braced list in one branch: GCC 12's ASan reports a
+    // stack-use-after-scope on the list's temporaries there
+    if (whole == 0) {
+      positive = square_root(base);
+    } else {
+      const BoundedValue integer_part = integer_power(base, whole);
+      const BoundedValue root = square_root(base);
+      positive = product({integer_part, root});
+    }
   } else {
     positive = libm_pow(base, literal(a));  // pow(b, (Scalar(p) / Scalar(q)))
   }
