@@ -330,7 +330,7 @@ class Checker {
     } else if (const std::string why = double_margin_violation(*mass, default_values(model));
                sign.sign == 1 && !why.empty()) {
       // "at the default parameters", or "at the frozen value of 'm' (--freeze m=1e400)"
-      const std::string values = "at" + values_phrase(*mass, model).substr(4);
+      const std::string values = values_phrase(*mass, model, "at");
       diags_.error(text.pos,
                    what + " must be a positive normal double with margin " + values + "; " + why);
     }
@@ -605,7 +605,8 @@ class Checker {
 
   // how a message names the values `e` was checked at: "with the frozen value of 'd'
   // (--freeze d=2)" when --freeze set one of its parameters, else "with the default parameters"
-  std::string values_phrase(const GiNaC::ex& e, const Model& model) const {
+  std::string values_phrase(const GiNaC::ex& e, const Model& model,
+                            const std::string& preposition = "with") const {
     std::string frozen;
     std::size_t count = 0;
     for (const Parameter& p : model.parameters) {
@@ -616,8 +617,8 @@ class Checker {
                 ("'" + p.name + "' (--freeze " + p.name + "=" + shown_value(p.default_value) + ")");
       ++count;
     }
-    if (count == 0) return "with the default parameters";
-    return (count == 1 ? "with the frozen value of " : "with the frozen values of ") + frozen;
+    if (count == 0) return preposition + " the default parameters";
+    return preposition + (count == 1 ? " the frozen value of " : " the frozen values of ") + frozen;
   }
 
   // Refuses an expression whose code cannot be generated (its derivatives in `variables` too

@@ -52,7 +52,6 @@ void MassFactorization::factor(const Model& model) {
       L_[i][j] = defs_.define("L_" + names_[i] + "_" + names_[j], E[i][j] * inv_d_[j]);
     }
   }
-  pivots_ = d_;
   inverse_condition_squared_ = defs_.define("M_inverse_condition_squared", condition_bound(M));
 }
 

@@ -73,8 +73,7 @@ TEST(MassFactorization, ConditionBoundIsFrobeniusTimesInverseTrace) {
   }
   const ex expected = 1 / (frobenius2 * GiNaC::pow(trace, 2));
   EXPECT_TRUE((resolved(defs, f.inverse_condition_bound_squared()) - expected).normal().is_zero());
-  ASSERT_EQ(f.pivots().size(), 4u);
-  EXPECT_EQ(f.pivots()[0], f.d()[0]);
+  ASSERT_EQ(f.d().size(), 4u);  // the pivots whose signs decide definiteness
 }
 
 TEST(MassFactorization, StructuralZerosWithoutFillStayOutOfTheCode) {
@@ -105,7 +104,6 @@ TEST(MassFactorization, DiagonalMassMatrixNeedsNoTriangularFactor) {
   EXPECT_EQ(resolved(defs, f.inv_d()[1]), 1 / ex(m1));
   EXPECT_EQ(f.to_metric({m0, m1}, "x")[0], ex(m0));  // identity: no definitions
   EXPECT_EQ(f.inverse_condition_bound_squared(), ex(1));
-  EXPECT_TRUE(f.pivots().empty());
 }
 
 }  // namespace

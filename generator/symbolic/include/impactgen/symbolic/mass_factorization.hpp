@@ -31,8 +31,6 @@ class MassFactorization {
   // diagonal. Not det(H) = prod D_i / M_ii, which shrinks exponentially with a chain's length
   // while cond(H) does not (docs/theory.md, "Format v2 (dense M)")
   const GiNaC::ex& inverse_condition_bound_squared() const { return inverse_condition_squared_; }
-  // the pivots D_i of LDL^T (empty when diagonal): M is positive definite iff all are > 0
-  const std::vector<GiNaC::ex>& pivots() const { return pivots_; }
   // L^-1 x (forward substitution), intermediates named `name`_<coordinate>; x when diagonal
   std::vector<GiNaC::ex> to_metric(const std::vector<GiNaC::ex>& x, const std::string& name) const;
   // L^-T y (back substitution): a velocity in u back to v; y when diagonal
@@ -46,7 +44,7 @@ class MassFactorization {
 
   Definitions& defs_;
   std::vector<std::string> names_;  // the coordinates' names
-  std::vector<GiNaC::ex> d_, inv_d_, pivots_;
+  std::vector<GiNaC::ex> d_, inv_d_;
   GiNaC::ex inverse_condition_squared_ = 1;
   std::vector<std::vector<GiNaC::ex>> L_;  // strictly lower part; empty: L = I
 };
